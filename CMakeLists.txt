@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(pinball VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PINBALL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PINBALL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
+add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
+if(PINBALL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# --- libraries, one per layer; dependencies point down only -------------------
+add_library(pinball_core
+  src/core/check.cpp
+  src/core/rng.cpp
+  src/core/stats.cpp
+  src/core/hash.cpp)
+target_include_directories(pinball_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(pinball_core PUBLIC Eigen3::Eigen)
+
+add_library(pinball_physics
+  src/physics/geometry.cpp
+  src/physics/table.cpp
+  src/physics/table_loader.cpp
+  src/physics/world.cpp)
+target_link_libraries(pinball_physics PUBLIC pinball_core PRIVATE tomlplusplus::tomlplusplus)
+
+add_library(pinball_game
+  src/game/game.cpp)
+target_link_libraries(pinball_game PUBLIC pinball_physics)
+
+add_library(pinball_rl
+  src/rl/environment.cpp
+  src/rl/agents.cpp
+  src/rl/evaluate.cpp)
+target_link_libraries(pinball_rl PUBLIC pinball_game)
+
+add_executable(pinball
+  src/app/main.cpp
+  src/app/json.cpp)
+target_link_libraries(pinball PRIVATE pinball_rl CLI11::CLI11)
+target_compile_definitions(pinball PRIVATE
+  PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_VERSION="${PROJECT_VERSION}")
+
+if(PINBALL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PINBALL_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped")
+  endif()
+endif()
+
+# Developer tool (not installed): trajectory dumps for tools/render_table.py.
+add_executable(pinball_trace tools/trace.cpp)
+target_link_libraries(pinball_trace PRIVATE pinball_rl)

@@ -1,0 +1,69 @@
+#pragma once
+// Collision primitives and the pure time-of-impact (TOI) functions of the swept ball.
+// The ball centre moves along p + v t for t in [0, t_max]; a hit is the earliest t at which the
+// ball (radius r) touches the shape while approaching it. All lengths in metres, times in s.
+#include <cstdint>
+#include <optional>
+
+#include "pinball/core/types.hpp"
+
+namespace pinball {
+
+enum class ShapeKind : std::uint8_t { kSegment, kCircle, kArc };
+
+// One collidable primitive. Geometry only; `body` names the table element it belongs to.
+struct Shape {
+  ShapeKind kind = ShapeKind::kSegment;
+  Vec2 a{0, 0};               // segment start; circle / arc centre
+  Vec2 b{0, 0};               // segment end; unused otherwise
+  double radius = 0;          // circle / arc radius
+  double half_thickness = 0;  // segment / arc: half the wall's thickness
+  double start = 0;           // arc: start angle (rad); the arc runs counter-clockwise ...
+  double span = 0;            // ... over `span` radians, 0 < span <= 2 pi
+  bool one_way = false;       // segment: collides only from its left side (a -> b)
+  int body = -1;              // index of the element in World::bodies()
+};
+
+// A predicted contact. `normal` points from the surface towards the ball centre; `depth` > 0
+// when the ball already overlaps the shape at t = 0 by that much (numerical drift).
+struct Hit {
+  double t = 0;
+  Vec2 normal{0, 0};
+  double depth = 0;
+};
+
+// Below this approach speed (m/s) a touching ball is not treated as colliding again, so a
+// resolved contact cannot re-trigger on rounding noise.
+inline constexpr double kApproachEpsilon = 1e-7;
+// Distance (m) within which the ball counts as touching a surface.
+inline constexpr double kContactSlop = 1e-9;
+
+std::optional<Hit> toi_circle(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                              double radius, double t_max);
+std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a,
+                               const Vec2& b, double half_thickness, bool one_way, double t_max);
+std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                           double radius, double half_thickness, double start, double span,
+                           double t_max);
+// Dispatches on shape.kind.
+std::optional<Hit> time_of_impact(const Vec2& p, const Vec2& v, double r, const Shape& shape,
+                                  double t_max);
+
+// Signed distance from point p to the shape's surface, minus nothing (negative inside).
+double signed_distance(const Vec2& p, const Shape& shape);
+// Closest-point normal (from the shape towards p) paired with signed_distance.
+Vec2 surface_normal(const Vec2& p, const Shape& shape);
+
+// True when the direction (unit vector or any non-zero vector) lies within the arc's angles.
+bool angle_in_arc(const Vec2& dir, double start, double span);
+
+// Axis-aligned box of a shape, grown by `margin` on every side.
+void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi);
+
+// Signed distance from p to an uneven capsule (a flipper) whose base circle (radius r1) is at
+// `pivot` and tip circle (radius r2) at pivot + length * (cos angle, sin angle). If `normal`
+// is not null it receives the outward unit normal at the closest surface point.
+double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
+                        double angle, Vec2* normal);
+
+}  // namespace pinball

@@ -1,0 +1,127 @@
+#pragma once
+// The table simulation: one ball, static walls and obstacles, two instant flippers, a fixed
+// launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.
+// Deterministic: the same table, seed and inputs give bit-identical states.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pinball/core/rng.hpp"
+#include "pinball/physics/geometry.hpp"
+#include "pinball/physics/table.hpp"
+
+namespace pinball {
+
+// A table element the ball can touch, with its material and scoring.
+struct Body {
+  enum class Kind : std::uint8_t { kWall, kArc, kObstacle, kFlipper };
+  Kind kind = Kind::kWall;
+  int index = 0;  // into the spec's walls / arcs / obstacles / flippers
+  double restitution = 0.5;
+  double kick = 0;
+  int points = 0;
+  int group = -1;  // index into TableSpec::bonuses, or -1
+};
+
+// A collision that bounced (not a resting contact), recorded during step() / set_flipper().
+struct Contact {
+  int body = -1;
+  double normal_speed = 0;  // m/s, the approach speed along the normal (> 0)
+  Vec2 point{0, 0};
+};
+
+enum class BallEnd : std::uint8_t { kInPlay, kDrained, kTimeout, kStuck, kEscaped };
+const char* to_string(BallEnd e);
+
+enum Side : int { kLeft = 0, kRight = 1 };
+
+class World {
+ public:
+  World(const TableSpec& spec, std::uint64_t seed);
+
+  const TableSpec& table() const { return spec_; }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  const std::vector<Shape>& static_shapes() const { return shapes_; }
+  std::span<const Shape> flipper_shapes(int side) const { return flipper_shapes_[side]; }
+
+  // Restarts the RNG stream from `seed` and removes the ball; flippers go to rest.
+  void reset(std::uint64_t seed);
+  // Takes the ball off the table (after it ended); flippers go to rest; the RNG runs on.
+  void remove_ball();
+  // Puts a new ball into play at the launcher (speed times 1 + U(-random, random)).
+  void launch();
+  // Puts the ball anywhere, in play (tests and tools). Its ball clock restarts.
+  void place_ball(const Vec2& position, const Vec2& velocity);
+
+  // Presses (up = true) or releases a flipper. Instant, as in the paper: on a press, if the
+  // ball is in the swept sector the flipper strikes it where they first touch, then stands
+  // fully extended; on a release it sweeps back to rest the same way. Never leaves the ball
+  // inside the flipper.
+  void set_flipper(int side, bool up);
+  bool flipper_up(int side) const { return up_[side]; }
+  double flipper_angle(int side) const { return angle_[side]; }
+
+  // Advances one fixed time step (table().time_step seconds). No-op without a ball in play.
+  void step();
+
+  bool ball_in_play() const { return end_ == BallEnd::kInPlay && has_ball_; }
+  bool has_ball() const { return has_ball_; }
+  BallEnd ball_end() const { return end_; }
+  const Vec2& ball_position() const { return p_; }
+  const Vec2& ball_velocity() const { return v_; }
+  double ball_time() const { return ball_time_; }  // seconds since this ball was put in play
+
+  // Bouncing contacts since the last clear_contacts().
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  void clear_contacts() { contacts_.clear(); }
+
+  std::uint64_t steps() const { return steps_; }
+  // Steps whose collision loop hit its iteration cap (the ball then waits out the step).
+  std::uint64_t capped_steps() const { return capped_steps_; }
+  // Hash of the full dynamic state (ball, flippers, clock, RNG), bit for bit.
+  std::uint64_t state_hash() const;
+  Rng& rng() { return rng_; }
+
+ private:
+  void build_static();
+  void build_flipper(int side);
+  // Moves the ball along its velocity for `duration` seconds, colliding; skips flipper
+  // `skip_flipper` (or none when -1).
+  void advance(double duration, int skip_flipper);
+  void resolve(const Hit& hit, int body, const Vec2& surface_velocity);
+  void sweep_flipper(int side, double from, double to);
+  void push_out_of_everything();
+  void end_ball(BallEnd why);
+
+  TableSpec spec_;
+  Rng rng_;
+  std::vector<Body> bodies_;
+  std::vector<Shape> shapes_;
+  std::array<std::array<Shape, 4>, 2> flipper_shapes_{};
+  std::array<int, 2> flipper_body_{};
+
+  // Broad phase: a uniform grid over the table; each cell lists the static shapes whose
+  // bounds (grown by the ball radius) touch it.
+  double cell_ = 0.04;
+  Vec2 grid_origin_{0, 0};
+  int grid_w_ = 0, grid_h_ = 0;
+  std::vector<std::uint32_t> cell_start_;  // size grid_w_ * grid_h_ + 1
+  std::vector<std::uint32_t> cell_items_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t stamp_now_ = 0;
+
+  bool has_ball_ = false;
+  BallEnd end_ = BallEnd::kInPlay;
+  Vec2 p_{0, 0}, v_{0, 0};
+  double ball_time_ = 0;
+  Vec2 stuck_anchor_{0, 0};
+  double stuck_since_ = 0;
+  std::array<bool, 2> up_{false, false};
+  std::array<double, 2> angle_{0, 0};
+  std::vector<Contact> contacts_;
+  std::uint64_t steps_ = 0;
+  std::uint64_t capped_steps_ = 0;
+};
+
+}  // namespace pinball

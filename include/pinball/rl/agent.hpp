@@ -1,0 +1,39 @@
+#pragma once
+// Agents choose an action at each decision point from the environment's observation only.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pinball/rl/environment.hpp"
+
+namespace pinball {
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  virtual std::string name() const = 0;
+  // The action to take at a decision point (greedy: no exploration, no learning).
+  virtual int act(const Observation& obs) = 0;
+};
+
+// Never flips: the calibration agent that should score (almost) nothing.
+class DoNothingAgent : public Agent {
+ public:
+  std::string name() const override { return "do-nothing"; }
+  int act(const Observation&) override { return kNoop; }
+};
+
+// The paper's Flail: flips both flippers at every decision point, that is, over and over
+// whenever the ball is near the flippers.
+class FlailAgent : public Agent {
+ public:
+  std::string name() const override { return "flail"; }
+  int act(const Observation& obs) override { return obs.in_region ? kFlip : kNoop; }
+};
+
+// Names accepted by make_agent().
+std::vector<std::string> agent_names();
+// Builds an agent by name for the given table; throws UserError for an unknown name.
+std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& table);
+
+}  // namespace pinball

@@ -1,0 +1,272 @@
+#include "pinball/physics/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pinball {
+
+namespace {
+
+constexpr double kTwoPi = 2 * kPi;
+
+// Earliest time the centre, outside a circle of radius R around c, reaches distance R.
+std::optional<Hit> enter_circle(const Vec2& p, const Vec2& v, const Vec2& c, double R,
+                                double t_max) {
+  const Vec2 d = p - c;
+  const double dd = d.squaredNorm();
+  const double b = d.dot(v);
+  if (dd <= (R + kContactSlop) * (R + kContactSlop)) {
+    const double dist = std::sqrt(dd);
+    if (dist <= 0) return std::nullopt;  // degenerate: centre exactly on c
+    const Vec2 n = d / dist;
+    if (n.dot(v) < -kApproachEpsilon) return Hit{0.0, n, std::max(0.0, R - dist)};
+    return std::nullopt;
+  }
+  if (b >= 0) return std::nullopt;  // moving away
+  const double a = v.squaredNorm();
+  const double c0 = dd - R * R;
+  const double disc = b * b - a * c0;
+  if (disc < 0) return std::nullopt;
+  const double t = c0 / (-b + std::sqrt(disc));  // stable form of the smaller root
+  if (t < 0 || t > t_max) return std::nullopt;
+  const Vec2 n = (d + v * t) / R;
+  if (n.dot(v) >= -kApproachEpsilon) return std::nullopt;  // grazing
+  return Hit{t, n.normalized(), 0.0};
+}
+
+// Earliest time t in [0, t_max] the centre, moving outward, reaches distance R from c (the
+// larger root). The contact normal points inward (towards c).
+std::optional<double> leave_circle(const Vec2& p, const Vec2& v, const Vec2& c, double R,
+                                   double t_max) {
+  const Vec2 d = p - c;
+  const double a = v.squaredNorm();
+  if (a <= 0) return std::nullopt;
+  const double b = d.dot(v);
+  const double c0 = d.squaredNorm() - R * R;
+  const double disc = b * b - a * c0;
+  if (disc < 0) return std::nullopt;
+  const double s = std::sqrt(disc);
+  const double t = (b >= 0) ? (-b + s) / a : c0 / (-b - s);
+  if (!(t >= 0) || t > t_max) return std::nullopt;
+  return t;
+}
+
+void keep_earliest(std::optional<Hit>& best, const std::optional<Hit>& h) {
+  if (h && (!best || h->t < best->t)) best = h;
+}
+
+}  // namespace
+
+bool angle_in_arc(const Vec2& dir, double start, double span) {
+  double a = std::atan2(dir.y(), dir.x()) - start;
+  a = std::fmod(a, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  return a <= span;
+}
+
+std::optional<Hit> toi_circle(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                              double radius, double t_max) {
+  return enter_circle(p, v, centre, radius + r, t_max);
+}
+
+std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a,
+                               const Vec2& b, double half_thickness, bool one_way, double t_max) {
+  const double R = r + half_thickness;
+  const Vec2 ab = b - a;
+  const double len = ab.norm();
+  const Vec2 u = ab / len;
+  const Vec2 n = perp(u);
+  const Vec2 ap = p - a;
+  const double along0 = u.dot(ap);
+  const double d0 = n.dot(ap);
+  if (one_way && d0 < 0) return std::nullopt;  // behind a gate: passes through
+
+  // Already touching or overlapping: contact at t = 0 if approaching.
+  const double clamped = std::clamp(along0, 0.0, len);
+  const Vec2 q = a + u * clamped;
+  const Vec2 qp = p - q;
+  const double dist = qp.norm();
+  if (dist <= R + kContactSlop) {
+    Vec2 nn = dist > 1e-12 ? Vec2(qp / dist) : Vec2(d0 >= 0 ? n : Vec2(-n));
+    if (one_way && nn.dot(n) < 0) return std::nullopt;
+    if (nn.dot(v) < -kApproachEpsilon) return Hit{0.0, nn, std::max(0.0, R - dist)};
+    return std::nullopt;
+  }
+  const double side = d0 >= 0 ? 1.0 : -1.0;
+  const double vn = side * n.dot(v);
+  if (vn >= -kApproachEpsilon) return std::nullopt;  // parallel or moving away from the line
+  const double t_face = (side * d0 - R) / -vn;
+  if (t_face > t_max) return std::nullopt;  // caps can only be reached later than the face
+  const double along = along0 + u.dot(v) * std::max(t_face, 0.0);
+  if (t_face >= 0 && along >= 0 && along <= len) return Hit{t_face, n * side, 0.0};
+  // Outside the face's extent: the first contact, if any, is with the nearer end cap.
+  auto h = enter_circle(p, v, along < 0 ? a : b, R, t_max);
+  if (h && one_way && h->normal.dot(n) < 0) return std::nullopt;
+  return h;
+}
+
+std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                           double radius, double half_thickness, double start, double span,
+                           double t_max) {
+  const Vec2 e0 = centre + radius * Vec2(std::cos(start), std::sin(start));
+  const Vec2 e1 = centre + radius * Vec2(std::cos(start + span), std::sin(start + span));
+  const double R = r + half_thickness;
+  const Vec2 d = p - centre;
+  const double dist_c = d.norm();
+
+  // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
+  {
+    Vec2 q;
+    if (dist_c > 1e-12 && angle_in_arc(d, start, span)) {
+      q = centre + d * (radius / dist_c);
+    } else {
+      q = (p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1;
+    }
+    const Vec2 qp = p - q;
+    const double dist = qp.norm();
+    if (dist <= R + kContactSlop) {
+      if (dist <= 1e-12) return std::nullopt;
+      const Vec2 nn = qp / dist;
+      if (nn.dot(v) < -kApproachEpsilon) return Hit{0.0, nn, std::max(0.0, R - dist)};
+      return std::nullopt;
+    }
+  }
+
+  std::optional<Hit> best;
+  // Outer face, approached from outside.
+  const double r_out = radius + R;
+  if (dist_c > r_out) {
+    auto h = enter_circle(p, v, centre, r_out, t_max);
+    if (h && angle_in_arc(p + v * h->t - centre, start, span)) keep_earliest(best, h);
+  }
+  // Inner face, approached from inside (the centre leaves the disc of radius r_in).
+  const double r_in = radius - R;
+  if (r_in > 0) {
+    auto t = leave_circle(p, v, centre, r_in, t_max);
+    if (t) {
+      const Vec2 at = p + v * *t - centre;
+      const Vec2 n = -at.normalized();
+      if (angle_in_arc(at, start, span) && n.dot(v) < -kApproachEpsilon) {
+        keep_earliest(best, Hit{*t, n, 0.0});
+      }
+    }
+  }
+  keep_earliest(best, enter_circle(p, v, e0, R, t_max));
+  keep_earliest(best, enter_circle(p, v, e1, R, t_max));
+  return best;
+}
+
+std::optional<Hit> time_of_impact(const Vec2& p, const Vec2& v, double r, const Shape& s,
+                                  double t_max) {
+  switch (s.kind) {
+    case ShapeKind::kSegment:
+      return toi_segment(p, v, r, s.a, s.b, s.half_thickness, s.one_way, t_max);
+    case ShapeKind::kCircle:
+      return toi_circle(p, v, r, s.a, s.radius, t_max);
+    case ShapeKind::kArc:
+      return toi_arc(p, v, r, s.a, s.radius, s.half_thickness, s.start, s.span, t_max);
+  }
+  return std::nullopt;
+}
+
+namespace {
+// Closest point on the shape's centre line (segment, circle boundary, arc) to p, and the
+// half-thickness of the solid around that line (0 for a circle, whose interior is solid).
+Vec2 closest_point(const Vec2& p, const Shape& s) {
+  switch (s.kind) {
+    case ShapeKind::kSegment: {
+      const Vec2 ab = s.b - s.a;
+      const double t = std::clamp((p - s.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      return s.a + ab * t;
+    }
+    case ShapeKind::kCircle: {
+      const Vec2 d = p - s.a;
+      const double n = d.norm();
+      return n > 1e-12 ? Vec2(s.a + d * (s.radius / n)) : Vec2(s.a + Vec2(s.radius, 0));
+    }
+    case ShapeKind::kArc: {
+      const Vec2 d = p - s.a;
+      const double n = d.norm();
+      if (n > 1e-12 && angle_in_arc(d, s.start, s.span)) return s.a + d * (s.radius / n);
+      const Vec2 e0 = s.a + s.radius * Vec2(std::cos(s.start), std::sin(s.start));
+      const Vec2 e1 =
+          s.a + s.radius * Vec2(std::cos(s.start + s.span), std::sin(s.start + s.span));
+      return (p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1;
+    }
+  }
+  return s.a;
+}
+}  // namespace
+
+double signed_distance(const Vec2& p, const Shape& s) {
+  if (s.kind == ShapeKind::kCircle) return (p - s.a).norm() - s.radius;
+  return (p - closest_point(p, s)).norm() - s.half_thickness;
+}
+
+Vec2 surface_normal(const Vec2& p, const Shape& s) {
+  if (s.kind == ShapeKind::kCircle) {
+    const Vec2 d = p - s.a;
+    const double n = d.norm();
+    return n > 1e-12 ? Vec2(d / n) : Vec2(0, 1);
+  }
+  const Vec2 d = p - closest_point(p, s);
+  const double n = d.norm();
+  if (n > 1e-12) return d / n;
+  if (s.kind == ShapeKind::kSegment) return perp((s.b - s.a).normalized());
+  return Vec2(0, 1);
+}
+
+void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi) {
+  switch (s.kind) {
+    case ShapeKind::kSegment:
+      lo = s.a.cwiseMin(s.b);
+      hi = s.a.cwiseMax(s.b);
+      margin += s.half_thickness;
+      break;
+    case ShapeKind::kCircle:
+    case ShapeKind::kArc:  // a conservative box: the whole circle
+      lo = s.a - Vec2(s.radius, s.radius);
+      hi = s.a + Vec2(s.radius, s.radius);
+      margin += s.half_thickness;
+      break;
+  }
+  lo -= Vec2(margin, margin);
+  hi += Vec2(margin, margin);
+}
+
+double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
+                        double angle, Vec2* normal) {
+  // Local frame: the flipper's axis along +x from the pivot. Uneven-capsule distance, after
+  // the formulation of I. Quilez ("2D distance functions", uneven capsule).
+  const Vec2 axis(std::cos(angle), std::sin(angle));
+  const Vec2 w = p - pivot;
+  const double along = w.dot(axis);
+  const double across = cross(axis, w);  // signed: > 0 on the left of the axis
+  const double side = across >= 0 ? 1.0 : -1.0;
+  const double y = std::abs(across);
+  const double b = (r1 - r2) / length;
+  const double a = std::sqrt(std::max(0.0, 1.0 - b * b));
+  const double k = -b * y + a * along;  // position along the tangent direction
+  double dist;
+  Vec2 n_local;  // (along, across) components
+  if (k < 0) {
+    const double len = std::hypot(along, y);
+    dist = len - r1;
+    n_local = len > 1e-12 ? Vec2(along / len, y / len) : Vec2(-1, 0);
+  } else if (k > a * length) {
+    const double dx = along - length;
+    const double len = std::hypot(dx, y);
+    dist = len - r2;
+    n_local = len > 1e-12 ? Vec2(dx / len, y / len) : Vec2(1, 0);
+  } else {
+    dist = a * y + b * along - r1;
+    n_local = Vec2(b, a);
+  }
+  if (normal) {
+    const Vec2 left = perp(axis);
+    *normal = axis * n_local.x() + left * (n_local.y() * side);
+  }
+  return dist;
+}
+
+}  // namespace pinball

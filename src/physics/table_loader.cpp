@@ -1,0 +1,482 @@
+#include "pinball/physics/table_loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <sys/stat.h>
+#include <toml++/toml.h>
+
+namespace pinball {
+
+namespace {
+
+constexpr std::size_t kMaxTableBytes = 1 << 20;  // a table is a few kB; refuse giants early
+
+struct Pos {
+  std::uint32_t line = 1, column = 1;
+};
+
+Pos pos_of(const toml::source_region& r) {
+  if (r.begin.line == 0) return {};
+  return {r.begin.line, r.begin.column};
+}
+
+// Reads typed, range-checked values and reports every problem at its file position.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(Pos p, const std::string& what) const {
+    std::ostringstream os;
+    os << file_ << ":" << p.line << ":" << p.column << ": " << what;
+    throw TableError(os.str());
+  }
+  [[noreturn]] void fail(const toml::node& n, const std::string& what) const {
+    fail(pos_of(n.source()), what);
+  }
+
+  const toml::table& table_at(const toml::node& n, const std::string& where) const {
+    if (!n.is_table()) fail(n, where + " must be a table");
+    return *n.as_table();
+  }
+
+  void check_keys(const toml::table& t, std::initializer_list<std::string_view> allowed,
+                  const std::string& where) const {
+    for (auto&& [k, v] : t) {
+      bool ok = false;
+      for (auto a : allowed) ok = ok || k.str() == a;
+      if (!ok) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(pos_of(k.source()), "unknown key '" + std::string(k.str()) + "' in " + where +
+                                     " (allowed: " + list + ")");
+      }
+    }
+  }
+
+  const toml::node* need(const toml::table& t, std::string_view key,
+                         const std::string& where) const {
+    const toml::node* n = t.get(key);
+    if (!n) fail(pos_of(t.source()), "missing required key '" + std::string(key) + "' in " + where);
+    return n;
+  }
+
+  double to_number(const toml::node& n, const std::string& what, double lo, double hi) const {
+    double x;
+    if (n.is_integer()) {
+      x = static_cast<double>(n.as_integer()->get());
+    } else if (n.is_floating_point()) {
+      x = n.as_floating_point()->get();
+    } else {
+      fail(n, what + " must be a number, not " + type_name(n));
+    }
+    if (!std::isfinite(x)) fail(n, what + " must be finite, not " + std::to_string(x));
+    if (x < lo || x > hi) {
+      std::ostringstream os;
+      os << what << " = " << x << " is out of range [" << lo << ", " << hi << "]";
+      fail(n, os.str());
+    }
+    return x;
+  }
+
+  double number(const toml::table& t, std::string_view key, const std::string& where, double lo,
+                double hi) const {
+    return to_number(*need(t, key, where), where + "." + std::string(key), lo, hi);
+  }
+  double number_or(const toml::table& t, std::string_view key, const std::string& where,
+                   double def, double lo, double hi) const {
+    const toml::node* n = t.get(key);
+    return n ? to_number(*n, where + "." + std::string(key), lo, hi) : def;
+  }
+
+  int integer_or(const toml::table& t, std::string_view key, const std::string& where, int def,
+                 int lo, int hi) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    const std::string what = where + "." + std::string(key);
+    if (!n->is_integer()) fail(*n, what + " must be an integer, not " + type_name(*n));
+    const auto x = n->as_integer()->get();
+    if (x < lo || x > hi) {
+      fail(*n, what + " = " + std::to_string(x) + " is out of range [" + std::to_string(lo) +
+                   ", " + std::to_string(hi) + "]");
+    }
+    return static_cast<int>(x);
+  }
+
+  std::string string_or(const toml::table& t, std::string_view key, const std::string& where,
+                        const std::string& def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    if (!n->is_string()) {
+      fail(*n, where + "." + std::string(key) + " must be a string, not " + type_name(*n));
+    }
+    return n->as_string()->get();
+  }
+
+  bool bool_or(const toml::table& t, std::string_view key, const std::string& where,
+               bool def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    if (!n->is_boolean()) {
+      fail(*n, where + "." + std::string(key) + " must be true or false, not " + type_name(*n));
+    }
+    return n->as_boolean()->get();
+  }
+
+  Vec2 to_point(const toml::node& n, const std::string& what, double lo, double hi) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 2) fail(n, what + " must be a point [x, y] (metres)");
+    return Vec2(to_number(*a->get(0), what + "[0]", lo, hi),
+                to_number(*a->get(1), what + "[1]", lo, hi));
+  }
+  Vec2 point(const toml::table& t, std::string_view key, const std::string& where, double lo,
+             double hi) const {
+    return to_point(*need(t, key, where), where + "." + std::string(key), lo, hi);
+  }
+
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::table: return "a table";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a float";
+      case toml::node_type::boolean: return "a boolean";
+      default: return "a date or time";
+    }
+  }
+
+  // Calls f(table, where) for each entry of an array of tables [[key]].
+  template <typename F>
+  void each_table(const toml::table& root, std::string_view key, F&& f) const {
+    const toml::node* n = root.get(key);
+    if (!n) return;
+    const toml::array* arr = n->as_array();
+    if (!arr) fail(*n, "'" + std::string(key) + "' must be an array of tables [[" +
+                           std::string(key) + "]]");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+      f(table_at(*arr->get(i), where), where);
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+constexpr double kBig = 100.0;  // no table coordinate or length is anywhere near 100 m
+
+}  // namespace
+
+TableSpec parse_table(std::string_view text, const std::string& name) {
+  Reader rd(name);
+  {
+    // Refuse binary files before the parser sees them: a clear message beats a UTF-8 error.
+    std::uint32_t line = 1, col = 1;
+    bool blank = true;
+    for (char c : text) {
+      if (c == '\0') rd.fail(Pos{line, col}, "this is a binary file, not a TOML table");
+      if (c == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+      if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
+    }
+    if (blank) rd.fail(Pos{1, 1}, "empty table file (expected a [table] section, see docs/tables.md)");
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    rd.fail(pos_of(e.source()), "syntax error: " + std::string(e.description()));
+  }
+
+  rd.check_keys(root,
+                {"table", "ball", "wall", "arc", "obstacle", "post", "flipper", "launcher",
+                 "drain", "control", "bonus", "stuck"},
+                "the file");
+  TableSpec t;
+  t.source_path = name;
+
+  auto section = [&](std::string_view key) -> const toml::table& {
+    const toml::node* n = root.get(key);
+    std::string where = "[";  // built in steps: GCC 12 warns falsely on "lit" + string (PR105329)
+    where.append(key).append("]");
+    if (!n) rd.fail(Pos{1, 1}, "missing required section " + where);
+    return rd.table_at(*n, where);
+  };
+
+  // [table]
+  {
+    const auto& s = section("table");
+    const std::string w = "[table]";
+    rd.check_keys(s,
+                  {"name", "description", "width", "height", "slope_deg", "gravity", "time_step",
+                   "max_ball_time", "jitter_deg", "rest_speed", "hit_speed"},
+                  w);
+    t.name = rd.string_or(s, "name", w, "");
+    if (t.name.empty()) rd.need(s, "name", w), rd.fail(*s.get("name"), "[table].name is empty");
+    t.description = rd.string_or(s, "description", w, "");
+    t.width = rd.number(s, "width", w, 0.05, 10);
+    t.height = rd.number(s, "height", w, 0.05, 10);
+    const bool has_slope = s.get("slope_deg") != nullptr;
+    const bool has_g = s.get("gravity") != nullptr;
+    if (has_slope && has_g) rd.fail(*s.get("gravity"), "give either slope_deg or gravity, not both");
+    if (has_g) {
+      t.gravity = rd.number(s, "gravity", w, 0.01, 100);
+    } else {
+      const double slope = rd.number_or(s, "slope_deg", w, 6.5, 0.1, 89);
+      t.gravity = 9.80665 * std::sin(deg_to_rad(slope));
+    }
+    t.time_step = rd.number_or(s, "time_step", w, 0.001, 1e-5, 0.01);
+    t.max_ball_time = rd.number_or(s, "max_ball_time", w, 90, 0.1, 3600);
+    t.jitter = deg_to_rad(rd.number_or(s, "jitter_deg", w, 1.0, 0, 10));
+    t.rest_speed = rd.number_or(s, "rest_speed", w, 0.005, 0, 1);
+    t.hit_speed = rd.number_or(s, "hit_speed", w, 0.05, 0, 10);
+  }
+  const double W = t.width, H = t.height;
+  auto inside = [&](const Vec2& p, double tol) {
+    return p.x() >= -tol && p.x() <= W + tol && p.y() >= -tol && p.y() <= H + tol;
+  };
+  auto require_inside = [&](const toml::node& n, const Vec2& p, const std::string& what) {
+    if (!inside(p, 1e-9)) {
+      std::ostringstream os;
+      os << what << " (" << p.x() << ", " << p.y() << ") is outside the playfield [0, " << W
+         << "] x [0, " << H << "]";
+      rd.fail(n, os.str());
+    }
+  };
+
+  // [ball]
+  if (root.get("ball")) {
+    const auto& s = section("ball");
+    rd.check_keys(s, {"radius"}, "[ball]");
+    t.ball_radius = rd.number_or(s, "radius", "[ball]", 0.0135, 0.001, std::min(W, H) / 4);
+  }
+
+  // [[wall]]
+  rd.each_table(root, "wall", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"points", "restitution", "thickness", "one_way"}, w);
+    WallSpec wall;
+    const toml::node* pn = rd.need(s, "points", w);
+    const toml::array* pts = pn->as_array();
+    if (!pts) rd.fail(*pn, w + ".points must be an array of points [[x, y], ...]");
+    if (pts->size() < 2) rd.fail(*pn, w + ".points needs at least two points");
+    for (std::size_t i = 0; i < pts->size(); ++i) {
+      const std::string what = w + ".points[" + std::to_string(i) + "]";
+      Vec2 p = rd.to_point(*pts->get(i), what, -kBig, kBig);
+      require_inside(*pts->get(i), p, what);
+      if (!wall.points.empty() && (p - wall.points.back()).norm() < 1e-6) {
+        rd.fail(*pts->get(i), what + " repeats the previous point: a zero-length segment");
+      }
+      wall.points.push_back(p);
+    }
+    wall.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
+    wall.thickness = rd.number_or(s, "thickness", w, 0.0, 0, 0.1);
+    wall.one_way = rd.bool_or(s, "one_way", w, false);
+    t.walls.push_back(std::move(wall));
+  });
+
+  // [[arc]]
+  rd.each_table(root, "arc", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"centre", "radius", "start_deg", "end_deg", "restitution", "thickness"}, w);
+    ArcSpec a;
+    a.centre = rd.point(s, "centre", w, -kBig, kBig);
+    a.radius = rd.number(s, "radius", w, 1e-3, kBig);
+    const double s0 = rd.number(s, "start_deg", w, -720, 720);
+    const double s1 = rd.number(s, "end_deg", w, -720, 720);
+    if (!(s1 > s0) || s1 - s0 > 360) {
+      rd.fail(*s.get("end_deg"), w + ": end_deg must be greater than start_deg, by at most 360 "
+                                     "(the arc runs counter-clockwise)");
+    }
+    a.start = deg_to_rad(s0);
+    a.end = deg_to_rad(s1);
+    a.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
+    a.thickness = rd.number_or(s, "thickness", w, 0.0, 0, 0.1);
+    for (double ang : {a.start, a.end}) {
+      require_inside(*s.get("centre"), a.centre + a.radius * Vec2(std::cos(ang), std::sin(ang)),
+                     w + " end point");
+    }
+    t.arcs.push_back(a);
+  });
+
+  // [[obstacle]] and [[post]] (a post is an obstacle that scores nothing)
+  auto read_obstacle = [&](const toml::table& s, const std::string& w, bool post) {
+    if (post) {
+      rd.check_keys(s, {"name", "centre", "radius", "restitution"}, w);
+    } else {
+      rd.check_keys(s, {"name", "centre", "radius", "restitution", "points", "kick", "group"}, w);
+    }
+    ObstacleSpec o;
+    o.name = rd.string_or(s, "name", w, w);
+    o.centre = rd.point(s, "centre", w, -kBig, kBig);
+    require_inside(*s.get("centre"), o.centre, w + ".centre");
+    o.radius = rd.number(s, "radius", w, 1e-3, std::min(W, H) / 2);
+    o.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
+    if (!post) {
+      o.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
+      o.kick = rd.number_or(s, "kick", w, 0.0, 0, 20);
+      o.group = rd.string_or(s, "group", w, "");
+    }
+    t.obstacles.push_back(std::move(o));
+  };
+  rd.each_table(root, "obstacle",
+                [&](const toml::table& s, const std::string& w) { read_obstacle(s, w, false); });
+  rd.each_table(root, "post",
+                [&](const toml::table& s, const std::string& w) { read_obstacle(s, w, true); });
+
+  // [[flipper]]: exactly a left and a right one
+  {
+    const toml::node* n = root.get("flipper");
+    if (!n) rd.fail(Pos{1, 1}, "missing required section [[flipper]] (a left and a right one)");
+    rd.each_table(root, "flipper", [&](const toml::table& s, const std::string& w) {
+      rd.check_keys(s,
+                    {"side", "pivot", "length", "base_radius", "tip_radius", "rest_deg", "up_deg",
+                     "omega", "restitution"},
+                    w);
+      FlipperSpec f;
+      f.side = rd.string_or(s, "side", w, "");
+      if (f.side != "left" && f.side != "right") {
+        if (!s.get("side")) rd.need(s, "side", w);
+        rd.fail(*s.get("side"), w + ".side must be \"left\" or \"right\"");
+      }
+      for (const auto& g : t.flippers) {
+        if (g.side == f.side) rd.fail(*s.get("side"), "a second " + f.side + " flipper");
+      }
+      f.pivot = rd.point(s, "pivot", w, -kBig, kBig);
+      require_inside(*s.get("pivot"), f.pivot, w + ".pivot");
+      f.length = rd.number(s, "length", w, 1e-3, std::max(W, H));
+      f.base_radius = rd.number(s, "base_radius", w, 1e-4, f.length);
+      f.tip_radius = rd.number(s, "tip_radius", w, 1e-4, f.length);
+      if (std::abs(f.base_radius - f.tip_radius) >= f.length) {
+        rd.fail(*s.get("tip_radius"), w + ": |base_radius - tip_radius| must be below length");
+      }
+      const double rest = rd.number(s, "rest_deg", w, -360, 360);
+      const double up = rd.number(s, "up_deg", w, -360, 360);
+      if (std::abs(up - rest) < 1.0) {
+        rd.fail(*s.get("up_deg"), w + ": the flipper has no sweep (up_deg must differ from "
+                                      "rest_deg by at least 1 degree)");
+      }
+      if (std::abs(up - rest) > 180) rd.fail(*s.get("up_deg"), w + ": sweep over 180 degrees");
+      f.rest_angle = deg_to_rad(rest);
+      f.up_angle = deg_to_rad(up);
+      f.omega = rd.number_or(s, "omega", w, 75.0, 1, 1000);
+      f.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
+      for (double ang : {f.rest_angle, f.up_angle}) {
+        require_inside(*s.get("length"),
+                       f.pivot + f.length * Vec2(std::cos(ang), std::sin(ang)), w + " tip");
+      }
+      t.flippers.push_back(f);
+    });
+    if (t.flippers.size() != 2) rd.fail(*n, "the table needs exactly two flippers, left and right");
+    if (t.flippers[0].side != "left") std::swap(t.flippers[0], t.flippers[1]);
+  }
+
+  // [launcher]
+  {
+    const auto& s = section("launcher");
+    const std::string w = "[launcher]";
+    rd.check_keys(s, {"position", "direction_deg", "speed", "random"}, w);
+    t.launcher.position = rd.point(s, "position", w, -kBig, kBig);
+    if (!inside(t.launcher.position, -t.ball_radius)) {
+      rd.fail(*s.get("position"), "[launcher].position is outside the playfield (the ball must "
+                                  "fit inside [0, width] x [0, height])");
+    }
+    t.launcher.direction = deg_to_rad(rd.number_or(s, "direction_deg", w, 90, -360, 360));
+    t.launcher.speed = rd.number(s, "speed", w, 0.01, 50);
+    t.launcher.random = rd.number_or(s, "random", w, 0.0, 0, 0.5);
+  }
+
+  // [drain]
+  {
+    const auto& s = section("drain");
+    rd.check_keys(s, {"y"}, "[drain]");
+    t.drain_y = rd.number(s, "y", "[drain]", -H, H);
+    if (t.launcher.position.y() <= t.drain_y) {
+      rd.fail(*s.get("y"), "[drain].y is above the launcher: every ball would drain at once");
+    }
+  }
+
+  // [control]
+  {
+    const auto& s = section("control");
+    const std::string w = "[control]";
+    rd.check_keys(s, {"region", "decision_interval"}, w);
+    const toml::node* rn = rd.need(s, "region", w);
+    const toml::array* ra = rn->as_array();
+    if (!ra || ra->size() != 4) rd.fail(*rn, "[control].region must be [x0, y0, x1, y1] (metres)");
+    double v[4];
+    for (int i = 0; i < 4; ++i) {
+      v[i] = rd.to_number(*ra->get(i), "[control].region[" + std::to_string(i) + "]", -kBig, kBig);
+    }
+    t.control = Rect{v[0], v[1], v[2], v[3]};
+    if (!(v[2] > v[0] && v[3] > v[1])) rd.fail(*rn, "[control].region needs x0 < x1 and y0 < y1");
+    if (!inside(Vec2(v[0], v[1]), 1e-9) || !inside(Vec2(v[2], v[3]), 1e-9)) {
+      rd.fail(*rn, "[control].region is outside the playfield");
+    }
+    t.decision_interval = rd.number_or(s, "decision_interval", w, 0.01, t.time_step, 1.0);
+  }
+
+  // [stuck]
+  if (root.get("stuck")) {
+    const auto& s = section("stuck");
+    rd.check_keys(s, {"time", "distance"}, "[stuck]");
+    t.stuck_time = rd.number_or(s, "time", "[stuck]", 3.0, 0.1, 3600);
+    t.stuck_distance = rd.number_or(s, "distance", "[stuck]", 0.005, 0, 1);
+  }
+
+  // [[bonus]]
+  rd.each_table(root, "bonus", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"group", "points"}, w);
+    BonusSpec b;
+    b.group = rd.string_or(s, "group", w, "");
+    if (b.group.empty()) rd.need(s, "group", w), rd.fail(*s.get("group"), w + ".group is empty");
+    bool found = false;
+    for (const auto& o : t.obstacles) found = found || o.group == b.group;
+    if (!found) rd.fail(*s.get("group"), w + ": no obstacle is in group '" + b.group + "'");
+    for (const auto& o : t.bonuses) {
+      if (o.group == b.group) rd.fail(*s.get("group"), w + ": a second bonus for group '" + b.group + "'");
+    }
+    b.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
+    if (!s.get("points")) rd.need(s, "points", w);
+    t.bonuses.push_back(b);
+  });
+  if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
+  return t;
+}
+
+TableSpec load_table(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw TableError(path + ": cannot open table file: no such file");
+  if (S_ISDIR(st.st_mode)) throw TableError(path + ": is a directory, not a table file");
+  if (static_cast<std::size_t>(st.st_size) > kMaxTableBytes) {
+    throw TableError(path + ": table file is too large (" + std::to_string(st.st_size) +
+                     " bytes; the limit is 1 MiB)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw TableError(path + ": cannot open table file (permission denied?)");
+  std::string text;
+  text.resize(kMaxTableBytes + 1);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxTableBytes) throw TableError(path + ": table file is too large");
+  return parse_table(text, path);
+}
+
+std::string table_summary(const TableSpec& t) {
+  int scoring = 0, posts = 0;
+  for (const auto& o : t.obstacles) (o.points > 0 ? scoring : posts)++;
+  std::size_t segments = 0;
+  for (const auto& w : t.walls) segments += w.points.size() - 1;
+  std::ostringstream os;
+  os << t.source_path << ": ok: table '" << t.name << "', " << t.width << " x " << t.height
+     << " m, g " << t.gravity << " m/s^2, " << segments << " wall segments, " << t.arcs.size()
+     << " arcs, " << scoring << " scoring obstacles, " << posts << " posts, " << t.bonuses.size()
+     << " bonus groups, fingerprint " << std::hex << t.fingerprint();
+  return os.str();
+}
+
+}  // namespace pinball

@@ -1,0 +1,77 @@
+#include "pinball/rl/environment.hpp"
+
+#include <cmath>
+
+#include "pinball/core/check.hpp"
+
+namespace pinball {
+
+Environment::Environment(const TableSpec& spec)
+    : game_(spec, 0, 1),
+      ticks_per_decision_(std::max(
+          1, static_cast<int>(std::lround(spec.decision_interval / spec.time_step)))) {}
+
+Observation Environment::observe() const {
+  Observation o;
+  const World& w = game_.world();
+  o.position = w.ball_position();
+  o.velocity = w.ball_velocity();
+  o.composite = game_.composite_state();
+  o.in_region = w.ball_in_play() && table().control.contains(o.position);
+  return o;
+}
+
+void Environment::apply_action(Game& game, int action) {
+  if (action != kFlip) return;
+  game.press(kLeft, true);
+  game.press(kRight, true);
+  game.press(kLeft, false);
+  game.press(kRight, false);
+}
+
+TimeStep Environment::run_to_decision(int min_ticks) {
+  TimeStep ts;
+  const std::int64_t before = game_.score();
+  const Rect& region = table().control;
+  while (game_.ball_in_play()) {
+    game_.step();
+    ++ts.ticks;
+    if (!game_.ball_in_play()) break;
+    if (ts.ticks >= min_ticks && region.contains(game_.world().ball_position())) break;
+  }
+  ts.reward = static_cast<double>(game_.score() - before);
+  total_ticks_ += static_cast<std::uint64_t>(ts.ticks);
+  if (!game_.ball_in_play()) {
+    done_ = true;
+    ts.truncated = game_.last_ball_end() == BallEnd::kTimeout;
+    ts.terminal = !ts.truncated;
+  }
+  game_.clear_events();
+  obs_ = observe();
+  ts.observation = obs_;
+  return ts;
+}
+
+TimeStep Environment::reset(std::uint64_t seed) {
+  game_.new_game(seed);
+  game_.launch();
+  done_ = false;
+  return run_to_decision(0);
+}
+
+TimeStep Environment::step(int action) {
+  PINBALL_CHECK(!done_);
+  const std::int64_t before = game_.score();
+  apply_action(game_, action);
+  const double strike_reward = static_cast<double>(game_.score() - before);
+  if (!game_.ball_in_play()) {
+    TimeStep ts = run_to_decision(0);  // the strike ended the ball
+    ts.reward += strike_reward;
+    return ts;
+  }
+  TimeStep ts = run_to_decision(ticks_per_decision_);
+  ts.reward += strike_reward;
+  return ts;
+}
+
+}  // namespace pinball
