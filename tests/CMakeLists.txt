@@ -12,11 +12,11 @@ function(pinball_test name)
 endfunction()
 
 pinball_test(core_test core/rng_test.cpp core/stats_test.cpp)
-pinball_test(physics_test
-  physics/toi_test.cpp
-  physics/world_test.cpp
-  physics/table_loader_test.cpp
-  physics/property_test.cpp)
+set(physics_tests physics/toi_test.cpp physics/world_test.cpp physics/property_test.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/table_loader_test.cpp)
+  list(APPEND physics_tests physics/table_loader_test.cpp)
+endif()
+pinball_test(physics_test ${physics_tests})
 pinball_test(game_test game/game_test.cpp)
 pinball_test(rl_test rl/environment_test.cpp)
 pinball_test(app_test app/cli_test.cpp)

@@ -67,8 +67,7 @@ int run_eval(const EvalOptions& o) {
                  static_cast<long long>(o.balls), el > 0 ? static_cast<double>(done) / el : 0.0);
     if (done == o.balls) std::fprintf(stderr, "\n");
   });
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
   const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
   if (o.json) {
@@ -96,17 +95,18 @@ int run_eval(const EvalOptions& o) {
     std::printf("pinball eval: agent %s on table '%s' (%s), seed %llu, %lld balls\n",
                 agent->name().c_str(), table.name.c_str(), table.source_path.c_str(),
                 static_cast<unsigned long long>(seed), static_cast<long long>(o.balls));
-    std::printf("  mean score per ball  %.3f (95%% CI %.3f .. %.3f), std %.3f\n", mean,
-                mean - half, mean + half, r.stats.stddev());
+    std::printf("  mean score per ball  %.3f (95%% CI %.3f .. %.3f), std %.3f\n", mean, mean - half,
+                mean + half, r.stats.stddev());
     std::printf("  ball ends            drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kDrained)]),
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kTimeout)]),
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kStuck)]),
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kEscaped)]));
-    std::printf("  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
-                "decisions)\n",
-                r.sim_seconds, wall, rtf, static_cast<unsigned long long>(r.steps),
-                static_cast<unsigned long long>(r.decisions));
+    std::printf(
+        "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
+        "decisions)\n",
+        r.sim_seconds, wall, rtf, static_cast<unsigned long long>(r.steps),
+        static_cast<unsigned long long>(r.decisions));
   }
   return 0;
 }
@@ -125,8 +125,9 @@ int run(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   EvalOptions eo;
-  auto* eval = app.add_subcommand("eval", "Play N balls headless with an agent and report the "
-                                          "mean score per ball");
+  auto* eval = app.add_subcommand("eval",
+                                  "Play N balls headless with an agent and report the "
+                                  "mean score per ball");
   eval->add_option("--agent", eo.agent, "Agent: do-nothing or flail")->capture_default_str();
   eval->add_option("--table", eo.table,
                    "Table file, or the name of a shipped table (single, composite)")
@@ -139,8 +140,9 @@ int run(int argc, char** argv) {
   eval->add_flag("--json", eo.json, "Print one JSON object (on the last line) instead of text");
 
   std::string check_path;
-  auto* check = app.add_subcommand("check-table", "Validate a table file; print a one-line "
-                                                  "summary, or the error with file:line:column");
+  auto* check = app.add_subcommand("check-table",
+                                   "Validate a table file; print a one-line "
+                                   "summary, or the error with file:line:column");
   check->add_option("FILE", check_path, "Table file (TOML)")->required();
 
   try {
@@ -161,8 +163,9 @@ int run(int argc, char** argv) {
     if (*check) return run_check_table(check_path);
     EvalOptions demo;
     demo.balls = 200;
-    std::printf("No window yet: running the headless demo (pinball eval --agent flail --table "
-                "single --balls 200 --seed 1). See pinball --help.\n");
+    std::printf(
+        "No window yet: running the headless demo (pinball eval --agent flail --table "
+        "single --balls 200 --seed 1). See pinball --help.\n");
     return run_eval(demo);
   } catch (const UserError& e) {
     std::fprintf(stderr, "pinball: error: %s\n", e.what());

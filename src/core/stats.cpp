@@ -23,10 +23,10 @@ double RunningStats::ci95_half_width() const {
 double student_t975(std::int64_t dof) {
   // Table for small dof; beyond 30 the Cornish-Fisher expansion around the normal quantile
   // is accurate to better than 1e-4.
-  static constexpr double kTable[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365,
-                                      2.306,  2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
-                                      2.120,  2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069,
-                                      2.064,  2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  static constexpr double kTable[] = {0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365,
+                                      2.306, 2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+                                      2.120, 2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069,
+                                      2.064, 2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
   if (dof < 1) dof = 1;
   if (dof <= 30) return kTable[dof];
   const double z = 1.959963984540054;

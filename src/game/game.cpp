@@ -6,12 +6,18 @@ namespace pinball {
 
 const char* to_string(EventKind k) {
   switch (k) {
-    case EventKind::kLaunch: return "launch";
-    case EventKind::kHit: return "hit";
-    case EventKind::kBonus: return "bonus";
-    case EventKind::kFlipperStrike: return "flipper";
-    case EventKind::kBallEnd: return "ball-end";
-    case EventKind::kGameOver: return "game-over";
+    case EventKind::kLaunch:
+      return "launch";
+    case EventKind::kHit:
+      return "hit";
+    case EventKind::kBonus:
+      return "bonus";
+    case EventKind::kFlipperStrike:
+      return "flipper";
+    case EventKind::kBallEnd:
+      return "ball-end";
+    case EventKind::kGameOver:
+      return "game-over";
   }
   return "?";
 }
@@ -22,7 +28,8 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
   members_.resize(spec.bonuses.size());
   const auto& bodies = world_.bodies();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies[b].group >= 0) members_[static_cast<std::size_t>(bodies[b].group)].push_back(static_cast<int>(b));
+    if (bodies[b].group >= 0)
+      members_[static_cast<std::size_t>(bodies[b].group)].push_back(static_cast<int>(b));
   }
   for (const auto& m : members_) {
     if (m.size() > 32) throw UserError("a bonus group has more than 32 members");
@@ -80,8 +87,8 @@ void Game::score_contacts() {
   for (const Contact& c : world_.contacts()) {
     const Body& b = world_.bodies()[static_cast<std::size_t>(c.body)];
     if (b.kind == Body::Kind::kFlipper) {
-      events_.push_back(Event{EventKind::kFlipperStrike, c.body, 0, -1, BallEnd::kInPlay,
-                              world_.ball_time()});
+      events_.push_back(
+          Event{EventKind::kFlipperStrike, c.body, 0, -1, BallEnd::kInPlay, world_.ball_time()});
       continue;
     }
     if (b.points <= 0 || c.normal_speed < hit_speed) continue;
@@ -111,13 +118,13 @@ void Game::score_contacts() {
 void Game::finish_ball(BallEnd why) {
   last_end_ = why;
   ball_scores_.push_back(ball_score_);
-  events_.push_back(Event{EventKind::kBallEnd, -1, static_cast<int>(ball_score_), -1, why,
-                          world_.ball_time()});
+  events_.push_back(
+      Event{EventKind::kBallEnd, -1, static_cast<int>(ball_score_), -1, why, world_.ball_time()});
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
   if (ball_ >= balls_per_game_) {
     over_ = true;
-    events_.push_back(Event{EventKind::kGameOver, -1, static_cast<int>(score_), -1, why,
-                            world_.ball_time()});
+    events_.push_back(
+        Event{EventKind::kGameOver, -1, static_cast<int>(score_), -1, why, world_.ball_time()});
   } else {
     ++ball_;
   }

@@ -57,6 +57,42 @@ void keep_earliest(std::optional<Hit>& best, const std::optional<Hit>& h) {
 
 }  // namespace
 
+namespace {
+
+// Direction test against the cached end points, without atan2: for span <= pi the direction
+// must lie counter-clockwise of the start and clockwise of the end; a longer arc is the
+// complement of the short arc from end to start.
+bool in_arc(const Vec2& d, const Vec2& centre, const Vec2& e0, const Vec2& e1, double span) {
+  const Vec2 a = e0 - centre, b = e1 - centre;
+  if (span <= kPi) return cross(a, d) >= 0 && cross(d, b) >= 0;
+  return !(cross(b, d) > 0 && cross(d, a) > 0);
+}
+
+}  // namespace
+
+Shape make_arc(const Vec2& centre, double radius, double half_thickness, double start, double span,
+               int body) {
+  Shape s;
+  s.kind = ShapeKind::kArc;
+  s.a = centre;
+  s.radius = radius;
+  s.half_thickness = half_thickness;
+  s.start = start;
+  s.span = span;
+  s.body = body;
+  s.e0 = centre + radius * Vec2(std::cos(start), std::sin(start));
+  s.e1 = centre + radius * Vec2(std::cos(start + span), std::sin(start + span));
+  return s;
+}
+
+namespace {
+
+std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                           double radius, double half_thickness, const Vec2& e0, const Vec2& e1,
+                           double span, double t_max);
+
+}  // namespace
+
 bool angle_in_arc(const Vec2& dir, double start, double span) {
   double a = std::atan2(dir.y(), dir.x()) - start;
   a = std::fmod(a, kTwoPi);
@@ -69,8 +105,8 @@ std::optional<Hit> toi_circle(const Vec2& p, const Vec2& v, double r, const Vec2
   return enter_circle(p, v, centre, radius + r, t_max);
 }
 
-std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a,
-                               const Vec2& b, double half_thickness, bool one_way, double t_max) {
+std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a, const Vec2& b,
+                               double half_thickness, bool one_way, double t_max) {
   const double R = r + half_thickness;
   const Vec2 ab = b - a;
   const double len = ab.norm();
@@ -93,6 +129,12 @@ std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec
     return std::nullopt;
   }
   const double side = d0 >= 0 ? 1.0 : -1.0;
+  if (side * d0 < R) {
+    // Within the face's slab but beyond an end: only that end's cap can be met.
+    auto h = enter_circle(p, v, along0 < 0 ? a : b, R, t_max);
+    if (h && one_way && h->normal.dot(n) < 0) return std::nullopt;
+    return h;
+  }
   const double vn = side * n.dot(v);
   if (vn >= -kApproachEpsilon) return std::nullopt;  // parallel or moving away from the line
   const double t_face = (side * d0 - R) / -vn;
@@ -108,8 +150,15 @@ std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec
 std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
                            double radius, double half_thickness, double start, double span,
                            double t_max) {
-  const Vec2 e0 = centre + radius * Vec2(std::cos(start), std::sin(start));
-  const Vec2 e1 = centre + radius * Vec2(std::cos(start + span), std::sin(start + span));
+  const Shape s = make_arc(centre, radius, half_thickness, start, span, -1);
+  return arc_hit(p, v, r, centre, radius, half_thickness, s.e0, s.e1, span, t_max);
+}
+
+namespace {
+
+std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
+                           double radius, double half_thickness, const Vec2& e0, const Vec2& e1,
+                           double span, double t_max) {
   const double R = r + half_thickness;
   const Vec2 d = p - centre;
   const double dist_c = d.norm();
@@ -117,7 +166,7 @@ std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& c
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
   {
     Vec2 q;
-    if (dist_c > 1e-12 && angle_in_arc(d, start, span)) {
+    if (dist_c > 1e-12 && in_arc(d, centre, e0, e1, span)) {
       q = centre + d * (radius / dist_c);
     } else {
       q = (p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1;
@@ -137,7 +186,7 @@ std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double r_out = radius + R;
   if (dist_c > r_out) {
     auto h = enter_circle(p, v, centre, r_out, t_max);
-    if (h && angle_in_arc(p + v * h->t - centre, start, span)) keep_earliest(best, h);
+    if (h && in_arc(p + v * h->t - centre, centre, e0, e1, span)) keep_earliest(best, h);
   }
   // Inner face, approached from inside (the centre leaves the disc of radius r_in).
   const double r_in = radius - R;
@@ -146,15 +195,17 @@ std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& c
     if (t) {
       const Vec2 at = p + v * *t - centre;
       const Vec2 n = -at.normalized();
-      if (angle_in_arc(at, start, span) && n.dot(v) < -kApproachEpsilon) {
+      if (in_arc(at, centre, e0, e1, span) && n.dot(v) < -kApproachEpsilon) {
         keep_earliest(best, Hit{*t, n, 0.0});
       }
     }
   }
-  keep_earliest(best, enter_circle(p, v, e0, R, t_max));
-  keep_earliest(best, enter_circle(p, v, e1, R, t_max));
+  keep_earliest(best, enter_circle(p, v, e0, R, best ? best->t : t_max));
+  keep_earliest(best, enter_circle(p, v, e1, R, best ? best->t : t_max));
   return best;
 }
+
+}  // namespace
 
 std::optional<Hit> time_of_impact(const Vec2& p, const Vec2& v, double r, const Shape& s,
                                   double t_max) {
@@ -164,7 +215,7 @@ std::optional<Hit> time_of_impact(const Vec2& p, const Vec2& v, double r, const 
     case ShapeKind::kCircle:
       return toi_circle(p, v, r, s.a, s.radius, t_max);
     case ShapeKind::kArc:
-      return toi_arc(p, v, r, s.a, s.radius, s.half_thickness, s.start, s.span, t_max);
+      return arc_hit(p, v, r, s.a, s.radius, s.half_thickness, s.e0, s.e1, s.span, t_max);
   }
   return std::nullopt;
 }
@@ -187,11 +238,8 @@ Vec2 closest_point(const Vec2& p, const Shape& s) {
     case ShapeKind::kArc: {
       const Vec2 d = p - s.a;
       const double n = d.norm();
-      if (n > 1e-12 && angle_in_arc(d, s.start, s.span)) return s.a + d * (s.radius / n);
-      const Vec2 e0 = s.a + s.radius * Vec2(std::cos(s.start), std::sin(s.start));
-      const Vec2 e1 =
-          s.a + s.radius * Vec2(std::cos(s.start + s.span), std::sin(s.start + s.span));
-      return (p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1;
+      if (n > 1e-12 && in_arc(d, s.a, s.e0, s.e1, s.span)) return s.a + d * (s.radius / n);
+      return (p - s.e0).squaredNorm() < (p - s.e1).squaredNorm() ? s.e0 : s.e1;
     }
   }
   return s.a;
@@ -224,11 +272,23 @@ void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi) {
       margin += s.half_thickness;
       break;
     case ShapeKind::kCircle:
-    case ShapeKind::kArc:  // a conservative box: the whole circle
       lo = s.a - Vec2(s.radius, s.radius);
       hi = s.a + Vec2(s.radius, s.radius);
+      break;
+    case ShapeKind::kArc: {
+      // The end points plus every axis extreme (0, 90, 180, 270 degrees) the arc passes.
+      lo = s.e0.cwiseMin(s.e1);
+      hi = s.e0.cwiseMax(s.e1);
+      const Vec2 axes[4] = {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)};
+      for (const Vec2& d : axes) {
+        if (in_arc(d, Vec2(0, 0), s.e0 - s.a, s.e1 - s.a, s.span)) {
+          lo = lo.cwiseMin(s.a + d * s.radius);
+          hi = hi.cwiseMax(s.a + d * s.radius);
+        }
+      }
       margin += s.half_thickness;
       break;
+    }
   }
   lo -= Vec2(margin, margin);
   hi += Vec2(margin, margin);

@@ -1,11 +1,11 @@
 #include "pinball/physics/table_loader.hpp"
 
+#include <sys/stat.h>
+#include <toml++/toml.h>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
-#include <sys/stat.h>
-#include <toml++/toml.h>
 
 namespace pinball {
 
@@ -49,8 +49,8 @@ class Reader {
       if (!ok) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(pos_of(k.source()), "unknown key '" + std::string(k.str()) + "' in " + where +
-                                     " (allowed: " + list + ")");
+        fail(pos_of(k.source()),
+             "unknown key '" + std::string(k.str()) + "' in " + where + " (allowed: " + list + ")");
       }
     }
   }
@@ -84,8 +84,8 @@ class Reader {
                 double hi) const {
     return to_number(*need(t, key, where), where + "." + std::string(key), lo, hi);
   }
-  double number_or(const toml::table& t, std::string_view key, const std::string& where,
-                   double def, double lo, double hi) const {
+  double number_or(const toml::table& t, std::string_view key, const std::string& where, double def,
+                   double lo, double hi) const {
     const toml::node* n = t.get(key);
     return n ? to_number(*n, where + "." + std::string(key), lo, hi) : def;
   }
@@ -98,8 +98,8 @@ class Reader {
     if (!n->is_integer()) fail(*n, what + " must be an integer, not " + type_name(*n));
     const auto x = n->as_integer()->get();
     if (x < lo || x > hi) {
-      fail(*n, what + " = " + std::to_string(x) + " is out of range [" + std::to_string(lo) +
-                   ", " + std::to_string(hi) + "]");
+      fail(*n, what + " = " + std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " +
+                   std::to_string(hi) + "]");
     }
     return static_cast<int>(x);
   }
@@ -137,13 +137,20 @@ class Reader {
 
   static std::string type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::table: return "a table";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a float";
-      case toml::node_type::boolean: return "a boolean";
-      default: return "a date or time";
+      case toml::node_type::table:
+        return "a table";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a float";
+      case toml::node_type::boolean:
+        return "a boolean";
+      default:
+        return "a date or time";
     }
   }
 
@@ -153,8 +160,9 @@ class Reader {
     const toml::node* n = root.get(key);
     if (!n) return;
     const toml::array* arr = n->as_array();
-    if (!arr) fail(*n, "'" + std::string(key) + "' must be an array of tables [[" +
-                           std::string(key) + "]]");
+    if (!arr)
+      fail(*n,
+           "'" + std::string(key) + "' must be an array of tables [[" + std::string(key) + "]]");
     for (std::size_t i = 0; i < arr->size(); ++i) {
       const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
       f(table_at(*arr->get(i), where), where);
@@ -185,7 +193,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
       }
       if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
     }
-    if (blank) rd.fail(Pos{1, 1}, "empty table file (expected a [table] section, see docs/tables.md)");
+    if (blank)
+      rd.fail(Pos{1, 1}, "empty table file (expected a [table] section, see docs/tables.md)");
   }
   toml::table root;
   try {
@@ -195,8 +204,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   }
 
   rd.check_keys(root,
-                {"table", "ball", "wall", "arc", "obstacle", "post", "flipper", "launcher",
-                 "drain", "control", "bonus", "stuck"},
+                {"table", "ball", "wall", "arc", "obstacle", "post", "flipper", "launcher", "drain",
+                 "control", "bonus", "stuck"},
                 "the file");
   TableSpec t;
   t.source_path = name;
@@ -224,7 +233,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     t.height = rd.number(s, "height", w, 0.05, 10);
     const bool has_slope = s.get("slope_deg") != nullptr;
     const bool has_g = s.get("gravity") != nullptr;
-    if (has_slope && has_g) rd.fail(*s.get("gravity"), "give either slope_deg or gravity, not both");
+    if (has_slope && has_g)
+      rd.fail(*s.get("gravity"), "give either slope_deg or gravity, not both");
     if (has_g) {
       t.gravity = rd.number(s, "gravity", w, 0.01, 100);
     } else {
@@ -366,8 +376,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
       f.omega = rd.number_or(s, "omega", w, 75.0, 1, 1000);
       f.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
       for (double ang : {f.rest_angle, f.up_angle}) {
-        require_inside(*s.get("length"),
-                       f.pivot + f.length * Vec2(std::cos(ang), std::sin(ang)), w + " tip");
+        require_inside(*s.get("length"), f.pivot + f.length * Vec2(std::cos(ang), std::sin(ang)),
+                       w + " tip");
       }
       t.flippers.push_back(f);
     });
@@ -382,8 +392,9 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     rd.check_keys(s, {"position", "direction_deg", "speed", "random"}, w);
     t.launcher.position = rd.point(s, "position", w, -kBig, kBig);
     if (!inside(t.launcher.position, -t.ball_radius)) {
-      rd.fail(*s.get("position"), "[launcher].position is outside the playfield (the ball must "
-                                  "fit inside [0, width] x [0, height])");
+      rd.fail(*s.get("position"),
+              "[launcher].position is outside the playfield (the ball must "
+              "fit inside [0, width] x [0, height])");
     }
     t.launcher.direction = deg_to_rad(rd.number_or(s, "direction_deg", w, 90, -360, 360));
     t.launcher.speed = rd.number(s, "speed", w, 0.01, 50);
@@ -438,7 +449,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     for (const auto& o : t.obstacles) found = found || o.group == b.group;
     if (!found) rd.fail(*s.get("group"), w + ": no obstacle is in group '" + b.group + "'");
     for (const auto& o : t.bonuses) {
-      if (o.group == b.group) rd.fail(*s.get("group"), w + ": a second bonus for group '" + b.group + "'");
+      if (o.group == b.group)
+        rd.fail(*s.get("group"), w + ": a second bonus for group '" + b.group + "'");
     }
     b.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
     if (!s.get("points")) rd.need(s, "points", w);
@@ -450,7 +462,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
 
 TableSpec load_table(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw TableError(path + ": cannot open table file: no such file");
+  if (::stat(path.c_str(), &st) != 0)
+    throw TableError(path + ": cannot open table file: no such file");
   if (S_ISDIR(st.st_mode)) throw TableError(path + ": is a directory, not a table file");
   if (static_cast<std::size_t>(st.st_size) > kMaxTableBytes) {
     throw TableError(path + ": table file is too large (" + std::to_string(st.st_size) +

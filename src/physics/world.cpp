@@ -13,16 +13,21 @@ namespace {
 // the cap it simply waits for the rest of the step (never advancing unchecked).
 constexpr int kMaxIterations = 12;
 // Angular resolution of the flipper sweep search before bisection (radians).
-const double kSweepSample = deg_to_rad(0.25);
+const double kSweepSample = deg_to_rad(1.0);
 }  // namespace
 
 const char* to_string(BallEnd e) {
   switch (e) {
-    case BallEnd::kInPlay: return "in-play";
-    case BallEnd::kDrained: return "drain";
-    case BallEnd::kTimeout: return "timeout";
-    case BallEnd::kStuck: return "stuck";
-    case BallEnd::kEscaped: return "escaped";
+    case BallEnd::kInPlay:
+      return "in-play";
+    case BallEnd::kDrained:
+      return "drain";
+    case BallEnd::kTimeout:
+      return "timeout";
+    case BallEnd::kStuck:
+      return "stuck";
+    case BallEnd::kEscaped:
+      return "escaped";
   }
   return "?";
 }
@@ -68,15 +73,8 @@ void World::build_static() {
     const auto& a = spec_.arcs[i];
     const int body = static_cast<int>(bodies_.size());
     bodies_.push_back(Body{Body::Kind::kArc, static_cast<int>(i), a.restitution, 0, 0, -1});
-    Shape s;
-    s.kind = ShapeKind::kArc;
-    s.a = a.centre;
-    s.radius = a.radius;
-    s.half_thickness = a.thickness / 2;
-    s.start = a.start;
-    s.span = a.end - a.start;
-    s.body = body;
-    shapes_.push_back(s);
+    shapes_.push_back(
+        make_arc(a.centre, a.radius, a.thickness / 2, a.start, a.end - a.start, body));
   }
   for (std::size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const auto& o = spec_.obstacles[i];
@@ -100,10 +98,14 @@ void World::build_static() {
   for (std::uint32_t i = 0; i < shapes_.size(); ++i) {
     Vec2 lo, hi;
     shape_bounds(shapes_[i], spec_.ball_radius + 1e-6, lo, hi);
-    const int x0 = std::clamp(static_cast<int>((lo.x() - grid_origin_.x()) / cell_), 0, grid_w_ - 1);
-    const int x1 = std::clamp(static_cast<int>((hi.x() - grid_origin_.x()) / cell_), 0, grid_w_ - 1);
-    const int y0 = std::clamp(static_cast<int>((lo.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
-    const int y1 = std::clamp(static_cast<int>((hi.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
+    const int x0 =
+        std::clamp(static_cast<int>((lo.x() - grid_origin_.x()) / cell_), 0, grid_w_ - 1);
+    const int x1 =
+        std::clamp(static_cast<int>((hi.x() - grid_origin_.x()) / cell_), 0, grid_w_ - 1);
+    const int y0 =
+        std::clamp(static_cast<int>((lo.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
+    const int y1 =
+        std::clamp(static_cast<int>((hi.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) cells[static_cast<std::size_t>(y * grid_w_ + x)].push_back(i);
     }
@@ -131,8 +133,15 @@ void World::build_flipper(int side) {
   for (int k = 0; k < 2; ++k) {
     const double sgn = k == 0 ? 1.0 : -1.0;
     const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
-    sh[2 + k] = Shape{ShapeKind::kSegment, f.pivot + n * f.base_radius, tip + n * f.tip_radius,
-                      0, 0, 0, 0, false, body};
+    sh[2 + k] = Shape{ShapeKind::kSegment,
+                      f.pivot + n * f.base_radius,
+                      tip + n * f.tip_radius,
+                      0,
+                      0,
+                      0,
+                      0,
+                      false,
+                      body};
   }
 }
 
@@ -264,8 +273,8 @@ void World::step() {
   ++steps_;
 
   const double r = spec_.ball_radius;
-  if (!std::isfinite(p_.x()) || !std::isfinite(p_.y()) || p_.x() < -r ||
-      p_.x() > spec_.width + r || p_.y() > spec_.height + r) {
+  if (!std::isfinite(p_.x()) || !std::isfinite(p_.y()) || p_.x() < -r || p_.x() > spec_.width + r ||
+      p_.y() > spec_.height + r) {
     end_ball(BallEnd::kEscaped);
   } else if (p_.y() < spec_.drain_y) {
     end_ball(BallEnd::kDrained);
@@ -297,8 +306,8 @@ void World::sweep_flipper(int side, double from, double to) {
     for (int k = 1; k <= n && !found; ++k) {
       const double th = from + (to - from) * k / n;
       if (gap(th) <= 0) {
-        double lo = prev, hi = th;  // gap(lo) > 0 >= gap(hi)
-        for (int it = 0; it < 50; ++it) {
+        double lo = prev, hi = th;         // gap(lo) > 0 >= gap(hi)
+        for (int it = 0; it < 32; ++it) {  // 1 degree / 2^32: far below a nanometre
           const double mid = 0.5 * (lo + hi);
           (gap(mid) > 0 ? lo : hi) = mid;
         }

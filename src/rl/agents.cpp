@@ -4,7 +4,9 @@
 
 namespace pinball {
 
-std::vector<std::string> agent_names() { return {"do-nothing", "flail"}; }
+std::vector<std::string> agent_names() {
+  return {"do-nothing", "flail"};
+}
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec&) {
   if (name == "do-nothing") return std::make_unique<DoNothingAgent>();

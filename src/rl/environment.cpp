@@ -8,8 +8,8 @@ namespace pinball {
 
 Environment::Environment(const TableSpec& spec)
     : game_(spec, 0, 1),
-      ticks_per_decision_(std::max(
-          1, static_cast<int>(std::lround(spec.decision_interval / spec.time_step)))) {}
+      ticks_per_decision_(
+          std::max(1, static_cast<int>(std::lround(spec.decision_interval / spec.time_step)))) {}
 
 Observation Environment::observe() const {
   Observation o;

@@ -18,18 +18,18 @@ class UserError : public std::runtime_error {
 }  // namespace pinball
 
 #ifndef NDEBUG
-#define PINBALL_CHECK_OP_(a, b, op)                                                  \
-  do {                                                                               \
-    const auto& pinball_a_ = (a);                                                    \
-    const auto& pinball_b_ = (b);                                                    \
-    if (!(pinball_a_ op pinball_b_)) {                                               \
-      std::ostringstream pinball_os_;                                                \
+#define PINBALL_CHECK_OP_(a, b, op)                                                       \
+  do {                                                                                    \
+    const auto& pinball_a_ = (a);                                                         \
+    const auto& pinball_b_ = (b);                                                         \
+    if (!(pinball_a_ op pinball_b_)) {                                                    \
+      std::ostringstream pinball_os_;                                                     \
       pinball_os_ << #a " " #op " " #b " (" << pinball_a_ << " vs " << pinball_b_ << ")"; \
-      ::pinball::check_failed(__FILE__, __LINE__, pinball_os_.str());                \
-    }                                                                                \
+      ::pinball::check_failed(__FILE__, __LINE__, pinball_os_.str());                     \
+    }                                                                                     \
   } while (0)
-#define PINBALL_CHECK(cond) \
-  do {                      \
+#define PINBALL_CHECK(cond)                                          \
+  do {                                                               \
     if (!(cond)) ::pinball::check_failed(__FILE__, __LINE__, #cond); \
   } while (0)
 #else

@@ -15,11 +15,11 @@ const char* to_string(EventKind k);
 
 struct Event {
   EventKind kind = EventKind::kLaunch;
-  int body = -1;     // kHit, kFlipperStrike: the body struck
-  int points = 0;    // kHit, kBonus: points awarded; kBallEnd: the ball's score
-  int group = -1;    // kHit (if in a group), kBonus: the bonus group
+  int body = -1;                   // kHit, kFlipperStrike: the body struck
+  int points = 0;                  // kHit, kBonus: points awarded; kBallEnd: the ball's score
+  int group = -1;                  // kHit (if in a group), kBonus: the bonus group
   BallEnd end = BallEnd::kInPlay;  // kBallEnd: why the ball ended
-  double time = 0;   // ball clock (s) when it happened
+  double time = 0;                 // ball clock (s) when it happened
 };
 
 class Game {
@@ -41,7 +41,7 @@ class Game {
   std::int64_t score() const { return score_; }
   std::int64_t ball_score() const { return ball_score_; }
   BallEnd last_ball_end() const { return last_end_; }  // why the latest ball ended
-  int ball_number() const { return ball_; }  // 1-based, current or last ball
+  int ball_number() const { return ball_; }            // 1-based, current or last ball
   int balls_per_game() const { return balls_per_game_; }
   const std::vector<std::int64_t>& ball_scores() const { return ball_scores_; }
 
@@ -50,7 +50,9 @@ class Game {
   // All groups' progress packed (group 0 in the low bits), for agents' composite state.
   std::uint32_t composite_state() const;
   int group_count() const { return static_cast<int>(members_.size()); }
-  int group_size(int g) const { return static_cast<int>(members_[static_cast<std::size_t>(g)].size()); }
+  int group_size(int g) const {
+    return static_cast<int>(members_[static_cast<std::size_t>(g)].size());
+  }
 
   const std::vector<Event>& events() const { return events_; }
   void clear_events() { events_.clear(); }

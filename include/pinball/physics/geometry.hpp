@@ -22,7 +22,13 @@ struct Shape {
   double span = 0;            // ... over `span` radians, 0 < span <= 2 pi
   bool one_way = false;       // segment: collides only from its left side (a -> b)
   int body = -1;              // index of the element in World::bodies()
+  // Arc: its end points, precomputed by make_arc() so the hot loop needs no trigonometry.
+  Vec2 e0{0, 0}, e1{0, 0};
 };
+
+// An arc shape with its cached end points.
+Shape make_arc(const Vec2& centre, double radius, double half_thickness, double start, double span,
+               int body);
 
 // A predicted contact. `normal` points from the surface towards the ball centre; `depth` > 0
 // when the ball already overlaps the shape at t = 0 by that much (numerical drift).
@@ -40,8 +46,8 @@ inline constexpr double kContactSlop = 1e-9;
 
 std::optional<Hit> toi_circle(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
                               double radius, double t_max);
-std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a,
-                               const Vec2& b, double half_thickness, bool one_way, double t_max);
+std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a, const Vec2& b,
+                               double half_thickness, bool one_way, double t_max);
 std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
                            double radius, double half_thickness, double start, double span,
                            double t_max);

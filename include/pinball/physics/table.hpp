@@ -69,17 +69,17 @@ struct TableSpec {
   std::string description;
   std::string source_path;  // the file it came from (for messages)
   double width = 0, height = 0;
-  double gravity = 0;        // m/s^2 along -y (from slope or given)
-  double time_step = 0.001;  // s
-  double max_ball_time = 90; // s
-  double jitter = 0;         // max deflection of an outgoing direction, radians
-  double rest_speed = 0.005; // m/s: normal speeds below this give resting contact
-  double hit_speed = 0.05;   // m/s: slower contacts do not score
+  double gravity = 0;         // m/s^2 along -y (from slope or given)
+  double time_step = 0.001;   // s
+  double max_ball_time = 90;  // s
+  double jitter = 0;          // max deflection of an outgoing direction, radians
+  double rest_speed = 0.005;  // m/s: normal speeds below this give resting contact
+  double hit_speed = 0.05;    // m/s: slower contacts do not score
   double ball_radius = 0.0135;
-  double stuck_time = 3.0;       // s without moving stuck_distance ends the ball
-  double stuck_distance = 0.005; // m
-  double drain_y = 0;            // the ball drains when its centre falls below this
-  Rect control;                  // the region near the flippers where agents decide
+  double stuck_time = 3.0;          // s without moving stuck_distance ends the ball
+  double stuck_distance = 0.005;    // m
+  double drain_y = 0;               // the ball drains when its centre falls below this
+  Rect control;                     // the region near the flippers where agents decide
   double decision_interval = 0.01;  // s between agent decisions inside the region
   std::vector<WallSpec> walls;
   std::vector<ArcSpec> arcs;

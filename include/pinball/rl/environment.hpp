@@ -13,8 +13,8 @@ enum Action : int { kNoop = 0, kFlip = 1 };
 inline constexpr int kNumActions = 2;
 
 struct Observation {
-  Vec2 position{0, 0};  // m
-  Vec2 velocity{0, 0};  // m/s
+  Vec2 position{0, 0};          // m
+  Vec2 velocity{0, 0};          // m/s
   std::uint32_t composite = 0;  // which bonus-group members were struck so far (Game bits)
   bool in_region = false;
 };

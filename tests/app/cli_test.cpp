@@ -1,0 +1,140 @@
+// The `pinball` command as a user runs it: real process, real exit codes, real output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(PINBALL_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string last_line(const std::string& s) {
+  std::string t = s;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  const auto pos = t.rfind('\n');
+  return pos == std::string::npos ? t : t.substr(pos + 1);
+}
+
+// Drops the fields that depend on the wall clock.
+std::string without_wall_time(std::string json) {
+  for (const char* key : {"\"wall_seconds\": ", "\"realtime_factor\": "}) {
+    const auto a = json.find(key);
+    if (a == std::string::npos) continue;
+    const auto b = json.find_first_of(",}", a);
+    json.erase(a, b - a);
+  }
+  return json;
+}
+
+const std::string kTables = PINBALL_TABLES_DIR;
+
+TEST(Cli, EvalJsonHasEveryFieldOnTheLastLine) {
+  const Result r =
+      run("eval --agent flail --table " + kTables + "/single.toml --balls 50 --seed 3 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string j = last_line(r.out);
+  ASSERT_EQ(j.front(), '{');
+  ASSERT_EQ(j.back(), '}');
+  for (const char* key : {"agent", "table", "seed", "balls", "mean_score", "std_score", "ci95",
+                          "sim_seconds", "wall_seconds", "steps", "realtime_factor"}) {
+    EXPECT_NE(j.find("\"" + std::string(key) + "\": "), std::string::npos) << key << " in " << j;
+  }
+  EXPECT_NE(j.find("\"agent\": \"flail\""), std::string::npos);
+  EXPECT_NE(j.find("\"seed\": 3,"), std::string::npos);
+  EXPECT_NE(j.find("\"balls\": 50,"), std::string::npos);
+}
+
+TEST(Cli, SameSeedSameNumbersDifferentSeedDifferentNumbers) {
+  const std::string base = "eval --agent flail --table composite --balls 40 --json --seed ";
+  const std::string a = without_wall_time(last_line(run(base + "11").out));
+  const std::string b = without_wall_time(last_line(run(base + "11").out));
+  const std::string c = without_wall_time(last_line(run(base + "12").out));
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(Cli, ReadableSummaryNamesAgentTableSeedAndSpeed) {
+  const Result r = run("eval --agent do-nothing --table single --balls 20 --seed 5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("agent do-nothing"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("seed 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mean score per ball"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("real time"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadArgumentsExitTwoWithAMessage) {
+  struct Case {
+    std::string args, expect;
+  } cases[] = {
+      {"eval --balls -5", "balls"},
+      {"eval --balls 0", "balls"},
+      {"eval --balls many", "balls"},
+      {"eval --agent bogus --balls 1", "unknown agent 'bogus'"},
+      {"eval --seed abc --balls 1", "--seed 'abc'"},
+      {"eval --seed 18446744073709551616 --balls 1", "--seed"},
+      {"eval --seed -1 --balls 1", "--seed"},
+      {"eval --table /nonexistent/t.toml --balls 1", "no such file"},
+      {"eval --frobnicate", "frobnicate"},
+      {"frobnicate", "frobnicate"},
+      {"check-table", "FILE"},
+      {"check-table /nonexistent.toml", "no such file"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+TEST(Cli, CheckTableSummarisesGoodFilesAndLocatesErrors) {
+  const Result good = run("check-table " + kTables + "/composite.toml");
+  EXPECT_EQ(good.code, 0) << good.out;
+  EXPECT_NE(good.out.find("ok: table 'composite'"), std::string::npos) << good.out;
+  EXPECT_EQ(std::count(good.out.begin(), good.out.end(), '\n'), 1) << "one line";
+
+  const std::string path = ::testing::TempDir() + "/bad_table.toml";
+  std::ofstream(path) << "[table]\nname = \"x\"\nwidth = \"wide\"\n";
+  const Result bad = run("check-table " + path);
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find(path + ":3:9:"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("must be a number"), std::string::npos) << bad.out;
+}
+
+TEST(Cli, HelpDescribesEveryCommandAndOption) {
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  for (const char* s : {"eval", "check-table"}) EXPECT_NE(top.out.find(s), std::string::npos) << s;
+  const Result eval = run("eval --help");
+  EXPECT_EQ(eval.code, 0);
+  for (const char* s : {"--agent", "--table", "--balls", "--seed", "--json"}) {
+    EXPECT_NE(eval.out.find(s), std::string::npos) << s;
+  }
+}
+
+TEST(Cli, NoArgumentsRunsTheHeadlessDemo) {
+  const Result r = run("");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("mean score per ball"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -1,0 +1,60 @@
+// Property tests over every shipped table: thousands of launches with random flipper play
+// (presses, holds and releases at random moments). No NaN, the ball never leaves the
+// playfield, and every ball ends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_tables.hpp"
+#include "pinball/game/game.hpp"
+
+namespace pinball {
+namespace {
+
+class EveryShippedTable : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryShippedTable, RandomLaunchesStayInsideAndEnd) {
+  const TableSpec t = load_table(testing_support::shipped(GetParam()));
+  Game g(t, 1, 1);
+  Rng input(99);
+  // Sliding along a concave wall of radius R, a step's straight chord overlaps it by
+  // v^2 dt^2 / 2R (70 um at 6 m/s on the top arc) until the next step pushes the ball back;
+  // allow 0.2 mm. Tunnelling through a wall is tested separately, and would exceed this.
+  const double r = t.ball_radius - 2e-4;
+  const std::int64_t max_steps = static_cast<std::int64_t>(t.max_ball_time / t.time_step) + 2;
+  int ends[5] = {0, 0, 0, 0, 0};
+  const int kBalls = 2000;
+  for (int ball = 0; ball < kBalls; ++ball) {
+    g.new_game(derive_seed(12345, static_cast<std::uint64_t>(ball)));
+    g.launch();
+    std::int64_t steps = 0;
+    while (g.ball_in_play()) {
+      if (input.uniform() < 0.01) g.press(kLeft, !g.world().flipper_up(kLeft));
+      if (input.uniform() < 0.01) g.press(kRight, !g.world().flipper_up(kRight));
+      g.step();
+      ++steps;
+      const Vec2& p = g.world().ball_position();
+      const Vec2& v = g.world().ball_velocity();
+      ASSERT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(v.x()) &&
+                  std::isfinite(v.y()))
+          << "ball " << ball << " step " << steps;
+      if (g.ball_in_play()) {
+        ASSERT_GE(p.x(), r) << "ball " << ball << " step " << steps;
+        ASSERT_LE(p.x(), t.width - r) << "ball " << ball << " step " << steps;
+        ASSERT_LE(p.y(), t.height - r) << "ball " << ball << " step " << steps;
+      }
+      ASSERT_LE(steps, max_steps) << "ball " << ball << " never ended";
+    }
+    ends[static_cast<int>(g.last_ball_end())]++;
+  }
+  EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
+  EXPECT_GE(ends[static_cast<int>(BallEnd::kDrained)], kBalls * 95 / 100);
+  std::cout << "[ info ] " << GetParam() << ": drained " << ends[1] << ", timeout " << ends[2]
+            << ", stuck " << ends[3] << ", escaped " << ends[4] << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, EveryShippedTable,
+                         ::testing::ValuesIn(testing_support::kShippedTables));
+
+}  // namespace
+}  // namespace pinball

@@ -1,0 +1,58 @@
+#pragma once
+// Tables built in code for physics tests, and the shipped ones by name.
+#include <string>
+
+#include "pinball/physics/table.hpp"
+#include "pinball/physics/table_loader.hpp"
+
+namespace pinball::testing_support {
+
+inline std::string shipped(const std::string& name) {
+  return std::string(PINBALL_TABLES_DIR) + "/" + name + ".toml";
+}
+inline const char* kShippedTables[] = {"single", "composite"};
+
+// A 1 m x 1 m box with no gravity and no jitter; two tiny flippers tucked in the bottom
+// corners, out of the way. Tests add the walls and obstacles they need.
+inline TableSpec open_box(double gravity = 0.0) {
+  TableSpec t;
+  t.name = "box";
+  t.width = 1.0;
+  t.height = 1.0;
+  t.gravity = gravity;
+  t.jitter = 0;
+  t.drain_y = -0.5;
+  t.max_ball_time = 1000;
+  t.stuck_time = 1000;
+  t.control = Rect{0, 0, 1, 1};
+  FlipperSpec l;
+  l.side = "left";
+  l.pivot = Vec2(0.02, 0.02);
+  l.length = 0.01;
+  l.base_radius = 0.002;
+  l.tip_radius = 0.001;
+  l.rest_angle = 0;
+  l.up_angle = 0.5;
+  FlipperSpec r = l;
+  r.side = "right";
+  r.pivot = Vec2(0.98, 0.02);
+  r.rest_angle = kPi;
+  r.up_angle = kPi - 0.5;
+  t.flippers = {l, r};
+  t.launcher.position = Vec2(0.5, 0.5);
+  t.launcher.speed = 1;
+  return t;
+}
+
+// The box with its four walls (restitution e, thickness `thick`).
+inline TableSpec walled_box(double e = 1.0, double thick = 0.0, double gravity = 0.0) {
+  TableSpec t = open_box(gravity);
+  WallSpec w;
+  w.points = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0)};
+  w.restitution = e;
+  w.thickness = thick;
+  t.walls.push_back(w);
+  return t;
+}
+
+}  // namespace pinball::testing_support
