@@ -47,13 +47,18 @@ target_link_libraries(pinball_game PUBLIC pinball_physics)
 add_library(pinball_rl
   src/rl/environment.cpp
   src/rl/agents.cpp
-  src/rl/evaluate.cpp)
+  src/rl/evaluate.cpp
+  src/rl/agent_controller.cpp)
 target_link_libraries(pinball_rl PUBLIC pinball_game)
 
 add_executable(pinball
   src/app/main.cpp
+  src/app/cmd_eval.cpp
+  src/app/cmd_check_table.cpp
+  src/app/common.cpp
   src/app/json.cpp)
 target_link_libraries(pinball PRIVATE pinball_rl CLI11::CLI11)
+target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
 target_compile_definitions(pinball PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
   PINBALL_VERSION="${PROJECT_VERSION}")

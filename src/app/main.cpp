@@ -1,149 +1,23 @@
-// The `pinball` command line: headless modes now (eval, check-table, demo); the window and
-// the learning commands join as their layers land.
-#include <unistd.h>
-
-#include <CLI/CLI.hpp>
-#include <charconv>
-#include <chrono>
+// The `pinball` command line: parses, dispatches to the command files, maps errors to exit
+// codes (0 ok, 1 internal error, 2 bad input).
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
-#include <sstream>
 
-#include "json.hpp"
-#include "pinball/physics/table_loader.hpp"
-#include "pinball/rl/evaluate.hpp"
+#include "commands.hpp"
+#include "pinball/core/check.hpp"
 
 namespace pinball::app {
 namespace {
 
-constexpr int kExitUsage = 2;
-
-// A table argument is a path, or the name of a shipped table ("single", "composite").
-std::string resolve_table(const std::string& arg) {
-  namespace fs = std::filesystem;
-  if (fs::exists(arg)) return arg;
-  if (arg.find('/') == std::string::npos) {
-    for (const std::string& cand : {std::string(PINBALL_TABLES_DIR) + "/" + arg + ".toml",
-                                    std::string(PINBALL_TABLES_DIR) + "/" + arg}) {
-      if (fs::exists(cand)) return cand;
-    }
-  }
-  return arg;  // load_table reports the missing file
-}
-
-std::uint64_t parse_seed(const std::string& s) {
-  std::uint64_t v = 0;
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, v);
-  if (s.empty() || ec != std::errc() || ptr != end) {
-    throw UserError("--seed '" + s + "' is not an integer in [0, 18446744073709551615]");
-  }
-  return v;
-}
-
-struct EvalOptions {
-  std::string agent = "flail";
-  std::string table = "single";
-  std::int64_t balls = 1000;
-  std::string seed = "1";
-  bool json = false;
-};
-
-int run_eval(const EvalOptions& o) {
-  const std::uint64_t seed = parse_seed(o.seed);
-  const TableSpec table = load_table(resolve_table(o.table));
-  auto agent = make_agent(o.agent, table);
-  const bool show_progress = !o.json && isatty(STDERR_FILENO) && o.balls >= 2000;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0;
-  EvalResult r = evaluate(*agent, table, o.balls, seed, [&](std::int64_t done) {
-    if (!show_progress) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last < std::chrono::milliseconds(200) && done != o.balls) return;
-    last = now;
-    const double el = std::chrono::duration<double>(now - t0).count();
-    std::fprintf(stderr, "\r  %lld/%lld balls, %.0f balls/s   ", static_cast<long long>(done),
-                 static_cast<long long>(o.balls), el > 0 ? static_cast<double>(done) / el : 0.0);
-    if (done == o.balls) std::fprintf(stderr, "\n");
-  });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
-  const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
-  if (o.json) {
-    JsonObject ci;
-    JsonObject j;
-    j.add("agent", agent->name())
-        .add("table", table.name)
-        .add("table_file", table.source_path)
-        .add("seed", seed)
-        .add("balls", o.balls)
-        .add("mean_score", mean)
-        .add("std_score", r.stats.stddev())
-        .add_raw("ci95", "[" + json_number(mean - half) + ", " + json_number(mean + half) + "]")
-        .add("sim_seconds", r.sim_seconds)
-        .add("wall_seconds", wall)
-        .add("steps", r.steps)
-        .add("decisions", r.decisions)
-        .add("realtime_factor", rtf)
-        .add("drained", r.ends[static_cast<int>(BallEnd::kDrained)])
-        .add("timeouts", r.ends[static_cast<int>(BallEnd::kTimeout)])
-        .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
-        .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)]);
-    std::cout << j.str() << std::endl;
-  } else {
-    std::printf("pinball eval: agent %s on table '%s' (%s), seed %llu, %lld balls\n",
-                agent->name().c_str(), table.name.c_str(), table.source_path.c_str(),
-                static_cast<unsigned long long>(seed), static_cast<long long>(o.balls));
-    std::printf("  mean score per ball  %.3f (95%% CI %.3f .. %.3f), std %.3f\n", mean, mean - half,
-                mean + half, r.stats.stddev());
-    std::printf("  ball ends            drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kDrained)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kTimeout)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kStuck)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kEscaped)]));
-    std::printf(
-        "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
-        "decisions)\n",
-        r.sim_seconds, wall, rtf, static_cast<unsigned long long>(r.steps),
-        static_cast<unsigned long long>(r.decisions));
-  }
-  return 0;
-}
-
-int run_check_table(const std::string& path) {
-  const TableSpec t = load_table(path);
-  std::cout << table_summary(t) << std::endl;
-  return 0;
-}
-
 int run(int argc, char** argv) {
   CLI::App app{
       "pinball: a 2D pinball simulation with learning agents, after Winstead (AAAI WS-96-03, "
-      "1996).\nWithout a command it runs a short headless demo (Flail on the single table)."};
+      "1996)."};
   app.set_version_flag("--version", std::string("pinball ") + PINBALL_VERSION);
   app.require_subcommand(0, 1);
 
-  EvalOptions eo;
-  auto* eval = app.add_subcommand("eval",
-                                  "Play N balls headless with an agent and report the "
-                                  "mean score per ball");
-  eval->add_option("--agent", eo.agent, "Agent: do-nothing or flail")->capture_default_str();
-  eval->add_option("--table", eo.table,
-                   "Table file, or the name of a shipped table (single, composite)")
-      ->capture_default_str();
-  eval->add_option("--balls", eo.balls, "Number of balls (trials) to play")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
-      ->capture_default_str();
-  eval->add_option("--seed", eo.seed, "Random seed (unsigned 64-bit); same seed, same result")
-      ->capture_default_str();
-  eval->add_flag("--json", eo.json, "Print one JSON object (on the last line) instead of text");
-
-  std::string check_path;
-  auto* check = app.add_subcommand("check-table",
-                                   "Validate a table file; print a one-line "
-                                   "summary, or the error with file:line:column");
-  check->add_option("FILE", check_path, "Table file (TOML)")->required();
+  Registry registry;
+  add_eval_command(app, registry);
+  add_check_table_command(app, registry);
 
   try {
     app.parse(argc, argv);
@@ -159,14 +33,10 @@ int run(int argc, char** argv) {
   }
 
   try {
-    if (*eval) return run_eval(eo);
-    if (*check) return run_check_table(check_path);
-    EvalOptions demo;
-    demo.balls = 200;
-    std::printf(
-        "No window yet: running the headless demo (pinball eval --agent flail --table "
-        "single --balls 200 --seed 1). See pinball --help.\n");
-    return run_eval(demo);
+    for (const Command& c : registry) {
+      if (*c.sub) return c.run();
+    }
+    return run_default();
   } catch (const UserError& e) {
     std::fprintf(stderr, "pinball: error: %s\n", e.what());
     return kExitUsage;

@@ -440,17 +440,27 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   }
 
   // [[bonus]]
+  // Game tracks every member of every bonus group as one bit of a 32-bit composite state, so a
+  // table with more members than that would pass here and then fail (or alias) at run time.
+  constexpr int kMaxGroupMembers = 32;
+  int members_in_groups = 0;
   rd.each_table(root, "bonus", [&](const toml::table& s, const std::string& w) {
     rd.check_keys(s, {"group", "points"}, w);
     BonusSpec b;
     b.group = rd.string_or(s, "group", w, "");
     if (b.group.empty()) rd.need(s, "group", w), rd.fail(*s.get("group"), w + ".group is empty");
-    bool found = false;
-    for (const auto& o : t.obstacles) found = found || o.group == b.group;
-    if (!found) rd.fail(*s.get("group"), w + ": no obstacle is in group '" + b.group + "'");
+    int members = 0;
+    for (const auto& o : t.obstacles) members += o.group == b.group;
+    if (members == 0) rd.fail(*s.get("group"), w + ": no obstacle is in group '" + b.group + "'");
     for (const auto& o : t.bonuses) {
       if (o.group == b.group)
         rd.fail(*s.get("group"), w + ": a second bonus for group '" + b.group + "'");
+    }
+    members_in_groups += members;
+    if (members_in_groups > kMaxGroupMembers) {
+      rd.fail(*s.get("group"), w + ": too many bonus-group obstacles: bonus groups may hold " +
+                                   std::to_string(kMaxGroupMembers) + " in all, and with '" +
+                                   b.group + "' they hold " + std::to_string(members_in_groups));
     }
     b.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
     if (!s.get("points")) rd.need(s, "points", w);

@@ -4,6 +4,7 @@
 
 #include "../test_tables.hpp"
 #include "pinball/rl/agent.hpp"
+#include "pinball/rl/agent_controller.hpp"
 #include "pinball/rl/evaluate.hpp"
 
 namespace pinball {
@@ -62,6 +63,33 @@ TEST(Agents, FactoryKnowsTheNamesAndRejectsOthers) {
   const TableSpec t = load_table(shipped("single"));
   for (const auto& n : agent_names()) EXPECT_EQ(make_agent(n, t)->name(), n);
   EXPECT_THROW(make_agent("bogus", t), UserError);
+}
+
+}  // namespace
+}  // namespace pinball
+
+namespace pinball {
+namespace {
+
+TEST(AgentController, LiveGameMatchesTheEnvironmentBallForBall) {
+  // The front end's path (controller pressing flippers before each step) and the headless
+  // environment make the same decisions at the same ticks, so the scores agree exactly.
+  const TableSpec t = load_table(testing_support::shipped("composite"));
+  AgentController ctl(std::make_unique<FlailAgent>(), t);
+  FlailAgent flail;
+  Game g(t, 0, 1);
+  for (std::uint64_t ball = 0; ball < 40; ++ball) {
+    const std::uint64_t seed = derive_seed(77, ball);
+    const EvalResult r = evaluate(flail, t, 1, seed);
+    g.new_game(derive_seed(seed, 0));  // evaluate() plays its ball i with derive_seed(seed, i)
+    g.launch();
+    ctl.on_launch(g);
+    while (g.ball_in_play()) {
+      ctl.before_step(g);
+      g.step();
+    }
+    EXPECT_EQ(static_cast<double>(g.score()), r.ball_scores[0]) << "ball " << ball;
+  }
 }
 
 }  // namespace

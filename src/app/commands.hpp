@@ -1,0 +1,31 @@
+#pragma once
+// The pieces of the `pinball` command line. Each command lives in its own file and registers
+// a CLI11 subcommand with the function that runs it; main.cpp parses and dispatches.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pinball::app {
+
+inline constexpr int kExitUsage = 2;  // bad input: arguments, files
+
+struct Command {
+  CLI::App* sub = nullptr;
+  std::function<int()> run;
+};
+using Registry = std::vector<Command>;
+
+void add_eval_command(CLI::App& app, Registry& registry);
+void add_check_table_command(CLI::App& app, Registry& registry);
+
+// The command run when none is given (`pinball` alone).
+int run_default();
+
+// A table argument is a path, or the name of a shipped table ("single", "composite").
+std::string resolve_table(const std::string& arg);
+// Strict unsigned 64-bit seed; throws UserError naming the bad text.
+std::uint64_t parse_seed(const std::string& text);
+
+}  // namespace pinball::app
