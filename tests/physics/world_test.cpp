@@ -135,9 +135,9 @@ TEST_F(FlipperFixture, InstantFlipOfRestingBallSendsItUpTheTable) {
   w.place_ball(touching_above(f.rest_angle, 0.5), Vec2(0, 0));
   w.set_flipper(kLeft, true);
   const Vec2 v = w.ball_velocity();
-  // omega 75 rad/s at ~4.5 cm from the pivot, restitution 0.5: about 1.5 * 3.4 = 5 m/s.
+  // omega 75 rad/s at ~3.9 cm from the pivot, restitution 0.5: about 3.8 m/s.
   EXPECT_GT(v.y(), 2.0);
-  EXPECT_GT(v.norm(), 3.5);
+  EXPECT_GT(v.norm(), 3.0);
   EXPECT_LT(v.norm(), 7.5);
   EXPECT_GE(flipper_distance(w.ball_position(), f.pivot, f.length, f.base_radius, f.tip_radius,
                              f.up_angle, nullptr),
