@@ -44,6 +44,11 @@ add_library(pinball_game
   src/game/game.cpp)
 target_link_libraries(pinball_game PUBLIC pinball_physics)
 
+# The human scores file (no X11), shared by the front end and `compare`.
+add_library(pinball_scores
+  src/game/scores.cpp)
+target_include_directories(pinball_scores PUBLIC ${PROJECT_SOURCE_DIR}/include)
+
 add_library(pinball_rl
   src/rl/environment.cpp
   src/rl/agents.cpp

@@ -1,0 +1,242 @@
+#include "pinball/game/scores.hpp"
+
+#include <fcntl.h>
+#include <pwd.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace pinball {
+
+namespace {
+
+std::string sys_error(const std::string& what, const std::string& path) {
+  return what + " " + path + ": " + std::strerror(errno);
+}
+
+bool needs_quotes(const std::string& s) {
+  return s.find_first_of(",\"\r\n") != std::string::npos || (!s.empty() && (s.front() == ' '));
+}
+
+std::string csv_field(std::string s) {
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  if (!needs_quotes(s)) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  return q + "\"";
+}
+
+// Splits one CSV line (RFC 4180 quoting); nullopt on bad quoting.
+std::optional<std::vector<std::string>> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  std::size_t i = 0;
+  bool quoted_field = false;
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == '"' && fields.back().empty() && !quoted_field) {
+      quoted_field = true;
+      ++i;
+      bool closed = false;
+      while (i < line.size()) {
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            fields.back() += '"';
+            i += 2;
+            continue;
+          }
+          closed = true;
+          ++i;
+          break;
+        }
+        fields.back() += line[i++];
+      }
+      if (!closed) return std::nullopt;
+      if (i < line.size() && line[i] != ',') return std::nullopt;
+      continue;
+    }
+    if (c == ',') {
+      fields.emplace_back();
+      quoted_field = false;
+    } else {
+      if (quoted_field || c == '"') return std::nullopt;
+      fields.back() += c;
+    }
+    ++i;
+  }
+  return fields;
+}
+
+bool is_iso8601_utc(const std::string& t) {
+  // YYYY-MM-DDTHH:MM:SSZ
+  if (t.size() != 20) return false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    switch (i) {
+      case 4:
+      case 7:
+        if (c != '-') return false;
+        break;
+      case 10:
+        if (c != 'T') return false;
+        break;
+      case 13:
+      case 16:
+        if (c != ':') return false;
+        break;
+      case 19:
+        if (c != 'Z') return false;
+        break;
+      default:
+        if (c < '0' || c > '9') return false;
+    }
+  }
+  return true;
+}
+
+// Writes all of [data, data + n) with one write() call where the kernel allows it (regular
+// files take it whole); loops only on a short write.
+void write_all(int fd, const std::string& data, const std::string& path) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(sys_error("cannot write", path));
+    }
+    done += static_cast<std::size_t>(w);
+  }
+}
+
+}  // namespace
+
+std::string default_scores_path() {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  if (xdg && xdg[0] == '/') return std::string(xdg) + "/pinball/scores.csv";
+  const char* home = std::getenv("HOME");
+  std::string h = home && home[0] ? home : "";
+  if (h.empty()) {
+    if (const passwd* pw = getpwuid(getuid()); pw && pw->pw_dir) h = pw->pw_dir;
+  }
+  if (h.empty()) return "";
+  return h + "/.local/share/pinball/scores.csv";
+}
+
+std::string default_player_name() {
+  if (const char* l = getlogin(); l && l[0]) return l;
+  if (const passwd* pw = getpwuid(getuid()); pw && pw->pw_name && pw->pw_name[0]) {
+    return pw->pw_name;
+  }
+  if (const char* u = std::getenv("USER"); u && u[0]) return u;
+  return "player";
+}
+
+std::string iso8601_utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string format_score_line(const ScoreRecord& r) {
+  return csv_field(r.time) + "," + csv_field(r.player) + "," + csv_field(r.table) + "," +
+         std::to_string(r.ball_score);
+}
+
+std::optional<ScoreRecord> parse_score_line(const std::string& raw) {
+  std::string line = raw;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  auto f = split_csv(line);
+  if (!f || f->size() != 4) return std::nullopt;
+  ScoreRecord r;
+  r.time = (*f)[0];
+  r.player = (*f)[1];
+  r.table = (*f)[2];
+  if (!is_iso8601_utc(r.time) || r.player.empty() || r.table.empty()) return std::nullopt;
+  const std::string& s = (*f)[3];
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), r.ball_score);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || r.ball_score < 0) {
+    return std::nullopt;
+  }
+  return r;
+}
+
+void append_score(const std::string& path, const ScoreRecord& r) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(p.parent_path(), ec);
+    if (ec)
+      throw std::runtime_error("cannot create " + p.parent_path().string() + ": " + ec.message());
+  }
+  std::string data = format_score_line(r) + "\n";
+  // O_EXCL decides who writes the header when two processes create the file at once.
+  int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd >= 0) {
+    data = std::string(kScoresHeader) + "\n" + data;
+  } else {
+    if (errno != EEXIST) throw std::runtime_error(sys_error("cannot create", path));
+    fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error(sys_error("cannot open", path));
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && st.st_size > 0) {
+      char last = '\n';
+      if (::pread(fd, &last, 1, st.st_size - 1) == 1 && last != '\n') data = "\n" + data;
+    }
+  }
+  try {
+    write_all(fd, data, path);
+    if (::fsync(fd) != 0) throw std::runtime_error(sys_error("cannot fsync", path));
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) throw std::runtime_error(sys_error("cannot close", path));
+}
+
+std::vector<ScoreRecord> read_scores(const std::string& path,
+                                     const std::function<void(const std::string&)>& warn) {
+  std::vector<ScoreRecord> out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1 && (line == kScoresHeader || line == std::string(kScoresHeader) + "\r")) continue;
+    if (line.empty() || line == "\r") continue;
+    if (auto r = parse_score_line(line)) {
+      out.push_back(std::move(*r));
+    } else if (warn) {
+      warn(path + ":" + std::to_string(n) + ": damaged line skipped");
+    }
+  }
+  return out;
+}
+
+std::optional<HighScore> high_score(const std::vector<ScoreRecord>& records,
+                                    const std::string& table) {
+  std::optional<HighScore> best;
+  for (const auto& r : records) {
+    if (r.table != table) continue;
+    if (!best || r.ball_score > best->score) best = HighScore{r.ball_score, r.player};
+  }
+  return best;
+}
+
+}  // namespace pinball
