@@ -2,7 +2,9 @@
 
 #include <sys/stat.h>
 #include <toml++/toml.h>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -49,8 +51,10 @@ class Reader {
       if (!ok) {
         std::string list;
         for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(pos_of(k.source()),
-             "unknown key '" + std::string(k.str()) + "' in " + where + " (allowed: " + list + ")");
+        const bool section = v.is_table() || v.is_array_of_tables();
+        fail(pos_of(k.source()), std::string(section ? "unknown section '" : "unknown key '") +
+                                     std::string(k.str()) + "' in " + where + " (allowed: " + list +
+                                     ")");
       }
     }
   }
@@ -354,7 +358,10 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
         rd.fail(*s.get("side"), w + ".side must be \"left\" or \"right\"");
       }
       for (const auto& g : t.flippers) {
-        if (g.side == f.side) rd.fail(*s.get("side"), "a second " + f.side + " flipper");
+        if (g.side == f.side) {
+          rd.fail(*s.get("side"),
+                  "a second " + f.side + " flipper (a table has exactly two: one left, one right)");
+        }
       }
       f.pivot = rd.point(s, "pivot", w, -kBig, kBig);
       require_inside(*s.get("pivot"), f.pivot, w + ".pivot");
@@ -472,8 +479,15 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
 
 TableSpec load_table(const std::string& path) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw TableError(path + ": cannot open table file: no such file");
+  if (::stat(path.c_str(), &st) != 0) {
+    const int err = errno;
+    throw TableError(
+        path + ": cannot open table file: " +
+        (err == ENOENT ? std::string("no such file") : std::string(std::strerror(err))));
+  }
+  if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) {
+    throw TableError(path + ": is not a regular file");
+  }
   if (S_ISDIR(st.st_mode)) throw TableError(path + ": is a directory, not a table file");
   if (static_cast<std::size_t>(st.st_size) > kMaxTableBytes) {
     throw TableError(path + ": table file is too large (" + std::to_string(st.st_size) +

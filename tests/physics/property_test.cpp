@@ -58,3 +58,45 @@ INSTANTIATE_TEST_SUITE_P(Tables, EveryShippedTable,
 
 }  // namespace
 }  // namespace pinball
+
+namespace pinball {
+namespace {
+
+class Guards : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Guards, NoBallScoresWithoutAFlip) {
+  // Balls dropped at rest anywhere in the upper table (as a ball arrives there from the
+  // launch lane, or falls after a bounce), flippers never pressed: the guards must keep
+  // every one of them off the scoring obstacles, however they bounce on the way down. (A ball
+  // given an upward speed below an opening is a struck ball, not an accident.)
+  const TableSpec t = load_table(testing_support::shipped(GetParam()));
+  Game g(t, 1, 1);
+  Rng rng(2024);
+  int placed = 0;
+  for (int ball = 0; ball < 2000; ++ball) {
+    g.new_game(static_cast<std::uint64_t>(ball));
+    g.launch();
+    Vec2 p;
+    bool free = false;
+    while (!free) {
+      p = Vec2(rng.uniform(0.03, t.width - 0.06), rng.uniform(0.45, t.height - 0.05));
+      free = true;
+      for (const Shape& s : g.world().static_shapes()) {
+        free = free && signed_distance(p, s) > t.ball_radius + 0.002;
+      }
+      // Outside every guard's circle, so the ball does not start inside a guard cup.
+      for (const ArcSpec& a : t.arcs)
+        free = free && ((p - a.centre).norm() > a.radius + 0.03 || a.radius > 0.2);
+    }
+    g.world().place_ball(p, Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.0)));
+    ++placed;
+    while (g.ball_in_play()) g.step();
+    ASSERT_EQ(g.score(), 0) << "ball " << ball << " from (" << p.x() << ", " << p.y() << ")";
+  }
+  EXPECT_EQ(placed, 2000);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, Guards, ::testing::ValuesIn(testing_support::kShippedTables));
+
+}  // namespace
+}  // namespace pinball

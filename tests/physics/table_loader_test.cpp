@@ -1,0 +1,897 @@
+// The table loader: the shipped tables load with their key facts, and every kind of bad table
+// is a TableError whose message names file:line:column and the problem. Each bad table is a
+// shipped table with one thing changed (found by key, not by value), so these tests follow the
+// tables when they change slightly; the expected position is computed from the edited text.
+#include "pinball/physics/table_loader.hpp"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>  // mkdtemp
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pinball {
+namespace {
+
+const std::string kName = "bad.toml";  // the file name parse_table is told, for messages
+
+std::string shipped_path(const std::string& table) {
+  return std::string(PINBALL_TABLES_DIR) + "/" + table + ".toml";
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("test setup: cannot read " + path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string single_text() {
+  return read_text(shipped_path("single"));
+}
+std::string composite_text() {
+  return read_text(shipped_path("composite"));
+}
+
+// The offset of `needle` at or after `from`. Throws if absent, so a table change that breaks
+// an edit fails the test loudly instead of testing an unchanged table.
+std::size_t offset_of(const std::string& text, std::string_view needle, std::size_t from = 0) {
+  const std::size_t i = text.find(needle, from);
+  if (i == std::string::npos) {
+    throw std::logic_error("test setup: '" + std::string(needle) + "' is not in the table text");
+  }
+  return i;
+}
+
+// The offset of `anchor`. A section header ("[table]", "[[flipper]]...") must start a line, so
+// a header mentioned in a comment is never taken for the section.
+std::size_t anchor_at(const std::string& text, std::string_view anchor) {
+  if (anchor.empty() || anchor[0] != '[') return offset_of(text, anchor);
+  if (text.rfind(anchor, 0) == 0) return 0;
+  std::string line_start = "\n";  // built in steps: GCC 12 warns falsely on "lit" + string
+  line_start.append(anchor);
+  return offset_of(text, line_start) + 1;
+}
+
+// "name:LINE:COLUMN: " of a byte offset into `text` (lines and columns count from 1).
+std::string position(const std::string& text, std::size_t offset, const std::string& name = kName) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+// "name:LINE:" of a byte offset, for errors whose column belongs to the TOML parser.
+std::string line_of(const std::string& text, std::size_t offset) {
+  const std::string p = position(text, offset);
+  return p.substr(0, p.find(':', kName.size() + 1) + 1);
+}
+
+struct Edit {
+  std::string text;  // the edited table
+  std::string at;    // "bad.toml:LINE:COLUMN: ", the place the loader should blame
+};
+
+// The offset of the start of the first line "key = ..." after `anchor`.
+std::size_t key_line(const std::string& text, std::string_view anchor, std::string_view key) {
+  std::string line_start = "\n";  // built in steps: GCC 12 warns falsely on "lit" + string
+  line_start.append(key).append(" = ");
+  return offset_of(text, line_start, anchor_at(text, anchor)) + 1;
+}
+
+// Sets the value of the first `key` after `anchor` to `value`; the loader should blame it.
+Edit set_value(std::string text, std::string_view anchor, std::string_view key,
+               std::string_view value) {
+  const std::size_t v = key_line(text, anchor, key) + key.size() + 3;
+  std::size_t eol = text.find('\n', v);
+  if (eol == std::string::npos) eol = text.size();
+  text.replace(v, eol - v, value);
+  return {text, position(text, v)};
+}
+
+// Removes the first `key` line after `anchor`; the loader should blame the section header
+// `anchor`.
+Edit remove_key(std::string text, std::string_view anchor, std::string_view key) {
+  const std::size_t line = key_line(text, anchor, key);
+  text.erase(line, offset_of(text, "\n", line) + 1 - line);
+  return {text, position(text, anchor_at(text, anchor))};
+}
+
+// Inserts `line` after the line holding `anchor`; blames column `column` (from 0) of it.
+Edit insert_after(std::string text, std::string_view anchor, std::string_view line,
+                  std::size_t column = 0) {
+  const std::size_t at = offset_of(text, "\n", anchor_at(text, anchor)) + 1;
+  text.insert(at, std::string(line) + "\n");
+  return {text, position(text, at + column)};
+}
+
+// Inserts `line` before the line holding `anchor` (which must start a line).
+Edit insert_before(std::string text, std::string_view anchor, std::string_view line,
+                   std::size_t column = 0) {
+  const std::size_t at = anchor_at(text, anchor);
+  text.insert(at, std::string(line) + "\n");
+  return {text, position(text, at + column)};
+}
+
+// The [header] or [[header]] block starting at `from`: up to the next header or the end.
+std::string block_at(const std::string& text, std::size_t from) {
+  const std::size_t next = text.find("\n[", from + 1);
+  return text.substr(from, next == std::string::npos ? std::string::npos : next + 1 - from);
+}
+
+std::string remove_block(std::string text, std::string_view header) {
+  const std::size_t at = anchor_at(text, header);
+  return text.erase(at, block_at(text, at).size());
+}
+
+// Checks that `f` throws a TableError (never another exception) whose message starts with
+// `prefix` and contains each of `words`.
+template <typename F>
+testing::AssertionResult throws_table_error(F&& f, const std::string& prefix,
+                                            std::initializer_list<std::string_view> words) {
+  std::string msg;
+  try {
+    f();
+    return testing::AssertionFailure() << "no error; expected one starting with '" << prefix << "'";
+  } catch (const TableError& e) {
+    msg = e.what();
+  } catch (const std::exception& e) {
+    return testing::AssertionFailure() << "threw a non-TableError: " << e.what();
+  }
+  if (msg.rfind(prefix, 0) != 0) {
+    return testing::AssertionFailure()
+           << "message '" << msg << "' does not start with '" << prefix << "'";
+  }
+  for (auto w : words) {
+    if (msg.find(w) == std::string::npos) {
+      return testing::AssertionFailure()
+             << "message '" << msg << "' does not mention '" << w << "'";
+    }
+  }
+  return testing::AssertionSuccess() << msg;
+}
+
+testing::AssertionResult rejects(const std::string& text, const std::string& prefix,
+                                 std::initializer_list<std::string_view> words) {
+  return throws_table_error([&] { parse_table(text, kName); }, prefix, words);
+}
+
+// Parses `text`; passes if it loads, or fails with a TableError of the form
+// "bad.toml:LINE:COLUMN: what" with LINE inside the text. Anything else fails.
+testing::AssertionResult loads_or_fails_cleanly(const std::string& text) {
+  static const std::regex kForm("^bad\\.toml:([0-9]+):([0-9]+): .+");
+  try {
+    parse_table(text, kName);
+    return testing::AssertionSuccess();
+  } catch (const TableError& e) {
+    std::cmatch m;
+    if (!std::regex_search(e.what(), m, kForm)) {
+      return testing::AssertionFailure() << "badly formed message: " << e.what();
+    }
+    const long line = std::stol(m[1].str());
+    long lines = 1;
+    for (char c : text) lines += c == '\n';
+    if (line < 1 || line > lines) {
+      return testing::AssertionFailure() << "line " << line << " is not in the text: " << e.what();
+    }
+    return testing::AssertionSuccess();
+  } catch (const std::exception& e) {
+    return testing::AssertionFailure() << "threw a non-TableError: " << e.what();
+  }
+}
+
+int scoring_obstacles(const TableSpec& t) {
+  int n = 0;
+  for (const auto& o : t.obstacles) n += o.points > 0;
+  return n;
+}
+
+// ---- the shipped tables ---------------------------------------------------------------------
+
+TEST(TableLoader, ShippedSingleTableHasOneScoringObstacleWorthSixPoints) {
+  const std::string path = shipped_path("single");
+  const TableSpec t = load_table(path);
+  EXPECT_EQ(t.name, "single");
+  EXPECT_EQ(t.source_path, path);
+  EXPECT_EQ(scoring_obstacles(t), 1);
+  for (const auto& o : t.obstacles) {
+    if (o.points > 0) {
+      EXPECT_EQ(o.points, 6) << o.name;
+      EXPECT_TRUE(o.group.empty()) << o.name;
+    }
+  }
+  EXPECT_TRUE(t.bonuses.empty());
+  const std::string summary = table_summary(t);
+  EXPECT_EQ(summary.rfind(path + ": ok: table 'single'", 0), 0u) << summary;
+  EXPECT_NE(summary.find("1 scoring obstacles"), std::string::npos) << summary;
+}
+
+TEST(TableLoader, ShippedCompositeTableHasThreeTwoPointObstaclesInOneHundredPointGroup) {
+  const std::string path = shipped_path("composite");
+  const TableSpec t = load_table(path);
+  EXPECT_EQ(t.name, "composite");
+  ASSERT_EQ(scoring_obstacles(t), 3);
+  std::string group;
+  for (const auto& o : t.obstacles) {
+    if (o.points == 0) continue;
+    EXPECT_EQ(o.points, 2) << o.name;
+    EXPECT_FALSE(o.group.empty()) << o.name;
+    if (group.empty()) group = o.group;
+    EXPECT_EQ(o.group, group) << o.name;
+  }
+  ASSERT_EQ(t.bonuses.size(), 1u);
+  EXPECT_EQ(t.bonuses[0].group, group);
+  EXPECT_EQ(t.bonuses[0].points, 100);
+  const std::string summary = table_summary(t);
+  EXPECT_EQ(summary.rfind(path + ": ok: table 'composite'", 0), 0u) << summary;
+  EXPECT_NE(summary.find("3 scoring obstacles"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("1 bonus groups"), std::string::npos) << summary;
+}
+
+TEST(TableLoader, ShippedTablesAreConsistentAndAgreeWithParseTable) {
+  for (const char* name : {"single", "composite"}) {
+    SCOPED_TRACE(name);
+    const TableSpec t = load_table(shipped_path(name));
+    ASSERT_EQ(t.flippers.size(), 2u);
+    EXPECT_EQ(t.flippers[0].side, "left");
+    EXPECT_EQ(t.flippers[1].side, "right");
+    EXPECT_FALSE(t.walls.empty());
+    EXPECT_GT(t.gravity, 0.0);
+    EXPECT_LT(t.gravity, 9.81);
+    EXPECT_TRUE((Rect{0, 0, t.width, t.height}.contains(t.launcher.position)));
+    EXPECT_GT(t.launcher.position.y(), t.drain_y);
+    EXPECT_LT(t.control.x0, t.control.x1);
+    EXPECT_LT(t.control.y0, t.control.y1);
+    EXPECT_GE(t.decision_interval, t.time_step);
+    for (const auto& o : t.obstacles) {
+      EXPECT_TRUE((Rect{0, 0, t.width, t.height}.contains(o.centre))) << o.name;
+    }
+    const TableSpec p = parse_table(read_text(shipped_path(name)), "x.toml");
+    EXPECT_EQ(p.fingerprint(), t.fingerprint());
+    EXPECT_EQ(p.source_path, "x.toml");
+  }
+  EXPECT_NE(load_table(shipped_path("single")).fingerprint(),
+            load_table(shipped_path("composite")).fingerprint());
+}
+
+TEST(TableLoader, AnglesInTheFileAreDegreesCounterClockwise) {
+  Edit e = set_value(single_text(), "[[flipper]]", "rest_deg", "-30.0");
+  e = set_value(e.text, "[[flipper]]", "up_deg", "30.0");
+  e = set_value(e.text, "[launcher]", "direction_deg", "45.0");
+  const TableSpec t = parse_table(e.text, kName);
+  EXPECT_NEAR(t.flippers[0].rest_angle, -kPi / 6, 1e-12);
+  EXPECT_NEAR(t.flippers[0].up_angle, kPi / 6, 1e-12);
+  EXPECT_NEAR(t.launcher.direction, kPi / 4, 1e-12);
+}
+
+TEST(TableLoader, GravityComesFromSlopeOrIsGivenDirectly) {
+  const Edit slope = set_value(single_text(), "[table]", "slope_deg", "30.0");
+  EXPECT_NEAR(parse_table(slope.text, kName).gravity, 9.80665 * 0.5, 1e-9);
+  std::string text = single_text();
+  const std::size_t line = key_line(text, "[table]", "slope_deg");
+  text.replace(line, offset_of(text, "\n", line) - line, "gravity = 2.5");
+  EXPECT_DOUBLE_EQ(parse_table(text, kName).gravity, 2.5);
+}
+
+TEST(TableLoader, OptionalSectionsAndKeysTakeTheirDefaults) {
+  std::string text = remove_block(single_text(), "[stuck]");
+  text = remove_block(text, "[ball]");
+  text = remove_key(text, "[[flipper]]", "omega").text;
+  const TableSpec t = parse_table(text, kName);
+  EXPECT_DOUBLE_EQ(t.stuck_time, 3.0);
+  EXPECT_DOUBLE_EQ(t.stuck_distance, 0.005);
+  EXPECT_DOUBLE_EQ(t.ball_radius, 0.0135);
+  EXPECT_DOUBLE_EQ(t.flippers[0].omega, 75.0);
+}
+
+// ---- syntax, unknown and missing keys -------------------------------------------------------
+
+TEST(TableLoader, SyntaxErrorNamesFileLineAndColumn) {
+  const Edit e = set_value(single_text(), "[table]", "width", "= 0.5");
+  EXPECT_TRUE(rejects(e.text, e.at, {"syntax error"}));
+  const std::string text = single_text();
+  std::string unclosed = text;
+  const std::size_t h = offset_of(unclosed, "[launcher]");
+  unclosed.erase(h + std::string("[launcher").size(), 1);  // "[launcher" then the newline
+  EXPECT_TRUE(rejects(unclosed, position(unclosed, h + std::string("[launcher").size()),
+                      {"syntax error", "table header"}));
+}
+
+TEST(TableLoader, DuplicateKeyIsASyntaxError) {
+  const std::string text = single_text();
+  const std::size_t at = key_line(text, "[table]", "height");
+  const std::string line = text.substr(at, offset_of(text, "\n", at) + 1 - at);
+  std::string dup = text;
+  dup.insert(at + line.size(), line);
+  EXPECT_TRUE(rejects(dup, line_of(dup, at + line.size()), {"syntax error", "height"}));
+}
+
+TEST(TableLoader, IntegerTooBigForSixtyFourBitsIsASyntaxError) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "points", "99999999999999999999999");
+  // The parser blames the end of the number; the line is what matters.
+  const std::size_t at = offset_of(e.text, "99999999999999999999999");
+  EXPECT_TRUE(rejects(e.text, line_of(e.text, at), {"syntax error", "64 bits"}));
+}
+
+TEST(TableLoader, UnknownTopLevelKeyNamesFileLineAndColumn) {
+  const Edit e = insert_before(single_text(), "[table]", "colour = \"red\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"unknown key 'colour'", "the file"}));
+}
+
+TEST(TableLoader, UnknownTopLevelSectionNamesFileLineAndColumn) {
+  const std::string text = single_text() + "\n[lights]\nbrightness = 1\n";
+  // toml++ places a header's key just inside the bracket.
+  EXPECT_TRUE(
+      rejects(text, position(text, offset_of(text, "[lights]") + 1), {"unknown section 'lights'"}));
+}
+
+TEST(TableLoader, UnknownKeyInsideSectionNamesFileLineAndColumn) {
+  const Edit e = insert_after(single_text(), "[table]", "colour = 3");
+  EXPECT_TRUE(rejects(e.text, e.at, {"unknown key 'colour'", "[table]", "allowed:", "width"}));
+}
+
+TEST(TableLoader, UnknownKeyInsideArrayOfTablesNamesTheEntry) {
+  const Edit e = insert_after(single_text(), "[[flipper]]", "omgea = 75.0");
+  EXPECT_TRUE(rejects(e.text, e.at, {"unknown key 'omgea'", "flipper[0]", "omega"}));
+}
+
+TEST(TableLoader, PostThatScoresIsAnUnknownKey) {
+  const std::string text = single_text();
+  std::string post = text;
+  post.replace(offset_of(post, "[[obstacle]]"), std::string("[[obstacle]]").size(), "[[post]]");
+  const std::size_t at = key_line(post, "[[post]]", "points");
+  EXPECT_TRUE(rejects(post, position(post, at), {"unknown key 'points'", "post[0]"}));
+}
+
+TEST(TableLoader, MissingRequiredKeyPointsAtItsSection) {
+  const Edit table = remove_key(single_text(), "[table]", "width");
+  EXPECT_TRUE(rejects(table.text, table.at, {"missing required key 'width'", "[table]"}));
+  const Edit flipper = remove_key(single_text(), "[[flipper]]", "length");
+  EXPECT_TRUE(rejects(flipper.text, flipper.at, {"missing required key 'length'", "flipper[0]"}));
+  const Edit launcher = remove_key(single_text(), "[launcher]", "speed");
+  EXPECT_TRUE(rejects(launcher.text, launcher.at, {"missing required key 'speed'", "[launcher]"}));
+  const Edit name = remove_key(single_text(), "[table]", "name");
+  EXPECT_TRUE(rejects(name.text, name.at, {"missing required key 'name'"}));
+}
+
+TEST(TableLoader, MissingRequiredSectionIsNamedAtTheStartOfTheFile) {
+  for (const char* header : {"[table]", "[launcher]", "[drain]", "[control]"}) {
+    SCOPED_TRACE(header);
+    const std::string text = remove_block(single_text(), header);
+    EXPECT_TRUE(
+        rejects(text, kName + ":1:1: ", {"missing required section", std::string_view(header)}));
+  }
+  std::string no_flippers = remove_block(single_text(), "[[flipper]]");
+  no_flippers = remove_block(no_flippers, "[[flipper]]");
+  EXPECT_TRUE(rejects(no_flippers, kName + ":1:1: ", {"missing required section [[flipper]]"}));
+}
+
+TEST(TableLoader, CommentOnlyFileIsMissingTheTableSection) {
+  EXPECT_TRUE(
+      rejects("# just a comment\n", kName + ":1:1: ", {"missing required section [table]"}));
+}
+
+// ---- wrong types ----------------------------------------------------------------------------
+
+TEST(TableLoader, StringForANumberNamesBothTypes) {
+  const Edit e = set_value(single_text(), "[table]", "width", "\"wide\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[table].width", "must be a number", "not a string"}));
+}
+
+TEST(TableLoader, BooleanForANumberNamesBothTypes) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "radius", "true");
+  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].radius", "must be a number", "not a boolean"}));
+}
+
+TEST(TableLoader, DateForANumberIsRejected) {
+  const Edit e = set_value(single_text(), "[table]", "height", "1979-05-27");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[table].height", "must be a number", "date"}));
+}
+
+TEST(TableLoader, NumberForAStringIsRejected) {
+  const Edit e = set_value(single_text(), "[[flipper]]", "side", "1");
+  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0].side", "must be a string", "not an integer"}));
+}
+
+TEST(TableLoader, IntegerForABooleanIsRejected) {
+  const Edit e = set_value(single_text(), "[[wall]]", "one_way", "1");
+  EXPECT_TRUE(rejects(e.text, e.at, {"one_way", "must be true or false", "not an integer"}));
+}
+
+TEST(TableLoader, FractionalPointsAreRejected) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "points", "6.5");
+  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].points", "must be an integer", "not a float"}));
+}
+
+TEST(TableLoader, NumberForAPointIsRejected) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "centre", "0.25");
+  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].centre", "must be a point [x, y]"}));
+  const Edit three = set_value(single_text(), "[launcher]", "position", "[0.1, 0.2, 0.3]");
+  EXPECT_TRUE(rejects(three.text, three.at, {"[launcher].position", "must be a point"}));
+}
+
+TEST(TableLoader, ControlRegionNeedsFourNumbers) {
+  const Edit e = set_value(single_text(), "[control]", "region", "[0.05, 0.06, 0.43]");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[control].region", "[x0, y0, x1, y1]"}));
+}
+
+TEST(TableLoader, SectionThatIsNotATableIsRejected) {
+  std::string text = remove_block(single_text(), "[ball]");
+  const Edit e = insert_before(text, "[table]", "ball = 0.0135", 7);
+  EXPECT_TRUE(rejects(e.text, e.at, {"[ball] must be a table"}));
+}
+
+TEST(TableLoader, ScalarWhereAnArrayOfTablesBelongsIsRejected) {
+  const Edit e = insert_before(single_text(), "[table]", "post = 3", 7);
+  EXPECT_TRUE(rejects(e.text, e.at, {"'post' must be an array of tables [[post]]"}));
+}
+
+// ---- non-finite, huge, negative and zero values ---------------------------------------------
+
+TEST(TableLoader, NanIsNotFinite) {
+  const Edit e = set_value(single_text(), "[table]", "width", "nan");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[table].width", "must be finite", "nan"}));
+}
+
+TEST(TableLoader, NanInsideAPointIsNotFinite) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "centre", "[0.2, nan]");
+  const std::string at = position(e.text, offset_of(e.text, "[0.2, nan]") + 6);
+  EXPECT_TRUE(rejects(e.text, at, {"obstacle[0].centre[1]", "must be finite"}));
+}
+
+TEST(TableLoader, InfinityIsNotFinite) {
+  const Edit pos = set_value(single_text(), "[launcher]", "speed", "inf");
+  EXPECT_TRUE(rejects(pos.text, pos.at, {"[launcher].speed", "must be finite", "inf"}));
+  const Edit neg = set_value(single_text(), "[[flipper]]", "rest_deg", "-inf");
+  EXPECT_TRUE(rejects(neg.text, neg.at, {"flipper[0].rest_deg", "must be finite", "-inf"}));
+  const Edit plus = set_value(single_text(), "[drain]", "y", "+inf");
+  EXPECT_TRUE(rejects(plus.text, plus.at, {"[drain].y", "must be finite"}));
+}
+
+TEST(TableLoader, HugeValuesAreOutOfRange) {
+  const Edit h = set_value(single_text(), "[table]", "height", "1e300");
+  EXPECT_TRUE(rejects(h.text, h.at, {"[table].height", "1e+300", "out of range"}));
+  const Edit s = set_value(single_text(), "[launcher]", "speed", "1e300");
+  EXPECT_TRUE(rejects(s.text, s.at, {"[launcher].speed", "out of range"}));
+  const Edit c = set_value(single_text(), "[[obstacle]]", "centre", "[1e300, 0.5]");
+  EXPECT_TRUE(rejects(c.text, position(c.text, offset_of(c.text, "[1e300") + 1),
+                      {"obstacle[0].centre[0]", "out of range"}));
+  const Edit p = set_value(single_text(), "[[obstacle]]", "points", "99999999999");
+  EXPECT_TRUE(rejects(p.text, p.at, {"obstacle[0].points", "out of range"}));
+  const Edit f = set_value(single_text(), "[[obstacle]]", "points", "1e300");
+  EXPECT_TRUE(rejects(f.text, f.at, {"obstacle[0].points", "must be an integer"}));
+}
+
+TEST(TableLoader, NegativeOrZeroObstacleRadiusIsOutOfRange) {
+  for (const char* r : {"-0.02", "0.0", "0"}) {
+    SCOPED_TRACE(r);
+    const Edit e = set_value(single_text(), "[[obstacle]]", "radius", r);
+    EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].radius", "out of range"}));
+  }
+}
+
+TEST(TableLoader, NegativeOrZeroSizesAreOutOfRange) {
+  struct Case {
+    const char* anchor;
+    const char* key;
+    const char* value;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"[table]", "width", "0", "[table].width"},
+      {"[table]", "height", "-1.0", "[table].height"},
+      {"[ball]", "radius", "-0.0135", "[ball].radius"},
+      {"[ball]", "radius", "0.0", "[ball].radius"},
+      {"[[arc]]", "radius", "0.0", "arc[0].radius"},
+      {"[[arc]]", "radius", "-0.2", "arc[0].radius"},
+      {"[[flipper]]", "length", "-0.072", "flipper[0].length"},
+      {"[[flipper]]", "length", "0", "flipper[0].length"},
+      {"[[flipper]]", "base_radius", "0", "flipper[0].base_radius"},
+      {"[[flipper]]", "tip_radius", "-0.007", "flipper[0].tip_radius"},
+      {"[launcher]", "speed", "0", "[launcher].speed"},
+      {"[launcher]", "speed", "-2.0", "[launcher].speed"},
+      {"[table]", "time_step", "0", "[table].time_step"},
+      {"[stuck]", "time", "-1", "[stuck].time"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(std::string(c.anchor) + " " + c.key + " = " + c.value);
+    const Edit e = set_value(single_text(), c.anchor, c.key, c.value);
+    EXPECT_TRUE(rejects(e.text, e.at, {c.what, "out of range"}));
+  }
+}
+
+TEST(TableLoader, NegativeWallThicknessIsOutOfRange) {
+  const Edit e = insert_after(single_text(), "[[wall]]", "thickness = -0.01", 12);
+  EXPECT_TRUE(rejects(e.text, e.at, {"wall[0].thickness", "out of range"}));
+}
+
+TEST(TableLoader, RestitutionAboveOneIsOutOfRange) {
+  const Edit e = set_value(single_text(), "[[obstacle]]", "restitution", "1.5");
+  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].restitution", "out of range [0, 1]"}));
+}
+
+// ---- geometry that cannot be built ----------------------------------------------------------
+
+TEST(TableLoader, RepeatedWallPointIsAZeroLengthSegment) {
+  const Edit e = set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2], [0.1, 0.2]]");
+  const std::string second = position(e.text, offset_of(e.text, "[[0.1, 0.2], [0.1, 0.2]]") + 13);
+  EXPECT_TRUE(rejects(e.text, second, {"wall[0].points[1]", "zero-length segment"}));
+  const Edit mid =
+      set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2], [0.3, 0.2], [0.3, 0.2]]");
+  const std::string third = position(mid.text, offset_of(mid.text, ", [0.3, 0.2]]") + 2);
+  EXPECT_TRUE(rejects(mid.text, third, {"wall[0].points[2]", "zero-length segment"}));
+}
+
+TEST(TableLoader, WallWithOnePointIsRejected) {
+  const Edit e = set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2]]");
+  EXPECT_TRUE(rejects(e.text, e.at, {"wall[0].points", "at least two points"}));
+}
+
+TEST(TableLoader, WallPointOutsideThePlayfieldIsRejected) {
+  const Edit e = set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2], [0.1, 5.0]]");
+  EXPECT_TRUE(rejects(e.text, position(e.text, offset_of(e.text, "[0.1, 5.0]")),
+                      {"wall[0].points[1]", "outside the playfield"}));
+}
+
+TEST(TableLoader, ArcRunningClockwiseIsRejected) {
+  Edit e = set_value(single_text(), "[[arc]]", "start_deg", "90.0");
+  e = set_value(e.text, "[[arc]]", "end_deg", "10.0");
+  EXPECT_TRUE(rejects(e.text, e.at, {"arc[0]", "end_deg must be greater than start_deg"}));
+}
+
+TEST(TableLoader, FlipperWithoutASweepIsRejected) {
+  Edit e = set_value(single_text(), "[[flipper]]", "rest_deg", "10.0");
+  e = set_value(e.text, "[[flipper]]", "up_deg", "10.0");
+  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0]", "no sweep"}));
+  Edit tiny = set_value(single_text(), "side = \"right\"", "rest_deg", "200.0");
+  tiny = set_value(tiny.text, "side = \"right\"", "up_deg", "199.5");
+  EXPECT_TRUE(rejects(tiny.text, tiny.at, {"flipper[1]", "no sweep"}));
+}
+
+TEST(TableLoader, FlipperSweepOverHalfATurnIsRejected) {
+  Edit e = set_value(single_text(), "[[flipper]]", "rest_deg", "-100.0");
+  e = set_value(e.text, "[[flipper]]", "up_deg", "100.0");
+  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0]", "sweep over 180 degrees"}));
+}
+
+TEST(TableLoader, LauncherOutsideThePlayfieldIsRejected) {
+  for (const char* p : {"[5.0, 0.05]", "[-0.2, 0.05]", "[0.2, 5.0]", "[0.2, -0.05]"}) {
+    SCOPED_TRACE(p);
+    const Edit e = set_value(single_text(), "[launcher]", "position", p);
+    EXPECT_TRUE(rejects(e.text, e.at, {"[launcher].position", "outside the playfield"}));
+  }
+}
+
+TEST(TableLoader, LauncherTooCloseToTheEdgeForTheBallIsRejected) {
+  // Centre inside the playfield, but the ball (radius 0.0135 or so) would cross x = 0.
+  const Edit e = set_value(single_text(), "[launcher]", "position", "[0.001, 0.5]");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[launcher].position", "outside the playfield"}));
+}
+
+TEST(TableLoader, DrainAboveTheLauncherIsRejected) {
+  Edit e = set_value(single_text(), "[launcher]", "position", "[0.3, 0.1]");
+  e = set_value(e.text, "[drain]", "y", "0.2");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[drain].y", "above the launcher"}));
+}
+
+TEST(TableLoader, InvertedControlRegionIsRejected) {
+  const Edit e = set_value(single_text(), "[control]", "region", "[0.4, 0.06, 0.1, 0.3]");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[control].region", "x0 < x1"}));
+}
+
+TEST(TableLoader, SlopeAndGravityTogetherAreRejected) {
+  const Edit e = insert_after(single_text(), "[table]", "gravity = 1.1", 10);
+  EXPECT_TRUE(rejects(e.text, e.at, {"slope_deg or gravity, not both"}));
+}
+
+TEST(TableLoader, EmptyTableNameIsRejected) {
+  const Edit e = set_value(single_text(), "[table]", "name", "\"\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[table].name is empty"}));
+}
+
+// ---- flippers: exactly one left and one right -----------------------------------------------
+
+TEST(TableLoader, ThirdFlipperIsRejected) {
+  const std::string text = single_text();
+  const std::string left = block_at(text, offset_of(text, "[[flipper]]"));
+  const std::string three = text + "\n" + left;
+  const std::size_t third = three.rfind("[[flipper]]");
+  EXPECT_TRUE(rejects(three, position(three, offset_of(three, "side = ", third) + 7),
+                      {"second left flipper"}));
+}
+
+TEST(TableLoader, TwoLeftFlippersAreRejected) {
+  std::string text = single_text();
+  const std::size_t right = offset_of(text, "side = \"right\"");
+  text.replace(right, std::string("side = \"right\"").size(), "side = \"left\"");
+  EXPECT_TRUE(rejects(text, position(text, right + 7), {"second left flipper"}));
+}
+
+TEST(TableLoader, SingleFlipperIsRejected) {
+  const std::string text = single_text();
+  const std::string one = remove_block(text, "[[flipper]]\nside = \"right\"");
+  EXPECT_TRUE(rejects(one, position(one, offset_of(one, "[[flipper]]")), {"exactly two flippers"}));
+}
+
+TEST(TableLoader, FlipperOnAnUnknownSideIsRejected) {
+  const Edit e = set_value(single_text(), "[[flipper]]", "side", "\"middle\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0].side", "\"left\" or \"right\""}));
+}
+
+// ---- bonus groups ---------------------------------------------------------------------------
+
+TEST(TableLoader, BonusForAGroupWithNoMembersIsRejected) {
+  const std::string text = single_text() + "\n[[bonus]]\ngroup = \"nobody\"\npoints = 100\n";
+  EXPECT_TRUE(rejects(text, position(text, offset_of(text, "\"nobody\"")),
+                      {"bonus[0]", "no obstacle is in group 'nobody'"}));
+  const Edit e = set_value(composite_text(), "[[bonus]]", "group", "\"xyz\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"bonus[0]", "no obstacle is in group 'xyz'"}));
+}
+
+TEST(TableLoader, SecondBonusForTheSameGroupIsRejected) {
+  const std::string text = composite_text();
+  const std::string bonus = block_at(text, offset_of(text, "[[bonus]]"));
+  const std::string twice = text + "\n" + bonus;
+  const std::size_t second = twice.rfind("[[bonus]]");
+  EXPECT_TRUE(rejects(twice, position(twice, offset_of(twice, "group = ", second) + 8),
+                      {"bonus[1]", "second bonus"}));
+}
+
+TEST(TableLoader, BonusWithoutPointsIsRejected) {
+  const Edit e = remove_key(composite_text(), "[[bonus]]", "points");
+  EXPECT_TRUE(rejects(e.text, e.at, {"missing required key 'points'", "bonus[0]"}));
+}
+
+// `n` copies of the single table's scoring obstacle, all in `group`, and a bonus for it.
+std::string with_group(std::string text, const std::string& group, int n) {
+  const std::string block = block_at(text, anchor_at(text, "[[obstacle]]"));
+  const std::string member = insert_after(block, "[[obstacle]]", "group = \"" + group + "\"").text;
+  for (int i = 0; i < n; ++i) text += "\n" + member;
+  return text + "\n[[bonus]]\ngroup = \"" + group + "\"\npoints = 10\n";
+}
+
+TEST(TableLoader, BonusGroupsMayHoldThirtyTwoObstaclesInAll) {
+  const TableSpec t = parse_table(with_group(single_text(), "big", 32), kName);
+  ASSERT_EQ(t.bonuses.size(), 1u);
+  int members = 0;
+  for (const auto& o : t.obstacles) members += o.group == "big";
+  EXPECT_EQ(members, 32);
+}
+
+TEST(TableLoader, BonusGroupsOverThirtyTwoObstaclesAreRejected) {
+  // The game keeps one bit per member in a 32-bit state, so check-table must refuse more.
+  const std::string one = with_group(single_text(), "big", 33);
+  const std::size_t bonus = one.rfind("[[bonus]]");
+  EXPECT_TRUE(rejects(one, position(one, offset_of(one, "group = ", bonus) + 8),
+                      {"bonus[0]", "too many", "32", "33"}));
+  const std::string two = with_group(with_group(single_text(), "a", 20), "b", 13);
+  const std::size_t second = two.rfind("[[bonus]]");
+  EXPECT_TRUE(rejects(two, position(two, offset_of(two, "group = ", second) + 8),
+                      {"bonus[1]", "too many", "'b'", "33"}));
+}
+
+// ---- empty and binary text ------------------------------------------------------------------
+
+TEST(TableLoader, EmptyTextIsRejected) {
+  EXPECT_TRUE(rejects("", kName + ":1:1: ", {"empty table file"}));
+}
+
+TEST(TableLoader, WhitespaceOnlyTextIsRejected) {
+  EXPECT_TRUE(rejects("  \n\t\n   \r\n\n", kName + ":1:1: ", {"empty table file"}));
+}
+
+TEST(TableLoader, NulByteMakesTextBinary) {
+  std::string text = single_text();
+  const std::size_t at = offset_of(text, "[launcher]") + 3;
+  text[at] = '\0';
+  EXPECT_TRUE(rejects(text, position(text, at), {"binary file"}));
+  EXPECT_TRUE(rejects(std::string("\0\0\0\0", 4), kName + ":1:1: ", {"binary file"}));
+}
+
+TEST(TableLoader, InvalidUtf8IsASyntaxError) {
+  const Edit e = set_value(single_text(), "[table]", "description", "\"caf\xff\xfe\"");
+  EXPECT_TRUE(
+      rejects(e.text, line_of(e.text, offset_of(e.text, "\"caf")), {"syntax error", "utf-8"}));
+}
+
+// ---- robustness: no edit crashes, hangs or throws anything but a TableError -----------------
+
+TEST(TableLoader, NanInPlaceOfAnyValueIsReportedAtThatValue) {
+  for (const char* table : {"single", "composite"}) {
+    const std::string text = read_text(shipped_path(table));
+    std::size_t start = 0;
+    int edited = 0;
+    while (start < text.size()) {
+      std::size_t eol = text.find('\n', start);
+      if (eol == std::string::npos) eol = text.size();
+      const std::string line = text.substr(start, eol - start);
+      const std::size_t eq = line.find(" = ");
+      if (!line.empty() && line[0] != '#' && line[0] != '[' && eq != std::string::npos) {
+        const std::string key = line.substr(0, eq);
+        SCOPED_TRACE(std::string(table) + ": " + line);
+        std::string bad = text;
+        bad.replace(start + eq + 3, eol - (start + eq + 3), "nan");
+        EXPECT_TRUE(rejects(bad, position(bad, start + eq + 3), {key}));
+        ++edited;
+      }
+      start = eol + 1;
+    }
+    EXPECT_GT(edited, 40) << table;
+  }
+}
+
+TEST(TableLoader, EveryTruncationLoadsOrFailsCleanly) {
+  for (const char* table : {"single", "composite"}) {
+    const std::string text = read_text(shipped_path(table));
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      ASSERT_TRUE(loads_or_fails_cleanly(text.substr(0, n))) << table << " cut at byte " << n;
+    }
+  }
+}
+
+TEST(TableLoader, DeletingAnyLineLoadsOrFailsCleanly) {
+  for (const char* table : {"single", "composite"}) {
+    const std::string text = read_text(shipped_path(table));
+    for (std::size_t start = 0; start < text.size();) {
+      const std::size_t eol = offset_of(text, "\n", start);
+      std::string cut = text;
+      cut.erase(start, eol + 1 - start);
+      ASSERT_TRUE(loads_or_fails_cleanly(cut))
+          << table << ": deleted '" << text.substr(start, eol - start) << "'";
+      start = eol + 1;
+    }
+  }
+}
+
+TEST(TableLoader, OddValuesAnywhereLoadOrFailCleanly) {
+  const char* values[] = {"-1",
+                          "0",
+                          "1e300",
+                          "-1e300",
+                          "\"x\"",
+                          "true",
+                          "[]",
+                          "[[]]",
+                          "{}",
+                          "[1, 2]",
+                          "[nan, inf]",
+                          "1979-05-27T07:32:00Z",
+                          "0x7fffffffffffffff"};
+  for (const char* table : {"single", "composite"}) {
+    const std::string text = read_text(shipped_path(table));
+    for (std::size_t start = 0; start < text.size();) {
+      const std::size_t eol = offset_of(text, "\n", start);
+      const std::size_t eq = text.find(" = ", start);
+      if (text[start] != '#' && eq != std::string::npos && eq < eol) {
+        for (const char* v : values) {
+          std::string bad = text;
+          bad.replace(eq + 3, eol - (eq + 3), v);
+          ASSERT_TRUE(loads_or_fails_cleanly(bad))
+              << table << ": '" << text.substr(start, eol - start) << "' -> " << v;
+        }
+      }
+      start = eol + 1;
+    }
+  }
+}
+
+// ---- files ----------------------------------------------------------------------------------
+
+class TableLoaderFile : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::string base = testing::TempDir();
+    if (base.empty() || base.back() != '/') base += '/';
+    std::string pattern = base + "pinball_table_loader_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr) << "mkdtemp " << pattern;
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) std::filesystem::remove_all(dir_, ec);
+  }
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string path = dir_ + "/" + name;
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+    out.close();
+    if (!out) throw std::runtime_error("test setup: cannot write " + path);
+    return path;
+  }
+  testing::AssertionResult load_fails(const std::string& path, const std::string& prefix,
+                                      std::initializer_list<std::string_view> words) const {
+    return throws_table_error([&] { load_table(path); }, prefix, words);
+  }
+
+  std::string dir_;
+};
+
+TEST_F(TableLoaderFile, CopyOfAShippedTableLoads) {
+  const std::string path = write("copy.toml", single_text());
+  const TableSpec t = load_table(path);
+  EXPECT_EQ(t.source_path, path);
+  EXPECT_EQ(t.fingerprint(), load_table(shipped_path("single")).fingerprint());
+}
+
+TEST_F(TableLoaderFile, ErrorInAFileNamesThePathLineAndColumn) {
+  const Edit e = insert_after(single_text(), "[[flipper]]", "colour = \"red\"");
+  const std::string path = write("bad.toml", e.text);
+  EXPECT_TRUE(load_fails(path, path + e.at.substr(kName.size()), {"unknown key 'colour'"}));
+}
+
+TEST_F(TableLoaderFile, MissingFileIsRejected) {
+  const std::string path = dir_ + "/no_such_table.toml";
+  EXPECT_TRUE(load_fails(path, path + ": ", {"cannot open", "no such file"}));
+}
+
+TEST_F(TableLoaderFile, DirectoryIsRejected) {
+  EXPECT_TRUE(load_fails(dir_, dir_ + ": ", {"is a directory"}));
+  std::filesystem::create_directory(dir_ + "/looks_like.toml");
+  EXPECT_TRUE(load_fails(dir_ + "/looks_like.toml", dir_ + "/looks_like.toml: ", {"directory"}));
+}
+
+TEST_F(TableLoaderFile, EmptyFileIsRejected) {
+  const std::string path = write("empty.toml", "");
+  EXPECT_TRUE(load_fails(path, path + ":1:1: ", {"empty table file"}));
+}
+
+TEST_F(TableLoaderFile, WhitespaceOnlyFileIsRejected) {
+  const std::string path = write("blank.toml", "\n\n    \n\t\n");
+  EXPECT_TRUE(load_fails(path, path + ":1:1: ", {"empty table file"}));
+}
+
+TEST_F(TableLoaderFile, BinaryFileIsRejected) {
+  const std::string elf(
+      "\x7f"
+      "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0",
+      20);
+  const std::string path = write("a.out.toml", elf);
+  EXPECT_TRUE(load_fails(path, path + ":1:8: ", {"binary file"}));
+}
+
+TEST_F(TableLoaderFile, FileLargerThanOneMebibyteIsRejected) {
+  std::string text = single_text();
+  const std::size_t limit = std::size_t{1} << 20;
+  while (text.size() <= limit) text += "# padding padding padding padding padding padding\n";
+  const std::string path = write("huge.toml", text);
+  EXPECT_TRUE(load_fails(path, path + ": ", {"too large", "1 MiB"}));
+}
+
+TEST_F(TableLoaderFile, FileOfExactlyOneMebibyteIsRead) {
+  std::string text = single_text();
+  const std::size_t limit = std::size_t{1} << 20;
+  const std::string line = "# padding padding padding padding padding padding\n";
+  while (text.size() + line.size() + 2 <= limit) text += line;
+  text += "#" + std::string(limit - text.size() - 2, 'x') + "\n";
+  ASSERT_EQ(text.size(), limit);
+  const std::string path = write("big_but_fine.toml", text);
+  EXPECT_EQ(load_table(path).name, "single");
+  ASSERT_EQ(std::filesystem::file_size(path), limit);
+  write("one_byte_too_many.toml", text + "\n");
+  EXPECT_TRUE(load_fails(dir_ + "/one_byte_too_many.toml",
+                         dir_ + "/one_byte_too_many.toml: ", {"too large"}));
+}
+
+TEST_F(TableLoaderFile, DevZeroIsRejectedWithoutReadingForever) {
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  // A character device reports size 0 and never ends: refused before reading.
+  EXPECT_TRUE(load_fails("/dev/zero", "/dev/zero", {"not a regular file"}));
+}
+
+}  // namespace
+}  // namespace pinball
