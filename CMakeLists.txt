@@ -56,13 +56,31 @@ add_library(pinball_rl
   src/rl/agent_controller.cpp)
 target_link_libraries(pinball_rl PUBLIC pinball_game)
 
+# The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
+# Controller it is handed; it does not depend on the agents (pinball_rl).
+find_package(X11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(NOT TARGET X11::Xext)
+  message(FATAL_ERROR "libXext (MIT-SHM) not found: install libxext-dev")
+endif()
+add_library(pinball_view
+  src/view/layout.cpp
+  src/view/session.cpp
+  src/view/renderer.cpp
+  src/view/screenshot.cpp
+  src/view/x11_window.cpp)
+target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
+                      PRIVATE X11::X11 X11::Xext)
+
 add_executable(pinball
   src/app/main.cpp
   src/app/cmd_eval.cpp
   src/app/cmd_check_table.cpp
+  src/app/cmd_play.cpp
   src/app/common.cpp
   src/app/json.cpp)
-target_link_libraries(pinball PRIVATE pinball_rl CLI11::CLI11)
+target_link_libraries(pinball PRIVATE pinball_rl pinball_view CLI11::CLI11)
 target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
 target_compile_definitions(pinball PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"

@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake make g++ libx11-dev libxext-dev libxtst-dev libeigen3-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libtomlplusplus-dev libcli11-dev libcairo2-dev xvfb xauth)
+          libbenchmark-dev libtomlplusplus-dev libcli11-dev libcairo2-dev pkg-config
+          fonts-dejavu-core xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -22,3 +22,27 @@ target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp)
 pinball_test(app_test app/cli_test.cpp)
 add_dependencies(app_test pinball)
+
+# The front end. view_test needs no display (offscreen drawing, the session); view_x11_test
+# drives the real window through a real X server (Xvfb in CI) and skips without DISPLAY. The
+# X11 tests share one display and its keyboard focus, so they never run two at a time.
+add_executable(view_test view/session_test.cpp view/render_test.cpp)
+target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
+target_compile_definitions(view_test PRIVATE
+  PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_BINARY="$<TARGET_FILE:pinball>")
+add_dependencies(view_test pinball)
+gtest_discover_tests(view_test DISCOVERY_TIMEOUT 60)
+
+find_package(X11 REQUIRED)
+if(NOT TARGET X11::Xtst)
+  message(FATAL_ERROR "libXtst not found: install libxtst-dev")
+endif()
+add_executable(view_x11_test view/window_test.cpp)
+target_link_libraries(view_x11_test PRIVATE pinball_view X11::X11 X11::Xtst GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(view_x11_test PRIVATE
+  PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_BINARY="$<TARGET_FILE:pinball>")
+add_dependencies(view_x11_test pinball)
+gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK x11_display)

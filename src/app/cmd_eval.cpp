@@ -111,12 +111,12 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   registry.push_back(Command{eval, [o] { return run_eval(*o); }});
 }
 
-int run_default() {
+int run_demo() {
   EvalOptions demo;
   demo.balls = 200;
   std::printf(
-      "No window yet: running the headless demo (pinball eval --agent flail --table "
-      "single --balls 200 --seed 1). See pinball --help.\n");
+      "Headless demo: pinball eval --agent flail --table single --balls 200 --seed 1 (pinball "
+      "with no command opens the game window). See pinball --help.\n");
   return run_eval(demo);
 }
 

@@ -19,9 +19,15 @@ using Registry = std::vector<Command>;
 
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_check_table_command(CLI::App& app, Registry& registry);
+// The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
+void add_play_command(CLI::App& app, Registry& registry);
+void add_watch_command(CLI::App& app, Registry& registry);
+void add_demo_command(CLI::App& app, Registry& registry);
 
-// The command run when none is given (`pinball` alone).
+// The command run when none is given (`pinball` alone): `pinball play` on the single table.
 int run_default();
+// The headless demo (`pinball demo`): Flail, 200 balls, single table, seed 1.
+int run_demo();
 
 // A table argument is a path, or the name of a shipped table ("single", "composite").
 std::string resolve_table(const std::string& arg);

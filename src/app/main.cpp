@@ -18,6 +18,9 @@ int run(int argc, char** argv) {
   Registry registry;
   add_eval_command(app, registry);
   add_check_table_command(app, registry);
+  add_play_command(app, registry);
+  add_watch_command(app, registry);
+  add_demo_command(app, registry);
 
   try {
     app.parse(argc, argv);

@@ -58,6 +58,17 @@ std::uint32_t Game::composite_state() const {
   return s;
 }
 
+int Game::composite_bit(int body) const {
+  int shift = 0;
+  for (const auto& m : members_) {
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (m[i] == body) return shift + static_cast<int>(i);
+    }
+    shift += static_cast<int>(m.size());
+  }
+  return -1;
+}
+
 void Game::launch() {
   if (!waiting_for_launch()) return;
   ball_score_ = 0;

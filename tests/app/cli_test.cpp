@@ -131,10 +131,26 @@ TEST(Cli, HelpDescribesEveryCommandAndOption) {
   }
 }
 
-TEST(Cli, NoArgumentsRunsTheHeadlessDemo) {
-  const Result r = run("");
+TEST(Cli, DemoRunsTheHeadlessDemo) {
+  const Result r = run("demo");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("mean score per ball"), std::string::npos) << r.out;
+}
+
+// No arguments is `pinball play` (a window); with no display it says so and exits 2. (The
+// window itself is tested in tests/view/window_test.cpp.)
+TEST(Cli, NoArgumentsPlaysAndWithoutADisplayExitsTwo) {
+  const std::string cmd = "env -u DISPLAY " + std::string(PINBALL_BINARY) + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << r.out;
+  EXPECT_NE(r.out.find("pinball play"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DISPLAY is not set"), std::string::npos) << r.out;
 }
 
 }  // namespace

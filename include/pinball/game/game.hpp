@@ -49,6 +49,8 @@ class Game {
   std::uint32_t group_progress(int g) const { return progress_[static_cast<std::size_t>(g)]; }
   // All groups' progress packed (group 0 in the low bits), for agents' composite state.
   std::uint32_t composite_state() const;
+  // The bit of composite_state() that body `body` sets when struck, or -1 if none.
+  int composite_bit(int body) const;
   int group_count() const { return static_cast<int>(members_.size()); }
   int group_size(int g) const {
     return static_cast<int>(members_[static_cast<std::size_t>(g)].size());

@@ -31,9 +31,12 @@ class FlailAgent : public Agent {
   int act(const Observation& obs) override { return obs.in_region ? kFlip : kNoop; }
 };
 
-// Names accepted by make_agent().
+// Names accepted by make_agent(), and a one-line description of each.
 std::vector<std::string> agent_names();
-// Builds an agent by name for the given table; throws UserError for an unknown name.
-std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& table);
+std::string agent_description(const std::string& name);
+// Builds an agent by name for the given table, applies "key=value" parameter settings and
+// configures it. Throws UserError for an unknown name, key or value.
+std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& table,
+                                  const std::vector<std::string>& settings = {});
 
 }  // namespace pinball

@@ -1,0 +1,40 @@
+#pragma once
+// Agent files: a versioned header (kind, table fingerprint and name, parameters including
+// the discretisation, balls trained, RNG state, training progress for --resume), the agent's
+// learned state, and a checksum over everything before it. Written to a temporary file,
+// flushed and renamed, so a crash never leaves a half-written file. Wrong kind, wrong table,
+// truncated or corrupted files are UserErrors naming the file and the problem.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pinball/rl/learner.hpp"
+
+namespace pinball {
+
+// Training progress kept with a checkpoint, so that --resume continues exactly.
+struct TrainState {
+  std::uint64_t seed = 0;
+  std::int64_t balls_done = 0;
+  std::int64_t block = 1000;   // balls per learning-curve point
+  std::vector<double> curve;   // mean score per completed block
+  double block_sum = 0;        // the block in progress
+  std::int64_t block_n = 0;
+};
+
+inline constexpr std::uint32_t kAgentFileVersion = 1;
+
+void save_agent(const std::string& path, const LearningAgent& agent, const TableSpec& table,
+                const TrainState& train);
+
+struct LoadedAgent {
+  std::unique_ptr<LearningAgent> agent;
+  TrainState train;
+};
+// Loads any learning agent's file for `table`. If `expect_kind` is not empty the file must
+// hold that kind.
+LoadedAgent load_agent(const std::string& path, const TableSpec& table,
+                       const std::string& expect_kind = "");
+
+}  // namespace pinball

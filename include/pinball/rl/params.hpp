@@ -1,0 +1,38 @@
+#pragma once
+// Named numeric hyper-parameters with ranges and help, settable as "key=value" (`--set`),
+// listed by `pinball agents`, and stored in agent files.
+#include <string>
+#include <vector>
+
+namespace pinball {
+
+struct Param {
+  std::string name;
+  double value = 0;
+  double lo = 0, hi = 0;
+  bool integer = false;
+  std::string help;
+};
+
+class Params {
+ public:
+  void declare(const std::string& name, double value, double lo, double hi,
+               const std::string& help, bool integer = false);
+  double get(const std::string& name) const;
+  int get_int(const std::string& name) const { return static_cast<int>(get(name)); }
+  bool has(const std::string& name) const;
+  // Throws UserError naming the key for an unknown key, a non-number or a value out of range.
+  void set(const std::string& name, double value);
+  void set_from_string(const std::string& key_equals_value);
+  const std::vector<Param>& all() const { return params_; }
+  // "name=value;..." with round-trip precision, and its inverse (strict).
+  std::string serialize() const;
+  void deserialize(const std::string& text);
+
+ private:
+  Param* find(const std::string& name);
+  const Param* find(const std::string& name) const;
+  std::vector<Param> params_;
+};
+
+}  // namespace pinball

@@ -1,0 +1,42 @@
+#pragma once
+// The front end's entry points: an X11 window running a Session (play, watch), or the same
+// Session drawn offscreen on a virtual clock for --screenshot (no display needed).
+#include <stdexcept>
+#include <string>
+
+#include "pinball/view/session.hpp"
+
+namespace pinball::view {
+
+// There is no X display to open: DISPLAY is unset, or the server is unreachable. what()
+// says which, in one line without a trailing newline.
+class NoDisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FrontEndOptions {
+  SessionOptions session;
+  int width = 0, height = 0;  // window / image size in pixels; 0 = fit the screen (window)
+                              // or kScreenshotHeight (screenshot), keeping the table's aspect
+  std::string screenshot;     // non-empty: render offscreen, write this PNG, exit
+  int frames = 1;             // screenshot: frames rendered (1/60 s apart); the last is saved
+  bool stats = false;         // on exit, print frame-time statistics to stderr
+  bool status = false;        // print "window 0x..." once mapped and one status line per
+                              // frame to stdout (tests and tools)
+};
+
+inline constexpr int kScreenshotHeight = 960;
+inline constexpr double kFrameRate = 60.0;  // frames per second the window aims for
+
+// Opens the window and runs the session until Esc or the window manager's close; returns the
+// process exit code (0). Throws NoDisplayError when there is no display, UserError for bad
+// options.
+int run_window(Session& session, const FrontEndOptions& options);
+
+// Runs the session for options.frames frames of 1/kFrameRate s each on a virtual clock,
+// drawing every frame as the window would, and writes the last one to options.screenshot.
+// Returns 0; throws std::runtime_error if the PNG cannot be written.
+int run_screenshot(Session& session, const FrontEndOptions& options);
+
+}  // namespace pinball::view

@@ -1,0 +1,156 @@
+#pragma once
+// One front-end session: the game being played, who plays it (a person at the keyboard or a
+// Controller), the simulation clock and speed, the tables T cycles through, the visual effects
+// and the scores file. No X11 and no cairo: the window (x11_window) feeds it wall time and
+// keys, the renderer draws it, and the offscreen screenshot mode runs it on a virtual clock.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pinball/game/controller.hpp"
+#include "pinball/game/game.hpp"
+#include "pinball/game/scores.hpp"
+
+namespace pinball::view {
+
+// Builds the controller (agent) called `name` for `table`; throws on failure (for example an
+// unknown name or, later, an agent file that does not fit the table). The app supplies it, so
+// the view never depends on the agents.
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const std::string& name, const TableSpec& table)>;
+
+// The speeds + and - step through (simulated seconds per wall second).
+inline constexpr double kSpeeds[] = {0.25, 0.5, 1, 2, 4, 8, 16, 32, 64};
+inline constexpr double kMinSpeed = 0.25, kMaxSpeed = 64;
+// At most this much wall time (s) is caught up in one advance(); the rest is dropped, so a
+// stall (a suspended process, a slow frame) slows the game down instead of spiralling.
+inline constexpr double kMaxCatchUp = 0.1;
+// Agents launch this long (simulated s) after a ball becomes ready, and start a new game this
+// long after a game ends.
+inline constexpr double kAgentLaunchDelay = 0.6;
+inline constexpr double kAgentRestartDelay = 2.5;
+
+struct SessionOptions {
+  std::vector<std::string> tables;  // table files; T cycles through them (at least one)
+  int table_index = 0;              // the one to start on
+  int balls = 3;                    // balls per game
+  std::string player = "player";    // the person's name in the scores file
+  std::string scores_path;          // where a person's balls are appended; empty: nowhere
+  std::uint64_t seed = 1;           // game g is played with derive_seed(seed, g)
+  double speed = 1;                 // in [kMinSpeed, kMaxSpeed]
+  std::vector<std::string> agents;  // A cycles: the person, then these (by factory name)
+  std::string first_agent;          // start with this agent; empty: a person plays
+  ControllerFactory make_controller;
+  std::function<void(const std::string&)> warn;  // non-fatal problems (stderr); may be empty
+};
+
+// A short text shown for a while (wall time).
+struct Message {
+  std::string text;
+  double born = 0, until = 0;  // session wall time, s
+  bool big = false;            // centre of the table, large (bonus, game over)
+};
+
+// "+6" rising from a struck obstacle.
+struct Popup {
+  std::string text;
+  Vec2 at{0, 0};  // model position, m
+  double born = 0, until = 0;
+};
+
+class Session {
+ public:
+  // Loads the starting table (throws TableError / UserError) and builds the first player.
+  explicit Session(SessionOptions options);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // Advances the wall clock by `wall_dt` seconds (>= 0). Unless paused, the accumulator gains
+  // wall_dt * speed simulated seconds (capped by kMaxCatchUp * speed) and every whole time
+  // step in it is run: controller, game step, events. Returns the physics steps run.
+  std::int64_t advance(double wall_dt);
+
+  // Input, as keys map to it. Flipper keys are ignored while an agent plays.
+  void flipper_key(int side, bool down);
+  void launch_key();  // Space / Enter: launch, or a new game after game over
+  void toggle_pause();
+  void new_game();
+  void next_table();
+  void next_player();
+  void faster();
+  void slower();
+  void toggle_overlay() { overlay_ = !overlay_; }
+  void toggle_help() { help_ = !help_; }
+  void focus_lost();  // releases held flippers; pauses while a person plays
+  void request_quit() { quit_ = true; }
+  // Calls the controller's on_exit() (once); the window calls it when it closes.
+  void finish();
+
+  const Game& game() const { return *game_; }
+  const TableSpec& table() const { return table_; }
+  int table_generation() const { return table_generation_; }  // changes when the table does
+  const Controller* controller() const { return controller_.get(); }
+  bool person_playing() const { return controller_ == nullptr; }
+  // "alice" for a person, "flail" for an agent.
+  std::string player_name() const;
+  double speed() const { return speed_; }
+  bool paused() const { return paused_; }
+  bool overlay() const { return overlay_; }
+  bool help() const { return help_; }
+  bool quit_requested() const { return quit_; }
+  double wall_time() const { return wall_; }
+  // The table's best recorded human ball score (scores file plus this session's balls).
+  const std::optional<HighScore>& high_score() const { return high_; }
+  int balls_recorded() const { return balls_recorded_; }
+  // Fraction 0..1 of a struck body's flash still showing (1 right after the hit).
+  double flash(int body) const;
+  // Fraction 0..1 of the visual kick of a flipper an agent struck with (agents press and
+  // release in one tick, so the flipper itself never shows up).
+  double flipper_kick(int side) const;
+  const std::vector<Message>& messages() const { return messages_; }
+  const std::vector<Popup>& popups() const { return popups_; }
+  // True while something moves on screen (ball in play, effects fading, an agent about to
+  // launch): the loop renders at the frame rate; otherwise it only redraws on events.
+  bool animating() const;
+  // One line for tests and tools: time, steps, ball, flippers, score, player, ...
+  std::string status() const;
+
+ private:
+  void load_table(int index);
+  void start_game();
+  bool set_player(int index);  // 0 = person, i = agents[i - 1]; false if it cannot be built
+  void tick();
+  void take_events();
+  void record_ball(std::int64_t score);
+  void say(const std::string& text, double seconds, bool big);
+  void release_person_flippers();
+
+  SessionOptions o_;
+  TableSpec table_;
+  int table_index_ = 0;
+  int table_generation_ = 0;
+  std::unique_ptr<Game> game_;
+  std::unique_ptr<Controller> controller_;
+  int player_index_ = 0;
+  std::uint64_t games_started_ = 0;
+  double speed_ = 1;
+  double accumulator_ = 0;  // simulated seconds not yet stepped
+  double wall_ = 0;
+  double agent_wait_ = 0;  // simulated seconds an agent has waited to launch / restart
+  bool paused_ = false, overlay_ = false, help_ = false, quit_ = false, finished_ = false;
+  bool held_[2] = {false, false};
+  bool ball_by_person_ = false;  // the ball in play was played by a person throughout
+  std::optional<HighScore> high_;
+  std::vector<ScoreRecord> scores_;
+  int balls_recorded_ = 0;
+  std::vector<double> flash_until_;  // per body, wall time
+  double kick_until_[2] = {0, 0};
+  std::vector<Message> messages_;
+  std::vector<Popup> popups_;
+};
+
+}  // namespace pinball::view

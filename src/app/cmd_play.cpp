@@ -1,0 +1,189 @@
+// `pinball play`, `pinball watch` and `pinball demo`: the X11 front end (pinball_view) with
+// the agents (pinball_rl) plugged in through a controller factory, so the view never depends
+// on the agents. `pinball` with no command is `pinball play` on tables/single.toml.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "pinball/core/check.hpp"
+#include "pinball/core/rng.hpp"
+#include "pinball/game/scores.hpp"
+#include "pinball/rl/agent.hpp"
+#include "pinball/rl/agent_controller.hpp"
+#include "pinball/view/front_end.hpp"
+
+namespace pinball::app {
+
+namespace {
+
+struct FrontOptions {
+  std::string table = "single";
+  int balls = 3;
+  std::string player;  // empty: the login name
+  std::string scores;  // empty: the default path
+  std::string seed;    // empty: play picks one from the clock and prints it; watch uses 1
+  double speed = 1;
+  std::string agent;  // watch: the agent to start with
+  std::string screenshot;
+  int frames = 1;
+  std::string size;  // "WxH"
+  bool stats = false;
+  bool status = false;
+};
+
+// Every shipped table (T cycles through them), with `chosen` among them.
+std::vector<std::string> table_cycle(const std::string& chosen, int& index) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> tables;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
+    if (e.path().extension() == ".toml") tables.push_back(e.path().string());
+  }
+  std::sort(tables.begin(), tables.end());
+  const std::string path = resolve_table(chosen);
+  const auto same = [&](const std::string& t) {
+    std::error_code e2;
+    return fs::equivalent(t, path, e2);
+  };
+  auto it = std::find_if(tables.begin(), tables.end(), same);
+  if (it == tables.end()) it = tables.insert(tables.begin(), path);
+  index = static_cast<int>(it - tables.begin());
+  return tables;
+}
+
+void parse_size(const std::string& s, int& w, int& h) {
+  if (s.empty()) return;
+  unsigned a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%u%c%u%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') ||
+      a < 100 || b < 100 || a > 8192 || b > 8192) {
+    throw UserError("--size '" + s + "' must be WIDTHxHEIGHT, each 100..8192 pixels");
+  }
+  w = static_cast<int>(a);
+  h = static_cast<int>(b);
+}
+
+// The one place that turns an agent name into a controller. --load / --learn (the agents
+// issue) belong here: read the file for the named agent, wrap it in a learning controller.
+view::ControllerFactory agent_factory() {
+  return [](const std::string& name, const TableSpec& table) -> std::unique_ptr<Controller> {
+    return std::make_unique<AgentController>(make_agent(name, table), table);
+  };
+}
+
+int run_front_end(const FrontOptions& o, bool watch) {
+  view::FrontEndOptions fe;
+  view::SessionOptions& so = fe.session;
+  so.tables = table_cycle(o.table, so.table_index);
+  so.balls = o.balls;
+  so.player = o.player.empty() ? default_player_name() : o.player;
+  so.scores_path = o.scores.empty() ? default_scores_path() : o.scores;
+  if (o.seed.empty() && !watch) {
+    so.seed =
+        static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  } else {
+    so.seed = parse_seed(o.seed.empty() ? "1" : o.seed);
+  }
+  so.speed = o.speed;
+  so.agents = agent_names();
+  so.first_agent = watch ? o.agent : "";
+  so.make_controller = agent_factory();
+  so.warn = [](const std::string& w) { std::fprintf(stderr, "pinball: warning: %s\n", w.c_str()); };
+  parse_size(o.size, fe.width, fe.height);
+  fe.screenshot = o.screenshot;
+  fe.frames = o.frames;
+  fe.stats = o.stats;
+  fe.status = o.status;
+
+  view::Session session(so);
+  if (!fe.screenshot.empty()) {
+    const int rc = view::run_screenshot(session, fe);
+    std::printf("pinball: wrote %s (%d frame%s, seed %llu)\n", fe.screenshot.c_str(), fe.frames,
+                fe.frames == 1 ? "" : "s", static_cast<unsigned long long>(so.seed));
+    return rc;
+  }
+  if (!fe.status) {
+    std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n",
+                watch ? "watch" : "play", session.table().name.c_str(),
+                static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+    std::fflush(stdout);
+  }
+  try {
+    return view::run_window(session, fe);
+  } catch (const view::NoDisplayError& e) {
+    std::fprintf(stderr,
+                 "pinball: %s; the window needs an X display. Headless commands work without "
+                 "one: eval, check-table, demo, and play/watch --screenshot FILE.png\n",
+                 e.what());
+    return kExitUsage;
+  }
+}
+
+void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
+  sub->add_option("--table", o.table,
+                  "Table file, or the name of a shipped table (single, composite); T cycles "
+                  "through the shipped ones")
+      ->capture_default_str();
+  sub->add_option("--balls", o.balls, "Balls per game")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--seed", o.seed,
+                  watch ? "Random seed (unsigned 64-bit), default 1"
+                        : "Random seed (unsigned 64-bit), default from the clock (printed)");
+  sub->add_option("--speed", o.speed, "Simulation speed, 0.25 .. 64 (+ and - change it)")
+      ->check(CLI::Range(view::kMinSpeed, view::kMaxSpeed))
+      ->capture_default_str();
+  sub->add_option("--player", o.player, "Your name in the scores file (default: login name)");
+  sub->add_option("--scores", o.scores,
+                  "Scores file (default $XDG_DATA_HOME/pinball/scores.csv, else "
+                  "~/.local/share/pinball/scores.csv)");
+  sub->add_option("--screenshot", o.screenshot,
+                  "Render offscreen (no display needed), write this PNG after --frames frames, "
+                  "exit");
+  sub->add_option("--frames", o.frames, "Frames (1/60 s apart) before the screenshot")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--size", o.size, "Window or screenshot size WIDTHxHEIGHT in pixels");
+  sub->add_flag("--stats", o.stats, "On exit, print frame-time statistics (draw + blit) to stderr");
+  sub->add_flag("--status", o.status,
+                "Print the window id once mapped and one status line per frame to stdout "
+                "(tests, tools)");
+}
+
+}  // namespace
+
+void add_play_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<FrontOptions>();
+  auto* play = app.add_subcommand("play",
+                                  "Play at the keyboard in an X11 window (the default command); "
+                                  "F1 shows the keys");
+  add_common(play, *o, false);
+  registry.push_back(Command{play, [o] { return run_front_end(*o, false); }});
+}
+
+void add_watch_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<FrontOptions>();
+  auto* watch = app.add_subcommand("watch",
+                                   "Watch an agent play in an X11 window (A cycles "
+                                   "players, + and - change the speed)");
+  std::string names;
+  for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
+  watch->add_option("--agent", o->agent, "Agent: " + names)->required();
+  add_common(watch, *o, true);
+  registry.push_back(Command{watch, [o] { return run_front_end(*o, true); }});
+}
+
+void add_demo_command(CLI::App& app, Registry& registry) {
+  auto* demo = app.add_subcommand(
+      "demo", "Headless demo: Flail plays 200 balls on the single table (no display needed)");
+  registry.push_back(Command{demo, [] { return run_demo(); }});
+}
+
+int run_default() {
+  return run_front_end(FrontOptions{}, false);
+}
+
+}  // namespace pinball::app

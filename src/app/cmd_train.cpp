@@ -1,0 +1,214 @@
+// `pinball train`: headless training at full speed, with checkpoints, --resume, a progress
+// bar and a learning-curve CSV.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "json.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/core/stats.hpp"
+#include "pinball/rl/train.hpp"
+
+namespace pinball::app {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  g_stop = true;
+}
+
+struct TrainOptions {
+  std::string agent;
+  std::string table = "single";
+  std::int64_t balls = 0;
+  std::string seed;
+  std::string save;
+  std::string curve;
+  std::int64_t block = 1000;
+  std::int64_t checkpoint_every = 5000;
+  bool resume = false;
+  bool json = false;
+  std::vector<std::string> settings;
+};
+
+void write_curve(const std::string& path, const TrainState& st) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw UserError(path + ": cannot write the curve file");
+    out << "balls,mean_score\n";
+    char buf[64];
+    for (std::size_t i = 0; i < st.curve.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%lld,%.6f\n",
+                    static_cast<long long>((static_cast<std::int64_t>(i) + 1) * st.block), st.curve[i]);
+      out << buf;
+    }
+    out.flush();
+    if (!out) throw UserError(path + ": cannot write the curve file (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw UserError(path + ": cannot write the curve file");
+}
+
+std::string fmt_duration(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, static_cast<int>(s) % 3600 / 60);
+  return buf;
+}
+
+int run_train(const TrainOptions& o) {
+  const TableSpec table = load_table(resolve_table(o.table));
+  std::unique_ptr<LearningAgent> agent;
+  TrainState state;
+  if (o.resume) {
+    if (!o.settings.empty()) throw UserError("--set cannot change a resumed run (its parameters are in " + o.save + ")");
+    LoadedAgent loaded = load_agent(o.save, table, o.agent);
+    agent = std::move(loaded.agent);
+    state = loaded.train;
+    if (!o.seed.empty() && parse_seed(o.seed) != state.seed) {
+      throw UserError("--seed " + o.seed + " differs from the checkpoint's seed " +
+                      std::to_string(state.seed) + " (omit --seed to resume)");
+    }
+    if (state.block != o.block && o.block != 1000) {
+      throw UserError("--block differs from the checkpoint's block of " + std::to_string(state.block));
+    }
+  } else {
+    if (o.agent.empty()) throw UserError("--agent is required (see pinball agents)");
+    std::unique_ptr<Agent> a = make_agent(o.agent, table, o.settings);
+    auto* l = dynamic_cast<LearningAgent*>(a.get());
+    if (!l) throw UserError("agent '" + o.agent + "' does not learn; train one of q, directed-q, switched-q");
+    agent.reset(l);
+    a.release();
+    start_training(*agent, state, parse_seed(o.seed.empty() ? "1" : o.seed), o.block);
+  }
+  if (o.balls < state.balls_done) {
+    throw UserError("--balls " + std::to_string(o.balls) + " is fewer than the " +
+                    std::to_string(state.balls_done) + " balls already trained");
+  }
+  // Fail early on an unwritable destination rather than after the work.
+  save_agent(o.save, *agent, table, state);
+  if (!o.curve.empty()) write_curve(o.curve, state);
+
+  std::printf("pinball train: agent %s on table '%s', seed %llu, balls %lld..%lld, saving to %s\n",
+              agent->name().c_str(), table.name.c_str(), static_cast<unsigned long long>(state.seed),
+              static_cast<long long>(state.balls_done), static_cast<long long>(o.balls), o.save.c_str());
+  std::fflush(stdout);
+
+  g_stop = false;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const bool tty = isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_print = t0;
+  const std::int64_t first = state.balls_done;
+  const std::uint64_t updates0 = agent->updates();
+  RunningStats recent;  // scores since the last progress line
+  double last_mean = 0;
+  TrainHooks hooks;
+  hooks.checkpoint_every = o.checkpoint_every;
+  hooks.stop = &g_stop;
+  hooks.on_checkpoint = [&](const TrainState& st) {
+    save_agent(o.save, *agent, table, st);
+    if (!o.curve.empty()) write_curve(o.curve, st);
+  };
+  hooks.on_ball = [&](const TrainState& st, double score) {
+    recent.add(score);
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_print).count();
+    const bool done = st.balls_done == o.balls;
+    if (!(tty ? since >= 0.25 : since >= 10.0) && !done) return;
+    last_print = now;
+    last_mean = recent.mean();
+    const double el = std::chrono::duration<double>(now - t0).count();
+    const double rate = el > 0 ? static_cast<double>(st.balls_done - first) / el : 0;
+    const double eta = rate > 0 ? static_cast<double>(o.balls - st.balls_done) / rate : 0;
+    const double frac = static_cast<double>(st.balls_done) / static_cast<double>(std::max<std::int64_t>(1, o.balls));
+    if (tty) {
+      char bar[31];
+      const int filled = static_cast<int>(frac * 30);
+      for (int i = 0; i < 30; ++i) bar[i] = i < filled ? '#' : '.';
+      bar[30] = 0;
+      std::fprintf(stderr, "\r[%s] %lld/%lld balls  %.0f balls/s  mean %.2f  ETA %s   ", bar,
+                   static_cast<long long>(st.balls_done), static_cast<long long>(o.balls), rate,
+                   recent.mean(), fmt_duration(eta).c_str());
+      if (done) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "train: %lld/%lld balls, %.0f balls/s, mean %.2f, ETA %s\n",
+                   static_cast<long long>(st.balls_done), static_cast<long long>(o.balls), rate,
+                   recent.mean(), fmt_duration(eta).c_str());
+    }
+    recent = RunningStats{};
+  };
+  const bool finished = train(*agent, table, state, o.balls, hooks);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double balls_s = wall > 0 ? static_cast<double>(state.balls_done - first) / wall : 0;
+  const double updates_s = wall > 0 ? static_cast<double>(agent->updates() - updates0) / wall : 0;
+  if (!finished) {
+    if (tty) std::fprintf(stderr, "\n");
+    std::fprintf(stderr,
+                 "pinball train: interrupted by signal %d after ball %lld: checkpoint saved to %s; "
+                 "continue with the same command and --resume\n",
+                 g_signal.load(), static_cast<long long>(state.balls_done), o.save.c_str());
+    return 128 + g_signal.load();
+  }
+  const double final_mean = state.curve.empty() ? last_mean : state.curve.back();
+  if (o.json) {
+    JsonObject j;
+    j.add("agent", agent->name())
+        .add("table", table.name)
+        .add("seed", state.seed)
+        .add("balls", state.balls_done)
+        .add("block", state.block)
+        .add("final_block_mean", final_mean)
+        .add("wall_seconds", wall)
+        .add("balls_per_second", balls_s)
+        .add("updates_per_second", updates_s)
+        .add("save", o.save);
+    std::cout << j.str() << std::endl;
+  } else {
+    std::printf("  trained %lld balls in %.1f s (%.0f balls/s, %.0f Q-updates/s); mean of the last "
+                "block %.3f; saved %s\n",
+                static_cast<long long>(state.balls_done - first), wall, balls_s, updates_s, final_mean,
+                o.save.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<TrainOptions>();
+  auto* c = app.add_subcommand("train", "Train a learning agent headless at full speed");
+  c->add_option("--agent", o->agent, "Learning agent: q, directed-q or switched-q");
+  c->add_option("--table", o->table, "Table file or shipped table name")->capture_default_str();
+  c->add_option("--balls", o->balls, "Train until this many balls in all")
+      ->required()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}));
+  c->add_option("--seed", o->seed, "Random seed (default 1; a resumed run keeps its own)");
+  c->add_option("--save", o->save, "Agent file to write (checkpoints too)")->required();
+  c->add_option("--curve", o->curve, "Learning-curve CSV: mean score per block of balls");
+  c->add_option("--block", o->block, "Balls per learning-curve point")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
+      ->capture_default_str();
+  c->add_option("--checkpoint-every", o->checkpoint_every, "Balls between checkpoints")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
+      ->capture_default_str();
+  c->add_flag("--resume", o->resume, "Continue the run saved in --save exactly where it stopped");
+  c->add_option("--set", o->settings, "Hyper-parameter key=value (repeatable; see pinball agents)");
+  c->add_flag("--json", o->json, "Print a JSON summary on the last line");
+  registry.push_back(Command{c, [o] { return run_train(*o); }});
+}
+
+}  // namespace pinball::app

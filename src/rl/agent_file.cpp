@@ -1,0 +1,173 @@
+#include "pinball/rl/agent_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "pinball/core/hash.hpp"
+#include "pinball/rl/agent.hpp"
+
+namespace pinball {
+
+namespace {
+
+constexpr char kMagic[] = "PINBALL-AGENT\n";
+constexpr std::size_t kMagicLen = sizeof kMagic - 1;
+constexpr std::size_t kMaxFileBytes = std::size_t{1} << 33;  // 8 GiB: far beyond any table
+
+std::string errno_text() { return std::strerror(errno); }
+
+void write_all(int fd, const std::string& bytes, const std::string& path) {
+  std::size_t off = 0;
+  while (off < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + off, bytes.size() - off);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw UserError(path + ": cannot write: " + errno_text());
+    }
+    off += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+void save_agent(const std::string& path, const LearningAgent& agent, const TableSpec& table,
+                const TrainState& train) {
+  BinaryWriter w;
+  w.raw(kMagic, kMagicLen);
+  w.u32(kAgentFileVersion);
+  w.str(agent.name());
+  w.u64(table.fingerprint());
+  w.str(table.name);
+  w.str(agent.params().serialize());
+  w.i64(agent.balls_trained());
+  for (auto x : agent.rng().state()) w.u64(x);
+  w.u64(train.seed);
+  w.i64(train.balls_done);
+  w.i64(train.block);
+  w.f64s(train.curve);
+  w.f64(train.block_sum);
+  w.i64(train.block_n);
+  BinaryWriter payload;
+  agent.save_state(payload);
+  w.u64(payload.bytes().size());
+  w.raw(payload.bytes().data(), payload.bytes().size());
+  Hasher h;
+  h.add_bytes(w.bytes().data(), w.bytes().size());
+  w.u64(h.value());
+
+  // Temporary file in the same directory, fsync, rename: the old file stays intact until
+  // the new one is complete.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw UserError(path + ": cannot create agent file: " + errno_text());
+  try {
+    write_all(fd, w.bytes(), path);
+    if (::fsync(fd) != 0) throw UserError(path + ": cannot flush agent file: " + errno_text());
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw UserError(path + ": cannot write agent file: " + errno_text());
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = errno_text();
+    ::unlink(tmp.c_str());
+    throw UserError(path + ": cannot replace agent file: " + why);
+  }
+  // Make the rename itself durable.
+  const auto slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+LoadedAgent load_agent(const std::string& path, const TableSpec& table,
+                       const std::string& expect_kind) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw UserError(path + ": cannot open agent file: " +
+                    (errno == ENOENT ? std::string("no such file") : errno_text()));
+  }
+  if (!S_ISREG(st.st_mode)) throw UserError(path + ": is not a regular file");
+  if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
+    throw UserError(path + ": too large to be an agent file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(path + ": cannot open agent file: " + errno_text());
+  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (static_cast<std::size_t>(in.gcount()) != bytes.size()) {
+    throw UserError(path + ": cannot read agent file");
+  }
+  if (bytes.size() < kMagicLen || bytes.compare(0, kMagicLen, kMagic) != 0) {
+    throw UserError(path + ": not a pinball agent file (no PINBALL-AGENT header)");
+  }
+  if (bytes.size() < kMagicLen + 4 + 8) throw UserError(path + ": agent file is truncated");
+  // Checksum first: a damaged file is reported as such, whatever got damaged.
+  {
+    std::uint64_t stored;
+    std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+    Hasher h;
+    h.add_bytes(bytes.data(), bytes.size() - 8);
+    if (h.value() != stored) {
+      throw UserError(path + ": agent file is corrupted or truncated (checksum mismatch)");
+    }
+  }
+  BinaryReader r(bytes.data() + kMagicLen, bytes.size() - kMagicLen - 8, path);
+  const std::uint32_t version = r.u32();
+  if (version != kAgentFileVersion) {
+    throw UserError(path + ": agent file version " + std::to_string(version) +
+                    " is not supported (this pinball reads version " +
+                    std::to_string(kAgentFileVersion) + ")");
+  }
+  const std::string kind = r.str(64);
+  if (!expect_kind.empty() && kind != expect_kind) {
+    throw UserError(path + ": holds a '" + kind + "' agent, not '" + expect_kind + "'");
+  }
+  const std::uint64_t fp = r.u64();
+  const std::string table_name = r.str(1024);
+  if (fp != table.fingerprint()) {
+    std::ostringstream os;
+    os << path << ": was trained on table '" << table_name << "' (fingerprint " << std::hex << fp
+       << "), not on '" << table.name << "' (fingerprint " << table.fingerprint() << ")";
+    throw UserError(os.str());
+  }
+  std::unique_ptr<Agent> base = make_agent(kind, table);
+  auto* learner = dynamic_cast<LearningAgent*>(base.get());
+  if (!learner) throw UserError(path + ": '" + kind + "' is not a learning agent");
+  LoadedAgent out;
+  out.agent.reset(learner);
+  base.release();
+  out.agent->params().deserialize(r.str());
+  out.agent->configure();
+  out.agent->set_balls_trained(r.i64());
+  Rng::State s;
+  for (auto& x : s) x = r.u64();
+  out.agent->rng().set_state(s);
+  out.train.seed = r.u64();
+  out.train.balls_done = r.i64();
+  out.train.block = r.i64();
+  out.train.curve = r.f64s(std::size_t{1} << 30);
+  out.train.block_sum = r.f64();
+  out.train.block_n = r.i64();
+  const std::uint64_t n = r.u64();
+  if (n != r.remaining()) r.fail("payload size " + std::to_string(n));
+  BinaryReader payload(bytes.data() + kMagicLen + r.position(), n, path);
+  out.agent->load_state(payload);
+  if (payload.remaining() != 0) payload.fail("trailing bytes");
+  return out;
+}
+
+}  // namespace pinball

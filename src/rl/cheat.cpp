@@ -1,0 +1,110 @@
+#include "pinball/rl/cheat.hpp"
+
+#include <cmath>
+
+namespace pinball {
+
+namespace {
+TableSpec without_jitter(TableSpec t) {
+  t.jitter = 0;  // the model predicts the nominal bounce
+  return t;
+}
+}  // namespace
+
+CheatAgent::CheatAgent(const TableSpec& table)
+    : model_(without_jitter(table), 0, 1),
+      probe_(model_.table(), 0, 1),
+      ticks_per_decision_(std::max(
+          1, static_cast<int>(std::lround(table.decision_interval / table.time_step)))) {
+  params_.declare("horizon", 1.2, 0.1, 10, "seconds of flight a strike is followed for");
+}
+
+bool CheatAgent::strike_touches(const Observation& obs) {
+  model_.new_game(0);
+  model_.world().place_ball(obs.position, obs.velocity);
+  model_.press(kLeft, true);
+  model_.press(kRight, true);
+  for (const Event& e : model_.events()) {
+    if (e.kind == EventKind::kFlipperStrike) return true;
+  }
+  return false;
+}
+
+CheatAgent::Outcome CheatAgent::strike_outcome(const Observation& obs) {
+  model_.new_game(0);
+  model_.world().place_ball(obs.position, obs.velocity);
+  Environment::apply_action(model_, kFlip);
+  const int steps = static_cast<int>(params_.get("horizon") / model_.table().time_step);
+  Outcome best = Outcome::kMiss;
+  for (int s = 0; s < steps && model_.ball_in_play(); ++s) {
+    for (const Event& e : model_.events()) {
+      if (e.kind != EventKind::kHit) continue;
+      const int bit = model_.composite_bit(e.body);
+      if (bit < 0 || !(obs.composite & (1u << bit))) return Outcome::kWanted;
+      best = Outcome::kOther;
+    }
+    model_.clear_events();
+    model_.step();
+  }
+  for (const Event& e : model_.events()) {
+    if (e.kind == EventKind::kHit) {
+      const int bit = model_.composite_bit(e.body);
+      if (bit < 0 || !(obs.composite & (1u << bit))) return Outcome::kWanted;
+      best = Outcome::kOther;
+    }
+  }
+  return best;
+}
+
+bool CheatAgent::ball_lost_if_waiting(const Observation& obs) {
+  // Follow the ball without flipping, decision point by decision point: it is lost if it
+  // drains before any later decision point offers a strike.
+  Game& probe = probe_;
+  probe.new_game(0);
+  probe.world().place_ball(obs.position, obs.velocity);
+  const Rect& region = model_.table().control;
+  int since = 0;
+  for (int decisions = 0; decisions < 8;) {
+    probe.step();
+    ++since;
+    if (!probe.ball_in_play()) return true;
+    const Vec2 p = probe.world().ball_position();
+    if (since < ticks_per_decision_ || !region.contains(p)) {
+      if (p.y() > region.y1) return false;  // up the table again: not lost
+      continue;
+    }
+    Observation next;
+    next.position = p;
+    next.velocity = probe.world().ball_velocity();
+    next.composite = obs.composite;
+    next.in_region = true;
+    if (strike_touches(next)) return false;
+    since = 0;
+    ++decisions;
+  }
+  return false;
+}
+
+int CheatAgent::act(const Observation& obs) {
+  if (!obs.in_region || !strike_touches(obs)) {
+    last_reason_ = "out of reach";
+    return kNoop;
+  }
+  const Outcome o = strike_outcome(obs);
+  if (o == Outcome::kWanted) {
+    last_reason_ = "aim: target";
+    return kFlip;
+  }
+  if (ball_lost_if_waiting(obs)) {
+    last_reason_ = o == Outcome::kOther ? "save (hits a struck target)" : "save";
+    return kFlip;
+  }
+  last_reason_ = "wait for a better shot";
+  return kNoop;
+}
+
+void CheatAgent::fill_overlay(const Observation&, OverlayInfo& info) const {
+  info.value_labels = {std::string("reason: ") + last_reason_};
+}
+
+}  // namespace pinball

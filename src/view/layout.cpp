@@ -1,0 +1,39 @@
+#include "pinball/view/layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pinball::view {
+
+namespace {
+double total_w(const TableSpec& t) {
+  return t.width + 2 * kFieldMargin;
+}
+double total_h(const TableSpec& t) {
+  return t.height + 2 * kFieldMargin + kHudHeight + kFooterHeight;
+}
+}  // namespace
+
+Layout compute_layout(const TableSpec& table, int width, int height) {
+  Layout l;
+  l.width = std::max(1, width);
+  l.height = std::max(1, height);
+  const double tw = total_w(table), th = total_h(table);
+  l.scale = std::min(l.width / tw, l.height / th);
+  const double s = l.scale;
+  l.content = PixelBox{(l.width - tw * s) / 2, (l.height - th * s) / 2, tw * s, th * s};
+  l.hud = PixelBox{l.content.x, l.content.y, l.content.w, kHudHeight * s};
+  l.field = PixelBox{l.content.x + kFieldMargin * s, l.content.y + (kHudHeight + kFieldMargin) * s,
+                     table.width * s, table.height * s};
+  l.footer = PixelBox{l.content.x, l.content.y + l.content.h - kFooterHeight * s, l.content.w,
+                      kFooterHeight * s};
+  l.origin_x = l.field.x;
+  l.origin_y = l.field.y + l.field.h;
+  return l;
+}
+
+int natural_width(const TableSpec& table, int height) {
+  return std::max(1, static_cast<int>(std::lround(height * total_w(table) / total_h(table))));
+}
+
+}  // namespace pinball::view

@@ -1,0 +1,609 @@
+#include "pinball/view/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace pinball::view {
+
+namespace {
+
+constexpr const char* kFont = "DejaVu Sans";
+constexpr Rgb kLetterbox{0.02, 0.027, 0.047};
+constexpr Rgb kHudBg{0.043, 0.063, 0.125};
+constexpr Rgb kWall{0.66, 0.76, 0.91};
+constexpr Rgb kGuard{0.5, 0.84, 1.0};
+constexpr Rgb kGate{0.39, 0.9, 0.75};
+constexpr Rgb kTarget{1.0, 0.36, 0.66};
+constexpr Rgb kTargetDark{0.64, 0.1, 0.36};
+constexpr Rgb kPost{0.54, 0.58, 0.66};
+constexpr Rgb kText{0.91, 0.93, 0.99};
+constexpr Rgb kLabel{0.5, 0.56, 0.7};
+constexpr Rgb kAccent{1.0, 0.85, 0.3};
+constexpr Rgb kDrain{1.0, 0.3, 0.3};
+constexpr Rgb kLit{0.45, 1.0, 0.55};
+constexpr Rgb kOverlay{1.0, 0.62, 0.2};
+
+void set(cairo_t* cr, const Rgb& c, double a = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, a);
+}
+
+// Font size in pixels for a size given in metres of table scale, with a readable minimum.
+double font_px(const Layout& l, double metres, double min_px = 9) {
+  return std::max(min_px, metres * l.scale);
+}
+
+enum class Align { kLeft, kCentre, kRight };
+
+// Device-space text with its baseline at y; returns the advance width.
+double text(cairo_t* cr, const std::string& s, double x, double y, double size, const Rgb& c,
+            Align align = Align::kLeft, bool bold = false, double alpha = 1.0) {
+  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  double x0 = x;
+  if (align == Align::kCentre) x0 = x - e.x_advance / 2;
+  if (align == Align::kRight) x0 = x - e.x_advance;
+  cairo_move_to(cr, std::round(x0), std::round(y));
+  set(cr, c, alpha);
+  cairo_show_text(cr, s.c_str());
+  return e.x_advance;
+}
+
+double text_width(cairo_t* cr, const std::string& s, double size, bool bold) {
+  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+void rounded_rect(cairo_t* cr, double x, double y, double w, double h, double r) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x + w - r, y + r, r, -kPi / 2, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, kPi / 2);
+  cairo_arc(cr, x + r, y + h - r, r, kPi / 2, kPi);
+  cairo_arc(cr, x + r, y + r, r, kPi, 3 * kPi / 2);
+  cairo_close_path(cr);
+}
+
+// Model coordinates (metres, y up) on top of the device transform.
+void model_space(cairo_t* cr, const Layout& l) {
+  cairo_identity_matrix(cr);
+  cairo_translate(cr, l.origin_x, l.origin_y);
+  cairo_scale(cr, l.scale, -l.scale);
+}
+
+// Stroke width in metres that is never thinner than `min_px` pixels.
+double stroke_m(const Layout& l, double metres, double min_px) {
+  return std::max(metres, min_px / l.scale);
+}
+
+// The uneven capsule of a flipper: base circle r1 at the pivot, tip circle r2 at `length`
+// along `angle`, joined by the two outer tangents.
+void flipper_path(cairo_t* cr, const FlipperSpec& f, double angle) {
+  const double d = f.length;
+  const double c = std::clamp((f.base_radius - f.tip_radius) / d, -1.0, 1.0);
+  const double theta = std::acos(c);  // tangent points sit at +-theta from the axis
+  const Vec2 tip = f.pivot + d * Vec2(std::cos(angle), std::sin(angle));
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius, angle + theta, angle + 2 * kPi - theta);
+  cairo_arc(cr, tip.x(), tip.y(), f.tip_radius, angle - theta, angle + theta);
+  cairo_close_path(cr);
+}
+
+void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle, double alpha) {
+  // Shadow, body, rim, pivot.
+  cairo_save(cr);
+  cairo_translate(cr, 0.002, -0.003);
+  flipper_path(cr, f, angle);
+  cairo_set_source_rgba(cr, 0, 0, 0, 0.35 * alpha);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  flipper_path(cr, f, angle);
+  set(cr, kFlipperColour, alpha);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, stroke_m(l, 0.0012, 1.2));
+  cairo_set_source_rgba(cr, 1.0, 0.86, 0.7, 0.9 * alpha);
+  cairo_stroke(cr);
+  cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius * 0.35, 0, 2 * kPi);
+  cairo_set_source_rgba(cr, 0.35, 0.14, 0.05, alpha);
+  cairo_fill(cr);
+}
+
+void draw_ball(cairo_t* cr, const Vec2& p, double r) {
+  cairo_arc(cr, p.x() + 0.25 * r, p.y() - 0.35 * r, r * 1.02, 0, 2 * kPi);
+  cairo_set_source_rgba(cr, 0, 0, 0, 0.4);
+  cairo_fill(cr);
+  cairo_pattern_t* g =
+      cairo_pattern_create_radial(p.x() - 0.35 * r, p.y() + 0.4 * r, 0.1 * r, p.x(), p.y(), r);
+  cairo_pattern_add_color_stop_rgb(g, 0.0, 1.0, 1.0, 1.0);
+  cairo_pattern_add_color_stop_rgb(g, 0.45, 0.86, 0.88, 0.92);
+  cairo_pattern_add_color_stop_rgb(g, 1.0, 0.47, 0.5, 0.57);
+  cairo_arc(cr, p.x(), p.y(), r, 0, 2 * kPi);
+  cairo_set_source(cr, g);
+  cairo_fill(cr);
+  cairo_pattern_destroy(g);
+}
+
+std::string speed_text(double s) {
+  char buf[32];
+  if (s >= 1) {
+    std::snprintf(buf, sizeof buf, "%gx", s);
+  } else {
+    std::snprintf(buf, sizeof buf, "1/%gx", 1 / s);
+  }
+  return buf;
+}
+
+void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
+  cairo_move_to(cr, pts[0].x(), pts[0].y());
+  for (std::size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, pts[i].x(), pts[i].y());
+}
+
+void arc_path(cairo_t* cr, const ArcSpec& a) {
+  double end = a.end;
+  while (end <= a.start) end += 2 * kPi;
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, a.centre.x(), a.centre.y(), a.radius, a.start, end);
+}
+
+}  // namespace
+
+Renderer::~Renderer() {
+  if (static_) cairo_surface_destroy(static_);
+}
+
+void Renderer::build_static(const Session& s, int w, int h) {
+  if (static_) cairo_surface_destroy(static_);
+  static_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  static_w_ = w;
+  static_h_ = h;
+  static_gen_ = s.table_generation();
+  ++static_builds_;
+  const TableSpec& t = s.table();
+  const Layout& l = layout_;
+  cairo_t* cr = cairo_create(static_);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
+
+  set(cr, kLetterbox);
+  cairo_paint(cr);
+
+  // HUD strip and footer.
+  set(cr, kHudBg);
+  cairo_rectangle(cr, l.hud.x, l.hud.y, l.hud.w, l.hud.h);
+  cairo_fill(cr);
+  cairo_rectangle(cr, l.footer.x, l.footer.y, l.footer.w, l.footer.h);
+  cairo_fill(cr);
+  cairo_set_source_rgba(cr, kGuard.r, kGuard.g, kGuard.b, 0.25);
+  cairo_rectangle(cr, l.hud.x, l.hud.y + l.hud.h - 1, l.hud.w, 1);
+  cairo_rectangle(cr, l.footer.x, l.footer.y, l.footer.w, 1);
+  cairo_fill(cr);
+  {
+    const double fs = font_px(l, 0.0125, 8);
+    const std::string keys =
+        "Z/Shift  flippers  / or Shift   Space launch   P pause   A player   F1 help   Esc quit";
+    double size = fs;
+    const double avail = l.footer.w - 2 * fs;
+    const double tw = text_width(cr, keys, size, false);
+    if (tw > avail) size = std::max(6.0, size * avail / tw);
+    text(cr, keys, l.footer.x + l.footer.w / 2, l.footer.y + l.footer.h / 2 + size * 0.36, size,
+         kLabel, Align::kCentre);
+  }
+
+  // Playfield: a dark gradient inside the outline, with a faint vignette.
+  model_space(cr, l);
+  cairo_pattern_t* g = cairo_pattern_create_linear(0, t.height, 0, 0);
+  cairo_pattern_add_color_stop_rgb(g, 0, kFieldTop.r, kFieldTop.g, kFieldTop.b);
+  cairo_pattern_add_color_stop_rgb(g, 1, kFieldBottom.r, kFieldBottom.g, kFieldBottom.b);
+  cairo_rectangle(cr, 0, 0, t.width, t.height);
+  cairo_set_source(cr, g);
+  cairo_fill(cr);
+  cairo_pattern_destroy(g);
+  cairo_pattern_t* v = cairo_pattern_create_radial(t.width / 2, t.height * 0.55, t.width * 0.2,
+                                                   t.width / 2, t.height * 0.55, t.height * 0.7);
+  cairo_pattern_add_color_stop_rgba(v, 0, 0, 0, 0, 0);
+  cairo_pattern_add_color_stop_rgba(v, 1, 0, 0, 0, 0.35);
+  cairo_rectangle(cr, 0, 0, t.width, t.height);
+  cairo_set_source(cr, v);
+  cairo_fill(cr);
+  cairo_pattern_destroy(v);
+
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+
+  // Drain line (below the flippers) and the launcher plunger.
+  {
+    const double dash[] = {0.012, 0.008};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, 0, t.drain_y);
+    cairo_line_to(cr, t.width, t.drain_y);
+    cairo_set_line_width(cr, stroke_m(l, 0.0015, 1.0));
+    set(cr, kDrain, 0.55);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    const Vec2 lp = t.launcher.position;
+    const Vec2 dir(std::cos(t.launcher.direction), std::sin(t.launcher.direction));
+    const Vec2 base = lp - dir * (t.ball_radius * 1.3);
+    const Vec2 side = perp(dir) * (t.ball_radius * 0.9);
+    cairo_move_to(cr, (base + side).x(), (base + side).y());
+    cairo_line_to(cr, (base - side).x(), (base - side).y());
+    cairo_set_line_width(cr, stroke_m(l, 0.004, 2.0));
+    set(cr, kPost, 0.9);
+    cairo_stroke(cr);
+    const Vec2 rod = base - dir * 0.03;
+    cairo_move_to(cr, base.x(), base.y());
+    cairo_line_to(cr, rod.x(), rod.y());
+    cairo_set_line_width(cr, stroke_m(l, 0.0025, 1.5));
+    cairo_stroke(cr);
+  }
+
+  // Walls and arcs: a soft glow, then the wall itself at its real thickness.
+  auto stroke_twice = [&](double thickness, const Rgb& c) {
+    const double w = stroke_m(l, thickness, 2.6);
+    cairo_set_line_width(cr, w + 6 / l.scale);
+    set(cr, c, 0.12);
+    cairo_stroke_preserve(cr);
+    cairo_set_line_width(cr, w);
+    set(cr, c);
+    cairo_stroke(cr);
+  };
+  for (const WallSpec& w : t.walls) {
+    if (w.points.size() < 2) continue;
+    polyline(cr, w.points);
+    if (w.one_way) {
+      const double dash[] = {0.006, 0.005};
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_set_line_width(cr, stroke_m(l, w.thickness, 2.0));
+      set(cr, kGate, 0.9);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+    } else {
+      stroke_twice(w.thickness, kWall);
+    }
+  }
+  for (const ArcSpec& a : t.arcs) {
+    arc_path(cr, a);
+    stroke_twice(a.thickness, a.thickness > 0 ? kGuard : kWall);
+  }
+
+  // Obstacles: scoring targets glow pink; guard posts (no points) are grey.
+  for (const ObstacleSpec& o : t.obstacles) {
+    const bool scores = o.points > 0;
+    const Rgb& c = scores ? kTarget : kPost;
+    if (scores) {
+      cairo_pattern_t* halo = cairo_pattern_create_radial(o.centre.x(), o.centre.y(), o.radius,
+                                                          o.centre.x(), o.centre.y(), o.radius * 2);
+      cairo_pattern_add_color_stop_rgba(halo, 0, c.r, c.g, c.b, 0.25);
+      cairo_pattern_add_color_stop_rgba(halo, 1, c.r, c.g, c.b, 0);
+      cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius * 2, 0, 2 * kPi);
+      cairo_set_source(cr, halo);
+      cairo_fill(cr);
+      cairo_pattern_destroy(halo);
+    }
+    cairo_pattern_t* rg =
+        cairo_pattern_create_radial(o.centre.x() - o.radius * 0.3, o.centre.y() + o.radius * 0.3,
+                                    o.radius * 0.1, o.centre.x(), o.centre.y(), o.radius);
+    const Rgb dark = scores ? kTargetDark : Rgb{0.25, 0.28, 0.34};
+    cairo_pattern_add_color_stop_rgb(rg, 0, std::min(1.0, c.r + 0.2), std::min(1.0, c.g + 0.3),
+                                     std::min(1.0, c.b + 0.25));
+    cairo_pattern_add_color_stop_rgb(rg, 1, dark.r, dark.g, dark.b);
+    cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius, 0, 2 * kPi);
+    cairo_set_source(cr, rg);
+    cairo_fill_preserve(cr);
+    cairo_pattern_destroy(rg);
+    cairo_set_line_width(cr, stroke_m(l, 0.0015, 1.2));
+    cairo_set_source_rgba(cr, 1, 1, 1, scores ? 0.7 : 0.4);
+    cairo_stroke(cr);
+  }
+  cairo_identity_matrix(cr);
+
+  // Points labels under each scoring obstacle (static: they never change).
+  for (const ObstacleSpec& o : t.obstacles) {
+    if (o.points <= 0) continue;
+    const Vec2 p = l.to_px(o.centre);
+    text(cr, std::to_string(o.points), p.x(), p.y() + font_px(l, 0.0075, 7) * 0.36,
+         font_px(l, 0.0105, 7), Rgb{1, 1, 1}, Align::kCentre, true, 0.9);
+  }
+  // The table name, faint, low in the field.
+  text(cr, t.name, l.field.x + l.field.w / 2, l.to_px(Vec2(0, 0.40)).y(), font_px(l, 0.02, 10),
+       kLabel, Align::kCentre, true, 0.18);
+  cairo_destroy(cr);
+  cairo_surface_flush(static_);
+}
+
+void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
+  const int w = cairo_image_surface_get_width(target);
+  const int h = cairo_image_surface_get_height(target);
+  if (!static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_) {
+    layout_ = compute_layout(s.table(), w, h);
+    build_static(s, w, h);
+  }
+  const Layout& l = layout_;
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const World& world = game.world();
+
+  cairo_t* cr = cairo_create(target);
+  cairo_set_source_surface(cr, static_, 0, 0);
+  cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+  cairo_paint(cr);
+  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+
+  // Overlay underneath the moving parts: region, grid, heat, the ball's cell.
+  const OverlayInfo info =
+      s.overlay() && s.controller() ? s.controller()->overlay(game) : OverlayInfo{};
+  if (s.overlay()) {
+    model_space(cr, l);
+    const Rect r = s.controller() ? info.region : t.control;
+    const int cx = info.cells_x, cy = info.cells_y;
+    const double cw = cx > 0 ? (r.x1 - r.x0) / cx : 0, ch = cy > 0 ? (r.y1 - r.y0) / cy : 0;
+    if (cx > 0 && cy > 0 && info.heat.size() == static_cast<std::size_t>(cx * cy)) {
+      double lo = info.heat[0], hi = info.heat[0];
+      for (double v : info.heat) lo = std::min(lo, v), hi = std::max(hi, v);
+      const double span = hi > lo ? hi - lo : 1;
+      for (int j = 0; j < cy; ++j) {
+        for (int i = 0; i < cx; ++i) {
+          const double u = (info.heat[static_cast<std::size_t>(j * cx + i)] - lo) / span;
+          cairo_rectangle(cr, r.x0 + i * cw, r.y0 + j * ch, cw, ch);
+          cairo_set_source_rgba(cr, u, 0.25 + 0.5 * u, 1 - u, 0.35);
+          cairo_fill(cr);
+        }
+      }
+    }
+    cairo_set_line_width(cr, 1 / l.scale);
+    if (cx > 0 && cy > 0) {
+      for (int i = 1; i < cx; ++i) {
+        cairo_move_to(cr, r.x0 + i * cw, r.y0);
+        cairo_line_to(cr, r.x0 + i * cw, r.y1);
+      }
+      for (int j = 1; j < cy; ++j) {
+        cairo_move_to(cr, r.x0, r.y0 + j * ch);
+        cairo_line_to(cr, r.x1, r.y0 + j * ch);
+      }
+      set(cr, kOverlay, 0.18);
+      cairo_stroke(cr);
+      if (info.cell_x >= 0 && info.cell_y >= 0) {
+        cairo_rectangle(cr, r.x0 + info.cell_x * cw, r.y0 + info.cell_y * ch, cw, ch);
+        set(cr, kOverlay, 0.55);
+        cairo_fill(cr);
+      }
+    }
+    cairo_rectangle(cr, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    cairo_set_line_width(cr, 1.5 / l.scale);
+    set(cr, kOverlay, 0.8);
+    cairo_stroke(cr);
+  }
+
+  model_space(cr, l);
+  // Obstacle flashes and the bonus group members struck this ball.
+  const auto& bodies = world.bodies();
+  std::vector<int> member_index(bodies.size(), -1);
+  {
+    std::vector<int> seen(static_cast<std::size_t>(game.group_count()), 0);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (bodies[b].group >= 0) member_index[b] = seen[static_cast<std::size_t>(bodies[b].group)]++;
+    }
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].kind != Body::Kind::kObstacle) continue;
+    const ObstacleSpec& o = t.obstacles[static_cast<std::size_t>(bodies[b].index)];
+    if (bodies[b].group >= 0 && member_index[b] >= 0 &&
+        (game.group_progress(bodies[b].group) >> member_index[b]) & 1u) {
+      cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius + 0.004, 0, 2 * kPi);
+      cairo_set_line_width(cr, stroke_m(l, 0.003, 2.0));
+      set(cr, kLit, 0.95);
+      cairo_stroke(cr);
+    }
+    const double f = s.flash(static_cast<int>(b));
+    if (f > 0) {
+      cairo_pattern_t* glow =
+          cairo_pattern_create_radial(o.centre.x(), o.centre.y(), 0, o.centre.x(), o.centre.y(),
+                                      o.radius * (1.6 + 1.2 * (1 - f)));
+      cairo_pattern_add_color_stop_rgba(glow, 0, 1, 1, 0.85, 0.95 * f);
+      cairo_pattern_add_color_stop_rgba(glow, 0.55, kAccent.r, kAccent.g, kAccent.b, 0.6 * f);
+      cairo_pattern_add_color_stop_rgba(glow, 1, kAccent.r, kAccent.g, kAccent.b, 0);
+      cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius * (1.6 + 1.2 * (1 - f)), 0, 2 * kPi);
+      cairo_set_source(cr, glow);
+      cairo_fill(cr);
+      cairo_pattern_destroy(glow);
+    }
+  }
+
+  // Flippers at their current angle; an agent's strike shows as a brief ghost at full stroke
+  // (it presses and releases within one tick, so the real flipper is back at rest already).
+  for (int side = 0; side < 2 && side < static_cast<int>(t.flippers.size()); ++side) {
+    const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
+    const double kick = s.flipper_kick(side);
+    if (kick > 0) draw_flipper(cr, l, f, f.up_angle, 0.45 * kick);
+    draw_flipper(cr, l, f, world.flipper_angle(side), 1.0);
+  }
+
+  // The ball: in play, or waiting at the launcher.
+  if (world.has_ball()) {
+    draw_ball(cr, world.ball_position(), t.ball_radius);
+  } else if (game.waiting_for_launch()) {
+    draw_ball(cr, t.launcher.position, t.ball_radius);
+  }
+  if (s.overlay() && world.ball_in_play()) {
+    const Vec2 p = world.ball_position();
+    const Vec2 q = p + world.ball_velocity() * 0.05;
+    cairo_move_to(cr, p.x(), p.y());
+    cairo_line_to(cr, q.x(), q.y());
+    cairo_set_line_width(cr, 1.5 / l.scale);
+    set(cr, kOverlay, 0.9);
+    cairo_stroke(cr);
+  }
+  cairo_identity_matrix(cr);
+
+  // Popups rising from struck obstacles.
+  for (const Popup& p : s.popups()) {
+    const double age = (s.wall_time() - p.born) / std::max(1e-6, p.until - p.born);
+    const Vec2 at = l.to_px(p.at + Vec2(0, 0.01 + 0.04 * age));
+    text(cr, p.text, at.x(), at.y(), font_px(l, 0.018, 10), kAccent, Align::kCentre, true,
+         std::clamp(1.3 - age, 0.0, 1.0));
+  }
+
+  // HUD: score (big), ball n of N, high score; second row: player, speed, frame rate.
+  {
+    const double pad = l.hud.h * 0.16;
+    const double big = font_px(l, 0.034, 14), small = font_px(l, 0.0125, 8);
+    const double y1 = l.hud.y + pad + big * 0.85, y2 = l.hud.y + l.hud.h - pad * 0.9;
+    const double x0 = l.hud.x + pad * 1.2, x1 = l.hud.x + l.hud.w - pad * 1.2;
+    text(cr, std::to_string(game.score()), x0, y1, big, kAccent, Align::kLeft, true);
+    char ball[48];
+    if (game.game_over()) {
+      std::snprintf(ball, sizeof ball, "GAME OVER");
+    } else {
+      std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
+    }
+    text(cr, ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
+         Align::kCentre, true);
+    std::string high = "HIGH  -";
+    if (const auto& hs = s.high_score())
+      high = "HIGH  " + std::to_string(hs->score) + "  " + hs->player;
+    text(cr, high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);
+
+    const std::string who =
+        s.person_playing() ? "you: " + s.player_name() : "agent: " + s.player_name();
+    text(cr, who, x0, y2, small, s.person_playing() ? kText : kGuard, Align::kLeft, true);
+    char right[96];
+    if (stats.fps > 0) {
+      std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", t.name.c_str(),
+                    speed_text(s.speed()).c_str(), stats.fps);
+    } else {
+      std::snprintf(right, sizeof right, "%s   speed %s   idle", t.name.c_str(),
+                    speed_text(s.speed()).c_str());
+    }
+    text(cr, right, x1, y2, small, kLabel, Align::kRight);
+    if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
+      char slow[64];
+      std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
+      text(cr, slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
+    }
+  }
+
+  // Messages: small ones under the top arc, big ones mid-table on a panel.
+  for (const Message& m : s.messages()) {
+    const double left = m.until - s.wall_time();
+    const double a = std::clamp(left / 0.4, 0.0, 1.0);
+    if (m.big) {
+      const double size = font_px(l, 0.045, 18);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.42));
+      const double tw = text_width(cr, m.text, size, true);
+      rounded_rect(cr, c.x() - tw / 2 - size * 0.6, c.y() - size * 1.1, tw + size * 1.2,
+                   size * 1.55, size * 0.3);
+      cairo_set_source_rgba(cr, 0.05, 0.05, 0.1, 0.75 * a);
+      cairo_fill(cr);
+      text(cr, m.text, c.x(), c.y(), size, kAccent, Align::kCentre, true, a);
+    } else {
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.93));
+      text(cr, m.text, c.x(), c.y(), font_px(l, 0.016, 9), kText, Align::kCentre, true, a);
+    }
+  }
+
+  // Persistent prompts.
+  {
+    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.36));
+    const double size = font_px(l, 0.018, 10);
+    if (game.game_over()) {
+      text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
+           true);
+      text(cr, "score " + std::to_string(game.score()), c.x(), c.y() - size * 0.6, size, kText,
+           Align::kCentre, true);
+      if (s.person_playing()) {
+        text(cr, "Space: play again", c.x(), c.y() + size * 1.0, size, kLabel, Align::kCentre);
+      }
+    } else if (game.waiting_for_launch() && s.person_playing()) {
+      text(cr, "Space to launch", c.x(), c.y(), size, kText, Align::kCentre, true, 0.85);
+    }
+  }
+
+  // Overlay text: the controller's last decision and its values.
+  if (s.overlay()) {
+    const double size = font_px(l, 0.0125, 8);
+    double y = l.field.y + size * 1.6;
+    const double x = l.field.x + size;
+    auto line = [&](const std::string& str) {
+      text(cr, str, x, y, size, kOverlay, Align::kLeft, false, 0.95);
+      y += size * 1.35;
+    };
+    line(s.controller() ? "decision: " + info.last_decision : "overlay: control region");
+    if (world.ball_in_play()) {
+      char b[96];
+      std::snprintf(b, sizeof b, "ball (%.3f, %.3f) m  v (%.2f, %.2f) m/s",
+                    world.ball_position().x(), world.ball_position().y(), world.ball_velocity().x(),
+                    world.ball_velocity().y());
+      line(b);
+    }
+    if (info.cell_x >= 0 && info.cell_y >= 0) {
+      line("cell " + std::to_string(info.cell_x) + ", " + std::to_string(info.cell_y));
+    }
+    for (std::size_t i = 0; i < info.values.size(); ++i) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s  %.3f",
+                    i < info.value_labels.size() ? info.value_labels[i].c_str() : "value",
+                    info.values[i]);
+      line(b);
+    }
+    for (std::size_t i = 0; i < info.switch_probs.size(); ++i) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s  p=%.2f",
+                    i < info.switch_labels.size() ? info.switch_labels[i].c_str() : "map",
+                    info.switch_probs[i]);
+      line(b);
+    }
+  }
+
+  // Pause veil and the help panel on top of everything.
+  if (s.paused()) {
+    cairo_rectangle(cr, l.field.x, l.field.y, l.field.w, l.field.h);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+    cairo_fill(cr);
+    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.55));
+    text(cr, "PAUSED", c.x(), c.y(), font_px(l, 0.045, 18), kText, Align::kCentre, true);
+    text(cr, "P to resume", c.x(), c.y() + font_px(l, 0.03, 12), font_px(l, 0.016, 9), kLabel,
+         Align::kCentre);
+  }
+  if (s.help()) {
+    static const char* const kKeys[][2] = {
+        {"Left Shift / Z", "left flipper (hold)"},
+        {"Right Shift / slash", "right flipper (hold)"},
+        {"Space / Enter", "launch the ball"},
+        {"P", "pause / resume"},
+        {"N", "new game"},
+        {"T", "next table"},
+        {"A", "next player: you, then each agent"},
+        {"+ / -", "simulation speed (1/4x .. 64x)"},
+        {"H", "overlay: control region, decisions"},
+        {"F1 / ?", "this help"},
+        {"Esc", "quit"},
+    };
+    const double size = font_px(l, 0.0145, 9);
+    const double row = size * 1.6;
+    const double pw = l.field.w * 0.9, ph = row * (std::size(kKeys) + 2.2);
+    const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
+    rounded_rect(cr, px, py, pw, ph, size * 0.8);
+    cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.92);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, 1.5);
+    set(cr, kGuard, 0.6);
+    cairo_stroke(cr);
+    double y = py + row * 1.3;
+    text(cr, "KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true);
+    y += row * 1.1;
+    for (const auto& k : kKeys) {
+      text(cr, k[0], px + pw * 0.42, y, size, kText, Align::kRight, true);
+      text(cr, k[1], px + pw * 0.46, y, size, kLabel, Align::kLeft);
+      y += row;
+    }
+  }
+  cairo_destroy(cr);
+  cairo_surface_flush(target);
+}
+
+}  // namespace pinball::view

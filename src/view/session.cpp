@@ -1,0 +1,393 @@
+#include "pinball/view/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "pinball/core/check.hpp"
+#include "pinball/core/rng.hpp"
+#include "pinball/physics/table_loader.hpp"
+
+namespace pinball::view {
+
+namespace {
+constexpr double kFlashSeconds = 0.35;
+constexpr double kKickSeconds = 0.09;
+constexpr double kPopupSeconds = 0.9;
+
+std::string points_text(std::int64_t n) {
+  return std::to_string(n) + (n == 1 ? " point" : " points");
+}
+
+// Concatenation by append: GCC 12's -Wrestrict misfires on "literal" + std::string&&.
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(parts), ...);
+  return s;
+}
+}  // namespace
+
+Session::Session(SessionOptions options) : o_(std::move(options)) {
+  if (o_.tables.empty()) throw UserError("no table to play");
+  if (o_.balls < 1) throw UserError("--balls must be at least 1");
+  if (!(o_.speed >= kMinSpeed && o_.speed <= kMaxSpeed)) {
+    throw UserError("--speed must be between 0.25 and 64");
+  }
+  speed_ = o_.speed;
+  table_index_ = std::clamp(o_.table_index, 0, static_cast<int>(o_.tables.size()) - 1);
+  if (!o_.scores_path.empty()) scores_ = read_scores(o_.scores_path, o_.warn);
+  load_table(table_index_);  // throws for a bad starting table: the user asked for it
+  if (!o_.first_agent.empty()) {
+    auto it = std::find(o_.agents.begin(), o_.agents.end(), o_.first_agent);
+    if (it == o_.agents.end()) it = o_.agents.insert(o_.agents.begin(), o_.first_agent);
+    player_index_ = 1 + static_cast<int>(it - o_.agents.begin());
+    // The named agent must exist: build it here so a bad name is an error, not a warning.
+    controller_ = o_.make_controller(o_.first_agent, table_);
+    if (!controller_) throw UserError("no agent '" + o_.first_agent + "'");
+    controller_->on_launch(*game_);
+  }
+}
+
+Session::~Session() {
+  try {
+    finish();
+  } catch (...) {
+    // finish() saves agent state; a destructor must not throw.
+  }
+}
+
+void Session::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (controller_) controller_->on_exit();
+}
+
+void Session::load_table(int index) {
+  table_ = pinball::load_table(o_.tables[static_cast<std::size_t>(index)]);
+  table_index_ = index;
+  ++table_generation_;
+  game_ = std::make_unique<Game>(table_, o_.seed, o_.balls);
+  high_ = pinball::high_score(scores_, table_.name);
+  flash_until_.assign(game_->world().bodies().size(), 0.0);
+  popups_.clear();
+  start_game();
+}
+
+void Session::start_game() {
+  game_->new_game(derive_seed(o_.seed, games_started_++));
+  accumulator_ = 0;
+  agent_wait_ = 0;
+  ball_by_person_ = false;
+  held_[0] = held_[1] = false;
+  if (controller_) controller_->on_launch(*game_);
+}
+
+bool Session::set_player(int index) {
+  const int n = 1 + static_cast<int>(o_.agents.size());
+  index = ((index % n) + n) % n;
+  if (index == 0) {
+    release_person_flippers();
+    if (controller_) controller_->on_exit();
+    controller_.reset();
+    player_index_ = 0;
+    ball_by_person_ = false;  // a ball an agent started is not a person's
+    say("you play: " + o_.player, 1.5, false);
+    return true;
+  }
+  std::unique_ptr<Controller> c;
+  try {
+    c = o_.make_controller(o_.agents[static_cast<std::size_t>(index - 1)], table_);
+  } catch (const std::exception& e) {
+    if (o_.warn) o_.warn(e.what());
+    say(std::string("cannot use agent: ") + e.what(), 3, false);
+    return false;
+  }
+  if (!c) return false;
+  release_person_flippers();
+  if (controller_) controller_->on_exit();
+  controller_ = std::move(c);
+  player_index_ = index;
+  ball_by_person_ = false;
+  agent_wait_ = 0;
+  controller_->on_launch(*game_);
+  say("watching: " + controller_->name(), 1.5, false);
+  return true;
+}
+
+std::string Session::player_name() const {
+  return controller_ ? controller_->name() : o_.player;
+}
+
+void Session::release_person_flippers() {
+  for (int side = 0; side < 2; ++side) {
+    if (held_[side]) game_->press(side, false);
+    held_[side] = false;
+  }
+  take_events();
+}
+
+void Session::flipper_key(int side, bool down) {
+  if (side != 0 && side != 1) return;
+  if (!person_playing() || paused_) {
+    held_[side] = false;  // agents own the flippers; paused, nothing moves
+    return;
+  }
+  if (held_[side] == down) return;
+  held_[side] = down;
+  game_->press(side, down);
+  take_events();
+}
+
+void Session::launch_key() {
+  if (!person_playing() || paused_) return;
+  if (game_->game_over()) start_game();
+  if (game_->waiting_for_launch()) {
+    game_->launch();
+    ball_by_person_ = true;
+    take_events();
+  }
+}
+
+void Session::toggle_pause() {
+  paused_ = !paused_;
+  if (paused_) {
+    release_person_flippers();
+  } else {
+    accumulator_ = 0;  // no catch-up for the time spent paused
+  }
+}
+
+void Session::new_game() {
+  release_person_flippers();
+  start_game();
+  say("new game", 1.2, false);
+}
+
+void Session::next_table() {
+  const int n = static_cast<int>(o_.tables.size());
+  for (int k = 1; k <= n; ++k) {
+    const int i = (table_index_ + k) % n;
+    try {
+      load_table(i);
+      if (controller_) {
+        // Agents are built for one table (its regions, its fingerprint): rebuild.
+        std::unique_ptr<Controller> c = o_.make_controller(controller_->name(), table_);
+        controller_->on_exit();
+        controller_ = std::move(c);
+        controller_->on_launch(*game_);
+      }
+      say("table: " + table_.name, 1.5, false);
+      return;
+    } catch (const std::exception& e) {
+      if (o_.warn) o_.warn(e.what());
+      if (controller_ && table_index_ == i) {
+        // The table loaded but the agent does not fit it: a person plays on.
+        controller_->on_exit();
+        controller_.reset();
+        player_index_ = 0;
+        say(std::string("agent unavailable here: ") + e.what(), 3, false);
+        return;
+      }
+    }
+  }
+}
+
+void Session::next_player() {
+  // A broken agent (say, an unreadable file) is skipped; the person always works.
+  const int n = 1 + static_cast<int>(o_.agents.size());
+  for (int k = 1; k <= n; ++k) {
+    if (set_player(player_index_ + k)) return;
+  }
+}
+
+void Session::faster() {
+  for (double s : kSpeeds) {
+    if (s > speed_ * 1.0001) {
+      speed_ = s;
+      return;
+    }
+  }
+}
+
+void Session::slower() {
+  for (auto it = std::rbegin(kSpeeds); it != std::rend(kSpeeds); ++it) {
+    if (*it < speed_ * 0.9999) {
+      speed_ = *it;
+      return;
+    }
+  }
+}
+
+void Session::focus_lost() {
+  release_person_flippers();
+  // Watching an agent (perhaps learning) goes on in the background; a person's game waits.
+  if (person_playing() && !paused_) paused_ = true;
+}
+
+std::int64_t Session::advance(double wall_dt) {
+  wall_ += std::max(0.0, wall_dt);
+  const auto alive = [this](const auto& m) { return m.until > wall_; };
+  std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
+  std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
+  if (paused_) return 0;
+  const double dt = table_.time_step;
+  accumulator_ += std::max(0.0, wall_dt) * speed_;
+  accumulator_ = std::min(accumulator_, kMaxCatchUp * speed_);
+  std::int64_t steps = 0;
+  while (accumulator_ >= dt) {
+    accumulator_ -= dt;
+    tick();
+    ++steps;
+    if (quit_) break;
+  }
+  return steps;
+}
+
+void Session::tick() {
+  const double dt = table_.time_step;
+  Game& g = *game_;
+  if (controller_) {
+    if (g.game_over()) {
+      agent_wait_ += dt;
+      if (agent_wait_ >= kAgentRestartDelay) start_game();
+      return;
+    }
+    if (g.waiting_for_launch()) {
+      agent_wait_ += dt;
+      if (agent_wait_ >= kAgentLaunchDelay) {
+        agent_wait_ = 0;
+        g.launch();
+        controller_->on_launch(g);
+        take_events();
+      }
+      return;
+    }
+    if (!g.ball_in_play()) return;
+    controller_->before_step(g);
+    g.step();
+    controller_->after_step(g);
+    take_events();
+    return;
+  }
+  if (!g.ball_in_play()) return;
+  g.step();
+  take_events();
+}
+
+void Session::take_events() {
+  Game& g = *game_;
+  const auto& bodies = g.world().bodies();
+  for (const Event& e : g.events()) {
+    switch (e.kind) {
+      case EventKind::kHit: {
+        if (e.body >= 0 && static_cast<std::size_t>(e.body) < flash_until_.size()) {
+          flash_until_[static_cast<std::size_t>(e.body)] = wall_ + kFlashSeconds;
+          const Body& b = bodies[static_cast<std::size_t>(e.body)];
+          Vec2 at = g.world().ball_position();
+          if (b.kind == Body::Kind::kObstacle) {
+            const auto& o = table_.obstacles[static_cast<std::size_t>(b.index)];
+            at = o.centre + Vec2(0, o.radius);
+          }
+          popups_.push_back(
+              Popup{cat("+", std::to_string(e.points)), at, wall_, wall_ + kPopupSeconds});
+          if (popups_.size() > 12) popups_.erase(popups_.begin());
+        }
+        break;
+      }
+      case EventKind::kBonus: {
+        say(cat("BONUS +", std::to_string(e.points)), 1.6, true);
+        break;
+      }
+      case EventKind::kFlipperStrike: {
+        if (controller_ && e.body >= 0) {
+          const Body& b = bodies[static_cast<std::size_t>(e.body)];
+          if (b.kind == Body::Kind::kFlipper && b.index >= 0 && b.index < 2) {
+            kick_until_[b.index] = wall_ + kKickSeconds;
+          }
+        }
+        break;
+      }
+      case EventKind::kBallEnd: {
+        const bool person = ball_by_person_ && person_playing();
+        if (person) record_ball(e.points);
+        say(cat("ball ", std::to_string(g.ball_scores().size()), ": ", points_text(e.points)), 1.8,
+            false);
+        ball_by_person_ = false;
+        held_[0] = held_[1] = false;  // the flippers dropped with the ball: a new press lifts
+        break;
+      }
+      case EventKind::kGameOver:
+        agent_wait_ = 0;
+        break;
+      case EventKind::kLaunch:
+        break;
+    }
+  }
+  g.clear_events();
+}
+
+void Session::record_ball(std::int64_t score) {
+  ScoreRecord r{iso8601_utc_now(), o_.player, table_.name, score};
+  scores_.push_back(r);
+  if (!high_ || score > high_->score) high_ = HighScore{score, o_.player};
+  if (o_.scores_path.empty()) return;
+  try {
+    append_score(o_.scores_path, r);
+    ++balls_recorded_;
+  } catch (const std::exception& e) {
+    if (o_.warn) o_.warn(std::string("score not saved: ") + e.what());
+    say("score not saved (see terminal)", 3, false);
+  }
+}
+
+void Session::say(const std::string& text, double seconds, bool big) {
+  if (big) {
+    std::erase_if(messages_, [](const Message& m) { return m.big; });
+  } else {
+    std::erase_if(messages_, [](const Message& m) { return !m.big; });
+  }
+  messages_.push_back(Message{text, wall_, wall_ + seconds, big});
+}
+
+double Session::flash(int body) const {
+  if (body < 0 || static_cast<std::size_t>(body) >= flash_until_.size()) return 0;
+  const double left = flash_until_[static_cast<std::size_t>(body)] - wall_;
+  return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
+}
+
+double Session::flipper_kick(int side) const {
+  const double left = kick_until_[side] - wall_;
+  return left > 0 ? std::min(1.0, left / kKickSeconds) : 0.0;
+}
+
+bool Session::animating() const {
+  if (paused_) return false;
+  if (game_->ball_in_play()) return true;
+  if (controller_) return true;  // an agent launches and restarts on its own
+  if (!messages_.empty() || !popups_.empty()) return true;
+  for (double f : flash_until_) {
+    if (f > wall_) return true;
+  }
+  return kick_until_[0] > wall_ || kick_until_[1] > wall_;
+}
+
+std::string Session::status() const {
+  const World& w = game_->world();
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
+                "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
+                "recorded=%d table=%s",
+                wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
+                w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
+                w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
+                static_cast<long long>(game_->score()), game_->ball_number(),
+                game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
+                player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_,
+                table_.name.c_str());
+  return buf;
+}
+
+}  // namespace pinball::view

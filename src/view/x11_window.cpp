@@ -1,0 +1,600 @@
+// The X11 window: Xlib for the window and input, cairo for drawing into an image that lives
+// in MIT-SHM shared memory where the server allows it (XShmPutImage), else in our memory
+// (XPutImage). One loop: drain XPending, run the physics for the wall time that passed,
+// render at about 60 Hz, then poll() on the X connection until the next frame is due (or
+// forever when nothing moves).
+// Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
+#include "pinball/core/check.hpp"
+#include "pinball/view/front_end.hpp"
+#include "pinball/view/layout.hpp"
+#include "pinball/view/renderer.hpp"
+// clang-format off
+#include <X11/XKBlib.h>
+#include <X11/Xatom.h>
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XShm.h>
+#include <X11/keysym.h>
+// clang-format on
+#include <cairo.h>
+#include <poll.h>
+#include <sys/ipc.h>
+#include <sys/shm.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace pinball::view {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// XShmAttach fails with BadAccess on a remote server; catch that instead of dying.
+bool g_x_error = false;
+int trap_errors(Display*, XErrorEvent*) {
+  g_x_error = true;
+  return 0;
+}
+
+// The frame buffer: an XImage and a cairo surface over the same pixels.
+class FrameBuffer {
+ public:
+  FrameBuffer(Display* dpy, Visual* visual, int depth, bool try_shm, int w, int h)
+      : dpy_(dpy), w_(w), h_(h) {
+    if (try_shm) create_shm(visual, depth);
+    if (!image_) create_plain(visual, depth);
+    surface_ =
+        cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image_->data),
+                                            CAIRO_FORMAT_RGB24, w_, h_, image_->bytes_per_line);
+  }
+  ~FrameBuffer() {
+    cairo_surface_destroy(surface_);
+    if (shm_) {
+      XShmDetach(dpy_, &info_);
+      XSync(dpy_, False);
+      image_->data = nullptr;
+      XDestroyImage(image_);
+      shmdt(info_.shmaddr);
+    } else {
+      std::free(image_->data);
+      image_->data = nullptr;
+      XDestroyImage(image_);
+    }
+  }
+  FrameBuffer(const FrameBuffer&) = delete;
+  FrameBuffer& operator=(const FrameBuffer&) = delete;
+
+  cairo_surface_t* surface() const { return surface_; }
+  int width() const { return w_; }
+  int height() const { return h_; }
+  bool shm() const { return shm_; }
+
+  // Copies the image to the window and waits until the server has it, so the next frame
+  // may draw into the same memory.
+  void put(::Window win, GC gc) {
+    if (shm_) {
+      XShmPutImage(dpy_, win, gc, image_, 0, 0, 0, 0, static_cast<unsigned>(w_),
+                   static_cast<unsigned>(h_), False);
+    } else {
+      XPutImage(dpy_, win, gc, image_, 0, 0, 0, 0, static_cast<unsigned>(w_),
+                static_cast<unsigned>(h_));
+    }
+    XSync(dpy_, False);
+  }
+
+ private:
+  void create_shm(Visual* visual, int depth) {
+    XImage* img = XShmCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, nullptr,
+                                  &info_, static_cast<unsigned>(w_), static_cast<unsigned>(h_));
+    if (!img) return;
+    if (img->bits_per_pixel != 32 ||
+        img->bytes_per_line != cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_)) {
+      XDestroyImage(img);
+      return;
+    }
+    info_.shmid =
+        shmget(IPC_PRIVATE, static_cast<std::size_t>(img->bytes_per_line) * h_, IPC_CREAT | 0600);
+    if (info_.shmid < 0) {
+      XDestroyImage(img);
+      return;
+    }
+    info_.shmaddr = static_cast<char*>(shmat(info_.shmid, nullptr, 0));
+    if (info_.shmaddr == reinterpret_cast<char*>(-1)) {
+      shmctl(info_.shmid, IPC_RMID, nullptr);
+      XDestroyImage(img);
+      return;
+    }
+    img->data = info_.shmaddr;
+    info_.readOnly = False;
+    XSync(dpy_, False);
+    g_x_error = false;
+    auto* old = XSetErrorHandler(trap_errors);
+    const Bool ok = XShmAttach(dpy_, &info_);
+    XSync(dpy_, False);
+    XSetErrorHandler(old);
+    // Marked for removal now: it goes away when both sides detach, even if we crash.
+    shmctl(info_.shmid, IPC_RMID, nullptr);
+    if (!ok || g_x_error) {
+      img->data = nullptr;
+      XDestroyImage(img);
+      shmdt(info_.shmaddr);
+      return;
+    }
+    image_ = img;
+    shm_ = true;
+  }
+
+  void create_plain(Visual* visual, int depth) {
+    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_);
+    char* data = static_cast<char*>(std::calloc(static_cast<std::size_t>(stride) * h_, 1));
+    if (!data) throw std::runtime_error("out of memory for the frame buffer");
+    image_ = XCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, 0, data,
+                          static_cast<unsigned>(w_), static_cast<unsigned>(h_), 32, stride);
+    if (!image_) {
+      std::free(data);
+      throw std::runtime_error("XCreateImage failed");
+    }
+    // cairo's RGB24 is a native-endian 32-bit word; tell Xlib so it converts if needed.
+    const std::uint32_t probe = 1;
+    image_->byte_order = *reinterpret_cast<const unsigned char*>(&probe) == 1 ? LSBFirst : MSBFirst;
+  }
+
+  Display* dpy_;
+  int w_, h_;
+  XImage* image_ = nullptr;
+  XShmSegmentInfo info_{};
+  bool shm_ = false;
+  cairo_surface_t* surface_ = nullptr;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(idx));
+  const auto hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (idx - static_cast<double>(lo));
+}
+
+enum class KeyAction {
+  kNone,
+  kLeft,
+  kRight,
+  kLaunch,
+  kPause,
+  kNewGame,
+  kNextTable,
+  kNextPlayer,
+  kFaster,
+  kSlower,
+  kOverlay,
+  kHelp,
+  kQuit
+};
+
+KeyAction action_for(KeySym base, const char* text) {
+  switch (base) {
+    case XK_Shift_L:
+    case XK_z:
+      return KeyAction::kLeft;
+    case XK_Shift_R:
+    case XK_slash:
+      return KeyAction::kRight;
+    case XK_space:
+    case XK_Return:
+    case XK_KP_Enter:
+      return KeyAction::kLaunch;
+    case XK_p:
+      return KeyAction::kPause;
+    case XK_n:
+      return KeyAction::kNewGame;
+    case XK_t:
+      return KeyAction::kNextTable;
+    case XK_a:
+      return KeyAction::kNextPlayer;
+    case XK_plus:
+    case XK_equal:
+    case XK_KP_Add:
+      return KeyAction::kFaster;
+    case XK_minus:
+    case XK_underscore:
+    case XK_KP_Subtract:
+      return KeyAction::kSlower;
+    case XK_h:
+      return KeyAction::kOverlay;
+    case XK_F1:
+    case XK_question:
+      return KeyAction::kHelp;
+    case XK_Escape:
+      return KeyAction::kQuit;
+    default:
+      break;
+  }
+  if (text && std::strcmp(text, "+") == 0) return KeyAction::kFaster;
+  if (text && std::strcmp(text, "-") == 0) return KeyAction::kSlower;
+  if (text && std::strcmp(text, "?") == 0) return KeyAction::kHelp;
+  return KeyAction::kNone;
+}
+
+class X11FrontEnd {
+ public:
+  X11FrontEnd(Session& s, const FrontEndOptions& o) : s_(s), o_(o) {
+    const char* name = std::getenv("DISPLAY");
+    if (!name || !name[0]) throw NoDisplayError("no X display: DISPLAY is not set");
+    dpy_ = XOpenDisplay(nullptr);
+    if (!dpy_) throw NoDisplayError(std::string("cannot open X display '") + name + "'");
+    screen_ = DefaultScreen(dpy_);
+    visual_ = DefaultVisual(dpy_, screen_);
+    depth_ = DefaultDepth(dpy_, screen_);
+    if (visual_->c_class != TrueColor || (depth_ != 24 && depth_ != 32) ||
+        visual_->red_mask != 0xff0000 || visual_->green_mask != 0xff00 ||
+        visual_->blue_mask != 0xff) {
+      XCloseDisplay(dpy_);
+      throw NoDisplayError("the X display has no 24-bit TrueColor default visual");
+    }
+    int major = 0, minor = 0;
+    Bool pixmaps = False;
+    shm_available_ = XShmQueryVersion(dpy_, &major, &minor, &pixmaps) == True &&
+                     std::getenv("PINBALL_NO_SHM") == nullptr;
+    create_window();
+  }
+
+  ~X11FrontEnd() {
+    fb_.reset();
+    if (gc_) XFreeGC(dpy_, gc_);
+    if (win_) XDestroyWindow(dpy_, win_);
+    XCloseDisplay(dpy_);
+  }
+
+  int run() {
+    const auto t0 = Clock::now();
+    last_ = Clock::now();
+    double next_frame = 0;
+    const double period = 1.0 / kFrameRate;
+    const int fd = ConnectionNumber(dpy_);
+    while (!s_.quit_requested()) {
+      while (XPending(dpy_) > 0 && !s_.quit_requested()) {
+        XEvent ev;
+        XNextEvent(dpy_, &ev);
+        handle(ev);
+      }
+      if (s_.quit_requested()) break;
+      sync_time();
+      const double now = seconds_since(t0);
+      const bool animating = s_.animating();
+      if (mapped_ && (dirty_ || (animating && now >= next_frame))) {
+        render(now);
+        dirty_ = false;
+        next_frame = std::max(next_frame + period, now + period * 0.5);
+      }
+      int timeout = -1;  // nothing moves: sleep until an event arrives
+      if (dirty_ && mapped_) {
+        timeout = 0;
+      } else if (s_.animating() && mapped_) {
+        timeout = std::max(0, static_cast<int>(std::ceil((next_frame - seconds_since(t0)) * 1000)));
+      }
+      if (XPending(dpy_) > 0) continue;
+      pollfd p{fd, POLLIN, 0};
+      const int r = ::poll(&p, 1, timeout);
+      if (r < 0 && errno != EINTR) throw std::runtime_error("poll on the X connection failed");
+    }
+    s_.finish();
+    if (o_.stats) print_stats();
+    return 0;
+  }
+
+ private:
+  void create_window() {
+    int h = o_.height, w = o_.width;
+    const int sh = DisplayHeight(dpy_, screen_);
+    if (h <= 0) h = std::clamp(sh - 96, 300, 1000);
+    if (w <= 0) w = natural_width(s_.table(), h);
+    XSetWindowAttributes a{};
+    a.background_pixel = BlackPixel(dpy_, screen_);
+    a.event_mask =
+        ExposureMask | KeyPressMask | KeyReleaseMask | StructureNotifyMask | FocusChangeMask;
+    a.bit_gravity = NorthWestGravity;
+    win_ = XCreateWindow(dpy_, RootWindow(dpy_, screen_), 0, 0, static_cast<unsigned>(w),
+                         static_cast<unsigned>(h), 0, depth_, InputOutput, visual_,
+                         CWBackPixel | CWEventMask | CWBitGravity, &a);
+    width_ = w;
+    height_ = h;
+    set_title();
+    XClassHint cls{const_cast<char*>("pinball"), const_cast<char*>("Pinball")};
+    XSetClassHint(dpy_, win_, &cls);
+    XSizeHints* hints = XAllocSizeHints();
+    hints->flags = PMinSize | PSize;
+    hints->min_width = 160;
+    hints->min_height = 240;
+    hints->width = w;
+    hints->height = h;
+    XSetWMNormalHints(dpy_, win_, hints);
+    XFree(hints);
+    XWMHints* wm = XAllocWMHints();
+    wm->flags = InputHint;
+    wm->input = True;
+    XSetWMHints(dpy_, win_, wm);
+    XFree(wm);
+    const long pid = static_cast<long>(getpid());
+    XChangeProperty(dpy_, win_, XInternAtom(dpy_, "_NET_WM_PID", False), XA_CARDINAL, 32,
+                    PropModeReplace, reinterpret_cast<const unsigned char*>(&pid), 1);
+    wm_protocols_ = XInternAtom(dpy_, "WM_PROTOCOLS", False);
+    wm_delete_ = XInternAtom(dpy_, "WM_DELETE_WINDOW", False);
+    XSetWMProtocols(dpy_, win_, &wm_delete_, 1);
+    Bool supported = False;
+    XkbSetDetectableAutoRepeat(dpy_, True, &supported);
+    detectable_repeat_ = supported == True;
+    gc_ = XCreateGC(dpy_, win_, 0, nullptr);
+    XMapWindow(dpy_, win_);
+    XFlush(dpy_);
+  }
+
+  void set_title() {
+    const std::string title =
+        "pinball - " + s_.table().name + " - " + (s_.person_playing() ? "you" : s_.player_name());
+    if (title == title_) return;
+    title_ = title;
+    XStoreName(dpy_, win_, title.c_str());
+    const Atom utf8 = XInternAtom(dpy_, "UTF8_STRING", False);
+    XChangeProperty(dpy_, win_, XInternAtom(dpy_, "_NET_WM_NAME", False), utf8, 8, PropModeReplace,
+                    reinterpret_cast<const unsigned char*>(title.data()),
+                    static_cast<int>(title.size()));
+  }
+
+  // Runs the simulation up to now, so input lands at the moment it arrived.
+  void sync_time() {
+    const auto now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    const auto t = Clock::now();
+    steps_ += s_.advance(dt);
+    physics_seconds_ += seconds_since(t);
+  }
+
+  void handle(XEvent& ev) {
+    switch (ev.type) {
+      case Expose:
+        if (ev.xexpose.count == 0) dirty_ = true;
+        break;
+      case MapNotify:
+        mapped_ = true;
+        dirty_ = true;
+        if (o_.status) {
+          std::printf("window 0x%lx mapped %dx%d\n", static_cast<unsigned long>(win_), width_,
+                      height_);
+          std::fflush(stdout);
+        }
+        break;
+      case UnmapNotify:
+        mapped_ = false;
+        break;
+      case ConfigureNotify:
+        if (ev.xconfigure.width != width_ || ev.xconfigure.height != height_) {
+          width_ = ev.xconfigure.width;
+          height_ = ev.xconfigure.height;
+          dirty_ = true;
+        }
+        break;
+      case FocusOut:
+        if (ev.xfocus.detail != NotifyInferior && ev.xfocus.mode != NotifyGrab) {
+          sync_time();
+          held_.clear();
+          s_.focus_lost();
+          dirty_ = true;
+        }
+        break;
+      case KeyPress:
+      case KeyRelease:
+        key(ev);
+        break;
+      case ClientMessage:
+        if (ev.xclient.message_type == wm_protocols_ &&
+            static_cast<Atom>(ev.xclient.data.l[0]) == wm_delete_) {
+          s_.request_quit();
+        }
+        break;
+      case MappingNotify:
+        XRefreshKeyboardMapping(&ev.xmapping);
+        break;
+      default:
+        break;
+    }
+  }
+
+  bool side_held(KeyAction side) const {
+    for (const auto& [code, act] : held_) {
+      if (act == side) return true;
+    }
+    return false;
+  }
+
+  void key(XEvent& ev) {
+    const bool press = ev.type == KeyPress;
+    const unsigned code = ev.xkey.keycode;
+    if (!press && !detectable_repeat_ && XEventsQueued(dpy_, QueuedAfterReading) > 0) {
+      // Without detectable autorepeat a held key sends release+press pairs with one time
+      // stamp: drop the pair so a held key stays one press.
+      XEvent next;
+      XPeekEvent(dpy_, &next);
+      if (next.type == KeyPress && next.xkey.keycode == code && next.xkey.time == ev.xkey.time) {
+        XNextEvent(dpy_, &next);
+        return;
+      }
+    }
+    sync_time();
+    if (press) {
+      if (held_any(code)) return;  // autorepeat (detectable): the key is already down
+      char text[8] = {0};
+      KeySym sym = 0;
+      XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
+      const KeySym base = XLookupKeysym(&ev.xkey, 0);
+      KeyAction a = action_for(base, nullptr);
+      // "?" is Shift+slash on many layouts: a flipper chord during play, help otherwise.
+      if (std::strcmp(text, "?") == 0 && !s_.game().ball_in_play()) a = KeyAction::kHelp;
+      if (a == KeyAction::kNone) a = action_for(sym, text);
+      held_.insert({code, a});
+      dirty_ = true;
+      switch (a) {
+        case KeyAction::kLeft:
+          s_.flipper_key(kLeft, true);
+          break;
+        case KeyAction::kRight:
+          s_.flipper_key(kRight, true);
+          break;
+        case KeyAction::kLaunch:
+          s_.launch_key();
+          break;
+        case KeyAction::kPause:
+          s_.toggle_pause();
+          break;
+        case KeyAction::kNewGame:
+          s_.new_game();
+          break;
+        case KeyAction::kNextTable:
+          s_.next_table();
+          break;
+        case KeyAction::kNextPlayer:
+          s_.next_player();
+          break;
+        case KeyAction::kFaster:
+          s_.faster();
+          break;
+        case KeyAction::kSlower:
+          s_.slower();
+          break;
+        case KeyAction::kOverlay:
+          s_.toggle_overlay();
+          break;
+        case KeyAction::kHelp:
+          s_.toggle_help();
+          break;
+        case KeyAction::kQuit:
+          s_.request_quit();
+          break;
+        case KeyAction::kNone:
+          break;
+      }
+      set_title();
+      return;
+    }
+    KeyAction released = KeyAction::kNone;
+    for (auto it = held_.begin(); it != held_.end();) {
+      if (it->first == code) {
+        released = it->second;
+        it = held_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (released == KeyAction::kLeft && !side_held(KeyAction::kLeft)) {
+      s_.flipper_key(kLeft, false);
+      dirty_ = true;
+    }
+    if (released == KeyAction::kRight && !side_held(KeyAction::kRight)) {
+      s_.flipper_key(kRight, false);
+      dirty_ = true;
+    }
+  }
+
+  bool held_any(unsigned code) const {
+    for (const auto& [c, a] : held_) {
+      if (c == code) return true;
+    }
+    return false;
+  }
+
+  void render(double now) {
+    const auto t = Clock::now();
+    if (!fb_ || fb_->width() != width_ || fb_->height() != height_) {
+      fb_.reset();
+      fb_ = std::make_unique<FrameBuffer>(dpy_, visual_, depth_, shm_available_, width_, height_);
+    }
+    // Frame rate and simulation rate over the last second.
+    frame_times_.push_back(now);
+    frame_steps_.push_back(steps_);
+    while (frame_times_.size() > 2 && frame_times_.front() < now - 1.0) {
+      frame_times_.pop_front();
+      frame_steps_.pop_front();
+    }
+    FrameStats st;
+    if (s_.animating() && frame_times_.size() >= 2) {
+      const double span = frame_times_.back() - frame_times_.front();
+      if (span > 0.2) {
+        st.fps = static_cast<double>(frame_times_.size() - 1) / span;
+        st.sim_rate = static_cast<double>(frame_steps_.back() - frame_steps_.front()) *
+                      s_.table().time_step / span;
+      }
+    }
+    renderer_.draw(fb_->surface(), s_, st);
+    fb_->put(win_, gc_);
+    const double ms = seconds_since(t) * 1000;
+    ++frames_;
+    if (o_.stats && frame_ms_.size() < 1000000) frame_ms_.push_back(ms);
+    if (o_.status) {
+      std::printf("frame %llu %s\n", static_cast<unsigned long long>(frames_), s_.status().c_str());
+      std::fflush(stdout);
+    }
+  }
+
+  void print_stats() const {
+    std::fprintf(stderr,
+                 "pinball: %llu frames at %dx%d (%s), draw+blit median %.3f ms, p99 %.3f ms, "
+                 "max %.3f ms; %llu physics steps in %.3f s of CPU; static layer built %d "
+                 "times\n",
+                 static_cast<unsigned long long>(frames_), width_, height_,
+                 fb_ && fb_->shm() ? "XShmPutImage" : "XPutImage", percentile(frame_ms_, 0.5),
+                 percentile(frame_ms_, 0.99),
+                 frame_ms_.empty() ? 0.0 : *std::max_element(frame_ms_.begin(), frame_ms_.end()),
+                 static_cast<unsigned long long>(steps_), physics_seconds_,
+                 renderer_.static_builds());
+  }
+
+  Session& s_;
+  const FrontEndOptions& o_;
+  Display* dpy_ = nullptr;
+  int screen_ = 0;
+  Visual* visual_ = nullptr;
+  int depth_ = 24;
+  bool shm_available_ = false;
+  ::Window win_ = 0;
+  GC gc_ = nullptr;
+  Atom wm_protocols_ = 0, wm_delete_ = 0;
+  bool detectable_repeat_ = false;
+  bool mapped_ = false, dirty_ = true;
+  int width_ = 0, height_ = 0;
+  std::string title_;
+  std::unique_ptr<FrameBuffer> fb_;
+  Renderer renderer_;
+  std::set<std::pair<unsigned, KeyAction>> held_;
+  Clock::time_point last_;
+  std::uint64_t steps_ = 0, frames_ = 0;
+  double physics_seconds_ = 0;
+  std::deque<double> frame_times_;
+  std::deque<std::uint64_t> frame_steps_;
+  std::vector<double> frame_ms_;
+};
+
+}  // namespace
+
+int run_window(Session& session, const FrontEndOptions& options) {
+  X11FrontEnd fe(session, options);
+  return fe.run();
+}
+
+}  // namespace pinball::view

@@ -1,0 +1,262 @@
+// The real window under a real X server (Xvfb in CI): it maps, real key events (XTest) move
+// the flippers as its real pixels show, the window manager's close and Esc end it with exit 0,
+// a finished ball lands in the scores file. Skipped only when there is no DISPLAY at all.
+// clang-format off
+#include <gtest/gtest.h>
+#include "../test_tables.hpp"
+#include "child.hpp"
+#include "pinball/view/layout.hpp"
+#include "pinball/view/renderer.hpp"
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
+// clang-format on
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+namespace pinball::view {
+namespace {
+
+using testing_support::Child;
+using testing_support::field;
+using testing_support::shipped;
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+class Window : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const char* d = std::getenv("DISPLAY");
+    if (!d || !d[0]) GTEST_SKIP() << "no DISPLAY: the X11 tests need one (CI starts Xvfb)";
+    dpy_ = XOpenDisplay(nullptr);
+    ASSERT_NE(dpy_, nullptr) << "DISPLAY=" << d << " is set but cannot be opened";
+    int ev, err, major, minor;
+    ASSERT_TRUE(XTestQueryExtension(dpy_, &ev, &err, &major, &minor)) << "no XTest";
+    dir_ = ::testing::TempDir() + "/window_" + std::to_string(getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    child_.reset();
+    if (dpy_) XCloseDisplay(dpy_);
+  }
+
+  // Starts pinball with `args` (plus --status and a private scores file) and waits for its
+  // window to be viewable.
+  void start(std::vector<std::string> args) {
+    args.push_back("--status");
+    args.push_back("--scores");
+    args.push_back(dir_ + "/scores.csv");
+    child_ = std::make_unique<Child>(args);
+    const auto l =
+        child_->wait_line([](const std::string& s) { return s.rfind("window ", 0) == 0; }, 8);
+    ASSERT_TRUE(l.has_value()) << "no window reported; stderr: " << child_->stderr_text();
+    win_ = std::stoul(l->substr(7), nullptr, 16);
+    const double deadline = now() + 5;
+    XWindowAttributes a{};
+    while (now() < deadline) {
+      if (XGetWindowAttributes(dpy_, win_, &a) && a.map_state == IsViewable) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(a.map_state, IsViewable);
+    width_ = a.width;
+    height_ = a.height;
+    XSetInputFocus(dpy_, win_, RevertToPointerRoot, CurrentTime);
+    XSync(dpy_, False);
+  }
+
+  void key(KeySym sym, bool down) {
+    XTestFakeKeyEvent(dpy_, XKeysymToKeycode(dpy_, sym), down ? True : False, CurrentTime);
+    XFlush(dpy_);
+  }
+
+  // The window's pixel at model point m, through the layout the window uses.
+  unsigned long window_pixel(const Vec2& m) {
+    const Layout l = compute_layout(table_, width_, height_);
+    const Vec2 p = l.to_px(m);
+    XImage* img = XGetImage(dpy_, win_, static_cast<int>(p.x()), static_cast<int>(p.y()), 1, 1,
+                            AllPlanes, ZPixmap);
+    if (!img) return ~0ul;
+    const unsigned long v = XGetPixel(img, 0, 0);
+    XDestroyImage(img);
+    return v;
+  }
+  static bool flipper_colour(unsigned long v) {
+    const int r = (v >> 16) & 0xff, g = (v >> 8) & 0xff, b = v & 0xff;
+    return std::abs(r - kFlipperColour.r * 255) < 24 && std::abs(g - kFlipperColour.g * 255) < 24 &&
+           std::abs(b - kFlipperColour.b * 255) < 24;
+  }
+  // Polls the window until `pred` holds for the pixel at m, draining the child's status.
+  bool wait_pixel(const Vec2& m, bool (*pred)(unsigned long), double timeout) {
+    const double deadline = now() + timeout;
+    while (now() < deadline) {
+      child_->drain();
+      if (pred(window_pixel(m))) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  void close_via_wm() {
+    XEvent e{};
+    e.xclient.type = ClientMessage;
+    e.xclient.window = win_;
+    e.xclient.message_type = XInternAtom(dpy_, "WM_PROTOCOLS", False);
+    e.xclient.format = 32;
+    e.xclient.data.l[0] = static_cast<long>(XInternAtom(dpy_, "WM_DELETE_WINDOW", False));
+    e.xclient.data.l[1] = CurrentTime;
+    XSendEvent(dpy_, win_, False, NoEventMask, &e);
+    XFlush(dpy_);
+  }
+
+  Display* dpy_ = nullptr;
+  std::unique_ptr<Child> child_;
+  ::Window win_ = 0;
+  int width_ = 0, height_ = 0;
+  std::string dir_;
+  TableSpec table_ = load_table(shipped("single"));
+};
+
+TEST_F(Window, MapsAndTheWindowManagersCloseEndsItWithExitZero) {
+  start({"play", "--seed", "1", "--size", "360x720"});
+  EXPECT_EQ(width_, 360);
+  EXPECT_EQ(height_, 720);
+  XTextProperty name;
+  ASSERT_TRUE(XGetWMName(dpy_, win_, &name));
+  EXPECT_NE(std::string(reinterpret_cast<char*>(name.value)).find("pinball"), std::string::npos);
+  XFree(name.value);
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+}
+
+TEST_F(Window, EscapeQuitsWithExitZero) {
+  start({"play", "--seed", "1", "--size", "360x720"});
+  key(XK_Escape, true);
+  key(XK_Escape, false);
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+}
+
+TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
+  start({"play", "--seed", "1", "--size", "400x800"});
+  const FlipperSpec& left = table_.flippers[0];
+  const FlipperSpec& right = table_.flippers[1];
+  auto at = [](const FlipperSpec& f, double a, double u) -> Vec2 {
+    return f.pivot + u * f.length * Vec2(std::cos(a), std::sin(a));
+  };
+  const auto not_flipper = [](unsigned long v) { return !flipper_colour(v); };
+  ASSERT_TRUE(wait_pixel(at(left, left.rest_angle, 0.7), flipper_colour, 3)) << "rest pose";
+  ASSERT_TRUE(wait_pixel(at(left, left.up_angle, 0.7), not_flipper, 1));
+
+  key(XK_Shift_L, true);
+  EXPECT_TRUE(wait_pixel(at(left, left.up_angle, 0.7), flipper_colour, 2)) << "raised";
+  EXPECT_TRUE(wait_pixel(at(left, left.rest_angle, 0.8), not_flipper, 1));
+  EXPECT_TRUE(flipper_colour(window_pixel(at(right, right.rest_angle, 0.7))))
+      << "the other flipper stays down";
+  // Held for a while (autorepeat would send more presses): still up.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_TRUE(flipper_colour(window_pixel(at(left, left.up_angle, 0.7))));
+  key(XK_Shift_L, false);
+  EXPECT_TRUE(wait_pixel(at(left, left.rest_angle, 0.7), flipper_colour, 2)) << "lowered";
+  EXPECT_TRUE(wait_pixel(at(left, left.up_angle, 0.7), not_flipper, 1));
+
+  // The status line agrees: slash holds the right flipper.
+  key(XK_slash, true);
+  EXPECT_TRUE(
+      child_->wait_line([](const std::string& l) { return field(l, "flippers") == "0,1"; }, 2));
+  key(XK_slash, false);
+  EXPECT_TRUE(
+      child_->wait_line([](const std::string& l) { return field(l, "flippers") == "0,0"; }, 2));
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
+  start({"play", "--seed", "1", "--size", "360x720", "--balls", "3", "--player", "xtest", "--speed",
+         "4"});
+  const std::string path = dir_ + "/scores.csv";
+  key(XK_space, true);
+  key(XK_space, false);
+  // Nobody flips: the ball drains after about 1.4 s of game time.
+  const auto l =
+      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8);
+  ASSERT_TRUE(l.has_value()) << child_->stderr_text();
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string s; std::getline(in, s);) lines.push_back(s);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "time,player,table,ball_score");
+  EXPECT_NE(lines[1].find(",xtest,single,0"), std::string::npos) << lines[1];
+}
+
+TEST_F(Window, FocusLossPausesAndReleasesTheFlippers) {
+  start({"play", "--seed", "1", "--size", "360x720"});
+  key(XK_z, true);
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& l) { return field(l, "flippers") == "1,0"; }, 2));
+  XSetInputFocus(dpy_, PointerRoot, RevertToPointerRoot, CurrentTime);
+  XSync(dpy_, False);
+  EXPECT_TRUE(child_->wait_line(
+      [](const std::string& l) {
+        return field(l, "paused") == "1" && field(l, "flippers") == "0,0";
+      },
+      2));
+  key(XK_z, false);
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
+  start({"play", "--seed", "1", "--size", "360x720"});
+  XResizeWindow(dpy_, win_, 900, 600);
+  XSync(dpy_, False);
+  const double deadline = now() + 3;
+  XWindowAttributes a{};
+  while (now() < deadline) {
+    XGetWindowAttributes(dpy_, win_, &a);
+    if (a.width == 900) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  width_ = a.width;
+  height_ = a.height;
+  ASSERT_EQ(width_, 900);
+  // The waiting ball at the launcher and a flipper, where the letterboxed layout puts them.
+  const auto bright = [](unsigned long v) {
+    return ((v >> 16) & 0xff) > 150 && ((v >> 8) & 0xff) > 150 && (v & 0xff) > 150;
+  };
+  EXPECT_TRUE(wait_pixel(table_.launcher.position, bright, 2));
+  const FlipperSpec& f = table_.flippers[1];
+  EXPECT_TRUE(
+      wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle)),
+                 flipper_colour, 2));
+  const Layout l = compute_layout(table_, 900, 600);
+  EXPECT_GT(l.content.x, 100) << "letterboxed left and right";
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
+  start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "8"});
+  const auto l =
+      child_->wait_line([](const std::string& s) { return field(s, "ball_n") == "2/3"; }, 8);
+  ASSERT_TRUE(l.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*l, "player"), "flail");
+  key(XK_a, true);  // A: the next agent / player
+  key(XK_a, false);
+  EXPECT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "player") != "flail"; }, 2));
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+}  // namespace
+}  // namespace pinball::view
