@@ -53,7 +53,14 @@ add_library(pinball_rl
   src/rl/environment.cpp
   src/rl/agents.cpp
   src/rl/evaluate.cpp
-  src/rl/agent_controller.cpp)
+  src/rl/agent_controller.cpp
+  src/rl/params.cpp
+  src/rl/discretiser.cpp
+  src/rl/cheat.cpp
+  src/rl/q_learning.cpp
+  src/rl/switched_q.cpp
+  src/rl/agent_file.cpp
+  src/rl/train.cpp)
 target_link_libraries(pinball_rl PUBLIC pinball_game)
 
 # The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
@@ -78,6 +85,8 @@ add_executable(pinball
   src/app/cmd_eval.cpp
   src/app/cmd_check_table.cpp
   src/app/cmd_play.cpp
+  src/app/cmd_train.cpp
+  src/app/cmd_agents.cpp
   src/app/common.cpp
   src/app/json.cpp)
 target_link_libraries(pinball PRIVATE pinball_rl pinball_view CLI11::CLI11)

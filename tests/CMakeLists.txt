@@ -19,7 +19,7 @@ endif()
 pinball_test(physics_test ${physics_tests})
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
-pinball_test(rl_test rl/environment_test.cpp)
+pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)
 pinball_test(app_test app/cli_test.cpp)
 add_dependencies(app_test pinball)
 

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "json.hpp"
 #include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
 
 namespace pinball::app {
@@ -20,12 +21,21 @@ struct EvalOptions {
   std::int64_t balls = 1000;
   std::string seed = "1";
   bool json = false;
+  bool agent_given = false;
+  std::string load;
+  std::vector<std::string> settings;
 };
 
 int run_eval(const EvalOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
   const TableSpec table = load_table(resolve_table(o.table));
-  auto agent = make_agent(o.agent, table);
+  std::unique_ptr<Agent> agent;
+  if (!o.load.empty()) {
+    if (!o.settings.empty()) throw UserError("--set cannot change a loaded agent's parameters");
+    agent = load_agent(o.load, table, o.agent_given ? o.agent : "").agent;
+  } else {
+    agent = make_agent(o.agent, table, o.settings);
+  }
   const bool show_progress = !o.json && isatty(STDERR_FILENO) && o.balls >= 2000;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
@@ -108,7 +118,13 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   eval->add_option("--seed", o->seed, "Random seed (unsigned 64-bit); same seed, same result")
       ->capture_default_str();
   eval->add_flag("--json", o->json, "Print one JSON object (on the last line) instead of text");
-  registry.push_back(Command{eval, [o] { return run_eval(*o); }});
+  eval->add_option("--load", o->load, "Agent file from pinball train (plays greedily, no learning)");
+  eval->add_option("--set", o->settings, "Hyper-parameter key=value (repeatable; see pinball agents)");
+  auto* agent_opt = eval->get_option("--agent");
+  registry.push_back(Command{eval, [o, agent_opt] {
+                               o->agent_given = agent_opt->count() > 0;
+                               return run_eval(*o);
+                             }});
 }
 
 int run_demo() {

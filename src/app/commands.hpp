@@ -23,6 +23,8 @@ void add_check_table_command(CLI::App& app, Registry& registry);
 void add_play_command(CLI::App& app, Registry& registry);
 void add_watch_command(CLI::App& app, Registry& registry);
 void add_demo_command(CLI::App& app, Registry& registry);
+void add_train_command(CLI::App& app, Registry& registry);
+void add_agents_command(CLI::App& app, Registry& registry);
 
 // The command run when none is given (`pinball` alone): `pinball play` on the single table.
 int run_default();

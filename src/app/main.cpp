@@ -21,6 +21,8 @@ int run(int argc, char** argv) {
   add_play_command(app, registry);
   add_watch_command(app, registry);
   add_demo_command(app, registry);
+  add_train_command(app, registry);
+  add_agents_command(app, registry);
 
   try {
     app.parse(argc, argv);
