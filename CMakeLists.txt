@@ -80,6 +80,29 @@ add_library(pinball_view
 target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
 
+# The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
+# Controller it is handed; it does not depend on the agents (pinball_rl).
+find_package(X11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(NOT TARGET X11::Xext)
+  message(FATAL_ERROR "libXext (MIT-SHM) not found: install libxext-dev")
+endif()
+add_library(pinball_view
+  src/view/layout.cpp
+  src/view/session.cpp
+  src/view/renderer.cpp
+  src/view/screenshot.cpp
+  src/view/x11_window.cpp)
+target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
+                      PRIVATE X11::X11 X11::Xext)
+
+# Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PB_CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(pinball_chart src/view/chart.cpp)
+target_link_libraries(pinball_chart PUBLIC pinball_core PRIVATE PkgConfig::PB_CAIRO)
+
 add_executable(pinball
   src/app/main.cpp
   src/app/cmd_eval.cpp

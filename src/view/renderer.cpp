@@ -186,7 +186,7 @@ void Renderer::build_static(const Session& s, int w, int h) {
   {
     const double fs = font_px(l, 0.0125, 8);
     const std::string keys =
-        "Z/Shift  flippers  / or Shift   Space launch   P pause   A player   F1 help   Esc quit";
+        "Z ⇧  flippers  ⇧ /    Space launch    P pause    A player    F1 help    Esc quit";
     double size = fs;
     const double avail = l.footer.w - 2 * fs;
     const double tw = text_width(cr, keys, size, false);
@@ -310,7 +310,7 @@ void Renderer::build_static(const Session& s, int w, int h) {
          font_px(l, 0.0105, 7), Rgb{1, 1, 1}, Align::kCentre, true, 0.9);
   }
   // The table name, faint, low in the field.
-  text(cr, t.name, l.field.x + l.field.w / 2, l.to_px(Vec2(0, 0.40)).y(), font_px(l, 0.02, 10),
+  text(cr, t.name, l.field.x + l.field.w / 2, l.to_px(Vec2(0, 0.47)).y(), font_px(l, 0.02, 10),
        kLabel, Align::kCentre, true, 0.18);
   cairo_destroy(cr);
   cairo_surface_flush(static_);
@@ -463,7 +463,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     }
     text(cr, ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
          Align::kCentre, true);
-    std::string high = "HIGH  -";
+    std::string high = "HIGH  —";
     if (const auto& hs = s.high_score())
       high = "HIGH  " + std::to_string(hs->score) + "  " + hs->player;
     text(cr, high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);

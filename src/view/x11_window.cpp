@@ -542,10 +542,14 @@ class X11FrontEnd {
       }
     }
     renderer_.draw(fb_->surface(), s_, st);
+    const double draw_ms = seconds_since(t) * 1000;
     fb_->put(win_, gc_);
     const double ms = seconds_since(t) * 1000;
     ++frames_;
-    if (o_.stats && frame_ms_.size() < 1000000) frame_ms_.push_back(ms);
+    if (o_.stats && frame_ms_.size() < 1000000) {
+      frame_ms_.push_back(ms);
+      draw_ms_.push_back(draw_ms);
+    }
     if (o_.status) {
       std::printf("frame %llu %s\n", static_cast<unsigned long long>(frames_), s_.status().c_str());
       std::fflush(stdout);
@@ -554,13 +558,14 @@ class X11FrontEnd {
 
   void print_stats() const {
     std::fprintf(stderr,
-                 "pinball: %llu frames at %dx%d (%s), draw+blit median %.3f ms, p99 %.3f ms, "
-                 "max %.3f ms; %llu physics steps in %.3f s of CPU; static layer built %d "
-                 "times\n",
+                 "pinball: %llu frames at %dx%d (%s); draw+blit median %.3f ms, p99 %.3f ms, "
+                 "max %.3f ms; draw alone median %.3f ms, p99 %.3f ms; %llu physics steps in "
+                 "%.3f s; static layer built %d times\n",
                  static_cast<unsigned long long>(frames_), width_, height_,
                  fb_ && fb_->shm() ? "XShmPutImage" : "XPutImage", percentile(frame_ms_, 0.5),
                  percentile(frame_ms_, 0.99),
                  frame_ms_.empty() ? 0.0 : *std::max_element(frame_ms_.begin(), frame_ms_.end()),
+                 percentile(draw_ms_, 0.5), percentile(draw_ms_, 0.99),
                  static_cast<unsigned long long>(steps_), physics_seconds_,
                  renderer_.static_builds());
   }
@@ -587,7 +592,7 @@ class X11FrontEnd {
   double physics_seconds_ = 0;
   std::deque<double> frame_times_;
   std::deque<std::uint64_t> frame_steps_;
-  std::vector<double> frame_ms_;
+  std::vector<double> frame_ms_, draw_ms_;
 };
 
 }  // namespace
