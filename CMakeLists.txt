@@ -80,23 +80,6 @@ add_library(pinball_view
 target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
 
-# The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
-# Controller it is handed; it does not depend on the agents (pinball_rl).
-find_package(X11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-if(NOT TARGET X11::Xext)
-  message(FATAL_ERROR "libXext (MIT-SHM) not found: install libxext-dev")
-endif()
-add_library(pinball_view
-  src/view/layout.cpp
-  src/view/session.cpp
-  src/view/renderer.cpp
-  src/view/screenshot.cpp
-  src/view/x11_window.cpp)
-target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
-                      PRIVATE X11::X11 X11::Xext)
-
 # Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PB_CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -107,12 +90,14 @@ add_executable(pinball
   src/app/main.cpp
   src/app/cmd_eval.cpp
   src/app/cmd_check_table.cpp
-  src/app/cmd_play.cpp
   src/app/cmd_train.cpp
   src/app/cmd_agents.cpp
+  src/app/cmd_plot.cpp
+  src/app/cmd_compare.cpp
+  src/app/cmd_play.cpp
   src/app/common.cpp
   src/app/json.cpp)
-target_link_libraries(pinball PRIVATE pinball_rl pinball_view CLI11::CLI11)
+target_link_libraries(pinball PRIVATE pinball_rl pinball_view pinball_chart pinball_scores CLI11::CLI11)
 target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
 target_compile_definitions(pinball PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"

@@ -20,8 +20,9 @@ int run_agents(const std::string& table_arg) {
       }
     }
   }
-  std::printf("\nChange a parameter with --set key=value (train, eval); a trained agent keeps "
-              "its own (see docs/agents.md).\n");
+  std::printf(
+      "\nChange a parameter with --set key=value (train, eval); a trained agent keeps "
+      "its own (see docs/agents.md).\n");
   return 0;
 }
 }  // namespace

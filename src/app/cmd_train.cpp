@@ -11,8 +11,8 @@
 
 #include "commands.hpp"
 #include "json.hpp"
-#include "pinball/physics/table_loader.hpp"
 #include "pinball/core/stats.hpp"
+#include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/train.hpp"
 
 namespace pinball::app {
@@ -49,20 +49,26 @@ void write_curve(const std::string& path, const TrainState& st) {
     char buf[64];
     for (std::size_t i = 0; i < st.curve.size(); ++i) {
       std::snprintf(buf, sizeof buf, "%lld,%.6f\n",
-                    static_cast<long long>((static_cast<std::int64_t>(i) + 1) * st.block), st.curve[i]);
+                    static_cast<long long>((static_cast<std::int64_t>(i) + 1) * st.block),
+                    st.curve[i]);
       out << buf;
     }
     out.flush();
     if (!out) throw UserError(path + ": cannot write the curve file (disk full?)");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw UserError(path + ": cannot write the curve file");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw UserError(path + ": cannot write the curve file");
 }
 
 std::string fmt_duration(double s) {
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, static_cast<int>(s) % 3600 / 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600,
+                  static_cast<int>(s) % 3600 / 60);
   return buf;
 }
 
@@ -71,7 +77,8 @@ int run_train(const TrainOptions& o) {
   std::unique_ptr<LearningAgent> agent;
   TrainState state;
   if (o.resume) {
-    if (!o.settings.empty()) throw UserError("--set cannot change a resumed run (its parameters are in " + o.save + ")");
+    if (!o.settings.empty())
+      throw UserError("--set cannot change a resumed run (its parameters are in " + o.save + ")");
     LoadedAgent loaded = load_agent(o.save, table, o.agent);
     agent = std::move(loaded.agent);
     state = loaded.train;
@@ -80,13 +87,16 @@ int run_train(const TrainOptions& o) {
                       std::to_string(state.seed) + " (omit --seed to resume)");
     }
     if (state.block != o.block && o.block != 1000) {
-      throw UserError("--block differs from the checkpoint's block of " + std::to_string(state.block));
+      throw UserError("--block differs from the checkpoint's block of " +
+                      std::to_string(state.block));
     }
   } else {
     if (o.agent.empty()) throw UserError("--agent is required (see pinball agents)");
     std::unique_ptr<Agent> a = make_agent(o.agent, table, o.settings);
     auto* l = dynamic_cast<LearningAgent*>(a.get());
-    if (!l) throw UserError("agent '" + o.agent + "' does not learn; train one of q, directed-q, switched-q");
+    if (!l)
+      throw UserError("agent '" + o.agent +
+                      "' does not learn; train one of q, directed-q, switched-q");
     agent.reset(l);
     a.release();
     start_training(*agent, state, parse_seed(o.seed.empty() ? "1" : o.seed), o.block);
@@ -100,8 +110,9 @@ int run_train(const TrainOptions& o) {
   if (!o.curve.empty()) write_curve(o.curve, state);
 
   std::printf("pinball train: agent %s on table '%s', seed %llu, balls %lld..%lld, saving to %s\n",
-              agent->name().c_str(), table.name.c_str(), static_cast<unsigned long long>(state.seed),
-              static_cast<long long>(state.balls_done), static_cast<long long>(o.balls), o.save.c_str());
+              agent->name().c_str(), table.name.c_str(),
+              static_cast<unsigned long long>(state.seed), static_cast<long long>(state.balls_done),
+              static_cast<long long>(o.balls), o.save.c_str());
   std::fflush(stdout);
 
   g_stop = false;
@@ -132,7 +143,8 @@ int run_train(const TrainOptions& o) {
     const double el = std::chrono::duration<double>(now - t0).count();
     const double rate = el > 0 ? static_cast<double>(st.balls_done - first) / el : 0;
     const double eta = rate > 0 ? static_cast<double>(o.balls - st.balls_done) / rate : 0;
-    const double frac = static_cast<double>(st.balls_done) / static_cast<double>(std::max<std::int64_t>(1, o.balls));
+    const double frac = static_cast<double>(st.balls_done) /
+                        static_cast<double>(std::max<std::int64_t>(1, o.balls));
     if (tty) {
       char bar[31];
       const int filled = static_cast<int>(frac * 30);
@@ -178,10 +190,11 @@ int run_train(const TrainOptions& o) {
         .add("save", o.save);
     std::cout << j.str() << std::endl;
   } else {
-    std::printf("  trained %lld balls in %.1f s (%.0f balls/s, %.0f Q-updates/s); mean of the last "
-                "block %.3f; saved %s\n",
-                static_cast<long long>(state.balls_done - first), wall, balls_s, updates_s, final_mean,
-                o.save.c_str());
+    std::printf(
+        "  trained %lld balls in %.1f s (%.0f balls/s, %.0f Q-updates/s); mean of the last "
+        "block %.3f; saved %s\n",
+        static_cast<long long>(state.balls_done - first), wall, balls_s, updates_s, final_mean,
+        o.save.c_str());
   }
   return 0;
 }

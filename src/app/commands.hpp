@@ -19,12 +19,14 @@ using Registry = std::vector<Command>;
 
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_check_table_command(CLI::App& app, Registry& registry);
+void add_train_command(CLI::App& app, Registry& registry);
+void add_agents_command(CLI::App& app, Registry& registry);
+void add_plot_command(CLI::App& app, Registry& registry);
+void add_compare_command(CLI::App& app, Registry& registry);
 // The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
 void add_play_command(CLI::App& app, Registry& registry);
 void add_watch_command(CLI::App& app, Registry& registry);
 void add_demo_command(CLI::App& app, Registry& registry);
-void add_train_command(CLI::App& app, Registry& registry);
-void add_agents_command(CLI::App& app, Registry& registry);
 
 // The command run when none is given (`pinball` alone): `pinball play` on the single table.
 int run_default();

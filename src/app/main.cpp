@@ -18,11 +18,13 @@ int run(int argc, char** argv) {
   Registry registry;
   add_eval_command(app, registry);
   add_check_table_command(app, registry);
+  add_train_command(app, registry);
+  add_agents_command(app, registry);
+  add_plot_command(app, registry);
+  add_compare_command(app, registry);
   add_play_command(app, registry);
   add_watch_command(app, registry);
   add_demo_command(app, registry);
-  add_train_command(app, registry);
-  add_agents_command(app, registry);
 
   try {
     app.parse(argc, argv);

@@ -20,7 +20,9 @@ constexpr char kMagic[] = "PINBALL-AGENT\n";
 constexpr std::size_t kMagicLen = sizeof kMagic - 1;
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 33;  // 8 GiB: far beyond any table
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 void write_all(int fd, const std::string& bytes, const std::string& path) {
   std::size_t off = 0;

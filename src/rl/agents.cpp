@@ -13,10 +13,14 @@ std::vector<std::string> agent_names() {
 std::string agent_description(const std::string& name) {
   if (name == "do-nothing") return "never flips (calibration)";
   if (name == "flail") return "flips at every decision point near the flippers (calibration)";
-  if (name == "cheat") return "knowledge engineering: strikes when the shot reaches a target, or to save the ball";
-  if (name == "q") return "tabular one-step Q-learning, semi-MDP target, epsilon-greedy (Watkins 1989)";
-  if (name == "directed-q") return "Q-learning whose exploration follows Cheat (some random exploration kept)";
-  if (name == "switched-q") return "Singh-style Q-maps with a learning stochastic switch over the composite state";
+  if (name == "cheat")
+    return "knowledge engineering: strikes when the shot reaches a target, or to save the ball";
+  if (name == "q")
+    return "tabular one-step Q-learning, semi-MDP target, epsilon-greedy (Watkins 1989)";
+  if (name == "directed-q")
+    return "Q-learning whose exploration follows Cheat (some random exploration kept)";
+  if (name == "switched-q")
+    return "Singh-style Q-maps with a learning stochastic switch over the composite state";
   return "";
 }
 

@@ -27,7 +27,9 @@ const Param* Params::find(const std::string& name) const {
   return nullptr;
 }
 
-bool Params::has(const std::string& name) const { return find(name) != nullptr; }
+bool Params::has(const std::string& name) const {
+  return find(name) != nullptr;
+}
 
 double Params::get(const std::string& name) const {
   const Param* p = find(name);

@@ -64,13 +64,15 @@ TabularAgent::TabularAgent(const TableSpec& table) : region_(table.control) {
   int members = 0;
   for (const auto& o : table.obstacles) members += o.group.empty() ? 0 : 1;
   composite_values_ = 1 << std::min(members, 12);
-  params_.declare("alpha", 0.1, 0, 1, "learning rate at the start");
-  params_.declare("alpha_final", 0.1, 0, 1, "learning rate after alpha_balls balls (linear)");
+  params_.declare("alpha", 0.1, 0, 1, "learning rate at the start (alpha_count = 0)");
+  params_.declare("alpha_final", 0.01, 0, 1,
+                  "learning rate after alpha_balls balls (linear); the floor of 1/n");
   params_.declare("alpha_balls", 0, 0, 1e9, "balls over which alpha goes to alpha_final", true);
-  params_.declare("gamma", 0.999, 0, 1, "discount per physics tick (1 ms): gamma^k per step");
-  params_.declare("epsilon", 0.1, 0, 1, "exploration probability at the start");
-  params_.declare("epsilon_final", 0.01, 0, 1, "exploration after epsilon_balls balls (linear)");
-  params_.declare("epsilon_balls", 20000, 0, 1e9, "balls over which epsilon decays", true);
+  params_.declare("gamma", 0.99995, 0, 1,
+                  "discount per physics tick (1 ms): gamma^k per step (0.99995: half-life 14 s)");
+  params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
+  params_.declare("epsilon_final", 0.05, 0, 1, "exploration after epsilon_balls balls (linear)");
+  params_.declare("epsilon_balls", 30000, 0, 1e9, "balls over which epsilon decays", true);
   params_.declare("nx", 50, 1, 1000, "cells across the control region (x)", true);
   params_.declare("ny", 25, 1, 1000, "cells up the control region (y)", true);
   params_.declare("nvx", 50, 1, 1000, "cells of vx over [-vmax, vmax]", true);
@@ -79,7 +81,7 @@ TabularAgent::TabularAgent(const TableSpec& table) : region_(table.control) {
   params_.declare("q_init", 0.0, -1e6, 1e6, "initial Q-value");
   params_.declare("composite_state", 0, 0, 1, "1: the composite-task bits are part of the state",
                   true);
-  params_.declare("alpha_count", 0, 0, 1,
+  params_.declare("alpha_count", 1, 0, 1,
                   "1: step size max(alpha_final, 1/n(s,a)), a sample average per state-action",
                   true);
 }
@@ -111,7 +113,8 @@ std::size_t TabularAgent::states() const {
 std::size_t TabularAgent::state(const Observation& o) const {
   const std::size_t s = disc_->index(o);
   if (!use_composite_) return s;
-  const auto c = static_cast<std::size_t>(o.composite) % static_cast<std::size_t>(composite_values_);
+  const auto c =
+      static_cast<std::size_t>(o.composite) % static_cast<std::size_t>(composite_values_);
   return s * static_cast<std::size_t>(composite_values_) + c;
 }
 
@@ -176,8 +179,9 @@ void QAgent::fill_overlay(const Observation& obs, OverlayInfo& info) const {
   const auto& c = disc_->config();
   const int ivx = disc_->cell_vx(obs.velocity.x()), ivy = disc_->cell_vy(obs.velocity.y());
   info.heat.assign(static_cast<std::size_t>(c.nx * c.ny), 0.0);
-  const std::size_t comp =
-      use_composite_ ? static_cast<std::size_t>(obs.composite) % static_cast<std::size_t>(composite_values_) : 0;
+  const std::size_t comp = use_composite_ ? static_cast<std::size_t>(obs.composite) %
+                                                static_cast<std::size_t>(composite_values_)
+                                          : 0;
   for (int ix = 0; ix < c.nx; ++ix) {
     for (int iy = 0; iy < c.ny; ++iy) {
       std::size_t si = disc_->index_of(ix, iy, ivx, ivy);

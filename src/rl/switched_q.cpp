@@ -150,7 +150,8 @@ void SwitchedQAgent::fill_overlay(const Observation& obs, OverlayInfo& info) con
   for (int ix = 0; ix < c.nx; ++ix) {
     for (int iy = 0; iy < c.ny; ++iy) {
       std::size_t si = disc_->index_of(ix, iy, ivx, ivy);
-      if (use_composite_) si = si * static_cast<std::size_t>(composite_values_) + comp(obs.composite);
+      if (use_composite_)
+        si = si * static_cast<std::size_t>(composite_values_) + comp(obs.composite);
       info.heat[static_cast<std::size_t>(iy * c.nx + ix)] = maps_[best].max(si);
     }
   }

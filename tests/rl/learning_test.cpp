@@ -36,7 +36,9 @@ Observation obs_at(double x, double y, double vx = 0, double vy = 0, std::uint32
   return o;
 }
 
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "/" + name;
+}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -89,7 +91,9 @@ TEST(Discretiser, PaperGridOverTheSingleTablesControlRegion) {
 }
 
 TEST(QLearning, SemiMdpUpdateMatchesAHandComputedExample) {
-  auto a = learner("q", single(), {"alpha=0.5", "gamma=0.9", "nx=2", "ny=2", "nvx=1", "nvy=1"});
+  auto a = learner("q", single(),
+                   {"alpha_count=0", "alpha=0.5", "alpha_final=0.5", "gamma=0.9", "nx=2", "ny=2",
+                    "nvx=1", "nvy=1"});
   auto* q = dynamic_cast<QAgent*>(a.get());
   const Observation s = obs_at(0.1, 0.1), s2 = obs_at(0.4, 0.25);
   const std::size_t is = q->state(s), is2 = q->state(s2);
@@ -109,7 +113,8 @@ TEST(QLearning, SemiMdpUpdateMatchesAHandComputedExample) {
 }
 
 TEST(QLearning, SampleAverageStepSizeAveragesTargets) {
-  auto a = learner("q", single(), {"alpha_count=1", "alpha_final=0", "nx=2", "ny=2", "nvx=1", "nvy=1"});
+  auto a =
+      learner("q", single(), {"alpha_count=1", "alpha_final=0", "nx=2", "ny=2", "nvx=1", "nvy=1"});
   auto* q = dynamic_cast<QAgent*>(a.get());
   const Observation s = obs_at(0.1, 0.1);
   for (double r : {3.0, 6.0, 0.0, 7.0}) q->learn(s, kFlip, r, 1, s, true);
@@ -320,6 +325,32 @@ TEST(SwitchedQ, SwitchMovesTowardTheMapThatEarnsTheBonus) {
     sq->map(m).q(sq->state(s), kFlip) = m == 1 ? 0 : 5;
   }
   EXPECT_EQ(sq->act(s), kNoop);
+}
+
+}  // namespace
+}  // namespace pinball
+
+namespace pinball {
+namespace {
+
+TEST(QLearning, TrainingBeatsItsUntrainedSelfOnTheSingleTable) {
+  // Untrained, greedy Q breaks its all-zero ties towards flipping: it plays like Flail.
+  // 10,000 balls on a 40 x 20 position grid (vy split by sign) must beat that clearly.
+  const TableSpec t = load_table(testing_support::shipped("single"));
+  const std::vector<std::string> sets = {"nx=40", "ny=20", "nvx=1", "nvy=2", "epsilon_balls=10000"};
+  auto untrained = make_agent("q", t, sets);
+  auto a = make_agent("q", t, sets);
+  auto* q = dynamic_cast<LearningAgent*>(a.get());
+  TrainState st;
+  start_training(*q, st, 2, 1000);
+  train(*q, t, st, 10000, TrainHooks{});
+  const EvalResult before = evaluate(*untrained, t, 2000, 5);
+  const EvalResult after = evaluate(*q, t, 2000, 5);
+  std::cout << "[ info ] greedy Q untrained " << before.stats.mean() << " +- "
+            << before.stats.ci95_half_width() << ", after 10,000 balls " << after.stats.mean()
+            << " +- " << after.stats.ci95_half_width() << "\n";
+  EXPECT_GT(after.stats.mean() - after.stats.ci95_half_width(),
+            before.stats.mean() + before.stats.ci95_half_width());
 }
 
 }  // namespace

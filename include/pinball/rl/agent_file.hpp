@@ -17,9 +17,9 @@ namespace pinball {
 struct TrainState {
   std::uint64_t seed = 0;
   std::int64_t balls_done = 0;
-  std::int64_t block = 1000;   // balls per learning-curve point
-  std::vector<double> curve;   // mean score per completed block
-  double block_sum = 0;        // the block in progress
+  std::int64_t block = 1000;  // balls per learning-curve point
+  std::vector<double> curve;  // mean score per completed block
+  double block_sum = 0;       // the block in progress
   std::int64_t block_n = 0;
 };
 

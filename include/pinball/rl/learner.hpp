@@ -31,8 +31,8 @@ class LearningAgent : public ParamAgent {
   virtual int explore(const Observation& obs) = 0;
   // One semi-MDP transition: from decision s with action a, reward R over k ticks, to the
   // next decision s' (ignored when terminal). Truncated balls (timeout) are not terminal.
-  virtual void learn(const Observation& s, int a, double reward, int ticks,
-                     const Observation& next, bool terminal) = 0;
+  virtual void learn(const Observation& s, int a, double reward, int ticks, const Observation& next,
+                     bool terminal) = 0;
   // Called at the start of every training ball (before its first explore()).
   virtual void begin_ball() {}
   // Called after every training ball: schedules advance.

@@ -16,8 +16,8 @@ struct Param {
 
 class Params {
  public:
-  void declare(const std::string& name, double value, double lo, double hi,
-               const std::string& help, bool integer = false);
+  void declare(const std::string& name, double value, double lo, double hi, const std::string& help,
+               bool integer = false);
   double get(const std::string& name) const;
   int get_int(const std::string& name) const { return static_cast<int>(get(name)); }
   bool has(const std::string& name) const;

@@ -27,7 +27,9 @@ class QTable {
   // Visit counts n(s,a), kept only when counting is enabled (sample-average step sizes).
   void enable_counts() { n_.assign(q_.size(), 0); }
   bool counting() const { return !n_.empty(); }
-  std::uint32_t& count(std::size_t s, int a) { return n_[s * kNumActions + static_cast<std::size_t>(a)]; }
+  std::uint32_t& count(std::size_t s, int a) {
+    return n_[s * kNumActions + static_cast<std::size_t>(a)];
+  }
   // Sparse and bit-exact: the entries whose bits differ from `init` (and the counts).
   void save(BinaryWriter& w, double init) const;
   void load(BinaryReader& r, double init);
@@ -56,7 +58,7 @@ class TabularAgent : public LearningAgent {
   void fill_grid(const Observation& o, OverlayInfo& info) const;
   Rect region_;
   std::array<double, 3> eps_{}, alpha_{};  // start, final, balls (cached from params)
-  int composite_values_ = 1;  // 2^(bonus-group members)
+  int composite_values_ = 1;               // 2^(bonus-group members)
   std::unique_ptr<Discretiser> disc_;
   double gamma_ = 0, q_init_ = 0;
   bool use_composite_ = false;

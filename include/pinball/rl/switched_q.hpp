@@ -10,7 +10,8 @@
 // with m' the map in control at s' (terminal: target R). At the end of a segment with return
 // G (the score it gained), the switch takes a gradient-bandit step (Sutton & Barto 2nd ed.,
 // sec. 2.8) with a per-state baseline:
-//   H[c][j] <- H[c][j] + beta (G - b[c]) (1[j = m] - pi(j | c)),   b[c] <- b[c] + beta_b (G - b[c]).
+//   H[c][j] <- H[c][j] + beta (G - b[c]) (1[j = m] - pi(j | c)),   b[c] <- b[c] + beta_b (G -
+//   b[c]).
 // No bias module (the paper drops it too).
 #include <vector>
 

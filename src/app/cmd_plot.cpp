@@ -1,0 +1,107 @@
+// `pinball plot CSV... --out PNG`: learning curves, several runs on one chart.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "pinball/core/check.hpp"
+#include "pinball/view/chart.hpp"
+
+namespace pinball::app {
+
+namespace {
+
+struct PlotOptions {
+  std::vector<std::string> csvs;
+  std::string out;
+  std::string title = "Learning curves";
+  std::vector<std::string> labels;
+  double y_max = -1;
+};
+
+}  // namespace
+
+Series read_curve_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError(path + ": cannot open the curve file");
+  Series s;
+  s.name = std::filesystem::path(path).stem().string();
+  std::string line;
+  int n = 0;
+  bool banded = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (n == 1) {
+      if (line.rfind("balls,mean_score", 0) != 0) {
+        throw UserError(path +
+                        ":1: not a learning-curve CSV (expected the header "
+                        "'balls,mean_score', as pinball train --curve writes)");
+      }
+      banded = line.find("ci95_low") != std::string::npos;
+      continue;
+    }
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string field;
+    while (std::getline(ss, field, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(field.c_str(), &end);
+      if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(x)) {
+        throw UserError(path + ":" + std::to_string(n) + ": '" + field + "' is not a number");
+      }
+      v.push_back(x);
+    }
+    if (v.size() < 2 || (banded && v.size() < 4)) {
+      throw UserError(path + ":" + std::to_string(n) + ": expected " +
+                      (banded ? "4 fields" : "2 fields") + ", got " + std::to_string(v.size()));
+    }
+    s.x.push_back(v[0]);
+    s.y.push_back(v[1]);
+    if (banded) {
+      s.lo.push_back(v[2]);
+      s.hi.push_back(v[3]);
+    }
+  }
+  if (s.x.empty()) throw UserError(path + ": the curve file has no data rows");
+  return s;
+}
+
+namespace {
+
+int run_plot(const PlotOptions& o) {
+  LineChart c;
+  c.title = o.title;
+  c.x_label = "balls played";
+  c.y_label = "mean score per ball";
+  c.y_max = o.y_max;
+  for (std::size_t i = 0; i < o.csvs.size(); ++i) {
+    Series s = read_curve_csv(o.csvs[i]);
+    if (i < o.labels.size()) s.name = o.labels[i];
+    c.series.push_back(std::move(s));
+  }
+  write_line_chart_png(c, o.out);
+  std::printf("pinball plot: %zu curve(s) -> %s\n", c.series.size(), o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<PlotOptions>();
+  auto* c = app.add_subcommand("plot",
+                               "Draw learning curves (CSV files from pinball train "
+                               "--curve or pinball experiment) into one PNG chart");
+  c->add_option("CSV", o->csvs, "Curve files")->required();
+  c->add_option("--out", o->out, "PNG file to write")->required();
+  c->add_option("--title", o->title, "Chart title")->capture_default_str();
+  c->add_option("--labels", o->labels, "Legend labels, one per CSV (default: file names)")
+      ->delimiter(',');
+  c->add_option("--y-max", o->y_max, "Top of the y axis (default: automatic)");
+  registry.push_back(Command{c, [o] { return run_plot(*o); }});
+}
+
+}  // namespace pinball::app

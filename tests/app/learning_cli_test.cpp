@@ -1,0 +1,172 @@
+// train / eval --load / agents / plot / compare as a user runs them: real processes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(PINBALL_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string dir() {
+  static const std::string d = [] {
+    std::string t = ::testing::TempDir() + "/pinball_cli_XXXXXX";
+    return std::string(mkdtemp(t.data()));
+  }();
+  return d;
+}
+
+const std::string kSmall = " --set nvx=5 --set nvy=5";
+
+TEST(TrainCli, TrainsSavesCurveAndEvalLoadsIt) {
+  const std::string agent = dir() + "/q.agent", curve = dir() + "/q.csv";
+  const Result t = run("train --agent q --table single --balls 300 --seed 4 --block 100 --save " +
+                       agent + " --curve " + curve + kSmall);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("seed 4"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("balls/s"), std::string::npos) << t.out;
+  const std::string csv = slurp(curve);
+  EXPECT_EQ(csv.rfind("balls,mean_score\n100,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  const Result e = run("eval --load " + agent + " --table single --balls 50 --seed 2 --json");
+  ASSERT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("\"agent\": \"q\""), std::string::npos) << e.out;
+  // The wrong table, the wrong kind, and a damaged file are clear errors.
+  const Result wt = run("eval --load " + agent + " --table composite --balls 5");
+  EXPECT_EQ(wt.code, 2);
+  EXPECT_NE(wt.out.find("was trained on table 'single'"), std::string::npos) << wt.out;
+  const Result wk = run("eval --agent switched-q --load " + agent + " --table single --balls 5");
+  EXPECT_EQ(wk.code, 2);
+  EXPECT_NE(wk.out.find("holds a 'q' agent"), std::string::npos) << wk.out;
+  std::string bytes = slurp(agent);
+  bytes.resize(bytes.size() - 100);
+  std::ofstream(dir() + "/cut.agent", std::ios::binary) << bytes;
+  const Result cut = run("eval --load " + dir() + "/cut.agent --table single --balls 5");
+  EXPECT_EQ(cut.code, 2);
+  EXPECT_NE(cut.out.find("checksum"), std::string::npos) << cut.out;
+}
+
+TEST(TrainCli, ResumedRunEqualsTheUninterruptedRunByteForByte) {
+  const std::string whole = dir() + "/whole.agent", part = dir() + "/part.agent";
+  const std::string base = " --agent switched-q --table composite --seed 9 --block 50" + kSmall;
+  ASSERT_EQ(run("train --balls 200 --save " + whole + base).code, 0);
+  ASSERT_EQ(run("train --balls 120 --save " + part + base).code, 0);
+  const Result r = run("train --balls 200 --resume --table composite --save " + part);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("balls 120..200"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(whole), slurp(part));
+  // Resuming with another seed is refused.
+  EXPECT_EQ(run("train --balls 300 --resume --seed 1 --table composite --save " + part).code, 2);
+}
+
+TEST(TrainCli, SigintSavesACheckpointThatResumes) {
+  const std::string agent = dir() + "/int.agent";
+  const std::string cmd = std::string(PINBALL_BINARY) +
+                          " train --agent q --table single --balls 100000000 --seed 1 --save " +
+                          agent + kSmall;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed instead of exiting cleanly";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  const Result e = run("eval --load " + agent + " --table single --balls 5 --json");
+  ASSERT_EQ(e.code, 0) << e.out;
+  const Result r = run("train --balls 10 --resume --table single --save " + agent);
+  EXPECT_EQ(r.code, 2) << "fewer balls than already trained";
+  EXPECT_NE(r.out.find("fewer than"), std::string::npos) << r.out;
+}
+
+TEST(TrainCli, BadArgumentsExitTwo) {
+  EXPECT_EQ(run("train --agent flail --balls 10 --save " + dir() + "/f.agent").code, 2);
+  EXPECT_EQ(run("train --agent q --balls 10 --save /nonexistent-dir/x.agent").code, 2);
+  EXPECT_EQ(run("train --agent q --balls 10 --save " + dir() + "/x.agent --set bogus=1").code, 2);
+  EXPECT_EQ(run("train --agent q --balls -1 --save " + dir() + "/x.agent").code, 2);
+  EXPECT_EQ(run("train --agent q --balls 10").code, 2);  // --save is required
+  EXPECT_EQ(run("train --balls 10 --resume --save " + dir() + "/missing.agent").code, 2);
+}
+
+TEST(AgentsCli, ListsEveryAgentAndItsParameters) {
+  const Result r = run("agents");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* s : {"do-nothing", "flail", "cheat", "q ", "directed-q", "switched-q", "alpha",
+                        "gamma", "epsilon", "random_fraction", "switch_lr", "temperature"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  }
+}
+
+TEST(PlotCli, WritesAPngOfTheCurves) {
+  const std::string a = dir() + "/a.csv", b = dir() + "/b.csv", png = dir() + "/curves.png";
+  std::ofstream(a) << "balls,mean_score\n100,1.5\n200,2.5\n300,3\n";
+  std::ofstream(b) << "balls,mean_score\n100,0.5\n200,4\n";
+  const Result r = run("plot " + a + " " + b + " --out " + png + " --labels one,two");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  std::ofstream(b) << "balls,mean_score\n100,zero\n";
+  const Result bad = run("plot " + b + " --out " + png);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find(b + ":2: 'zero' is not a number"), std::string::npos) << bad.out;
+  EXPECT_EQ(run("plot " + a + " --out /nonexistent-dir/x.png").code, 2);
+}
+
+TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
+  const std::string scores = dir() + "/scores.csv", png = dir() + "/fig4.png";
+  std::ofstream(scores) << "time,player,table,ball_score\n"
+                        << "2026-12-12T10:00:00Z,ann,single,6\n"
+                        << "2026-12-12T10:01:00Z,ann,single,0\n"
+                        << "this line is damaged\n"
+                        << "2026-12-12T10:02:00Z,bob,single,12\n"
+                        << "2026-12-12T10:03:00Z,bob,composite,104\n";
+  const Result r =
+      run("compare --table single --balls 100 --scores " + scores + " --plot " + png + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("{\"name\": \"human\", \"n\": 3, \"mean_score\": 6,"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\"name\": \"cheat\", \"n\": 100"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+  const Result learner = run("compare --agents q --balls 10 --no-human");
+  EXPECT_EQ(learner.code, 2);
+  EXPECT_NE(learner.out.find("--load q=FILE"), std::string::npos) << learner.out;
+}
+
+}  // namespace
