@@ -2,17 +2,50 @@
 
 #include <cmath>
 
+#include "pinball/rl/learner.hpp"
+
 namespace pinball {
 
 AgentController::AgentController(std::unique_ptr<Agent> agent, const TableSpec& table)
     : agent_(std::move(agent)),
+      table_(table),
       ticks_per_decision_(
           std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)))) {}
 
-void AgentController::on_launch(Game&) {
+std::string AgentController::name() const {
+  return learning_ ? agent_->name() + " (learning)" : agent_->name();
+}
+
+void AgentController::set_learning(const std::string& save_path, TrainState state,
+                                   std::int64_t save_every) {
+  if (!dynamic_cast<LearningAgent*>(agent_.get())) {
+    throw UserError("agent '" + agent_->name() +
+                    "' does not learn (--learn needs q, directed-q or switched-q)");
+  }
+  learning_ = true;
+  save_path_ = save_path;
+  train_ = state;
+  save_every_ = std::max<std::int64_t>(1, save_every);
+}
+
+Observation AgentController::observe(const Game& game) const {
+  Observation o;
+  const World& w = game.world();
+  o.position = w.ball_position();
+  o.velocity = w.ball_velocity();
+  o.composite = game.composite_state();
+  o.in_region = w.ball_in_play() && game.table().control.contains(o.position);
+  return o;
+}
+
+void AgentController::on_launch(Game& game) {
   ticks_since_ = 0;
   decided_once_ = false;
   last_action_ = -1;
+  pending_ = false;
+  score_at_decision_ = game.score();
+  in_ball_ = true;
+  if (learning_) static_cast<LearningAgent&>(*agent_).begin_ball();
 }
 
 void AgentController::before_step(Game& game) {
@@ -20,12 +53,22 @@ void AgentController::before_step(Game& game) {
   const World& w = game.world();
   const bool in_region = game.table().control.contains(w.ball_position());
   if (in_region && (!decided_once_ || ticks_since_ >= ticks_per_decision_)) {
-    Observation o;
-    o.position = w.ball_position();
-    o.velocity = w.ball_velocity();
-    o.composite = game.composite_state();
-    o.in_region = true;
-    last_action_ = agent_->act(o);
+    const Observation o = observe(game);
+    if (learning_) {
+      auto& l = static_cast<LearningAgent&>(*agent_);
+      if (pending_) {
+        l.learn(prev_obs_, prev_action_, static_cast<double>(game.score() - score_at_decision_),
+                ticks_in_transition_, o, false);
+      }
+      last_action_ = l.explore(o);
+      prev_obs_ = o;
+      prev_action_ = last_action_;
+      pending_ = true;
+      ticks_in_transition_ = 0;
+    } else {
+      last_action_ = agent_->act(o);
+    }
+    score_at_decision_ = game.score();
     Environment::apply_action(game, last_action_);
     decided_once_ = true;
     ticks_since_ = 0;
@@ -33,10 +76,41 @@ void AgentController::before_step(Game& game) {
   ++ticks_since_;
 }
 
+void AgentController::after_step(Game& game) {
+  if (!learning_ || !in_ball_) return;
+  ++ticks_in_transition_;
+  if (game.ball_in_play()) return;
+  // The ball has ended: the last transition is terminal (or truncated by the time limit).
+  auto& l = static_cast<LearningAgent&>(*agent_);
+  if (pending_) {
+    const bool truncated = game.last_ball_end() == BallEnd::kTimeout;
+    l.learn(prev_obs_, prev_action_, static_cast<double>(game.score() - score_at_decision_),
+            ticks_in_transition_, observe(game), !truncated);
+    pending_ = false;
+  }
+  l.end_ball();
+  in_ball_ = false;
+  ++balls_learned_;
+  ++train_.balls_done;
+  if (balls_learned_ % save_every_ == 0) save();
+}
+
+void AgentController::save() {
+  if (!learning_ || save_path_.empty()) return;
+  save_agent(save_path_, static_cast<LearningAgent&>(*agent_), table_, train_);
+}
+
+void AgentController::on_exit() {
+  save();
+}
+
 OverlayInfo AgentController::overlay(const Game& game) const {
   OverlayInfo info;
   info.region = game.table().control;
   info.last_decision = last_action_ < 0 ? "-" : (last_action_ == kFlip ? "flip" : "wait");
+  if (const auto* p = dynamic_cast<const ParamAgent*>(agent_.get())) {
+    p->fill_overlay(observe(game), info);
+  }
   return info;
 }
 

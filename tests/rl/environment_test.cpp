@@ -6,6 +6,8 @@
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
 #include "pinball/rl/evaluate.hpp"
+#include "pinball/rl/learner.hpp"
+#include "pinball/rl/train.hpp"
 
 namespace pinball {
 namespace {
@@ -90,6 +92,54 @@ TEST(AgentController, LiveGameMatchesTheEnvironmentBallForBall) {
     }
     EXPECT_EQ(static_cast<double>(g.score()), r.ball_scores[0]) << "ball " << ball;
   }
+}
+
+}  // namespace
+}  // namespace pinball
+
+namespace pinball {
+namespace {
+
+TEST(AgentController, LearningLiveMatchesHeadlessTrainingExactly) {
+  // --learn in the window and `pinball train` see the same transitions: the same seeds
+  // give bit-identical agents.
+  const TableSpec t = load_table(testing_support::shipped("single"));
+  const std::vector<std::string> sets = {"nvx=5", "nvy=5"};
+  auto headless = make_agent("q", t, sets);
+  auto* hl = dynamic_cast<LearningAgent*>(headless.get());
+  TrainState st;
+  start_training(*hl, st, 4, 10);
+  train(*hl, t, st, 30, TrainHooks{});
+
+  auto live_agent = make_agent("q", t, sets);
+  auto* ll = dynamic_cast<LearningAgent*>(live_agent.get());
+  TrainState st2;
+  start_training(*ll, st2, 4, 10);
+  AgentController ctl(std::move(live_agent), t);
+  const std::string path = ::testing::TempDir() + "/live.agent";
+  ctl.set_learning(path, st2, 1000);
+  Game g(t, 0, 1);
+  for (std::uint64_t ball = 0; ball < 30; ++ball) {
+    g.new_game(derive_seed(4, ball));
+    g.launch();
+    ctl.on_launch(g);
+    while (g.ball_in_play()) {
+      ctl.before_step(g);
+      g.step();
+      ctl.after_step(g);
+    }
+    ctl.after_step(g);  // extra calls after the end change nothing
+  }
+  EXPECT_EQ(ctl.balls_learned(), 30);
+  ctl.on_exit();
+  LoadedAgent saved = load_agent(path, t, "q");
+  EXPECT_EQ(saved.agent->balls_trained(), 30);
+  EXPECT_EQ(saved.agent->rng().state(), hl->rng().state());
+  BinaryWriter a, b;
+  hl->save_state(a);
+  saved.agent->save_state(b);
+  EXPECT_EQ(a.bytes(), b.bytes());
+  EXPECT_THROW(AgentController(make_agent("flail", t), t).set_learning(path, st2), UserError);
 }
 
 }  // namespace
