@@ -94,6 +94,7 @@ add_executable(pinball
   src/app/cmd_agents.cpp
   src/app/cmd_plot.cpp
   src/app/cmd_compare.cpp
+  src/app/cmd_experiment.cpp
   src/app/cmd_play.cpp
   src/app/common.cpp
   src/app/json.cpp)

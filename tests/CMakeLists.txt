@@ -20,7 +20,7 @@ pinball_test(physics_test ${physics_tests})
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)
-pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp)
+pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp)
 add_dependencies(app_test pinball)
 
 # The front end. view_test needs no display (offscreen drawing, the session); view_x11_test

@@ -24,6 +24,7 @@ struct EvalOptions {
   bool agent_given = false;
   std::string load;
   std::vector<std::string> settings;
+  std::string summary, summary_csv;
 };
 
 int run_eval(const EvalOptions& o) {
@@ -52,26 +53,33 @@ int run_eval(const EvalOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
   const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
+  // Everything but the wall clock: the same seed gives the same summary, byte for byte.
+  JsonObject j;
+  j.add("agent", agent->name())
+      .add("table", table.name)
+      .add("table_file", table.source_path)
+      .add("seed", seed)
+      .add("balls", o.balls)
+      .add("mean_score", mean)
+      .add("std_score", r.stats.stddev())
+      .add_raw("ci95", "[" + json_number(mean - half) + ", " + json_number(mean + half) + "]")
+      .add("sim_seconds", r.sim_seconds)
+      .add("steps", r.steps)
+      .add("decisions", r.decisions)
+      .add("drained", r.ends[static_cast<int>(BallEnd::kDrained)])
+      .add("timeouts", r.ends[static_cast<int>(BallEnd::kTimeout)])
+      .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
+      .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)]);
+  if (!o.summary.empty()) write_file_atomic(o.summary, j.str() + "\n");
+  if (!o.summary_csv.empty()) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g\n",
+                  static_cast<long long>(o.balls), mean, r.stats.stddev(), mean - half,
+                  mean + half);
+    write_file_atomic(o.summary_csv, std::string(kEvalCsvHeader) + "\n" + row);
+  }
   if (o.json) {
-    JsonObject ci;
-    JsonObject j;
-    j.add("agent", agent->name())
-        .add("table", table.name)
-        .add("table_file", table.source_path)
-        .add("seed", seed)
-        .add("balls", o.balls)
-        .add("mean_score", mean)
-        .add("std_score", r.stats.stddev())
-        .add_raw("ci95", "[" + json_number(mean - half) + ", " + json_number(mean + half) + "]")
-        .add("sim_seconds", r.sim_seconds)
-        .add("wall_seconds", wall)
-        .add("steps", r.steps)
-        .add("decisions", r.decisions)
-        .add("realtime_factor", rtf)
-        .add("drained", r.ends[static_cast<int>(BallEnd::kDrained)])
-        .add("timeouts", r.ends[static_cast<int>(BallEnd::kTimeout)])
-        .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
-        .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)]);
+    j.add("wall_seconds", wall).add("realtime_factor", rtf);
     std::cout << j.str() << std::endl;
   } else {
     std::printf("pinball eval: agent %s on table '%s' (%s), seed %llu, %lld balls\n",
@@ -118,8 +126,14 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   eval->add_option("--seed", o->seed, "Random seed (unsigned 64-bit); same seed, same result")
       ->capture_default_str();
   eval->add_flag("--json", o->json, "Print one JSON object (on the last line) instead of text");
-  eval->add_option("--load", o->load, "Agent file from pinball train (plays greedily, no learning)");
-  eval->add_option("--set", o->settings, "Hyper-parameter key=value (repeatable; see pinball agents)");
+  eval->add_option("--summary", o->summary,
+                   "Also write the JSON summary, without wall-clock fields, to this file");
+  eval->add_option("--summary-csv", o->summary_csv,
+                   "Also write balls,mean_score,std_score,ci95_low,ci95_high to this CSV file");
+  eval->add_option("--load", o->load,
+                   "Agent file from pinball train (plays greedily, no learning)");
+  eval->add_option("--set", o->settings,
+                   "Hyper-parameter key=value (repeatable; see pinball agents)");
   auto* agent_opt = eval->get_option("--agent");
   registry.push_back(Command{eval, [o, agent_opt] {
                                o->agent_given = agent_opt->count() > 0;

@@ -23,50 +23,24 @@ struct PlotOptions {
 
 }  // namespace
 
+// A curve file from train --curve (balls,mean_score) or experiment (with ci95_low,ci95_high).
 Series read_curve_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot open the curve file");
+  std::ifstream probe(path);
+  std::string first;
+  std::getline(probe, first);
+  const bool banded = first.find("ci95_low") != std::string::npos;
+  const auto rows = read_numeric_csv(path, "balls,mean_score", banded ? 4 : 2);
+  if (rows.empty()) throw UserError(path + ": the curve file has no data rows");
   Series s;
   s.name = std::filesystem::path(path).stem().string();
-  std::string line;
-  int n = 0;
-  bool banded = false;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    if (n == 1) {
-      if (line.rfind("balls,mean_score", 0) != 0) {
-        throw UserError(path +
-                        ":1: not a learning-curve CSV (expected the header "
-                        "'balls,mean_score', as pinball train --curve writes)");
-      }
-      banded = line.find("ci95_low") != std::string::npos;
-      continue;
-    }
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) {
-      char* end = nullptr;
-      const double x = std::strtod(field.c_str(), &end);
-      if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(x)) {
-        throw UserError(path + ":" + std::to_string(n) + ": '" + field + "' is not a number");
-      }
-      v.push_back(x);
-    }
-    if (v.size() < 2 || (banded && v.size() < 4)) {
-      throw UserError(path + ":" + std::to_string(n) + ": expected " +
-                      (banded ? "4 fields" : "2 fields") + ", got " + std::to_string(v.size()));
-    }
-    s.x.push_back(v[0]);
-    s.y.push_back(v[1]);
+  for (const auto& r : rows) {
+    s.x.push_back(r[0]);
+    s.y.push_back(r[1]);
     if (banded) {
-      s.lo.push_back(v[2]);
-      s.hi.push_back(v[3]);
+      s.lo.push_back(r[2]);
+      s.hi.push_back(r[3]);
     }
   }
-  if (s.x.empty()) throw UserError(path + ": the curve file has no data rows");
   return s;
 }
 

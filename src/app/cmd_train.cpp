@@ -41,23 +41,15 @@ struct TrainOptions {
 };
 
 void write_curve(const std::string& path, const TrainState& st) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw UserError(path + ": cannot write the curve file");
-    out << "balls,mean_score\n";
-    char buf[64];
-    for (std::size_t i = 0; i < st.curve.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%lld,%.6f\n",
-                    static_cast<long long>((static_cast<std::int64_t>(i) + 1) * st.block),
-                    st.curve[i]);
-      out << buf;
-    }
-    out.flush();
-    if (!out) throw UserError(path + ": cannot write the curve file (disk full?)");
+  std::string out = "balls,mean_score\n";
+  char buf[64];
+  for (std::size_t i = 0; i < st.curve.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%lld,%.6f\n",
+                  static_cast<long long>((static_cast<std::int64_t>(i) + 1) * st.block),
+                  st.curve[i]);
+    out += buf;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw UserError(path + ": cannot write the curve file");
+  write_file_atomic(path, out);
 }
 
 std::string fmt_duration(double s) {
@@ -77,9 +69,17 @@ int run_train(const TrainOptions& o) {
   std::unique_ptr<LearningAgent> agent;
   TrainState state;
   if (o.resume) {
-    if (!o.settings.empty())
-      throw UserError("--set cannot change a resumed run (its parameters are in " + o.save + ")");
     LoadedAgent loaded = load_agent(o.save, table, o.agent);
+    // A resumed run keeps its parameters; --set may repeat them (as experiment does), not
+    // change them.
+    for (const std::string& kv : o.settings) {
+      Params probe = loaded.agent->params();
+      probe.set_from_string(kv);
+      if (probe.serialize() != loaded.agent->params().serialize()) {
+        throw UserError("--set " + kv + " differs from the resumed run's parameters in " + o.save +
+                        " (a resumed run keeps its own)");
+      }
+    }
     agent = std::move(loaded.agent);
     state = loaded.train;
     if (!o.seed.empty() && parse_seed(o.seed) != state.seed) {

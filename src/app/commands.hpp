@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "pinball/view/chart.hpp"
+
 namespace pinball::app {
 
 inline constexpr int kExitUsage = 2;  // bad input: arguments, files
@@ -23,6 +25,7 @@ void add_train_command(CLI::App& app, Registry& registry);
 void add_agents_command(CLI::App& app, Registry& registry);
 void add_plot_command(CLI::App& app, Registry& registry);
 void add_compare_command(CLI::App& app, Registry& registry);
+void add_experiment_command(CLI::App& app, Registry& registry);
 // The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
 void add_play_command(CLI::App& app, Registry& registry);
 void add_watch_command(CLI::App& app, Registry& registry);
@@ -35,6 +38,18 @@ int run_demo();
 
 // A table argument is a path, or the name of a shipped table ("single", "composite").
 std::string resolve_table(const std::string& arg);
+// Writes `content` to `path` through a temporary file and a rename, checking every write:
+// the earlier file stays intact on failure. Throws UserError naming the path.
+void write_file_atomic(const std::string& path, const std::string& content);
+// Reads a CSV of numbers whose first line starts with `header`; every data row must have at
+// least `min_fields` finite numbers. Throws UserError("path:line: ...").
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path, const std::string& header,
+                                                  std::size_t min_fields);
+// A learning-curve CSV (train --curve, or experiment's mean curve with its band) as a chart
+// series named after the file's stem.
+Series read_curve_csv(const std::string& path);
+inline constexpr const char* kEvalCsvHeader = "balls,mean_score,std_score,ci95_low,ci95_high";
+
 // Strict unsigned 64-bit seed; throws UserError naming the bad text.
 std::uint64_t parse_seed(const std::string& text);
 

@@ -1,6 +1,14 @@
 // Helpers shared by the command files.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "commands.hpp"
 #include "pinball/core/check.hpp"
@@ -27,6 +35,73 @@ std::uint64_t parse_seed(const std::string& s) {
     throw UserError("--seed '" + s + "' is not an integer in [0, 18446744073709551615]");
   }
   return v;
+}
+
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
+                                                  const std::string& header,
+                                                  std::size_t min_fields) {
+  std::ifstream in(path);
+  if (!in) throw UserError(path + ": cannot open");
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (n == 1) {
+      if (line.rfind(header, 0) != 0) {
+        throw UserError(path + ":1: expected the header '" + header + "'");
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string field;
+    while (std::getline(ss, field, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(field.c_str(), &end);
+      if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(x)) {
+        throw UserError(path + ":" + std::to_string(n) + ": '" + field + "' is not a number");
+      }
+      v.push_back(x);
+    }
+    if (v.size() < min_fields) {
+      throw UserError(path + ":" + std::to_string(n) + ": expected " + std::to_string(min_fields) +
+                      " fields, got " + std::to_string(v.size()));
+    }
+    rows.push_back(std::move(v));
+  }
+  if (n == 0) throw UserError(path + ": empty file (expected the header '" + header + "')");
+  return rows;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw UserError(path + ": cannot write: " + std::strerror(errno));
+  std::size_t off = 0;
+  while (off < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + off, content.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw UserError(path + ": cannot write: " + why);
+    }
+    off += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw UserError(path + ": cannot write: " + why);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw UserError(path + ": cannot write: " + why);
+  }
 }
 
 }  // namespace pinball::app

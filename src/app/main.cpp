@@ -22,6 +22,7 @@ int run(int argc, char** argv) {
   add_agents_command(app, registry);
   add_plot_command(app, registry);
   add_compare_command(app, registry);
+  add_experiment_command(app, registry);
   add_play_command(app, registry);
   add_watch_command(app, registry);
   add_demo_command(app, registry);

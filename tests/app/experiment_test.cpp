@@ -1,0 +1,150 @@
+// The experiment runner on a tiny configuration, as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(PINBALL_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Field `col` of data row `row` of a CSV file.
+double csv_field(const fs::path& path, int row, int col) {
+  std::ifstream in(path);
+  std::string line;
+  for (int i = 0; i <= row; ++i) std::getline(in, line);
+  std::stringstream ss(line);
+  std::string f;
+  for (int i = 0; i <= col; ++i) std::getline(ss, f, ',');
+  return std::stod(f);
+}
+
+const std::string kArgs =
+    " --table single --agents q,flail --seeds 1-2 --balls 200 --block 50 --eval-balls 100"
+    " --jobs 2 --set q:nvx=3 --set q:nvy=3";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Experiment, WritesEveryRunAndAnAggregateThatAgreesWithThem) {
+  const fs::path d = fresh_dir("exp_a");
+  const Result r = run("experiment --out " + d.string() + kArgs);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* agent : {"q", "flail"}) {
+    for (const char* seed : {"seed-1", "seed-2"}) {
+      EXPECT_TRUE(fs::exists(d / agent / seed / "eval.csv")) << agent << seed;
+      EXPECT_TRUE(fs::exists(d / agent / seed / "summary.json")) << agent << seed;
+    }
+  }
+  EXPECT_TRUE(fs::exists(d / "q" / "seed-1" / "agent.agent"));
+  EXPECT_TRUE(fs::exists(d / "q" / "seed-1" / "curve.csv"));
+  for (const char* f :
+       {"aggregate.csv", "aggregate.json", "final.png", "curves.png", "q/curve_mean.csv"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  }
+  // aggregate.csv row 1 is q: its mean is the mean of the two runs' greedy means.
+  const double m1 = csv_field(d / "q/seed-1/eval.csv", 1, 1);
+  const double m2 = csv_field(d / "q/seed-2/eval.csv", 1, 1);
+  EXPECT_NEAR(csv_field(d / "aggregate.csv", 1, 3), (m1 + m2) / 2, 1e-9);
+  const double f1 = csv_field(d / "flail/seed-1/eval.csv", 1, 1);
+  const double f2 = csv_field(d / "flail/seed-2/eval.csv", 1, 1);
+  EXPECT_NEAR(csv_field(d / "aggregate.csv", 2, 3), (f1 + f2) / 2, 1e-9);
+  // The mean curve's first point is the mean of the runs' first points.
+  EXPECT_NEAR(
+      csv_field(d / "q/curve_mean.csv", 1, 1),
+      (csv_field(d / "q/seed-1/curve.csv", 1, 1) + csv_field(d / "q/seed-2/curve.csv", 1, 1)) / 2,
+      1e-6);
+}
+
+TEST(Experiment, ReRunChangesNothingAndAHalfFinishedFolderResumesToTheSameFiles) {
+  const fs::path a = fresh_dir("exp_b"), b = fresh_dir("exp_c");
+  ASSERT_EQ(run("experiment --out " + a.string() + kArgs).code, 0);
+  const std::string agg = slurp(a / "aggregate.json");
+  const auto log_time = fs::last_write_time(a / "q/seed-1/log.txt");
+  // Re-run: every run is finished, so nothing runs again and the aggregate is the same.
+  const Result again = run("experiment --out " + a.string() + kArgs);
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("(0 to do)"), std::string::npos) << again.out;
+  EXPECT_EQ(fs::last_write_time(a / "q/seed-1/log.txt"), log_time);
+  EXPECT_EQ(slurp(a / "aggregate.json"), agg);
+  // A half-finished folder: one run trained but not evaluated, one not started at all.
+  ASSERT_EQ(run("experiment --out " + b.string() + kArgs).code, 0);
+  fs::remove(b / "q/seed-2/eval.csv");
+  fs::remove_all(b / "flail/seed-1");
+  const Result resumed = run("experiment --out " + b.string() + kArgs);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("(2 to do)"), std::string::npos) << resumed.out;
+  for (const char* f : {"aggregate.csv", "aggregate.json", "q/curve_mean.csv", "q/seed-2/eval.csv",
+                        "q/seed-2/agent.agent", "flail/seed-1/summary.json"}) {
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+}
+
+TEST(Experiment, DryRunPrintsOneCommandPerRunForAnExternalScheduler) {
+  const fs::path d = fresh_dir("exp_d");
+  const Result r = run("experiment --dry-run --out " + d.string() + kArgs);
+  ASSERT_EQ(r.code, 0) << r.out;
+  int lines = 0;
+  for (char c : r.out) lines += c == '\n';
+  EXPECT_EQ(lines, 4);
+  EXPECT_NE(r.out.find(" train --agent q "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" eval --agent flail "), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d));
+  // Running the printed commands by hand, then aggregating, gives a finished experiment.
+  std::istringstream lines_in(r.out);
+  std::string line;
+  while (std::getline(lines_in, line)) ASSERT_EQ(std::system(line.c_str()), 0) << line;
+  const Result agg = run("experiment --aggregate-only --out " + d.string() + kArgs);
+  EXPECT_EQ(agg.code, 0) << agg.out;
+  EXPECT_TRUE(fs::exists(d / "aggregate.csv"));
+}
+
+TEST(Experiment, BadArgumentsExitTwo) {
+  const std::string d = (fs::path(::testing::TempDir()) / "exp_e").string();
+  EXPECT_EQ(run("experiment --out " + d).code, 2);
+  EXPECT_EQ(run("experiment --figure 7 --out " + d).code, 2);
+  EXPECT_EQ(run("experiment --table single --agents q --seeds 1-2 --out " + d).code, 2);  // balls
+  EXPECT_EQ(run("experiment --table single --agents bogus --seeds 1 --balls 5 --out " + d).code, 2);
+  EXPECT_EQ(run("experiment --table single --agents q --seeds 2-1 --balls 5 --out " + d).code, 2);
+  EXPECT_EQ(
+      run("experiment --table single --agents q --seeds 1 --balls 5 --set nvx=3 --out " + d).code,
+      2);
+  EXPECT_EQ(
+      run("experiment --table single --agents q --seeds 1 --balls 5 --aggregate-only --out " + d)
+          .code,
+      2);
+}
+
+}  // namespace
