@@ -18,20 +18,15 @@ measure() {  # pid label
     'BEGIN { printf "%-28s %5.2f%% of one core (%d ticks in %d s)\n", l, 100 * d / t / s, d, s }'
 }
 err=$(mktemp)
-"$bin" watch --agent flail --table single --seed 1 --size 540x1080 --stats \
-  >/dev/null 2>"$err" &
+"$bin" watch --agent flail --table single --seed 1 --size 540x1080 --stats >/dev/null 2>"$err" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; rm -f "$err"' EXIT
-for _ in $(seq 100); do
-  win=$(xdotool search --pid "$pid" 2>/dev/null | head -1) && [ -n "$win" ] && break
-  sleep 0.05
-done
+win=$(timeout 10 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
 sleep 1
 measure "$pid" "watching flail, 1x:"
 xdotool windowfocus --sync "$win" key p
 sleep 0.5
 measure "$pid" "paused:"
-xdotool key --window "$win" p
 xdotool windowfocus --sync "$win" key Escape
 wait "$pid"
 trap - EXIT

@@ -152,7 +152,138 @@ void arc_path(cairo_t* cr, const ArcSpec& a) {
   cairo_arc(cr, a.centre.x(), a.centre.y(), a.radius, a.start, end);
 }
 
+// Whole-pixel box around a fractional one, clamped to the target.
+IntBox to_int(const PixelBox& b, int w, int h) {
+  const int x0 = std::max(0, static_cast<int>(std::floor(b.x)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(b.y)));
+  const int x1 = std::min(w, static_cast<int>(std::ceil(b.x + b.w)));
+  const int y1 = std::min(h, static_cast<int>(std::ceil(b.y + b.h)));
+  return IntBox{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+bool overlap(const IntBox& a, const IntBox& b) {
+  return a.x <= b.x + b.w && b.x <= a.x + a.w && a.y <= b.y + b.h && b.y <= a.y + a.h;
+}
+
+// Merges overlapping boxes into their bounding boxes until none overlap.
+std::vector<IntBox> merge(std::vector<IntBox> v) {
+  std::erase_if(v, [](const IntBox& b) { return b.w <= 0 || b.h <= 0; });
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t i = 0; i < v.size() && !again; ++i) {
+      for (std::size_t j = i + 1; j < v.size(); ++j) {
+        if (!overlap(v[i], v[j])) continue;
+        const int x0 = std::min(v[i].x, v[j].x), y0 = std::min(v[i].y, v[j].y);
+        const int x1 = std::max(v[i].x + v[i].w, v[j].x + v[j].w);
+        const int y1 = std::max(v[i].y + v[i].h, v[j].y + v[j].h);
+        v[i] = IntBox{x0, y0, x1 - x0, y1 - y0};
+        v.erase(v.begin() + static_cast<std::ptrdiff_t>(j));
+        again = true;
+        break;
+      }
+    }
+  }
+  return v;
+}
+
 }  // namespace
+
+static HudText hud_text(const Session& s, const FrameStats& stats) {
+  const Game& game = s.game();
+  HudText h;
+  h.score = std::to_string(game.score());
+  char ball[48];
+  if (game.game_over()) {
+    std::snprintf(ball, sizeof ball, "GAME OVER");
+  } else {
+    std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
+  }
+  h.ball = ball;
+  h.high = "HIGH  —";
+  if (const auto& hs = s.high_score()) {
+    h.high = "HIGH  ";
+    h.high += std::to_string(hs->score);
+    h.high += "  ";
+    h.high += hs->player;
+  }
+  h.who = s.person_playing() ? "you: " : "agent: ";
+  h.who += s.player_name();
+  char right[128];
+  if (stats.fps > 0) {
+    std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", s.table().name.c_str(),
+                  speed_text(s.speed()).c_str(), stats.fps);
+  } else {
+    std::snprintf(right, sizeof right, "%s   speed %s   idle", s.table().name.c_str(),
+                  speed_text(s.speed()).c_str());
+  }
+  h.right = right;
+  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
+    char slow[64];
+    std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
+    h.slow = slow;
+  }
+  return h;
+}
+
+std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
+  const Layout& l = layout_;
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const World& world = game.world();
+  std::vector<PixelBox> out;
+  // A model-space box grown by `m` metres and `px` pixels.
+  auto add = [&](Vec2 lo, Vec2 hi, double m, double px) {
+    lo -= Vec2(m, m);
+    hi += Vec2(m, m);
+    const Vec2 a = l.to_px(Vec2(lo.x(), hi.y())), b = l.to_px(Vec2(hi.x(), lo.y()));
+    out.push_back(PixelBox{a.x() - px, a.y() - px, b.x() - a.x() + 2 * px, b.y() - a.y() + 2 * px});
+  };
+  for (const FlipperSpec& f : t.flippers) {
+    Vec2 lo = f.pivot - Vec2(f.base_radius, f.base_radius);
+    Vec2 hi = f.pivot + Vec2(f.base_radius, f.base_radius);
+    const double a0 = std::min(f.rest_angle, f.up_angle), a1 = std::max(f.rest_angle, f.up_angle);
+    for (int i = 0; i <= 32; ++i) {
+      const double a = a0 + (a1 - a0) * i / 32.0;
+      const Vec2 tip = f.pivot + f.length * Vec2(std::cos(a), std::sin(a));
+      lo = lo.cwiseMin(tip - Vec2(f.tip_radius, f.tip_radius));
+      hi = hi.cwiseMax(tip + Vec2(f.tip_radius, f.tip_radius));
+    }
+    add(lo, hi, 0.005, 3);  // shadow offset, rim stroke, antialiasing
+  }
+  const double r = t.ball_radius;
+  if (world.has_ball() || game.waiting_for_launch()) {
+    const Vec2 p = world.has_ball() ? world.ball_position() : t.launcher.position;
+    add(p - Vec2(r, r), p + Vec2(r, r), 0.5 * r, 3);
+  }
+  for (const ObstacleSpec& o : t.obstacles) {
+    if (o.points <= 0) continue;
+    const Vec2 e(o.radius * 2.9, o.radius * 2.9);
+    add(o.centre - e, o.centre + e, 0.004, 3);
+  }
+  const double popup_px = font_px(l, 0.018, 10);
+  for (const Popup& p : s.popups()) {
+    const double half = std::max(0.03, 3 * popup_px / l.scale);
+    add(p.at + Vec2(-half, 0), p.at + Vec2(half, 0.05 + 1.5 * popup_px / l.scale), 0, 3);
+  }
+  const double band_l = l.field.x - 2, band_w = l.field.w + 4;
+  if (game.game_over() || (game.waiting_for_launch() && s.person_playing())) {
+    const double size = font_px(l, 0.018, 10);
+    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.36));
+    out.push_back(PixelBox{band_l, c.y() - size * 6, band_w, size * 8.5});
+  }
+  for (const Message& m : s.messages()) {
+    if (m.big) {
+      const double size = font_px(l, 0.045, 18);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.42));
+      out.push_back(PixelBox{band_l, c.y() - size * 1.5, band_w, size * 2.3});
+    } else {
+      const double size = font_px(l, 0.016, 9);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.93));
+      out.push_back(PixelBox{band_l, c.y() - size * 1.6, band_w, size * 2.4});
+    }
+  }
+  return out;
+}
 
 Renderer::~Renderer() {
   if (static_) cairo_surface_destroy(static_);
@@ -319,7 +450,9 @@ void Renderer::build_static(const Session& s, int w, int h) {
 void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
   const int w = cairo_image_surface_get_width(target);
   const int h = cairo_image_surface_get_height(target);
-  if (!static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_) {
+  const bool rebuilt =
+      !static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_;
+  if (rebuilt) {
     layout_ = compute_layout(s.table(), w, h);
     build_static(s, w, h);
   }
@@ -328,7 +461,35 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   const Game& game = s.game();
   const World& world = game.world();
 
+  const HudText hud = hud_text(s, stats);
+  // Incremental drawing: restore the static layer and redraw only where something was or is
+  // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
+  const bool full_mode = s.overlay() || s.help() || s.paused();
+  const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
+  std::vector<PixelBox> boxes = dynamic_boxes(s);
+  damage_.clear();
+  bool hud_changed = full || !(hud == prev_hud_);
+  if (full) {
+    damage_.push_back(IntBox{0, 0, w, h});
+  } else {
+    for (const PixelBox& b : prev_boxes_) damage_.push_back(to_int(b, w, h));
+    for (const PixelBox& b : boxes) damage_.push_back(to_int(b, w, h));
+    // The HUD is redrawn when its text changed or anything else reaches into it (the ball
+    // at the very top of the table).
+    const IntBox hud_box =
+        to_int(PixelBox{l.hud.x - 1, l.hud.y - 1, l.hud.w + 2, l.hud.h + 2}, w, h);
+    for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
+    if (hud_changed) damage_.push_back(hud_box);
+    damage_ = merge(std::move(damage_));
+  }
+  prev_hud_ = hud;
+  prev_boxes_ = std::move(boxes);
+  prev_full_ = full_mode;
+  last_target_ = target;
+
   cairo_t* cr = cairo_create(target);
+  for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+  cairo_clip(cr);
   cairo_set_source_surface(cr, static_, 0, 0);
   cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
   cairo_paint(cr);
@@ -448,42 +609,21 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
          std::clamp(1.3 - age, 0.0, 1.0));
   }
 
-  // HUD: score (big), ball n of N, high score; second row: player, speed, frame rate.
-  {
+  // HUD: score (big), ball n of N, high score; second row: player, speed, frame rate. Drawn
+  // only when its text changed (or the frame is whole).
+  if (hud_changed) {
     const double pad = l.hud.h * 0.16;
     const double big = font_px(l, 0.034, 14), small = font_px(l, 0.0125, 8);
     const double y1 = l.hud.y + pad + big * 0.85, y2 = l.hud.y + l.hud.h - pad * 0.9;
     const double x0 = l.hud.x + pad * 1.2, x1 = l.hud.x + l.hud.w - pad * 1.2;
-    text(cr, std::to_string(game.score()), x0, y1, big, kAccent, Align::kLeft, true);
-    char ball[48];
-    if (game.game_over()) {
-      std::snprintf(ball, sizeof ball, "GAME OVER");
-    } else {
-      std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
-    }
-    text(cr, ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
+    text(cr, hud.score, x0, y1, big, kAccent, Align::kLeft, true);
+    text(cr, hud.ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
          Align::kCentre, true);
-    std::string high = "HIGH  —";
-    if (const auto& hs = s.high_score())
-      high = "HIGH  " + std::to_string(hs->score) + "  " + hs->player;
-    text(cr, high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);
-
-    const std::string who =
-        s.person_playing() ? "you: " + s.player_name() : "agent: " + s.player_name();
-    text(cr, who, x0, y2, small, s.person_playing() ? kText : kGuard, Align::kLeft, true);
-    char right[96];
-    if (stats.fps > 0) {
-      std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", t.name.c_str(),
-                    speed_text(s.speed()).c_str(), stats.fps);
-    } else {
-      std::snprintf(right, sizeof right, "%s   speed %s   idle", t.name.c_str(),
-                    speed_text(s.speed()).c_str());
-    }
-    text(cr, right, x1, y2, small, kLabel, Align::kRight);
-    if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
-      char slow[64];
-      std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
-      text(cr, slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
+    text(cr, hud.high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);
+    text(cr, hud.who, x0, y2, small, s.person_playing() ? kText : kGuard, Align::kLeft, true);
+    text(cr, hud.right, x1, y2, small, kLabel, Align::kRight);
+    if (!hud.slow.empty()) {
+      text(cr, hud.slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
     }
   }
 

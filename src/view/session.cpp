@@ -136,6 +136,7 @@ void Session::flipper_key(int side, bool down) {
   }
   if (held_[side] == down) return;
   held_[side] = down;
+  if (down) ++presses_[side];
   game_->press(side, down);
   take_events();
 }
@@ -379,14 +380,14 @@ std::string Session::status() const {
   std::snprintf(buf, sizeof buf,
                 "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
                 "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
-                "recorded=%d table=%s",
+                "recorded=%d presses=%d,%d table=%s",
                 wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
                 w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
                 w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
                 static_cast<long long>(game_->score()), game_->ball_number(),
                 game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
-                player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_,
-                table_.name.c_str());
+                player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_, presses_[0],
+                presses_[1], table_.name.c_str());
   return buf;
 }
 

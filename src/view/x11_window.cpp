@@ -65,6 +65,7 @@ class FrameBuffer {
   }
   ~FrameBuffer() {
     cairo_surface_destroy(surface_);
+    XSync(dpy_, False);  // the server may still be reading the pixels
     if (shm_) {
       XShmDetach(dpy_, &info_);
       XSync(dpy_, False);
@@ -85,17 +86,43 @@ class FrameBuffer {
   int height() const { return h_; }
   bool shm() const { return shm_; }
 
-  // Copies the image to the window and waits until the server has it, so the next frame
-  // may draw into the same memory.
-  void put(::Window win, GC gc) {
-    if (shm_) {
-      XShmPutImage(dpy_, win, gc, image_, 0, 0, 0, 0, static_cast<unsigned>(w_),
-                   static_cast<unsigned>(h_), False);
-    } else {
-      XPutImage(dpy_, win, gc, image_, 0, 0, 0, 0, static_cast<unsigned>(w_),
-                static_cast<unsigned>(h_));
+  // Sends the boxes of the image to the window. With shared memory the server reads our
+  // pixels later, so the last request asks for a completion event and wait_idle() must be
+  // called before drawing into the image again; XPutImage copies at once.
+  void put(::Window win, GC gc, const std::vector<IntBox>& boxes) {
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const IntBox& b = boxes[i];
+      if (b.w <= 0 || b.h <= 0) continue;
+      if (shm_) {
+        const bool last = i + 1 == boxes.size();
+        XShmPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
+                     static_cast<unsigned>(b.h), last ? True : False);
+        pending_ = pending_ || last;
+      } else {
+        XPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
+                  static_cast<unsigned>(b.h));
+      }
     }
-    XSync(dpy_, False);
+    XFlush(dpy_);
+  }
+  // The server reported that it has read the image (an XShmCompletionEvent).
+  void completed() { pending_ = false; }
+  // Waits (up to 0.2 s, then a round trip) until the server is done reading our pixels.
+  void wait_idle(int completion_type) {
+    if (!pending_) return;
+    const auto t0 = Clock::now();
+    XEvent ev;
+    while (pending_ && seconds_since(t0) < 0.2) {
+      if (XCheckTypedEvent(dpy_, completion_type, &ev)) {
+        pending_ = false;
+        break;
+      }
+      pollfd p{ConnectionNumber(dpy_), POLLIN, 0};
+      ::poll(&p, 1, 2);
+      XEventsQueued(dpy_, QueuedAfterReading);
+    }
+    if (pending_) XSync(dpy_, False);  // lost event: a round trip guarantees it is done
+    pending_ = false;
   }
 
  private:
@@ -159,7 +186,7 @@ class FrameBuffer {
   int w_, h_;
   XImage* image_ = nullptr;
   XShmSegmentInfo info_{};
-  bool shm_ = false;
+  bool shm_ = false, pending_ = false;
   cairo_surface_t* surface_ = nullptr;
 };
 
@@ -252,6 +279,7 @@ class X11FrontEnd {
     Bool pixmaps = False;
     shm_available_ = XShmQueryVersion(dpy_, &major, &minor, &pixmaps) == True &&
                      std::getenv("PINBALL_NO_SHM") == nullptr;
+    if (shm_available_) shm_completion_ = XShmGetEventBase(dpy_) + ShmCompletion;
     create_window();
   }
 
@@ -370,6 +398,7 @@ class X11FrontEnd {
   void handle(XEvent& ev) {
     switch (ev.type) {
       case Expose:
+        exposed_ = true;
         if (ev.xexpose.count == 0) dirty_ = true;
         break;
       case MapNotify:
@@ -413,10 +442,10 @@ class X11FrontEnd {
         XRefreshKeyboardMapping(&ev.xmapping);
         break;
       default:
+        if (shm_completion_ >= 0 && ev.type == shm_completion_ && fb_) fb_->completed();
         break;
     }
   }
-
   bool side_held(KeyAction side) const {
     for (const auto& [code, act] : held_) {
       if (act == side) return true;
@@ -521,6 +550,7 @@ class X11FrontEnd {
 
   void render(double now) {
     const auto t = Clock::now();
+    if (fb_) fb_->wait_idle(shm_completion_);
     if (!fb_ || fb_->width() != width_ || fb_->height() != height_) {
       fb_.reset();
       fb_ = std::make_unique<FrameBuffer>(dpy_, visual_, depth_, shm_available_, width_, height_);
@@ -543,12 +573,25 @@ class X11FrontEnd {
     }
     renderer_.draw(fb_->surface(), s_, st);
     const double draw_ms = seconds_since(t) * 1000;
-    fb_->put(win_, gc_);
+    // After an Expose the window lost its contents: copy all of it, not just what changed.
+    if (exposed_) {
+      fb_->put(win_, gc_, {IntBox{0, 0, fb_->width(), fb_->height()}});
+      exposed_ = false;
+    } else {
+      fb_->put(win_, gc_, renderer_.damage());
+    }
     const double ms = seconds_since(t) * 1000;
     ++frames_;
     if (o_.stats && frame_ms_.size() < 1000000) {
-      frame_ms_.push_back(ms);
-      draw_ms_.push_back(draw_ms);
+      // Frames that (re)built the buffers and the static layer (the first, after a resize or
+      // a new table) are counted apart: they are not the steady frame rate's cost.
+      if (renderer_.static_builds() != builds_seen_) {
+        builds_seen_ = renderer_.static_builds();
+        rebuild_ms_ = std::max(rebuild_ms_, ms);
+      } else {
+        frame_ms_.push_back(ms);
+        draw_ms_.push_back(draw_ms);
+      }
     }
     if (o_.status) {
       std::printf("frame %llu %s\n", static_cast<unsigned long long>(frames_), s_.status().c_str());
@@ -560,14 +603,14 @@ class X11FrontEnd {
     std::fprintf(stderr,
                  "pinball: %llu frames at %dx%d (%s); draw+blit median %.3f ms, p99 %.3f ms, "
                  "max %.3f ms; draw alone median %.3f ms, p99 %.3f ms; %llu physics steps in "
-                 "%.3f s; static layer built %d times\n",
+                 "%.3f s; static layer built %d times (slowest such frame %.3f ms)\n",
                  static_cast<unsigned long long>(frames_), width_, height_,
                  fb_ && fb_->shm() ? "XShmPutImage" : "XPutImage", percentile(frame_ms_, 0.5),
                  percentile(frame_ms_, 0.99),
                  frame_ms_.empty() ? 0.0 : *std::max_element(frame_ms_.begin(), frame_ms_.end()),
                  percentile(draw_ms_, 0.5), percentile(draw_ms_, 0.99),
                  static_cast<unsigned long long>(steps_), physics_seconds_,
-                 renderer_.static_builds());
+                 renderer_.static_builds(), rebuild_ms_);
   }
 
   Session& s_;
@@ -577,11 +620,12 @@ class X11FrontEnd {
   Visual* visual_ = nullptr;
   int depth_ = 24;
   bool shm_available_ = false;
+  int shm_completion_ = -1;
   ::Window win_ = 0;
   GC gc_ = nullptr;
   Atom wm_protocols_ = 0, wm_delete_ = 0;
   bool detectable_repeat_ = false;
-  bool mapped_ = false, dirty_ = true;
+  bool mapped_ = false, dirty_ = true, exposed_ = true;
   int width_ = 0, height_ = 0;
   std::string title_;
   std::unique_ptr<FrameBuffer> fb_;
@@ -593,6 +637,8 @@ class X11FrontEnd {
   std::deque<double> frame_times_;
   std::deque<std::uint64_t> frame_steps_;
   std::vector<double> frame_ms_, draw_ms_;
+  int builds_seen_ = 0;
+  double rebuild_ms_ = 0;
 };
 
 }  // namespace

@@ -97,6 +97,18 @@ class Child {
     }
   }
 
+  // The newest complete stdout line (waiting up to `timeout_s` for one); older ones are
+  // dropped.
+  std::optional<std::string> newest_line(double timeout_s) {
+    drain();
+    const auto nl = buf_.rfind('\n');
+    if (nl == std::string::npos) return line(timeout_s);
+    const std::string upto = buf_.substr(0, nl);
+    buf_.erase(0, nl + 1);
+    const auto prev = upto.rfind('\n');
+    return prev == std::string::npos ? upto : upto.substr(prev + 1);
+  }
+
   // Drains what stdout has now without waiting (keeps the child from blocking on a full pipe).
   void drain() {
     while (fill(0)) {

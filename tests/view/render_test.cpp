@@ -12,6 +12,8 @@
 #include "child.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/game.hpp"
+#include "pinball/rl/agent.hpp"
+#include "pinball/rl/agent_controller.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
@@ -190,6 +192,97 @@ TEST(Renderer, StaticLayerIsBuiltOncePerSizeAndTable) {
   EXPECT_EQ(r.static_builds(), 3) << "new table";
   cairo_surface_destroy(a);
   cairo_surface_destroy(b);
+}
+
+// Counts pixels that differ between two same-sized RGB24 surfaces.
+int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
+  cairo_surface_flush(a);
+  cairo_surface_flush(b);
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  const int stride = cairo_image_surface_get_stride(a);
+  int n = 0;
+  for (int y = 0; y < h; ++y) {
+    const auto* ra =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
+    const auto* rb =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
+    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
+  }
+  return n;
+}
+
+// Redrawing only the damaged boxes gives the same picture as redrawing everything, through
+// hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
+TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+  SessionOptions o;
+  o.tables = {shipped("composite"), shipped("single")};
+  o.agents = {"flail"};
+  o.first_agent = "flail";
+  o.seed = 4;
+  o.make_controller = [](const std::string& name,
+                         const TableSpec& t) -> std::unique_ptr<Controller> {
+    return std::make_unique<AgentController>(make_agent(name, t), t);
+  };
+  Session s(o);
+  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
+  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
+  Renderer incremental, full;
+  full.set_full_redraw(true);
+  std::size_t partial_frames = 0, worst = 0;
+  const FrameStats stats{60, 1};
+  for (int frame = 0; frame < 2400; ++frame) {
+    switch (frame) {
+      case 700:
+        s.toggle_help();
+        break;
+      case 705:
+        s.toggle_help();
+        break;
+      case 800:
+        s.toggle_overlay();
+        break;
+      case 810:
+        s.toggle_overlay();
+        break;
+      case 900:
+        s.toggle_pause();
+        break;
+      case 903:
+        s.toggle_pause();
+        break;
+      case 1200:
+        s.next_table();
+        break;
+      case 1500:
+        s.next_player();
+        break;  // the person: the ball waits for Space
+      case 1540:
+        s.launch_key();
+        break;
+      case 1560:
+        s.flipper_key(kLeft, true);
+        break;
+      case 1600:
+        s.flipper_key(kLeft, false);
+        break;
+      default:
+        break;
+    }
+    s.advance(1.0 / 60);
+    incremental.draw(inc, s, stats);
+    full.draw(ref, s, stats);
+    const auto& d = incremental.damage();
+    std::size_t area = 0;
+    for (const IntBox& b : d) area += static_cast<std::size_t>(b.w) * b.h;
+    if (area < 400u * 800u) ++partial_frames;
+    worst = std::max(worst, area);
+    if (frame % 3 == 0 || frame > 1500) {
+      ASSERT_EQ(differing_pixels(inc, ref), 0) << "frame " << frame << ": " << s.status();
+    }
+  }
+  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
+  cairo_surface_destroy(inc);
+  cairo_surface_destroy(ref);
 }
 
 TEST(Renderer, AHeldFlipperIsDrawnUp) {

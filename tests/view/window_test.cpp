@@ -160,9 +160,29 @@ TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
   EXPECT_TRUE(wait_pixel(at(left, left.rest_angle, 0.8), not_flipper, 1));
   EXPECT_TRUE(flipper_colour(window_pixel(at(right, right.rest_angle, 0.7))))
       << "the other flipper stays down";
-  // Held for a while (autorepeat would send more presses): still up.
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // Held past the usual autorepeat delay: still up, and still one press. (Xvfb does not
+  // autorepeat XTest keys, so the repeats a server sends with detectable autorepeat, more
+  // presses without releases, are sent here as synthetic events.)
+  for (int i = 0; i < 5; ++i) {
+    XEvent e{};
+    e.xkey.type = KeyPress;
+    e.xkey.display = dpy_;
+    e.xkey.window = win_;
+    e.xkey.root = DefaultRootWindow(dpy_);
+    e.xkey.keycode = XKeysymToKeycode(dpy_, XK_Shift_L);
+    e.xkey.same_screen = True;
+    XSendEvent(dpy_, win_, False, KeyPressMask, &e);
+  }
+  XFlush(dpy_);
+  const double held_until = now() + 1.2;
+  while (now() < held_until) {
+    child_->drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   EXPECT_TRUE(flipper_colour(window_pixel(at(left, left.up_angle, 0.7))));
+  const auto held = child_->newest_line(1);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(field(*held, "presses"), "1,0") << *held;
   key(XK_Shift_L, false);
   EXPECT_TRUE(wait_pixel(at(left, left.rest_angle, 0.7), flipper_colour, 2)) << "lowered";
   EXPECT_TRUE(wait_pixel(at(left, left.up_angle, 0.7), not_flipper, 1));

@@ -6,6 +6,8 @@
 #include <cairo.h>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "pinball/view/layout.hpp"
 #include "pinball/view/session.hpp"
@@ -27,6 +29,17 @@ struct FrameStats {
   double sim_rate = 0;  // simulated seconds per wall second (recent), 0 if unknown
 };
 
+// A rectangle of whole pixels.
+struct IntBox {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+// The HUD's strings; the HUD is redrawn only when they change.
+struct HudText {
+  std::string score, ball, high, who, right, slow;
+  bool operator==(const HudText&) const = default;
+};
+
 class Renderer {
  public:
   Renderer() = default;
@@ -34,8 +47,16 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws the whole frame into `target`, an RGB24 or ARGB32 image surface of any size.
+  // Draws the frame into `target`, an RGB24 or ARGB32 image surface of any size. Only the
+  // parts that can have changed since the previous draw() into the same target are redrawn
+  // (the HUD, the flippers' sweep, the ball's old and new places, obstacles, popups, prompts);
+  // the result is the same, pixel for pixel, as a full redraw.
   void draw(cairo_surface_t* target, const Session& s, const FrameStats& stats);
+  // The boxes the last draw() changed: the window copies only these to the screen. The whole
+  // target after a resize, a new table or target, and while an overlay covers the table.
+  const std::vector<IntBox>& damage() const { return damage_; }
+  // Redraw every frame in full (tests compare the two ways).
+  void set_full_redraw(bool on) { full_redraw_ = on; }
   // The layout of the last frame drawn.
   const Layout& layout() const { return layout_; }
   // How many times the static layer was (re)built: once per size and table.
@@ -44,7 +65,14 @@ class Renderer {
  private:
   void build_static(const Session& s, int w, int h);
 
+  std::vector<PixelBox> dynamic_boxes(const Session& s) const;
+
   cairo_surface_t* static_ = nullptr;
+  const void* last_target_ = nullptr;
+  std::vector<PixelBox> prev_boxes_;
+  bool prev_full_ = true, full_redraw_ = false;
+  std::vector<IntBox> damage_;
+  HudText prev_hud_;
   int static_w_ = 0, static_h_ = 0, static_gen_ = -1;
   int static_builds_ = 0;
   Layout layout_;

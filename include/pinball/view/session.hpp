@@ -143,6 +143,7 @@ class Session {
   double agent_wait_ = 0;  // simulated seconds an agent has waited to launch / restart
   bool paused_ = false, overlay_ = false, help_ = false, quit_ = false, finished_ = false;
   bool held_[2] = {false, false};
+  int presses_[2] = {0, 0};      // flipper presses a person made (status line, tests)
   bool ball_by_person_ = false;  // the ball in play was played by a person throughout
   std::optional<HighScore> high_;
   std::vector<ScoreRecord> scores_;
