@@ -32,6 +32,7 @@ struct FrontOptions {
   std::string size;  // "WxH"
   bool stats = false;
   bool status = false;
+  bool overlay = false;
 };
 
 // Every shipped table (T cycles through them), with `chosen` among them.
@@ -91,6 +92,7 @@ int run_front_end(const FrontOptions& o, bool watch) {
   so.agents = agent_names();
   so.first_agent = watch ? o.agent : "";
   so.make_controller = agent_factory();
+  so.overlay = o.overlay;
   so.warn = [](const std::string& w) { std::fprintf(stderr, "pinball: warning: %s\n", w.c_str()); };
   parse_size(o.size, fe.width, fe.height);
   fe.screenshot = o.screenshot;
@@ -147,6 +149,8 @@ void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   sub->add_option("--size", o.size, "Window or screenshot size WIDTHxHEIGHT in pixels");
+  sub->add_flag("--overlay", o.overlay,
+                "Start with the overlay (H) shown: control region, grid, the agent's decision");
   sub->add_flag("--stats", o.stats, "On exit, print frame-time statistics (draw + blit) to stderr");
   sub->add_flag("--status", o.status,
                 "Print the window id once mapped and one status line per frame to stdout "

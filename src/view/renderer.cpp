@@ -504,15 +504,18 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     const int cx = info.cells_x, cy = info.cells_y;
     const double cw = cx > 0 ? (r.x1 - r.x0) / cx : 0, ch = cy > 0 ? (r.y1 - r.y0) / cy : 0;
     if (cx > 0 && cy > 0 && info.heat.size() == static_cast<std::size_t>(cx * cy)) {
+      // The greedy value per cell as a warm glow (brighter = better); a flat map (an
+      // untrained agent) says nothing and is not drawn.
       double lo = info.heat[0], hi = info.heat[0];
       for (double v : info.heat) lo = std::min(lo, v), hi = std::max(hi, v);
-      const double span = hi > lo ? hi - lo : 1;
-      for (int j = 0; j < cy; ++j) {
-        for (int i = 0; i < cx; ++i) {
-          const double u = (info.heat[static_cast<std::size_t>(j * cx + i)] - lo) / span;
-          cairo_rectangle(cr, r.x0 + i * cw, r.y0 + j * ch, cw, ch);
-          cairo_set_source_rgba(cr, u, 0.25 + 0.5 * u, 1 - u, 0.35);
-          cairo_fill(cr);
+      if (hi - lo > 1e-12) {
+        for (int j = 0; j < cy; ++j) {
+          for (int i = 0; i < cx; ++i) {
+            const double u = (info.heat[static_cast<std::size_t>(j * cx + i)] - lo) / (hi - lo);
+            cairo_rectangle(cr, r.x0 + i * cw, r.y0 + j * ch, cw, ch);
+            cairo_set_source_rgba(cr, 1.0, 0.35 + 0.45 * u, 0.1, 0.05 + 0.5 * u);
+            cairo_fill(cr);
+          }
         }
       }
     }

@@ -36,6 +36,7 @@ Session::Session(SessionOptions options) : o_(std::move(options)) {
     throw UserError("--speed must be between 0.25 and 64");
   }
   speed_ = o_.speed;
+  overlay_ = o_.overlay;
   table_index_ = std::clamp(o_.table_index, 0, static_cast<int>(o_.tables.size()) - 1);
   if (!o_.scores_path.empty()) scores_ = read_scores(o_.scores_path, o_.warn);
   load_table(table_index_);  // throws for a bad starting table: the user asked for it

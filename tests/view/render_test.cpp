@@ -146,6 +146,9 @@ class GridController : public Controller {
     o.cell_x = 3;
     o.cell_y = 2;
     o.last_decision = "flip";
+    for (int j = 0; j < 5; ++j) {
+      for (int i = 0; i < 10; ++i) o.heat.push_back(i);  // better to the right
+    }
     return o;
   }
 };
@@ -172,6 +175,10 @@ TEST(Renderer, OverlayShowsTheControllersGridAndTheBallsCell) {
   const Pixel a = pixel_at(img, r.layout().to_px(lit)), b = pixel_at(img, r.layout().to_px(unlit));
   EXPECT_GT(a.r, before_lit.r + 60) << "the ball's cell is highlighted";
   EXPECT_GT(a.r, b.r + 60) << "only that cell";
+  // The heat map: the best column glows, the worst hardly.
+  const Pixel hot = pixel_at(img, r.layout().to_px(Vec2(reg.x0 + 9.5 * cw, reg.y0 + 4.5 * ch)));
+  const Pixel cold = pixel_at(img, r.layout().to_px(Vec2(reg.x0 + 0.5 * cw, reg.y0 + 4.5 * ch)));
+  EXPECT_GT(hot.g, cold.g + 60) << hot.g << " vs " << cold.g;
   cairo_surface_destroy(img);
 }
 

@@ -52,11 +52,11 @@ class Window : public ::testing::Test {
 
   // Starts pinball with `args` (plus --status and a private scores file) and waits for its
   // window to be viewable.
-  void start(std::vector<std::string> args) {
+  void start(std::vector<std::string> args, const std::vector<std::string>& env = {}) {
     args.push_back("--status");
     args.push_back("--scores");
     args.push_back(dir_ + "/scores.csv");
-    child_ = std::make_unique<Child>(args);
+    child_ = std::make_unique<Child>(args, env);
     const auto l =
         child_->wait_line([](const std::string& s) { return s.rfind("window ", 0) == 0; }, 8);
     ASSERT_TRUE(l.has_value()) << "no window reported; stderr: " << child_->stderr_text();
@@ -262,6 +262,23 @@ TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
   EXPECT_GT(l.content.x, 100) << "letterboxed left and right";
   close_via_wm();
   EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+// Without MIT-SHM (a remote display) the frames go by XPutImage and look the same.
+TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
+  start({"play", "--seed", "1", "--size", "360x720", "--stats"}, {"PINBALL_NO_SHM=1"});
+  const FlipperSpec& f = table_.flippers[0];
+  EXPECT_TRUE(
+      wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle)),
+                 flipper_colour, 2));
+  key(XK_z, true);
+  EXPECT_TRUE(
+      wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.up_angle), std::sin(f.up_angle)),
+                 flipper_colour, 2));
+  key(XK_z, false);
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_NE(child_->stderr_text().find("(XPutImage)"), std::string::npos) << child_->stderr_text();
 }
 
 TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {

@@ -45,6 +45,7 @@ struct SessionOptions {
   std::string first_agent;          // start with this agent; empty: a person plays
   ControllerFactory make_controller;
   std::function<void(const std::string&)> warn;  // non-fatal problems (stderr); may be empty
+  bool overlay = false;                          // start with the H overlay shown
 };
 
 // A short text shown for a while (wall time).
