@@ -12,11 +12,22 @@ endif()
 option(PINBALL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PINBALL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
 if(PINBALL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PINBALL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PINBALL_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is "
+                        "part of clang")
+  endif()
+  # Coverage instrumentation and sanitizers in every library; the harnesses add the fuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -38,7 +49,14 @@ add_library(pinball_physics
   src/physics/table.cpp
   src/physics/table_loader.cpp
   src/physics/world.cpp)
-target_link_libraries(pinball_physics PUBLIC pinball_core PRIVATE tomlplusplus::tomlplusplus)
+if(PINBALL_FUZZ)
+  # The parser compiled in (toml++ is header-only capable), so the fuzzer sees and explores it;
+  # Debian's libtomlplusplus.so is not instrumented.
+  target_compile_definitions(pinball_physics PRIVATE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(pinball_physics PUBLIC pinball_core PRIVATE tomlplusplus::tomlplusplus)
+endif()
+target_link_libraries(pinball_physics PUBLIC pinball_core)
 
 add_library(pinball_game
   src/game/game.cpp)
@@ -60,7 +78,8 @@ add_library(pinball_rl
   src/rl/q_learning.cpp
   src/rl/switched_q.cpp
   src/rl/agent_file.cpp
-  src/rl/train.cpp)
+  src/rl/train.cpp
+  src/rl/tile_q.cpp)
 target_link_libraries(pinball_rl PUBLIC pinball_game)
 
 # The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
@@ -107,6 +126,9 @@ target_compile_definitions(pinball PRIVATE
 if(PINBALL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PINBALL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PINBALL_BUILD_BENCH)
   find_package(benchmark QUIET)

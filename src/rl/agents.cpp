@@ -3,11 +3,12 @@
 #include "pinball/rl/cheat.hpp"
 #include "pinball/rl/q_learning.hpp"
 #include "pinball/rl/switched_q.hpp"
+#include "pinball/rl/tile_q.hpp"
 
 namespace pinball {
 
 std::vector<std::string> agent_names() {
-  return {"do-nothing", "flail", "cheat", "q", "directed-q", "switched-q"};
+  return {"do-nothing", "flail", "cheat", "q", "directed-q", "switched-q", "tile-q"};
 }
 
 std::string agent_description(const std::string& name) {
@@ -21,6 +22,7 @@ std::string agent_description(const std::string& name) {
     return "Q-learning whose exploration follows Cheat (some random exploration kept)";
   if (name == "switched-q")
     return "Singh-style Q-maps with a learning stochastic switch over the composite state";
+  if (name == "tile-q") return "beyond 1996: Q-learning with tile coding (linear, generalising)";
   return "";
 }
 
@@ -33,6 +35,7 @@ std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& tabl
   if (name == "q") a = std::make_unique<QAgent>(table);
   if (name == "directed-q") a = std::make_unique<DirectedQAgent>(table);
   if (name == "switched-q") a = std::make_unique<SwitchedQAgent>(table);
+  if (name == "tile-q") a = std::make_unique<TileQAgent>(table);
   if (!a) {
     std::string known;
     for (const auto& n : agent_names()) known += (known.empty() ? "" : ", ") + n;

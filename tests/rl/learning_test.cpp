@@ -171,9 +171,9 @@ std::pair<std::unique_ptr<LearningAgent>, TrainState> trained(
 }
 
 TEST(AgentFile, RoundTripIsBitExactForEveryLearner) {
-  for (const char* name : {"q", "directed-q", "switched-q"}) {
+  for (const char* name : {"q", "directed-q", "switched-q", "tile-q"}) {
     const TableSpec& t = std::string(name) == "switched-q" ? composite() : single();
-    auto [a, st] = trained(name, t, 60, {"nvx=5", "nvy=5", "alpha_count=1"});
+    auto [a, st] = trained(name, t, 60, {"nvx=5", "nvy=5"});
     const std::string p1 = temp_path(std::string(name) + "_1.agent");
     const std::string p2 = temp_path(std::string(name) + "_2.agent");
     save_agent(p1, *a, t, st);
