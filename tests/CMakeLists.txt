@@ -32,7 +32,10 @@ target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
   PINBALL_BINARY="$<TARGET_FILE:pinball>")
 add_dependencies(view_test pinball)
-gtest_discover_tests(view_test DISCOVERY_TIMEOUT 60)
+# Under the asan preset, LeakSanitizer would report fontconfig's process-lifetime caches.
+set(PINBALL_VIEW_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+gtest_discover_tests(view_test DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
 
 find_package(X11 REQUIRED)
 if(NOT TARGET X11::Xtst)
@@ -45,4 +48,5 @@ target_compile_definitions(view_x11_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
   PINBALL_BINARY="$<TARGET_FILE:pinball>")
 add_dependencies(view_x11_test pinball)
-gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK x11_display)
+gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60
+  PROPERTIES RESOURCE_LOCK x11_display ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")

@@ -316,6 +316,10 @@ class X11FrontEnd {
         timeout = 0;
       } else if (s_.animating() && mapped_) {
         timeout = std::max(0, static_cast<int>(std::ceil((next_frame - seconds_since(t0)) * 1000)));
+      } else if (s_.animating() && !s_.person_playing()) {
+        // Iconified while an agent plays (or learns): the game goes on, undrawn, in steps
+        // well under the catch-up cap.
+        timeout = 50;
       }
       if (XPending(dpy_) > 0) continue;
       pollfd p{fd, POLLIN, 0};

@@ -36,7 +36,12 @@ class Window : public ::testing::Test {
   void SetUp() override {
     const char* d = std::getenv("DISPLAY");
     if (!d || !d[0]) GTEST_SKIP() << "no DISPLAY: the X11 tests need one (CI starts Xvfb)";
-    dpy_ = XOpenDisplay(nullptr);
+    // An X server without -noreset resets when its last client leaves (the previous test's)
+    // and refuses connections meanwhile: retry for a moment.
+    const double deadline = now() + 3;
+    while (!(dpy_ = XOpenDisplay(nullptr)) && now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
     ASSERT_NE(dpy_, nullptr) << "DISPLAY=" << d << " is set but cannot be opened";
     int ev, err, major, minor;
     ASSERT_TRUE(XTestQueryExtension(dpy_, &ev, &err, &major, &minor)) << "no XTest";
