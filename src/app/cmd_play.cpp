@@ -13,6 +13,8 @@
 #include "pinball/game/scores.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
+#include "pinball/rl/agent_file.hpp"
+#include "pinball/rl/train.hpp"
 #include "pinball/view/front_end.hpp"
 
 namespace pinball::app {
@@ -33,6 +35,8 @@ struct FrontOptions {
   bool stats = false;
   bool status = false;
   bool overlay = false;
+  std::string load;    // watch: the agent's file
+  bool learn = false;  // watch: learn while playing, save to --load on exit
 };
 
 // Every shipped table (T cycles through them), with `chosen` among them.
@@ -67,11 +71,30 @@ void parse_size(const std::string& s, int& w, int& h) {
   h = static_cast<int>(b);
 }
 
-// The one place that turns an agent name into a controller. --load / --learn (the agents
-// issue) belong here: read the file for the named agent, wrap it in a learning controller.
-view::ControllerFactory agent_factory() {
-  return [](const std::string& name, const TableSpec& table) -> std::unique_ptr<Controller> {
-    return std::make_unique<AgentController>(make_agent(name, table), table);
+// The one place that turns an agent name into a controller. The watched agent may come from
+// a file (--load) and learn live (--learn: the file is written every 50 balls and on exit;
+// a missing file starts a fresh agent seeded like `pinball train --seed`).
+view::ControllerFactory agent_factory(const FrontOptions& o) {
+  return [o](const std::string& name, const TableSpec& table) -> std::unique_ptr<Controller> {
+    if (name != o.agent || (o.load.empty() && !o.learn)) {
+      return std::make_unique<AgentController>(make_agent(name, table), table);
+    }
+    std::unique_ptr<Agent> agent;
+    TrainState state;
+    if (std::filesystem::exists(o.load) || !o.learn) {
+      LoadedAgent loaded = load_agent(o.load, table, name);
+      state = loaded.train;
+      agent = std::move(loaded.agent);
+    } else {
+      agent = make_agent(name, table);
+      auto* l = dynamic_cast<LearningAgent*>(agent.get());
+      if (!l)
+        throw UserError("agent '" + name + "' does not learn (--learn needs a learning agent)");
+      start_training(*l, state, parse_seed(o.seed.empty() ? "1" : o.seed), 1000);
+    }
+    auto ctl = std::make_unique<AgentController>(std::move(agent), table);
+    if (o.learn) ctl->set_learning(o.load, state);
+    return ctl;
   };
 }
 
@@ -91,7 +114,7 @@ int run_front_end(const FrontOptions& o, bool watch) {
   so.speed = o.speed;
   so.agents = agent_names();
   so.first_agent = watch ? o.agent : "";
-  so.make_controller = agent_factory();
+  so.make_controller = agent_factory(o);
   so.overlay = o.overlay;
   so.warn = [](const std::string& w) { std::fprintf(stderr, "pinball: warning: %s\n", w.c_str()); };
   parse_size(o.size, fe.width, fe.height);
@@ -176,8 +199,18 @@ void add_watch_command(CLI::App& app, Registry& registry) {
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   watch->add_option("--agent", o->agent, "Agent: " + names)->required();
+  watch->add_option("--load", o->load,
+                    "The agent's file from pinball train (with --learn: created if missing)");
+  watch->add_flag("--learn", o->learn,
+                  "Learn while playing; the --load file is saved every 50 balls and on exit");
   add_common(watch, *o, true);
-  registry.push_back(Command{watch, [o] { return run_front_end(*o, true); }});
+  registry.push_back(Command{watch, [o] {
+                               if (o->learn && o->load.empty()) {
+                                 throw UserError(
+                                     "--learn needs --load FILE (the file to learn into)");
+                               }
+                               return run_front_end(*o, true);
+                             }});
 }
 
 void add_demo_command(CLI::App& app, Registry& registry) {

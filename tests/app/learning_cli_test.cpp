@@ -170,3 +170,31 @@ TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
+  // Offscreen (--screenshot), so no display is needed: 600 frames at 16x is 160 s of play.
+  const std::string agent = dir() + "/live.agent";
+  const Result w = run("watch --agent q --learn --load " + agent +
+                       " --speed 16 --frames 600 "
+                       "--screenshot " +
+                       dir() + "/live.png");
+  ASSERT_EQ(w.code, 0) << w.out;
+  const Result e = run("eval --load " + agent + " --table single --balls 5 --json");
+  ASSERT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("\"agent\": \"q\""), std::string::npos) << e.out;
+  // Watching a trained file without --learn leaves it untouched.
+  const std::string before = slurp(agent);
+  ASSERT_EQ(
+      run("watch --agent q --load " + agent + " --frames 60 --screenshot " + dir() + "/w.png").code,
+      0);
+  EXPECT_EQ(slurp(agent), before);
+  EXPECT_EQ(run("watch --agent q --learn --frames 1 --screenshot " + dir() + "/w.png").code, 2);
+  EXPECT_EQ(run("watch --agent flail --learn --load " + dir() +
+                "/f.agent --frames 1 --screenshot " + dir() + "/w.png")
+                .code,
+            2);
+}
+
+}  // namespace
