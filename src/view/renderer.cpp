@@ -24,6 +24,9 @@ constexpr Rgb kAccent{1.0, 0.85, 0.3};
 constexpr Rgb kDrain{1.0, 0.3, 0.3};
 constexpr Rgb kLit{0.45, 1.0, 0.55};
 constexpr Rgb kOverlay{1.0, 0.62, 0.2};
+// Heights (fractions of the table's height) of the prompts and messages; drawing and the
+// damage boxes both use them.
+constexpr double kPromptY = 0.36, kBigMessageY = 0.42, kSmallMessageY = 0.86;
 
 void set(cairo_t* cr, const Rgb& c, double a = 1.0) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, a);
@@ -268,17 +271,17 @@ std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
   const double band_l = l.field.x - 2, band_w = l.field.w + 4;
   if (game.game_over() || (game.waiting_for_launch() && s.person_playing())) {
     const double size = font_px(l, 0.018, 10);
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.36));
+    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
     out.push_back(PixelBox{band_l, c.y() - size * 6, band_w, size * 8.5});
   }
   for (const Message& m : s.messages()) {
     if (m.big) {
       const double size = font_px(l, 0.045, 18);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.42));
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kBigMessageY));
       out.push_back(PixelBox{band_l, c.y() - size * 1.5, band_w, size * 2.3});
     } else {
       const double size = font_px(l, 0.016, 9);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.93));
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kSmallMessageY));
       out.push_back(PixelBox{band_l, c.y() - size * 1.6, band_w, size * 2.4});
     }
   }
@@ -506,12 +509,17 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     if (cx > 0 && cy > 0 && info.heat.size() == static_cast<std::size_t>(cx * cy)) {
       // The greedy value per cell as a warm glow (brighter = better); a flat map (an
       // untrained agent) says nothing and is not drawn.
-      double lo = info.heat[0], hi = info.heat[0];
-      for (double v : info.heat) lo = std::min(lo, v), hi = std::max(hi, v);
+      // Scaled between the 5th and 95th percentiles, so one outlying cell does not wash out
+      // the rest.
+      std::vector<double> sorted = info.heat;
+      std::sort(sorted.begin(), sorted.end());
+      double lo = sorted[sorted.size() / 20], hi = sorted[sorted.size() - 1 - sorted.size() / 20];
+      if (hi - lo <= 1e-12) lo = sorted.front(), hi = sorted.back();
       if (hi - lo > 1e-12) {
         for (int j = 0; j < cy; ++j) {
           for (int i = 0; i < cx; ++i) {
-            const double u = (info.heat[static_cast<std::size_t>(j * cx + i)] - lo) / (hi - lo);
+            const double u = std::clamp(
+                (info.heat[static_cast<std::size_t>(j * cx + i)] - lo) / (hi - lo), 0.0, 1.0);
             cairo_rectangle(cr, r.x0 + i * cw, r.y0 + j * ch, cw, ch);
             cairo_set_source_rgba(cr, 1.0, 0.35 + 0.45 * u, 0.1, 0.05 + 0.5 * u);
             cairo_fill(cr);
@@ -529,7 +537,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
         cairo_move_to(cr, r.x0, r.y0 + j * ch);
         cairo_line_to(cr, r.x1, r.y0 + j * ch);
       }
-      set(cr, kOverlay, 0.18);
+      set(cr, kOverlay, cw * l.scale < 10 ? 0.07 : 0.18);  // fine grids stay faint
       cairo_stroke(cr);
       if (info.cell_x >= 0 && info.cell_y >= 0) {
         cairo_rectangle(cr, r.x0 + info.cell_x * cw, r.y0 + info.cell_y * ch, cw, ch);
@@ -636,7 +644,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     const double a = std::clamp(left / 0.4, 0.0, 1.0);
     if (m.big) {
       const double size = font_px(l, 0.045, 18);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.42));
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kBigMessageY));
       const double tw = text_width(cr, m.text, size, true);
       rounded_rect(cr, c.x() - tw / 2 - size * 0.6, c.y() - size * 1.1, tw + size * 1.2,
                    size * 1.55, size * 0.3);
@@ -644,14 +652,14 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
       cairo_fill(cr);
       text(cr, m.text, c.x(), c.y(), size, kAccent, Align::kCentre, true, a);
     } else {
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.93));
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kSmallMessageY));
       text(cr, m.text, c.x(), c.y(), font_px(l, 0.016, 9), kText, Align::kCentre, true, a);
     }
   }
 
   // Persistent prompts.
   {
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.36));
+    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
     const double size = font_px(l, 0.018, 10);
     if (game.game_over()) {
       text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
