@@ -8,25 +8,13 @@
 #include <fstream>
 #include <string>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(PINBALL_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using pinball_test::Result;
+using pinball_test::run;
+using pinball_test::slurp;
 
 std::string last_line(const std::string& s) {
   std::string t = s;
@@ -57,7 +45,9 @@ TEST(Cli, EvalJsonHasEveryFieldOnTheLastLine) {
   ASSERT_EQ(j.back(), '}');
   for (const char* key : {"agent", "table", "seed", "balls", "mean_score", "std_score", "ci95",
                           "sim_seconds", "wall_seconds", "steps", "realtime_factor"}) {
-    EXPECT_NE(j.find("\"" + std::string(key) + "\": "), std::string::npos) << key << " in " << j;
+    std::string quoted = "\"";  // built in steps: GCC 12 warns falsely on "lit" + string
+    quoted.append(key).append("\": ");
+    EXPECT_NE(j.find(quoted), std::string::npos) << key << " in " << j;
   }
   EXPECT_NE(j.find("\"agent\": \"flail\""), std::string::npos);
   EXPECT_NE(j.find("\"seed\": 3,"), std::string::npos);
