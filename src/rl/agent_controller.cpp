@@ -28,16 +28,6 @@ void AgentController::set_learning(const std::string& save_path, TrainState stat
   save_every_ = std::max<std::int64_t>(1, save_every);
 }
 
-Observation AgentController::observe(const Game& game) const {
-  Observation o;
-  const World& w = game.world();
-  o.position = w.ball_position();
-  o.velocity = w.ball_velocity();
-  o.composite = game.composite_state();
-  o.in_region = w.ball_in_play() && game.table().control.contains(o.position);
-  return o;
-}
-
 void AgentController::on_launch(Game& game) {
   ticks_since_ = 0;
   decided_once_ = false;
@@ -53,7 +43,7 @@ void AgentController::before_step(Game& game) {
   const World& w = game.world();
   const bool in_region = game.table().control.contains(w.ball_position());
   if (in_region && (!decided_once_ || ticks_since_ >= ticks_per_decision_)) {
-    const Observation o = observe(game);
+    const Observation o = Environment::observe(game);
     if (learning_) {
       auto& l = static_cast<LearningAgent&>(*agent_);
       if (pending_) {
@@ -85,7 +75,7 @@ void AgentController::after_step(Game& game) {
   if (pending_) {
     const bool truncated = game.last_ball_end() == BallEnd::kTimeout;
     l.learn(prev_obs_, prev_action_, static_cast<double>(game.score() - score_at_decision_),
-            ticks_in_transition_, observe(game), !truncated);
+            ticks_in_transition_, Environment::observe(game), !truncated);
     pending_ = false;
   }
   l.end_ball();
@@ -109,7 +99,7 @@ OverlayInfo AgentController::overlay(const Game& game) const {
   info.region = game.table().control;
   info.last_decision = last_action_ < 0 ? "-" : (last_action_ == kFlip ? "flip" : "wait");
   if (const auto* p = dynamic_cast<const ParamAgent*>(agent_.get())) {
-    p->fill_overlay(observe(game), info);
+    p->fill_overlay(Environment::observe(game), info);
   }
   return info;
 }

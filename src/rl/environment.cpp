@@ -11,13 +11,13 @@ Environment::Environment(const TableSpec& spec)
       ticks_per_decision_(
           std::max(1, static_cast<int>(std::lround(spec.decision_interval / spec.time_step)))) {}
 
-Observation Environment::observe() const {
+Observation Environment::observe(const Game& game) {
   Observation o;
-  const World& w = game_.world();
+  const World& w = game.world();
   o.position = w.ball_position();
   o.velocity = w.ball_velocity();
-  o.composite = game_.composite_state();
-  o.in_region = w.ball_in_play() && table().control.contains(o.position);
+  o.composite = game.composite_state();
+  o.in_region = w.ball_in_play() && game.table().control.contains(o.position);
   return o;
 }
 
@@ -47,7 +47,7 @@ TimeStep Environment::run_to_decision(int min_ticks) {
     ts.terminal = !ts.truncated;
   }
   game_.clear_events();
-  obs_ = observe();
+  obs_ = observe(game_);
   ts.observation = obs_;
   return ts;
 }

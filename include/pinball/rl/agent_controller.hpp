@@ -32,7 +32,6 @@ class AgentController : public Controller {
   std::int64_t balls_learned() const { return balls_learned_; }
 
  private:
-  Observation observe(const Game& game) const;
   void save();
 
   std::unique_ptr<Agent> agent_;

@@ -47,10 +47,11 @@ class Environment {
 
   // Flip-and-release through the game's input path (shared with the front end's agents).
   static void apply_action(Game& game, int action);
+  // What an agent sees of the live game now (shared with the front end's agents).
+  static Observation observe(const Game& game);
 
  private:
   TimeStep run_to_decision(int min_ticks);
-  Observation observe() const;
 
   Game game_;
   int ticks_per_decision_;
