@@ -1,7 +1,6 @@
 #pragma once
-// The pieces of the `pinball` command line. Each command lives in its own file
-// and registers a CLI11 subcommand with the function that runs it; main.cpp
-// parses and dispatches.
+// The pieces of the `pinball` command line. Each command lives in its own file and registers
+// a CLI11 subcommand with the function that runs it; main.cpp parses and dispatches.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
@@ -12,53 +11,47 @@
 
 namespace pinball::app {
 
-inline constexpr int kExitUsage = 2; // bad input: arguments, files
+inline constexpr int kExitUsage = 2;  // bad input: arguments, files
 
 struct Command {
-  CLI::App *sub = nullptr;
+  CLI::App* sub = nullptr;
   std::function<int()> run;
 };
 using Registry = std::vector<Command>;
 
-void add_eval_command(CLI::App &app, Registry &registry);
-void add_check_table_command(CLI::App &app, Registry &registry);
-void add_train_command(CLI::App &app, Registry &registry);
-void add_agents_command(CLI::App &app, Registry &registry);
-void add_plot_command(CLI::App &app, Registry &registry);
-void add_compare_command(CLI::App &app, Registry &registry);
-void add_experiment_command(CLI::App &app, Registry &registry);
-// The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent,
-// headless demo.
-void add_play_command(CLI::App &app, Registry &registry);
-void add_watch_command(CLI::App &app, Registry &registry);
-void add_demo_command(CLI::App &app, Registry &registry);
+void add_eval_command(CLI::App& app, Registry& registry);
+void add_check_table_command(CLI::App& app, Registry& registry);
+void add_train_command(CLI::App& app, Registry& registry);
+void add_agents_command(CLI::App& app, Registry& registry);
+void add_plot_command(CLI::App& app, Registry& registry);
+void add_compare_command(CLI::App& app, Registry& registry);
+void add_experiment_command(CLI::App& app, Registry& registry);
+// The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
+void add_play_command(CLI::App& app, Registry& registry);
+void add_watch_command(CLI::App& app, Registry& registry);
+void add_demo_command(CLI::App& app, Registry& registry);
 
-// The command run when none is given (`pinball` alone): `pinball play` on the
-// single table.
+// The command run when none is given (`pinball` alone): `pinball play` on the single table.
 int run_default();
 // The headless demo (`pinball demo`): Flail, 200 balls, single table, seed 1.
 int run_demo();
 
-// A table argument is a path, or the name of a shipped table ("single",
-// "composite").
-std::string resolve_table(const std::string &arg);
-// Writes `content` to `path` through a temporary file and a rename, checking
-// every write: the earlier file stays intact on failure. Throws UserError
-// naming the path.
-void write_file_atomic(const std::string &path, const std::string &content);
-// Reads a CSV of numbers whose first line starts with `header`; every data row
-// must have at least `min_fields` finite numbers. Throws UserError("path:line:
-// ...").
-std::vector<std::vector<double>> read_numeric_csv(const std::string &path,
-                                                  const std::string &header,
+// A table argument is a path, or the name of a shipped table ("single", "composite").
+std::string resolve_table(const std::string& arg);
+// Writes `content` to `path` through a temporary file and a rename, checking every write:
+// the earlier file stays intact on failure. Throws UserError naming the path.
+void write_file_atomic(const std::string& path, const std::string& content);
+// Reads a CSV of numbers whose first line starts with `header`; every data row must have at
+// least `min_fields` finite numbers. Throws UserError("path:line: ...").
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
+                                                  const std::string& header,
                                                   std::size_t min_fields);
-// A learning-curve CSV (train --curve, or experiment's mean curve with its
-// band) as a chart series named after the file's stem.
-Series read_curve_csv(const std::string &path);
-inline constexpr const char *kEvalCsvHeader =
-    "balls,mean_score,std_score,ci95_low,ci95_high";
+// A learning-curve CSV (train --curve, or experiment's mean curve with its band) as a chart
+// series named after the file's stem.
+Series read_curve_csv(const std::string& path);
+inline constexpr const char* kEvalCsvHeader = "balls,mean_score,std_score,ci95_low,ci95_high";
 
 // Strict unsigned 64-bit seed; throws UserError naming the bad text.
-std::uint64_t parse_seed(const std::string &text);
+std::uint64_t parse_seed(const std::string& text);
 
-} // namespace pinball::app
+}  // namespace pinball::app
