@@ -115,6 +115,7 @@ add_executable(pinball
   src/app/cmd_compare.cpp
   src/app/cmd_experiment.cpp
   src/app/cmd_play.cpp
+  src/app/cmd_soak.cpp
   src/app/common.cpp
   src/app/json.cpp)
 target_link_libraries(pinball PRIVATE pinball_rl pinball_view pinball_chart pinball_scores CLI11::CLI11)

@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the asan preset, LeakSanitizer would report fontconfig's process-lifetime caches, in
+# the tests that draw text and in the `pinball` processes the CLI tests start (plot, compare,
+# play --screenshot): every test gets the suppressions (harmless without LeakSanitizer).
+set(PINBALL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+
 # One test binary per layer; tests sit beside the layer they test.
 function(pinball_test name)
   add_executable(${name} ${ARGN})
@@ -8,11 +13,12 @@ function(pinball_test name)
   target_compile_definitions(${name} PRIVATE
     PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
     PINBALL_BINARY="$<TARGET_FILE:pinball>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
 endfunction()
 
 pinball_test(core_test core/rng_test.cpp core/stats_test.cpp)
-set(physics_tests physics/toi_test.cpp physics/world_test.cpp physics/property_test.cpp)
+set(physics_tests physics/toi_test.cpp physics/world_test.cpp physics/property_test.cpp
+                  physics/stress_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/table_loader_test.cpp)
   list(APPEND physics_tests physics/table_loader_test.cpp)
 endif()
@@ -22,6 +28,25 @@ target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)
 pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp)
 add_dependencies(app_test pinball)
+# Bad files, arguments and output paths through the real binary (as root: mounts, setpriv).
+pinball_test(bad_input_test app/bad_input_test.cpp)
+target_link_libraries(bad_input_test PRIVATE pinball_scores)
+add_dependencies(bad_input_test pinball)
+# Faults during work: SIGKILL / SIGTERM / SIGINT during train and resume; concurrent scores.
+# Its FrontEndFault tests open windows on the shared display (skipped without DISPLAY).
+add_executable(fault_test app/fault_test.cpp)
+target_link_libraries(fault_test PRIVATE pinball_rl pinball_scores GTest::gtest GTest::gtest_main)
+target_compile_definitions(fault_test PRIVATE
+  PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_BINARY="$<TARGET_FILE:pinball>")
+add_dependencies(fault_test pinball)
+gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60
+  PROPERTIES RESOURCE_LOCK x11_display ENVIRONMENT "${PINBALL_TEST_ENV}")
+# The fuzzers' saved inputs (crashes found and fixed, seed corpora) through the same harnesses.
+pinball_test(fuzz_regress_test fuzz/regress_test.cpp fuzz/table_harness.cpp
+             fuzz/agent_harness.cpp fuzz/scores_harness.cpp)
+target_link_libraries(fuzz_regress_test PRIVATE pinball_scores)
+target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 # The front end. view_test needs no display (offscreen drawing, the session); view_x11_test
 # drives the real window through a real X server (Xvfb in CI) and skips without DISPLAY. The

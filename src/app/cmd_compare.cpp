@@ -1,7 +1,12 @@
 // `pinball compare`: mean score per ball, std, 95% CI and n for agents and for Human (from the
 // scores file the front end writes); a table, JSON, and a bar chart (the paper's Figure 4).
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -53,6 +58,14 @@ int run_compare(const CompareOptions& o) {
   std::vector<Row> rows;
   if (!o.no_human) {
     const std::string path = o.scores.empty() ? default_scores_path() : o.scores;
+    // A missing file is no games yet; one that exists but cannot be read is bad input.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      if (!S_ISREG(st.st_mode)) throw UserError(path + ": the scores file is not a regular file");
+      if (!std::ifstream(path)) {
+        throw UserError(path + ": cannot read the scores file: " + std::strerror(errno));
+      }
+    }
     Row h;
     h.name = "human";
     int skipped = 0;

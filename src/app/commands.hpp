@@ -30,6 +30,8 @@ void add_experiment_command(CLI::App& app, Registry& registry);
 void add_play_command(CLI::App& app, Registry& registry);
 void add_watch_command(CLI::App& app, Registry& registry);
 void add_demo_command(CLI::App& app, Registry& registry);
+// Long reliability run with per-step physics invariants and memory figures (cmd_soak.cpp).
+void add_soak_command(CLI::App& app, Registry& registry);
 
 // The command run when none is given (`pinball` alone): `pinball play` on the single table.
 int run_default();

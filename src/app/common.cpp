@@ -1,5 +1,6 @@
 // Helpers shared by the command files.
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -40,8 +41,14 @@ std::uint64_t parse_seed(const std::string& s) {
 std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
                                                   const std::string& header,
                                                   std::size_t min_fields) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw UserError(path + ": cannot open: " +
+                    (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
+  }
+  if (!S_ISREG(st.st_mode)) throw UserError(path + ": is not a regular file (a directory?)");
   std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot open");
+  if (!in) throw UserError(path + ": cannot open: " + std::strerror(errno));
   std::vector<std::vector<double>> rows;
   std::string line;
   int n = 0;
@@ -77,6 +84,14 @@ std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  // The rename would replace whatever `path` is: refuse devices, FIFOs and directories (as
+  // root, --curve /dev/stdout would otherwise replace /dev/stdout with a regular file).
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw UserError(path +
+                    ": is not a regular file (it is written to a new file, then renamed "
+                    "over the old one)");
+  }
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw UserError(path + ": cannot write: " + std::strerror(errno));

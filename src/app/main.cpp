@@ -1,6 +1,9 @@
 // The `pinball` command line: parses, dispatches to the command files, maps errors to exit
-// codes (0 ok, 1 internal error, 2 bad input).
+// codes (0 ok, 1 internal error, 2 bad input, including output that cannot be written).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <iostream>
 
 #include "commands.hpp"
 #include "pinball/core/check.hpp"
@@ -26,6 +29,7 @@ int run(int argc, char** argv) {
   add_play_command(app, registry);
   add_watch_command(app, registry);
   add_demo_command(app, registry);
+  add_soak_command(app, registry);
 
   try {
     app.parse(argc, argv);
@@ -55,10 +59,23 @@ int run(int argc, char** argv) {
 }  // namespace pinball::app
 
 int main(int argc, char** argv) {
+  int rc = 1;
   try {
-    return pinball::app::run(argc, argv);
+    rc = pinball::app::run(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pinball: internal error: %s\n", e.what());
     return 1;
   }
+  // Output that never arrived (a full disk, a closed pipe) is an error, not a success: stdout
+  // is buffered, so a failed write shows only here.
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int err = errno;
+  std::cout.flush();
+  if (!flushed || std::ferror(stdout) || !std::cout.good()) {
+    std::fprintf(stderr, "pinball: error: cannot write the standard output: %s\n",
+                 err ? std::strerror(err) : "a write failed (disk full? closed pipe?)");
+    return rc == 0 ? pinball::app::kExitUsage : rc;
+  }
+  return rc;
 }

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -12,11 +13,15 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <stdexcept>
 
 namespace pinball {
 
 namespace {
+
+// Ends a torn last line so that it can never parse (see append_score).
+constexpr const char* kTornEnd = ",torn,,,\n";
 
 std::string sys_error(const std::string& what, const std::string& path) {
   return what + " " + path + ": " + std::strerror(errno);
@@ -120,6 +125,48 @@ void write_all(int fd, const std::string& data, const std::string& path) {
   }
 }
 
+// Creates `path` holding just the header line, atomically: the header goes into a private
+// temporary file that link() then puts in place. A writer that opens the file therefore always
+// finds the header already there (with O_CREAT | O_EXCL and a separate write, a second process
+// could append its line between the creation and the header). If another process created the
+// file first, link() fails with EEXIST and its file stands.
+void create_with_header(const std::string& path) {
+  static std::atomic<int> counter{0};
+  const std::string tmp =
+      path + ".new." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(sys_error("cannot create", path));
+  try {
+    write_all(fd, std::string(kScoresHeader) + "\n", path);
+    if (::fsync(fd) != 0) throw std::runtime_error(sys_error("cannot fsync", path));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  ::close(fd);
+  if (::link(tmp.c_str(), path.c_str()) != 0 && errno != EEXIST) {
+    // A file system without hard links: fall back to an exclusive create and one write.
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    const int fd2 = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd2 < 0) {
+      if (errno == EEXIST) return;
+      errno = err;
+      throw std::runtime_error(sys_error("cannot create", path));
+    }
+    try {
+      write_all(fd2, std::string(kScoresHeader) + "\n", path);
+    } catch (...) {
+      ::close(fd2);
+      throw;
+    }
+    ::close(fd2);
+    return;
+  }
+  ::unlink(tmp.c_str());
+}
+
 }  // namespace
 
 std::string default_scores_path() {
@@ -185,19 +232,20 @@ void append_score(const std::string& path, const ScoreRecord& r) {
       throw std::runtime_error("cannot create " + p.parent_path().string() + ": " + ec.message());
   }
   std::string data = format_score_line(r) + "\n";
-  // O_EXCL decides who writes the header when two processes create the file at once.
-  int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd >= 0) {
-    data = std::string(kScoresHeader) + "\n" + data;
-  } else {
-    if (errno != EEXIST) throw std::runtime_error(sys_error("cannot create", path));
+  int fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (fd < 0 && errno == ENOENT) {
+    create_with_header(path);
     fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
-    if (fd < 0) throw std::runtime_error(sys_error("cannot open", path));
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && st.st_size > 0) {
-      char last = '\n';
-      if (::pread(fd, &last, 1, st.st_size - 1) == 1 && last != '\n') data = "\n" + data;
-    }
+  }
+  if (fd < 0) throw std::runtime_error(sys_error("cannot open", path));
+  // After a torn write the file does not end in a newline. Ending that line with a bare
+  // newline could complete it into a record that parses ("...,dan,single,1" torn from "12"),
+  // so it is ended with four more fields: whatever was cut, the line has at least five fields
+  // (or an unclosed quote) and is skipped as damaged.
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && st.st_size > 0) {
+    char last = '\n';
+    if (::pread(fd, &last, 1, st.st_size - 1) == 1 && last != '\n') data = kTornEnd + data;
   }
   try {
     write_all(fd, data, path);
@@ -211,19 +259,41 @@ void append_score(const std::string& path, const ScoreRecord& r) {
 
 std::vector<ScoreRecord> read_scores(const std::string& path,
                                      const std::function<void(const std::string&)>& warn) {
-  std::vector<ScoreRecord> out;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno != ENOENT && warn) warn(sys_error("cannot read", path));
+    return {};
+  }
+  if (!S_ISREG(st.st_mode)) {
+    if (warn) warn(path + ": not a regular file (a directory?): no scores read");
+    return {};
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
+  if (!in) {
+    if (warn) warn(sys_error("cannot read", path));
+    return {};
+  }
+  return read_scores(in, path, warn);
+}
+
+std::vector<ScoreRecord> read_scores(std::istream& in, const std::string& name,
+                                     const std::function<void(const std::string&)>& warn) {
+  std::vector<ScoreRecord> out;
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
+    // getline hit the end before a newline: the last write was cut short. Even a line that
+    // parses may have lost digits of its score, so it is never counted.
+    const bool torn = in.eof();
     if (n == 1 && (line == kScoresHeader || line == std::string(kScoresHeader) + "\r")) continue;
     if (line.empty() || line == "\r") continue;
-    if (auto r = parse_score_line(line)) {
+    if (torn) {
+      if (warn) warn(name + ":" + std::to_string(n) + ": torn last line skipped (no newline)");
+    } else if (auto r = parse_score_line(line)) {
       out.push_back(std::move(*r));
     } else if (warn) {
-      warn(path + ":" + std::to_string(n) + ": damaged line skipped");
+      warn(name + ":" + std::to_string(n) + ": damaged line skipped");
     }
   }
   return out;

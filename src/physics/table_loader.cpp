@@ -179,6 +179,81 @@ class Reader {
 
 constexpr double kBig = 100.0;  // no table coordinate or length is anywhere near 100 m
 
+// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable() when it tests some non-ASCII code
+// points for whitespace (U+00A1..U+0499 and others; marzer/tomlplusplus#190, #295, fixed
+// upstream after 3.3.0): undefined behaviour on a typo such as `café = 1`. It tests for
+// whitespace only outside strings and comments, and after a line-ending backslash in a
+// multi-line basic string. Valid TOML has non-ASCII characters only inside strings and
+// comments, so a byte >= 0x80 anywhere else is refused here, before toml++ sees it, as is one
+// right after a line-ending backslash (valid TOML, but the parser cannot read it).
+void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
+  std::uint32_t line = 1, col = 1;
+  std::size_t i = 0;
+  auto at = [&](std::size_t k) { return k < text.size() ? text[k] : '\0'; };
+  auto advance = [&](std::size_t n) {
+    for (; n > 0 && i < text.size(); --n, ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else if ((static_cast<unsigned char>(text[i]) & 0xc0) != 0x80) {
+        ++col;  // columns count characters, not UTF-8 continuation bytes
+      }
+    }
+  };
+  auto non_ascii = [&](std::size_t k) { return static_cast<unsigned char>(at(k)) >= 0x80; };
+  if (text.substr(0, 3) == "\xef\xbb\xbf") i = 3;  // a UTF-8 byte-order mark: toml++ skips it
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '#') {  // comment: to the end of the line
+      while (i < text.size() && text[i] != '\n') advance(1);
+    } else if (c == '"' || c == '\'') {
+      const bool multi = at(i + 1) == c && at(i + 2) == c;
+      const bool basic = c == '"';
+      advance(multi ? 3 : 1);
+      while (i < text.size()) {
+        if (basic && text[i] == '\\') {
+          if (multi) {
+            // A line-ending backslash: toml++ skips the whitespace and newlines after it.
+            std::size_t k = i + 1;
+            while (at(k) == ' ' || at(k) == '\t') ++k;
+            if (at(k) == '\r') ++k;
+            if (at(k) == '\n') {
+              while (at(k) == ' ' || at(k) == '\t' || at(k) == '\r' || at(k) == '\n') ++k;
+              if (non_ascii(k)) {
+                advance(k - i);
+                rd.fail(Pos{line, col},
+                        "a non-ASCII character right after a line-ending backslash cannot be "
+                        "read (a bug in this toml++ version); put it on the backslash's line");
+              }
+              advance(k - i);
+              continue;
+            }
+          }
+          advance(2);  // an escape: the escaped character never ends the string
+          continue;
+        }
+        if (text[i] == c && (!multi || (at(i + 1) == c && at(i + 2) == c))) {
+          std::size_t n = 1;
+          if (multi) {
+            n = 3;
+            while (n < 5 && at(i + n) == c) ++n;  // up to two quotes may end the content
+          }
+          advance(n);
+          break;
+        }
+        if (!multi && text[i] == '\n') break;  // unterminated: toml++ reports it
+        advance(1);
+      }
+    } else if (non_ascii(i)) {
+      rd.fail(Pos{line, col},
+              "a non-ASCII character outside a string or comment (keys and values are ASCII; "
+              "write text in \"quotes\")");
+    } else {
+      advance(1);
+    }
+  }
+}
+
 }  // namespace
 
 TableSpec parse_table(std::string_view text, const std::string& name) {
@@ -200,6 +275,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     if (blank)
       rd.fail(Pos{1, 1}, "empty table file (expected a [table] section, see docs/tables.md)");
   }
+  refuse_what_toml_cannot_read(text, rd);
   toml::table root;
   try {
     root = toml::parse(text, name);
@@ -494,7 +570,7 @@ TableSpec load_table(const std::string& path) {
                      " bytes; the limit is 1 MiB)");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw TableError(path + ": cannot open table file (permission denied?)");
+  if (!in) throw TableError(path + ": cannot open table file: " + std::strerror(errno));
   std::string text;
   text.resize(kMaxTableBytes + 1);
   in.read(text.data(), static_cast<std::streamsize>(text.size()));

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -63,6 +64,14 @@ void save_agent(const std::string& path, const LearningAgent& agent, const Table
   h.add_bytes(w.bytes().data(), w.bytes().size());
   w.u64(h.value());
 
+  // The rename below would replace whatever `path` is: never a device, a FIFO or a directory
+  // (as root, --save /dev/null would otherwise turn /dev/null into a regular file).
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw UserError(path +
+                    ": is not a regular file (an agent file is written to a new file, "
+                    "then renamed over the old one)");
+  }
   // Temporary file in the same directory, fsync, rename: the old file stays intact until
   // the new one is complete.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -106,13 +115,30 @@ LoadedAgent load_agent(const std::string& path, const TableSpec& table,
   if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
     throw UserError(path + ": too large to be an agent file");
   }
+  if (st.st_size == 0) throw UserError(path + ": not a pinball agent file (the file is empty)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError(path + ": cannot open agent file: " + errno_text());
+  // Look at the header before reading the whole file: a large file of something else is
+  // refused without reading it into memory.
+  {
+    char head[kMagicLen] = {};
+    in.read(head, kMagicLen);
+    if (static_cast<std::size_t>(in.gcount()) != kMagicLen ||
+        std::memcmp(head, kMagic, kMagicLen) != 0) {
+      throw UserError(path + ": not a pinball agent file (no PINBALL-AGENT header)");
+    }
+    in.seekg(0);
+  }
   std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (static_cast<std::size_t>(in.gcount()) != bytes.size()) {
     throw UserError(path + ": cannot read agent file");
   }
+  return load_agent_bytes(bytes, path, table, expect_kind);
+}
+
+LoadedAgent load_agent_bytes(const std::string& bytes, const std::string& path,
+                             const TableSpec& table, const std::string& expect_kind) {
   if (bytes.size() < kMagicLen || bytes.compare(0, kMagicLen, kMagic) != 0) {
     throw UserError(path + ": not a pinball agent file (no PINBALL-AGENT header)");
   }
@@ -146,14 +172,34 @@ LoadedAgent load_agent(const std::string& path, const TableSpec& table,
        << "), not on '" << table.name << "' (fingerprint " << table.fingerprint() << ")";
     throw UserError(os.str());
   }
-  std::unique_ptr<Agent> base = make_agent(kind, table);
+  // The kind, the parameters and the discretisation they give are checked by the agents,
+  // whose messages do not know the file: name it here. The agent is built with the file's
+  // parameters at once, so its tables are allocated once, at their real size.
+  const std::string params = r.str();
+  std::vector<std::string> settings;
+  for (std::size_t start = 0; start < params.size();) {
+    const auto semi = params.find(';', start);
+    if (semi == std::string::npos) {
+      throw UserError(path + ": bad parameters in the agent file: malformed parameter list");
+    }
+    settings.push_back(params.substr(start, semi - start));
+    start = semi + 1;
+  }
+  const auto& names = agent_names();
+  if (std::find(names.begin(), names.end(), kind) == names.end()) {
+    throw UserError(path + ": holds an unknown agent kind '" + kind + "'");
+  }
+  std::unique_ptr<Agent> base;
+  try {
+    base = make_agent(kind, table, settings);
+  } catch (const UserError& e) {
+    throw UserError(path + ": bad parameters in the agent file: " + e.what());
+  }
   auto* learner = dynamic_cast<LearningAgent*>(base.get());
   if (!learner) throw UserError(path + ": '" + kind + "' is not a learning agent");
   LoadedAgent out;
   out.agent.reset(learner);
   base.release();
-  out.agent->params().deserialize(r.str());
-  out.agent->configure();
   out.agent->set_balls_trained(r.i64());
   Rng::State s;
   for (auto& x : s) x = r.u64();

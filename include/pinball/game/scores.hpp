@@ -5,6 +5,7 @@
 // the front end (HUD high score) and by `compare` (human baseline); no X11 here.
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,13 +40,19 @@ std::optional<ScoreRecord> parse_score_line(const std::string& line);
 
 // Appends `r` to the file at `path`, creating missing directories and the file (with the
 // header line) if needed; one write() of the whole line, then fsync. If the file does not
-// end in a newline (a torn earlier write) the line starts with one. Throws std::runtime_error
-// naming the path and the system error.
+// end in a newline (a torn earlier write) the line starts with ",torn,,,\n", which ends the
+// torn line so that it cannot parse. Throws std::runtime_error naming the path and the system
+// error.
 void append_score(const std::string& path, const ScoreRecord& r);
 
 // Reads every valid record of the file at `path` (a missing file is no records). Damaged
-// lines are skipped; `warn` (if set) is called with "path:line: why" for each one.
+// lines are skipped, and so is a last line without its newline (a torn write, even if it
+// parses); `warn` (if set) is called with "path:line: why" for each one, and with
+// "path: why" when the file exists but cannot be read (a directory, no permission).
 std::vector<ScoreRecord> read_scores(const std::string& path,
+                                     const std::function<void(const std::string&)>& warn = {});
+// The same from a stream; `name` stands for the file in warnings.
+std::vector<ScoreRecord> read_scores(std::istream& in, const std::string& name,
                                      const std::function<void(const std::string&)>& warn = {});
 
 // The best ball score on `table` among `records`, and whose it is; nullopt if none.

@@ -36,5 +36,9 @@ struct LoadedAgent {
 // hold that kind.
 LoadedAgent load_agent(const std::string& path, const TableSpec& table,
                        const std::string& expect_kind = "");
+// The same from the file's bytes (load_agent reads the file and calls this); `name` stands for
+// the file in messages. Throws UserError for anything but a valid file for `table`.
+LoadedAgent load_agent_bytes(const std::string& bytes, const std::string& name,
+                             const TableSpec& table, const std::string& expect_kind = "");
 
 }  // namespace pinball

@@ -1,0 +1,389 @@
+// `pinball soak`: a long run over every shipped table and a mix of agents (do-nothing, flail,
+// cheat, and a q agent learning as it goes), checking physics invariants after every step and
+// reporting memory (VmHWM / VmRSS) at the start and the end. Exit 1 on any violation, with its
+// details; a soak is a reliability check, not a benchmark.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "json.hpp"
+#include "pinball/core/stats.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent_controller.hpp"
+#include "pinball/rl/learner.hpp"
+#include "pinball/rl/train.hpp"
+
+namespace pinball::app {
+
+namespace {
+
+std::atomic<bool> g_soak_stop{false};
+extern "C" void on_soak_signal(int) {
+  g_soak_stop = true;
+}
+
+// Slack for the overlap checks: sliding along a concave wall, a step's straight chord dips in
+// by v^2 dt^2 / 2R (70 um at 6 m/s on the top arc) until the next step pushes it out.
+constexpr double kOverlapTolerance = 2e-4;  // m
+// No shipped table can produce this: the launcher gives 2.2 m/s and a flipper tip about
+// 8 m/s. A ball faster than this gained energy it never got from anything.
+constexpr double kMaxSpeed = 25.0;  // m/s
+
+// How far a straight step of length v dt starting tangent to the inside of a circle of radius
+// r_in ends beyond it: the chord's sagitta, v^2 dt^2 / 2 r_in (plus a little for rounding).
+double chord_dip(double speed, double dt, double r_in) {
+  if (r_in <= 0) return 0;
+  const double s = speed * dt;
+  return s * s / (2 * r_in) * 1.05;
+}
+
+struct SoakOptions {
+  std::int64_t balls = 20000;
+  std::vector<std::string> tables;  // empty: every shipped table
+  std::vector<std::string> agents = {"do-nothing", "flail", "cheat", "q"};
+  std::string seed = "1";
+  bool json = false;
+  int max_reports = 10;
+};
+
+struct Memory {
+  long hwm_kb = -1;  // VmHWM: peak resident set so far
+  long rss_kb = -1;  // VmRSS: resident set now
+};
+
+Memory read_memory() {
+  Memory m;
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) m.hwm_kb = std::atol(line.c_str() + 6);
+    if (line.rfind("VmRSS:", 0) == 0) m.rss_kb = std::atol(line.c_str() + 6);
+  }
+  return m;
+}
+
+std::vector<std::string> shipped_tables() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
+    if (e.path().extension() == ".toml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  if (out.empty()) throw UserError(std::string("no tables found in ") + PINBALL_TABLES_DIR);
+  return out;
+}
+
+// One table played by one agent; the agent (and a learner's table) lives for the whole soak.
+struct Lane {
+  TableSpec table;
+  std::string agent_name;
+  std::unique_ptr<Game> game;
+  std::unique_ptr<AgentController> controller;
+  std::int64_t max_steps = 0;
+  std::int64_t balls = 0;
+  RunningStats score;
+  std::uint64_t ends[5] = {0, 0, 0, 0, 0};
+};
+
+std::string describe(const World& w, const Shape& sh) {
+  const Body& b = w.bodies()[static_cast<std::size_t>(sh.body)];
+  switch (b.kind) {
+    case Body::Kind::kWall:
+      return "wall " + std::to_string(b.index);
+    case Body::Kind::kArc:
+      return "arc " + std::to_string(b.index);
+    case Body::Kind::kObstacle:
+      return "obstacle '" + w.table().obstacles[static_cast<std::size_t>(b.index)].name + "'";
+    case Body::Kind::kFlipper:
+      return "a flipper";
+  }
+  return "a shape";
+}
+
+struct Soak {
+  std::vector<Lane> lanes;
+  std::uint64_t steps = 0;
+  std::int64_t balls = 0;
+  std::int64_t failures = 0;
+  std::vector<std::string> reports;
+  int max_reports = 10;
+
+  void fail(const Lane& lane, std::int64_t ball, std::uint64_t seed, std::int64_t step,
+            const std::string& what) {
+    ++failures;
+    if (static_cast<int>(reports.size()) >= max_reports) return;
+    const World& w = lane.game->world();
+    std::ostringstream os;
+    os.precision(17);
+    os << "ball " << ball << " (table '" << lane.table.name << "', agent " << lane.agent_name
+       << ", ball seed " << seed << ") step " << step << ": " << what << "; position ("
+       << w.ball_position().x() << ", " << w.ball_position().y() << "), velocity ("
+       << w.ball_velocity().x() << ", " << w.ball_velocity().y() << ")";
+    reports.push_back(os.str());
+  }
+
+  // The invariants after one step (or flipper move). Returns false if the ball must stop.
+  bool check(const Lane& lane, std::int64_t ball, std::uint64_t seed, std::int64_t step,
+             double prev_speed) {
+    const World& w = lane.game->world();
+    const TableSpec& t = lane.table;
+    const Vec2& p = w.ball_position();
+    const Vec2& v = w.ball_velocity();
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(v.x()) ||
+        !std::isfinite(v.y())) {
+      fail(lane, ball, seed, step, "NaN or infinite ball state");
+      return false;
+    }
+    if (v.norm() > kMaxSpeed) {
+      fail(lane, ball, seed, step,
+           "speed " + std::to_string(v.norm()) + " m/s is beyond any " + "the table can give");
+      return false;
+    }
+    if (!w.ball_in_play()) {
+      if (w.ball_end() == BallEnd::kEscaped) {
+        fail(lane, ball, seed, step, "the ball escaped the playfield");
+        return false;
+      }
+      return true;
+    }
+    const double r = t.ball_radius - kOverlapTolerance;
+    if (p.x() < r || p.x() > t.width - r || p.y() > t.height - r) {
+      fail(lane, ball, seed, step, "the ball is outside the playfield");
+      return false;
+    }
+    for (int s = 0; s < 2; ++s) {
+      const FlipperSpec& f = t.flippers[static_cast<std::size_t>(s)];
+      const double d = flipper_distance(p, f.pivot, f.length, f.base_radius, f.tip_radius,
+                                        w.flipper_angle(s), nullptr);
+      if (d < t.ball_radius - kOverlapTolerance) {
+        fail(lane, ball, seed, step,
+             std::string("the ball is inside the ") + (s == kLeft ? "left" : "right") +
+                 " flipper by " + std::to_string((t.ball_radius - d) * 1e3) + " mm");
+        return false;
+      }
+    }
+    // Inside a wall or an obstacle means the ball tunnelled (one-way gates are passable). On
+    // the concave side of an arc a step's straight chord dips in by v^2 dt^2 / 2R before the
+    // next step pushes the ball out (docs/architecture.md): that much is allowed there.
+    const double speed = std::max(v.norm(), prev_speed);
+    for (const Shape& sh : w.static_shapes()) {
+      if (sh.one_way) continue;
+      const double d = signed_distance(p, sh);
+      double tol = kOverlapTolerance;
+      if (sh.kind == ShapeKind::kArc && (p - sh.a).norm() < sh.radius) {
+        tol += chord_dip(speed, t.time_step, sh.radius - sh.half_thickness - t.ball_radius);
+      }
+      if (d < t.ball_radius - tol) {
+        fail(lane, ball, seed, step,
+             "the ball overlaps " + describe(w, sh) + " by " +
+                 std::to_string((t.ball_radius - d) * 1e3) + " mm");
+        return false;
+      }
+    }
+    if (step > lane.max_steps) {
+      fail(lane, ball, seed, step, "the ball never ended (past max_ball_time)");
+      return false;
+    }
+    return true;
+  }
+
+  void play_ball(Lane& lane, std::int64_t ball, std::uint64_t seed) {
+    Game& g = *lane.game;
+    AgentController& c = *lane.controller;
+    g.new_game(seed);
+    g.launch();
+    c.on_launch(g);
+    std::int64_t step = 0;
+    bool ok = true;
+    // The front end's order (Session): the controller may flip, the game steps (a no-op if a
+    // strike ended the ball), the controller sees the result.
+    while (ok && g.ball_in_play()) {
+      double speed = g.world().ball_velocity().norm();
+      c.before_step(g);
+      if (!(ok = check(lane, ball, seed, step, speed))) break;
+      speed = g.world().ball_velocity().norm();
+      if (g.ball_in_play()) {
+        g.step();
+        ++step;
+      }
+      c.after_step(g);
+      ok = check(lane, ball, seed, step, speed);
+    }
+    // After a violation take the ball off so the next one starts clean.
+    if (g.ball_in_play()) g.world().remove_ball();
+    steps += static_cast<std::uint64_t>(step);
+    ++lane.balls;
+    lane.score.add(static_cast<double>(g.ball_score()));
+    lane.ends[static_cast<int>(g.last_ball_end())]++;
+  }
+};
+
+std::string fmt_mb(long kb) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(kb) / 1024.0);
+  return buf;
+}
+
+int run_soak(const SoakOptions& o) {
+  const std::uint64_t seed = parse_seed(o.seed);
+  std::vector<std::string> paths;
+  for (const auto& t : o.tables) paths.push_back(resolve_table(t));
+  if (paths.empty()) paths = shipped_tables();
+  if (o.agents.empty()) throw UserError("--agents needs at least one agent");
+
+  Soak soak;
+  soak.max_reports = o.max_reports;
+  std::string table_names, agent_list;
+  for (const auto& path : paths) {
+    const TableSpec table = load_table(path);
+    table_names += (table_names.empty() ? "" : ", ") + table.name;
+    for (std::size_t k = 0; k < o.agents.size(); ++k) {
+      const std::string& name = o.agents[k];
+      Lane lane;
+      lane.table = table;
+      lane.agent_name = name;
+      lane.max_steps =
+          static_cast<std::int64_t>(std::ceil(table.max_ball_time / table.time_step)) + 2;
+      std::unique_ptr<Agent> agent = make_agent(name, table);
+      auto* learner = dynamic_cast<LearningAgent*>(agent.get());
+      TrainState state;
+      if (learner) {
+        start_training(*learner, state, derive_seed(seed, 0x50a6 + soak.lanes.size()), 1000);
+      }
+      lane.game = std::make_unique<Game>(table, seed, 1);
+      lane.controller = std::make_unique<AgentController>(std::move(agent), table);
+      if (learner) lane.controller->set_learning("", state);  // learns, never saves
+      soak.lanes.push_back(std::move(lane));
+    }
+  }
+  for (const auto& a : o.agents) agent_list += (agent_list.empty() ? "" : ", ") + a;
+
+  const Memory m0 = read_memory();
+  std::printf(
+      "pinball soak: %lld balls over tables %s, agents %s (%zu lanes, ball i plays lane i mod "
+      "%zu), seed %llu\n  memory at the start: peak RSS %s, RSS %s\n",
+      static_cast<long long>(o.balls), table_names.c_str(), agent_list.c_str(), soak.lanes.size(),
+      soak.lanes.size(), static_cast<unsigned long long>(seed), fmt_mb(m0.hwm_kb).c_str(),
+      fmt_mb(m0.rss_kb).c_str());
+  std::fflush(stdout);
+
+  g_soak_stop = false;
+  std::signal(SIGINT, on_soak_signal);
+  std::signal(SIGTERM, on_soak_signal);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_print = t0;
+  long rss_max_kb = m0.rss_kb;
+  for (std::int64_t i = 0; i < o.balls && !g_soak_stop; ++i) {
+    Lane& lane = soak.lanes[static_cast<std::size_t>(i) % soak.lanes.size()];
+    soak.play_ball(lane, i, derive_seed(seed, static_cast<std::uint64_t>(i)));
+    ++soak.balls;
+    if ((i & 1023) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print >= std::chrono::seconds(10)) {
+        last_print = now;
+        const Memory m = read_memory();
+        rss_max_kb = std::max(rss_max_kb, m.rss_kb);
+        const double el = std::chrono::duration<double>(now - t0).count();
+        std::fprintf(stderr, "soak: %lld/%lld balls, %.0f balls/s, RSS %s, failures %lld\n",
+                     static_cast<long long>(soak.balls), static_cast<long long>(o.balls),
+                     static_cast<double>(soak.balls) / el, fmt_mb(m.rss_kb).c_str(),
+                     static_cast<long long>(soak.failures));
+      }
+    }
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Memory m1 = read_memory();
+  rss_max_kb = std::max(rss_max_kb, m1.rss_kb);
+  const double rate = wall > 0 ? static_cast<double>(soak.balls) / wall : 0;
+  std::uint64_t ends[5] = {0, 0, 0, 0, 0};
+  for (const Lane& l : soak.lanes) {
+    for (int k = 0; k < 5; ++k) ends[k] += l.ends[k];
+  }
+
+  std::printf("  played %lld balls, %llu steps in %.1f s: %.0f balls/s\n",
+              static_cast<long long>(soak.balls), static_cast<unsigned long long>(soak.steps), wall,
+              rate);
+  std::printf("  ball ends: drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
+              static_cast<unsigned long long>(ends[1]), static_cast<unsigned long long>(ends[2]),
+              static_cast<unsigned long long>(ends[3]), static_cast<unsigned long long>(ends[4]));
+  for (const Lane& l : soak.lanes) {
+    std::printf("    %-10s on %-10s %9lld balls, mean score %.3f\n", l.agent_name.c_str(),
+                l.table.name.c_str(), static_cast<long long>(l.balls), l.score.mean());
+  }
+  std::printf("  memory at the end: peak RSS %s, RSS %s (largest RSS sampled %s)\n",
+              fmt_mb(m1.hwm_kb).c_str(), fmt_mb(m1.rss_kb).c_str(), fmt_mb(rss_max_kb).c_str());
+  if (o.json) {
+    JsonObject j;
+    j.add("balls", soak.balls)
+        .add("steps", soak.steps)
+        .add("seed", seed)
+        .add("lanes", static_cast<std::int64_t>(soak.lanes.size()))
+        .add("wall_seconds", wall)
+        .add("balls_per_second", rate)
+        .add("drained", ends[1])
+        .add("timeouts", ends[2])
+        .add("stuck", ends[3])
+        .add("escaped", ends[4])
+        .add("peak_rss_kb_start", static_cast<std::int64_t>(m0.hwm_kb))
+        .add("rss_kb_start", static_cast<std::int64_t>(m0.rss_kb))
+        .add("peak_rss_kb_end", static_cast<std::int64_t>(m1.hwm_kb))
+        .add("rss_kb_end", static_cast<std::int64_t>(m1.rss_kb))
+        .add("failures", soak.failures);
+    std::cout << j.str() << std::endl;
+  }
+  if (g_soak_stop) {
+    std::fprintf(stderr, "pinball soak: interrupted after %lld of %lld balls\n",
+                 static_cast<long long>(soak.balls), static_cast<long long>(o.balls));
+  }
+  if (soak.failures > 0) {
+    std::fprintf(
+        stderr, "pinball soak: FAILED: %lld invariant violation(s)%s\n",
+        static_cast<long long>(soak.failures),
+        soak.failures > static_cast<std::int64_t>(soak.reports.size()) ? " (first ones)" : "");
+    for (const auto& r : soak.reports) std::fprintf(stderr, "  %s\n", r.c_str());
+    return 1;
+  }
+  if (g_soak_stop) return 130;
+  std::printf(
+      "  ok: no NaN, no escape, no ball inside a wall, obstacle or flipper, every ball ended\n");
+  return 0;
+}
+
+}  // namespace
+
+void add_soak_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<SoakOptions>();
+  auto* c = app.add_subcommand("soak",
+                               "Long reliability run: every shipped table, a mix of agents, "
+                               "physics invariants checked every step, memory reported");
+  c->add_option("--balls", o->balls, "Balls in all (spread over tables x agents)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000000}))
+      ->capture_default_str();
+  c->add_option("--table", o->tables,
+                "Table file or shipped table name (repeatable; default: every shipped table)");
+  c->add_option("--agents", o->agents, "Agents, comma-separated (learners learn as they go)")
+      ->delimiter(',')
+      ->capture_default_str();
+  c->add_option("--seed", o->seed, "Random seed (unsigned 64-bit)")->capture_default_str();
+  c->add_option("--max-reports", o->max_reports, "Violations printed in detail")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  c->add_flag("--json", o->json, "Also print one JSON object on the last line");
+  registry.push_back(Command{c, [o] { return run_soak(*o); }});
+}
+
+}  // namespace pinball::app

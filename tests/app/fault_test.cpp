@@ -1,0 +1,391 @@
+// Faults during work: `pinball train` killed with SIGKILL at random moments and resumed,
+// stopped with SIGTERM / SIGINT; two processes appending to one scores file; a torn last line.
+// What is guaranteed (docs/reliability.md): the agent file on disk is always the last complete
+// checkpoint (written to a temporary file, fsynced, renamed); --resume continues from it, and
+// since ball i is always played with seed derive_seed(S, i) and the agent's RNG state is in the
+// checkpoint, the balls after it are replayed exactly: the finished file is byte for byte the
+// uninterrupted run's.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pinball/game/scores.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string temp_dir(const std::string& name) {
+  std::string t = "/tmp/pinball_fault_" + name + "_XXXXXX";
+  return mkdtemp(t.data());
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// Starts pinball with `args` (split on spaces), stdout and stderr to `log`; default signal
+// dispositions (a shell would ignore SIGINT in a background child).
+pid_t spawn(const std::string& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
+    if (f) dup2(fileno(stdout), fileno(stderr));
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    std::vector<std::string> words = split(args);
+    std::vector<char*> argv;
+    std::string bin = PINBALL_BINARY;
+    argv.push_back(bin.data());
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    execv(PINBALL_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `seconds` for `pid`; kills it if it is still running (a hang is a failure).
+int wait_for(pid_t pid, double seconds, bool* hung = nullptr) {
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      if (hung) *hung = true;
+      return status;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (hung) *hung = false;
+  return status;
+}
+
+bool wait_until_exists(const std::string& path, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!fs::exists(path)) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+pinball::ScoreRecord rec(const std::string& player, std::int64_t score) {
+  return pinball::ScoreRecord{"2026-12-12T10:00:00Z", player, "single", score};
+}
+
+const std::string kRun =
+    " --agent q --table single --seed 7 --block 500 --checkpoint-every 100 --set nvx=3 --set "
+    "nvy=3 --set nx=5 --set ny=5";
+// Long enough that a kill lands mid-run, short enough for the suite.
+const std::int64_t kBalls = 6000;
+
+pinball::TableSpec single() {
+  return pinball::load_table(std::string(PINBALL_TABLES_DIR) + "/single.toml");
+}
+
+// The uninterrupted run, once for the tests below.
+const std::string& whole_run(std::string* curve = nullptr) {
+  static std::string dir = temp_dir("whole");
+  static std::string agent = [] {
+    const std::string log = dir + "/whole.log";
+    const pid_t pid = spawn("train --balls " + std::to_string(kBalls) + " --save " + dir +
+                                "/whole.agent --curve " + dir + "/whole.csv" + kRun,
+                            log);
+    const int status = wait_for(pid, 600);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
+    return slurp(dir + "/whole.agent");
+  }();
+  static std::string csv = slurp(dir + "/whole.csv");
+  if (curve) *curve = csv;
+  return agent;
+}
+
+TEST(TrainFault, SigkillAtRandomMomentsLeavesTheLastCheckpointAndResumeEqualsTheWholeRun) {
+  std::string whole_curve;
+  const std::string& whole = whole_run(&whole_curve);
+  ASSERT_FALSE(whole.empty());
+  const pinball::TableSpec table = single();
+  const std::string dir = temp_dir("kill");
+  const std::string agent = dir + "/part.agent", curve = dir + "/part.csv";
+  std::random_device rd;
+  const unsigned seed = rd();
+  std::mt19937 rng(seed);
+  std::ostringstream story;
+  story << "kill moments from seed " << seed << ":";
+  std::int64_t last_done = 0;
+  int kills = 0;
+  for (int round = 0; round < 4; ++round) {
+    const std::string args = round == 0 ? "train --balls " + std::to_string(kBalls) + " --save " +
+                                              agent + " --curve " + curve + kRun
+                                        : "train --balls " + std::to_string(kBalls) +
+                                              " --resume --checkpoint-every 100 --table single "
+                                              "--save " +
+                                              agent + " --curve " + curve;
+    const pid_t pid = spawn(args, dir + "/run.log");
+    if (round == 0) {
+      ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(dir + "/run.log");
+    }
+    const int ms = std::uniform_int_distribution<int>(20, 400)(rng);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) {
+      story << " finished before the kill;";
+      break;  // the run finished before the kill
+    }
+    ++kills;
+    // The file is always a complete checkpoint: it loads, and it is on a checkpoint boundary.
+    pinball::LoadedAgent loaded;
+    ASSERT_NO_THROW(loaded = pinball::load_agent(agent, table)) << story.str();
+    const std::int64_t done = loaded.train.balls_done;
+    story << " " << ms << " ms -> checkpoint at ball " << done << ";";
+    EXPECT_EQ(done % 100, 0) << story.str();
+    EXPECT_GE(done, last_done) << story.str();
+    EXPECT_LT(done, kBalls) << story.str();
+    last_done = done;
+  }
+  // Finish the run.
+  const pid_t pid = spawn("train --balls " + std::to_string(kBalls) +
+                              " --resume --table single --save " + agent + " --curve " + curve,
+                          dir + "/final.log");
+  const int status = wait_for(pid, 600);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir + "/final.log");
+  std::cout << "[ info ] " << story.str() << " " << kills << " kills\n";
+  EXPECT_EQ(slurp(agent), whole) << "resumed run differs from the uninterrupted one; "
+                                 << story.str();
+  EXPECT_EQ(slurp(curve), whole_curve) << story.str();
+  // SIGKILL can leave a temporary file of the save in progress; never a damaged agent file.
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos) {
+      std::cout << "[ info ] left behind: " << name << "\n";
+    }
+  }
+}
+
+void stop_with(int sig) {
+  const std::string& whole = whole_run();
+  const pinball::TableSpec table = single();
+  const std::string dir = temp_dir("stop");
+  const std::string agent = dir + "/s.agent", log = dir + "/s.log";
+  const pid_t pid =
+      spawn("train --balls " + std::to_string(kBalls) + " --save " + agent + kRun, log);
+  ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  kill(pid, sig);
+  bool hung = false;
+  const int status = wait_for(pid, 30, &hung);
+  ASSERT_FALSE(hung) << "no exit within 30 s of the signal";
+  const std::string out = slurp(log);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    GTEST_SKIP() << "finished before the signal";
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping: " << out;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+  EXPECT_NE(out.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << out;
+  EXPECT_NE(out.find("checkpoint saved to " + agent), std::string::npos) << out;
+  // The stop saved the state at the ball it stopped after (not only at a checkpoint)...
+  pinball::LoadedAgent loaded;
+  ASSERT_NO_THROW(loaded = pinball::load_agent(agent, table));
+  EXPECT_GT(loaded.train.balls_done, 0);
+  // ... and resuming from there gives the uninterrupted run's file.
+  const pid_t r =
+      spawn("train --balls " + std::to_string(kBalls) + " --resume --table single --save " + agent,
+            dir + "/r.log");
+  const int rs = wait_for(r, 600);
+  ASSERT_TRUE(WIFEXITED(rs) && WEXITSTATUS(rs) == 0) << slurp(dir + "/r.log");
+  EXPECT_EQ(slurp(agent), whole);
+}
+
+TEST(TrainFault, SigtermSavesStateExitsWithAMessageAndResumesExactly) {
+  stop_with(SIGTERM);
+}
+
+TEST(TrainFault, SigintSavesStateExitsWithAMessageAndResumesExactly) {
+  stop_with(SIGINT);
+}
+
+// --- play / watch (the front end): what exists --------------------------------------------------
+// The front end installs no signal handlers (yet): SIGTERM and SIGINT end it at once, by the
+// signal. What is saved is what was already on disk: every finished ball's line in the scores
+// file, and a learning agent's file as of its last periodic save (every 50 balls).
+
+bool have_display() {
+  const char* d = std::getenv("DISPLAY");
+  return d && d[0];
+}
+
+// Starts the window, waits for its first status lines, sends `sig`; returns the exit status.
+int signal_front_end(const std::string& args, int sig, const std::string& dir, bool* hung) {
+  const std::string log = dir + "/fe.log";
+  const pid_t pid = spawn(args + " --status", log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  // Mapped and running (an idle `play` draws its first frame only).
+  while (slurp(log).find("frame 1 ") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, sig);
+  return wait_for(pid, 30, hung);
+}
+
+TEST(FrontEndFault, SigtermAndSigintEndPlayAndWatchPromptlyKeepingTheScoresFile) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (CI starts Xvfb)";
+  const std::string dir = temp_dir("fe");
+  const std::string scores = dir + "/scores.csv";
+  pinball::append_score(scores, rec("ann", 6));
+  const std::string before = slurp(scores);
+  for (int sig : {SIGTERM, SIGINT}) {
+    for (const std::string cmd : {"play", "watch --agent flail"}) {
+      bool hung = false;
+      const int status = signal_front_end(cmd + " --speed 64 --scores " + scores, sig, dir, &hung);
+      EXPECT_FALSE(hung) << cmd << ": still running 30 s after signal " << sig;
+      EXPECT_TRUE(WIFSIGNALED(status) || WIFEXITED(status)) << cmd;
+      const std::string after = slurp(scores);
+      EXPECT_EQ(after.substr(0, before.size()), before) << cmd << ": earlier scores lost";
+      int warnings = 0;
+      pinball::read_scores(scores, [&](const std::string&) { ++warnings; });
+      EXPECT_EQ(warnings, 0) << cmd << ": the scores file was damaged\n" << after;
+    }
+  }
+}
+
+// The promise of issue 6 for play and watch, not kept yet (front end, src/view and
+// cmd_play.cpp): on SIGTERM / SIGINT save what must be saved (a learning agent's file), say
+// so, and exit 128 + signal, as `pinball train` does. Enable when the front end handles them.
+TEST(FrontEndFault, DISABLED_SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
+  if (!have_display()) GTEST_SKIP() << "no DISPLAY (CI starts Xvfb)";
+  const std::string dir = temp_dir("fe_learn");
+  const std::string agent = dir + "/w.agent";
+  bool hung = false;
+  const int status = signal_front_end(
+      "watch --agent q --learn --load " + agent + " --speed 64 --scores " + dir + "/s.csv", SIGTERM,
+      dir, &hung);
+  ASSERT_FALSE(hung);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: nothing saved since the last 50 balls";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_NE(slurp(dir + "/fe.log").find(agent), std::string::npos) << "no message naming the file";
+  pinball::LoadedAgent loaded;
+  ASSERT_NO_THROW(loaded = pinball::load_agent(agent, single()));
+  EXPECT_GT(loaded.train.balls_done, 0);
+}
+
+// --- the scores file --------------------------------------------------------------------------
+
+TEST(ScoresFault, TwoProcessesAppending500LinesEachLoseNone) {
+  const std::string dir = temp_dir("scores");
+  const std::string path = dir + "/deep/scores.csv";  // neither the folder nor the file exists
+  const int kLines = 500;
+  std::vector<pid_t> writers;
+  for (const char* who : {"ann", "bob"}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        for (int i = 0; i < kLines; ++i) pinball::append_score(path, rec(who, i));
+      } catch (...) {
+        _exit(1);
+      }
+      _exit(0);
+    }
+    writers.push_back(pid);
+  }
+  for (pid_t pid : writers) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  std::vector<std::string> warnings;
+  const auto records =
+      pinball::read_scores(path, [&](const std::string& w) { warnings.push_back(w); });
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  ASSERT_EQ(records.size(), 2u * kLines);
+  int next[2] = {0, 0};  // each writer's lines arrive whole and in its order
+  for (const auto& r : records) {
+    const int w = r.player == "ann" ? 0 : 1;
+    EXPECT_EQ(r.ball_score, next[w]++) << r.player;
+  }
+  EXPECT_EQ(next[0], kLines);
+  EXPECT_EQ(next[1], kLines);
+  const std::string text = slurp(path);
+  EXPECT_EQ(text.rfind(std::string(pinball::kScoresHeader) + "\n", 0), 0u) << "header first";
+  EXPECT_EQ(text.find(pinball::kScoresHeader, 1), std::string::npos) << "one header only";
+}
+
+TEST(ScoresFault, RacingToCreateTheFileGivesOneHeaderFirst) {
+  // The first append creates the file: two processes doing it at once must not let a line in
+  // before the header (which would then read as a damaged line).
+  const std::string dir = temp_dir("race");
+  for (int round = 0; round < 40; ++round) {
+    const std::string path = dir + "/s" + std::to_string(round) + ".csv";
+    std::vector<pid_t> writers;
+    for (int k = 0; k < 2; ++k) {
+      const pid_t pid = fork();
+      ASSERT_GE(pid, 0);
+      if (pid == 0) {
+        try {
+          pinball::append_score(path, rec(k == 0 ? "ann" : "bob", round));
+        } catch (...) {
+          _exit(1);
+        }
+        _exit(0);
+      }
+      writers.push_back(pid);
+    }
+    for (pid_t pid : writers) waitpid(pid, nullptr, 0);
+    int warnings = 0;
+    const auto records = pinball::read_scores(path, [&](const std::string&) { ++warnings; });
+    ASSERT_EQ(records.size(), 2u) << "round " << round << ":\n" << slurp(path);
+    ASSERT_EQ(warnings, 0) << "round " << round << ":\n" << slurp(path);
+  }
+}
+
+TEST(ScoresFault, TornLastLineIsSkippedWithAWarningEvenIfItParses) {
+  const std::string dir = temp_dir("torn");
+  const std::string path = dir + "/s.csv";
+  // "12" torn after its first digit: the line would read as a score of 1.
+  std::ofstream(path) << pinball::kScoresHeader << "\n2026-12-12T10:00:00Z,ann,single,30\n"
+                      << "2026-12-12T10:01:00Z,dan,single,1";
+  std::vector<std::string> warnings;
+  auto records = pinball::read_scores(path, [&](const std::string& w) { warnings.push_back(w); });
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].player, "ann");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], path + ":3: torn last line skipped (no newline)");
+  // The next append ends the torn line so that it still cannot parse, and adds its own.
+  pinball::append_score(path, rec("eve", 9));
+  warnings.clear();
+  records = pinball::read_scores(path, [&](const std::string& w) { warnings.push_back(w); });
+  ASSERT_EQ(records.size(), 2u) << slurp(path);
+  EXPECT_EQ(records[1].player, "eve");
+  ASSERT_EQ(warnings.size(), 1u) << slurp(path);
+  EXPECT_EQ(warnings[0], path + ":3: damaged line skipped");
+}
+
+}  // namespace
