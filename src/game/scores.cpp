@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <pwd.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -238,6 +239,11 @@ void append_score(const std::string& path, const ScoreRecord& r) {
     fd = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
   }
   if (fd < 0) throw std::runtime_error(sys_error("cannot open", path));
+  // Writers take turns (an advisory lock, released by close or by the kernel if we die): the
+  // look at the last byte below must not see another writer's line half copied (its size
+  // grows page by page), which would be taken for a torn line.
+  while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+  }
   // After a torn write the file does not end in a newline. Ending that line with a bare
   // newline could complete it into a record that parses ("...,dan,single,1" torn from "12"),
   // so it is ended with four more fields: whatever was cut, the line has at least five fields

@@ -112,7 +112,12 @@ class BadInput : public ::testing::Test {
     spit(dir_ + "/unreadable.scores", std::string(pinball::kScoresHeader) + "\n");
     ::chmod((dir_ + "/unreadable.scores").c_str(), 0);
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() {
+    // A failed test may have left its mounts behind.
+    for (const char* m : {"/ro", "/full"}) ::umount((dir_ + m).c_str());
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
 
   static std::string d(const std::string& name) { return dir_ + "/" + name; }
 

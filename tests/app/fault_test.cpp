@@ -34,9 +34,19 @@ std::string slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// A fresh folder, removed when the test binary exits.
 std::string temp_dir(const std::string& name) {
+  struct Cleanup {
+    std::vector<std::string> dirs;
+    ~Cleanup() {
+      std::error_code ec;
+      for (const auto& d : dirs) fs::remove_all(d, ec);
+    }
+  };
+  static Cleanup cleanup;
   std::string t = "/tmp/pinball_fault_" + name + "_XXXXXX";
-  return mkdtemp(t.data());
+  cleanup.dirs.push_back(mkdtemp(t.data()));
+  return cleanup.dirs.back();
 }
 
 std::vector<std::string> split(const std::string& s) {

@@ -39,7 +39,8 @@ std::string format_score_line(const ScoreRecord& r);
 std::optional<ScoreRecord> parse_score_line(const std::string& line);
 
 // Appends `r` to the file at `path`, creating missing directories and the file (with the
-// header line) if needed; one write() of the whole line, then fsync. If the file does not
+// header line) if needed; under an exclusive flock(), one write() of the whole line, then
+// fsync. If the file does not
 // end in a newline (a torn earlier write) the line starts with ",torn,,,\n", which ends the
 // torn line so that it cannot parse. Throws std::runtime_error naming the path and the system
 // error.
