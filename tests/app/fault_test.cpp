@@ -240,6 +240,35 @@ TEST(TrainFault, SigintSavesStateExitsWithAMessageAndResumesExactly) {
   stop_with(SIGINT);
 }
 
+TEST(ExperimentFault, SigtermStopsEveryRunWithItsCheckpointAndSaysHowToResume) {
+  const std::string dir = temp_dir("experiment");
+  const std::string out = dir + "/exp", log = dir + "/e.log";
+  const pid_t pid = spawn(
+      "experiment --table single --agents q --seeds 1-2 --balls 1000000 "
+      "--eval-balls 10 --jobs 2 --set q:nvx=3 --set q:nvy=3 --out " +
+          out,
+      log);
+  const std::string a1 = out + "/q/seed-1/agent.agent", a2 = out + "/q/seed-2/agent.agent";
+  ASSERT_TRUE(wait_until_exists(a1, 60) && wait_until_exists(a2, 60)) << slurp(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGTERM);
+  bool hung = false;
+  const int status = wait_for(pid, 30, &hung);
+  ASSERT_FALSE(hung) << "no exit within 30 s of SIGTERM";
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string said = slurp(log);
+  EXPECT_NE(said.find("interrupted"), std::string::npos) << said;
+  EXPECT_NE(said.find("Run the same command again to resume"), std::string::npos) << said;
+  // Each run stopped like `train` on SIGINT: a checkpoint at the ball it stopped after.
+  for (const std::string& a : {a1, a2}) {
+    pinball::LoadedAgent loaded;
+    ASSERT_NO_THROW(loaded = pinball::load_agent(a, single())) << a;
+    EXPECT_GT(loaded.train.balls_done, 0) << a;
+    EXPECT_LT(loaded.train.balls_done, 1000000) << a;
+  }
+}
+
 // --- play / watch (the front end): what exists --------------------------------------------------
 // The front end installs no signal handlers (yet): SIGTERM and SIGINT end it at once, by the
 // signal. What is saved is what was already on disk: every finished ball's line in the scores
