@@ -137,7 +137,14 @@ int run_front_end(const FrontOptions& o, bool watch) {
     std::fflush(stdout);
   }
   try {
-    return view::run_window(session, fe);
+    const int rc = view::run_window(session, fe);
+    if (rc > 128) {
+      std::fprintf(stderr, "pinball %s: stopped by signal %d%s\n", watch ? "watch" : "play",
+                   rc - 128,
+                   watch && o.learn ? ("; the learning agent was saved to " + o.load).c_str()
+                                    : "; every finished ball is in the scores file");
+    }
+    return rc;
   } catch (const view::NoDisplayError& e) {
     std::fprintf(stderr,
                  "pinball: %s; the window needs an X display. Headless commands work without "

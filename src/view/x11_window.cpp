@@ -18,11 +18,13 @@
 // clang-format on
 #include <cairo.h>
 #include <poll.h>
+#include <signal.h>
 #include <sys/ipc.h>
 #include <sys/shm.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -36,6 +38,16 @@
 #include <vector>
 
 namespace pinball::view {
+
+namespace {
+// SIGINT / SIGTERM end the loop like Esc: the session finishes (a learning agent saves its
+// file) and run_window returns 128 + the signal. The signals are blocked except inside
+// ppoll(), so one cannot slip in between the check and the wait.
+std::atomic<int> g_stop_signal{0};
+void on_front_end_signal(int sig) {
+  g_stop_signal = sig;
+}
+}  // namespace
 
 namespace {
 
@@ -296,7 +308,22 @@ class X11FrontEnd {
     double next_frame = 0;
     const double period = 1.0 / kFrameRate;
     const int fd = ConnectionNumber(dpy_);
-    while (!s_.quit_requested()) {
+    g_stop_signal = 0;
+    sigset_t stop_set, old_mask;
+    sigemptyset(&stop_set);
+    sigaddset(&stop_set, SIGINT);
+    sigaddset(&stop_set, SIGTERM);
+    sigprocmask(SIG_BLOCK, &stop_set, &old_mask);
+    struct sigaction sa {
+    }, old_int{}, old_term{};
+    sa.sa_handler = on_front_end_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    sigset_t wait_mask = old_mask;
+    sigdelset(&wait_mask, SIGINT);
+    sigdelset(&wait_mask, SIGTERM);
+    while (!s_.quit_requested() && g_stop_signal == 0) {
       while (XPending(dpy_) > 0 && !s_.quit_requested()) {
         XEvent ev;
         XNextEvent(dpy_, &ev);
@@ -323,12 +350,16 @@ class X11FrontEnd {
       }
       if (XPending(dpy_) > 0) continue;
       pollfd p{fd, POLLIN, 0};
-      const int r = ::poll(&p, 1, timeout);
+      timespec ts{timeout / 1000, (timeout % 1000) * 1000000L};
+      const int r = ::ppoll(&p, 1, timeout < 0 ? nullptr : &ts, &wait_mask);
       if (r < 0 && errno != EINTR) throw std::runtime_error("poll on the X connection failed");
     }
     s_.finish();
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    sigprocmask(SIG_SETMASK, &old_mask, nullptr);
     if (o_.stats) print_stats();
-    return 0;
+    return g_stop_signal != 0 ? 128 + g_stop_signal.load() : 0;
   }
 
  private:

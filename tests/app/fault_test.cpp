@@ -315,10 +315,9 @@ TEST(FrontEndFault, SigtermAndSigintEndPlayAndWatchPromptlyKeepingTheScoresFile)
   }
 }
 
-// The promise of issue 6 for play and watch, not kept yet (front end, src/view and
-// cmd_play.cpp): on SIGTERM / SIGINT save what must be saved (a learning agent's file), say
-// so, and exit 128 + signal, as `pinball train` does. Enable when the front end handles them.
-TEST(FrontEndFault, DISABLED_SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
+// The promise of issue 6 for play and watch: on SIGTERM / SIGINT save what must be saved (a
+// learning agent's file), say so, and exit 128 + signal, as `pinball train` does.
+TEST(FrontEndFault, SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
   if (!have_display()) GTEST_SKIP() << "no DISPLAY (CI starts Xvfb)";
   const std::string dir = temp_dir("fe_learn");
   const std::string agent = dir + "/w.agent";
