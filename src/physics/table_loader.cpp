@@ -181,11 +181,20 @@ constexpr double kBig = 100.0;  // no table coordinate or length is anywhere nea
 
 // toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable() when it tests some non-ASCII code
 // points for whitespace (U+00A1..U+0499 and others; marzer/tomlplusplus#190, #295, fixed
-// upstream after 3.3.0): undefined behaviour on a typo such as `café = 1`. It tests for
-// whitespace only outside strings and comments, and after a line-ending backslash in a
-// multi-line basic string. Valid TOML has non-ASCII characters only inside strings and
-// comments, so a byte >= 0x80 anywhere else is refused here, before toml++ sees it, as is one
-// right after a line-ending backslash (valid TOML, but the parser cannot read it).
+// upstream after 3.3.0): undefined behaviour on a typo such as `café = 1`. It tests every
+// character outside strings and comments, the character after each backslash in a multi-line
+// basic string and those after a line-ending backslash. Valid TOML has non-ASCII characters
+// only inside strings and comments, so a byte >= 0x80 anywhere else is refused here, before
+// toml++ sees it, as is one that toml++ would test inside a multi-line basic string.
+//
+// A quote opens a string only where toml++ reads one: where a key or a value begins. Elsewhere
+// (`x = 1'é'`: toml++ reads `1'é'` as a malformed number, testing each character) the quote
+// is an ordinary character. So this follows keys and values: a key begins a line, a header
+// `[`, a `.` in a key, and an inline table's `{` or `,`; a value follows `=` and an array's
+// `[` or `,`. A value that is no string, array or inline table toml++ reads to the next
+// whitespace, ',', ']', '}' or '#' whatever it holds (`x = 1'a='é'`), and so does this.
+// Where the two disagree on invalid input, toml++ has already stopped with an error before
+// the place in question, or this refuses the file.
 void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
   std::uint32_t line = 1, col = 1;
   std::size_t i = 0;
@@ -201,30 +210,70 @@ void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
     }
   };
   auto non_ascii = [&](std::size_t k) { return static_cast<unsigned char>(at(k)) >= 0x80; };
+
+  // Where the parser is: the open brackets ('h' a table header, '[' an array, '{' an inline
+  // table), whether a key (else a value) is being read, the last character that was not
+  // whitespace, a line break or in a comment, and whether nothing else came yet on this line.
+  std::string open;
+  bool in_key = true, line_start = true;
+  char last = '\n';
+  auto string_may_begin = [&] {
+    if (open.empty() && line_start) return true;
+    if (in_key) return last == '.' || last == '{' || last == ',' || (last == '[' && !open.empty());
+    return last == '=' || last == '[' || last == ',';
+  };
+
   if (text.substr(0, 3) == "\xef\xbb\xbf") i = 3;  // a UTF-8 byte-order mark: toml++ skips it
   while (i < text.size()) {
     const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\r') {
+      advance(1);
+      continue;
+    }
+    if (c == '\n') {
+      if (open.empty()) {
+        line_start = true;
+        in_key = true;
+      }
+      advance(1);
+      continue;
+    }
     if (c == '#') {  // comment: to the end of the line
       while (i < text.size() && text[i] != '\n') advance(1);
-    } else if (c == '"' || c == '\'') {
+      continue;
+    }
+    if (non_ascii(i)) {
+      rd.fail(Pos{line, col},
+              "a non-ASCII character outside a string or comment (keys and values are ASCII; "
+              "write text in \"quotes\")");
+    }
+    if ((c == '"' || c == '\'') && string_may_begin()) {
       const bool multi = at(i + 1) == c && at(i + 2) == c;
       const bool basic = c == '"';
       advance(multi ? 3 : 1);
       while (i < text.size()) {
         if (basic && text[i] == '\\') {
           if (multi) {
-            // A line-ending backslash: toml++ skips the whitespace and newlines after it.
+            // toml++ tests the character after every backslash in a multi-line basic string
+            // for whitespace; after a line-ending backslash (whitespace, a line break, then
+            // more whitespace and line breaks) it tests each one up to the first other one.
             std::size_t k = i + 1;
             while (at(k) == ' ' || at(k) == '\t') ++k;
-            if (at(k) == '\r') ++k;
-            if (at(k) == '\n') {
+            const bool line_ending = at(k) == '\n' || (at(k) == '\r' && at(k + 1) == '\n');
+            if (line_ending) {
               while (at(k) == ' ' || at(k) == '\t' || at(k) == '\r' || at(k) == '\n') ++k;
-              if (non_ascii(k)) {
-                advance(k - i);
-                rd.fail(Pos{line, col},
-                        "a non-ASCII character right after a line-ending backslash cannot be "
-                        "read (a bug in this toml++ version); put it on the backslash's line");
-              }
+            }
+            if (non_ascii(k)) {
+              advance(k - i);
+              rd.fail(Pos{line, col},
+                      line_ending ? "a non-ASCII character right after a line-ending backslash "
+                                    "cannot be read (a bug in this toml++ version); put it on "
+                                    "the backslash's line"
+                                  : "a non-ASCII character after a backslash: not an escape "
+                                    "sequence (\\b \\t \\n \\f \\r \\\" \\\\ \\uXXXX "
+                                    "\\UXXXXXXXX)");
+            }
+            if (line_ending) {
               advance(k - i);
               continue;
             }
@@ -244,13 +293,58 @@ void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
         if (!multi && text[i] == '\n') break;  // unterminated: toml++ reports it
         advance(1);
       }
-    } else if (non_ascii(i)) {
-      rd.fail(Pos{line, col},
-              "a non-ASCII character outside a string or comment (keys and values are ASCII; "
-              "write text in \"quotes\")");
-    } else {
-      advance(1);
+      last = c;
+      line_start = false;
+      continue;
     }
+    if (!in_key && (last == '=' || last == '[' || last == ',') && c != '[' && c != '{') {
+      // A value that is no string, array or inline table (a number, a date, a boolean, or a
+      // malformed one): toml++ reads it up to the next whitespace, ',', ']', '}' or '#',
+      // testing each character, quotes and '=' included.
+      while (i < text.size() &&
+             std::string_view(" \t\r\n,]}#").find(text[i]) == std::string_view::npos) {
+        if (non_ascii(i)) {
+          rd.fail(Pos{line, col},
+                  "a non-ASCII character outside a string or comment (keys and values are "
+                  "ASCII; write text in \"quotes\")");
+        }
+        advance(1);
+      }
+      last = 'v';
+      line_start = false;
+      continue;
+    }
+    switch (c) {
+      case '[':
+        if (open.empty() && line_start) {
+          open.push_back('h');  // a table header: a key up to its ']'
+          in_key = true;
+        } else if (!(open == "h" && last == '[')) {  // not the second '[' of "[["
+          open.push_back('[');
+          in_key = false;
+        }
+        break;
+      case '{':
+        open.push_back('{');
+        in_key = true;
+        break;
+      case ']':
+      case '}':
+        if (!open.empty()) open.pop_back();
+        in_key = false;  // what follows an array, an inline table or a header is no key
+        break;
+      case '=':
+        in_key = false;
+        break;
+      case ',':
+        in_key = !open.empty() && open.back() == '{';
+        break;
+      default:
+        break;
+    }
+    last = c;
+    line_start = false;
+    advance(1);
   }
 }
 

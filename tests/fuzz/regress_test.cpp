@@ -88,6 +88,30 @@ TEST(FuzzRegress, NonAsciiOutsideStringsIsRefusedNonAsciiInsideIsRead) {
   EXPECT_EQ(after.rfind("t.toml:1:7: a non-ASCII character outside", 0), 0u) << after;
   const std::string cont = error_of("s = \"\"\"\\\n  \xc2\xa7\"\"\"\n");
   EXPECT_EQ(cont.rfind("t.toml:2:3: a non-ASCII character right after", 0), 0u) << cont;
+  // toml++ reads a quote inside a value as part of a malformed number, testing what follows.
+  const std::string quote = error_of("x = 1'\xc3\xa9'\n");
+  EXPECT_EQ(quote.rfind("t.toml:1:7: a non-ASCII character outside", 0), 0u) << quote;
+  const std::string dot = error_of("x = 1.'\xc3\xa9'\n");
+  EXPECT_EQ(dot.rfind("t.toml:1:8: a non-ASCII character outside", 0), 0u) << dot;
+  // ... and reads such a value to the next whitespace, ',', ']', '}' or '#', '=' included.
+  const std::string eq = error_of("a=+\'\'\'x=\'\'\'\xef\xbb\xbf\'\'\'\n");
+  EXPECT_EQ(eq.rfind("t.toml:1:12: a non-ASCII character outside", 0), 0u) << eq;
+  // ... and the character after every backslash in a multi-line basic string.
+  for (const std::string escape : {"\\\xc3\xa9", "\\ \t\xc3\xa9"}) {
+    const std::string e = error_of("s = \"\"\"" + escape + "\"\"\"\n");
+    EXPECT_NE(e.find("a non-ASCII character after a backslash"), std::string::npos) << e;
+  }
+  // Strings where keys and values begin: quoted and dotted keys, headers, arrays, inline
+  // tables. These reach toml++, which reports what the table lacks (not the non-ASCII text).
+  for (const std::string doc :
+       {"\"\xc3\xa9\" = 1\n", "a . '\xc3\xa9' . \"\xc3\xa9\" = 1\n", "[ \"\xc3\xa9\" ]\n",
+        "[[ a.'\xc3\xa9' ]]\n",
+        "x = [ # \xc3\xa9\n  '\xc3\xa9', [\"\xc3\xa9\"], { \"\xc3\xa9\" = '\xc3\xa9' },\n]\n",
+        "t = { a = 1, '\xc3\xa9' = { b = [1, \"\xc3\xa9\"] } }\n"}) {
+    const std::string e = error_of(doc);
+    EXPECT_EQ(e.find("non-ASCII"), std::string::npos) << doc << " -> " << e;
+    EXPECT_NE(e, "accepted") << doc;
+  }
   // Inside strings (all four kinds), comments and after a byte-order mark: read as before.
   std::ifstream in(std::string(PINBALL_TABLES_DIR) + "/single.toml");
   std::ostringstream os;
