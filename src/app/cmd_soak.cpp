@@ -29,7 +29,9 @@ namespace pinball::app {
 namespace {
 
 std::atomic<bool> g_soak_stop{false};
-extern "C" void on_soak_signal(int) {
+std::atomic<int> g_soak_signal{0};
+void on_soak_signal(int sig) {
+  g_soak_signal = sig;
   g_soak_stop = true;
 }
 
@@ -280,6 +282,7 @@ int run_soak(const SoakOptions& o) {
   std::fflush(stdout);
 
   g_soak_stop = false;
+  g_soak_signal = 0;
   std::signal(SIGINT, on_soak_signal);
   std::signal(SIGTERM, on_soak_signal);
   const auto t0 = std::chrono::steady_clock::now();
@@ -346,8 +349,9 @@ int run_soak(const SoakOptions& o) {
     std::cout << j.str() << std::endl;
   }
   if (g_soak_stop) {
-    std::fprintf(stderr, "pinball soak: interrupted after %lld of %lld balls\n",
-                 static_cast<long long>(soak.balls), static_cast<long long>(o.balls));
+    std::fprintf(stderr, "pinball soak: interrupted by signal %d after %lld of %lld balls\n",
+                 g_soak_signal.load(), static_cast<long long>(soak.balls),
+                 static_cast<long long>(o.balls));
   }
   if (soak.failures > 0) {
     std::fprintf(
@@ -357,7 +361,7 @@ int run_soak(const SoakOptions& o) {
     for (const auto& r : soak.reports) std::fprintf(stderr, "  %s\n", r.c_str());
     return 1;
   }
-  if (g_soak_stop) return 130;
+  if (g_soak_stop) return 128 + g_soak_signal.load();
   std::printf(
       "  ok: no NaN, no escape, no ball inside a wall, obstacle or flipper, every ball ended\n");
   return 0;

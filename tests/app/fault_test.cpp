@@ -240,6 +240,29 @@ TEST(TrainFault, SigintSavesStateExitsWithAMessageAndResumesExactly) {
   stop_with(SIGINT);
 }
 
+TEST(SoakFault, SigintAndSigtermStopWithTheReportSoFarAndExit128PlusTheSignal) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const std::string dir = temp_dir("soak");
+    const std::string log = dir + "/s.log";
+    const pid_t pid = spawn("soak --balls 100000000 --seed 1", log);
+    // Wait until it is simulating (its first line is printed before the balls start).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (slurp(log).empty() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    kill(pid, sig);
+    bool hung = false;
+    const int status = wait_for(pid, 30, &hung);
+    ASSERT_FALSE(hung) << "no exit within 30 s of signal " << sig;
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    const std::string said = slurp(log);
+    EXPECT_NE(said.find("interrupted by signal " + std::to_string(sig)), std::string::npos)
+        << said;
+  }
+}
+
 TEST(ExperimentFault, SigtermStopsEveryRunWithItsCheckpointAndSaysHowToResume) {
   const std::string dir = temp_dir("experiment");
   const std::string out = dir + "/exp", log = dir + "/e.log";
@@ -256,9 +279,9 @@ TEST(ExperimentFault, SigtermStopsEveryRunWithItsCheckpointAndSaysHowToResume) {
   const int status = wait_for(pid, 30, &hung);
   ASSERT_FALSE(hung) << "no exit within 30 s of SIGTERM";
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   const std::string said = slurp(log);
-  EXPECT_NE(said.find("interrupted"), std::string::npos) << said;
+  EXPECT_NE(said.find("interrupted by signal 15"), std::string::npos) << said;
   EXPECT_NE(said.find("Run the same command again to resume"), std::string::npos) << said;
   // Each run stopped like `train` on SIGINT: a checkpoint at the ball it stopped after.
   for (const std::string& a : {a1, a2}) {
