@@ -58,6 +58,8 @@ run_one() {
   # -rss_limit_mb: a run must stay well inside a shared 2-core machine's memory; -timeout: an
   # input that takes more than 10 s is a hang. Leaks are findings too (ASan's LeakSanitizer).
   local seeds=("tests/fuzz/corpus/$t")
+  # What broke once seeds the search too (the folder is absent from a clone while empty).
+  [ -d "tests/fuzz/regress/$t" ] && seeds+=("tests/fuzz/regress/$t")
   [ "$t" = table ] && seeds+=(tables)  # the shipped tables seed the table fuzzer
   if nice "$build/tests/fuzz/fuzz_$t" "$corpus" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
