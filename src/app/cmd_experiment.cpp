@@ -28,7 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) {
+std::atomic<int> g_signal{0};
+void on_interrupt(int sig) {
+  g_signal = sig;
   g_interrupted = true;
 }
 
@@ -93,6 +95,18 @@ std::string self_exe() {
   return ec ? std::string("pinball") : p.string();
 }
 
+// The --set options for run r: AGENT:key=value for that agent, all:key=value for learners.
+std::string settings_for(const Run& r, const ExperimentOptions& o) {
+  std::string out;
+  for (const auto& s : o.settings) {
+    const auto colon = s.find(':');
+    const std::string who = s.substr(0, colon);
+    if (who == r.agent || (who == "all" && r.learner))
+      out += " --set " + quote(s.substr(colon + 1));
+  }
+  return out;
+}
+
 // The shell command that performs one run: train (learners) then eval, every output into
 // the run's folder. Evaluation uses seed 1,000,000 + S: balls the agent never trained on.
 std::string run_command(const Run& r, const ExperimentOptions& o, const std::string& table,
@@ -104,16 +118,12 @@ std::string run_command(const Run& r, const ExperimentOptions& o, const std::str
            std::to_string(o.balls) + " --seed " + std::to_string(r.seed) + " --block " +
            std::to_string(o.block) + " --save " + quote(d + "/agent.agent") + " --curve " +
            quote(d + "/curve.csv");
-    for (const auto& s : o.settings) {
-      const auto colon = s.find(':');
-      const std::string who = s.substr(0, colon);
-      if (who == r.agent || who == "all") cmd += " --set " + quote(s.substr(colon + 1));
-    }
+    cmd += settings_for(r, o);
     if (fs::exists(r.dir / "agent.agent")) cmd += " --resume";
     cmd += " && ";
     cmd += quote(exe) + " eval --load " + quote(d + "/agent.agent");
   } else {
-    cmd += quote(exe) + " eval --agent " + r.agent;
+    cmd += quote(exe) + " eval --agent " + r.agent + settings_for(r, o);
   }
   cmd += " --table " + quote(table) + " --balls " + std::to_string(o.eval_balls) + " --seed " +
          std::to_string(1000000 + r.seed) + " --summary " + quote(d + "/summary.json") +
@@ -279,6 +289,14 @@ int run_experiment(ExperimentOptions o) {
   const TableSpec table = load_table(table_path);
   const std::vector<std::uint64_t> seeds = parse_seeds(o.seeds);
   if (o.block <= 0) o.block = std::max<std::int64_t>(1, o.balls / 30);
+  for (const std::string& s : o.settings) {
+    const auto colon = s.find(':');
+    if (colon == std::string::npos)
+      throw UserError("--set '" + s + "': expected AGENT:key=value (or all:key=value)");
+    const std::string who = s.substr(0, colon);
+    if (who != "all" && std::find(o.agents.begin(), o.agents.end(), who) == o.agents.end())
+      throw UserError("--set '" + s + "': '" + who + "' is not one of --agents");
+  }
   std::vector<Run> runs;
   for (const std::string& a : o.agents) {
     auto agent = make_agent(a, table);  // validates the name
@@ -289,7 +307,8 @@ int run_experiment(ExperimentOptions o) {
       if (colon == std::string::npos)
         throw UserError("--set '" + s + "': expected AGENT:key=value (or all:key=value)");
       const std::string who = s.substr(0, colon);
-      if (who == a) make_agent(a, table, {s.substr(colon + 1)});  // validates key and value
+      if (who == a || (who == "all" && learner))
+        make_agent(a, table, {s.substr(colon + 1)});  // validates key and value
     }
     for (std::uint64_t seed : seeds) {
       runs.push_back(Run{a, seed, fs::path(o.out) / a / ("seed-" + std::to_string(seed)), learner});
@@ -327,6 +346,7 @@ int run_experiment(ExperimentOptions o) {
   std::fflush(stdout);
 
   g_interrupted = false;
+  g_signal = 0;
   // No SA_RESTART: an interrupt must wake waitpid() so the runs can be told to checkpoint.
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;
@@ -395,10 +415,10 @@ int run_experiment(ExperimentOptions o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (g_interrupted) {
     std::fprintf(stderr,
-                 "pinball experiment: interrupted; %zu runs finished. Run the same command again "
-                 "to resume.\n",
-                 done);
-    return 130;
+                 "pinball experiment: interrupted by signal %d; %zu runs finished. Run the same "
+                 "command again to resume.\n",
+                 g_signal.load(), done);
+    return 128 + g_signal.load();  // as train does
   }
   if (failed > 0) {
     std::fprintf(stderr, "pinball experiment: %zu runs failed (see their log.txt)\n", failed);

@@ -114,6 +114,38 @@ TEST(Experiment, DryRunPrintsOneCommandPerRunForAnExternalScheduler) {
   EXPECT_TRUE(fs::exists(d / "aggregate.csv"));
 }
 
+TEST(Experiment, SetReachesTheAgentItNamesLearnerOrNotAndAllOnlyTheLearners) {
+  const fs::path d = fresh_dir("exp_s");
+  const Result r = run("experiment --dry-run --out " + d.string() +
+                       " --table composite --agents q,cheat --seeds 1 --balls 10 "
+                       "--set cheat:composite_state=0 --set all:nvx=3");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::string q_line, cheat_line;
+  std::getline(lines, q_line);
+  std::getline(lines, cheat_line);
+  ASSERT_NE(cheat_line.find(" eval --agent cheat"), std::string::npos) << r.out;
+  EXPECT_NE(cheat_line.find("--set 'composite_state=0'"), std::string::npos) << cheat_line;
+  EXPECT_EQ(cheat_line.find("nvx"), std::string::npos) << cheat_line;
+  EXPECT_NE(q_line.find("--set 'nvx=3'"), std::string::npos) << q_line;
+  EXPECT_EQ(q_line.find("composite_state"), std::string::npos) << q_line;
+  // The setting changes what the run does: Cheat with and without the composite state.
+  const Result one = run("experiment --out " + d.string() +
+                         " --table composite --agents cheat --seeds 1 --eval-balls 50 "
+                         "--set cheat:composite_state=0");
+  ASSERT_EQ(one.code, 0) << one.out;
+  const Result ev =
+      run("eval --agent cheat --table composite --balls 50 --seed 1000001 "
+          "--set composite_state=0 --json");
+  ASSERT_EQ(ev.code, 0) << ev.out;
+  const std::string summary = slurp(d / "cheat" / "seed-1" / "summary.json");
+  const auto field = [](const std::string& json) {
+    const auto at = json.find("\"mean_score\"");
+    return at == std::string::npos ? std::string("?") : json.substr(at, json.find(',', at) - at);
+  };
+  EXPECT_EQ(field(summary), field(ev.out)) << summary << "\n" << ev.out;
+}
+
 TEST(Experiment, BadArgumentsExitTwo) {
   const std::string d = (fs::path(::testing::TempDir()) / "exp_e").string();
   EXPECT_EQ(run("experiment --out " + d).code, 2);
@@ -123,6 +155,11 @@ TEST(Experiment, BadArgumentsExitTwo) {
   EXPECT_EQ(run("experiment --table single --agents q --seeds 2-1 --balls 5 --out " + d).code, 2);
   EXPECT_EQ(
       run("experiment --table single --agents q --seeds 1 --balls 5 --set nvx=3 --out " + d).code,
+      2);
+  // A --set for an agent that is not in the experiment (a typo) is refused, not ignored.
+  EXPECT_EQ(
+      run("experiment --table single --agents q --seeds 1 --balls 5 --set qq:nvx=3 --out " + d)
+          .code,
       2);
   EXPECT_EQ(
       run("experiment --table single --agents q --seeds 1 --balls 5 --aggregate-only --out " + d)
