@@ -17,6 +17,14 @@ CheatAgent::CheatAgent(const TableSpec& table)
       ticks_per_decision_(
           std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)))) {
   params_.declare("horizon", 1.2, 0.1, 10, "seconds of flight a strike is followed for");
+  params_.declare("composite_state", 1, 0, 1,
+                  "1: aims at the bonus group's unstruck members; 0: at any scoring obstacle",
+                  true);
+}
+
+bool CheatAgent::wanted(const Game& g, int body, std::uint32_t composite) const {
+  const int bit = g.composite_bit(body);
+  return bit < 0 || params_.get_int("composite_state") == 0 || !(composite & (1u << bit));
 }
 
 bool CheatAgent::strike_touches(const Observation& obs) {
@@ -39,8 +47,7 @@ CheatAgent::Outcome CheatAgent::strike_outcome(const Observation& obs) {
   for (int s = 0; s < steps && model_.ball_in_play(); ++s) {
     for (const Event& e : model_.events()) {
       if (e.kind != EventKind::kHit) continue;
-      const int bit = model_.composite_bit(e.body);
-      if (bit < 0 || !(obs.composite & (1u << bit))) return Outcome::kWanted;
+      if (wanted(model_, e.body, obs.composite)) return Outcome::kWanted;
       best = Outcome::kOther;
     }
     model_.clear_events();
@@ -48,8 +55,7 @@ CheatAgent::Outcome CheatAgent::strike_outcome(const Observation& obs) {
   }
   for (const Event& e : model_.events()) {
     if (e.kind == EventKind::kHit) {
-      const int bit = model_.composite_bit(e.body);
-      if (bit < 0 || !(obs.composite & (1u << bit))) return Outcome::kWanted;
+      if (wanted(model_, e.body, obs.composite)) return Outcome::kWanted;
       best = Outcome::kOther;
     }
   }

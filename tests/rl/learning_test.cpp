@@ -297,6 +297,33 @@ TEST(Agents, CheatBeatsFlailOnTheCompositeTable) {
             << c.stats.mean() << "\n";
 }
 
+TEST(Agents, CheatAimsAtUnstruckTargetsOnlyWhenItUsesTheCompositeState) {
+  // Over a grid of ball states in the control region: with composite_state = 1 some shot at
+  // a struck target is declined (the action depends on which targets are struck); with 0
+  // the action never depends on it, and equals the first agent's when nothing is struck.
+  auto aware = make_agent("cheat", composite());
+  auto blind = make_agent("cheat", composite(), {"composite_state=0"});
+  int depends = 0, decisions = 0;
+  for (double x = 0.08; x < 0.42; x += 0.04) {
+    for (double y = 0.08; y < 0.28; y += 0.05) {
+      for (double vx : {-1.5, 0.0, 1.5}) {
+        for (double vy : {-2.0, -0.5}) {
+          const int fresh = aware->act(obs_at(x, y, vx, vy, 0));
+          ASSERT_EQ(blind->act(obs_at(x, y, vx, vy, 0)), fresh);
+          for (std::uint32_t c = 1; c < 7; ++c) {
+            ++decisions;
+            ASSERT_EQ(blind->act(obs_at(x, y, vx, vy, c)), fresh) << x << " " << y << " " << c;
+            depends += aware->act(obs_at(x, y, vx, vy, c)) != fresh;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(depends, 0) << "of " << decisions;
+  std::cout << "[ info ] cheat's action depends on the struck targets in " << depends << " of "
+            << decisions << " decisions\n";
+}
+
 TEST(SwitchedQ, SwitchMovesTowardTheMapThatEarnsTheBonus) {
   // A small composite case driven through the learner's own interface: in composite state
   // 0, segments led by map 1 end with the bonus (100), those led by any other map with

@@ -3,7 +3,8 @@
 // to it, never the live simulation) and plays with a private, jitter-free model of it:
 //  1. if flipping now would not touch the ball, wait;
 //  2. if the ball, struck now, would reach a wanted scoring obstacle within `horizon`
-//     seconds (one not yet struck in the current bonus group, else any scoring one), flip;
+//     seconds (one not yet struck in the current bonus group, else any scoring one; with
+//     composite_state = 0, any scoring one), flip;
 //  3. if waiting would lose the ball (it drains, or is out of the flippers' reach, by the
 //     next decision point), flip to save it;
 //  4. otherwise wait for a better moment.
@@ -24,6 +25,7 @@ class CheatAgent : public ParamAgent {
   bool strike_touches(const Observation& obs);
   Outcome strike_outcome(const Observation& obs);
   bool ball_lost_if_waiting(const Observation& obs);
+  bool wanted(const Game& g, int body, std::uint32_t composite) const;
 
   Game model_;  // strikes are tried here
   Game probe_;  // and the ball followed without a strike here
