@@ -40,7 +40,8 @@ add_library(pinball_core
   src/core/check.cpp
   src/core/rng.cpp
   src/core/stats.cpp
-  src/core/hash.cpp)
+  src/core/hash.cpp
+  src/core/file.cpp)
 target_include_directories(pinball_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pinball_core PUBLIC Eigen3::Eigen)
 
@@ -96,7 +97,7 @@ add_library(pinball_view
   src/view/renderer.cpp
   src/view/screenshot.cpp
   src/view/x11_window.cpp)
-target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores PkgConfig::CAIRO
+target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
 
 # Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pinball/core/file.hpp"  // write_file_atomic, for every command
 #include "pinball/view/chart.hpp"
 
 namespace pinball::app {
@@ -40,9 +41,6 @@ int run_demo();
 
 // A table argument is a path, or the name of a shipped table ("single", "composite").
 std::string resolve_table(const std::string& arg);
-// Writes `content` to `path` through a temporary file and a rename, checking every write:
-// the earlier file stays intact on failure. Throws UserError naming the path.
-void write_file_atomic(const std::string& path, const std::string& content);
 // Reads a CSV of numbers whose first line starts with `header`; every data row must have at
 // least `min_fields` finite numbers. Throws UserError("path:line: ...").
 std::vector<std::vector<double>> read_numeric_csv(const std::string& path,

@@ -83,40 +83,4 @@ std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
   return rows;
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  // The rename would replace whatever `path` is: refuse devices, FIFOs and directories (as
-  // root, --curve /dev/stdout would otherwise replace /dev/stdout with a regular file).
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    throw UserError(path +
-                    ": is not a regular file (it is written to a new file, then renamed "
-                    "over the old one)");
-  }
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw UserError(path + ": cannot write: " + std::strerror(errno));
-  std::size_t off = 0;
-  while (off < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + off, content.size() - off);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw UserError(path + ": cannot write: " + why);
-    }
-    off += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw UserError(path + ": cannot write: " + why);
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw UserError(path + ": cannot write: " + why);
-  }
-}
-
 }  // namespace pinball::app

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pinball/core/file.hpp"
 #include "pinball/core/hash.hpp"
 #include "pinball/rl/agent.hpp"
 
@@ -23,18 +24,6 @@ constexpr std::size_t kMaxFileBytes = std::size_t{1} << 33;  // 8 GiB: far beyon
 
 std::string errno_text() {
   return std::strerror(errno);
-}
-
-void write_all(int fd, const std::string& bytes, const std::string& path) {
-  std::size_t off = 0;
-  while (off < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + off, bytes.size() - off);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw UserError(path + ": cannot write: " + errno_text());
-    }
-    off += static_cast<std::size_t>(n);
-  }
 }
 
 }  // namespace
@@ -64,44 +53,7 @@ void save_agent(const std::string& path, const LearningAgent& agent, const Table
   h.add_bytes(w.bytes().data(), w.bytes().size());
   w.u64(h.value());
 
-  // The rename below would replace whatever `path` is: never a device, a FIFO or a directory
-  // (as root, --save /dev/null would otherwise turn /dev/null into a regular file).
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    throw UserError(path +
-                    ": is not a regular file (an agent file is written to a new file, "
-                    "then renamed over the old one)");
-  }
-  // Temporary file in the same directory, fsync, rename: the old file stays intact until
-  // the new one is complete.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw UserError(path + ": cannot create agent file: " + errno_text());
-  try {
-    write_all(fd, w.bytes(), path);
-    if (::fsync(fd) != 0) throw UserError(path + ": cannot flush agent file: " + errno_text());
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw;
-  }
-  if (::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw UserError(path + ": cannot write agent file: " + errno_text());
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = errno_text();
-    ::unlink(tmp.c_str());
-    throw UserError(path + ": cannot replace agent file: " + why);
-  }
-  // Make the rename itself durable.
-  const auto slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  write_file_atomic(path, w.bytes(), "agent file");
 }
 
 LoadedAgent load_agent(const std::string& path, const TableSpec& table,

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "pinball/core/check.hpp"
+#include "pinball/core/file.hpp"
 #include "pinball/core/types.hpp"
 
 namespace pinball {
@@ -106,14 +108,31 @@ void background(cairo_t* cr, double w, double h, const std::string& title) {
 }
 
 void write_png(cairo_surface_t* s, const std::string& path) {
-  const cairo_status_t st = cairo_surface_write_to_png(s, path.c_str());
-  cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS) {
-    throw UserError(path + ": cannot write PNG: " + cairo_status_to_string(st));
+  try {
+    write_surface_png(s, path);
+  } catch (...) {
+    cairo_surface_destroy(s);
+    throw;
   }
+  cairo_surface_destroy(s);
 }
 
 }  // namespace
+
+void write_surface_png(cairo_surface_t* surface, const std::string& path) {
+  std::string png;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(
+      surface,
+      [](void* out, const unsigned char* data, unsigned int n) {
+        static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), n);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
+  if (st != CAIRO_STATUS_SUCCESS) {
+    throw UserError(path + ": cannot encode PNG: " + cairo_status_to_string(st));
+  }
+  write_file_atomic(path, png, "PNG");
+}
 
 void draw_line_chart(cairo_t* cr, double w, double h, const LineChart& c) {
   background(cr, w, h, c.title);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "pinball/core/check.hpp"
+#include "pinball/view/chart.hpp"
 #include "pinball/view/front_end.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
@@ -29,12 +30,14 @@ int run_screenshot(Session& session, const FrontEndOptions& o) {
     if (o.status) std::printf("frame %d %s\n", f, session.status().c_str());
   }
   std::fflush(stdout);
-  const cairo_status_t st = cairo_surface_write_to_png(surface, o.screenshot.c_str());
-  cairo_surface_destroy(surface);
   session.finish();
-  if (st != CAIRO_STATUS_SUCCESS) {
-    throw UserError("cannot write " + o.screenshot + ": " + cairo_status_to_string(st));
+  try {
+    write_surface_png(surface, o.screenshot);
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
   }
+  cairo_surface_destroy(surface);
   return 0;
 }
 

@@ -395,8 +395,8 @@ TEST_F(BadInput, StandardOutputOnAFullDiskIsAnError) {
     EXPECT_EQ(r.code, 2) << a << "\n" << r.out;
     EXPECT_NE(r.out.find("cannot write the standard output"), std::string::npos) << a << r.out;
   }
-  // PNG outputs: cairo's write error is reported.
-  expect_error("plot " + d("good.csv") + " --out /dev/full", {"/dev/full"});
+  // PNG outputs are written through a temporary file too: a device is refused, not replaced.
+  expect_error("plot " + d("good.csv") + " --out /dev/full", {"/dev/full", "not a regular file"});
 }
 
 TEST_F(BadInput, FullDiskReportsTheWriteErrorAndKeepsTheEarlierFile) {
@@ -412,6 +412,10 @@ TEST_F(BadInput, FullDiskReportsTheWriteErrorAndKeepsTheEarlierFile) {
   ASSERT_EQ(first.code, 0) << first.out;
   const std::string agent_before = slurp(agent), curve_before = slurp(curve);
   ASSERT_FALSE(agent_before.empty());
+  const std::string png = m + "/p.png";
+  const Result plotted = run("plot " + d("good.csv") + " --out " + png);
+  ASSERT_EQ(plotted.code, 0) << plotted.out;
+  const std::string png_before = slurp(png);
   {
     std::ofstream fill(m + "/filler", std::ios::binary);
     const std::string block(4096, 'x');
@@ -442,6 +446,12 @@ TEST_F(BadInput, FullDiskReportsTheWriteErrorAndKeepsTheEarlierFile) {
   EXPECT_EQ(curve_only.code, 2) << curve_only.out;
   EXPECT_NE(curve_only.out.find(curve), std::string::npos) << curve_only.out;
   EXPECT_EQ(slurp(curve), curve_before);
+  // A PNG (plot) on the full disk: the error, and the earlier picture left whole.
+  const Result replot = run("plot " + curve + " --out " + png);
+  EXPECT_EQ(replot.code, 2) << replot.out;
+  EXPECT_NE(replot.out.find(png + ": cannot write PNG: No space left on device"), std::string::npos)
+      << replot.out;
+  EXPECT_EQ(slurp(png), png_before) << "the earlier PNG must be left intact";
   // No temporary files are left behind.
   for (const auto& e : fs::directory_iterator(m)) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();

@@ -7,6 +7,7 @@
 #include <vector>
 
 typedef struct _cairo cairo_t;
+typedef struct _cairo_surface cairo_surface_t;
 
 namespace pinball {
 
@@ -37,6 +38,9 @@ struct BarChart {
 
 void draw_line_chart(cairo_t* cr, double width, double height, const LineChart& chart);
 void draw_bar_chart(cairo_t* cr, double width, double height, const BarChart& chart);
+// Encodes the surface as PNG and writes it with write_file_atomic (core/file.hpp): a failed
+// write leaves an earlier file at `path` whole. Throws UserError naming the path.
+void write_surface_png(cairo_surface_t* surface, const std::string& path);
 void write_line_chart_png(const LineChart& chart, const std::string& path, int width = 960,
                           int height = 600);
 void write_bar_chart_png(const BarChart& chart, const std::string& path, int width = 960,
