@@ -1,15 +1,43 @@
 #include "pinball/core/file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include "pinball/core/check.hpp"
 
 namespace pinball {
+
+namespace {
+
+// Removes PATH.tmp.PID files left by a writer that was killed (SIGKILL, power loss) before
+// its rename: those whose process no longer exists. A live writer's file is kept.
+void remove_stale_temporaries(const std::string& path) {
+  const auto slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + ".tmp.";
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::atol(digits.c_str()));
+    if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
+      ::unlink((slash == std::string::npos ? name : dir + name).c_str());
+    }
+  }
+  ::closedir(d);
+}
+
+}  // namespace
 
 void write_file_atomic(const std::string& path, std::string_view content, const std::string& what) {
   const std::string kind = what.empty() ? "" : " " + what;
@@ -23,6 +51,7 @@ void write_file_atomic(const std::string& path, std::string_view content, const 
                     (what.empty() ? std::string("it") : "the" + kind) +
                     " is written to a new file, then renamed over the old one)");
   }
+  remove_stale_temporaries(path);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create", errno);

@@ -1,7 +1,8 @@
 #pragma once
 // Writing an output file so that a crash, a full disk or Ctrl-C never leaves it half written:
 // the bytes go to PATH.tmp.PID in the same folder, are fsync'ed, renamed over PATH, and the
-// folder is fsync'ed. The old file stays whole until the new one is complete.
+// folder is fsync'ed. The old file stays whole until the new one is complete. A PATH.tmp.PID
+// left by a writer that was killed before its rename (its process is gone) is removed.
 #include <string>
 #include <string_view>
 

@@ -1,0 +1,87 @@
+// write_file_atomic (core/file.hpp): the content arrives whole, devices are refused, and a
+// temporary file left by a killed writer is cleaned up while a live writer's is kept.
+#include "pinball/core/file.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "pinball/core/check.hpp"
+
+namespace pinball {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(AtomicFile, WritesTheWholeContentAndReplacesTheOldFile) {
+  const fs::path d = fresh_dir("atomic_write");
+  const std::string path = (d / "out.csv").string();
+  write_file_atomic(path, "first\n");
+  EXPECT_EQ(slurp(path), "first\n");
+  const std::string big(3 << 20, 'x');  // several write() calls
+  write_file_atomic(path, big);
+  EXPECT_EQ(slurp(path), big);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(AtomicFile, RefusesDevicesAndNamesThePathAndTheKindOfFile) {
+  try {
+    write_file_atomic("/dev/null", "x", "agent file");
+    FAIL() << "wrote over /dev/null";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/null: is not a regular file (the agent file"),
+              std::string::npos)
+        << e.what();
+  }
+  const fs::path d = fresh_dir("atomic_missing");
+  try {
+    write_file_atomic((d / "no" / "x.png").string(), "x", "PNG");
+    FAIL() << "wrote into a missing folder";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.png: cannot create PNG: No such file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(AtomicFile, RemovesTheTemporaryOfAKilledWriterKeepsALiveOnes) {
+  const fs::path d = fresh_dir("atomic_stale");
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);  // now a PID with no process
+  const std::string path = (d / "q.agent").string();
+  const std::string dead = path + ".tmp." + std::to_string(child);
+  const std::string live = path + ".tmp." + std::to_string(getppid());
+  const std::string other = (d / "other.agent.tmp.").string() + std::to_string(child);
+  const std::string odd = path + ".tmp.x1";
+  for (const std::string& f : {dead, live, other, odd}) std::ofstream(f) << "partial";
+  write_file_atomic(path, "agent");
+  EXPECT_FALSE(fs::exists(dead)) << "a killed writer's temporary file stays behind";
+  EXPECT_TRUE(fs::exists(live)) << "a live writer's temporary file was removed";
+  EXPECT_TRUE(fs::exists(other)) << "another file's temporary was removed";
+  EXPECT_TRUE(fs::exists(odd));
+  EXPECT_EQ(slurp(path), "agent");
+}
+
+}  // namespace
+}  // namespace pinball
