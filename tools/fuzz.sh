@@ -7,6 +7,9 @@
 #
 #   tools/fuzz.sh [SECONDS] [TARGET...]      TARGET: table, agent, scores (default: all)
 #   FUZZ_JOBS=2 tools/fuzz.sh 600            two harnesses at a time (the machine has 2 cores)
+#   FUZZ_SEED=1 tools/fuzz.sh 60             the same mutations every time (CI): libFuzzer's
+#                                            -seed; unset, each run draws its own (printed in
+#                                            the log as "Seed: N")
 #   tools/fuzz.sh --tripwire 600 table       against a copy of the toml++ headers that traps
 #                                            on any non-ASCII character toml++ tests for
 #                                            whitespace (docs/reliability.md), in
@@ -63,8 +66,9 @@ run_one() {
   [ "$t" = table ] && seeds+=(tables)  # the shipped tables seed the table fuzzer
   if nice "$build/tests/fuzz/fuzz_$t" "$corpus" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
-      -print_final_stats=1 -artifact_prefix="$findings/" >"$build/$t.log" 2>&1; then
-    echo "fuzz $t: ok: $(grep -E '^stat::number_of_executed_units' "$build/$t.log" | awk '{print $2}') executions in ${seconds}s, $(grep -oE 'cov: [0-9]+' "$build/$t.log" | tail -1)"
+      -print_final_stats=1 -artifact_prefix="$findings/" -seed="${FUZZ_SEED:-0}" \
+      >"$build/$t.log" 2>&1; then
+    echo "fuzz $t: ok (seed $(grep -oE 'Seed: [0-9]+' "$build/$t.log" | head -1 | cut -d' ' -f2)): $(grep -E '^stat::number_of_executed_units' "$build/$t.log" | awk '{print $2}') executions in ${seconds}s, $(grep -oE 'cov: [0-9]+' "$build/$t.log" | tail -1)"
   else
     echo "fuzz $t: FAILED (see $build/$t.log; input in $findings/)" >&2
     grep -E 'ERROR|SUMMARY|FuzzFailure|what\(\)|terminate' "$build/$t.log" | head -5 >&2
