@@ -301,14 +301,36 @@ void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
       // A value that is no string, array or inline table (a number, a date, a boolean, or a
       // malformed one): toml++ reads it up to the next whitespace, ',', ']', '}' or '#',
       // testing each character, quotes and '=' included.
-      while (i < text.size() &&
-             std::string_view(" \t\r\n,]}#").find(text[i]) == std::string_view::npos) {
-        if (non_ascii(i)) {
-          rd.fail(Pos{line, col},
-                  "a non-ASCII character outside a string or comment (keys and values are "
-                  "ASCII; write text in \"quotes\")");
+      auto refuse_here = [&] {
+        rd.fail(Pos{line, col},
+                "a non-ASCII character outside a string or comment (keys and values are "
+                "ASCII; write text in \"quotes\")");
+      };
+      auto to_terminator = [&] {
+        while (i < text.size() &&
+               std::string_view(" \t\r\n,]}#").find(text[i]) == std::string_view::npos) {
+          if (non_ascii(i)) refuse_here();
+          advance(1);
         }
-        advance(1);
+      };
+      const std::size_t begin = i;
+      to_terminator();
+      // A date followed by a space and a digit may be a date-time (`1979-05-27 07:32:00`):
+      // toml++ then reads on past the space and the digit, takes the next character whatever
+      // it is (a '#', a quote, a line break) and tests each one after it up to a terminator.
+      std::string token;
+      for (std::size_t k = begin; k < i; ++k) {
+        if (text[k] != '_') token += text[k];  // toml++ does not count '_'
+      }
+      auto digit = [](char d) { return d >= '0' && d <= '9'; };
+      if (token.size() == 10 && digit(token[0]) && token[4] == '-' && token[7] == '-' &&
+          at(i) == ' ' && digit(at(i + 1))) {
+        advance(2);
+        if (i < text.size()) {
+          if (non_ascii(i)) refuse_here();
+          advance(1);
+        }
+        to_terminator();
       }
       last = 'v';
       line_start = false;

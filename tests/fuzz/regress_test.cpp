@@ -96,6 +96,17 @@ TEST(FuzzRegress, NonAsciiOutsideStringsIsRefusedNonAsciiInsideIsRead) {
   // ... and reads such a value to the next whitespace, ',', ']', '}' or '#', '=' included.
   const std::string eq = error_of("a=+\'\'\'x=\'\'\'\xef\xbb\xbf\'\'\'\n");
   EXPECT_EQ(eq.rfind("t.toml:1:12: a non-ASCII character outside", 0), 0u) << eq;
+  // ... and past a space after a date (a date-time), taking one character whatever it is.
+  for (const std::string doc :
+       {"x = 1979-05-27 0=\"\xc3\xa9\"\n", "x = 1979-05-27 0\n\"\xc3\xa9\" = 1\n",
+        "x = 1979-05-27 0#\xc3\xa9\n", "x = 1979-05-27 0,\"\xc3\xa9\"\n",
+        "x = [1979-05-27 0=\"\xc3\xa9\"]\n", "x = 1_979-05-27 0=\"\xc3\xa9\"\n",
+        "x = 1979-05-27 0\xc3\xa9\n"}) {
+    const std::string e = error_of(doc);
+    EXPECT_NE(e.find("a non-ASCII character outside"), std::string::npos) << doc << " -> " << e;
+  }
+  // A real date-time followed by a comment is still read.
+  EXPECT_EQ(error_of("x = 1979-05-27 07:32:00 # \xc3\xa9\n").find("non-ASCII"), std::string::npos);
   // ... and the character after every backslash in a multi-line basic string.
   for (const std::string escape : {"\\\xc3\xa9", "\\ \t\xc3\xa9"}) {
     const std::string e = error_of("s = \"\"\"" + escape + "\"\"\"\n");
