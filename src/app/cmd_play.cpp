@@ -142,7 +142,7 @@ int run_front_end(const FrontOptions& o, bool watch) {
       std::fprintf(stderr, "pinball %s: stopped by signal %d%s\n", watch ? "watch" : "play",
                    rc - 128,
                    watch && o.learn ? ("; the learning agent was saved to " + o.load).c_str()
-                                    : "; every finished ball is in the scores file");
+                                    : "; every ball a person finished is in the scores file");
     }
     return rc;
   } catch (const view::NoDisplayError& e) {

@@ -17,6 +17,7 @@
 #include <X11/keysym.h>
 // clang-format on
 #include <cairo.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/ipc.h>
@@ -41,12 +42,58 @@ namespace pinball::view {
 
 namespace {
 // SIGINT / SIGTERM end the loop like Esc: the session finishes (a learning agent saves its
-// file) and run_window returns 128 + the signal. The signals are blocked except inside
-// ppoll(), so one cannot slip in between the check and the wait.
+// file) and run_window returns 128 + the signal. The handler records the signal and writes a
+// byte to a pipe that the loop polls beside the X connection, so a signal that arrives between
+// the check and the wait still wakes it at once. SA_RESETHAND: a second signal (Ctrl-C again
+// while an agent file is saved) takes the default action. A signal that was ignored when the
+// window opened (`pinball watch &` from a script) stays ignored.
 std::atomic<int> g_stop_signal{0};
+std::atomic<int> g_wake_fd{-1};
 void on_front_end_signal(int sig) {
   g_stop_signal = sig;
+  const int fd = g_wake_fd;
+  if (fd >= 0) {
+    const char b = 1;
+    [[maybe_unused]] const ssize_t n = ::write(fd, &b, 1);
+  }
 }
+
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) {
+      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
+    g_wake_fd = fds_[1];
+    struct sigaction sa {};
+    sa.sa_handler = on_front_end_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    for (int k = 0; k < 2; ++k) {
+      sigaction(kSignals[k], nullptr, &old_[k]);
+      if (old_[k].sa_handler != SIG_IGN) installed_[k] = sigaction(kSignals[k], &sa, nullptr) == 0;
+    }
+  }
+  ~StopSignals() {  // also on an exception: the handlers and the pipe never outlive the loop
+    for (int k = 0; k < 2; ++k) {
+      if (installed_[k]) sigaction(kSignals[k], &old_[k], nullptr);
+    }
+    g_wake_fd = -1;
+    ::close(fds_[0]);
+    ::close(fds_[1]);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  int wake_fd() const { return fds_[0]; }
+  int signal() const { return g_stop_signal; }
+
+ private:
+  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
+  int fds_[2] = {-1, -1};
+  struct sigaction old_[2]{};
+  bool installed_[2] = {false, false};
+};
 }  // namespace
 
 namespace {
@@ -308,22 +355,8 @@ class X11FrontEnd {
     double next_frame = 0;
     const double period = 1.0 / kFrameRate;
     const int fd = ConnectionNumber(dpy_);
-    g_stop_signal = 0;
-    sigset_t stop_set, old_mask;
-    sigemptyset(&stop_set);
-    sigaddset(&stop_set, SIGINT);
-    sigaddset(&stop_set, SIGTERM);
-    sigprocmask(SIG_BLOCK, &stop_set, &old_mask);
-    struct sigaction sa {
-    }, old_int{}, old_term{};
-    sa.sa_handler = on_front_end_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    sigset_t wait_mask = old_mask;
-    sigdelset(&wait_mask, SIGINT);
-    sigdelset(&wait_mask, SIGTERM);
-    while (!s_.quit_requested() && g_stop_signal == 0) {
+    const StopSignals stop;
+    while (!s_.quit_requested() && stop.signal() == 0) {
       while (XPending(dpy_) > 0 && !s_.quit_requested()) {
         XEvent ev;
         XNextEvent(dpy_, &ev);
@@ -349,17 +382,13 @@ class X11FrontEnd {
         timeout = 50;
       }
       if (XPending(dpy_) > 0) continue;
-      pollfd p{fd, POLLIN, 0};
-      timespec ts{timeout / 1000, (timeout % 1000) * 1000000L};
-      const int r = ::ppoll(&p, 1, timeout < 0 ? nullptr : &ts, &wait_mask);
+      pollfd p[2] = {{fd, POLLIN, 0}, {stop.wake_fd(), POLLIN, 0}};
+      const int r = ::poll(p, 2, timeout);
       if (r < 0 && errno != EINTR) throw std::runtime_error("poll on the X connection failed");
     }
     s_.finish();
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    sigprocmask(SIG_SETMASK, &old_mask, nullptr);
     if (o_.stats) print_stats();
-    return g_stop_signal != 0 ? 128 + g_stop_signal.load() : 0;
+    return stop.signal() != 0 ? 128 + stop.signal() : 0;
   }
 
  private:
