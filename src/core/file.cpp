@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 
 #include "pinball/core/check.hpp"
 
@@ -17,22 +19,39 @@ namespace pinball {
 namespace {
 
 // Removes PATH.tmp.PID files left by a writer that was killed (SIGKILL, power loss) before
-// its rename: those whose process no longer exists. A live writer's file is kept.
+// its rename. Only what is surely such a file: PID written as this process writes it (no
+// leading zero, at most the system's pid_max), no process with that PID here, a regular file
+// of this user, untouched for a minute (a writer on another machine sharing the folder over
+// NFS has a PID this machine cannot see, but its file is fresh: it is being written).
 void remove_stale_temporaries(const std::string& path) {
   const auto slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
   const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + ".tmp.";
+  long pid_max = 4194304;  // the kernel's upper bound (PID_MAX_LIMIT on 64-bit)
+  if (std::FILE* f = std::fopen("/proc/sys/kernel/pid_max", "r")) {
+    if (std::fscanf(f, "%ld", &pid_max) != 1) pid_max = 4194304;
+    std::fclose(f);
+  }
   DIR* d = ::opendir(dir.c_str());
   if (!d) return;
+  const std::time_t now = std::time(nullptr);
   while (const dirent* e = ::readdir(d)) {
     const std::string name = e->d_name;
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string digits = name.substr(prefix.size());
-    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
-    const pid_t pid = static_cast<pid_t>(std::atol(digits.c_str()));
-    if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
-      ::unlink((slash == std::string::npos ? name : dir + name).c_str());
-    }
+    if (digits.size() > 7 || digits[0] == '0' ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const long pid = std::atol(digits.c_str());
+    if (pid <= 0 || pid > pid_max || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+      continue;  // alive, or not ours to know
+    const std::string full = slash == std::string::npos ? name : dir + name;
+    struct stat st {};
+    if (::lstat(full.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid() ||
+        now - st.st_mtime < 60)
+      continue;
+    ::unlink(full.c_str());
   }
   ::closedir(d);
 }

@@ -124,7 +124,11 @@ void write_surface_png(cairo_surface_t* surface, const std::string& path) {
   const cairo_status_t st = cairo_surface_write_to_png_stream(
       surface,
       [](void* out, const unsigned char* data, unsigned int n) {
-        static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), n);
+        try {  // no exception may cross cairo's C frames
+          static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), n);
+        } catch (...) {
+          return CAIRO_STATUS_NO_MEMORY;
+        }
         return CAIRO_STATUS_SUCCESS;
       },
       &png);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,13 +75,26 @@ TEST(AtomicFile, RemovesTheTemporaryOfAKilledWriterKeepsALiveOnes) {
   const std::string live = path + ".tmp." + std::to_string(getppid());
   const std::string other = (d / "other.agent.tmp.").string() + std::to_string(child);
   const std::string odd = path + ".tmp.x1";
-  for (const std::string& f : {dead, live, other, odd}) std::ofstream(f) << "partial";
+  const std::string zero = path + ".tmp.0" + std::to_string(child);  // not as we write a PID
+  const std::string date = path + ".tmp.20240101";                   // above any pid_max
+  const std::string fresh = (d / "fresh.agent.tmp.").string() + std::to_string(child);
+  for (const std::string& f : {dead, live, other, odd, zero, date, fresh}) {
+    std::ofstream(f) << "partial";
+    if (f != fresh) {  // a killed writer's file is old; a file being written is not
+      fs::last_write_time(f, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+    }
+  }
   write_file_atomic(path, "agent");
   EXPECT_FALSE(fs::exists(dead)) << "a killed writer's temporary file stays behind";
   EXPECT_TRUE(fs::exists(live)) << "a live writer's temporary file was removed";
   EXPECT_TRUE(fs::exists(other)) << "another file's temporary was removed";
   EXPECT_TRUE(fs::exists(odd));
+  EXPECT_TRUE(fs::exists(zero));
+  EXPECT_TRUE(fs::exists(date)) << "a user's file that only looks like a temporary was removed";
   EXPECT_EQ(slurp(path), "agent");
+  // A fresh one (a writer elsewhere, over NFS, whose PID this machine cannot see) is kept.
+  write_file_atomic((d / "fresh.agent").string(), "agent");
+  EXPECT_TRUE(fs::exists(fresh));
 }
 
 }  // namespace

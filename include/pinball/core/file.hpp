@@ -2,7 +2,8 @@
 // Writing an output file so that a crash, a full disk or Ctrl-C never leaves it half written:
 // the bytes go to PATH.tmp.PID in the same folder, are fsync'ed, renamed over PATH, and the
 // folder is fsync'ed. The old file stays whole until the new one is complete. A PATH.tmp.PID
-// left by a writer that was killed before its rename (its process is gone) is removed.
+// left by a writer that was killed before its rename (its process gone, the file a minute
+// old, this user's) is removed.
 #include <string>
 #include <string_view>
 
