@@ -1,6 +1,7 @@
 // `pinball experiment`: a whole figure, agents x seeds x balls, as plain child processes
 // (`pinball train` then `pinball eval`), several at a time; then one aggregate across seeds.
 // A half-finished folder resumes; a finished one is only re-aggregated.
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -303,9 +304,7 @@ int run_experiment(ExperimentOptions o) {
     const bool learner = dynamic_cast<LearningAgent*>(agent.get()) != nullptr;
     if (learner && o.balls <= 0) throw UserError("--balls is required to train " + a);
     for (const std::string& s : o.settings) {
-      const auto colon = s.find(':');
-      if (colon == std::string::npos)
-        throw UserError("--set '" + s + "': expected AGENT:key=value (or all:key=value)");
+      const auto colon = s.find(':');  // present: checked above
       const std::string who = s.substr(0, colon);
       if (who == a || (who == "all" && learner))
         make_agent(a, table, {s.substr(colon + 1)});  // validates key and value
@@ -356,6 +355,7 @@ int run_experiment(ExperimentOptions o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, std::pair<const Run*, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0, failed = 0;
+  bool forwarded = false;
   std::string timing = "{";
   while ((next < todo.size() && !g_interrupted) || !running.empty()) {
     while (!g_interrupted && next < todo.size() && static_cast<int>(running.size()) < jobs) {
@@ -376,15 +376,22 @@ int run_experiment(ExperimentOptions o) {
       setpgid(pid, pid);
       running[pid] = {r, std::chrono::steady_clock::now()};
     }
+    if (g_interrupted && !forwarded) {
+      // Each run has its own process group (a terminal's Ctrl-C reaches only this process):
+      // tell every running one to checkpoint and stop.
+      for (const auto& [p, info] : running) kill(-p, SIGINT);
+      forwarded = true;
+    }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      // Nothing ended: wait a little. Polling (not a blocking waitpid) means a signal that
+      // arrives just after the check above is still forwarded within 50 ms.
+      ::poll(nullptr, 0, 50);
+      continue;
+    }
     if (pid < 0) {
-      if (errno == EINTR) {
-        if (g_interrupted) {
-          for (const auto& [p, info] : running) kill(-p, SIGINT);
-        }
-        continue;
-      }
+      if (errno == EINTR) continue;
       break;
     }
     auto it = running.find(pid);
