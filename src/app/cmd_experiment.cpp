@@ -13,6 +13,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <thread>
 
@@ -106,6 +108,16 @@ std::string settings_for(const Run& r, const ExperimentOptions& o) {
       out += " --set " + quote(s.substr(colon + 1));
   }
   return out;
+}
+
+// What a run is made with, one line: what must agree for a folder to be resumed.
+std::string run_description(const Run& r, const ExperimentOptions& o, const std::string& table) {
+  std::string d = "agent " + r.agent + ", table " + table + ", seed " + std::to_string(r.seed);
+  if (r.learner) {
+    d += ", balls " + std::to_string(o.balls) + ", block " + std::to_string(o.block);
+  }
+  d += ", eval balls " + std::to_string(o.eval_balls) + ", settings:" + settings_for(r, o);
+  return d + "\n";
 }
 
 // The shell command that performs one run: train (learners) then eval, every output into
@@ -326,6 +338,21 @@ int run_experiment(ExperimentOptions o) {
   fs::create_directories(o.out, ec);
   if (ec) throw UserError(o.out + ": cannot create the output folder: " + ec.message());
 
+  // Each run's folder records what it was made with (run.txt): resuming or aggregating a
+  // folder made with other settings would mix them silently, so that is refused.
+  for (const Run& r : runs) {
+    const fs::path made = r.dir / "run.txt";
+    if (!fs::exists(made)) continue;
+    std::ifstream in(made);
+    std::string recorded((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string wanted = run_description(r, o, table.name);
+    if (recorded != wanted) {
+      throw UserError(made.string() + ": this run was made with other settings:\n  " +
+                      recorded.substr(0, recorded.find('\n')) + "\nnot:\n  " +
+                      wanted.substr(0, wanted.find('\n')) +
+                      "\nUse another --out, or delete the folder to start it again.");
+    }
+  }
   std::vector<const Run*> todo;
   for (const Run& r : runs) {
     if (!fs::exists(r.dir / "eval.csv")) todo.push_back(&r);
@@ -362,6 +389,7 @@ int run_experiment(ExperimentOptions o) {
       const Run* r = todo[next++];
       fs::create_directories(r->dir, ec);
       if (ec) throw UserError(r->dir.string() + ": cannot create: " + ec.message());
+      write_file_atomic((r->dir / "run.txt").string(), run_description(*r, o, table.name));
       const std::string cmd = "(" + run_command(*r, o, table_path, exe) + ") > " +
                               quote((r->dir / "log.txt").string()) + " 2>&1";
       const pid_t pid = fork();

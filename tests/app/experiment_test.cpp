@@ -146,6 +146,26 @@ TEST(Experiment, SetReachesTheAgentItNamesLearnerOrNotAndAllOnlyTheLearners) {
   EXPECT_EQ(field(summary), field(ev.out)) << summary << "\n" << ev.out;
 }
 
+TEST(Experiment, AFolderMadeWithOtherSettingsIsRefusedNotMixed) {
+  const fs::path d = fresh_dir("exp_m");
+  const std::string base =
+      "experiment --table single --agents q --seeds 1 --eval-balls 20 --jobs 1 --out " + d.string();
+  const Result first = run(base + " --balls 50 --set q:nvx=3");
+  ASSERT_EQ(first.code, 0) << first.out;
+  EXPECT_NE(slurp(d / "q" / "seed-1" / "run.txt").find("settings: --set 'nvx=3'"),
+            std::string::npos);
+  const std::string agg = slurp(d / "aggregate.json");
+  for (const std::string other :
+       {" --balls 50 --set q:nvx=4", " --balls 60 --set q:nvx=3", " --balls 50"}) {
+    const Result again = run(base + other);
+    EXPECT_EQ(again.code, 2) << other << "\n" << again.out;
+    EXPECT_NE(again.out.find("this run was made with other settings"), std::string::npos)
+        << again.out;
+  }
+  EXPECT_EQ(slurp(d / "aggregate.json"), agg) << "a refused run changed the folder";
+  EXPECT_EQ(run(base + " --balls 50 --set q:nvx=3").code, 0);  // the same: resumes (done)
+}
+
 TEST(Experiment, BadArgumentsExitTwo) {
   const std::string d = (fs::path(::testing::TempDir()) / "exp_e").string();
   EXPECT_EQ(run("experiment --out " + d).code, 2);
