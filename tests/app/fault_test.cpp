@@ -258,8 +258,7 @@ TEST(SoakFault, SigintAndSigtermStopWithTheReportSoFarAndExit128PlusTheSignal) {
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
     EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
     const std::string said = slurp(log);
-    EXPECT_NE(said.find("interrupted by signal " + std::to_string(sig)), std::string::npos)
-        << said;
+    EXPECT_NE(said.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << said;
   }
 }
 
