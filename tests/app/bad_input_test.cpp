@@ -19,38 +19,17 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.hpp"
 #include "pinball/game/scores.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-// Runs a shell command; its stderr joins stdout unless `cmd` redirects them itself.
-Result run_cmd(const std::string& cmd, bool merge_stderr = true) {
-  Result r;
-  FILE* p = popen((merge_stderr ? cmd + " 2>&1" : cmd).c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-Result run(const std::string& args) {
-  return run_cmd(std::string(PINBALL_BINARY) + " " + args);
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using pinball_test::Result;
+using pinball_test::run;
+using pinball_test::run_cmd;
+using pinball_test::slurp;
 
 void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;

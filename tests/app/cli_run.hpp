@@ -15,11 +15,11 @@ struct Result {
   std::string out;  // stdout and stderr together
 };
 
-// `pinball ARGS` through the shell (so ARGS may hold redirections and env).
-inline Result run(const std::string& args) {
-  const std::string cmd = std::string(PINBALL_BINARY) + " " + args + " 2>&1";
+// Runs a shell command; its stderr joins stdout unless `merge_stderr` is false (for a `cmd`
+// that redirects them itself).
+inline Result run_cmd(const std::string& cmd, bool merge_stderr = true) {
   Result r;
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE* p = popen((merge_stderr ? cmd + " 2>&1" : cmd).c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf{};
   std::size_t n;
@@ -27,6 +27,11 @@ inline Result run(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `pinball ARGS` through the shell (so ARGS may hold redirections and env).
+inline Result run(const std::string& args) {
+  return run_cmd(std::string(PINBALL_BINARY) + " " + args);
 }
 
 inline std::string slurp(const std::string& path) {
