@@ -13,11 +13,39 @@ const char* to_string(EventKind k) {
     case EventKind::kBonus:
       return "bonus";
     case EventKind::kFlipperStrike:
-      return "flipper";
+      return "flipper-strike";
     case EventKind::kBallEnd:
       return "ball-end";
     case EventKind::kGameOver:
       return "game-over";
+    case EventKind::kFlipper:
+      return "flipper";
+    case EventKind::kContact:
+      return "contact";
+    case EventKind::kDropTarget:
+      return "drop-target";
+    case EventKind::kBankReset:
+      return "bank-reset";
+    case EventKind::kRollover:
+      return "rollover";
+    case EventKind::kLamp:
+      return "lamp";
+    case EventKind::kSkillShot:
+      return "skill-shot";
+    case EventKind::kBallSaved:
+      return "ball-saved";
+    case EventKind::kExtraBall:
+      return "extra-ball";
+    case EventKind::kEndBonus:
+      return "end-bonus";
+    case EventKind::kMultiplier:
+      return "multiplier";
+    case EventKind::kNudge:
+      return "nudge";
+    case EventKind::kTiltWarning:
+      return "tilt-warning";
+    case EventKind::kTilt:
+      return "tilt";
   }
   return "?";
 }
@@ -74,11 +102,19 @@ void Game::launch() {
   ball_score_ = 0;
   std::fill(progress_.begin(), progress_.end(), 0);  // the composite task is per ball
   world_.launch();
-  events_.push_back(Event{EventKind::kLaunch, -1, 0, -1, BallEnd::kInPlay, 0});
+  Event& e = emit(EventKind::kLaunch);
+  e.value = 1;
+  e.at = world_.ball_position();
 }
 
 void Game::press(int side, bool up) {
   world_.clear_contacts();
+  if (world_.flipper_up(side) != up) {
+    Event& e = emit(EventKind::kFlipper);
+    e.index = side;
+    e.on = up;
+    e.at = world_.table().flippers[static_cast<std::size_t>(side)].pivot;
+  }
   world_.set_flipper(side, up);
   score_contacts();
   // A strike can end the ball (it flies ahead of the flipper and may leave the table).
@@ -98,15 +134,30 @@ void Game::score_contacts() {
   for (const Contact& c : world_.contacts()) {
     const Body& b = world_.bodies()[static_cast<std::size_t>(c.body)];
     if (b.kind == Body::Kind::kFlipper) {
-      events_.push_back(
-          Event{EventKind::kFlipperStrike, c.body, 0, -1, BallEnd::kInPlay, world_.ball_time()});
+      Event& e = emit(EventKind::kFlipperStrike);
+      e.body = c.body;
+      e.index = b.index;
+      e.speed = c.normal_speed;
+      e.at = c.point;
       continue;
     }
-    if (b.points <= 0 || c.normal_speed < hit_speed) continue;
+    if (b.points <= 0 || c.normal_speed < hit_speed) {
+      Event& e = emit(EventKind::kContact);
+      e.body = c.body;
+      e.speed = c.normal_speed;
+      e.at = c.point;
+      continue;
+    }
     score_ += b.points;
     ball_score_ += b.points;
-    events_.push_back(
-        Event{EventKind::kHit, c.body, b.points, b.group, BallEnd::kInPlay, world_.ball_time()});
+    {
+      Event& e = emit(EventKind::kHit);
+      e.body = c.body;
+      e.points = b.points;
+      e.group = b.group;
+      e.speed = c.normal_speed;
+      e.at = c.point;
+    }
     if (b.group < 0) continue;
     const auto g = static_cast<std::size_t>(b.group);
     const auto& m = members_[g];
@@ -119,23 +170,37 @@ void Game::score_contacts() {
       score_ += pts;
       ball_score_ += pts;
       progress_[g] = 0;
-      events_.push_back(
-          Event{EventKind::kBonus, -1, pts, b.group, BallEnd::kInPlay, world_.ball_time()});
+      Event& e = emit(EventKind::kBonus);
+      e.points = pts;
+      e.group = b.group;
+      e.at = c.point;
     }
   }
   world_.clear_contacts();
 }
 
+Event& Game::emit(EventKind kind) {
+  Event& e = events_.emplace_back();
+  e.kind = kind;
+  e.time = world_.ball_time();
+  return e;
+}
+
 void Game::finish_ball(BallEnd why) {
   last_end_ = why;
   ball_scores_.push_back(ball_score_);
-  events_.push_back(
-      Event{EventKind::kBallEnd, -1, static_cast<int>(ball_score_), -1, why, world_.ball_time()});
+  {
+    Event& e = emit(EventKind::kBallEnd);
+    e.points = static_cast<int>(ball_score_);
+    e.end = why;
+    e.at = world_.ball_position();
+  }
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
   if (ball_ >= balls_per_game_) {
     over_ = true;
-    events_.push_back(
-        Event{EventKind::kGameOver, -1, static_cast<int>(score_), -1, why, world_.ball_time()});
+    Event& e = emit(EventKind::kGameOver);
+    e.points = static_cast<int>(score_);
+    e.end = why;
   } else {
     ++ball_;
   }

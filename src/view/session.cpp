@@ -323,7 +323,7 @@ void Session::take_events() {
       case EventKind::kGameOver:
         agent_wait_ = 0;
         break;
-      case EventKind::kLaunch:
+      default:
         break;
     }
   }

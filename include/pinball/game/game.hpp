@@ -10,16 +10,44 @@
 
 namespace pinball {
 
-enum class EventKind : std::uint8_t { kLaunch, kHit, kBonus, kFlipperStrike, kBallEnd, kGameOver };
+// What happened in the game, in order, for the front end (drawing, sound), agents and tests.
+// Events only report: nothing that consumes them can change the simulation.
+enum class EventKind : std::uint8_t {
+  kLaunch,         // a ball was put into play; `value` = launch strength 0..1 (1: the fixed launcher)
+  kHit,            // a scoring contact: `body`, `points`, `speed`, `at`
+  kBonus,          // a bonus group was completed: `group`, `points`
+  kFlipperStrike,  // a flipper struck the ball: `body` (the flipper), `index` = side, `speed`, `at`
+  kBallEnd,        // the ball ended: `end`, `points` = the ball's score
+  kGameOver,       // the last ball ended: `points` = the game's score
+  kFlipper,        // a flipper button moved: `index` = side, `on` = pressed
+  kContact,        // a bouncing contact that scores nothing (wall, post, guard): `body`, `speed`, `at`
+  kDropTarget,     // a drop target went down: `body`, `index` = target, `speed`, `at`
+  kBankReset,      // a bank of drop targets stood up again: `index` = bank
+  kRollover,       // the ball rolled over a sensor: `index` = sensor, `points`, `at`
+  kLamp,           // a lamp changed: `index` = lamp, `on`
+  kSkillShot,      // the launch reached the lit skill-shot sensor: `points`
+  kBallSaved,      // the ball saver returned a drained ball to the launcher
+  kExtraBall,      // an extra ball was earned
+  kEndBonus,       // the end-of-ball bonus: `points` = total, `index` = multiplier, `value` = base
+  kMultiplier,     // the bonus multiplier went up: `index` = the new multiplier
+  kNudge,          // the player nudged the table: `index` = direction (0 left, 1 right, 2 up)
+  kTiltWarning,    // a nudge too many: `index` = warnings so far this ball
+  kTilt,           // tilt: the flippers are dead for the rest of the ball
+};
 const char* to_string(EventKind k);
 
 struct Event {
   EventKind kind = EventKind::kLaunch;
-  int body = -1;                   // kHit, kFlipperStrike: the body struck
-  int points = 0;                  // kHit, kBonus: points awarded; kBallEnd: the ball's score
+  int body = -1;                   // the body struck (kHit, kFlipperStrike, kContact, kDropTarget)
+  int points = 0;                  // points awarded (kHit, kBonus, ...); kBallEnd: the ball's score
   int group = -1;                  // kHit (if in a group), kBonus: the bonus group
   BallEnd end = BallEnd::kInPlay;  // kBallEnd: why the ball ended
   double time = 0;                 // ball clock (s) when it happened
+  int index = -1;                  // see EventKind: a side, sensor, lamp, bank or count
+  bool on = false;                 // kFlipper: pressed; kLamp: lit
+  double speed = 0;                // m/s: the impact's normal speed, where there is one
+  double value = 0;                // kLaunch: strength 0..1; kEndBonus: the base bonus
+  Vec2 at{0, 0};                   // where it happened (m), where there is a place
 };
 
 class Game {
@@ -65,6 +93,7 @@ class Game {
 
  private:
   void finish_ball(BallEnd why);
+  Event& emit(EventKind kind);  // appends an event stamped with the ball clock
   void score_contacts();
 
   World world_;
