@@ -18,11 +18,13 @@ endfunction()
 
 pinball_test(core_test core/rng_test.cpp core/stats_test.cpp core/file_test.cpp)
 set(physics_tests physics/toi_test.cpp physics/world_test.cpp physics/property_test.cpp
-                  physics/stress_test.cpp)
+                  physics/stress_test.cpp physics/crossing_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/table_loader_test.cpp)
   list(APPEND physics_tests physics/table_loader_test.cpp)
 endif()
 pinball_test(physics_test ${physics_tests})
+target_compile_definitions(physics_test PRIVATE
+  PINBALL_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/hostile")
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)

@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
+#include "pinball/physics/invariants.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_controller.hpp"
 #include "pinball/rl/learner.hpp"
@@ -33,21 +34,6 @@ std::atomic<int> g_soak_signal{0};
 void on_soak_signal(int sig) {
   g_soak_signal = sig;
   g_soak_stop = true;
-}
-
-// Slack for the overlap checks: sliding along a concave wall, a step's straight chord dips in
-// by v^2 dt^2 / 2R (70 um at 6 m/s on the top arc) until the next step pushes it out.
-constexpr double kOverlapTolerance = 2e-4;  // m
-// No shipped table can produce this: the launcher gives 2.2 m/s and a flipper tip about
-// 8 m/s. A ball faster than this gained energy it never got from anything.
-constexpr double kMaxSpeed = 25.0;  // m/s
-
-// How far a straight step of length v dt starting tangent to the inside of a circle of radius
-// r_in ends beyond it: the chord's sagitta, v^2 dt^2 / 2 r_in (plus a little for rounding).
-double chord_dip(double speed, double dt, double r_in) {
-  if (r_in <= 0) return 0;
-  const double s = speed * dt;
-  return s * s / (2 * r_in) * 1.05;
 }
 
 struct SoakOptions {
@@ -93,26 +79,13 @@ struct Lane {
   std::string agent_name;
   std::unique_ptr<Game> game;
   std::unique_ptr<AgentController> controller;
+  // The physics library's checker: the whole path of the ball against every shape, energy.
+  std::unique_ptr<InvariantChecker> checker;
   std::int64_t max_steps = 0;
   std::int64_t balls = 0;
   RunningStats score;
   std::uint64_t ends[5] = {0, 0, 0, 0, 0};
 };
-
-std::string describe(const World& w, const Shape& sh) {
-  const Body& b = w.bodies()[static_cast<std::size_t>(sh.body)];
-  switch (b.kind) {
-    case Body::Kind::kWall:
-      return "wall " + std::to_string(b.index);
-    case Body::Kind::kArc:
-      return "arc " + std::to_string(b.index);
-    case Body::Kind::kObstacle:
-      return "obstacle '" + w.table().obstacles[static_cast<std::size_t>(b.index)].name + "'";
-    case Body::Kind::kFlipper:
-      return "a flipper";
-  }
-  return "a shape";
-}
 
 struct Soak {
   std::vector<Lane> lanes;
@@ -137,62 +110,10 @@ struct Soak {
   }
 
   // The invariants after one step (or flipper move). Returns false if the ball must stop.
-  bool check(const Lane& lane, std::int64_t ball, std::uint64_t seed, std::int64_t step,
-             double prev_speed) {
-    const World& w = lane.game->world();
-    const TableSpec& t = lane.table;
-    const Vec2& p = w.ball_position();
-    const Vec2& v = w.ball_velocity();
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(v.x()) ||
-        !std::isfinite(v.y())) {
-      fail(lane, ball, seed, step, "NaN or infinite ball state");
+  bool check(const Lane& lane, std::int64_t ball, std::uint64_t seed, std::int64_t step) {
+    if (auto bad = lane.checker->check()) {
+      fail(lane, ball, seed, step, *bad);
       return false;
-    }
-    if (v.norm() > kMaxSpeed) {
-      fail(lane, ball, seed, step,
-           "speed " + std::to_string(v.norm()) + " m/s is beyond any " + "the table can give");
-      return false;
-    }
-    if (!w.ball_in_play()) {
-      if (w.ball_end() == BallEnd::kEscaped) {
-        fail(lane, ball, seed, step, "the ball escaped the playfield");
-        return false;
-      }
-      return true;
-    }
-    const double r = t.ball_radius - kOverlapTolerance;
-    if (p.x() < r || p.x() > t.width - r || p.y() > t.height - r) {
-      fail(lane, ball, seed, step, "the ball is outside the playfield");
-      return false;
-    }
-    for (int s = 0; s < 2; ++s) {
-      const FlipperSpec& f = t.flippers[static_cast<std::size_t>(s)];
-      const double d = flipper_distance(p, f.pivot, f.length, f.base_radius, f.tip_radius,
-                                        w.flipper_angle(s), nullptr);
-      if (d < t.ball_radius - kOverlapTolerance) {
-        fail(lane, ball, seed, step,
-             std::string("the ball is inside the ") + (s == kLeft ? "left" : "right") +
-                 " flipper by " + std::to_string((t.ball_radius - d) * 1e3) + " mm");
-        return false;
-      }
-    }
-    // Inside a wall or an obstacle means the ball tunnelled (one-way gates are passable). On
-    // the concave side of an arc a step's straight chord dips in by v^2 dt^2 / 2R before the
-    // next step pushes the ball out (docs/architecture.md): that much is allowed there.
-    const double speed = std::max(v.norm(), prev_speed);
-    for (const Shape& sh : w.static_shapes()) {
-      if (sh.one_way) continue;
-      const double d = signed_distance(p, sh);
-      double tol = kOverlapTolerance;
-      if (sh.kind == ShapeKind::kArc && (p - sh.a).norm() < sh.radius) {
-        tol += chord_dip(speed, t.time_step, sh.radius - sh.half_thickness - t.ball_radius);
-      }
-      if (d < t.ball_radius - tol) {
-        fail(lane, ball, seed, step,
-             "the ball overlaps " + describe(w, sh) + " by " +
-                 std::to_string((t.ball_radius - d) * 1e3) + " mm");
-        return false;
-      }
     }
     if (step > lane.max_steps) {
       fail(lane, ball, seed, step, "the ball never ended (past max_ball_time)");
@@ -207,21 +128,20 @@ struct Soak {
     g.new_game(seed);
     g.launch();
     c.on_launch(g);
+    lane.checker->restart();
     std::int64_t step = 0;
     bool ok = true;
     // The front end's order (Session): the controller may flip, the game steps (a no-op if a
     // strike ended the ball), the controller sees the result.
     while (ok && g.ball_in_play()) {
-      double speed = g.world().ball_velocity().norm();
       c.before_step(g);
-      if (!(ok = check(lane, ball, seed, step, speed))) break;
-      speed = g.world().ball_velocity().norm();
+      if (!(ok = check(lane, ball, seed, step))) break;
       if (g.ball_in_play()) {
         g.step();
         ++step;
       }
       c.after_step(g);
-      ok = check(lane, ball, seed, step, speed);
+      ok = check(lane, ball, seed, step);
     }
     // After a violation take the ball off so the next one starts clean.
     if (g.ball_in_play()) g.world().remove_ball();
@@ -267,6 +187,7 @@ int run_soak(const SoakOptions& o) {
       lane.game = std::make_unique<Game>(table, seed, 1);
       lane.controller = std::make_unique<AgentController>(std::move(agent), table);
       if (learner) lane.controller->set_learning("", state);  // learns, never saves
+      lane.checker = std::make_unique<InvariantChecker>(lane.game->world());
       soak.lanes.push_back(std::move(lane));
     }
   }
@@ -363,7 +284,8 @@ int run_soak(const SoakOptions& o) {
   }
   if (g_soak_stop) return 128 + g_soak_signal.load();
   std::printf(
-      "  ok: no NaN, no escape, no ball inside a wall, obstacle or flipper, every ball ended\n");
+      "  ok: no NaN, no escape, no path through a wall, obstacle or flipper, no ball inside one, "
+      "no energy from nothing, every ball ended\n");
   return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pinball {
 
@@ -46,7 +47,9 @@ std::optional<double> leave_circle(const Vec2& p, const Vec2& v, const Vec2& c, 
   const double disc = b * b - a * c0;
   if (disc < 0) return std::nullopt;
   const double s = std::sqrt(disc);
-  const double t = (b >= 0) ? (-b + s) / a : c0 / (-b - s);
+  // The larger root in its cancellation-free form for each sign of b (c0 = 0, a centre on the
+  // circle moving inward, then gives the far exit -2b/a, not 0/0).
+  const double t = (b >= 0) ? (b + s > 0 ? -c0 / (b + s) : 0.0) : (-b + s) / a;
   if (!(t >= 0) || t > t_max) return std::nullopt;
   return t;
 }
@@ -164,20 +167,26 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double dist_c = d.norm();
 
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
+  const bool within = dist_c > 1e-12 && in_arc(d, centre, e0, e1, span);
   {
-    Vec2 q;
-    if (dist_c > 1e-12 && in_arc(d, centre, e0, e1, span)) {
-      q = centre + d * (radius / dist_c);
-    } else {
-      q = (p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1;
-    }
+    const Vec2 q = within ? Vec2(centre + d * (radius / dist_c))
+                          : ((p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1);
     const Vec2 qp = p - q;
     const double dist = qp.norm();
     if (dist <= R + kContactSlop) {
       if (dist <= 1e-12) return std::nullopt;
       const Vec2 nn = qp / dist;
-      if (nn.dot(v) < -kApproachEpsilon) return Hit{0.0, nn, std::max(0.0, R - dist)};
-      return std::nullopt;
+      const bool inner = within && dist_c < radius;
+      if (nn.dot(v) < -kApproachEpsilon) return Hit{0.0, nn, std::max(0.0, R - dist), inner};
+      // Touching the concave face and moving along it: any straight move leaves through the
+      // wall at once, however slowly, so it is a (grazing) contact now.
+      // (Not at an end of the arc moving off it: there the wall stops and the ball goes free.)
+      if (inner && nn.dot(v) < kApproachEpsilon && v.squaredNorm() > 0 &&
+          in_arc(d + v.normalized() * 1e-7, centre, e0, e1, span)) {
+        return Hit{0.0, nn, std::max(0.0, R - dist), true};
+      }
+      // Separating from the nearest point. On a curved wall the path may still leave through
+      // another part of it later: test the faces and caps below.
     }
   }
 
@@ -195,8 +204,12 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
     if (t) {
       const Vec2 at = p + v * *t - centre;
       const Vec2 n = -at.normalized();
-      if (in_arc(at, centre, e0, e1, span) && n.dot(v) < -kApproachEpsilon) {
-        keep_earliest(best, Hit{*t, n, 0.0});
+      // Every exit is a contact, a grazing one included (the advance slides it along the face).
+      // The chord must go on into the wall within the arc's angles (an exit exactly at an end,
+      // moving off the arc, meets no wall; the end caps are tested below).
+      if (in_arc(at, centre, e0, e1, span) &&
+          in_arc(at + v.normalized() * 1e-7, centre, e0, e1, span)) {
+        keep_earliest(best, Hit{*t, n, 0.0, true});
       }
     }
   }
@@ -327,6 +340,72 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
     *normal = axis * n_local.x() + left * (n_local.y() * side);
   }
   return dist;
+}
+
+std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
+                                          double r1, double r2, double from, double to) {
+  const double sweep = std::abs(to - from);
+  const double sgn = to >= from ? 1.0 : -1.0;
+  double min_turn = 0;
+  {
+    Vec2 n;
+    if (flipper_distance(p, pivot, length, r1, r2, from, &n) - r <= kContactSlop) {
+      // Touching already: a contact if the flipper's surface there moves into the ball. Where
+      // it does not (the base circle turns in place; the back of the flipper moves away) the
+      // touch is ignored and only a later contact counts.
+      const Vec2 cp = p - n * r;
+      if (sgn * perp(cp - pivot).dot(n) > 1e-12) return from;
+      min_turn = 1e-9;
+    }
+  }
+  const Vec2 d = p - pivot;
+  const double rho2 = d.squaredNorm();
+  const double rho = std::sqrt(rho2);
+  // Turning the flipper by +a is turning the ball by -a in the flipper's frame: the ball's
+  // centre runs on the circle |x - pivot| = rho. The grown outline is the convex hull of the
+  // base disc (radius r1 + r, centred on the pivot, so the orbit never meets it unless it
+  // starts inside) and the tip disc (r2 + r), bounded by their two outer tangents. Every point
+  // of the tip circle and of the tangents lies in the closed hull, and the first point of the
+  // orbit in the hull lies on one of them, so the earliest of those crossings is the contact.
+  const Vec2 axis(std::cos(from), std::sin(from));
+  const Vec2 tip = pivot + axis * length;
+  const double R1 = r1 + r, R2 = r2 + r;
+  const double phi_p = std::atan2(d.y(), d.x());
+  double best = std::numeric_limits<double>::infinity();
+  auto consider = [&](const Vec2& x) {
+    const Vec2 q = x - pivot;
+    double a = sgn * (phi_p - std::atan2(q.y(), q.x()));
+    a = std::fmod(a, kTwoPi);
+    if (a < 0) a += kTwoPi;
+    if (a >= min_turn && a <= sweep && a < best) best = a;
+  };
+  // The tip circle.
+  {
+    const double L = length;
+    if (rho <= L + R2 && rho >= std::abs(L - R2)) {
+      const double a = (rho2 - R2 * R2 + L * L) / (2 * L);
+      const double h = std::sqrt(std::max(0.0, rho2 - a * a));
+      consider(pivot + axis * a + perp(axis) * h);
+      consider(pivot + axis * a - perp(axis) * h);
+    }
+  }
+  // The two tangents.
+  const double sin_a = (r1 - r2) / length;
+  const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
+  for (int k = 0; k < 2; ++k) {
+    const Vec2 n = axis * sin_a + perp(axis) * (k == 0 ? cos_a : -cos_a);
+    const Vec2 a0 = pivot + n * R1, a1 = tip + n * R2;
+    const Vec2 e = a1 - a0, f = a0 - pivot;
+    const double A = e.squaredNorm(), B = f.dot(e), C = f.squaredNorm() - rho2;
+    const double disc = B * B - A * C;
+    if (A <= 0 || disc < 0) continue;
+    const double sq = std::sqrt(disc);
+    for (double s : {(-B - sq) / A, (-B + sq) / A}) {
+      if (s >= 0 && s <= 1) consider(a0 + e * s);
+    }
+  }
+  if (best == std::numeric_limits<double>::infinity()) return std::nullopt;
+  return from + sgn * best;
 }
 
 }  // namespace pinball

@@ -12,8 +12,15 @@ namespace {
 // Collision-loop cap per step. A ball wedged in a corner resolves in a few iterations; past
 // the cap it simply waits for the rest of the step (never advancing unchecked).
 constexpr int kMaxIterations = 12;
-// Angular resolution of the flipper sweep search before bisection (radians).
-const double kSweepSample = deg_to_rad(1.0);
+// Chords along the inside of an arc (a ball sliding on a concave wall) stray at most this far
+// (m) from the circle the centre runs on; at most this many of them per step.
+constexpr double kSlideSagitta = 5e-5;
+constexpr int kMaxSlides = 64;
+// While a struck ball flies ahead of its flipper, the flipper's remaining sweep is followed
+// in turns of this angle (radians): the ball moves, then the flipper catches up.
+const double kSweepSlice = deg_to_rad(1.0);
+// Strikes in one sweep past which the flipper stops where it is (a ball pinned to a wall).
+constexpr int kMaxStrikes = 32;
 }  // namespace
 
 const char* to_string(BallEnd e) {
@@ -169,6 +176,8 @@ void World::place_ball(const Vec2& position, const Vec2& velocity) {
   ball_time_ = 0;
   stuck_anchor_ = p_;
   stuck_since_ = 0;
+  ++energy_inputs_;
+  note(true);
 }
 
 void World::launch() {
@@ -181,94 +190,237 @@ void World::end_ball(BallEnd why) {
   end_ = why;
 }
 
-void World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
+bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   const Body& b = bodies_[body];
   const Vec2& n = hit.normal;
-  if (hit.depth > 0) p_ += n * hit.depth;
+  if (hit.depth > 0) {
+    p_ += n * hit.depth;
+    note();
+  }
+  if (surface_velocity.squaredNorm() > 0) ++energy_inputs_;  // a moving surface can give energy
   Vec2 rel = v_ - surface_velocity;
   const double vn = rel.dot(n);
-  if (vn >= 0) return;
-  if (-vn < spec_.rest_speed) {
-    rel -= n * vn;  // resting contact: slide, no bounce, no jitter
-  } else {
-    Vec2 out = rel - n * ((1 + b.restitution) * vn);
-    if (b.kick > 0) out += n * b.kick;
-    if (spec_.jitter > 0) {
-      // The paper's uncertainty cone: turn the outgoing direction by a small random angle,
-      // keeping its speed; never turn it back into the surface.
-      const Vec2 turned = rotate(out, rng_.uniform(-spec_.jitter, spec_.jitter));
-      if (turned.dot(n) > 0) out = turned;
-    }
-    rel = out;
-    contacts_.push_back(Contact{body, -vn, p_ - n * spec_.ball_radius});
+  if (vn >= -spec_.rest_speed) {
+    // Separating, or resting contact: slide, no bounce, no jitter.
+    if (vn < 0) rel -= n * vn;
+    v_ = rel + surface_velocity;
+    return false;
   }
-  v_ = rel + surface_velocity;
+  Vec2 out = rel - n * ((1 + b.restitution) * vn);
+  if (b.kick > 0) out += n * b.kick;
+  if (spec_.jitter > 0) {
+    // The paper's uncertainty cone: turn the outgoing direction by a small random angle,
+    // keeping its speed; never turn it back into the surface.
+    const Vec2 turned = rotate(out, rng_.uniform(-spec_.jitter, spec_.jitter));
+    if (turned.dot(n) > 0) out = turned;
+  }
+  contacts_.push_back(Contact{body, -vn, p_ - n * spec_.ball_radius});
+  if (b.kick > 0) ++energy_inputs_;
+  v_ = out + surface_velocity;
+  return true;
 }
 
-void World::advance(double duration, int skip_flipper) {
+World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const double r = spec_.ball_radius;
-  double remaining = duration;
-  for (int iter = 0; remaining > 0; ++iter) {
-    if (iter >= kMaxIterations) {
-      ++capped_steps_;
-      return;
-    }
-    const Vec2 end = p_ + v_ * remaining;
-    const Vec2 lo = p_.cwiseMin(end) - grid_origin_;
-    const Vec2 hi = p_.cwiseMax(end) - grid_origin_;
-    const int x0 = std::clamp(static_cast<int>(std::floor(lo.x() / cell_)), 0, grid_w_ - 1);
-    const int x1 = std::clamp(static_cast<int>(std::floor(hi.x() / cell_)), 0, grid_w_ - 1);
-    const int y0 = std::clamp(static_cast<int>(std::floor(lo.y() / cell_)), 0, grid_h_ - 1);
-    const int y1 = std::clamp(static_cast<int>(std::floor(hi.y() / cell_)), 0, grid_h_ - 1);
-    if (++stamp_now_ == 0) {  // wrapped: clear the marks
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      stamp_now_ = 1;
-    }
-    std::optional<Hit> best;
-    int best_body = -1;
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const auto c = static_cast<std::size_t>(y * grid_w_ + x);
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const std::uint32_t i = cell_items_[k];
-          if (stamp_[i] == stamp_now_) continue;
-          stamp_[i] = stamp_now_;
-          auto h = time_of_impact(p_, v_, r, shapes_[i], best ? best->t : remaining);
-          if (h && (!best || h->t < best->t)) {
-            best = h;
-            best_body = shapes_[i].body;
-          }
-        }
-      }
-    }
-    const double reach = r + v_.norm() * remaining;
-    for (int s = 0; s < 2; ++s) {
-      if (s == skip_flipper) continue;
-      const FlipperSpec& f = spec_.flippers[s];
-      if ((p_ - f.pivot).norm() > f.length + f.base_radius + f.tip_radius + reach) continue;
-      for (const Shape& sh : flipper_shapes_[s]) {
-        auto h = time_of_impact(p_, v_, r, sh, best ? best->t : remaining);
-        if (h && (!best || h->t < best->t)) {
-          best = h;
-          best_body = sh.body;
-        }
-      }
-    }
-    if (!best) {
-      p_ = end;
-      return;
-    }
-    p_ += v_ * best->t;
-    remaining -= best->t;
-    resolve(*best, best_body, Vec2(0, 0));
+  Found f;
+  const Vec2 end = p_ + u * t_max;
+  const Vec2 lo = p_.cwiseMin(end) - grid_origin_;
+  const Vec2 hi = p_.cwiseMax(end) - grid_origin_;
+  const int x0 = std::clamp(static_cast<int>(std::floor(lo.x() / cell_)), 0, grid_w_ - 1);
+  const int x1 = std::clamp(static_cast<int>(std::floor(hi.x() / cell_)), 0, grid_w_ - 1);
+  const int y0 = std::clamp(static_cast<int>(std::floor(lo.y() / cell_)), 0, grid_h_ - 1);
+  const int y1 = std::clamp(static_cast<int>(std::floor(hi.y() / cell_)), 0, grid_h_ - 1);
+  if (++stamp_now_ == 0) {  // wrapped: clear the marks
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_now_ = 1;
   }
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const auto c = static_cast<std::size_t>(y * grid_w_ + x);
+      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        const std::uint32_t i = cell_items_[k];
+        if (stamp_[i] == stamp_now_) continue;
+        stamp_[i] = stamp_now_;
+        if (static_cast<int>(i) == skip_shape) continue;
+        auto h = time_of_impact(p_, u, r, shapes_[i], f.hit ? f.hit->t : t_max);
+        if (h && (!f.hit || h->t < f.hit->t)) {
+          f.hit = h;
+          f.body = shapes_[i].body;
+          f.shape = static_cast<int>(i);
+        }
+      }
+    }
+  }
+  const double reach = r + u.norm() * t_max;
+  for (int s = 0; s < 2; ++s) {
+    const FlipperSpec& fl = spec_.flippers[s];
+    if ((p_ - fl.pivot).norm() > fl.length + fl.base_radius + fl.tip_radius + reach) continue;
+    for (const Shape& sh : flipper_shapes_[s]) {
+      auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
+      if (h && (!f.hit || h->t < f.hit->t)) {
+        f.hit = h;
+        f.body = sh.body;
+        f.shape = -1;
+      }
+    }
+  }
+  return f;
+}
+
+// The ball's flight within a step is the exact parabola of constant acceleration, followed
+// piece by piece: over the time T left, the ball moves on the chord p + w t with w = v + a T/2
+// (which ends exactly where the parabola does), its velocity being v + a t. Each contact is
+// searched along the chord, so nothing is ever crossed; a contact mid-chord puts the ball on
+// the chord, a little below the parabola, so a bounce never adds energy. A contact the ball
+// would come back to within the step (resting, or a bounce too weak to beat gravity over the
+// rest of the step) holds for the rest of the step: no speed into it, and the pull of gravity
+// into it cancelled. A resting contact with the inside of an arc is followed along the arc
+// (slide_along). Free flight conserves v^2/2 - a.p exactly.
+void World::advance(double duration, bool gravity) {
+  double remaining = duration;
+  const Vec2 g = gravity ? Vec2(0, -spec_.gravity) : Vec2(0, 0);
+  Vec2 acc = g;
+  // The holding contacts' normals (at most two: in the plane a third adds nothing). `acc` is
+  // gravity projected onto what they allow: all of it, its part along one of them, or none
+  // (a ball wedged in a corner).
+  Vec2 hold[2];
+  int holds = 0;
+  auto allowed = [&]() -> Vec2 {
+    if (holds == 0) return g;
+    const double a0 = g.dot(hold[0]);
+    if (holds == 1) return a0 < 0 ? Vec2(g - hold[0] * a0) : g;
+    const double a1 = g.dot(hold[1]);
+    if (a0 >= 0 && a1 >= 0) return g;
+    const Vec2 p0 = g - hold[0] * a0, p1 = g - hold[1] * a1;
+    if (a0 < 0 && p0.dot(hold[1]) >= 0) return p0;
+    if (a1 < 0 && p1.dot(hold[0]) >= 0) return p1;
+    return Vec2(0, 0);
+  };
+  int slide = -1;  // the arc whose inside the ball slides along
+  int slides = 0;
+  for (int iter = 0; remaining > 0;) {
+    Found f;
+    if (slide >= 0 && slides < kMaxSlides) {
+      ++slides;
+      const Slide r = slide_along(slide, remaining, g, f);
+      if (r == Slide::kMoved) continue;
+      slide = -1;
+      if (r != Slide::kHit) continue;
+    } else {
+      slide = -1;
+      if (iter++ >= kMaxIterations) {
+        ++capped_steps_;
+        return;
+      }
+      const Vec2 w = v_ + acc * (0.5 * remaining);
+      f = find_hit(w, remaining, -1);
+      if (!f.hit) {
+        p_ += w * remaining;
+        v_ += acc * remaining;
+        note();
+        return;
+      }
+      p_ += w * f.hit->t;
+      v_ += acc * f.hit->t;
+      remaining -= f.hit->t;
+      note();
+    }
+    const Hit& hit = *f.hit;
+    const bool bounced = resolve(hit, f.body, Vec2(0, 0));
+    const Vec2& n = hit.normal;
+    if (bounced && (v_ + acc * (0.5 * remaining)).dot(n) >= 0) {
+      // It bounced away, perhaps off what held it: gravity acts in full again (were it still
+      // held, the next search finds that contact again at once).
+      holds = 0;
+    } else if (hit.concave && f.shape >= 0 && (v_ - n * v_.dot(n)).squaredNorm() > 1e-12) {
+      // Resting on the inside of an arc: it slides along it (slide_along handles gravity);
+      // what holds it afterwards is found anew.
+      v_ -= n * v_.dot(n);
+      slide = f.shape;
+      holds = 0;
+    } else {
+      // Held: no speed into the contact, nor away from it (a ball that would be back within
+      // the step keeps none of a small separation, so holding never adds energy).
+      v_ -= n * v_.dot(n);
+      if (holds > 0 && std::abs(n.dot(hold[holds - 1])) > 1 - 1e-9) {
+        hold[holds - 1] = n;  // the same surface again
+      } else {
+        const Vec2 prev = holds > 0 ? hold[holds - 1] : Vec2(0, 0);
+        const double along_prev = v_.dot(prev);
+        if (holds > 0 && along_prev > 1e-12) {
+          hold[0] = n;  // it leaves the previous contact: only this one holds
+          holds = 1;
+        } else {
+          if (holds > 0) v_ = Vec2(0, 0);  // pressed into both: a wedge stops it
+          hold[0] = prev;
+          hold[1] = n;
+          if (holds == 0) hold[0] = n;
+          holds = holds == 0 ? 1 : 2;
+        }
+      }
+    }
+    acc = allowed();
+  }
+}
+
+// A ball resting against the inside of an arc and moving along it follows the arc on inscribed
+// chords (each within kSlideSagitta of the circle its centre runs on), so however fast it goes
+// it never leaves through the wall. The wall holds it while it pushes (v^2/rho at least
+// gravity's pull away from it); its speed comes from energy, so sliding never adds any. The
+// chord is checked against every other shape. Returns kNone when the ball is not sliding
+// (separated, stopped, or past the arc's end), kHit with `found` filled when it met something.
+World::Slide World::slide_along(int k, double& remaining, const Vec2& gravity, Found& found) {
+  const Shape& a = shapes_[static_cast<std::size_t>(k)];
+  const Vec2 d = p_ - a.a;
+  const double rho = d.norm();
+  if (rho <= 1e-9) return Slide::kNone;
+  const Vec2 radial = d / rho;
+  const double s = v_.dot(perp(radial));
+  const double speed = std::abs(s);
+  if (speed < 1e-9 || v_.dot(radial) < -kApproachEpsilon) return Slide::kNone;
+  if (s * s / rho + gravity.dot(radial) < 0) return Slide::kNone;  // gravity pulls it off
+  const double dir = s > 0 ? 1.0 : -1.0;
+  double at = std::fmod(std::atan2(d.y(), d.x()) - a.start, 2 * kPi);
+  if (at < 0) at += 2 * kPi;
+  const double room = at > a.span ? 0.0 : (dir > 0 ? a.span - at : at);
+  const double rest_angle = speed * remaining / rho;
+  const double ang = std::min({rest_angle, room, std::sqrt(8 * kSlideSagitta / rho)});
+  if (ang <= 1e-12) {
+    if (room <= 1e-12) {
+      // At the arc's end, moving off it: a nanometre along the tangent (which keeps clear of
+      // the end cap too) takes it past the end for certain, so that the faces' tests and this
+      // one agree the wall has stopped.
+      const double t = std::min(remaining, 1e-9 / speed);
+      p_ += v_ * t;
+      remaining -= t;
+      note();
+    }
+    return Slide::kNone;
+  }
+  const Vec2 target = a.a + rotate(d, dir * ang);
+  const double t_c = rho * ang / speed;
+  const Vec2 u = (target - p_) / t_c;
+  // Climbing, it may run out of speed on the way: it stops where its energy runs out.
+  const double climb = gravity.dot(u);
+  const double t_stop = climb < 0 ? s * s / (-2 * climb) : t_c;
+  const bool stops = t_stop < t_c;
+  found = find_hit(u, stops ? t_stop : t_c, k);
+  const double t = found.hit ? found.hit->t : (stops ? t_stop : t_c);
+  const Vec2 from = p_;
+  p_ = (found.hit || stops) ? Vec2(p_ + u * t) : target;
+  remaining = (!found.hit && !stops && ang == rest_angle) ? 0.0 : remaining - t;
+  const Vec2 radial2 = (p_ - a.a).normalized();
+  const double s2 = std::max(0.0, s * s + 2 * gravity.dot(p_ - from));
+  v_ = (stops && !found.hit) ? Vec2(0, 0) : Vec2(perp(radial2) * (dir * std::sqrt(s2)));
+  note();
+  if (found.hit) return Slide::kHit;
+  return stops ? Slide::kNone : Slide::kMoved;
 }
 
 void World::step() {
   if (!ball_in_play()) return;
   const double dt = spec_.time_step;
-  v_.y() -= spec_.gravity * dt;  // semi-implicit Euler: velocity first, then the swept move
-  advance(dt, -1);
+  advance(dt, true);
   ball_time_ += dt;
   ++steps_;
 
@@ -291,42 +443,61 @@ void World::step() {
   }
 }
 
-void World::sweep_flipper(int side, double from, double to) {
+void World::set_angle(int side, double angle) {
+  angle_[side] = angle;
+  build_flipper(side);
+  note();
+}
+
+void World::strike(int side, double omega) {
+  const FlipperSpec& f = spec_.flippers[side];
+  Vec2 n;
+  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, angle_[side], &n);
+  const Vec2 cp = p_ - n * spec_.ball_radius;
+  resolve(Hit{0, n, 0}, flipper_body_[side], perp(cp - f.pivot) * omega);
+}
+
+// Instant, as in the paper: the flipper is at once where it first touches the ball (exactly:
+// flipper_first_touch), strikes it, and is then fully extended. While the real flipper would
+// finish its sweep (|to - contact| / omega, no game time passes) the struck ball flies ahead
+// of it: the rest of the sweep is followed in slices, the ball moving with the flipper standing
+// at its current angle, then the flipper turning with the ball standing and striking again if
+// it catches up, so the ball can never pass through the flipper. Once the ball is out of the
+// flipper's reach, the flipper stands at `to` and the ball flies out the rest of the time.
+double World::sweep_flipper(int side, double from, double to) {
   const FlipperSpec& f = spec_.flippers[side];
   const double r = spec_.ball_radius;
-  if ((p_ - f.pivot).norm() > f.length + std::max(f.base_radius, f.tip_radius) + r) return;
-  auto gap = [&](double th) {
-    return flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, th, nullptr) - r;
-  };
-  double contact = from;
-  if (gap(from) > kContactSlop) {
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(to - from) / kSweepSample)));
-    double prev = from;
-    bool found = false;
-    for (int k = 1; k <= n && !found; ++k) {
-      const double th = from + (to - from) * k / n;
-      if (gap(th) <= 0) {
-        double lo = prev, hi = th;         // gap(lo) > 0 >= gap(hi)
-        for (int it = 0; it < 32; ++it) {  // 1 degree / 2^32: far below a nanometre
-          const double mid = 0.5 * (lo + hi);
-          (gap(mid) > 0 ? lo : hi) = mid;
-        }
-        contact = hi;
-        found = true;
-      }
-      prev = th;
+  const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
+  const double sgn = to > from ? 1.0 : -1.0;
+  const double omega = sgn * f.omega;
+  double angle = from;
+  int strikes = 0;
+  bool first = true;
+  while (sgn * (to - angle) > 0) {
+    if ((p_ - f.pivot).norm() > reach + kContactSlop) {
+      set_angle(side, to);
+      if (!first) advance(std::abs(to - angle) / f.omega, false);
+      return to;
     }
-    if (!found) return;
+    const double next =
+        first ? to
+              : (sgn > 0 ? std::min(angle + kSweepSlice, to) : std::max(angle - kSweepSlice, to));
+    if (!first) advance(std::abs(next - angle) / f.omega, false);
+    const auto touch =
+        flipper_first_touch(p_, r, f.pivot, f.length, f.base_radius, f.tip_radius, angle, next);
+    if (!touch) {
+      if (first) return to;  // the sweep misses the ball
+      angle = next;
+      set_angle(side, angle);
+      continue;
+    }
+    first = false;
+    angle = *touch;
+    set_angle(side, angle);
+    if (++strikes > kMaxStrikes) return angle;  // pinned: the flipper stops against the ball
+    strike(side, omega);
   }
-  Vec2 n;
-  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, contact, &n);
-  const double w = to > from ? f.omega : -f.omega;
-  const Vec2 cp = p_ - n * r;
-  const Vec2 surface_velocity = perp(cp - f.pivot) * w;
-  resolve(Hit{0, n, 0}, flipper_body_[side], surface_velocity);
-  // While the real flipper finishes its sweep the struck ball flies ahead of it.
-  const double tau = std::abs(to - contact) / f.omega;
-  if (tau > 0) advance(tau, side);
+  return to;
 }
 
 void World::push_out_of_everything() {
@@ -347,8 +518,9 @@ void World::push_out_of_everything() {
       }
     }
     for (const Shape& sh : shapes_) {
+      if (sh.one_way) continue;  // a ball passing a gate from behind overlaps it: no push
       const double d = signed_distance(p_, sh) - r;
-      if (d < 0 && !(sh.one_way && (p_ - sh.a).dot(perp(sh.b - sh.a)) < 0)) {
+      if (d < 0) {
         const Vec2 n = surface_normal(p_, sh);
         p_ += n * (-d + 1e-9);
         const double vn = v_.dot(n);
@@ -356,6 +528,7 @@ void World::push_out_of_everything() {
         moved = true;
       }
     }
+    if (moved) note();
     if (!moved) return;
   }
 }
@@ -366,9 +539,8 @@ void World::set_flipper(int side, bool up) {
   const double from = angle_[side];
   const double to = up ? f.up_angle : f.rest_angle;
   up_[side] = up;
-  if (ball_in_play()) sweep_flipper(side, from, to);
-  angle_[side] = to;
-  build_flipper(side);
+  const double end = ball_in_play() ? sweep_flipper(side, from, to) : to;
+  if (end != angle_[side]) set_angle(side, end);
   if (ball_in_play()) push_out_of_everything();
 }
 

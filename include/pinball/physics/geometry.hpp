@@ -36,6 +36,9 @@ struct Hit {
   double t = 0;
   Vec2 normal{0, 0};
   double depth = 0;
+  // On the concave (inner) face of an arc. A ball sliding along that face leaves through it on
+  // any straight move, so such a contact is reported even when it is only grazing.
+  bool concave = false;
 };
 
 // Below this approach speed (m/s) a touching ball is not treated as colliding again, so a
@@ -71,5 +74,12 @@ void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi);
 // is not null it receives the outward unit normal at the closest surface point.
 double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
                         double angle, Vec2* normal);
+
+// A flipper turning from angle `from` towards `to` (radians, either direction) about `pivot`
+// while a ball of radius r stays at p: the first angle at which it touches the ball, exactly
+// (no sampling): the ball's orbit about the pivot is intersected with the flipper's outline
+// grown by r. Returns `from` if it touches already, nullopt if the sweep misses the ball.
+std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
+                                          double r1, double r2, double from, double to);
 
 }  // namespace pinball

@@ -4,6 +4,7 @@
 // Deterministic: the same table, seed and inputs give bit-identical states.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,15 @@ const char* to_string(BallEnd e);
 
 enum Side : int { kLeft = 0, kRight = 1 };
 
+// One point of the ball's path: where the ball was and how the flippers stood. With a path
+// log attached (World::set_path_log), every move of the ball or of a flipper appends one, so
+// a checker can test each straight piece of the path against every shape (InvariantChecker).
+struct PathPoint {
+  Vec2 p{0, 0};
+  std::array<double, 2> angle{0, 0};
+  bool start = false;  // a ball was put in play here: no path leads to this point
+};
+
 class World {
  public:
   World(const TableSpec& spec, std::uint64_t seed);
@@ -60,6 +70,8 @@ class World {
   // inside the flipper.
   void set_flipper(int side, bool up);
   bool flipper_up(int side) const { return up_[side]; }
+  // A flipper that met a ball it could not move (pinned against a wall) stops where it met it:
+  // its angle is then short of up_angle (or rest_angle) until the next press or release.
   double flipper_angle(int side) const { return angle_[side]; }
 
   // Advances one fixed time step (table().time_step seconds). No-op without a ball in play.
@@ -77,22 +89,47 @@ class World {
   void clear_contacts() { contacts_.clear(); }
 
   std::uint64_t steps() const { return steps_; }
+  // Times something gave the ball energy: a launch or placement, a flipper strike, a kicker.
+  std::uint64_t energy_inputs() const { return energy_inputs_; }
   // Steps whose collision loop hit its iteration cap (the ball then waits out the step).
   std::uint64_t capped_steps() const { return capped_steps_; }
   // Hash of the full dynamic state (ball, flippers, clock, RNG), bit for bit.
   std::uint64_t state_hash() const;
   Rng& rng() { return rng_; }
 
+  // Appends every move of the ball and of the flippers to `log` (nullptr: off, the default).
+  // For checkers and tests; the simulation is the same with it on or off.
+  void set_path_log(std::vector<PathPoint>* log) { path_ = log; }
+
  private:
   void build_static();
   void build_flipper(int side);
-  // Moves the ball along its velocity for `duration` seconds, colliding; skips flipper
-  // `skip_flipper` (or none when -1).
-  void advance(double duration, int skip_flipper);
-  void resolve(const Hit& hit, int body, const Vec2& surface_velocity);
-  void sweep_flipper(int side, double from, double to);
+  // The earliest contact along p + u t, t in [0, t_max], with the static shapes (except
+  // `skip_shape`) and the flippers at their current angles.
+  struct Found {
+    std::optional<Hit> hit;
+    int body = -1;
+    int shape = -1;  // index into shapes_, or -1 for a flipper
+  };
+  Found find_hit(const Vec2& u, double t_max, int skip_shape);
+  // Moves the ball for `duration` seconds, colliding; with gravity (a step) or without (the
+  // zero-time flight of a struck ball while the flipper finishes its sweep).
+  void advance(double duration, bool gravity);
+  enum class Slide : std::uint8_t { kNone, kMoved, kHit };
+  // One inscribed chord along the inside of arc shape `k`; see world.cpp.
+  Slide slide_along(int k, double& remaining, const Vec2& gravity, Found& found);
+  // Applies a contact to the ball's velocity; true for a bounce, false for a resting contact.
+  bool resolve(const Hit& hit, int body, const Vec2& surface_velocity);
+  // Turns flipper `side` from `from` towards `to`, striking the ball; returns where it stopped
+  // (`to`, or short of it where it pinned the ball).
+  double sweep_flipper(int side, double from, double to);
+  void strike(int side, double omega);
+  void set_angle(int side, double angle);
   void push_out_of_everything();
   void end_ball(BallEnd why);
+  void note(bool start = false) {
+    if (path_) path_->push_back(PathPoint{p_, angle_, start});
+  }
 
   TableSpec spec_;
   Rng rng_;
@@ -122,6 +159,8 @@ class World {
   std::vector<Contact> contacts_;
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
+  std::uint64_t energy_inputs_ = 0;
+  std::vector<PathPoint>* path_ = nullptr;
 };
 
 }  // namespace pinball

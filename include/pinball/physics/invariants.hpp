@@ -1,0 +1,56 @@
+#pragma once
+// The simulation's invariants, checked from outside the World: the one checker that the soak,
+// the stress tests and the fuzzers use. It watches the ball's whole path (a World path log):
+// every straight piece of it, and every turn of a flipper, is tested against every solid shape
+// with geometry of its own (distances, not the World's time-of-impact code), so a ball that
+// crossed anything between two steps is seen even if it ends the step outside.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pinball/physics/world.hpp"
+
+namespace pinball {
+
+class InvariantChecker {
+ public:
+  // Attaches a path log to `world` (detached again by the destructor). The world must outlive
+  // the checker.
+  explicit InvariantChecker(World& world);
+  ~InvariantChecker();
+  InvariantChecker(const InvariantChecker&) = delete;
+  InvariantChecker& operator=(const InvariantChecker&) = delete;
+
+  // Checks everything that happened since the last call (call it after every step(), press or
+  // release): the state is finite; the ball is inside the playfield and overlaps no shape (by
+  // more than rounding); no piece of its path came through a wall, an arc, an obstacle or a
+  // flipper in the pose it had then; no flipper turned through the ball; and its energy
+  // v^2/2 + g y did not grow unless something that supplies energy acted (a flipper strike, a
+  // kicker, a launch, a nudge). Returns a description of the first violation, or nothing.
+  std::optional<std::string> check();
+
+  // Forgets the path so far (say, after the ball was removed and a new one placed by a tool).
+  void restart();
+
+  // The piece of path from a to b (consecutive points of the log): nothing crossed. Public so
+  // tests can show the checker sees a crossing.
+  std::optional<std::string> check_piece(const PathPoint& a, const PathPoint& b) const;
+
+  // How far (m) the ball may overlap a shape at the end of a move: rounding and push-out slack.
+  static constexpr double kOverlapTolerance = 1e-6;
+
+ private:
+  std::optional<std::string> check_state() const;
+  double energy() const;
+
+  World& world_;
+  std::vector<Vec2> bounds_lo_, bounds_hi_;  // per static shape, grown by the ball's radius
+  std::vector<PathPoint> log_;
+  PathPoint last_{};
+  bool have_last_ = false;
+  double energy_ = 0;
+  std::uint64_t sources_ = 0;
+};
+
+}  // namespace pinball

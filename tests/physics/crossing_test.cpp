@@ -1,0 +1,296 @@
+// No crossing, ever: the checker sees a path through anything, the flipper cases and the arc
+// cases that used to cross no longer do, the exact first touch of a sweep, energy at coarse
+// steps, and the hostile tables in tests/physics/hostile/ played with every step checked.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "../test_tables.hpp"
+#include "pinball/physics/invariants.hpp"
+#include "pinball/physics/world.hpp"
+
+namespace pinball {
+namespace {
+
+using testing_support::shipped;
+
+PathPoint at(const World& w, Vec2 p) {
+  return PathPoint{p, {w.flipper_angle(0), w.flipper_angle(1)}, false};
+}
+
+TEST(InvariantChecker, SeesAPathThroughAWallAnArcAnObstacleAGateAndAFlipper) {
+  TableSpec t = testing_support::walled_box();
+  WallSpec inner;
+  inner.points = {Vec2(0.2, 0.5), Vec2(0.8, 0.5)};
+  WallSpec gate;
+  gate.points = {Vec2(0.2, 0.3), Vec2(0.8, 0.3)};
+  gate.one_way = true;  // stops a ball on its left (above it), lets one from below through
+  t.walls.push_back(inner);
+  t.walls.push_back(gate);
+  ArcSpec arc;
+  arc.centre = Vec2(0.5, 0.75);
+  arc.radius = 0.1;
+  arc.start = 0;
+  arc.end = kPi;  // the upper half circle
+  arc.thickness = 0.006;
+  t.arcs.push_back(arc);
+  ObstacleSpec post;
+  post.centre = Vec2(0.15, 0.8);
+  post.radius = 0.01;
+  t.obstacles.push_back(post);
+  World w(t, 1);
+  InvariantChecker c(w);
+  // Through each of them.
+  EXPECT_TRUE(c.check_piece(at(w, {0.5, 0.52}), at(w, {0.5, 0.48})));      // the wall
+  EXPECT_TRUE(c.check_piece(at(w, {0.5, 0.84}), at(w, {0.5, 0.87})));      // the arc
+  EXPECT_TRUE(c.check_piece(at(w, {0.12, 0.805}), at(w, {0.18, 0.805})));  // the post
+  EXPECT_TRUE(c.check_piece(at(w, {0.5, 0.32}), at(w, {0.5, 0.28})));      // the gate's front
+  // Not through: a chord beside the wall, past its end, under the arc's open half, a gate
+  // passed from behind.
+  EXPECT_FALSE(c.check_piece(at(w, {0.4, 0.52}), at(w, {0.6, 0.52})));
+  EXPECT_FALSE(c.check_piece(at(w, {0.9, 0.52}), at(w, {0.9, 0.48})));
+  EXPECT_FALSE(c.check_piece(at(w, {0.5, 0.66}), at(w, {0.5, 0.6})));
+  EXPECT_FALSE(c.check_piece(at(w, {0.5, 0.28}), at(w, {0.5, 0.32})));
+  // A flipper: a path across it, and a flipper turned through a standing ball.
+  const FlipperSpec& f = t.flippers[kLeft];
+  const Vec2 mid = f.pivot + Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle)) * 0.005;
+  EXPECT_TRUE(c.check_piece(at(w, mid + Vec2(0, 0.003)), at(w, mid - Vec2(0, 0.003))));
+  PathPoint a = at(w, f.pivot + Vec2(0.006, 0.0025));
+  PathPoint b = a;
+  b.angle[kLeft] = f.up_angle;
+  EXPECT_TRUE(c.check_piece(a, b));
+  b.p = a.p = f.pivot + Vec2(0.0, -0.02);  // far below the sweep: fine
+  EXPECT_FALSE(c.check_piece(a, b));
+}
+
+// The two balls of `pinball eval --agent flail --table single --seed 1` (balls 526 and 1071)
+// that went through a raised flipper: the ball touches the flipper's base circle moving away
+// from it when the flipper is pressed. Before the fix the struck-ball flight ignored that
+// flipper and carried the ball 44 to 48 mm straight through it.
+void press_at_the_root(int side, Vec2 near, Vec2 v) {
+  const TableSpec t = load_table(shipped("single"));
+  const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
+  World w(t, 1);
+  const Vec2 dir = (near - f.pivot).normalized();
+  w.place_ball(f.pivot + dir * (f.base_radius + t.ball_radius + 1e-9), v);
+  InvariantChecker c(w);
+  w.set_flipper(side, true);
+  const auto bad = c.check();
+  EXPECT_FALSE(bad) << *bad;
+  EXPECT_NEAR(w.flipper_angle(side), f.up_angle, 1e-12);
+  // Where it went: above the raised flipper (it was in the sweep), never under it.
+  const Vec2 axis(std::cos(f.up_angle), std::sin(f.up_angle));
+  const double side_of = cross(axis, w.ball_position() - f.pivot) * (side == kLeft ? 1 : -1);
+  EXPECT_GT(side_of, 0) << "the ball ended under the raised flipper at (" << w.ball_position().x()
+                        << ", " << w.ball_position().y() << ")";
+  // And the game goes on cleanly.
+  for (int k = 0; k < 2000 && w.ball_in_play(); ++k) {
+    w.step();
+    const auto bad2 = c.check();
+    ASSERT_FALSE(bad2) << "step " << k << ": " << *bad2;
+  }
+}
+
+TEST(FlipperPress, BallMovingOffTheRightRootIsStruckNotPassedThrough) {
+  press_at_the_root(kRight, Vec2(0.3246, 0.1799), Vec2(-3.09, -1.52));
+}
+
+TEST(FlipperPress, BallMovingOffTheLeftRootIsStruckNotPassedThrough) {
+  press_at_the_root(kLeft, Vec2(0.1583, 0.1756), Vec2(3.08, -1.65));
+}
+
+// The first touch is exact: against a dense scan of the sweep (0.001 degree), for random balls
+// and flippers, it is never later than the scan's first contact and the gap there is zero.
+TEST(FlipperPress, FirstTouchIsExactNotSampled) {
+  Rng rng(7);
+  int touched = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec2 pivot(0, 0);
+    const double length = rng.uniform(0.02, 0.45);
+    const double r1 = rng.uniform(0.002, 0.015), r2 = rng.uniform(0.0001, std::min(r1, 0.01));
+    const double r = rng.uniform(0.001, 0.03);
+    const double from = rng.uniform(-kPi, kPi);
+    const double sweep = rng.uniform(0.05, 2.5) * (rng.uniform() < 0.5 ? -1 : 1);
+    const Vec2 p = Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)) * (length + r);
+    if (flipper_distance(p, pivot, length, r1, r2, from, nullptr) - r <= 1e-6) continue;
+    const auto got = flipper_first_touch(p, r, pivot, length, r1, r2, from, from + sweep);
+    std::optional<double> scan;
+    const int n = static_cast<int>(std::abs(sweep) / deg_to_rad(0.001));
+    for (int k = 1; k <= n; ++k) {
+      const double a = from + sweep * k / n;
+      if (flipper_distance(p, pivot, length, r1, r2, a, nullptr) - r <= 0) {
+        scan = a;
+        break;
+      }
+    }
+    ASSERT_EQ(got.has_value(), scan.has_value()) << "case " << i;
+    if (!got) continue;
+    ++touched;
+    EXPECT_LE((*got - from) / sweep, (*scan - from) / sweep + 1e-12) << "case " << i;
+    EXPECT_NEAR(flipper_distance(p, pivot, length, r1, r2, *got, nullptr) - r, 0, 1e-9)
+        << "case " << i;
+  }
+  EXPECT_GT(touched, 300);
+}
+
+// A long thin flipper (45 cm, 0.1 mm tip) and a 1 mm ball: a 1-degree sampled sweep stepped over
+// the ball near the tip (the tip moves 7.9 mm between samples).
+TEST(FlipperPress, LongThinFlipperMeetsATinyBallNearItsTip) {
+  const TableSpec t = load_table(std::string(PINBALL_HOSTILE_DIR) + "/long-flipper.toml");
+  const FlipperSpec& f = t.flippers[kLeft];
+  World w(t, 1);
+  const double mid = 0.5 * (f.rest_angle + f.up_angle) + 0.0031;
+  w.place_ball(f.pivot + Vec2(std::cos(mid), std::sin(mid)) * (f.length - 0.001), Vec2(0, 0));
+  InvariantChecker c(w);
+  w.clear_contacts();
+  w.set_flipper(kLeft, true);
+  EXPECT_FALSE(c.check());
+  EXPECT_EQ(w.contacts().size() > 0, true) << "the flipper swept through the ball";
+}
+
+// A ball sliding fast round the inside of the top arc stays inside it, whatever the chord.
+TEST(ArcSlide, FastBallsOnTheInsideOfTheTopArcNeverLeave) {
+  for (const char* name : {"tiny-ball-fast", "coarse-step"}) {
+    const TableSpec t = load_table(std::string(PINBALL_HOSTILE_DIR) + "/" + name + ".toml");
+    World w(t, 1);
+    InvariantChecker c(w);
+    int escaped = 0;
+    for (int ball = 0; ball < 300; ++ball) {
+      w.reset(derive_seed(11, static_cast<std::uint64_t>(ball)));
+      w.launch();
+      c.restart();
+      while (w.ball_in_play()) {
+        w.step();
+        const auto bad = c.check();
+        ASSERT_FALSE(bad) << name << " ball " << ball << ": " << *bad;
+      }
+      escaped += w.ball_end() == BallEnd::kEscaped;
+    }
+    EXPECT_EQ(escaped, 0) << name;
+  }
+}
+
+// A ball that starts overlapping an arc's end and moves away from the nearest point, but into
+// the curved wall further on, is stopped by it (it used to get no hit at all).
+TEST(ArcSlide, BallLeavingTheNearestPointIntoTheCurvedWallIsStopped) {
+  TableSpec t = testing_support::open_box();
+  ArcSpec arc;
+  arc.centre = Vec2(0.5, 0.5);
+  arc.radius = 0.2;
+  arc.start = 0;
+  arc.end = kPi;
+  arc.thickness = 0.004;
+  t.arcs.push_back(arc);
+  World w(t, 1);
+  const double r = t.ball_radius;
+  // Inside, just under the arc's right end, overlapping its end cap a little, moving up-left:
+  // away from the end point, into the arc's inner face.
+  w.place_ball(Vec2(0.7 - 0.002 - r + 1e-5, 0.5 + 0.001), Vec2(-1, 6));
+  InvariantChecker c(w);
+  bool met_the_arc = false;
+  for (int k = 0; k < 200 && w.ball_position().y() > 0.5; ++k) {
+    w.clear_contacts();
+    w.step();
+    for (const Contact& ct : w.contacts())
+      met_the_arc |= w.bodies()[ct.body].kind == Body::Kind::kArc;
+    const auto bad = c.check();
+    ASSERT_FALSE(bad) << "step " << k << ": " << *bad;
+    EXPECT_LT((w.ball_position() - arc.centre).norm(), arc.radius) << "step " << k;
+  }
+  EXPECT_TRUE(met_the_arc);
+}
+
+// Gravity 100 m/s^2, a 10 ms step and elastic bounces everywhere (all accepted by the loader):
+// the old integrator took an elastic ball from 500 to 3,383 J/kg in 600 s. Now the energy never
+// grows, step by step (the checker), and after 600 s it has not grown at all.
+TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
+  TableSpec t = testing_support::walled_box(1.0, 0.0, 100.0);  // elastic walls, g = 100
+  t.time_step = 0.01;
+  t.jitter = deg_to_rad(1.0);
+  ObstacleSpec post;  // something round to bounce off at odd angles
+  post.centre = Vec2(0.4, 0.3);
+  post.radius = 0.05;
+  post.restitution = 1.0;
+  t.obstacles.push_back(post);
+  World w(t, 3);
+  InvariantChecker c(w);
+  w.place_ball(Vec2(0.25, 0.5), Vec2(3, 10));
+  auto energy = [&] {
+    return 0.5 * w.ball_velocity().squaredNorm() + t.gravity * w.ball_position().y();
+  };
+  const double e0 = energy();
+  for (int k = 0; k < 60000 && w.ball_in_play(); ++k) {
+    w.step();
+    const auto bad = c.check();
+    ASSERT_FALSE(bad) << "step " << k << ": " << *bad;
+  }
+  std::cout << "[ info ] g 100, 10 ms steps, elastic: energy " << e0 << " -> " << energy()
+            << " J/kg after " << w.ball_time() << " s\n";
+  EXPECT_NEAR(w.ball_time(), 600, 1e-6);
+  EXPECT_LE(energy(), e0 * (1 + 1e-9));
+}
+
+// Every hostile table, played by a do-nothing ball and a flailing one (both flippers pressed
+// and released every decision interval while the ball is in the control region), every step
+// and every press checked.
+class Hostile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Hostile, EveryStepAndPressIsClean) {
+  const std::string path = std::string(PINBALL_HOSTILE_DIR) + "/" + GetParam() + ".toml";
+  const TableSpec t = load_table(path);
+  World w(t, 1);
+  InvariantChecker c(w);
+  const int balls = t.time_step < 1e-4 ? 4 : 120;
+  const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
+  std::int64_t steps = 0;
+  int ends[5] = {0, 0, 0, 0, 0};
+  for (int ball = 0; ball < balls; ++ball) {
+    const bool flail = ball % 2 == 1;
+    w.reset(derive_seed(21, static_cast<std::uint64_t>(ball)));
+    w.launch();
+    c.restart();
+    for (std::int64_t k = 0; w.ball_in_play(); ++k) {
+      if (flail && k % every == 0 && t.control.contains(w.ball_position())) {
+        for (int side = 0; side < 2 && w.ball_in_play(); ++side) {
+          w.set_flipper(side, true);
+          auto bad = c.check();
+          ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
+          w.set_flipper(side, false);
+          bad = c.check();
+          ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
+        }
+      }
+      w.step();
+      ++steps;
+      const auto bad = c.check();
+      ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
+    }
+    ends[static_cast<int>(w.ball_end())]++;
+  }
+  EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
+  std::cout << "[ info ] " << GetParam() << ": " << balls << " balls, " << steps << " steps: drain "
+            << ends[1] << ", timeout " << ends[2] << ", stuck " << ends[3] << ", escaped 0\n";
+}
+
+std::vector<std::string> hostile_tables() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(PINBALL_HOSTILE_DIR)) {
+    if (e.path().extension() == ".toml") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, Hostile, ::testing::ValuesIn(hostile_tables()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n) {
+                             if (ch == '-') ch = '_';
+                           }
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace pinball
