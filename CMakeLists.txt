@@ -96,7 +96,8 @@ add_library(pinball_view
   src/view/session.cpp
   src/view/renderer.cpp
   src/view/screenshot.cpp
-  src/view/x11_window.cpp)
+  src/view/x11_window.cpp
+  src/view/sound_cues.cpp)
 target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
 

@@ -37,6 +37,7 @@ Session::Session(SessionOptions options) : o_(std::move(options)) {
   }
   speed_ = o_.speed;
   overlay_ = o_.overlay;
+  muted_ = o_.muted;
   table_index_ = std::clamp(o_.table_index, 0, static_cast<int>(o_.tables.size()) - 1);
   if (!o_.scores_path.empty()) scores_ = read_scores(o_.scores_path, o_.warn);
   load_table(table_index_);  // throws for a bad starting table: the user asked for it
@@ -281,7 +282,10 @@ void Session::tick() {
 void Session::take_events() {
   Game& g = *game_;
   const auto& bodies = g.world().bodies();
+  // The wall time the simulation has reached: the accumulator holds what is still to run.
+  const double cue_time = wall_ - accumulator_ / speed_;
   for (const Event& e : g.events()) {
+    cues_for(e, g, cue_time, cue_state_, cues_);
     switch (e.kind) {
       case EventKind::kHit: {
         if (e.body >= 0 && static_cast<std::size_t>(e.body) < flash_until_.size()) {
@@ -328,6 +332,20 @@ void Session::take_events() {
     }
   }
   g.clear_events();
+  if (cues_.size() > kMaxPendingCues) {
+    cues_.erase(cues_.begin(), cues_.end() - static_cast<std::ptrdiff_t>(kMaxPendingCues));
+  }
+}
+
+std::vector<SoundCue> Session::take_cues() {
+  std::vector<SoundCue> out;
+  out.swap(cues_);
+  return out;
+}
+
+void Session::toggle_mute() {
+  muted_ = !muted_;
+  say(muted_ ? "sound off (M)" : "sound on", 1.2, false);
 }
 
 void Session::record_ball(std::int64_t score) {
@@ -381,14 +399,14 @@ std::string Session::status() const {
   std::snprintf(buf, sizeof buf,
                 "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
                 "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
-                "recorded=%d presses=%d,%d table=%s",
+                "recorded=%d presses=%d,%d table=%s muted=%d",
                 wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
                 w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
                 w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
                 static_cast<long long>(game_->score()), game_->ball_number(),
                 game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
                 player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_, presses_[0],
-                presses_[1], table_.name.c_str());
+                presses_[1], table_.name.c_str(), muted_ ? 1 : 0);
   return buf;
 }
 

@@ -13,6 +13,7 @@
 #include "pinball/game/controller.hpp"
 #include "pinball/game/game.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/view/sound_cues.hpp"
 
 namespace pinball::view {
 
@@ -32,6 +33,8 @@ inline constexpr double kMaxCatchUp = 0.1;
 // long after a game ends.
 inline constexpr double kAgentLaunchDelay = 0.6;
 inline constexpr double kAgentRestartDelay = 2.5;
+// Sound cues kept for the front end between two take_cues() (older ones are dropped).
+inline constexpr std::size_t kMaxPendingCues = 512;
 
 struct SessionOptions {
   std::vector<std::string> tables;  // table files; T cycles through them (at least one)
@@ -46,6 +49,7 @@ struct SessionOptions {
   ControllerFactory make_controller;
   std::function<void(const std::string&)> warn;  // non-fatal problems (stderr); may be empty
   bool overlay = false;                          // start with the H overlay shown
+  bool muted = false;                            // start with the sound off (--mute)
 };
 
 // A short text shown for a while (wall time).
@@ -86,6 +90,8 @@ class Session {
   void slower();
   void toggle_overlay() { overlay_ = !overlay_; }
   void toggle_help() { help_ = !help_; }
+  // M: the sound off or on (the window's mixer follows muted()); says so briefly.
+  void toggle_mute();
   void focus_lost();  // releases held flippers; pauses while a person plays
   void request_quit() { quit_ = true; }
   // Calls the controller's on_exit() (once); the window calls it when it closes.
@@ -119,6 +125,10 @@ class Session {
   bool animating() const;
   // One line for tests and tools: time, steps, ball, flippers, score, player, ...
   std::string status() const;
+  bool muted() const { return muted_; }  // the sound is off (M, --mute)
+  // The sound cues of the events since the last call (sound_cues.hpp), oldest first; at
+  // most kMaxPendingCues are kept for a front end that does not take them.
+  std::vector<SoundCue> take_cues();
 
  private:
   void load_table(int index);
@@ -153,6 +163,9 @@ class Session {
   double kick_until_[2] = {0, 0};
   std::vector<Message> messages_;
   std::vector<Popup> popups_;
+  bool muted_ = false;
+  CueState cue_state_;
+  std::vector<SoundCue> cues_;
 };
 
 }  // namespace pinball::view
