@@ -97,7 +97,9 @@ add_library(pinball_view
   src/view/renderer.cpp
   src/view/screenshot.cpp
   src/view/x11_window.cpp
-  src/view/sound_cues.cpp)
+  src/view/sound_cues.cpp
+  src/view/sound_synth.cpp
+  src/view/sound_mixer.cpp)
 target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
 
