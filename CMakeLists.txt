@@ -99,9 +99,16 @@ add_library(pinball_view
   src/view/x11_window.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp
-  src/view/sound_mixer.cpp)
+  src/view/sound_mixer.cpp
+  src/view/sound_output.cpp
+  src/view/sound_wav.cpp
+  src/view/audio_alsa.cpp)
 target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
                       PRIVATE X11::X11 X11::Xext)
+# Sound: ALSA (libasound2-dev) is used by src/view/audio_alsa.cpp only; the mixer is a thread.
+find_package(ALSA REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(pinball_view PRIVATE ALSA::ALSA Threads::Threads)
 
 # Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.
 find_package(PkgConfig REQUIRED)

@@ -37,6 +37,9 @@ struct FrontOptions {
   bool overlay = false;
   std::string load;    // watch: the agent's file
   bool learn = false;  // watch: learn while playing, save to --load on exit
+  bool mute = false;   // start with the sound off
+  int volume = 70;     // 0..100
+  std::string wav;     // render the sound offscreen to this WAV file
 };
 
 // Every shipped table (T cycles through them), with `chosen` among them.
@@ -122,12 +125,27 @@ int run_front_end(const FrontOptions& o, bool watch) {
   fe.frames = o.frames;
   fe.stats = o.stats;
   fe.status = o.status;
+  so.muted = o.mute;
+  fe.volume = o.volume;
+  fe.wav = o.wav;
+  if (!fe.wav.empty() && !fe.screenshot.empty()) {
+    throw UserError(
+        "--wav and --screenshot are two runs: give one at a time (the same seed "
+        "gives the same game)");
+  }
 
   view::Session session(so);
   if (!fe.screenshot.empty()) {
     const int rc = view::run_screenshot(session, fe);
     std::printf("pinball: wrote %s (%d frame%s, seed %llu)\n", fe.screenshot.c_str(), fe.frames,
                 fe.frames == 1 ? "" : "s", static_cast<unsigned long long>(so.seed));
+    return rc;
+  }
+  if (!fe.wav.empty()) {
+    const int rc = view::run_wav(session, fe);
+    std::printf("pinball: wrote %s (%d frame%s, %.3f s of sound, seed %llu)\n", fe.wav.c_str(),
+                fe.frames, fe.frames == 1 ? "" : "s", fe.frames / view::kFrameRate,
+                static_cast<unsigned long long>(so.seed));
     return rc;
   }
   if (!fe.status) {
@@ -175,8 +193,16 @@ void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
   sub->add_option("--screenshot", o.screenshot,
                   "Render offscreen (no display needed), write this PNG after --frames frames, "
                   "exit");
-  sub->add_option("--frames", o.frames, "Frames (1/60 s apart) before the screenshot")
+  sub->add_option("--frames", o.frames,
+                  "Frames (1/60 s apart) before the screenshot, or of sound with --wav")
       ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_option("--wav", o.wav,
+                  "Render the sound offscreen (no display or sound card needed), write this WAV "
+                  "(48 kHz stereo) of --frames frames, exit");
+  sub->add_flag("--mute", o.mute, "Start with the sound off (M turns it on and off)");
+  sub->add_option("--volume", o.volume, "Sound volume, 0 .. 100")
+      ->check(CLI::Range(0, 100))
       ->capture_default_str();
   sub->add_option("--size", o.size, "Window or screenshot size WIDTHxHEIGHT in pixels");
   sub->add_flag("--overlay", o.overlay,

@@ -320,7 +320,8 @@ void Renderer::build_static(const Session& s, int w, int h) {
   {
     const double fs = font_px(l, 0.0125, 8);
     const std::string keys =
-        "Z ⇧  flippers  ⇧ /    Space launch    P pause    A player    F1 help    Esc quit";
+        "Z ⇧  flippers  ⇧ /    Space launch    P pause    A player    M sound    F1 help    "
+        "Esc quit";
     double size = fs;
     const double avail = l.footer.w - 2 * fs;
     const double tw = text_width(cr, keys, size, false);
@@ -731,6 +732,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
         {"A", "next player: you, then each agent"},
         {"+ / -", "simulation speed (1/4x .. 64x)"},
         {"H", "overlay: control region, decisions"},
+        {"M", "sound off / on"},
         {"F1 / ?", "this help"},
         {"Esc", "quit"},
     };

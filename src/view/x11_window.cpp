@@ -8,6 +8,7 @@
 #include "pinball/view/front_end.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
+#include "pinball/view/sound_output.hpp"
 // clang-format off
 #include <X11/XKBlib.h>
 #include <X11/Xatom.h>
@@ -271,6 +272,7 @@ enum class KeyAction {
   kSlower,
   kOverlay,
   kHelp,
+  kMute,
   kQuit
 };
 
@@ -307,6 +309,8 @@ KeyAction action_for(KeySym base, const char* text) {
     case XK_F1:
     case XK_question:
       return KeyAction::kHelp;
+    case XK_m:
+      return KeyAction::kMute;
     case XK_Escape:
       return KeyAction::kQuit;
     default:
@@ -356,6 +360,10 @@ class X11FrontEnd {
     const double period = 1.0 / kFrameRate;
     const int fd = ConnectionNumber(dpy_);
     const StopSignals stop;
+    // Sound: its own thread opens the device and mixes; this loop only hands it cues.
+    sound_ = std::make_unique<SoundOutput>(
+        sound_settings_from_env(o_.volume, s_.muted()),
+        [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     while (!s_.quit_requested() && stop.signal() == 0) {
       while (XPending(dpy_) > 0 && !s_.quit_requested()) {
         XEvent ev;
@@ -388,6 +396,8 @@ class X11FrontEnd {
     }
     s_.finish();
     if (o_.stats) print_stats();
+    if (o_.stats) std::fprintf(stderr, "%s\n", sound_->report_line().c_str());
+    sound_.reset();
     return stop.signal() != 0 ? 128 + stop.signal() : 0;
   }
 
@@ -457,6 +467,15 @@ class X11FrontEnd {
     const auto t = Clock::now();
     steps_ += s_.advance(dt);
     physics_seconds_ += seconds_since(t);
+    push_sound(t);
+  }
+
+  // Hands the session's new sound cues, made no earlier than `made`, to the mixer thread.
+  void push_sound(Clock::time_point made) {
+    if (!sound_) return;
+    sound_->set_muted(s_.muted());
+    const std::vector<SoundCue> cues = s_.take_cues();
+    sound_->push(cues, s_.wall_time(), made);
   }
 
   void handle(XEvent& ev) {
@@ -531,6 +550,7 @@ class X11FrontEnd {
       }
     }
     sync_time();
+    const auto made = Clock::now();
     if (press) {
       if (held_any(code)) return;  // autorepeat (detectable): the key is already down
       char text[8] = {0};
@@ -577,6 +597,9 @@ class X11FrontEnd {
         case KeyAction::kHelp:
           s_.toggle_help();
           break;
+        case KeyAction::kMute:
+          s_.toggle_mute();
+          break;
         case KeyAction::kQuit:
           s_.request_quit();
           break;
@@ -584,6 +607,7 @@ class X11FrontEnd {
           break;
       }
       set_title();
+      push_sound(made);
       return;
     }
     KeyAction released = KeyAction::kNone;
@@ -603,6 +627,7 @@ class X11FrontEnd {
       s_.flipper_key(kRight, false);
       dirty_ = true;
     }
+    push_sound(made);
   }
 
   bool held_any(unsigned code) const {
@@ -694,6 +719,7 @@ class X11FrontEnd {
   std::string title_;
   std::unique_ptr<FrameBuffer> fb_;
   Renderer renderer_;
+  std::unique_ptr<SoundOutput> sound_;
   std::set<std::pair<unsigned, KeyAction>> held_;
   Clock::time_point last_;
   std::uint64_t steps_ = 0, frames_ = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // The front end's entry points: an X11 window running a Session (play, watch), or the same
-// Session drawn offscreen on a virtual clock for --screenshot (no display needed).
+// Session drawn offscreen on a virtual clock for --screenshot, or heard offscreen for --wav
+// (no display or sound card needed).
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,8 @@ struct FrontEndOptions {
   bool stats = false;         // on exit, print frame-time statistics to stderr
   bool status = false;        // print "window 0x..." once mapped and one status line per
                               // frame to stdout (tests and tools)
+  std::string wav;            // non-empty: render the sound offscreen, write this WAV, exit
+  int volume = 70;            // sound volume 0..100 (mute: SessionOptions::muted)
 };
 
 inline constexpr int kScreenshotHeight = 960;
@@ -38,5 +41,10 @@ int run_window(Session& session, const FrontEndOptions& options);
 // drawing every frame as the window would, and writes the last one to options.screenshot.
 // Returns 0; throws std::runtime_error if the PNG cannot be written.
 int run_screenshot(Session& session, const FrontEndOptions& options);
+
+// Runs the session like run_screenshot, without drawing, and writes the sound of those
+// options.frames frames (options.frames / 60 s, through the live path's mixer) to
+// options.wav. Returns 0; throws UserError if the WAV cannot be written.
+int run_wav(Session& session, const FrontEndOptions& options);
 
 }  // namespace pinball::view
