@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace pinball::view {
@@ -298,6 +299,82 @@ TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
       child_->wait_line([](const std::string& s) { return field(s, "player") != "flail"; }, 2));
   close_via_wm();
   EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+// Sound. With no audio device (none here in CI; forced by a device name that does not exist,
+// or by PINBALL_AUDIO=none) the game plays on, silent, says so in one line and exits 0.
+TEST_F(Window, WithoutAnAudioDeviceTheGamePlaysSilentAndSaysSoOnce) {
+  for (const std::string env : {"PINBALL_AUDIO=pinball_no_such_device", "PINBALL_AUDIO=none"}) {
+    start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "4"}, {env});
+    const auto l = child_->wait_line(
+        [](const std::string& s) {
+          const std::string v = field(s, "steps");
+          return !v.empty() && std::stoull(v) > 4000;
+        },
+        8);
+    ASSERT_TRUE(l.has_value()) << env << ": the game runs; " << child_->stderr_text();
+    key(XK_Escape, true);
+    key(XK_Escape, false);
+    EXPECT_EQ(child_->wait_exit(5), 0) << env;
+    const std::string err = child_->stderr_text();
+    std::vector<std::string> sound;
+    std::istringstream lines(err);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("sound") != std::string::npos) sound.push_back(line);
+    }
+    ASSERT_EQ(sound.size(), 1u) << env << ": " << err;
+    EXPECT_EQ(sound[0].rfind("pinball: sound: no audio device (", 0), 0u) << sound[0];
+    EXPECT_NE(sound[0].find(env == "PINBALL_AUDIO=none" ? "PINBALL_AUDIO=none"
+                                                        : "'pinball_no_such_device'"),
+              std::string::npos)
+        << sound[0];
+    EXPECT_NE(sound[0].find("); playing silent"), std::string::npos) << sound[0];
+  }
+}
+
+TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
+  start({"play", "--seed", "1", "--size", "360x720", "--mute"}, {"PINBALL_AUDIO=null"});
+  EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "1"; }, 2));
+  key(XK_m, true);
+  key(XK_m, false);
+  EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "0"; }, 2));
+  key(XK_m, true);
+  key(XK_m, false);
+  EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "1"; }, 2));
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+}
+
+// The live path through the real binary, on ALSA's null device (no sound card needed; its
+// DAC clock is emulated): an agent's game is mixed and each cue reaches the (emulated) DAC
+// well under 30 ms after the event, as --stats reports.
+TEST_F(Window, AnAgentsGameIsMixedLiveWithinThirtyMilliseconds) {
+  start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--stats"},
+        {"PINBALL_AUDIO=null"});
+  const auto l = child_->wait_line(
+      [](const std::string& s) {
+        const std::string v = field(s, "t");
+        return !v.empty() && std::stod(v) > 3.0;
+      },
+      8);
+  ASSERT_TRUE(l.has_value()) << child_->stderr_text();
+  key(XK_Escape, true);
+  key(XK_Escape, false);
+  ASSERT_EQ(child_->wait_exit(5), 0);
+  const std::string err = child_->stderr_text();
+  const auto at = err.find("pinball: sound: ");
+  ASSERT_NE(at, std::string::npos) << err;
+  const std::string line = err.substr(at, err.find('\n', at) - at);
+  EXPECT_EQ(err.find("no audio device"), std::string::npos) << err;
+  const auto m = line.find(" median ");
+  ASSERT_NE(m, std::string::npos) << line;
+  const double median = std::stod(line.substr(m + 8));
+  const auto n = line.find(" measured");
+  ASSERT_NE(n, std::string::npos) << line;
+  const auto open = line.rfind('(', n);
+  EXPECT_GT(std::stoi(line.substr(open + 1)), 5) << "flipper cues were played: " << line;
+  EXPECT_GT(median, 0) << line;
+  EXPECT_LT(median, 30) << line;
 }
 
 }  // namespace
