@@ -57,10 +57,10 @@ class Mixer {
   // The master gain 0..1 (volume and mute), reached within about 5 ms without a click;
   // `at_once` jumps there (start-up). At 0, voices are dropped and the output is all zero.
   void set_gain(float gain, bool at_once = false);
-  float gain() const { return target_; }
+  float gain() const { return target_; }  // the master gain being reached
   // Stops every voice at once.
   void clear() { voices_.clear(); }
-  int voices() const { return static_cast<int>(voices_.size()); }
+  int voices() const { return static_cast<int>(voices_.size()); }  // playing or due
   // The limiter's smallest gain since the last call (1: it did not act).
   float take_min_limiter_gain();
 
