@@ -91,14 +91,18 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(NOT TARGET X11::Xext)
   message(FATAL_ERROR "libXext (MIT-SHM) not found: install libxext-dev")
 endif()
-add_library(pinball_view
+# The cairo half (no X11): session, layout, renderer, offscreen screenshots; the Python
+# module's render() uses it without Xlib.
+add_library(pinball_render
   src/view/layout.cpp
   src/view/session.cpp
   src/view/renderer.cpp
-  src/view/screenshot.cpp
+  src/view/screenshot.cpp)
+target_link_libraries(pinball_render PUBLIC pinball_game pinball_scores pinball_chart
+                      PkgConfig::CAIRO)
+add_library(pinball_view
   src/view/x11_window.cpp)
-target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
-                      PRIVATE X11::X11 X11::Xext)
+target_link_libraries(pinball_view PUBLIC pinball_render PRIVATE X11::X11 X11::Xext)
 
 # Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.
 find_package(PkgConfig REQUIRED)

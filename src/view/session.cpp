@@ -65,6 +65,14 @@ void Session::finish() {
   if (controller_) controller_->on_exit();
 }
 
+void Session::show_game(const Game& game) {
+  if (game.table().fingerprint() != table_.fingerprint()) {
+    throw UserError("cannot show a game of table '" + game.table().name + "' in a session of '" +
+                    table_.name + "'");
+  }
+  *game_ = game;
+}
+
 void Session::load_table(int index) {
   table_ = pinball::load_table(o_.tables[static_cast<std::size_t>(index)]);
   table_index_ = index;

@@ -90,6 +90,10 @@ class Session {
   void request_quit() { quit_ = true; }
   // Calls the controller's on_exit() (once); the window calls it when it closes.
   void finish();
+  // Makes the session's game a copy of `game`, a game on the same table that something
+  // else steps (the Python module's render() draws an environment's game this way). Throws
+  // UserError if `game` is on another table.
+  void show_game(const Game& game);
 
   const Game& game() const { return *game_; }
   const TableSpec& table() const { return table_; }
