@@ -10,6 +10,7 @@
 
 #include "../test_tables.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/physics/table_loader.hpp"
 
 namespace pinball::view {
 namespace {
@@ -247,6 +248,18 @@ TEST(Session, AgentLaunchesOnItsOwnAndStartsANewGameAfterGameOver) {
   run_until(
       s, [&] { return !s.game().game_over(); }, 10);
   EXPECT_FALSE(s.game().game_over());
+}
+
+TEST(Session, ShowGameCopiesAGameOfTheSameTableOnly) {
+  Session s(options());  // starts on the single table
+  Game g(s.table(), 9, 1);
+  g.launch();
+  for (int i = 0; i < 500; ++i) g.step();
+  s.show_game(g);
+  EXPECT_EQ(s.game().world().state_hash(), g.world().state_hash());
+  EXPECT_EQ(s.game().score(), g.score());
+  const TableSpec other = load_table(shipped("composite"));
+  EXPECT_THROW(s.show_game(Game(other, 1, 1)), UserError);
 }
 
 }  // namespace
