@@ -13,6 +13,7 @@ option(PINBALL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PINBALL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
+option(PINBALL_PYTHON "Build the Python module in python/ (skipped if pybind11 or Python's headers are missing)" ON)
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
@@ -143,6 +144,11 @@ if(PINBALL_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is skipped")
   endif()
+endif()
+
+# The Python module (python/CMakeLists.txt: skipped with a message when it cannot be built).
+if(PINBALL_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Developer tool (not installed): trajectory dumps for tools/render_table.py.

@@ -10,7 +10,8 @@ cd "$(dirname "$0")"
 
 packages=(cmake make g++ libx11-dev libxext-dev libxtst-dev libeigen3-dev libgtest-dev libgmock-dev
           libbenchmark-dev libtomlplusplus-dev libcli11-dev libcairo2-dev pkg-config
-          fonts-dejavu-core xvfb xauth clang libclang-rt-14-dev)
+          fonts-dejavu-core xvfb xauth clang libclang-rt-14-dev
+          python3-dev pybind11-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,35 @@
+#pragma once
+// render(): an environment's game drawn by the front end's own renderer (the one --screenshot
+// uses), offscreen with cairo, into an RGB array. No X11.
+#include <cairo.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "pinball/game/game.hpp"
+#include "pinball/view/renderer.hpp"
+#include "pinball/view/session.hpp"
+
+namespace pinball::python {
+
+class FrameRenderer {
+ public:
+  // height >= 1; width 0: the table's natural width at that height. Throws UserError.
+  FrameRenderer(const TableSpec& table, int width, int height);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // Draws `game` (on this renderer's table) into out: height x width x 3 bytes, RGB.
+  void draw(const Game& game, std::uint8_t* out);
+
+ private:
+  std::unique_ptr<view::Session> session_;
+  view::Renderer renderer_;
+  cairo_surface_t* surface_ = nullptr;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace pinball::python

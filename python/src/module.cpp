@@ -1,0 +1,466 @@
+// pinball._core: the pybind11 bindings of the environment API (py_env.hpp), render() and
+// the agents. The Python package (python/pinball/__init__.py) adds the spaces, make(),
+// Gymnasium registration and docstrings for users; docs/python.md is the manual.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "frame.hpp"
+#include "pinball/core/check.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent_file.hpp"
+#include "pinball/rl/evaluate.hpp"
+#include "py_env.hpp"
+
+namespace py = pybind11;
+
+namespace pinball::python {
+
+namespace {
+
+using F64Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::string type_name(const py::handle& h) {
+  return Py_TYPE(h.ptr())->tp_name;
+}
+
+std::uint64_t random_seed() {
+  std::random_device rd;
+  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+}
+
+// An int in [0, 2**64 - 1] (Python int or numpy integer; not bool), or None: a fresh random
+// seed from the operating system.
+std::uint64_t to_seed(const py::handle& h, const char* what) {
+  if (h.is_none()) return random_seed();
+  if (py::isinstance<py::bool_>(h) || !PyIndex_Check(h.ptr())) {
+    throw py::type_error(std::string(what) + " must be an int in [0, 2**64 - 1] or None, not " +
+                         type_name(h));
+  }
+  const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+  if (!v) throw py::error_already_set();
+  const unsigned long long x = PyLong_AsUnsignedLongLong(v.ptr());
+  if (x == static_cast<unsigned long long>(-1) && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + " must be in [0, 2**64 - 1], got " +
+                          py::str(v).cast<std::string>());
+  }
+  return x;
+}
+
+// One action: an int (or numpy integer) 0 = wait or 1 = flip.
+int to_action(const py::handle& h) {
+  if (!PyIndex_Check(h.ptr())) {
+    throw py::type_error("action must be an int, 0 (wait) or 1 (flip), not " + type_name(h));
+  }
+  const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+  if (!v) throw py::error_already_set();
+  int overflow = 0;
+  const long long a = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+  if (overflow != 0 || a < 0 || a >= kNumActions) {
+    throw py::value_error("action must be 0 (wait) or 1 (flip), got " +
+                          py::str(v).cast<std::string>());
+  }
+  return static_cast<int>(a);
+}
+
+// n actions: a 1-D array-like of integers (or bools), each 0 or 1.
+std::vector<std::int64_t> to_actions(const py::handle& h, int n) {
+  const py::array a = py::array::ensure(h);
+  if (!a) {
+    PyErr_Clear();
+    throw py::type_error("actions must be a 1-D array of " + std::to_string(n) + " ints, not " +
+                         type_name(h));
+  }
+  const char kind = a.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'b') {
+    throw py::type_error("actions must be integers 0 (wait) or 1 (flip), got dtype " +
+                         py::str(a.dtype()).cast<std::string>());
+  }
+  if (a.ndim() != 1 || a.shape(0) != n) {
+    std::string shape;
+    for (py::ssize_t i = 0; i < a.ndim(); ++i)
+      shape += (i ? ", " : "") + std::to_string(a.shape(i));
+    throw py::value_error("actions must have shape (" + std::to_string(n) + ",), got (" + shape +
+                          ")");
+  }
+  const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>(a);
+  std::vector<std::int64_t> out(ints.data(), ints.data() + n);
+  for (int i = 0; i < n; ++i) {
+    if (out[static_cast<std::size_t>(i)] != kNoop && out[static_cast<std::size_t>(i)] != kFlip) {
+      throw py::value_error("actions[" + std::to_string(i) +
+                            "] must be 0 (wait) or 1 (flip), got " +
+                            std::to_string(out[static_cast<std::size_t>(i)]));
+    }
+  }
+  return out;
+}
+
+py::object ball_end_name(BallEnd e) {
+  if (e == BallEnd::kInPlay) return py::none();
+  return py::str(to_string(e));
+}
+
+F64Array bounds_array(const TableSpec& table, bool high) {
+  std::vector<double> lo, hi;
+  obs_bounds(table, lo, hi);
+  const std::vector<double>& v = high ? hi : lo;
+  F64Array a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+// One environment (pinball.make wraps it).
+class PyEnv {
+ public:
+  PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height)
+      : table_(load_shared_table(table)),
+        env_(table_, to_seed(seed, "seed")),
+        render_w_(render_width),
+        render_h_(render_height) {
+    if (render_h_ < 1 || render_w_ < 0) {
+      throw py::value_error("render_height must be >= 1 and render_width >= 0 (0: natural)");
+    }
+  }
+
+  py::tuple reset(const py::object& seed) {
+    if (!seed.is_none()) env_.seed(to_seed(seed, "seed"));
+    const TimeStep& ts = env_.reset();
+    py::dict info = step_info(ts);
+    info["reward"] = ts.reward;
+    info["episode"] = env_.ball_index();
+    info["seed"] = env_.ball_seed();
+    return py::make_tuple(obs(), info);
+  }
+
+  py::tuple step(const py::handle& action) {
+    const TimeStep& ts = env_.step(to_action(action));
+    return py::make_tuple(obs(), ts.reward, ts.terminal, ts.truncated, step_info(ts));
+  }
+
+  py::array render() {
+    if (!frame_) frame_ = std::make_unique<FrameRenderer>(*table_, render_w_, render_h_);
+    py::array_t<std::uint8_t> img({frame_->height(), frame_->width(), 3});
+    frame_->draw(env_.env().game(), img.mutable_data());
+    return img;
+  }
+
+  py::list legal_actions() const {
+    py::list l;
+    if (!env_.needs_reset()) {
+      l.append(static_cast<int>(kNoop));
+      l.append(static_cast<int>(kFlip));
+    }
+    return l;
+  }
+
+  void close() { frame_.reset(); }
+  const TableSpec& table() const { return *table_; }
+  const SeededEnv& env() const { return env_; }
+
+ private:
+  F64Array obs() const {
+    F64Array a(env_.layout().size());
+    env_.write_obs(a.mutable_data());
+    return a;
+  }
+  py::dict step_info(const TimeStep& ts) const {
+    py::dict d;
+    d["ticks"] = ts.ticks;
+    d["ball_end"] = ball_end_name(env_.ball_end());
+    d["score"] = env_.score();
+    return d;
+  }
+
+  std::shared_ptr<const TableSpec> table_;
+  SeededEnv env_;
+  int render_w_, render_h_;
+  std::unique_ptr<FrameRenderer> frame_;
+};
+
+// The base seeds of n environments: derive_seed(seed, i), or one given int per env.
+std::vector<std::uint64_t> batch_seeds(const py::handle& seed, int n) {
+  std::vector<std::uint64_t> s;
+  if (!seed.is_none() && !PyIndex_Check(seed.ptr()) && py::isinstance<py::sequence>(seed) &&
+      !py::isinstance<py::str>(seed)) {
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(seed);
+    if (static_cast<int>(seq.size()) != n) {
+      throw py::value_error("seed must be an int, None or a sequence of " + std::to_string(n) +
+                            " ints, got a sequence of " + std::to_string(seq.size()));
+    }
+    for (const py::handle& h : seq) s.push_back(to_seed(h, "each seed"));
+    return s;
+  }
+  const std::uint64_t base = to_seed(seed, "seed");
+  for (int i = 0; i < n; ++i) s.push_back(derive_seed(base, static_cast<std::uint64_t>(i)));
+  return s;
+}
+
+// n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
+class PyVectorEnv {
+ public:
+  PyVectorEnv(int n, const std::string& table, const py::object& seed, int num_threads)
+      : table_(load_shared_table(check_n(n, table))),
+        batch_(table_, batch_seeds(seed, n),
+               num_threads > 0 ? num_threads : std::min(n, hardware_threads())) {
+    if (num_threads < 0) throw py::value_error("num_threads must be >= 0 (0: automatic)");
+  }
+
+  py::tuple reset(const py::object& seed) {
+    std::vector<std::uint64_t> seeds;
+    if (!seed.is_none()) seeds = batch_seeds(seed, batch_.size());
+    const py::ssize_t n = batch_.size();
+    F64Array obs({n, static_cast<py::ssize_t>(batch_.layout().size())});
+    F64Array reward(n), score(n);
+    py::array_t<std::int8_t> ball_end(n);
+    py::array_t<std::int64_t> episode(n);
+    BatchOut out;
+    out.obs = obs.mutable_data();
+    out.reward = reward.mutable_data();
+    out.score = score.mutable_data();
+    out.ball_end = ball_end.mutable_data();
+    out.episode = episode.mutable_data();
+    {
+      py::gil_scoped_release release;
+      batch_.reset(seed.is_none() ? nullptr : &seeds, out);
+    }
+    py::dict info;
+    info["reward"] = reward;
+    info["score"] = score;
+    info["ball_end"] = ball_end;
+    info["episode"] = episode;
+    return py::make_tuple(obs, info);
+  }
+
+  py::tuple step(const py::handle& actions) {
+    const std::vector<std::int64_t> a = to_actions(actions, batch_.size());
+    const py::ssize_t n = batch_.size(), d = batch_.layout().size();
+    F64Array obs({n, d}), final_obs({n, d}), reward(n), score(n), reset_reward(n);
+    py::array_t<bool> terminated(n), truncated(n);
+    py::array_t<std::int64_t> ticks(n), episode(n);
+    py::array_t<std::int8_t> ball_end(n);
+    BatchOut out{obs.mutable_data(),       reward.mutable_data(),    terminated.mutable_data(),
+                 truncated.mutable_data(), ticks.mutable_data(),     ball_end.mutable_data(),
+                 score.mutable_data(),     final_obs.mutable_data(), reset_reward.mutable_data(),
+                 episode.mutable_data()};
+    {
+      py::gil_scoped_release release;
+      batch_.step(a.data(), out);
+    }
+    py::dict info;
+    info["ticks"] = ticks;
+    info["ball_end"] = ball_end;
+    info["score"] = score;
+    info["final_obs"] = final_obs;
+    info["reset_reward"] = reset_reward;
+    info["episode"] = episode;
+    return py::make_tuple(obs, reward, terminated, truncated, info);
+  }
+
+  std::vector<std::uint64_t> seeds() const {
+    std::vector<std::uint64_t> s;
+    for (int i = 0; i < batch_.size(); ++i) s.push_back(batch_.env(i).base_seed());
+    return s;
+  }
+  const TableSpec& table() const { return *table_; }
+  const BatchEnv& batch() const { return batch_; }
+
+ private:
+  static const std::string& check_n(int n, const std::string& table) {
+    if (n < 1) throw py::value_error("n must be at least 1, got " + std::to_string(n));
+    return table;
+  }
+
+  std::shared_ptr<const TableSpec> table_;
+  BatchEnv batch_;
+};
+
+// A built-in agent or a loaded agent file, acting greedily on flat observations.
+class PyAgent {
+ public:
+  PyAgent(std::unique_ptr<Agent> agent, std::shared_ptr<const TableSpec> table)
+      : agent_(std::move(agent)), table_(std::move(table)), layout_(obs_layout(*table_)) {}
+
+  int act(const F64Array& obs) {
+    if (obs.ndim() != 1 || obs.shape(0) != layout_.size()) {
+      throw py::value_error("obs must have shape (" + std::to_string(layout_.size()) +
+                            ",) for table '" + table_->name + "'");
+    }
+    busy_guard();
+    return agent_->act(read_obs(layout_, obs.data()));
+  }
+
+  py::array_t<std::int64_t> act_batch(const F64Array& obs) {
+    if (obs.ndim() != 2 || obs.shape(1) != layout_.size()) {
+      throw py::value_error("obs must have shape (n, " + std::to_string(layout_.size()) +
+                            ") for table '" + table_->name + "'");
+    }
+    busy_guard();
+    const py::ssize_t n = obs.shape(0);
+    py::array_t<std::int64_t> out(n);
+    for (py::ssize_t i = 0; i < n; ++i) {
+      out.mutable_data()[i] = agent_->act(read_obs(layout_, obs.data(i, 0)));
+    }
+    return out;
+  }
+
+  py::dict evaluate(std::int64_t balls, const py::object& seed) {
+    if (balls < 1) throw py::value_error("balls must be at least 1");
+    const std::uint64_t s = to_seed(seed, "seed");
+    busy_guard();
+    EvalResult r;
+    {
+      busy_ = true;
+      py::gil_scoped_release release;
+      try {
+        r = pinball::evaluate(*agent_, *table_, balls, s);
+      } catch (...) {
+        busy_ = false;
+        throw;
+      }
+      busy_ = false;
+    }
+    py::dict d;
+    d["agent"] = agent_->name();
+    d["table"] = table_->name;
+    d["seed"] = s;
+    d["balls"] = balls;
+    d["mean_score"] = r.stats.mean();
+    d["std_score"] = r.stats.stddev();
+    const double half = r.stats.ci95_half_width();
+    d["ci95"] = py::make_tuple(r.stats.mean() - half, r.stats.mean() + half);
+    d["ball_scores"] =
+        py::array_t<double>(static_cast<py::ssize_t>(r.ball_scores.size()), r.ball_scores.data());
+    d["decisions"] = r.decisions;
+    d["steps"] = r.steps;
+    for (int e = 1; e < 5; ++e) d[to_string(static_cast<BallEnd>(e))] = r.ends[e];
+    return d;
+  }
+
+  std::string name() const { return agent_->name(); }
+  const TableSpec& table() const { return *table_; }
+
+ private:
+  void busy_guard() const {
+    if (busy_) throw std::runtime_error("this agent is busy in evaluate() on another thread");
+  }
+
+  std::unique_ptr<Agent> agent_;
+  std::shared_ptr<const TableSpec> table_;
+  ObsLayout layout_;
+  std::atomic<bool> busy_{false};
+};
+
+std::unique_ptr<PyAgent> make_py_agent(const std::string& name, const std::string& table,
+                                       const std::vector<std::string>& settings) {
+  auto spec = load_shared_table(table);
+  auto agent = make_agent(name, *spec, settings);
+  return std::make_unique<PyAgent>(std::move(agent), std::move(spec));
+}
+
+std::unique_ptr<PyAgent> load_py_agent(const std::string& path, const std::string& table,
+                                       const std::string& kind) {
+  auto spec = load_shared_table(table);
+  LoadedAgent loaded = load_agent(path, *spec, kind);
+  return std::make_unique<PyAgent>(std::move(loaded.agent), std::move(spec));
+}
+
+}  // namespace
+
+void bind_env(py::module_& m);
+void bind_vector_env(py::module_& m);
+void bind_agents(py::module_& m);
+
+void bind_env(py::module_& m) {
+  py::class_<PyEnv>(m, "Env", "One pinball environment (use pinball.make)")
+      .def(py::init<const std::string&, const py::object&, int, int>(), py::arg("table"),
+           py::arg("seed") = py::none(), py::arg("render_width") = 0,
+           py::arg("render_height") = 480)
+      .def("reset", &PyEnv::reset, py::arg("seed") = py::none())
+      .def("step", &PyEnv::step, py::arg("action"))
+      .def("render", &PyEnv::render)
+      .def("legal_actions", &PyEnv::legal_actions)
+      .def("close", &PyEnv::close)
+      .def_property_readonly("needs_reset", [](const PyEnv& e) { return e.env().needs_reset(); })
+      .def_property_readonly("base_seed", [](const PyEnv& e) { return e.env().base_seed(); })
+      .def_property_readonly("episode", [](const PyEnv& e) { return e.env().ball_index(); })
+      .def_property_readonly("table_name", [](const PyEnv& e) { return e.table().name; })
+      .def_property_readonly("table_path", [](const PyEnv& e) { return e.table().source_path; })
+      .def_property_readonly("observation_names",
+                             [](const PyEnv& e) { return obs_names(e.table()); })
+      .def_property_readonly("observation_low",
+                             [](const PyEnv& e) { return bounds_array(e.table(), false); })
+      .def_property_readonly("observation_high",
+                             [](const PyEnv& e) { return bounds_array(e.table(), true); })
+      .def_property_readonly("time_step", [](const PyEnv& e) { return e.table().time_step; })
+      .def_property_readonly("total_ticks",
+                             [](const PyEnv& e) { return e.env().env().total_ticks(); });
+}
+
+void bind_vector_env(py::module_& m) {
+  py::class_<PyVectorEnv>(m, "VectorEnv", "n environments stepped in C++ (use pinball.VectorEnv)")
+      .def(py::init<int, const std::string&, const py::object&, int>(), py::arg("n"),
+           py::arg("table"), py::arg("seed") = py::none(), py::arg("num_threads") = 0)
+      .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none())
+      .def("step", &PyVectorEnv::step, py::arg("actions"))
+      .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })
+      .def_property_readonly("num_threads",
+                             [](const PyVectorEnv& v) { return v.batch().threads(); })
+      .def_property_readonly("seeds", &PyVectorEnv::seeds)
+      .def_property_readonly("table_name", [](const PyVectorEnv& v) { return v.table().name; })
+      .def_property_readonly("table_path",
+                             [](const PyVectorEnv& v) { return v.table().source_path; })
+      .def_property_readonly("observation_names",
+                             [](const PyVectorEnv& v) { return obs_names(v.table()); })
+      .def_property_readonly("observation_low",
+                             [](const PyVectorEnv& v) { return bounds_array(v.table(), false); })
+      .def_property_readonly("observation_high",
+                             [](const PyVectorEnv& v) { return bounds_array(v.table(), true); });
+}
+
+void bind_agents(py::module_& m) {
+  py::class_<PyAgent>(m, "Agent", "A built-in agent or a loaded agent file (greedy)")
+      .def("act", &PyAgent::act, py::arg("obs"))
+      .def("act_batch", &PyAgent::act_batch, py::arg("obs"))
+      .def("evaluate", &PyAgent::evaluate, py::arg("balls"), py::arg("seed") = 1)
+      .def_property_readonly("name", &PyAgent::name)
+      .def_property_readonly("table_name", [](const PyAgent& a) { return a.table().name; });
+  m.def("make_agent", &make_py_agent, py::arg("name"), py::arg("table"),
+        py::arg("settings") = std::vector<std::string>{});
+  m.def("load_agent", &load_py_agent, py::arg("path"), py::arg("table"), py::arg("kind") = "");
+  m.def("agent_names", &agent_names);
+  m.def("agent_description", &agent_description, py::arg("name"));
+}
+
+}  // namespace pinball::python
+
+PYBIND11_MODULE(_core, m) {
+  using namespace pinball::python;
+  m.doc() = "pinball's simulator (C++); use the pinball package, not this module";
+  static py::exception<pinball::UserError> user_error(m, "UserError", PyExc_ValueError);
+  static py::exception<pinball::TableError> table_error(m, "TableError", user_error.ptr());
+  static py::exception<ResetNeededError> reset_needed(m, "ResetNeeded", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ResetNeededError& e) {
+      PyErr_SetString(reset_needed.ptr(), e.what());
+    } catch (const pinball::TableError& e) {
+      PyErr_SetString(table_error.ptr(), e.what());
+    } catch (const pinball::UserError& e) {
+      PyErr_SetString(user_error.ptr(), e.what());
+    }
+  });
+  bind_env(m);
+  bind_vector_env(m);
+  bind_agents(m);
+  m.def("derive_seed", &pinball::derive_seed, py::arg("base"), py::arg("stream"),
+        "The seed of ball `stream` of a run with seed `base` (splitmix64 mixing)");
+  m.def("hardware_threads", &hardware_threads);
+  m.attr("BALL_ENDS") = py::make_tuple("in-play", "drain", "timeout", "stuck", "escaped");
+}

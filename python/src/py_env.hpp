@@ -1,0 +1,122 @@
+#pragma once
+// The C++ half of the Python module, with no Python in it: tables by name, the flat
+// observation layout, one environment seeded exactly as `pinball eval` seeds its balls, and a
+// batch of environments stepped over a thread pool with auto-reset. module.cpp binds it.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pinball/core/rng.hpp"
+#include "pinball/rl/agent.hpp"
+#include "pinball/rl/environment.hpp"
+#include "thread_pool.hpp"
+
+namespace pinball::python {
+
+// step() before reset(), or after the ball ended: Python's pinball.ResetNeeded.
+class ResetNeededError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The table file for `table`: an existing file, or the name of a shipped table (as the
+// CLI's --table). Throws UserError naming the shipped tables when it is neither.
+std::string resolve_table_path(const std::string& table);
+std::shared_ptr<const TableSpec> load_shared_table(const std::string& table);
+
+// The observation, float64, in this order (docs/python.md):
+//   0 x, 1 y (m)   2 vx, 3 vy (m/s)   4 in_region (0/1)
+//   5 left_flipper, 6 right_flipper (angle, rad)   7.. one 0/1 per composite-task bit
+inline constexpr int kObsInRegion = 4;
+inline constexpr int kObsFixed = 7;
+struct ObsLayout {
+  int composite_bits = 0;
+  int size() const { return kObsFixed + composite_bits; }
+};
+ObsLayout obs_layout(const TableSpec& table);
+std::vector<std::string> obs_names(const TableSpec& table);
+// Bounds of each component: the table's rectangle, unbounded velocities, the flippers'
+// angle ranges, [0, 1] for the flags.
+void obs_bounds(const TableSpec& table, std::vector<double>& low, std::vector<double>& high);
+void write_obs(const ObsLayout& layout, const Observation& o, const World& world, double* out);
+// What an agent sees, back from a flat observation (exact for float64).
+Observation read_obs(const ObsLayout& layout, const double* in);
+
+// One environment. Ball j after seed(S) is played with derive_seed(S, j), as ball j of
+// `pinball eval --seed S`. A ball that ends before its first decision point (a table whose
+// launch never reaches the control region) still gives one transition: the next step()
+// returns it with 0 ticks and 0 reward, ignoring the action.
+class SeededEnv {
+ public:
+  SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed);
+
+  void seed(std::uint64_t base);     // the next reset() plays ball 0 of `base`
+  const TimeStep& reset();           // plays the next ball of the sequence
+  const TimeStep& step(int action);  // throws ResetNeededError when needs_reset()
+
+  bool needs_reset() const { return !started_ || (env_.done() && !pending_end_); }
+  std::uint64_t base_seed() const { return base_; }
+  std::uint64_t ball_index() const { return ball_; }  // j of the current (or last) ball
+  std::uint64_t ball_seed() const { return derive_seed(base_, ball_); }
+  double score() const { return static_cast<double>(env_.game().score()); }  // this ball's
+  BallEnd ball_end() const;  // kInPlay until the ball ended
+  const Environment& env() const { return env_; }
+  const ObsLayout& layout() const { return layout_; }
+  void write_obs(double* out) const;
+
+ private:
+  std::shared_ptr<const TableSpec> table_;
+  Environment env_;
+  ObsLayout layout_;
+  std::uint64_t base_ = 0, ball_ = 0, next_ball_ = 0;
+  bool started_ = false;
+  bool pending_end_ = false;  // the last reset ended the ball: one 0-tick transition owed
+  TimeStep last_;
+};
+
+// Where BatchEnv writes one call's results: arrays of n (obs, final_obs: n x obs size).
+struct BatchOut {
+  double* obs = nullptr;
+  double* reward = nullptr;
+  bool* terminated = nullptr;
+  bool* truncated = nullptr;
+  std::int64_t* ticks = nullptr;
+  std::int8_t* ball_end = nullptr;  // BallEnd of the transition (0: in play)
+  double* score = nullptr;          // the ball's score at the end of the transition
+  double* final_obs = nullptr;      // the observation before any auto-reset
+  double* reset_reward = nullptr;   // what the auto-reset ball scored before its first decision
+  std::int64_t* episode = nullptr;  // ball index j each env is on after the call
+};
+
+// n environments on one table, env i seeded with seeds[i], stepped in parallel. Auto-reset
+// on the same step: an env whose ball ended in step() starts its next ball at once, and obs
+// is that ball's first observation (final_obs keeps the ended ball's last one).
+class BatchEnv {
+ public:
+  BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std::uint64_t>& seeds,
+           int threads);
+
+  int size() const { return static_cast<int>(envs_.size()); }
+  int threads() const { return pool_.threads(); }
+  const ObsLayout& layout() const { return layout_; }
+  const SeededEnv& env(int i) const { return *envs_[static_cast<std::size_t>(i)]; }
+
+  // Reseeds every env (when `seeds` is non-null, one per env) and plays each one's next ball
+  // to its first decision: obs, reset_reward (as `reward`), score, ball_end, episode.
+  void reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out);
+  // actions[i] in {0, 1} (checked by the caller). Throws ResetNeededError before reset().
+  void step(const std::int64_t* actions, const BatchOut& out);
+
+ private:
+  std::vector<std::unique_ptr<SeededEnv>> envs_;
+  ObsLayout layout_;
+  bool started_ = false;
+  ThreadPool pool_;
+};
+
+// Hardware threads (at least 1).
+int hardware_threads();
+
+}  // namespace pinball::python

@@ -1,0 +1,137 @@
+"""VectorEnv: n environments in C++, bit for bit the same as n single ones."""
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import pinball
+
+
+def play_singles(table, seeds, actions):
+    """What n single envs give for the same actions, auto-reset by hand as VectorEnv does."""
+    envs = [pinball.make(table, seed=s) for s in seeds]
+    obs = np.stack([e.reset()[0] for e in envs])
+    out = []
+    for a in actions:
+        step = {k: [] for k in ("obs", "reward", "terminated", "truncated", "ticks", "final_obs",
+                                "score", "reset_reward", "episode")}
+        for i, e in enumerate(envs):
+            o, r, te, tr, info = e.step(int(a[i]))
+            step["final_obs"].append(o)
+            step["score"].append(info["score"])
+            step["reset_reward"].append(0.0)
+            if te or tr:
+                o, rinfo = e.reset()
+                step["reset_reward"][-1] = rinfo["reward"]
+            for k, v in (("obs", o), ("reward", r), ("terminated", te), ("truncated", tr),
+                         ("ticks", info["ticks"]), ("episode", e.episode)):
+                step[k].append(v)
+        out.append({k: np.array(v) for k, v in step.items()})
+    return obs, out
+
+
+@pytest.mark.parametrize("table, n, threads", [("single", 5, 2), ("composite", 3, 1)])
+def test_vector_env_equals_n_single_envs_bit_for_bit(table, n, threads):
+    steps = 250  # several balls per env: auto-reset is exercised
+    rng = np.random.default_rng(0)
+    actions = rng.integers(0, 2, size=(steps, n))
+    vec = pinball.VectorEnv(n, table, seed=21, num_threads=threads)
+    seeds = [pinball.derive_seed(21, i) for i in range(n)]
+    assert vec.seeds == seeds and vec.num_threads == threads
+    obs0, _ = vec.reset()
+    single0, single = play_singles(table, seeds, actions)
+    assert np.array_equal(obs0, single0)
+    ended = 0
+    for a, s in zip(actions, single):
+        obs, reward, terminated, truncated, info = vec.step(a)
+        assert obs.shape == (n, len(vec.observation_names)) and obs.dtype == np.float64
+        assert np.array_equal(obs, s["obs"])
+        assert np.array_equal(reward, s["reward"])
+        assert np.array_equal(terminated, s["terminated"])
+        assert np.array_equal(truncated, s["truncated"])
+        for k in ("ticks", "final_obs", "score", "reset_reward", "episode"):
+            assert np.array_equal(info[k], s[k]), k
+        ended += int(np.sum(terminated | truncated))
+    assert ended >= 2 * n
+
+
+def test_final_obs_is_the_ended_balls_last_and_obs_the_next_balls_first():
+    vec = pinball.VectorEnv(2, "single", seed=3)
+    vec.reset()
+    for _ in range(2000):
+        obs, _, te, tr, info = vec.step([0, 0])  # do-nothing: balls drain
+        done = te | tr
+        if done.any():
+            i = int(np.argmax(done))
+            assert info["final_obs"][i][4] == 0.0  # out of play
+            assert obs[i][4] == 1.0  # the new ball at its first decision
+            assert pinball.BALL_ENDS[info["ball_end"][i]] == "drain"
+            assert info["episode"][i] == 1
+            not_done = ~done
+            assert np.array_equal(info["final_obs"][not_done], obs[not_done])
+            return
+    pytest.fail("no ball ended")
+
+
+def test_explicit_seeds_and_reseeding_with_reset():
+    vec = pinball.VectorEnv(3, "single", seed=[10, 11, 12])
+    obs, info = vec.reset()
+    assert vec.seeds == [10, 11, 12]
+    for i, s in enumerate([10, 11, 12]):
+        assert np.array_equal(obs[i], pinball.make("single", seed=s).reset()[0])
+    vec.step([1, 1, 1])
+    again, _ = vec.reset(seed=[10, 11, 12])
+    assert np.array_equal(again, obs)
+    nxt, info = vec.reset()  # the next ball of each env
+    assert list(info["episode"]) == [1, 1, 1]
+    assert np.array_equal(nxt[1], _second_ball(11))
+    vec.reset(seed=4)
+    assert vec.seeds == [pinball.derive_seed(4, i) for i in range(3)]
+
+
+def _second_ball(seed):
+    env = pinball.make("single", seed=seed)
+    env.reset()
+    return env.reset()[0]
+
+
+def test_thread_count_defaults_to_min_of_n_and_hardware():
+    assert pinball.VectorEnv(1, "single", seed=1).num_threads == 1
+    assert pinball.VectorEnv(6, "single", seed=1, num_threads=3).num_threads == 3
+    assert pinball.VectorEnv(2, "single", seed=1, num_threads=8).num_threads == 2
+    hw = pinball._core.hardware_threads()
+    assert pinball.VectorEnv(64, "single", seed=1).num_threads == min(64, hw)
+
+
+def test_stepping_releases_the_gil():
+    """Another Python thread runs while VectorEnv.step is inside C++."""
+    vec = pinball.VectorEnv(128, "single", seed=1, num_threads=1)
+    vec.reset()
+    windows, samples = [], []
+    stop = threading.Event()
+
+    def sampler():
+        while not stop.is_set():
+            samples.append(time.perf_counter())
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1e-4)
+    t = threading.Thread(target=sampler)
+    t.start()
+    try:
+        for _ in range(10):
+            t0 = time.perf_counter()
+            vec.step(np.ones(128, dtype=np.int64))
+            windows.append((t0, time.perf_counter()))
+    finally:
+        stop.set()
+        t.join()
+        sys.setswitchinterval(old)
+    s = np.array(samples)
+    inside = 0
+    for t0, t1 in windows:
+        a, b = t0 + 0.25 * (t1 - t0), t1 - 0.25 * (t1 - t0)  # the middle half of each call
+        inside += int(np.sum((s > a) & (s < b)))
+    assert inside > 100
