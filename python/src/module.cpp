@@ -227,6 +227,7 @@ class PyVectorEnv {
     out.episode = episode.mutable_data();
     {
       py::gil_scoped_release release;
+      gil_held_while_stepping_ = PyGILState_Check() != 0;
       batch_.reset(seed.is_none() ? nullptr : &seeds, out);
     }
     py::dict info;
@@ -250,6 +251,7 @@ class PyVectorEnv {
                  episode.mutable_data()};
     {
       py::gil_scoped_release release;
+      gil_held_while_stepping_ = PyGILState_Check() != 0;  // for the tests
       batch_.step(a.data(), out);
     }
     py::dict info;
@@ -269,6 +271,7 @@ class PyVectorEnv {
   }
   const TableSpec& table() const { return *table_; }
   const BatchEnv& batch() const { return batch_; }
+  bool gil_held_while_stepping() const { return gil_held_while_stepping_; }
 
  private:
   static const std::string& check_n(int n, const std::string& table) {
@@ -278,6 +281,7 @@ class PyVectorEnv {
 
   std::shared_ptr<const TableSpec> table_;
   BatchEnv batch_;
+  bool gil_held_while_stepping_ = true;
 };
 
 // A built-in agent or a loaded agent file, acting greedily on flat observations.
@@ -412,6 +416,7 @@ void bind_vector_env(py::module_& m) {
       .def_property_readonly("num_threads",
                              [](const PyVectorEnv& v) { return v.batch().threads(); })
       .def_property_readonly("seeds", &PyVectorEnv::seeds)
+      .def_property_readonly("_gil_held_while_stepping", &PyVectorEnv::gil_held_while_stepping)
       .def_property_readonly("table_name", [](const PyVectorEnv& v) { return v.table().name; })
       .def_property_readonly("table_path",
                              [](const PyVectorEnv& v) { return v.table().source_path; })

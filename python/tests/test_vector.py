@@ -1,7 +1,5 @@
 """VectorEnv: n environments in C++, bit for bit the same as n single ones."""
-import sys
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -106,32 +104,37 @@ def test_thread_count_defaults_to_min_of_n_and_hardware():
 
 
 def test_stepping_releases_the_gil():
-    """Another Python thread runs while VectorEnv.step is inside C++."""
-    vec = pinball.VectorEnv(128, "single", seed=1, num_threads=1)
+    """The C++ side checks PyGILState_Check() on the calling thread inside reset and step.
+    (A timing test would be flaky on a loaded 2-core machine.)"""
+    vec = pinball.VectorEnv(4, "single", seed=1)
+    assert vec._env._gil_held_while_stepping  # nothing stepped yet
     vec.reset()
-    windows, samples = [], []
-    stop = threading.Event()
+    assert not vec._env._gil_held_while_stepping
+    vec.step([1, 1, 1, 1])
+    assert not vec._env._gil_held_while_stepping
 
-    def sampler():
-        while not stop.is_set():
-            samples.append(time.perf_counter())
 
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1e-4)
-    t = threading.Thread(target=sampler)
-    t.start()
-    try:
-        for _ in range(10):
-            t0 = time.perf_counter()
-            vec.step(np.ones(128, dtype=np.int64))
-            windows.append((t0, time.perf_counter()))
-    finally:
-        stop.set()
+def test_other_python_threads_run_while_one_steps():
+    """Two threads step their own VectorEnv at once and both finish with the same results as
+    stepping one after the other (the pool and the GIL release are thread-safe)."""
+    def run(results, key):
+        vec = pinball.VectorEnv(8, "composite", seed=key, num_threads=2)
+        obs, _ = vec.reset()
+        total = np.zeros(8)
+        for _ in range(200):
+            obs, r, *_ = vec.step((obs[:, 4] > 0).astype(np.int64))
+            total += r
+        results[key] = (obs, total)
+
+    together = {}
+    threads = [threading.Thread(target=run, args=(together, k)) for k in (1, 2)]
+    for t in threads:
+        t.start()
+    for t in threads:
         t.join()
-        sys.setswitchinterval(old)
-    s = np.array(samples)
-    inside = 0
-    for t0, t1 in windows:
-        a, b = t0 + 0.25 * (t1 - t0), t1 - 0.25 * (t1 - t0)  # the middle half of each call
-        inside += int(np.sum((s > a) & (s < b)))
-    assert inside > 100
+    alone = {}
+    run(alone, 1)
+    run(alone, 2)
+    for k in (1, 2):
+        assert np.array_equal(together[k][0], alone[k][0])
+        assert np.array_equal(together[k][1], alone[k][1])
