@@ -87,29 +87,33 @@ def main():
     ap.add_argument("--balls", type=int, default=2000, help="per pinball eval run")
     args = ap.parse_args()
 
-    rows = []
-
-    def report(name, f):
-        d, c, t = zip(*(f(r) for r in range(args.runs)))
-        rows.append((name, statistics.median(d)))
+    hw = pinball._core.hardware_threads()
+    configs = [("C++ pinball eval, 1 process",
+                lambda r: cpp_eval(args.binary, 1, args.balls, r + 1, args.table))]
+    if hw > 1:
+        configs.append((f"C++ pinball eval, {hw} processes",
+                        lambda r: cpp_eval(args.binary, hw, args.balls, 10 * r + 1, args.table)))
+    configs.append(("Python, one env (make)",
+                    lambda r: single_env(args.seconds, r + 1, args.table)))
+    for n in map(int, args.sizes.split(",")):
+        configs.append((f"Python, VectorEnv n={n} ({args.threads or min(n, hw)} thr)",
+                        lambda r, n=n: vector_env(n, args.seconds, r + 1, args.table,
+                                                  args.threads)))
+    # Run r of every configuration, then run r + 1: a change of load on a shared machine
+    # then falls on all of them alike.
+    results = {name: [] for name, _ in configs}
+    for r in range(args.runs):
+        for name, f in configs:
+            results[name].append(f(r))
+    medians = {}
+    for name, _ in configs:
+        d, c, t = zip(*results[name])
+        medians[name] = statistics.median(d)
         ticks = f"{statistics.median(t):>12,.0f} ticks/s" if t[0] is not None else " " * 20
         print(f"{name:32s} {statistics.median(d):>8,.0f} decisions/s  {statistics.median(c):>8,.0f}"
-              f" per CPU-s  {ticks}  (runs, wall: {', '.join(f'{x:,.0f}' for x in d)})",
-              flush=True)
-
-    hw = pinball._core.hardware_threads()
-    report("C++ pinball eval, 1 process", lambda r: cpp_eval(args.binary, 1, args.balls, r + 1,
-                                                             args.table))
-    if hw > 1:
-        report(f"C++ pinball eval, {hw} processes",
-               lambda r: cpp_eval(args.binary, hw, args.balls, 10 * r + 1, args.table))
-    report("Python, one env (make)", lambda r: single_env(args.seconds, r + 1, args.table))
-    for n in map(int, args.sizes.split(",")):
-        threads = args.threads or min(n, hw)
-        report(f"Python, VectorEnv n={n} ({threads} thr)",
-               lambda r: vector_env(n, args.seconds, r + 1, args.table, args.threads))
+              f" per CPU-s  {ticks}  (runs, wall: {', '.join(f'{x:,.0f}' for x in d)})")
     print(f"(PinBall domain, the issue's figure: 9,000 steps/s; one env here is "
-          f"{rows[2 if hw > 1 else 1][1] / 9000:.1f}x that)")
+          f"{medians['Python, one env (make)'] / 9000:.1f}x that)")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <atomic>
 #include <random>
 #include <string>
 #include <vector>
@@ -100,6 +99,22 @@ std::vector<std::int64_t> to_actions(const py::handle& h, int n) {
   }
   return out;
 }
+
+// Marks an object busy while its GIL-free work runs, so that a second Python thread calling
+// into it meanwhile gets an error instead of a data race. Made and destroyed with the GIL held.
+class BusyGuard {
+ public:
+  BusyGuard(bool& busy, const char* what) : busy_(busy) {
+    if (busy_) throw std::runtime_error(std::string(what) + " is busy on another thread");
+    busy_ = true;
+  }
+  ~BusyGuard() { busy_ = false; }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  bool& busy_;
+};
 
 py::object ball_end_name(BallEnd e) {
   if (e == BallEnd::kInPlay) return py::none();
@@ -226,6 +241,7 @@ class PyVectorEnv {
     out.ball_end = ball_end.mutable_data();
     out.episode = episode.mutable_data();
     {
+      const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
       gil_held_while_stepping_ = PyGILState_Check() != 0;
       batch_.reset(seed.is_none() ? nullptr : &seeds, out);
@@ -250,6 +266,7 @@ class PyVectorEnv {
                  score.mutable_data(),     final_obs.mutable_data(), reset_reward.mutable_data(),
                  episode.mutable_data()};
     {
+      const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
       gil_held_while_stepping_ = PyGILState_Check() != 0;  // for the tests
       batch_.step(a.data(), out);
@@ -282,6 +299,7 @@ class PyVectorEnv {
   std::shared_ptr<const TableSpec> table_;
   BatchEnv batch_;
   bool gil_held_while_stepping_ = true;
+  bool busy_ = false;
 };
 
 // A built-in agent or a loaded agent file, acting greedily on flat observations.
@@ -316,18 +334,11 @@ class PyAgent {
   py::dict evaluate(std::int64_t balls, const py::object& seed) {
     if (balls < 1) throw py::value_error("balls must be at least 1");
     const std::uint64_t s = to_seed(seed, "seed");
-    busy_guard();
     EvalResult r;
     {
-      busy_ = true;
+      const BusyGuard busy(busy_, "this agent");
       py::gil_scoped_release release;
-      try {
-        r = pinball::evaluate(*agent_, *table_, balls, s);
-      } catch (...) {
-        busy_ = false;
-        throw;
-      }
-      busy_ = false;
+      r = pinball::evaluate(*agent_, *table_, balls, s);
     }
     py::dict d;
     d["agent"] = agent_->name();
@@ -357,7 +368,7 @@ class PyAgent {
   std::unique_ptr<Agent> agent_;
   std::shared_ptr<const TableSpec> table_;
   ObsLayout layout_;
-  std::atomic<bool> busy_{false};
+  bool busy_ = false;  // in evaluate(), without the GIL
 };
 
 std::unique_ptr<PyAgent> make_py_agent(const std::string& name, const std::string& table,

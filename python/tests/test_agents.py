@@ -69,3 +69,21 @@ def test_a_trained_agent_file_plays_as_pinball_eval_load(tmp_path, binary, run_p
         pinball.load_agent(path, "composite")  # trained for another table
     with pytest.raises(pinball.UserError):
         pinball.load_agent(path, "single", kind="tile-q")
+
+
+def test_an_agent_busy_in_evaluate_on_another_thread_refuses_to_act():
+    import threading
+
+    flail = pinball.agent("flail")
+    t = threading.Thread(target=flail.evaluate, args=(1000,))
+    obs = np.zeros(7)
+    seen = None
+    t.start()
+    while t.is_alive() and seen is None:
+        try:
+            flail.act(obs)
+        except RuntimeError as e:
+            seen = str(e)
+    t.join()
+    assert seen is not None and "busy" in seen
+    assert flail.act(obs) == 0  # usable again
