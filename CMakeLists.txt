@@ -149,6 +149,8 @@ endif()
 # The Python module (python/CMakeLists.txt: skipped with a message when it cannot be built).
 if(PINBALL_PYTHON)
   add_subdirectory(python)
+else()
+  message(STATUS "Python module: off (PINBALL_PYTHON=OFF)")
 endif()
 
 # Developer tool (not installed): trajectory dumps for tools/render_table.py.
