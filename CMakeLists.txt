@@ -13,6 +13,7 @@ option(PINBALL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PINBALL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
+option(PINBALL_PYTHON "Build the Python module in python/ (skipped if pybind11 or Python's headers are missing)" ON)
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
@@ -92,24 +93,29 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(NOT TARGET X11::Xext)
   message(FATAL_ERROR "libXext (MIT-SHM) not found: install libxext-dev")
 endif()
-add_library(pinball_view
+# The cairo half (no X11): session, layout, renderer, offscreen screenshots; the Python
+# module's render() uses it without Xlib.
+add_library(pinball_render
   src/view/layout.cpp
   src/view/session.cpp
   src/view/renderer.cpp
   src/view/screenshot.cpp
-  src/view/x11_window.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp
-  src/view/sound_mixer.cpp
+  src/view/sound_mixer.cpp)
+target_link_libraries(pinball_render PUBLIC pinball_game pinball_scores pinball_chart
+                      PkgConfig::CAIRO)
+# The window and the sound device: X11 in x11_window.cpp only; ALSA (libasound2-dev) in
+# audio_alsa.cpp only, driven by a mixer thread (sound_output.cpp) and the WAV renderer.
+add_library(pinball_view
+  src/view/x11_window.cpp
   src/view/sound_output.cpp
   src/view/sound_wav.cpp
   src/view/audio_alsa.cpp)
-target_link_libraries(pinball_view PUBLIC pinball_game pinball_scores pinball_chart PkgConfig::CAIRO
-                      PRIVATE X11::X11 X11::Xext)
-# Sound: ALSA (libasound2-dev) is used by src/view/audio_alsa.cpp only; the mixer is a thread.
 find_package(ALSA REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(pinball_view PRIVATE ALSA::ALSA Threads::Threads)
+target_link_libraries(pinball_view PUBLIC pinball_render PRIVATE X11::X11 X11::Xext ALSA::ALSA
+                      Threads::Threads)
 
 # Charts (cairo, no X11): learning curves and bar charts, shared by the CLI and the window.
 find_package(PkgConfig REQUIRED)
@@ -150,6 +156,13 @@ if(PINBALL_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is skipped")
   endif()
+endif()
+
+# The Python module (python/CMakeLists.txt: skipped with a message when it cannot be built).
+if(PINBALL_PYTHON)
+  add_subdirectory(python)
+else()
+  message(STATUS "Python module: off (PINBALL_PYTHON=OFF)")
 endif()
 
 # Developer tool (not installed): trajectory dumps for tools/render_table.py.
