@@ -1,5 +1,8 @@
 #include "pinball/game/game.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "pinball/core/check.hpp"
 
 namespace pinball {
@@ -54,15 +57,88 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
     : world_(spec, seed), balls_per_game_(balls_per_game) {
   if (balls_per_game < 1) throw UserError("a game needs at least one ball");
   members_.resize(spec.bonuses.size());
+  auto group_of = [&](const std::string& g) {
+    for (std::size_t i = 0; i < spec.bonuses.size(); ++i) {
+      if (spec.bonuses[i].group == g) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  // Members in file order within each kind: obstacles, drop targets, rollovers (the loader's
+  // order too).
   const auto& bodies = world_.bodies();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies[b].group >= 0)
-      members_[static_cast<std::size_t>(bodies[b].group)].push_back(static_cast<int>(b));
+    if (bodies[b].kind == Body::Kind::kObstacle && bodies[b].group >= 0) {
+      members_[static_cast<std::size_t>(bodies[b].group)].push_back(
+          Member{static_cast<int>(b), -1, -1});
+    }
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].kind == Body::Kind::kDropTarget && bodies[b].group >= 0) {
+      members_[static_cast<std::size_t>(bodies[b].group)].push_back(
+          Member{static_cast<int>(b), -1, bodies[b].index});
+    }
+  }
+  rollover_group_.assign(spec.rollovers.size(), -1);
+  rollover_bit_.assign(spec.rollovers.size(), -1);
+  for (std::size_t i = 0; i < spec.rollovers.size(); ++i) {
+    const int g = spec.rollovers[i].group.empty() ? -1 : group_of(spec.rollovers[i].group);
+    if (g < 0) continue;
+    auto& m = members_[static_cast<std::size_t>(g)];
+    rollover_group_[i] = g;
+    rollover_bit_[i] = static_cast<int>(m.size());
+    m.push_back(Member{-1, static_cast<int>(i), -1});
   }
   for (const auto& m : members_) {
     if (m.size() > 32) throw UserError("a bonus group has more than 32 members");
   }
   progress_.assign(members_.size(), 0);
+  bank_pending_.assign(members_.size(), 0);
+  for (const LampSpec& l : spec.lamps) {
+    LampRule r;
+    const std::string& sh = l.shows;
+    if (sh == "ball_save") {
+      r.kind = LampRule::Kind::kBallSave;
+    } else if (sh == "extra_ball") {
+      r.kind = LampRule::Kind::kExtraBall;
+    } else if (sh == "tilt") {
+      r.kind = LampRule::Kind::kTilt;
+    } else if (sh.rfind("multiplier:", 0) == 0) {
+      r.kind = LampRule::Kind::kMultiplier;
+      r.arg = std::atoi(sh.c_str() + 11);
+    } else if (sh.rfind("skill:", 0) == 0) {
+      r.kind = LampRule::Kind::kSkill;
+      for (std::size_t i = 0; i < spec.rollovers.size(); ++i) {
+        if (spec.rollovers[i].name == sh.substr(6)) r.arg = static_cast<int>(i);
+      }
+    } else if (sh.rfind("member:", 0) == 0) {
+      r.kind = LampRule::Kind::kMember;
+      const std::string name = sh.substr(7);
+      for (std::size_t g = 0; g < members_.size() && r.group < 0; ++g) {
+        for (std::size_t k = 0; k < members_[g].size(); ++k) {
+          const Member& m = members_[g][k];
+          std::string n;
+          if (m.rollover >= 0) {
+            n = spec.rollovers[static_cast<std::size_t>(m.rollover)].name;
+          } else if (m.drop >= 0) {
+            n = spec.drop_targets[static_cast<std::size_t>(m.drop)].name;
+          } else {
+            n = spec.obstacles[static_cast<std::size_t>(bodies[static_cast<std::size_t>(m.body)].index)]
+                    .name;
+          }
+          if (n == name) {
+            r.group = static_cast<int>(g);
+            r.bit = static_cast<int>(k);
+            break;
+          }
+        }
+      }
+      if (r.group < 0) throw UserError("lamp '" + l.name + "' shows a member in no group");
+    } else {
+      throw UserError("lamp '" + l.name + "' shows '" + sh + "', which is unknown");
+    }
+    lamp_rules_.push_back(r);
+  }
+  lamps_.assign(lamp_rules_.size(), 0);
   new_game(seed);
 }
 
@@ -73,7 +149,15 @@ void Game::new_game(std::uint64_t seed) {
   score_ = ball_score_ = 0;
   ball_scores_.clear();
   events_.clear();
+  ticks_ = 0;
+  extra_earned_ = extra_pending_ = 0;
   std::fill(progress_.begin(), progress_.end(), 0);
+  std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
+  bonus_ = 0;
+  multiplier_ = 1;
+  saved_ = tilted_ = skill_open_ = false;
+  warnings_ = 0;
+  update_lamps();
 }
 
 std::uint32_t Game::composite_state() const {
@@ -90,43 +174,196 @@ int Game::composite_bit(int body) const {
   int shift = 0;
   for (const auto& m : members_) {
     for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m[i] == body) return shift + static_cast<int>(i);
+      if (m[i].body == body) return shift + static_cast<int>(i);
     }
     shift += static_cast<int>(m.size());
   }
   return -1;
 }
 
-void Game::launch() {
+bool Game::rollover_lit(int i) const {
+  const int g = rollover_group_[static_cast<std::size_t>(i)];
+  return g >= 0 && ((progress_[static_cast<std::size_t>(g)] >> rollover_bit_[static_cast<std::size_t>(i)]) & 1u);
+}
+
+bool Game::ball_save_on() const {
+  return world_.ball_in_play() && !saved_ && !tilted_ && world_.ball_time() < table().rules.ball_save;
+}
+
+void Game::log_input(Input::Kind kind, int arg, bool on, double strength) {
+  if (input_log_) input_log_->push_back(Input{ticks_, kind, arg, on, strength});
+}
+
+void Game::start_ball() {
+  // The composite task is per ball: every group starts again, every drop target stands.
+  std::fill(progress_.begin(), progress_.end(), 0);
+  std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
+  for (int i = 0; i < world_.drop_target_count(); ++i) world_.set_drop_target(i, true);
+  bonus_ = 0;
+  multiplier_ = 1;
+  saved_ = tilted_ = false;
+  warnings_ = 0;
+  last_nudge_ = -1e9;
+}
+
+void Game::launch(double strength) {
   if (!waiting_for_launch()) return;
+  log_input(Input::Kind::kLaunch, 0, false, strength);
   ball_score_ = 0;
-  std::fill(progress_.begin(), progress_.end(), 0);  // the composite task is per ball
-  world_.launch();
+  start_ball();
+  world_.launch(strength);
+  const RulesSpec& rules = table().rules;
+  skill_open_ = false;
+  if (!rules.skill_shot.empty()) {
+    // One lane of the skill-shot group is lit, chosen by the simulation's RNG (a table without
+    // a skill shot draws nothing, so the paper's tables are untouched).
+    std::vector<int> lanes;
+    for (std::size_t i = 0; i < table().rollovers.size(); ++i) {
+      if (table().rollovers[i].group == rules.skill_shot) lanes.push_back(static_cast<int>(i));
+    }
+    skill_lane_ = lanes[static_cast<std::size_t>(world_.rng().below(lanes.size()))];
+    skill_open_ = true;
+  }
   Event& e = emit(EventKind::kLaunch);
-  e.value = 1;
+  e.value = std::clamp(strength, 0.0, 1.0);
   e.at = world_.ball_position();
+  update_lamps();
 }
 
 void Game::press(int side, bool up) {
+  log_input(Input::Kind::kFlipper, side, up, 1);
   world_.clear_contacts();
+  if (up && tilted_) return;  // tilt: the flippers are dead for the rest of the ball
   if (world_.flipper_up(side) != up) {
     Event& e = emit(EventKind::kFlipper);
     e.index = side;
     e.on = up;
     e.at = world_.table().flippers[static_cast<std::size_t>(side)].pivot;
+    // Lane change: a flipper button shifts the lit lanes of that group, as on real machines.
+    const std::string& lc = table().rules.lane_change;
+    if (up && !lc.empty()) {
+      for (std::size_t g = 0; g < members_.size(); ++g) {
+        if (table().bonuses[g].group != lc) continue;
+        const auto n = static_cast<std::uint32_t>(members_[g].size());
+        const std::uint32_t all = (1u << n) - 1, p = progress_[g];
+        progress_[g] = side == kLeft ? (((p >> 1) | (p << (n - 1))) & all)
+                                     : (((p << 1) | (p >> (n - 1))) & all);
+      }
+    }
   }
   world_.set_flipper(side, up);
   score_contacts();
+  score_rollovers();
   // A strike can end the ball (it flies ahead of the flipper and may leave the table).
   if (world_.has_ball() && world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
+  update_lamps();
+}
+
+void Game::nudge(int direction) {
+  const NudgeSpec& n = table().nudge;
+  if (n.speed <= 0 || !world_.ball_in_play() || tilted_ || direction < 0 || direction > 2) return;
+  log_input(Input::Kind::kNudge, direction, false, 1);
+  const Vec2 dv = direction == 0 ? Vec2(n.speed, 0)
+                                 : (direction == 1 ? Vec2(-n.speed, 0) : Vec2(0, n.speed));
+  world_.nudge(dv);
+  {
+    Event& e = emit(EventKind::kNudge);
+    e.index = direction;
+    e.at = world_.ball_position();
+  }
+  const double now = world_.ball_time();
+  if (now - last_nudge_ < n.window) {
+    ++warnings_;
+    if (warnings_ > n.warnings) {
+      tilted_ = true;
+      for (int s = 0; s < 2; ++s) world_.set_flipper(s, false);
+      emit(EventKind::kTilt);
+    } else {
+      emit(EventKind::kTiltWarning).index = warnings_;
+    }
+  }
+  last_nudge_ = now;
+  update_lamps();
 }
 
 void Game::step() {
   if (!world_.ball_in_play()) return;
   world_.clear_contacts();
   world_.step();
+  ++ticks_;
   score_contacts();
+  score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
+  if (world_.ball_in_play()) {
+    if (skill_open_ && world_.ball_time() > table().rules.skill_window) skill_open_ = false;
+    stand_up_banks();
+  }
+  update_lamps();
+}
+
+void Game::award(int points, int bonus) {
+  score_ += points;
+  ball_score_ += points;
+  bonus_ += bonus;
+}
+
+void Game::mark(int group, int bit, const Vec2& at) {
+  const auto g = static_cast<std::size_t>(group);
+  progress_[g] |= 1u << bit;
+  const std::size_t n = members_[g].size();
+  const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
+  if (progress_[g] == all) pay(group, at);
+}
+
+void Game::pay(int group, const Vec2& at) {
+  const auto g = static_cast<std::size_t>(group);
+  const BonusSpec& b = table().bonuses[g];
+  const RulesSpec& rules = table().rules;
+  score_ += b.points;
+  ball_score_ += b.points;
+  progress_[g] = 0;
+  {
+    Event& e = emit(EventKind::kBonus);
+    e.points = b.points;
+    e.group = group;
+    e.at = at;
+  }
+  if (b.multiplier > 0 && multiplier_ < rules.max_multiplier) {
+    multiplier_ = std::min(rules.max_multiplier, multiplier_ + b.multiplier);
+    Event& e = emit(EventKind::kMultiplier);
+    e.index = multiplier_;
+    e.at = at;
+  }
+  if (b.extra_ball && extra_earned_ < rules.max_extra_balls) {
+    ++extra_earned_;
+    ++extra_pending_;
+    emit(EventKind::kExtraBall).at = at;
+  }
+  for (const Member& m : members_[g]) {
+    if (m.drop >= 0) bank_pending_[g] = 1;  // its drop targets stand up again (stand_up_banks)
+  }
+}
+
+// A completed bank stands up again, target by target, as soon as the ball is clear of each.
+void Game::stand_up_banks() {
+  for (std::size_t g = 0; g < members_.size(); ++g) {
+    if (!bank_pending_[g]) continue;
+    bool all = true;
+    for (const Member& m : members_[g]) {
+      if (m.drop < 0 || world_.drop_target_up(m.drop)) continue;
+      const Shape& sh = world_.drop_shapes()[static_cast<std::size_t>(m.drop)];
+      const double clear = table().ball_radius + sh.half_thickness + 1e-4;
+      if (!world_.has_ball() || signed_distance(world_.ball_position(), sh) + sh.half_thickness > clear) {
+        world_.set_drop_target(m.drop, true);
+      } else {
+        all = false;
+      }
+    }
+    if (all) {
+      bank_pending_[g] = 0;
+      emit(EventKind::kBankReset).index = static_cast<int>(g);
+    }
+  }
 }
 
 void Game::score_contacts() {
@@ -141,42 +378,96 @@ void Game::score_contacts() {
       e.at = c.point;
       continue;
     }
-    if (b.points <= 0 || c.normal_speed < hit_speed) {
+    const bool drop = b.kind == Body::Kind::kDropTarget;
+    if (c.normal_speed < hit_speed || (b.points <= 0 && !drop) ||
+        (drop && !world_.drop_target_up(b.index))) {
       Event& e = emit(EventKind::kContact);
       e.body = c.body;
       e.speed = c.normal_speed;
       e.at = c.point;
       continue;
     }
-    score_ += b.points;
-    ball_score_ += b.points;
+    award(b.points, b.bonus);
     {
-      Event& e = emit(EventKind::kHit);
+      Event& e = emit(drop ? EventKind::kDropTarget : EventKind::kHit);
       e.body = c.body;
       e.points = b.points;
       e.group = b.group;
       e.speed = c.normal_speed;
       e.at = c.point;
+      if (drop) e.index = b.index;
     }
+    if (drop) world_.set_drop_target(b.index, false);
     if (b.group < 0) continue;
-    const auto g = static_cast<std::size_t>(b.group);
-    const auto& m = members_[g];
+    const auto& m = members_[static_cast<std::size_t>(b.group)];
     for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m[i] == c.body) progress_[g] |= 1u << i;
-    }
-    const std::uint32_t all = m.size() == 32 ? ~0u : (1u << m.size()) - 1;
-    if (progress_[g] == all) {
-      const int pts = table().bonuses[g].points;
-      score_ += pts;
-      ball_score_ += pts;
-      progress_[g] = 0;
-      Event& e = emit(EventKind::kBonus);
-      e.points = pts;
-      e.group = b.group;
-      e.at = c.point;
+      if (m[i].body == c.body) mark(b.group, static_cast<int>(i), c.point);
     }
   }
+}
+
+void Game::score_rollovers() {
+  for (int i : world_.rollovers_entered()) {
+    const RolloverSpec& r = table().rollovers[static_cast<std::size_t>(i)];
+    award(r.points, r.bonus);
+    {
+      Event& e = emit(EventKind::kRollover);
+      e.index = i;
+      e.points = r.points;
+      e.group = rollover_group_[static_cast<std::size_t>(i)];
+      e.at = r.centre;
+    }
+    if (skill_open_) {
+      // Only the launch's first rollover can make the skill shot.
+      skill_open_ = false;
+      if (i == skill_lane_) {
+        const int pts = table().rules.skill_points;
+        score_ += pts;
+        ball_score_ += pts;
+        Event& e = emit(EventKind::kSkillShot);
+        e.points = pts;
+        e.index = i;
+        e.at = r.centre;
+      }
+    }
+    const int g = rollover_group_[static_cast<std::size_t>(i)];
+    if (g >= 0) mark(g, rollover_bit_[static_cast<std::size_t>(i)], r.centre);
+  }
   world_.clear_contacts();
+}
+
+void Game::update_lamps() {
+  for (std::size_t i = 0; i < lamp_rules_.size(); ++i) {
+    const LampRule& r = lamp_rules_[i];
+    bool on = false;
+    switch (r.kind) {
+      case LampRule::Kind::kBallSave:
+        on = ball_save_on();
+        break;
+      case LampRule::Kind::kExtraBall:
+        on = extra_pending_ > 0;
+        break;
+      case LampRule::Kind::kTilt:
+        on = tilted_;
+        break;
+      case LampRule::Kind::kMultiplier:
+        on = multiplier_ >= r.arg;
+        break;
+      case LampRule::Kind::kMember:
+        on = (progress_[static_cast<std::size_t>(r.group)] >> r.bit) & 1u;
+        break;
+      case LampRule::Kind::kSkill:
+        on = skill_open_ && skill_lane_ == r.arg;
+        break;
+    }
+    if (on != (lamps_[i] != 0)) {
+      lamps_[i] = on ? 1 : 0;
+      Event& e = emit(EventKind::kLamp);
+      e.index = static_cast<int>(i);
+      e.on = on;
+      e.at = table().lamps[i].centre;
+    }
+  }
 }
 
 Event& Game::emit(EventKind kind) {
@@ -187,6 +478,29 @@ Event& Game::emit(EventKind kind) {
 }
 
 void Game::finish_ball(BallEnd why) {
+  const RulesSpec& rules = table().rules;
+  if (why == BallEnd::kDrained && !saved_ && !tilted_ && world_.ball_time() < rules.ball_save) {
+    // The ball saver: the drained ball is put back into play at once (an automatic plunge);
+    // the ball, its score and its progress go on.
+    saved_ = true;
+    emit(EventKind::kBallSaved).at = world_.ball_position();
+    world_.remove_ball();
+    world_.launch(1.0);
+    Event& e = emit(EventKind::kLaunch);
+    e.value = 1.0;
+    e.at = world_.ball_position();
+    return;
+  }
+  if (!tilted_ && bonus_ > 0) {
+    // The end-of-ball bonus, times its multiplier (lost to a tilt, as on real machines).
+    const std::int64_t total = bonus_ * multiplier_;
+    score_ += total;
+    ball_score_ += total;
+    Event& e = emit(EventKind::kEndBonus);
+    e.points = static_cast<int>(total);
+    e.index = multiplier_;
+    e.value = static_cast<double>(bonus_);
+  }
   last_end_ = why;
   ball_scores_.push_back(ball_score_);
   {
@@ -196,7 +510,10 @@ void Game::finish_ball(BallEnd why) {
     e.at = world_.ball_position();
   }
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
-  if (ball_ >= balls_per_game_) {
+  skill_open_ = false;
+  if (extra_pending_ > 0) {
+    --extra_pending_;  // shoot again: the same ball number once more
+  } else if (ball_ >= balls_per_game_) {
     over_ = true;
     Event& e = emit(EventKind::kGameOver);
     e.points = static_cast<int>(score_);

@@ -129,6 +129,8 @@ std::string describe(const World& w, const Shape& sh) {
       return "obstacle '" + w.table().obstacles[static_cast<std::size_t>(b.index)].name + "'";
     case Body::Kind::kFlipper:
       return "a flipper";
+    case Body::Kind::kDropTarget:
+      return "drop target '" + w.table().drop_targets[static_cast<std::size_t>(b.index)].name + "'";
   }
   return "a shape";
 }
@@ -214,6 +216,15 @@ std::optional<std::string> InvariantChecker::check_state() const {
              fmt("%.6f mm", (t.ball_radius - d) * 1e3);
     }
   }
+  for (int i = 0; i < w.drop_target_count(); ++i) {
+    if (!w.drop_target_up(i)) continue;
+    const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
+    const double d = signed_distance(p, sh);
+    if (d < t.ball_radius - kOverlapTolerance) {
+      return "the ball overlaps " + describe(w, sh) + " by " +
+             fmt("%.6f mm", (t.ball_radius - d) * 1e3);
+    }
+  }
   for (const Shape& sh : w.static_shapes()) {
     if (sh.one_way) continue;  // a gate may be passed from behind
     const double d = signed_distance(p, sh);
@@ -268,6 +279,17 @@ std::optional<std::string> InvariantChecker::check_piece(const PathPoint& a,
       if (d < limit) {
         return "the ball's path from " +
                fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
+               " went through " + describe(w, sh);
+      }
+    }
+  }
+  if (moved) {
+    for (int i = 0; i < w.drop_target_count(); ++i) {
+      if (!w.drop_target_up(i)) continue;
+      const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
+      if (segment_segment(a.p, b.p, sh.a, sh.b) < 0.5 * (r + sh.half_thickness)) {
+        return "the ball's path from " + fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(),
+                                             b.p.x(), b.p.y()) +
                " went through " + describe(w, sh);
       }
     }

@@ -38,6 +38,45 @@ std::uint64_t TableSpec::fingerprint() const {
     h.add(x);
   }
   for (const auto& b : bonuses) h.add(b.group), h.add(static_cast<std::uint64_t>(b.points));
+  // What later versions added enters only where it is used, so the fingerprint of a table
+  // without it (the paper's) is what it always was.
+  for (const auto& w : walls) {
+    if (w.kick != 0 || w.score != 0 || w.bonus != 0) {
+      h.add(w.kick), h.add(static_cast<std::uint64_t>(w.score));
+      h.add(static_cast<std::uint64_t>(w.bonus));
+    }
+  }
+  for (const auto& o : obstacles) {
+    if (o.bonus != 0) h.add(static_cast<std::uint64_t>(o.bonus));
+  }
+  for (const auto& d : drop_targets) {
+    for (double x : {d.a.x(), d.a.y(), d.b.x(), d.b.y(), d.thickness, d.restitution}) h.add(x);
+    h.add(static_cast<std::uint64_t>(d.points)), h.add(static_cast<std::uint64_t>(d.bonus));
+    h.add(d.group);
+  }
+  for (const auto& r : rollovers) {
+    for (double x : {r.centre.x(), r.centre.y(), r.radius}) h.add(x);
+    h.add(static_cast<std::uint64_t>(r.points)), h.add(static_cast<std::uint64_t>(r.bonus));
+    h.add(r.group);
+  }
+  for (const auto& b : bonuses) {
+    if (b.multiplier != 0 || b.extra_ball) {
+      h.add(static_cast<std::uint64_t>(b.multiplier)), h.add(static_cast<std::uint64_t>(b.extra_ball));
+    }
+  }
+  if (launcher.min_speed != launcher.speed) h.add(launcher.min_speed);
+  const RulesSpec def_rules;
+  if (rules.ball_save != def_rules.ball_save || rules.max_multiplier != def_rules.max_multiplier ||
+      rules.max_extra_balls != def_rules.max_extra_balls || !rules.skill_shot.empty() ||
+      !rules.lane_change.empty()) {
+    h.add(rules.ball_save), h.add(static_cast<std::uint64_t>(rules.max_multiplier));
+    h.add(static_cast<std::uint64_t>(rules.max_extra_balls)), h.add(rules.skill_shot);
+    h.add(static_cast<std::uint64_t>(rules.skill_points)), h.add(rules.skill_window);
+    h.add(rules.lane_change);
+  }
+  if (nudge.speed != 0) {
+    h.add(nudge.speed), h.add(nudge.window), h.add(static_cast<std::uint64_t>(nudge.warnings));
+  }
   return h.value();
 }
 

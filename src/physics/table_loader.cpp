@@ -372,6 +372,172 @@ void refuse_what_toml_cannot_read(std::string_view text, const Reader& rd) {
 
 }  // namespace
 
+// Members of bonus group `g`: obstacles, drop targets and rollovers (in that order, which is
+// also the order of their bits in the composite state).
+int group_members(const TableSpec& t, const std::string& g) {
+  int n = 0;
+  for (const auto& o : t.obstacles) n += o.group == g;
+  for (const auto& d : t.drop_targets) n += d.group == g;
+  for (const auto& r : t.rollovers) n += r.group == g;
+  return n;
+}
+
+// [[drop_target]], [[rollover]] and [[lamp]]: the toys of a table made for people.
+template <typename Inside>
+void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, Inside&& require_inside) {
+  const double W = t.width, H = t.height;
+  rd.each_table(root, "drop_target", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"name", "a", "b", "thickness", "restitution", "points", "bonus", "group"}, w);
+    DropTargetSpec d;
+    d.name = rd.string_or(s, "name", w, w);
+    d.a = rd.point(s, "a", w, -kBig, kBig);
+    d.b = rd.point(s, "b", w, -kBig, kBig);
+    require_inside(*s.get("a"), d.a, w + ".a");
+    require_inside(*s.get("b"), d.b, w + ".b");
+    if ((d.b - d.a).norm() < 1e-3) rd.fail(*s.get("b"), w + ": a and b are less than 1 mm apart");
+    d.thickness = rd.number_or(s, "thickness", w, 0.01, 0.001, 0.1);
+    d.restitution = rd.number_or(s, "restitution", w, 0.3, 0, 1);
+    d.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
+    d.bonus = rd.integer_or(s, "bonus", w, 0, 0, 1000000);
+    d.group = rd.string_or(s, "group", w, "");
+    t.drop_targets.push_back(std::move(d));
+  });
+  rd.each_table(root, "rollover", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"name", "centre", "radius", "points", "bonus", "group", "label"}, w);
+    RolloverSpec r;
+    r.name = rd.string_or(s, "name", w, w);
+    r.centre = rd.point(s, "centre", w, -kBig, kBig);
+    require_inside(*s.get("centre"), r.centre, w + ".centre");
+    r.radius = rd.number_or(s, "radius", w, 0.01, 0.001, std::min(W, H) / 4);
+    r.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
+    r.bonus = rd.integer_or(s, "bonus", w, 0, 0, 1000000);
+    r.group = rd.string_or(s, "group", w, "");
+    r.label = rd.string_or(s, "label", w, "");
+    t.rollovers.push_back(std::move(r));
+  });
+  rd.each_table(root, "lamp", [&](const toml::table& s, const std::string& w) {
+    rd.check_keys(s, {"name", "centre", "radius", "shape", "angle_deg", "colour", "label", "shows"},
+                  w);
+    LampSpec l;
+    l.name = rd.string_or(s, "name", w, w);
+    l.centre = rd.point(s, "centre", w, -kBig, kBig);
+    require_inside(*s.get("centre"), l.centre, w + ".centre");
+    l.radius = rd.number_or(s, "radius", w, 0.012, 0.001, std::min(W, H) / 4);
+    l.shape = rd.string_or(s, "shape", w, "circle");
+    if (l.shape != "circle" && l.shape != "arrow" && l.shape != "triangle" && l.shape != "rect") {
+      rd.fail(*s.get("shape"), w + ".shape must be \"circle\", \"arrow\", \"triangle\" or \"rect\"");
+    }
+    l.angle = deg_to_rad(rd.number_or(s, "angle_deg", w, 90, -360, 360));
+    l.colour = rd.string_or(s, "colour", w, "#ffcc33");
+    const bool hex = l.colour.size() == 7 && l.colour[0] == '#' &&
+                     l.colour.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos;
+    if (!hex) rd.fail(*s.get("colour"), w + ".colour must be \"#rrggbb\"");
+    l.label = rd.string_or(s, "label", w, "");
+    if (!s.get("shows")) rd.need(s, "shows", w);
+    l.shows = rd.string_or(s, "shows", w, "");
+    t.lamps.push_back(std::move(l));
+  });
+}
+
+// Every group an element names must have a [[bonus]]: a typo would silently drop the bonus.
+void check_groups(const toml::table& root, const Reader& rd, const TableSpec& t) {
+  auto has_bonus = [&](const std::string& g) {
+    for (const auto& b : t.bonuses) {
+      if (b.group == g) return true;
+    }
+    return false;
+  };
+  auto check = [&](std::string_view key, std::size_t i, const std::string& g) {
+    if (g.empty() || has_bonus(g)) return;
+    const toml::node* n = root.get(key)->as_array()->get(i)->as_table()->get("group");
+    rd.fail(*n, std::string(key) + "[" + std::to_string(i) + "]: group '" + g +
+                    "' has no [[bonus]] (a [[bonus]] with group = \"" + g + "\" says what it pays)");
+  };
+  // Obstacles and posts share t.obstacles (obstacles first); only obstacles have groups.
+  for (std::size_t i = 0; i < t.obstacles.size(); ++i) {
+    if (!t.obstacles[i].group.empty()) check("obstacle", i, t.obstacles[i].group);
+  }
+  for (std::size_t i = 0; i < t.drop_targets.size(); ++i) {
+    check("drop_target", i, t.drop_targets[i].group);
+  }
+  for (std::size_t i = 0; i < t.rollovers.size(); ++i) check("rollover", i, t.rollovers[i].group);
+}
+
+// [rules], [nudge], and what the lamps show.
+void read_rules(const toml::table& root, const Reader& rd, TableSpec& t) {
+  auto rollover_group = [&](const toml::table& s, std::string_view key, const std::string& g,
+                            int at_least) {
+    int n = 0;
+    for (const auto& r : t.rollovers) n += r.group == g;
+    if (n < at_least || n != group_members(t, g)) {
+      rd.fail(*s.get(key), "[rules]." + std::string(key) + ": group '" + g + "' must be " +
+                               std::to_string(at_least) + " or more rollovers and nothing else");
+    }
+  };
+  if (const toml::node* n = root.get("rules")) {
+    const toml::table& s = rd.table_at(*n, "[rules]");
+    const std::string w = "[rules]";
+    rd.check_keys(s,
+                  {"ball_save", "max_multiplier", "max_extra_balls", "skill_shot", "skill_points",
+                   "skill_window", "lane_change"},
+                  w);
+    t.rules.ball_save = rd.number_or(s, "ball_save", w, 0.0, 0, 60);
+    t.rules.max_multiplier = rd.integer_or(s, "max_multiplier", w, 1, 1, 10);
+    t.rules.max_extra_balls = rd.integer_or(s, "max_extra_balls", w, 1, 0, 10);
+    t.rules.skill_shot = rd.string_or(s, "skill_shot", w, "");
+    t.rules.skill_points = rd.integer_or(s, "skill_points", w, 0, 0, 1000000);
+    t.rules.skill_window = rd.number_or(s, "skill_window", w, 4.0, 0.1, 60);
+    t.rules.lane_change = rd.string_or(s, "lane_change", w, "");
+    if (!t.rules.skill_shot.empty()) rollover_group(s, "skill_shot", t.rules.skill_shot, 1);
+    if (!t.rules.lane_change.empty()) rollover_group(s, "lane_change", t.rules.lane_change, 2);
+  }
+  if (const toml::node* n = root.get("nudge")) {
+    const toml::table& s = rd.table_at(*n, "[nudge]");
+    const std::string w = "[nudge]";
+    rd.check_keys(s, {"speed", "window", "warnings"}, w);
+    t.nudge.speed = rd.number(s, "speed", w, 0.01, 2);
+    t.nudge.window = rd.number_or(s, "window", w, 1.5, 0, 10);
+    t.nudge.warnings = rd.integer_or(s, "warnings", w, 2, 0, 10);
+  }
+  const toml::array* lamps = root.get("lamp") ? root.get("lamp")->as_array() : nullptr;
+  for (std::size_t i = 0; i < t.lamps.size(); ++i) {
+    const std::string& sh = t.lamps[i].shows;
+    const toml::node& at = *lamps->get(i)->as_table()->get("shows");
+    const std::string w = "lamp[" + std::to_string(i) + "].shows";
+    auto named = [&](const std::string& prefix) {
+      return sh.rfind(prefix, 0) == 0 ? sh.substr(prefix.size()) : std::string();
+    };
+    if (sh == "ball_save" || sh == "extra_ball" || sh == "tilt") continue;
+    if (const std::string m = named("multiplier:"); !m.empty()) {
+      const int k = std::atoi(m.c_str());
+      if (m.find_first_not_of("0123456789") != std::string::npos || k < 2 ||
+          k > t.rules.max_multiplier) {
+        rd.fail(at, w + ": '" + sh + "' needs a multiplier from 2 to [rules].max_multiplier (" +
+                        std::to_string(t.rules.max_multiplier) + ")");
+      }
+      continue;
+    }
+    if (const std::string m = named("member:"); !m.empty()) {
+      bool found = false;
+      for (const auto& o : t.obstacles) found |= o.name == m && !o.group.empty();
+      for (const auto& d : t.drop_targets) found |= d.name == m && !d.group.empty();
+      for (const auto& r : t.rollovers) found |= r.name == m && !r.group.empty();
+      if (!found) rd.fail(at, w + ": no obstacle, drop target or rollover named '" + m + "' in a group");
+      continue;
+    }
+    if (const std::string m = named("skill:"); !m.empty()) {
+      bool found = false;
+      for (const auto& r : t.rollovers) found |= r.name == m && r.group == t.rules.skill_shot;
+      if (t.rules.skill_shot.empty() || !found) {
+        rd.fail(at, w + ": '" + m + "' is not a rollover of the skill-shot group");
+      }
+      continue;
+    }
+    rd.fail(at, w + ": '" + sh + "' is not something a lamp can show (ball_save, extra_ball, tilt, "
+                    "multiplier:N, member:NAME, skill:NAME)");
+  }
+}
+
 TableSpec parse_table(std::string_view text, const std::string& name) {
   Reader rd(name);
   {
@@ -401,7 +567,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
 
   rd.check_keys(root,
                 {"table", "ball", "wall", "arc", "obstacle", "post", "flipper", "launcher", "drain",
-                 "control", "bonus", "stuck"},
+                 "control", "bonus", "stuck", "drop_target", "rollover", "lamp", "rules", "nudge"},
                 "the file");
   TableSpec t;
   t.source_path = name;
@@ -465,7 +631,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
 
   // [[wall]]
   rd.each_table(root, "wall", [&](const toml::table& s, const std::string& w) {
-    rd.check_keys(s, {"points", "restitution", "thickness", "one_way"}, w);
+    rd.check_keys(s, {"points", "restitution", "thickness", "one_way", "kick", "score", "bonus", "name"},
+                  w);
     WallSpec wall;
     const toml::node* pn = rd.need(s, "points", w);
     const toml::array* pts = pn->as_array();
@@ -483,6 +650,13 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     wall.restitution = rd.number_or(s, "restitution", w, 0.5, 0, 1);
     wall.thickness = rd.number_or(s, "thickness", w, 0.0, 0, 0.1);
     wall.one_way = rd.bool_or(s, "one_way", w, false);
+    wall.kick = rd.number_or(s, "kick", w, 0.0, 0, 20);
+    wall.score = rd.integer_or(s, "score", w, 0, 0, 1000000);
+    wall.bonus = rd.integer_or(s, "bonus", w, 0, 0, 1000000);
+    wall.name = rd.string_or(s, "name", w, w);
+    if (wall.one_way && (wall.kick > 0 || wall.score > 0)) {
+      rd.fail(*s.get(wall.kick > 0 ? "kick" : "score"), w + ": a one-way gate cannot kick or score");
+    }
     t.walls.push_back(std::move(wall));
   });
 
@@ -514,7 +688,9 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     if (post) {
       rd.check_keys(s, {"name", "centre", "radius", "restitution"}, w);
     } else {
-      rd.check_keys(s, {"name", "centre", "radius", "restitution", "points", "kick", "group"}, w);
+      rd.check_keys(s,
+                    {"name", "centre", "radius", "restitution", "points", "kick", "group", "bonus"},
+                    w);
     }
     ObstacleSpec o;
     o.name = rd.string_or(s, "name", w, w);
@@ -526,6 +702,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
       o.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
       o.kick = rd.number_or(s, "kick", w, 0.0, 0, 20);
       o.group = rd.string_or(s, "group", w, "");
+      o.bonus = rd.integer_or(s, "bonus", w, 0, 0, 1000000);
     }
     t.obstacles.push_back(std::move(o));
   };
@@ -588,7 +765,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   {
     const auto& s = section("launcher");
     const std::string w = "[launcher]";
-    rd.check_keys(s, {"position", "direction_deg", "speed", "random"}, w);
+    rd.check_keys(s, {"position", "direction_deg", "speed", "random", "min_speed"}, w);
     t.launcher.position = rd.point(s, "position", w, -kBig, kBig);
     if (!inside(t.launcher.position, -t.ball_radius)) {
       rd.fail(*s.get("position"),
@@ -598,6 +775,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     t.launcher.direction = deg_to_rad(rd.number_or(s, "direction_deg", w, 90, -360, 360));
     t.launcher.speed = rd.number(s, "speed", w, 0.01, 50);
     t.launcher.random = rd.number_or(s, "random", w, 0.0, 0, 0.5);
+    t.launcher.min_speed =
+        rd.number_or(s, "min_speed", w, t.launcher.speed, 0.01, t.launcher.speed);
   }
 
   // [drain]
@@ -638,19 +817,23 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     t.stuck_distance = rd.number_or(s, "distance", "[stuck]", 0.005, 0, 1);
   }
 
+  read_toys(root, rd, t, require_inside);
+
   // [[bonus]]
   // Game tracks every member of every bonus group as one bit of a 32-bit composite state, so a
   // table with more members than that would pass here and then fail (or alias) at run time.
   constexpr int kMaxGroupMembers = 32;
   int members_in_groups = 0;
   rd.each_table(root, "bonus", [&](const toml::table& s, const std::string& w) {
-    rd.check_keys(s, {"group", "points"}, w);
+    rd.check_keys(s, {"group", "points", "multiplier", "extra_ball"}, w);
     BonusSpec b;
     b.group = rd.string_or(s, "group", w, "");
     if (b.group.empty()) rd.need(s, "group", w), rd.fail(*s.get("group"), w + ".group is empty");
-    int members = 0;
-    for (const auto& o : t.obstacles) members += o.group == b.group;
-    if (members == 0) rd.fail(*s.get("group"), w + ": no obstacle is in group '" + b.group + "'");
+    const int members = group_members(t, b.group);
+    if (members == 0) {
+      rd.fail(*s.get("group"), w + ": no obstacle, drop target or rollover is in group '" +
+                                   b.group + "'");
+    }
     for (const auto& o : t.bonuses) {
       if (o.group == b.group)
         rd.fail(*s.get("group"), w + ": a second bonus for group '" + b.group + "'");
@@ -662,9 +845,13 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
                                    b.group + "' they hold " + std::to_string(members_in_groups));
     }
     b.points = rd.integer_or(s, "points", w, 0, 0, 1000000);
-    if (!s.get("points")) rd.need(s, "points", w);
+    b.multiplier = rd.integer_or(s, "multiplier", w, 0, 0, 10);
+    b.extra_ball = rd.bool_or(s, "extra_ball", w, false);
+    if (!s.get("points") && b.multiplier == 0 && !b.extra_ball) rd.need(s, "points", w);
     t.bonuses.push_back(b);
   });
+  check_groups(root, rd, t);
+  read_rules(root, rd, t);
   if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
   return t;
 }

@@ -39,7 +39,8 @@ const char* to_string(BallEnd e) {
   return "?";
 }
 
-World::World(const TableSpec& spec, std::uint64_t seed) : spec_(spec), rng_(seed) {
+World::World(const TableSpec& spec, std::uint64_t seed)
+    : spec_(spec), rng_(seed), time_limit_(spec.max_ball_time) {
   PINBALL_CHECK_EQ(spec_.flippers.size(), 2u);
   build_static();
   for (int s = 0; s < 2; ++s) {
@@ -64,7 +65,8 @@ void World::build_static() {
   for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
     const auto& w = spec_.walls[i];
     const int body = static_cast<int>(bodies_.size());
-    bodies_.push_back(Body{Body::Kind::kWall, static_cast<int>(i), w.restitution, 0, 0, -1});
+    bodies_.push_back(
+        Body{Body::Kind::kWall, static_cast<int>(i), w.restitution, w.kick, w.score, -1, w.bonus});
     for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
       Shape s;
       s.kind = ShapeKind::kSegment;
@@ -79,7 +81,7 @@ void World::build_static() {
   for (std::size_t i = 0; i < spec_.arcs.size(); ++i) {
     const auto& a = spec_.arcs[i];
     const int body = static_cast<int>(bodies_.size());
-    bodies_.push_back(Body{Body::Kind::kArc, static_cast<int>(i), a.restitution, 0, 0, -1});
+    bodies_.push_back(Body{Body::Kind::kArc, static_cast<int>(i), a.restitution, 0, 0, -1, 0});
     shapes_.push_back(
         make_arc(a.centre, a.radius, a.thickness / 2, a.start, a.end - a.start, body));
   }
@@ -87,7 +89,7 @@ void World::build_static() {
     const auto& o = spec_.obstacles[i];
     const int body = static_cast<int>(bodies_.size());
     bodies_.push_back(Body{Body::Kind::kObstacle, static_cast<int>(i), o.restitution, o.kick,
-                           o.points, o.group.empty() ? -1 : group_of(o.group)});
+                           o.points, o.group.empty() ? -1 : group_of(o.group), o.bonus});
     Shape s;
     s.kind = ShapeKind::kCircle;
     s.a = o.centre;
@@ -95,6 +97,27 @@ void World::build_static() {
     s.body = body;
     shapes_.push_back(s);
   }
+
+  // Drop targets: outside the grid (they come and go), each tested while it stands.
+  for (std::size_t i = 0; i < spec_.drop_targets.size(); ++i) {
+    const auto& d = spec_.drop_targets[i];
+    const int body = static_cast<int>(bodies_.size());
+    bodies_.push_back(Body{Body::Kind::kDropTarget, static_cast<int>(i), d.restitution, 0, d.points,
+                           d.group.empty() ? -1 : group_of(d.group), d.bonus});
+    Shape s;
+    s.kind = ShapeKind::kSegment;
+    s.a = d.a;
+    s.b = d.b;
+    s.half_thickness = d.thickness / 2;
+    s.body = body;
+    drop_shapes_.push_back(s);
+    Vec2 lo, hi;
+    shape_bounds(s, spec_.ball_radius, lo, hi);
+    drop_lo_.push_back(lo);
+    drop_hi_.push_back(hi);
+  }
+  drop_up_.assign(drop_shapes_.size(), 1);
+  for (const auto& r : spec_.rollovers) sensors_.push_back(Sensor{r.centre, r.radius, false});
 
   // Grid over the playfield plus a margin, so a ball slightly outside still finds walls.
   const double margin = 4 * spec_.ball_radius;
@@ -154,7 +177,8 @@ void World::build_flipper(int side) {
 
 void World::reset(std::uint64_t seed) {
   rng_.reseed(seed);
-  contacts_.clear();
+  clear_contacts();
+  std::fill(drop_up_.begin(), drop_up_.end(), 1);
   remove_ball();
 }
 
@@ -180,10 +204,40 @@ void World::place_ball(const Vec2& position, const Vec2& velocity) {
   note(true);
 }
 
-void World::launch() {
+void World::launch(double strength) {
   const auto& l = spec_.launcher;
   const double factor = 1 + rng_.uniform(-l.random, l.random);
-  place_ball(l.position, Vec2(std::cos(l.direction), std::sin(l.direction)) * (l.speed * factor));
+  // strength 1 is exactly the fixed launcher's speed (the paper's tables have no plunger).
+  const double s = std::clamp(strength, 0.0, 1.0);
+  const double speed = s >= 1 ? l.speed : l.min_speed + (l.speed - l.min_speed) * s;
+  place_ball(l.position, Vec2(std::cos(l.direction), std::sin(l.direction)) * (speed * factor));
+}
+
+void World::nudge(const Vec2& dv) {
+  if (!ball_in_play()) return;
+  v_ += dv;
+  ++energy_inputs_;
+}
+
+void World::sense(bool start) {
+  for (std::size_t k = 0; k < sensors_.size(); ++k) {
+    Sensor& s = sensors_[k];
+    // Entered when the piece from the last noted point comes within the radius while the
+    // ball was outside; left when it ends outside.
+    bool touched;
+    if (start) {
+      touched = (p_ - s.centre).squaredNorm() < s.radius * s.radius;
+    } else {
+      const Vec2 d = p_ - last_noted_;
+      const double len2 = d.squaredNorm();
+      const double t =
+          len2 > 0 ? std::clamp((s.centre - last_noted_).dot(d) / len2, 0.0, 1.0) : 0.0;
+      touched = (last_noted_ + d * t - s.centre).squaredNorm() < s.radius * s.radius;
+    }
+    if (touched && !s.inside && !start) rollovers_hit_.push_back(static_cast<int>(k));
+    s.inside = (p_ - s.centre).squaredNorm() < s.radius * s.radius;
+  }
+  last_noted_ = p_;
 }
 
 void World::end_ball(BallEnd why) {
@@ -249,6 +303,19 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
           f.shape = static_cast<int>(i);
         }
       }
+    }
+  }
+  for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
+    if (!drop_up_[i]) continue;
+    if ((p_.cwiseMin(end).array() > drop_hi_[i].array()).any() ||
+        (p_.cwiseMax(end).array() < drop_lo_[i].array()).any()) {
+      continue;
+    }
+    auto h = time_of_impact(p_, u, r, drop_shapes_[i], f.hit ? f.hit->t : t_max);
+    if (h && (!f.hit || h->t < f.hit->t)) {
+      f.hit = h;
+      f.body = drop_shapes_[i].body;
+      f.shape = -1;
     }
   }
   const double reach = r + u.norm() * t_max;
@@ -430,7 +497,7 @@ void World::step() {
     end_ball(BallEnd::kEscaped);
   } else if (p_.y() < spec_.drain_y) {
     end_ball(BallEnd::kDrained);
-  } else if (ball_time_ >= spec_.max_ball_time) {
+  } else if (ball_time_ >= time_limit_) {
     end_ball(BallEnd::kTimeout);
   } else {
     if ((p_ - stuck_anchor_).squaredNorm() > spec_.stuck_distance * spec_.stuck_distance ||
@@ -517,6 +584,18 @@ void World::push_out_of_everything() {
         moved = true;
       }
     }
+    for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
+      if (!drop_up_[i]) continue;
+      const Shape& sh = drop_shapes_[i];
+      const double d = signed_distance(p_, sh) - r;
+      if (d < 0) {
+        const Vec2 n = surface_normal(p_, sh);
+        p_ += n * (-d + 1e-9);
+        const double vn = v_.dot(n);
+        if (vn < 0) v_ -= n * vn;
+        moved = true;
+      }
+    }
     for (const Shape& sh : shapes_) {
       if (sh.one_way) continue;  // a ball passing a gate from behind overlaps it: no push
       const double d = signed_distance(p_, sh) - r;
@@ -551,6 +630,11 @@ std::uint64_t World::state_hash() const {
   h.add(static_cast<std::uint64_t>(up_[0] | (up_[1] << 1) | (has_ball_ << 2)));
   h.add(static_cast<std::uint64_t>(end_));
   for (auto w : rng_.state()) h.add(w);
+  if (!drop_up_.empty()) {
+    std::uint64_t bits = 0;
+    for (std::size_t i = 0; i < drop_up_.size(); ++i) bits = bits * 2 + drop_up_[i];
+    h.add(bits);
+  }
   return h.value();
 }
 

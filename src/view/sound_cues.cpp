@@ -40,6 +40,8 @@ CueKind contact_cue_kind(const Body& body, bool scored) {
       return scored ? CueKind::kTarget : CueKind::kRubber;
     case Body::Kind::kFlipper:
       return CueKind::kFlipperStrike;
+    case Body::Kind::kDropTarget:
+      return scored ? CueKind::kDropTarget : CueKind::kRubber;
   }
   return CueKind::kRubber;
 }

@@ -638,9 +638,9 @@ TEST(TableLoader, FlipperOnAnUnknownSideIsRejected) {
 TEST(TableLoader, BonusForAGroupWithNoMembersIsRejected) {
   const std::string text = single_text() + "\n[[bonus]]\ngroup = \"nobody\"\npoints = 100\n";
   EXPECT_TRUE(rejects(text, position(text, offset_of(text, "\"nobody\"")),
-                      {"bonus[0]", "no obstacle is in group 'nobody'"}));
+                      {"bonus[0]", "drop target or rollover is in group 'nobody'"}));
   const Edit e = set_value(composite_text(), "[[bonus]]", "group", "\"xyz\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"bonus[0]", "no obstacle is in group 'xyz'"}));
+  EXPECT_TRUE(rejects(e.text, e.at, {"bonus[0]", "drop target or rollover is in group 'xyz'"}));
 }
 
 TEST(TableLoader, SecondBonusForTheSameGroupIsRejected) {

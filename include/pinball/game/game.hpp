@@ -50,17 +50,34 @@ struct Event {
   Vec2 at{0, 0};                   // where it happened (m), where there is a place
 };
 
+// One input to the game, for replays: what a person (or an agent) did, and at which tick.
+struct Input {
+  enum class Kind : std::uint8_t { kFlipper, kLaunch, kNudge };
+  std::uint64_t tick = 0;  // Game::ticks() when it was applied (before that tick's step)
+  Kind kind = Kind::kFlipper;
+  int arg = 0;          // kFlipper: side; kNudge: direction (0 left key, 1 right key, 2 up key)
+  bool on = false;      // kFlipper: pressed
+  double strength = 1;  // kLaunch: plunger strength 0..1
+};
+
 class Game {
  public:
   Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game = 3);
 
   // Starts a new game: score 0, ball 1 waiting at the launcher. Reseeds the simulation.
   void new_game(std::uint64_t seed);
-  // Puts the waiting ball into play (no-op if none is waiting).
-  void launch();
-  // Flipper button: up = pressed. The same path for keyboard and agents.
+  // Puts the waiting ball into play (no-op if none is waiting). `strength` is a person's
+  // plunge, 0..1; agents use the fixed launcher, 1 (docs/tables.md, [launcher].min_speed).
+  void launch(double strength = 1.0);
+  // Flipper button: up = pressed. The same path for keyboard and agents. After a tilt a press
+  // does nothing until the next ball.
   void press(int side, bool up);
-  // One fixed physics step; scores contacts, ends the ball on drain/timeout/stuck.
+  // A person's nudge of the table ([nudge] in the table): direction 0 (the left key) pushes
+  // the ball to the right, 1 (the right key) to the left, 2 (the up key) up the table. Nudges
+  // in quick succession give tilt warnings, and too many tilt the ball.
+  void nudge(int direction);
+  // One fixed physics step; scores contacts and rollovers, ends the ball on drain/timeout/stuck
+  // (or gives it back, while the ball saver is on).
   void step();
 
   bool waiting_for_launch() const { return !over_ && !world_.has_ball(); }
@@ -72,8 +89,11 @@ class Game {
   int ball_number() const { return ball_; }            // 1-based, current or last ball
   int balls_per_game() const { return balls_per_game_; }
   const std::vector<std::int64_t>& ball_scores() const { return ball_scores_; }
+  // Physics steps of this game so far (the clock of replays).
+  std::uint64_t ticks() const { return ticks_; }
 
-  // Members of bonus group g struck since the group last paid (bit i = i-th member).
+  // Members of bonus group g struck (obstacles), down (drop targets) or lit (rollovers) since
+  // the group last paid (bit i = i-th member: obstacles, drop targets, rollovers, file order).
   std::uint32_t group_progress(int g) const { return progress_[static_cast<std::size_t>(g)]; }
   // All groups' progress packed (group 0 in the low bits), for agents' composite state.
   std::uint32_t composite_state() const;
@@ -83,18 +103,56 @@ class Game {
   int group_size(int g) const {
     return static_cast<int>(members_[static_cast<std::size_t>(g)].size());
   }
+  // Rollover i is lit (marked in its group, or ... ); false for rollovers in no group.
+  bool rollover_lit(int i) const;
+
+  // The rules' state (docs/tables.md): the end-of-ball bonus so far and its multiplier, the
+  // ball saver, the skill shot, extra balls, tilt.
+  std::int64_t end_bonus() const { return bonus_; }
+  int multiplier() const { return multiplier_; }
+  bool ball_save_on() const;
+  int skill_lane() const { return skill_open_ ? skill_lane_ : -1; }  // rollover index or -1
+  int extra_balls_pending() const { return extra_pending_; }
+  int tilt_warnings() const { return warnings_; }
+  bool tilted() const { return tilted_; }
+  // Lamp i (TableSpec::lamps) is lit.
+  bool lamp_lit(int i) const { return lamps_[static_cast<std::size_t>(i)] != 0; }
 
   const std::vector<Event>& events() const { return events_; }
   void clear_events() { events_.clear(); }
+  // Appends every input (press, launch, nudge) to `log` with its tick; nullptr: off.
+  void set_input_log(std::vector<Input>* log) { input_log_ = log; }
 
   const World& world() const { return world_; }
   World& world() { return world_; }
   const TableSpec& table() const { return world_.table(); }
 
  private:
+  // A member of a bonus group: an obstacle or drop target (by body) or a rollover.
+  struct Member {
+    int body = -1;      // obstacles and drop targets
+    int rollover = -1;  // rollovers
+    int drop = -1;      // drop targets: index into the spec's drop_targets
+  };
+  // What a lamp shows, parsed once.
+  struct LampRule {
+    enum class Kind : std::uint8_t { kBallSave, kExtraBall, kTilt, kMultiplier, kMember, kSkill };
+    Kind kind = Kind::kBallSave;
+    int arg = 0;    // kMultiplier: N; kSkill: rollover index
+    int group = -1;  // kMember: the group and bit
+    int bit = 0;
+  };
   void finish_ball(BallEnd why);
-  Event& emit(EventKind kind);  // appends an event stamped with the ball clock
   void score_contacts();
+  void score_rollovers();
+  void award(int points, int bonus);
+  void mark(int group, int bit, const Vec2& at);
+  void pay(int group, const Vec2& at);
+  void stand_up_banks();
+  void update_lamps();
+  void start_ball();
+  void log_input(Input::Kind kind, int arg, bool on, double strength);
+  Event& emit(EventKind kind);  // appends an event stamped with the ball clock
 
   World world_;
   int balls_per_game_;
@@ -103,9 +161,26 @@ class Game {
   BallEnd last_end_ = BallEnd::kInPlay;
   std::int64_t score_ = 0, ball_score_ = 0;
   std::vector<std::int64_t> ball_scores_;
-  std::vector<std::vector<int>> members_;  // per group: body indices
+  std::vector<std::vector<Member>> members_;  // per group
   std::vector<std::uint32_t> progress_;
+  std::vector<std::uint8_t> bank_pending_;  // per group: drop targets waiting to stand up
+  std::vector<int> rollover_group_, rollover_bit_;  // per rollover
+  std::vector<LampRule> lamp_rules_;
+  std::vector<std::uint8_t> lamps_;
   std::vector<Event> events_;
+  std::uint64_t ticks_ = 0;
+  std::vector<Input>* input_log_ = nullptr;
+  // Per ball.
+  std::int64_t bonus_ = 0;
+  int multiplier_ = 1;
+  bool saved_ = false;  // the ball saver was used on this ball
+  int skill_lane_ = -1;
+  bool skill_open_ = false;
+  int warnings_ = 0;
+  bool tilted_ = false;
+  double last_nudge_ = -1e9;
+  // Per game.
+  int extra_earned_ = 0, extra_pending_ = 0;
 };
 
 }  // namespace pinball

@@ -15,6 +15,10 @@ struct WallSpec {  // a polyline of segments
   double restitution = 0.5;
   double thickness = 0.0;
   bool one_way = false;  // a gate: collides only from the left of each a -> b segment
+  double kick = 0.0;     // m/s added along the normal on a hit (a slingshot); 0 = passive
+  int score = 0;         // points per scoring contact
+  int bonus = 0;         // added to the end-of-ball bonus per scoring contact
+  std::string name;      // for events and displays; empty: "wall[i]"
 };
 
 struct ArcSpec {  // a thin curved wall, counter-clockwise from start to end
@@ -33,6 +37,45 @@ struct ObstacleSpec {  // a round obstacle: target, bumper, or guard post (point
   int points = 0;     // per collision
   double kick = 0.0;  // m/s added along the normal on a hit (a pop bumper); 0 = passive
   std::string group;  // bonus group, or empty
+  int bonus = 0;      // added to the end-of-ball bonus per scoring contact
+};
+
+// A drop target: a thick segment, solid while standing; a scoring hit knocks it down (it no
+// longer collides) until its bank (its bonus group) is completed and stands up again.
+struct DropTargetSpec {
+  std::string name;
+  Vec2 a{0, 0}, b{0, 0};  // the target's face, end to end
+  double thickness = 0.01;
+  double restitution = 0.3;
+  int points = 0;
+  int bonus = 0;
+  std::string group;  // its bank: a [[bonus]] group, or empty (then it stands up each ball)
+};
+
+// A rollover sensor: the ball's centre entering the circle triggers it; it never collides.
+struct RolloverSpec {
+  std::string name;
+  Vec2 centre{0, 0};
+  double radius = 0.01;
+  int points = 0;
+  int bonus = 0;
+  std::string group;  // bonus group, or empty
+  std::string label;  // drawn beside it ("A", "B", ...)
+};
+
+// A lamp (an insert in the playfield art) lit by the game's state; see docs/tables.md.
+struct LampSpec {
+  std::string name;
+  Vec2 centre{0, 0};
+  double radius = 0.012;
+  std::string shape = "circle";  // circle, arrow, triangle, rect
+  double angle = kPi / 2;        // arrow / triangle direction, radians
+  std::string colour = "#ffcc33";
+  std::string label;
+  // What lights it: "ball_save", "extra_ball", "tilt", "multiplier:N" (the bonus multiplier
+  // is at least N), "member:NAME" (element NAME is marked in its group), "skill:NAME" (NAME is
+  // the lit skill-shot lane).
+  std::string shows;
 };
 
 struct FlipperSpec {
@@ -48,13 +91,36 @@ struct FlipperSpec {
 struct LauncherSpec {
   Vec2 position{0, 0};
   double direction = kPi / 2;  // radians
-  double speed = 0;            // m/s
+  double speed = 0;            // m/s: the fixed launcher's speed, and a full plunge's
   double random = 0;           // relative: speed * (1 + U(-random, random))
+  // A person's plunger: a plunge of strength s in [0, 1] launches at
+  // min_speed + (speed - min_speed) s (times the same random factor). min_speed = speed: no
+  // plunger skill (agents always launch at strength 1).
+  double min_speed = 0;
 };
 
-struct BonusSpec {
+struct BonusSpec {  // what completing a group pays
   std::string group;
   int points = 0;
+  int multiplier = 0;       // added to the end-of-ball bonus multiplier
+  bool extra_ball = false;  // an extra ball (shoot again)
+};
+
+// Rules people know, as data; all off by default (the paper's tables use none of them).
+struct RulesSpec {
+  double ball_save = 0;       // s after a launch during which a drain gives the ball back
+  int max_multiplier = 1;     // cap of the end-of-ball bonus multiplier
+  int max_extra_balls = 1;    // extra balls a game can earn
+  std::string skill_shot;     // a group of rollovers: one is lit at launch ...
+  int skill_points = 0;       // ... and is worth this if it is the first the launch rolls over
+  double skill_window = 4;    // s after the launch
+  std::string lane_change;    // a group of rollovers whose lit lanes the flipper buttons shift
+};
+
+struct NudgeSpec {  // a person's nudge: a push of the table, felt as an impulse on the ball
+  double speed = 0;      // m/s given to the ball; 0: no nudging on this table
+  double window = 1.5;   // s: a nudge this soon after the previous one is a warning ...
+  int warnings = 2;      // ... and the one after this many warnings in a ball tilts
 };
 
 struct Rect {
@@ -84,9 +150,14 @@ struct TableSpec {
   std::vector<WallSpec> walls;
   std::vector<ArcSpec> arcs;
   std::vector<ObstacleSpec> obstacles;
+  std::vector<DropTargetSpec> drop_targets;
+  std::vector<RolloverSpec> rollovers;
+  std::vector<LampSpec> lamps;
   std::vector<FlipperSpec> flippers;  // exactly two: left then right
   LauncherSpec launcher;
   std::vector<BonusSpec> bonuses;
+  RulesSpec rules;
+  NudgeSpec nudge;
 
   // A stable fingerprint of the physical content (not name or path), for agent files.
   std::uint64_t fingerprint() const;

@@ -16,13 +16,14 @@ namespace pinball {
 
 // A table element the ball can touch, with its material and scoring.
 struct Body {
-  enum class Kind : std::uint8_t { kWall, kArc, kObstacle, kFlipper };
+  enum class Kind : std::uint8_t { kWall, kArc, kObstacle, kFlipper, kDropTarget };
   Kind kind = Kind::kWall;
-  int index = 0;  // into the spec's walls / arcs / obstacles / flippers
+  int index = 0;  // into the spec's walls / arcs / obstacles / flippers / drop_targets
   double restitution = 0.5;
   double kick = 0;
   int points = 0;
   int group = -1;  // index into TableSpec::bonuses, or -1
+  int bonus = 0;   // added to the end-of-ball bonus per scoring contact
 };
 
 // A collision that bounced (not a resting contact), recorded during step() / set_flipper().
@@ -59,8 +60,15 @@ class World {
   void reset(std::uint64_t seed);
   // Takes the ball off the table (after it ended); flippers go to rest; the RNG runs on.
   void remove_ball();
-  // Puts a new ball into play at the launcher (speed times 1 + U(-random, random)).
-  void launch();
+  // Puts a new ball into play at the launcher: a plunge of `strength` in [0, 1] (1: the fixed
+  // launcher agents use) at min_speed + (speed - min_speed) strength, times 1 + U(-random, random).
+  void launch(double strength = 1.0);
+  // A nudge: the ball's velocity changes by `dv` (m/s) at once. No-op without a ball in play.
+  void nudge(const Vec2& dv);
+  // The longest a ball may stay in play (s) before it ends with "timeout": the table's
+  // max_ball_time unless set otherwise (a person's game sets a longer one).
+  void set_time_limit(double seconds) { time_limit_ = seconds; }
+  double time_limit() const { return time_limit_; }
   // Puts the ball anywhere, in play (tests and tools). Its ball clock restarts.
   void place_ball(const Vec2& position, const Vec2& velocity);
 
@@ -86,7 +94,19 @@ class World {
 
   // Bouncing contacts since the last clear_contacts().
   const std::vector<Contact>& contacts() const { return contacts_; }
-  void clear_contacts() { contacts_.clear(); }
+  // Rollovers (indices into the spec's rollovers) the ball entered since clear_contacts().
+  const std::vector<int>& rollovers_entered() const { return rollovers_hit_; }
+  void clear_contacts() {
+    contacts_.clear();
+    rollovers_hit_.clear();
+  }
+
+  // Drop targets: standing (solid) or down. All stand when the world is reset.
+  int drop_target_count() const { return static_cast<int>(drop_up_.size()); }
+  bool drop_target_up(int i) const { return drop_up_[static_cast<std::size_t>(i)] != 0; }
+  void set_drop_target(int i, bool up) { drop_up_[static_cast<std::size_t>(i)] = up ? 1 : 0; }
+  // The drop targets' shapes (index i is drop target i), solid only while standing.
+  const std::vector<Shape>& drop_shapes() const { return drop_shapes_; }
 
   std::uint64_t steps() const { return steps_; }
   // Times something gave the ball energy: a launch or placement, a flipper strike, a kicker.
@@ -128,8 +148,11 @@ class World {
   void push_out_of_everything();
   void end_ball(BallEnd why);
   void note(bool start = false) {
+    if (!sensors_.empty()) sense(start);
     if (path_) path_->push_back(PathPoint{p_, angle_, start});
   }
+  // Rollovers entered on the way from the last noted position to the ball's position now.
+  void sense(bool start);
 
   TableSpec spec_;
   Rng rng_;
@@ -161,6 +184,18 @@ class World {
   std::uint64_t capped_steps_ = 0;
   std::uint64_t energy_inputs_ = 0;
   std::vector<PathPoint>* path_ = nullptr;
+  double time_limit_ = 0;
+  std::vector<Shape> drop_shapes_;
+  std::vector<std::uint8_t> drop_up_;
+  std::vector<Vec2> drop_lo_, drop_hi_;  // boxes grown by the ball's radius
+  struct Sensor {
+    Vec2 centre{0, 0};
+    double radius = 0;
+    bool inside = false;
+  };
+  std::vector<Sensor> sensors_;
+  Vec2 last_noted_{0, 0};
+  std::vector<int> rollovers_hit_;
 };
 
 }  // namespace pinball
