@@ -1,6 +1,7 @@
 // `pinball eval`: an agent plays N balls headless; mean score per ball with a 95% CI.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -21,11 +22,55 @@ struct EvalOptions {
   std::int64_t balls = 1000;
   std::string seed = "1";
   bool json = false;
+  bool feel = false;
   bool agent_given = false;
   std::string load;
   std::vector<std::string> settings;
   std::string summary, summary_csv;
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// --feel: how long balls live and how long they are within a flipper's reach, per ball.
+int run_feel(const EvalOptions& o, const TableSpec& table, std::unique_ptr<Agent> agent,
+             std::uint64_t seed) {
+  const std::string name = agent->name();
+  const FeelResult f = measure_feel(std::move(agent), table, o.balls, seed);
+  RunningStats life, reach, score;
+  for (std::size_t i = 0; i < f.life.size(); ++i) {
+    life.add(f.life[i]), reach.add(f.reach[i]), score.add(f.scores[i]);
+  }
+  std::size_t never = 0;
+  for (double x : f.reach) never += x == 0;
+  JsonObject j;
+  j.add("agent", name)
+      .add("table", table.name)
+      .add("seed", seed)
+      .add("balls", o.balls)
+      .add("median_ball_seconds", median(f.life))
+      .add("mean_ball_seconds", life.mean())
+      .add("median_reach_seconds", median(f.reach))
+      .add("mean_reach_seconds", reach.mean())
+      .add("balls_never_in_reach", static_cast<std::int64_t>(never))
+      .add("mean_score", score.mean());
+  if (o.json) {
+    std::cout << j.str() << std::endl;
+    return 0;
+  }
+  std::printf("pinball eval --feel: agent %s on table '%s', seed %llu, %lld balls\n",
+              name.c_str(), table.name.c_str(), static_cast<unsigned long long>(seed),
+              static_cast<long long>(o.balls));
+  std::printf("  ball life              median %.3f s, mean %.3f s\n", median(f.life), life.mean());
+  std::printf("  within a flipper's reach median %.3f s, mean %.3f s per ball (%zu balls never)\n",
+              median(f.reach), reach.mean(), never);
+  std::printf("  mean score per ball    %.3f\n", score.mean());
+  return 0;
+}
 
 int run_eval(const EvalOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
@@ -37,6 +82,7 @@ int run_eval(const EvalOptions& o) {
   } else {
     agent = make_agent(o.agent, table, o.settings);
   }
+  if (o.feel) return run_feel(o, table, std::move(agent), seed);
   const bool show_progress = !o.json && isatty(STDERR_FILENO) && o.balls >= 2000;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
@@ -118,7 +164,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
               }())
       ->capture_default_str();
   eval->add_option("--table", o->table,
-                   "Table file, or the name of a shipped table (single, composite)")
+                   "Table file, or the name of a shipped table (arcade, single, composite)")
       ->capture_default_str();
   eval->add_option("--balls", o->balls, "Number of balls (trials) to play")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
@@ -126,6 +172,9 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   eval->add_option("--seed", o->seed, "Random seed (unsigned 64-bit); same seed, same result")
       ->capture_default_str();
   eval->add_flag("--json", o->json, "Print one JSON object (on the last line) instead of text");
+  eval->add_flag("--feel", o->feel,
+                 "Measure the table's feel instead: per ball, how long it lives and how long it is "
+                 "within a flipper's reach (medians)");
   eval->add_option("--summary", o->summary,
                    "Also write the JSON summary, without wall-clock fields, to this file");
   eval->add_option("--summary-csv", o->summary_csv,

@@ -1,6 +1,6 @@
 // `pinball play`, `pinball watch` and `pinball demo`: the X11 front end (pinball_view) with
 // the agents (pinball_rl) plugged in through a controller factory, so the view never depends
-// on the agents. `pinball` with no command is `pinball play` on tables/single.toml.
+// on the agents. `pinball` with no command is `pinball play` on tables/arcade.toml, the table made for people.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,7 +22,7 @@ namespace pinball::app {
 namespace {
 
 struct FrontOptions {
-  std::string table = "single";
+  std::string table = "arcade";
   int balls = 3;
   std::string player;  // empty: the login name
   std::string scores;  // empty: the default path
@@ -174,7 +174,7 @@ int run_front_end(const FrontOptions& o, bool watch) {
 
 void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
   sub->add_option("--table", o.table,
-                  "Table file, or the name of a shipped table (single, composite); T cycles "
+                  "Table file, or the name of a shipped table (arcade, single, composite); T cycles "
                   "through the shipped ones")
       ->capture_default_str();
   sub->add_option("--balls", o.balls, "Balls per game")

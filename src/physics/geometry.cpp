@@ -342,6 +342,12 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
   return dist;
 }
 
+bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length, double r1,
+                      double r2, double rest, double up) {
+  if ((p - pivot).norm() > length + std::max(r1, r2) + r) return false;
+  return flipper_first_touch(p, r, pivot, length, r1, r2, rest, up).has_value();
+}
+
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
                                           double r1, double r2, double from, double to) {
   const double sweep = std::abs(to - from);

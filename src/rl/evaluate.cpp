@@ -1,5 +1,7 @@
 #include "pinball/rl/evaluate.hpp"
 
+#include "pinball/rl/agent_controller.hpp"
+
 namespace pinball {
 
 EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, std::uint64_t seed,
@@ -23,6 +25,39 @@ EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, st
   }
   r.steps = env.total_ticks() - ticks0;
   r.sim_seconds = static_cast<double>(r.steps) * table.time_step;
+  return r;
+}
+
+FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, std::int64_t balls,
+                        std::uint64_t seed) {
+  FeelResult r;
+  AgentController c(std::move(agent), table);
+  Game g(table, seed, 1);
+  const double r_ball = table.ball_radius;
+  for (std::int64_t i = 0; i < balls; ++i) {
+    g.new_game(derive_seed(seed, static_cast<std::uint64_t>(i)));
+    g.launch();
+    c.on_launch(g);
+    std::int64_t ticks = 0, near = 0;
+    while (g.ball_in_play()) {
+      c.before_step(g);
+      if (g.ball_in_play()) g.step();
+      c.after_step(g);
+      ++ticks;
+      if (!g.ball_in_play()) break;
+      const Vec2& p = g.world().ball_position();
+      for (const FlipperSpec& f : table.flippers) {
+        if (in_flipper_sweep(p, r_ball, f.pivot, f.length, f.base_radius, f.tip_radius,
+                             f.rest_angle, f.up_angle)) {
+          ++near;
+          break;
+        }
+      }
+    }
+    r.life.push_back(static_cast<double>(ticks) * table.time_step);
+    r.reach.push_back(static_cast<double>(near) * table.time_step);
+    r.scores.push_back(static_cast<double>(g.ball_score()));
+  }
   return r;
 }
 

@@ -82,6 +82,9 @@ void Session::load_table(int index) {
   high_ = pinball::high_score(scores_, table_.name);
   flash_until_.assign(game_->world().bodies().size(), 0.0);
   popups_.clear();
+  for (int side = 0; side < 2; ++side) {
+    swing_[side] = Swing{table_.flippers[static_cast<std::size_t>(side)].rest_angle, {}};
+  }
   start_game();
 }
 
@@ -90,6 +93,7 @@ void Session::start_game() {
   accumulator_ = 0;
   agent_wait_ = 0;
   ball_by_person_ = false;
+  pulling_ = false;
   held_[0] = held_[1] = false;
   if (controller_) controller_->on_launch(*game_);
 }
@@ -154,16 +158,44 @@ void Session::flipper_key(int side, bool down) {
 void Session::launch_key() {
   if (!person_playing() || paused_) return;
   if (game_->game_over()) start_game();
-  if (game_->waiting_for_launch()) {
-    game_->launch();
-    ball_by_person_ = true;
-    take_events();
+  if (!game_->waiting_for_launch() || pulling_) return;
+  if (table_.launcher.min_speed < table_.launcher.speed) {
+    pulling_ = true;  // the plunger: the strength comes from how long Space is held
+    pull_start_ = wall_;
+  } else {
+    fire_plunger(1.0);
   }
+}
+
+void Session::launch_release() {
+  if (!pulling_) return;
+  const double strength = plunger_pull();
+  pulling_ = false;
+  if (person_playing() && !paused_ && game_->waiting_for_launch()) fire_plunger(strength);
+}
+
+double Session::plunger_pull() const {
+  if (!pulling_) return 0;
+  return std::clamp((wall_ - pull_start_) / kPlungerPullSeconds, 0.0, 1.0);
+}
+
+void Session::fire_plunger(double strength) {
+  game_->world().set_time_limit(kPersonBallTime);
+  game_->launch(strength);
+  ball_by_person_ = true;
+  take_events();
+}
+
+void Session::nudge_key(int direction) {
+  if (!person_playing() || paused_ || !game_->ball_in_play()) return;
+  game_->nudge(direction);
+  take_events();
 }
 
 void Session::toggle_pause() {
   paused_ = !paused_;
   if (paused_) {
+    pulling_ = false;
     release_person_flippers();
   } else {
     accumulator_ = 0;  // no catch-up for the time spent paused
@@ -232,6 +264,7 @@ void Session::slower() {
 }
 
 void Session::focus_lost() {
+  pulling_ = false;
   release_person_flippers();
   // Watching an agent (perhaps learning) goes on in the background; a person's game waits.
   if (person_playing() && !paused_) paused_ = true;
@@ -242,6 +275,7 @@ std::int64_t Session::advance(double wall_dt) {
   const auto alive = [this](const auto& m) { return m.until > wall_; };
   std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
+  update_swings(wall_dt);
   if (paused_) return 0;
   const double dt = table_.time_step;
   accumulator_ += std::max(0.0, wall_dt) * speed_;
@@ -269,6 +303,7 @@ void Session::tick() {
       agent_wait_ += dt;
       if (agent_wait_ >= kAgentLaunchDelay) {
         agent_wait_ = 0;
+        g.world().set_time_limit(table_.max_ball_time);
         g.launch();
         controller_->on_launch(g);
         take_events();
@@ -294,6 +329,7 @@ void Session::take_events() {
   const double cue_time = wall_ - accumulator_ / speed_;
   for (const Event& e : g.events()) {
     cues_for(e, g, cue_time, cue_state_, cues_);
+    describe_event(e);
     switch (e.kind) {
       case EventKind::kHit: {
         if (e.body >= 0 && static_cast<std::size_t>(e.body) < flash_until_.size()) {
@@ -351,6 +387,81 @@ std::vector<SoundCue> Session::take_cues() {
   return out;
 }
 
+void Session::update_swings(double wall_dt) {
+  for (int side = 0; side < 2; ++side) {
+    Swing& w = swing_[side];
+    double budget = kSwingSpeed * std::max(0.0, wall_dt);
+    while (!w.targets.empty()) {
+      const double d = w.targets.front() - w.angle;
+      if (std::abs(d) > budget) {
+        w.angle += d > 0 ? budget : -budget;
+        break;
+      }
+      w.angle = w.targets.front();
+      budget -= std::abs(d);
+      w.targets.erase(w.targets.begin());
+    }
+  }
+}
+
+// What the player is told on screen about an event (beyond flashes and popups).
+void Session::describe_event(const Event& e) {
+  const Game& g = *game_;
+  switch (e.kind) {
+    case EventKind::kFlipper: {
+      if (e.index < 0 || e.index > 1) break;
+      const FlipperSpec& f = table_.flippers[static_cast<std::size_t>(e.index)];
+      swing_[e.index].targets.push_back(e.on ? f.up_angle : f.rest_angle);
+      break;
+    }
+    case EventKind::kDropTarget:
+    case EventKind::kRollover:
+      if (e.points > 0) {
+        popups_.push_back(
+            Popup{cat("+", std::to_string(e.points)), e.at, wall_, wall_ + kPopupSeconds});
+        if (popups_.size() > 12) popups_.erase(popups_.begin());
+      }
+      break;
+    case EventKind::kSkillShot:
+      say(cat("SKILL SHOT +", std::to_string(e.points)), 2.0, true);
+      break;
+    case EventKind::kBallSaved:
+      say("BALL SAVED", 1.8, true);
+      break;
+    case EventKind::kExtraBall:
+      say("EXTRA BALL", 2.0, true);
+      break;
+    case EventKind::kMultiplier:
+      say(cat("BONUS ", std::to_string(e.index), "x"), 1.6, true);
+      break;
+    case EventKind::kTiltWarning:
+      say(e.index >= table_.nudge.warnings ? "DANGER" : "WARNING", 1.2, true);
+      break;
+    case EventKind::kTilt:
+      say("TILT", 3.0, true);
+      break;
+    case EventKind::kEndBonus:
+      bonus_count_ = BonusCount{static_cast<std::int64_t>(e.value), e.points, e.index, wall_,
+                                wall_ + 1.6};
+      break;
+    case EventKind::kBallEnd:
+      // A ball that did not drain says why it ended.
+      if (e.end == BallEnd::kTimeout) {
+        char b[64];
+        std::snprintf(b, sizeof b, "time up: a ball lasts at most %.0f s",
+                      g.world().time_limit());
+        say(b, 3.0, true);
+      } else if (e.end == BallEnd::kStuck) {
+        say("ball stuck: taken off", 2.5, true);
+      } else if (e.end == BallEnd::kEscaped) {
+        say("ball lost (escaped the table)", 2.5, true);
+      }
+      break;
+    default:
+      break;
+  }
+}
+
 void Session::toggle_mute() {
   muted_ = !muted_;
   say(muted_ ? "sound off (M)" : "sound on", 1.2, false);
@@ -392,7 +503,9 @@ double Session::flipper_kick(int side) const {
 
 bool Session::animating() const {
   if (paused_) return false;
-  if (game_->ball_in_play()) return true;
+  if (game_->ball_in_play() || pulling_) return true;
+  if (!swing_[0].targets.empty() || !swing_[1].targets.empty()) return true;
+  if (bonus_count_.until > wall_) return true;
   if (controller_) return true;  // an agent launches and restarts on its own
   if (!messages_.empty() || !popups_.empty()) return true;
   for (double f : flash_until_) {
@@ -407,14 +520,15 @@ std::string Session::status() const {
   std::snprintf(buf, sizeof buf,
                 "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
                 "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
-                "recorded=%d presses=%d,%d table=%s muted=%d",
+                "recorded=%d presses=%d,%d table=%s muted=%d pull=%.3f tilted=%d warnings=%d",
                 wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
                 w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
                 w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
                 static_cast<long long>(game_->score()), game_->ball_number(),
                 game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
                 player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_, presses_[0],
-                presses_[1], table_.name.c_str(), muted_ ? 1 : 0);
+                presses_[1], table_.name.c_str(), muted_ ? 1 : 0, plunger_pull(),
+                game_->tilted() ? 1 : 0, game_->tilt_warnings());
   return buf;
 }
 

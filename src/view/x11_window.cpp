@@ -264,6 +264,9 @@ enum class KeyAction {
   kLeft,
   kRight,
   kLaunch,
+  kNudgeLeft,
+  kNudgeRight,
+  kNudgeUp,
   kPause,
   kNewGame,
   kNextTable,
@@ -288,6 +291,12 @@ KeyAction action_for(KeySym base, const char* text) {
     case XK_Return:
     case XK_KP_Enter:
       return KeyAction::kLaunch;
+    case XK_x:
+      return KeyAction::kNudgeLeft;
+    case XK_period:
+      return KeyAction::kNudgeRight;
+    case XK_Up:
+      return KeyAction::kNudgeUp;
     case XK_p:
       return KeyAction::kPause;
     case XK_n:
@@ -573,6 +582,15 @@ class X11FrontEnd {
         case KeyAction::kLaunch:
           s_.launch_key();
           break;
+        case KeyAction::kNudgeLeft:
+          s_.nudge_key(0);
+          break;
+        case KeyAction::kNudgeRight:
+          s_.nudge_key(1);
+          break;
+        case KeyAction::kNudgeUp:
+          s_.nudge_key(2);
+          break;
         case KeyAction::kPause:
           s_.toggle_pause();
           break;
@@ -618,6 +636,10 @@ class X11FrontEnd {
       } else {
         ++it;
       }
+    }
+    if (released == KeyAction::kLaunch && !side_held(KeyAction::kLaunch)) {
+      s_.launch_release();
+      dirty_ = true;
     }
     if (released == KeyAction::kLeft && !side_held(KeyAction::kLeft)) {
       s_.flipper_key(kLeft, false);

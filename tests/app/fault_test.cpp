@@ -345,7 +345,7 @@ TEST(FrontEndFault, SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
   const std::string agent = dir + "/w.agent";
   bool hung = false;
   const int status = signal_front_end(
-      "watch --agent q --learn --load " + agent + " --speed 64 --scores " + dir + "/s.csv", SIGTERM,
+      "watch --table single --agent q --learn --load " + agent + " --speed 64 --scores " + dir + "/s.csv", SIGTERM,
       dir, &hung);
   ASSERT_FALSE(hung);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: nothing saved since the last 50 balls";

@@ -159,7 +159,7 @@ namespace {
 TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
   // Offscreen (--screenshot), so no display is needed: 600 frames at 16x is 160 s of play.
   const std::string agent = dir() + "/live.agent";
-  const Result w = run("watch --agent q --learn --load " + agent +
+  const Result w = run("watch --table single --agent q --learn --load " + agent +
                        " --speed 16 --frames 600 "
                        "--screenshot " +
                        dir() + "/live.png");
@@ -170,7 +170,7 @@ TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
   // Watching a trained file without --learn leaves it untouched.
   const std::string before = slurp(agent);
   ASSERT_EQ(
-      run("watch --agent q --load " + agent + " --frames 60 --screenshot " + dir() + "/w.png").code,
+      run("watch --table single --agent q --load " + agent + " --frames 60 --screenshot " + dir() + "/w.png").code,
       0);
   EXPECT_EQ(slurp(agent), before);
   EXPECT_EQ(run("watch --agent q --learn --frames 1 --screenshot " + dir() + "/w.png").code, 2);

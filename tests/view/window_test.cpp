@@ -132,7 +132,7 @@ class Window : public ::testing::Test {
 };
 
 TEST_F(Window, MapsAndTheWindowManagersCloseEndsItWithExitZero) {
-  start({"play", "--seed", "1", "--size", "360x720"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   EXPECT_EQ(width_, 360);
   EXPECT_EQ(height_, 720);
   XTextProperty name;
@@ -144,14 +144,14 @@ TEST_F(Window, MapsAndTheWindowManagersCloseEndsItWithExitZero) {
 }
 
 TEST_F(Window, EscapeQuitsWithExitZero) {
-  start({"play", "--seed", "1", "--size", "360x720"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   key(XK_Escape, true);
   key(XK_Escape, false);
   EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
 }
 
 TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
-  start({"play", "--seed", "1", "--size", "400x800"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "400x800"});
   const FlipperSpec& left = table_.flippers[0];
   const FlipperSpec& right = table_.flippers[1];
   auto at = [](const FlipperSpec& f, double a, double u) -> Vec2 {
@@ -205,7 +205,7 @@ TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
 }
 
 TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
-  start({"play", "--seed", "1", "--size", "360x720", "--balls", "3", "--player", "xtest", "--speed",
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--balls", "3", "--player", "xtest", "--speed",
          "4"});
   const std::string path = dir_ + "/scores.csv";
   key(XK_space, true);
@@ -225,7 +225,7 @@ TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
 }
 
 TEST_F(Window, FocusLossPausesAndReleasesTheFlippers) {
-  start({"play", "--seed", "1", "--size", "360x720"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   key(XK_z, true);
   ASSERT_TRUE(
       child_->wait_line([](const std::string& l) { return field(l, "flippers") == "1,0"; }, 2));
@@ -242,7 +242,7 @@ TEST_F(Window, FocusLossPausesAndReleasesTheFlippers) {
 }
 
 TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
-  start({"play", "--seed", "1", "--size", "360x720"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   XResizeWindow(dpy_, win_, 900, 600);
   XSync(dpy_, False);
   const double deadline = now() + 3;
@@ -272,7 +272,7 @@ TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
 
 // Without MIT-SHM (a remote display) the frames go by XPutImage and look the same.
 TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
-  start({"play", "--seed", "1", "--size", "360x720", "--stats"}, {"PINBALL_NO_SHM=1"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--stats"}, {"PINBALL_NO_SHM=1"});
   const FlipperSpec& f = table_.flippers[0];
   EXPECT_TRUE(
       wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle)),
@@ -288,7 +288,7 @@ TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
 }
 
 TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
-  start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "8"});
+  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "8"});
   const auto l =
       child_->wait_line([](const std::string& s) { return field(s, "ball_n") == "2/3"; }, 8);
   ASSERT_TRUE(l.has_value()) << child_->stderr_text();
@@ -305,7 +305,7 @@ TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
 // or by PINBALL_AUDIO=none) the game plays on, silent, says so in one line and exits 0.
 TEST_F(Window, WithoutAnAudioDeviceTheGamePlaysSilentAndSaysSoOnce) {
   for (const std::string env : {"PINBALL_AUDIO=pinball_no_such_device", "PINBALL_AUDIO=none"}) {
-    start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "4"}, {env});
+    start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "4"}, {env});
     const auto l = child_->wait_line(
         [](const std::string& s) {
           const std::string v = field(s, "steps");
@@ -333,7 +333,7 @@ TEST_F(Window, WithoutAnAudioDeviceTheGamePlaysSilentAndSaysSoOnce) {
 }
 
 TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
-  start({"play", "--seed", "1", "--size", "360x720", "--mute"}, {"PINBALL_AUDIO=null"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--mute"}, {"PINBALL_AUDIO=null"});
   EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "1"; }, 2));
   key(XK_m, true);
   key(XK_m, false);
@@ -349,7 +349,7 @@ TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
 // DAC clock is emulated): an agent's game is mixed and each cue reaches the (emulated) DAC
 // well under 30 ms after the event, as --stats reports.
 TEST_F(Window, AnAgentsGameIsMixedLiveWithinThirtyMilliseconds) {
-  start({"watch", "--agent", "flail", "--seed", "2", "--size", "360x720", "--stats"},
+  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--stats"},
         {"PINBALL_AUDIO=null"});
   const auto l = child_->wait_line(
       [](const std::string& s) {

@@ -2,6 +2,7 @@
 // Headless evaluation: an agent plays N balls, greedily, at full speed.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "pinball/core/stats.hpp"
@@ -22,5 +23,16 @@ struct EvalResult {
 // `progress` (optional) is called after every ball with the number of balls done.
 EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, std::uint64_t seed,
                     const std::function<void(std::int64_t)>& progress = {});
+
+// How the table feels to a player, per ball: how long the ball lives, and how long it spends
+// inside a flipper's swept sector (where a flip can reach it). Played through AgentController,
+// so with exactly the environment's decisions; ball i uses derive_seed(seed, i) as evaluate().
+struct FeelResult {
+  std::vector<double> life;   // s per ball
+  std::vector<double> reach;  // s per ball within reach of either flipper
+  std::vector<double> scores;
+};
+FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, std::int64_t balls,
+                        std::uint64_t seed);
 
 }  // namespace pinball

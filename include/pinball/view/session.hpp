@@ -33,6 +33,14 @@ inline constexpr double kMaxCatchUp = 0.1;
 // long after a game ends.
 inline constexpr double kAgentLaunchDelay = 0.6;
 inline constexpr double kAgentRestartDelay = 2.5;
+// Holding Space this long (wall s) pulls the plunger all the way.
+inline constexpr double kPlungerPullSeconds = 1.0;
+// A person's ball may stay in play this long (simulated s): cradling is not a timeout. Agents
+// keep the table's max_ball_time.
+inline constexpr double kPersonBallTime = 1800.0;
+// A flipper is drawn swinging at this angular speed (rad/s) after its button moves, so a press
+// shows over a few frames; the physics flipper moves at once, as in the paper.
+inline constexpr double kSwingSpeed = 22.0;
 // Sound cues kept for the front end between two take_cues() (older ones are dropped).
 inline constexpr std::size_t kMaxPendingCues = 512;
 
@@ -81,7 +89,16 @@ class Session {
 
   // Input, as keys map to it. Flipper keys are ignored while an agent plays.
   void flipper_key(int side, bool down);
-  void launch_key();  // Space / Enter: launch, or a new game after game over
+  // Space / Enter pressed: a new game after game over; on a table with a plunger
+  // ([launcher].min_speed below speed) it starts pulling the plunger, else it launches at once.
+  void launch_key();
+  // Space / Enter released: fires the plunger with the strength the pull reached.
+  void launch_release();
+  // How far the plunger is pulled, 0..1 (0 when it is not): it reaches 1 after
+  // kPlungerPullSeconds of holding (wall time) and stays there.
+  double plunger_pull() const;
+  // A nudge key (X: 0, period: 1, Up: 2), for a person's ball in play (Game::nudge).
+  void nudge_key(int direction);
   void toggle_pause();
   void new_game();
   void next_table();
@@ -122,6 +139,16 @@ class Session {
   // Fraction 0..1 of the visual kick of a flipper an agent struck with (agents press and
   // release in one tick, so the flipper itself never shows up).
   double flipper_kick(int side) const;
+  // The angle to draw flipper `side` at (radians): it follows the physics flipper at
+  // kSwingSpeed, and shows every press, an agent's one-tick strike included.
+  double flipper_visual_angle(int side) const { return swing_[side].angle; }
+  // The end-of-ball bonus being counted on screen (shown while `until` is ahead).
+  struct BonusCount {
+    std::int64_t base = 0, total = 0;
+    int multiplier = 1;
+    double born = 0, until = 0;  // wall time
+  };
+  const BonusCount& bonus_count() const { return bonus_count_; }
   const std::vector<Message>& messages() const { return messages_; }
   const std::vector<Popup>& popups() const { return popups_; }
   // True while something moves on screen (ball in play, effects fading, an agent about to
@@ -143,6 +170,9 @@ class Session {
   void record_ball(std::int64_t score);
   void say(const std::string& text, double seconds, bool big);
   void release_person_flippers();
+  void fire_plunger(double strength);
+  void update_swings(double wall_dt);
+  void describe_event(const Event& e);
 
   SessionOptions o_;
   TableSpec table_;
@@ -167,6 +197,14 @@ class Session {
   double kick_until_[2] = {0, 0};
   std::vector<Message> messages_;
   std::vector<Popup> popups_;
+  bool pulling_ = false;
+  double pull_start_ = 0;
+  struct Swing {
+    double angle = 0;
+    std::vector<double> targets;  // angles still to swing to, in order
+  };
+  Swing swing_[2];
+  BonusCount bonus_count_;
   bool muted_ = false;
   CueState cue_state_;
   std::vector<SoundCue> cues_;
