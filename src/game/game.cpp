@@ -49,6 +49,8 @@ const char* to_string(EventKind k) {
       return "tilt-warning";
     case EventKind::kTilt:
       return "tilt";
+    case EventKind::kRearm:
+      return "rearm";
   }
   return "?";
 }
@@ -294,11 +296,25 @@ void Game::step() {
   score_contacts();
   score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
+  if (world_.ball_in_play() && rolled_back()) {
+    // The plunge did not get the ball out of the shooter lane: it waits to be launched again,
+    // as on a real machine (not a lost ball).
+    world_.remove_ball();
+    skill_open_ = false;
+    emit(EventKind::kRearm).at = table().launcher.position;
+  }
   if (world_.ball_in_play()) {
     if (skill_open_ && world_.ball_time() > table().rules.skill_window) skill_open_ = false;
     stand_up_banks();
   }
   update_lamps();
+}
+
+bool Game::rolled_back() const {
+  const World& w = world_;
+  const double r = table().ball_radius;
+  return w.ball_time() > 0.05 && w.ball_velocity().squaredNorm() < 0.05 * 0.05 &&
+         (w.ball_position() - table().launcher.position).squaredNorm() < r * r;
 }
 
 void Game::award(int points, int bonus) {

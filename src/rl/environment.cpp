@@ -36,6 +36,8 @@ TimeStep Environment::run_to_decision(int min_ticks) {
   while (game_.ball_in_play()) {
     game_.step();
     ++ts.ticks;
+    // A ball that rolled back into the launcher is launched again (agents always launch).
+    if (game_.waiting_for_launch() && game_.ball_scores().empty()) game_.launch();
     if (!game_.ball_in_play()) break;
     if (ts.ticks >= min_ticks && region.contains(game_.world().ball_position())) break;
   }

@@ -44,6 +44,10 @@ FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, st
       if (g.ball_in_play()) g.step();
       c.after_step(g);
       ++ticks;
+      if (g.waiting_for_launch() && g.ball_scores().empty()) {
+        g.launch();  // rolled back into the launcher: launched again, as the environment does
+        c.on_launch(g);
+      }
       if (!g.ball_in_play()) break;
       const Vec2& p = g.world().ball_position();
       for (const FlipperSpec& f : table.flippers) {

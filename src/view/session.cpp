@@ -428,6 +428,9 @@ void Session::describe_event(const Event& e) {
     case EventKind::kBallSaved:
       say("BALL SAVED", 1.8, true);
       break;
+    case EventKind::kRearm:
+      if (person_playing()) say("too soft: the ball rolled back, launch again", 2.0, false);
+      break;
     case EventKind::kExtraBall:
       say("EXTRA BALL", 2.0, true);
       break;

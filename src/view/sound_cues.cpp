@@ -181,7 +181,8 @@ void cues_for(const Event& e, const Game& g, double time, CueState& st,
     case EventKind::kTilt:
       centre(CueKind::kTilt, 0.9f);
       break;
-    case EventKind::kLamp:  // lamps are seen, not heard
+    case EventKind::kRearm:  // the ball rolled back onto the plunger: the thud of its landing
+    case EventKind::kLamp:   // lamps are seen, not heard
       break;
   }
 }

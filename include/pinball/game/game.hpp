@@ -33,6 +33,7 @@ enum class EventKind : std::uint8_t {
   kNudge,          // the player nudged the table: `index` = direction (0 left, 1 right, 2 up)
   kTiltWarning,    // a nudge too many: `index` = warnings so far this ball
   kTilt,           // tilt: the flippers are dead for the rest of the ball
+  kRearm,          // a plunge too weak to leave the shooter lane rolled back: launch again
 };
 const char* to_string(EventKind k);
 
@@ -143,6 +144,7 @@ class Game {
     int bit = 0;
   };
   void finish_ball(BallEnd why);
+  bool rolled_back() const;  // the ball lies still at the launcher again
   void score_contacts();
   void score_rollovers();
   void award(int points, int bonus);
