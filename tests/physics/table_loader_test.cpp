@@ -895,3 +895,90 @@ TEST_F(TableLoaderFile, DevZeroIsRejectedWithoutReadingForever) {
 
 }  // namespace
 }  // namespace pinball
+
+// ---- the people's table: its keys, and the errors they can have ---------------------------
+
+namespace pinball {
+namespace {
+
+std::string arcade_text() { return read_text(shipped_path("arcade")); }
+
+TEST(TableLoader, ShippedArcadeTableHasEveryToy) {
+  const TableSpec t = parse_table(arcade_text(), kName);
+  EXPECT_EQ(t.name, "arcade");
+  EXPECT_EQ(t.drop_targets.size(), 3u);
+  EXPECT_EQ(t.rollovers.size(), 7u);
+  EXPECT_GE(t.lamps.size(), 8u);
+  int slings = 0, bumpers = 0;
+  for (const auto& w : t.walls) slings += w.kick > 0 && w.score > 0;
+  for (const auto& o : t.obstacles) bumpers += o.kick > 0;
+  EXPECT_EQ(slings, 2);
+  EXPECT_EQ(bumpers, 3);
+  EXPECT_LT(t.launcher.min_speed, t.launcher.speed);
+  EXPECT_GT(t.rules.ball_save, 0);
+  EXPECT_EQ(t.rules.skill_shot, "lanes");
+  EXPECT_GT(t.nudge.speed, 0);
+}
+
+TEST(TableLoader, AGroupWithNoBonusIsRefusedWhereItIsNamed) {
+  // A typo in a group name used to drop the bonus silently.
+  const Edit e = set_value(composite_text(), "[[obstacle]]", "group", "\"abd\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0]", "group 'abd' has no [[bonus]]"}));
+  const Edit d = set_value(arcade_text(), "[[drop_target]]", "group", "\"drop\"");
+  EXPECT_TRUE(rejects(d.text, d.at, {"drop_target[0]", "'drop'"}));
+}
+
+TEST(TableLoader, LampsMustShowSomethingTheGameKnows) {
+  const Edit e = set_value(arcade_text(), "[[lamp]]", "shows", "\"multiplier:9\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"lamp[0].shows", "max_multiplier"}));
+  const Edit f = set_value(arcade_text(), "[[lamp]]", "shows", "\"jackpot\"");
+  EXPECT_TRUE(rejects(f.text, f.at, {"lamp[0].shows", "'jackpot'"}));
+  const Edit g = set_value(arcade_text(), "[[lamp]]", "shows", "\"member:nobody\"");
+  EXPECT_TRUE(rejects(g.text, g.at, {"lamp[0].shows", "'nobody'"}));
+  const Edit h = set_value(arcade_text(), "[[lamp]]", "colour", "\"orange\"");
+  EXPECT_TRUE(rejects(h.text, h.at, {"lamp[0].colour", "#rrggbb"}));
+}
+
+TEST(TableLoader, TheSkillShotAndLaneChangeNeedAGroupOfRollovers) {
+  const Edit e = set_value(arcade_text(), "[rules]", "skill_shot", "\"drops\"");
+  EXPECT_TRUE(rejects(e.text, e.at, {"[rules].skill_shot", "rollovers"}));
+  const Edit f = set_value(arcade_text(), "[rules]", "lane_change", "\"nowhere\"");
+  EXPECT_TRUE(rejects(f.text, f.at, {"[rules].lane_change", "'nowhere'"}));
+}
+
+TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
+  const Edit e = insert_after(single_text(), "one_way = true", "kick = 1.0", 7);
+  EXPECT_TRUE(rejects(e.text, e.at, {"a one-way gate cannot kick or score"}));
+  const Edit f = insert_after(single_text(), "speed = 2.2", "min_speed = 3.0", 12);
+  EXPECT_TRUE(rejects(f.text, f.at, {"[launcher].min_speed", "out of range"}));
+}
+
+TEST(TableLoader, NewKeysHaveRangesAndTypes) {
+  const Edit a = set_value(arcade_text(), "[nudge]", "speed", "5.0");
+  EXPECT_TRUE(rejects(a.text, a.at, {"[nudge].speed", "out of range"}));
+  const Edit b = set_value(arcade_text(), "[rules]", "ball_save", "\"long\"");
+  EXPECT_TRUE(rejects(b.text, b.at, {"[rules].ball_save"}));
+  const Edit c = set_value(arcade_text(), "[[drop_target]]", "b", "[0.052, 0.4785]");
+  EXPECT_TRUE(rejects(c.text, c.at, {"drop_target[0]", "less than 1 mm apart"}));
+  const Edit d = insert_after(arcade_text(), "[rules]", "jackpot = 1");
+  EXPECT_TRUE(rejects(d.text, d.at, {"jackpot"}));
+}
+
+TEST(TableLoader, EveryTruncationAndDeletionOfTheArcadeLoadsOrFailsCleanly) {
+  const std::string text = arcade_text();
+  for (std::size_t n = 0; n < text.size(); n += 97) {
+    EXPECT_TRUE(loads_or_fails_cleanly(text.substr(0, n))) << "first " << n << " bytes";
+  }
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::size_t next = end == std::string::npos ? text.size() : end + 1;
+    std::string cut = text;
+    cut.erase(start, next - start);
+    EXPECT_TRUE(loads_or_fails_cleanly(cut)) << "without the line at offset " << start;
+    start = next;
+  }
+}
+
+}  // namespace
+}  // namespace pinball
