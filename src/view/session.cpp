@@ -428,6 +428,9 @@ void Session::describe_event(const Event& e) {
     case EventKind::kBallSaved:
       say("BALL SAVED", 1.8, true);
       break;
+    case EventKind::kLaunch:
+      last_launch_ = e.value;
+      break;
     case EventKind::kRearm:
       if (person_playing()) say("too soft: the ball rolled back, launch again", 2.0, false);
       break;
@@ -519,18 +522,18 @@ bool Session::animating() const {
 
 std::string Session::status() const {
   const World& w = game_->world();
-  char buf[512];
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
                 "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
-                "recorded=%d presses=%d,%d table=%s muted=%d pull=%.3f tilted=%d warnings=%d",
+                "recorded=%d presses=%d,%d table=%s muted=%d pull=%.3f launch=%.3f tilted=%d warnings=%d",
                 wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
                 w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
                 w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
                 static_cast<long long>(game_->score()), game_->ball_number(),
                 game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
                 player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_, presses_[0],
-                presses_[1], table_.name.c_str(), muted_ ? 1 : 0, plunger_pull(),
+                presses_[1], table_.name.c_str(), muted_ ? 1 : 0, plunger_pull(), last_launch_,
                 game_->tilted() ? 1 : 0, game_->tilt_warnings());
   return buf;
 }

@@ -379,3 +379,69 @@ TEST_F(Window, AnAgentsGameIsMixedLiveWithinThirtyMilliseconds) {
 
 }  // namespace
 }  // namespace pinball::view
+
+namespace pinball::view {
+namespace {
+
+// The people's table (arcade): the plunger is pulled by holding Space and fires on release
+// with the strength the hold reached; the nudge keys push the ball and too many tilt it.
+TEST_F(Window, HoldingSpacePullsThePlungerAndALongerHoldLaunchesHarder) {
+  double got[2] = {0, 0};
+  const double holds[2] = {0.25, 0.75};
+  for (int k = 0; k < 2; ++k) {
+    start({"play", "--table", "arcade", "--seed", "3", "--size", "360x720"});
+    key(XK_space, true);
+    // While held, the plunger is pulled further and further.
+    const auto mid = child_->wait_line(
+        [](const std::string& s) { return std::stod(field(s, "pull")) > 0.1; }, 3);
+    ASSERT_TRUE(mid.has_value()) << "the plunger is never pulled";
+    EXPECT_EQ(field(*mid, "ball"), "0") << "a plunger table must not launch on the press";
+    std::this_thread::sleep_for(std::chrono::duration<double>(holds[k] - 0.1));
+    key(XK_space, false);
+    const auto l = child_->wait_line(
+        [](const std::string& s) { return field(s, "ball") == "1" && field(s, "pull") == "0.000"; },
+        3);
+    ASSERT_TRUE(l.has_value()) << "no launch after the release";
+    got[k] = std::stod(field(*l, "launch"));
+    key(XK_Escape, true), key(XK_Escape, false);
+    EXPECT_EQ(child_->wait_exit(5), 0);
+    child_.reset();
+  }
+  // The strength is the hold (1 s pulls it all the way), give or take the X round trips.
+  EXPECT_NEAR(got[0], holds[0], 0.12);
+  EXPECT_NEAR(got[1], holds[1], 0.12);
+  EXPECT_GT(got[1], got[0] + 0.3);
+}
+
+TEST_F(Window, NudgeKeysWarnAndThreeQuickNudgesInARowTilt) {
+  start({"play", "--table", "arcade", "--seed", "3", "--size", "360x720"});
+  key(XK_space, true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  key(XK_space, false);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 3));
+  // Wait until the ball is out on the playfield.
+  ASSERT_TRUE(child_->wait_line(
+      [](const std::string& s) { return std::stod(field(s, "y")) > 0.9; }, 5));
+  for (KeySym k : {XK_x, XK_period, XK_Up}) {
+    key(k, true), key(k, false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  }
+  const auto warned = child_->wait_line(
+      [](const std::string& s) { return field(s, "warnings") == "2"; }, 3);
+  ASSERT_TRUE(warned.has_value()) << "three nudges within 1.5 s give two warnings";
+  EXPECT_EQ(field(*warned, "tilted"), "0");
+  key(XK_x, true), key(XK_x, false);
+  const auto tilted =
+      child_->wait_line([](const std::string& s) { return field(s, "tilted") == "1"; }, 3);
+  ASSERT_TRUE(tilted.has_value()) << "the fourth tilts";
+  // Tilted: the flipper keys do nothing.
+  key(XK_z, true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const auto l = child_->wait_line([](const std::string&) { return true; }, 2);
+  ASSERT_TRUE(l.has_value());
+  EXPECT_EQ(field(*l, "flippers"), "0,0");
+  key(XK_z, false);
+}
+
+}  // namespace
+}  // namespace pinball::view

@@ -199,6 +199,7 @@ class Session {
   std::vector<Popup> popups_;
   bool pulling_ = false;
   double pull_start_ = 0;
+  double last_launch_ = 0;  // the latest launch's strength (status line, tests)
   struct Swing {
     double angle = 0;
     std::vector<double> targets;  // angles still to swing to, in order
