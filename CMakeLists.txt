@@ -168,3 +168,6 @@ endif()
 # Developer tool (not installed): trajectory dumps for tools/render_table.py.
 add_executable(pinball_trace tools/trace.cpp)
 target_link_libraries(pinball_trace PRIVATE pinball_rl)
+# Developer tool (not installed): a person stand-in with a reaction time (tools/reaction_bot.cpp).
+add_executable(pinball_reaction tools/reaction_bot.cpp)
+target_link_libraries(pinball_reaction PRIVATE pinball_game)

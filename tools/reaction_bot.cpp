@@ -1,0 +1,93 @@
+// Developer tool: a stand-in for a person at the keyboard, to ask of a table "can a player who
+// sees the ball at F frames a second and presses R seconds later keep it alive and score?"
+// (issue 9). It plays through Game's input path (press, launch) like the window does: every
+// frame it looks at the ball; when the ball is in the lower part of the table, coming down and
+// on a flipper's side, it decides to flip, and its finger moves R seconds later, holding the
+// flipper H seconds. It launches with a fixed plunge strength. It never nudges.
+// Usage: pinball_reaction TABLE BALLS SEED [fps=10] [reaction=0.15] [hold=0.25] [strength=0.45]
+// Prints one line: mean score per ball (95% CI), median ball life, balls.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "pinball/core/stats.hpp"
+#include "pinball/game/game.hpp"
+#include "pinball/physics/table_loader.hpp"
+
+int main(int argc, char** argv) {
+  using namespace pinball;
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s TABLE BALLS SEED [fps] [reaction] [hold] [strength]\n",
+                 argv[0]);
+    return 2;
+  }
+  const TableSpec t = load_table(argv[1]);
+  const long balls = std::atol(argv[2]);
+  const auto seed = std::strtoull(argv[3], nullptr, 10);
+  const double fps = argc > 4 ? std::atof(argv[4]) : 10;
+  const double reaction = argc > 5 ? std::atof(argv[5]) : 0.15;
+  const double hold = argc > 6 ? std::atof(argv[6]) : 0.25;
+  const double strength = argc > 7 ? std::atof(argv[7]) : 0.45;
+  const double dt = t.time_step;
+  const auto frame_ticks = static_cast<long>(std::lround(1.0 / fps / dt));
+  const auto reaction_ticks = static_cast<long>(std::lround(reaction / dt));
+  const auto hold_ticks = static_cast<long>(std::lround(hold / dt));
+  // "Near a flipper": within this distance of its pivot (a flipper length and a half).
+  RunningStats score;
+  std::vector<double> life;
+  Game g(t, 0, 1);
+  for (long b = 0; b < balls; ++b) {
+    g.new_game(derive_seed(seed, static_cast<std::uint64_t>(b)));
+    g.launch(strength);
+    std::deque<std::pair<long, int>> presses;  // (tick, side) the finger will press at
+    long release_at[2] = {-1, -1};
+    long next_allowed[2] = {0, 0};
+    long tick = 0;
+    while (!g.game_over() && g.ball_scores().empty()) {
+      if (g.waiting_for_launch()) g.launch(strength);  // rolled back: plunge again
+      if (tick % frame_ticks == 0 && g.ball_in_play()) {
+        const Vec2 p = g.world().ball_position(), v = g.world().ball_velocity();
+        for (int side = 0; side < 2; ++side) {
+          const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
+          const bool my_side = side == kLeft ? p.x() < 0.5 * (t.flippers[0].pivot.x() +
+                                                              t.flippers[1].pivot.x())
+                                             : p.x() >= 0.5 * (t.flippers[0].pivot.x() +
+                                                               t.flippers[1].pivot.x());
+          const bool near = (p - f.pivot).norm() < 1.6 * f.length + t.ball_radius;
+          if (my_side && near && v.y() < 0.2 && tick >= next_allowed[side]) {
+            presses.emplace_back(tick + reaction_ticks, side);
+            next_allowed[side] = tick + reaction_ticks + hold_ticks + frame_ticks;
+          }
+        }
+      }
+      while (!presses.empty() && presses.front().first <= tick) {
+        const int side = presses.front().second;
+        presses.pop_front();
+        g.press(side, true);
+        release_at[side] = tick + hold_ticks;
+      }
+      for (int side = 0; side < 2; ++side) {
+        if (release_at[side] >= 0 && tick >= release_at[side]) {
+          g.press(side, false);
+          release_at[side] = -1;
+        }
+      }
+      g.step();
+      ++tick;
+    }
+    score.add(static_cast<double>(g.ball_scores().empty() ? g.ball_score() : g.ball_scores()[0]));
+    life.push_back(static_cast<double>(tick) * dt);
+  }
+  std::sort(life.begin(), life.end());
+  std::printf(
+      "table %s: %ld balls, %.0f fps, reaction %.2f s, hold %.2f s, plunge %.2f: mean score per "
+      "ball %.1f (95%% CI %.1f .. %.1f), median ball life %.1f s\n",
+      t.name.c_str(), balls, fps, reaction, hold, strength, score.mean(),
+      score.mean() - score.ci95_half_width(), score.mean() + score.ci95_half_width(),
+      life[life.size() / 2]);
+  return 0;
+}
