@@ -50,6 +50,7 @@ add_library(pinball_physics
   src/physics/geometry.cpp
   src/physics/invariants.cpp
   src/physics/table.cpp
+  src/physics/table_check.cpp
   src/physics/table_loader.cpp
   src/physics/world.cpp)
 if(PINBALL_FUZZ)

@@ -9,6 +9,8 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "table_check.hpp"
+
 namespace pinball {
 
 namespace {
@@ -666,6 +668,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     t.bonuses.push_back(b);
   });
   if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
+  check_table_geometry(t, root);  // last: every section read (table_check.cpp)
   return t;
 }
 

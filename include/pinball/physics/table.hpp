@@ -87,6 +87,9 @@ struct TableSpec {
   std::vector<FlipperSpec> flippers;  // exactly two: left then right
   LauncherSpec launcher;
   std::vector<BonusSpec> bonuses;
+  // What the loader found suspicious but loadable, each "file:line:column: warning: ..."
+  // (docs/tables.md, "What check-table refuses and warns about"). Not part of the fingerprint.
+  std::vector<std::string> warnings;
 
   // A stable fingerprint of the physical content (not name or path), for agent files.
   std::uint64_t fingerprint() const;
