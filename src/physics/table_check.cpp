@@ -397,12 +397,15 @@ int Checker::blocker(const Grid& g, std::uint32_t c, double thr) {
   return -1;
 }
 
-// The elements that bound the region a fill reached, in body order, for the message.
+// The elements that bound the region a fill reached, for the message: those that hold the
+// ball up lowest first (for a table that does not drain, they are where to look).
 std::string Checker::boundary(const Grid& g, double thr) {
-  std::vector<bool> bounds(world_.bodies().size(), false);
+  const double none = std::numeric_limits<double>::infinity();
+  std::vector<double> lowest(world_.bodies().size(), none);  // of the cells each one blocks
   for (std::uint32_t c = 0; c < g.state.size(); ++c) {
     if (!(g.state[c] & kSeen)) continue;
     const int i = static_cast<int>(c % g.nx), j = static_cast<int>(c / g.nx);
+    const double y = g.y0 + (j + 0.5) * g.h;
     const std::array<std::pair<int, int>, 4> next{{{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}}};
     for (const auto& [ni, nj] : next) {
       if (ni < 0 || nj < 0 || ni >= g.nx || nj >= g.ny) continue;
@@ -410,26 +413,27 @@ std::string Checker::boundary(const Grid& g, double thr) {
       if (g.state[n] & kSeen) continue;
       if (g.state[n] & kBlocked) {
         const int b = blocker(g, n, thr);
-        if (b >= 0) bounds[static_cast<std::size_t>(b)] = true;
+        if (b >= 0) lowest[static_cast<std::size_t>(b)] = std::min(lowest[b], y);
       } else if ((g.state[c] & kNearGate) && gate_blocks(g, c, n)) {
         auto it = std::lower_bound(g.gates.begin(), g.gates.end(), std::make_pair(c, 0u));
         for (; it != g.gates.end() && it->first == c; ++it) {
-          bounds[static_cast<std::size_t>(world_.static_shapes()[it->second].body)] = true;
+          const auto b = static_cast<std::size_t>(world_.static_shapes()[it->second].body);
+          lowest[b] = std::min(lowest[b], y);
         }
       }
     }
   }
-  std::string out;
-  int listed = 0, more = 0;
-  for (std::size_t b = 0; b < bounds.size(); ++b) {
-    if (!bounds[b]) continue;
-    if (listed == 6) {
-      ++more;
-      continue;
-    }
-    out += (listed++ ? ", " : "") + described(element(static_cast<int>(b)));
+  std::vector<std::size_t> order;
+  for (std::size_t b = 0; b < lowest.size(); ++b) {
+    if (lowest[b] < none) order.push_back(b);
   }
-  if (more > 0) out += " and " + std::to_string(more) + " more";
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return lowest[a] < lowest[b]; });
+  std::string out;
+  for (std::size_t k = 0; k < order.size() && k < 6; ++k) {
+    out += (k ? ", " : "") + described(element(static_cast<int>(order[k])));
+  }
+  if (order.size() > 6) out += " and " + std::to_string(order.size() - 6) + " more";
   return out.empty() ? "the edges of the playfield" : out;
 }
 
@@ -498,7 +502,7 @@ void Checker::check_reachability() {
     fail(key_in(root_, "launcher", "position"),
          "no ball can reach the drain from the launcher at " + point_text(t_.launcher.position) +
              ": the ball's centre can reach only [" + num(reach.lo.x()) + ", " + num(reach.hi.x()) +
-             "] x [" + num(reach.lo.y()) + ", " + num(reach.hi.y()) + "], bounded by " +
+             "] x [" + num(reach.lo.y()) + ", " + num(reach.hi.y()) + "], held in by " +
              boundary(g, thr) + ", and never gets below y = " + num(reach.lo.y()) +
              " ([drain].y = " + num(t_.drain_y) +
              "); somewhere on the way a passage is narrower than the ball (" + mm(2 * r) +
