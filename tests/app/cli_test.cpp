@@ -110,6 +110,47 @@ TEST(Cli, CheckTableSummarisesGoodFilesAndLocatesErrors) {
   EXPECT_NE(bad.out.find("must be a number"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, CheckTableWarnsOnStderrAndStrictMakesWarningsAnError) {
+  // The single table with a post 10 mm into the left wall: suspicious, but it loads.
+  const std::string path = ::testing::TempDir() + "/warning_table.toml";
+  std::ofstream(path) << slurp(kTables + "/single.toml")
+                      << "\n[[post]]\ncentre = [0.02, 0.6]\nradius = 0.03\n";
+  const Result both = run("check-table " + path);
+  EXPECT_EQ(both.code, 0) << both.out;
+  EXPECT_NE(both.out.find("pinball: warning: " + path + ":"), std::string::npos) << both.out;
+  EXPECT_NE(both.out.find(": post[0] overlaps wall[0]"), std::string::npos) << both.out;
+  const Result out = pinball_test::run_cmd(
+      std::string(PINBALL_BINARY) + " check-table " + path + " 2>/dev/null", false);
+  EXPECT_EQ(out.code, 0);
+  EXPECT_EQ(out.out.find("pinball: warning"), std::string::npos) << "stderr only: " << out.out;
+  EXPECT_NE(out.out.find("ok: table 'single'"), std::string::npos) << out.out;
+
+  const Result strict = run("check-table --strict " + path);
+  EXPECT_EQ(strict.code, 2) << strict.out;
+  EXPECT_NE(strict.out.find("pinball: warning: "), std::string::npos) << strict.out;
+  EXPECT_NE(strict.out.find("pinball: error: " + path + ": 1 warning, and --strict"),
+            std::string::npos)
+      << strict.out;
+  EXPECT_EQ(strict.out.find("ok: table"), std::string::npos) << strict.out;
+
+  const Result clean = run("check-table --strict " + kTables + "/single.toml");
+  EXPECT_EQ(clean.code, 0) << clean.out;
+  EXPECT_EQ(clean.out.find("warning"), std::string::npos) << clean.out;
+}
+
+TEST(Cli, CheckTableRefusesATableOnWhichNoBallCanDrain) {
+  // A post across the shooter lane: the launched ball can never leave it.
+  const std::string path = ::testing::TempDir() + "/blocked_lane.toml";
+  std::ofstream(path) << slurp(kTables + "/single.toml")
+                      << "\n[[post]]\ncentre = [0.495, 0.4]\nradius = 0.005\n";
+  const Result r = run("check-table " + path);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("pinball: error: " + path + ":"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no ball can reach the drain from the launcher"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("post[0]"), std::string::npos) << r.out;
+}
+
 TEST(Cli, HelpDescribesEveryCommandAndOption) {
   const Result top = run("--help");
   EXPECT_EQ(top.code, 0);
