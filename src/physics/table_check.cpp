@@ -196,6 +196,19 @@ class Checker {
       ++suppressed_;
     }
   }
+  // True (and counted) when no more warnings are kept: the caller need not build its message.
+  bool full() {
+    if (t_.warnings.size() < kMaxWarnings) return false;
+    ++suppressed_;
+    return true;
+  }
+  // The warning for a check cut short by the budget (once per check).
+  void out_of_budget(const std::string& untested) {
+    warn(nullptr, "check-table's budget of " + std::to_string(kMaxEvaluations) +
+                      " distance evaluations ran out on this table's " +
+                      std::to_string(world_.static_shapes().size()) +
+                      " shapes; not tested: " + untested);
+  }
   // Counts `n` evaluations; false once the budget is spent.
   bool spend(std::int64_t n) {
     evaluations_ += n;
@@ -470,7 +483,7 @@ void Checker::check_reachability() {
           [&](std::uint32_t c) {
             g.state[c] |= kNearGate;
             g.gates.emplace_back(c, static_cast<std::uint32_t>(k));
-            spend(1);  // each pair is memory: the budget bounds it too
+            spend(4);  // pairs are memory and a sort: at most about 2^20 of them
           });
       continue;
     }
@@ -490,10 +503,7 @@ void Checker::check_reachability() {
         [&](std::uint32_t c) { g.state[c] |= kBlocked; });
   }
   if (!within_budget) {
-    warn(nullptr,
-         "the table has too many shapes for check-table to test that a ball can reach "
-         "the drain (over " +
-             std::to_string(kMaxEvaluations) + " distance evaluations); not tested");
+    out_of_budget("whether a ball can reach the drain");
     return;
   }
   std::sort(g.gates.begin(), g.gates.end());
@@ -531,9 +541,7 @@ void Checker::warn_obstacle_overlaps() {
     }
     for (std::size_t m = 0; m < shapes.size(); ++m) {
       if (!spend(1)) {
-        warn(nullptr,
-             "the table has too many shapes for check-table to test them all for "
-             "overlaps; not all tested");
+        out_of_budget("whether the obstacles overlap other shapes (some were)");
         return;
       }
       const Shape& s = shapes[m];
@@ -550,6 +558,7 @@ void Checker::warn_obstacle_overlaps() {
       auto inside = [&](const Vec2& e) { return (e - o.a).norm() < R + s.half_thickness; };
       if (s.kind == ShapeKind::kSegment && (inside(s.a) || inside(s.b))) continue;
       if (s.kind == ShapeKind::kArc && (inside(s.e0) || inside(s.e1))) continue;
+      if (full()) continue;
       warn(element(o.body).node, element(o.body).name + " overlaps " + described(element(s.body)) +
                                      " by " + mm(depth) + " (is it where it was meant to be?)");
     }
@@ -637,14 +646,14 @@ void Checker::warn_flipper_sweep(int side) {
     }
     if (!sweep_hits(f, s)) {
       if (evaluations_ > kMaxEvaluations) {
-        warn(nullptr,
-             "the table has too many shapes near the flippers for check-table to test "
-             "them all; not all tested");
+        out_of_budget("whether " + element(flipper_body_[static_cast<std::size_t>(side)]).name +
+                      " sweeps through a shape (some were)");
         return;
       }
       continue;
     }
     last_body = s.body;
+    if (full()) continue;
     const ElementRef fl = element(flipper_body_[static_cast<std::size_t>(side)]);
     warn(fl.node, fl.name + " sweeps through " + described(element(s.body)) +
                       ": part of it lies where the flipper passes between rest_deg and up_deg, "

@@ -332,7 +332,10 @@ TEST(TableCheck, TableWithThousandsOfShapesLoadsWithinTheBudget) {
   }
   const TableSpec t = parse_table(text, kName);
   bool said = false;
-  for (const auto& w : t.warnings) said = said || w.find("not all tested") != std::string::npos;
+  for (const auto& w : t.warnings) {
+    said = said || (w.rfind(kName + ":1:1: warning: check-table's budget", 0) == 0 &&
+                    w.find("not tested: whether the obstacles overlap") != std::string::npos);
+  }
   EXPECT_TRUE(said) << t.warnings.size() << " warnings";
 }
 
