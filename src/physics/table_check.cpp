@@ -183,6 +183,10 @@ class Checker {
     return t_.source_path + ":" + std::to_string(line) + ":" + std::to_string(column);
   }
   std::string described(const ElementRef& e) const { return e.name + " (" + at(e.node) + ")"; }
+  // Whether the ball collides with static shape `s`: every shape the World builds today. A
+  // shape it passes through (a rollover sensor, a drop target that is down) must return false
+  // here, or the check would treat it as a wall.
+  bool solid([[maybe_unused]] const Shape& s) const { return true; }
   ElementRef element(int body) const {
     return element_of(world_.bodies()[static_cast<std::size_t>(body)], t_, root_);
   }
@@ -251,6 +255,7 @@ void Checker::check_launcher() const {
   const Vec2& p = t_.launcher.position;
   const double r = t_.ball_radius;
   for (const Shape& s : world_.static_shapes()) {
+    if (!solid(s)) continue;
     // A gate is solid only from its left side (WallSpec::one_way); from behind it is open.
     if (s.one_way && cross(s.b - s.a, p - s.a) < 0) continue;
     const double depth = r - signed_distance(p, s);
@@ -397,8 +402,8 @@ int Checker::blocker(const Grid& g, std::uint32_t c, double thr) {
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     if (!spend(1)) return -1;
     const auto& [lo, hi] = bounds_[k];
-    if (shapes[k].one_way || x.x() < lo.x() - r || x.x() > hi.x() + r || x.y() < lo.y() - r ||
-        x.y() > hi.y() + r) {
+    if (!solid(shapes[k]) || shapes[k].one_way || x.x() < lo.x() - r || x.x() > hi.x() + r ||
+        x.y() < lo.y() - r || x.y() > hi.y() + r) {
       continue;
     }
     if (signed_distance(x, shapes[k]) < thr) return shapes[k].body;
@@ -470,6 +475,7 @@ void Checker::check_reachability() {
   };
   for (std::size_t k = 0; k < shapes.size() && within_budget; ++k) {
     const Shape& s = shapes[k];
+    if (!solid(s)) continue;
     Vec2 lo, hi;
     int i0, i1, j0, j1;
     if (s.one_way) {
@@ -546,7 +552,7 @@ void Checker::warn_obstacle_overlaps() {
       }
       const Shape& s = shapes[m];
       // Two obstacles are tested once, and blamed on the later one in the file.
-      if (s.body == o.body || (s.kind == ShapeKind::kCircle && m > k)) continue;
+      if (s.body == o.body || (s.kind == ShapeKind::kCircle && m > k) || !solid(s)) continue;
       const auto& [lo, hi] = bounds_[m];
       const double R = o.radius;
       if (o.a.x() + R < lo.x() || o.a.x() - R > hi.x() || o.a.y() + R < lo.y() ||
@@ -638,7 +644,7 @@ void Checker::warn_flipper_sweep(int side) {
   int last_body = -1;
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const Shape& s = shapes[k];
-    if (s.body == last_body) continue;  // one warning per element
+    if (s.body == last_body || !solid(s)) continue;  // one warning per element
     const auto& [lo, hi] = bounds_[k];
     if (f.pivot.x() + reach < lo.x() || f.pivot.x() - reach > hi.x() ||
         f.pivot.y() + reach < lo.y() || f.pivot.y() - reach > hi.y()) {
