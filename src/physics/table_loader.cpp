@@ -9,6 +9,8 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "table_check.hpp"
+
 namespace pinball {
 
 namespace {
@@ -853,6 +855,7 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   check_groups(root, rd, t);
   read_rules(root, rd, t);
   if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
+  check_table_geometry(t, root);  // last: every section read (table_check.cpp)
   return t;
 }
 
