@@ -155,6 +155,7 @@ void Game::new_game(std::uint64_t seed) {
   extra_earned_ = extra_pending_ = 0;
   std::fill(progress_.begin(), progress_.end(), 0);
   std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
+  any_bank_pending_ = false;
   bonus_ = 0;
   multiplier_ = 1;
   saved_ = tilted_ = skill_open_ = false;
@@ -200,6 +201,7 @@ void Game::start_ball() {
   // The composite task is per ball: every group starts again, every drop target stands.
   std::fill(progress_.begin(), progress_.end(), 0);
   std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
+  any_bank_pending_ = false;
   for (int i = 0; i < world_.drop_target_count(); ++i) world_.set_drop_target(i, true);
   bonus_ = 0;
   multiplier_ = 1;
@@ -356,12 +358,14 @@ void Game::pay(int group, const Vec2& at) {
     emit(EventKind::kExtraBall).at = at;
   }
   for (const Member& m : members_[g]) {
-    if (m.drop >= 0) bank_pending_[g] = 1;  // its drop targets stand up again (stand_up_banks)
+    if (m.drop >= 0) bank_pending_[g] = any_bank_pending_ = true;  // stand_up_banks() raises them
   }
 }
 
 // A completed bank stands up again, target by target, as soon as the ball is clear of each.
 void Game::stand_up_banks() {
+  if (!any_bank_pending_) return;
+  any_bank_pending_ = false;
   for (std::size_t g = 0; g < members_.size(); ++g) {
     if (!bank_pending_[g]) continue;
     bool all = true;
@@ -378,11 +382,14 @@ void Game::stand_up_banks() {
     if (all) {
       bank_pending_[g] = 0;
       emit(EventKind::kBankReset).index = static_cast<int>(g);
+    } else {
+      any_bank_pending_ = true;
     }
   }
 }
 
 void Game::score_contacts() {
+  if (world_.contacts().empty()) return;
   const double hit_speed = table().hit_speed;
   for (const Contact& c : world_.contacts()) {
     const Body& b = world_.bodies()[static_cast<std::size_t>(c.body)];
@@ -423,6 +430,10 @@ void Game::score_contacts() {
 }
 
 void Game::score_rollovers() {
+  if (world_.rollovers_entered().empty()) {
+    if (!world_.contacts().empty()) world_.clear_contacts();
+    return;
+  }
   for (int i : world_.rollovers_entered()) {
     const RolloverSpec& r = table().rollovers[static_cast<std::size_t>(i)];
     award(r.points, r.bonus);
@@ -453,6 +464,7 @@ void Game::score_rollovers() {
 }
 
 void Game::update_lamps() {
+  if (lamp_rules_.empty()) return;
   for (std::size_t i = 0; i < lamp_rules_.size(); ++i) {
     const LampRule& r = lamp_rules_[i];
     bool on = false;

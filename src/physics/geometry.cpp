@@ -165,6 +165,12 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double R = r + half_thickness;
   const Vec2 d = p - centre;
   const double dist_c = d.norm();
+  {
+    // Every contact (faces, end caps) is within R of the arc's circle: a path that stays more
+    // than that inside it or outside it meets nothing.
+    const double travel = std::sqrt(v.squaredNorm()) * t_max + R + 2 * kContactSlop;
+    if (dist_c + travel < radius || dist_c - travel > radius) return std::nullopt;
+  }
 
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
   const bool within = dist_c > 1e-12 && in_arc(d, centre, e0, e1, span);
@@ -352,6 +358,17 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
                                           double r1, double r2, double from, double to) {
   const double sweep = std::abs(to - from);
   const double sgn = to >= from ? 1.0 : -1.0;
+  {
+    // The swept flipper stays within max(r1, r2) of the wedge its axis sweeps (a sweep is at
+    // most half a turn, so the wedge is convex): a ball farther than r from that grown wedge is
+    // never touched. Cheap, and exact (it only says no where the full test would).
+    const Vec2 q = p - pivot;
+    const Vec2 a0(std::cos(from), std::sin(from)), a1(std::cos(to), std::sin(to));
+    const double m = std::max(r1, r2) + r + 1e-9;
+    if (sgn * cross(a0, q) < -m || sgn * cross(q, a1) < -m || q.squaredNorm() > (length + m) * (length + m)) {
+      if (sweep <= kPi) return std::nullopt;
+    }
+  }
   double min_turn = 0;
   {
     Vec2 n;

@@ -146,6 +146,12 @@ void World::build_static() {
     cell_items_.insert(cell_items_.end(), cells[c].begin(), cells[c].end());
   }
   stamp_.assign(shapes_.size(), 0);
+  inv_cell_ = 1.0 / cell_;
+  for (const Shape& sh : shapes_) {
+    Vec2 lo, hi;
+    shape_bounds(sh, spec_.ball_radius + 1e-6, lo, hi);
+    boxes_.push_back(Box{lo.x(), lo.y(), hi.x(), hi.y()});
+  }
 }
 
 void World::build_flipper(int side) {
@@ -160,6 +166,12 @@ void World::build_flipper(int side) {
   const int body = flipper_body_[side];
   sh[0] = Shape{ShapeKind::kCircle, f.pivot, {0, 0}, f.base_radius, 0, 0, 0, false, body};
   sh[1] = Shape{ShapeKind::kCircle, tip, {0, 0}, f.tip_radius, 0, 0, 0, false, body};
+  {
+    const double g = spec_.ball_radius + 1e-6;
+    const Vec2 lo = f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+    const Vec2 hi = f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+    flipper_box_[side] = Box{lo.x(), lo.y(), hi.x(), hi.y()};
+  }
   for (int k = 0; k < 2; ++k) {
     const double sgn = k == 0 ? 1.0 : -1.0;
     const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
@@ -278,13 +290,16 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const double r = spec_.ball_radius;
   Found f;
   const Vec2 end = p_ + u * t_max;
-  const Vec2 lo = p_.cwiseMin(end) - grid_origin_;
-  const Vec2 hi = p_.cwiseMax(end) - grid_origin_;
-  const int x0 = std::clamp(static_cast<int>(std::floor(lo.x() / cell_)), 0, grid_w_ - 1);
-  const int x1 = std::clamp(static_cast<int>(std::floor(hi.x() / cell_)), 0, grid_w_ - 1);
-  const int y0 = std::clamp(static_cast<int>(std::floor(lo.y() / cell_)), 0, grid_h_ - 1);
-  const int y1 = std::clamp(static_cast<int>(std::floor(hi.y() / cell_)), 0, grid_h_ - 1);
-  if (++stamp_now_ == 0) {  // wrapped: clear the marks
+  const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
+  const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
+  // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
+  const int x0 = std::clamp(static_cast<int>((bx0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+  const int x1 = std::clamp(static_cast<int>((bx1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+  const int y0 = std::clamp(static_cast<int>((by0 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+  const int y1 = std::clamp(static_cast<int>((by1 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+  // One cell lists each shape once; over several, a shape is tested only the first time.
+  const bool one_cell = x0 == x1 && y0 == y1;
+  if (!one_cell && ++stamp_now_ == 0) {  // wrapped: clear the marks
     std::fill(stamp_.begin(), stamp_.end(), 0);
     stamp_now_ = 1;
   }
@@ -293,8 +308,13 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
       const auto c = static_cast<std::size_t>(y * grid_w_ + x);
       for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
         const std::uint32_t i = cell_items_[k];
-        if (stamp_[i] == stamp_now_) continue;
-        stamp_[i] = stamp_now_;
+        if (!one_cell) {
+          if (stamp_[i] == stamp_now_) continue;
+          stamp_[i] = stamp_now_;
+        }
+        // The path's box must meet the shape's box grown by the ball's radius for any contact.
+        const Box& b = boxes_[i];
+        if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
         if (static_cast<int>(i) == skip_shape) continue;
         auto h = time_of_impact(p_, u, r, shapes_[i], f.hit ? f.hit->t : t_max);
         if (h && (!f.hit || h->t < f.hit->t)) {
@@ -321,7 +341,10 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const double reach = r + u.norm() * t_max;
   for (int s = 0; s < 2; ++s) {
     const FlipperSpec& fl = spec_.flippers[s];
-    if ((p_ - fl.pivot).norm() > fl.length + fl.base_radius + fl.tip_radius + reach) continue;
+    const double lim = fl.length + fl.base_radius + fl.tip_radius + reach;
+    if ((p_ - fl.pivot).squaredNorm() > lim * lim) continue;
+    const Box& b = flipper_box_[s];  // the flipper as it stands, grown by the ball's radius
+    if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
     for (const Shape& sh : flipper_shapes_[s]) {
       auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
       if (h && (!f.hit || h->t < f.hit->t)) {
@@ -596,8 +619,12 @@ void World::push_out_of_everything() {
         moved = true;
       }
     }
-    for (const Shape& sh : shapes_) {
+    for (std::size_t i = 0; i < shapes_.size(); ++i) {
+      const Shape& sh = shapes_[i];
       if (sh.one_way) continue;  // a ball passing a gate from behind overlaps it: no push
+      // Only a shape whose box, grown by the ball's radius, holds the centre can overlap it.
+      const Box& b = boxes_[i];
+      if (p_.x() > b.x1 || p_.x() < b.x0 || p_.y() > b.y1 || p_.y() < b.y0) continue;
       const double d = signed_distance(p_, sh) - r;
       if (d < 0) {
         const Vec2 n = surface_normal(p_, sh);

@@ -166,6 +166,7 @@ class Game {
   std::vector<std::vector<Member>> members_;  // per group
   std::vector<std::uint32_t> progress_;
   std::vector<std::uint8_t> bank_pending_;  // per group: drop targets waiting to stand up
+  bool any_bank_pending_ = false;
   std::vector<int> rollover_group_, rollover_bit_;  // per rollover
   std::vector<LampRule> lamp_rules_;
   std::vector<std::uint8_t> lamps_;

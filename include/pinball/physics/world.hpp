@@ -169,6 +169,12 @@ class World {
   std::vector<std::uint32_t> cell_start_;  // size grid_w_ * grid_h_ + 1
   std::vector<std::uint32_t> cell_items_;
   std::vector<std::uint32_t> stamp_;
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes_;  // per static shape: its bounds grown by the ball's radius
+  std::array<Box, 2> flipper_box_{};  // per flipper at its current angle, grown likewise
+  double inv_cell_ = 25;
   std::uint32_t stamp_now_ = 0;
 
   bool has_ball_ = false;
