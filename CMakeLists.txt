@@ -99,6 +99,7 @@ add_library(pinball_render
   src/view/layout.cpp
   src/view/session.cpp
   src/view/renderer.cpp
+  src/view/table_art.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp

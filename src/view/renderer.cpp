@@ -3,13 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <string>
+
+#include "paint.hpp"
+#include "pinball/view/sound_cues.hpp"
+#include "table_art.hpp"
 
 namespace pinball::view {
 
+using namespace paint;
+
 namespace {
 
-constexpr const char* kFont = "DejaVu Sans";
 constexpr Rgb kLetterbox{0.02, 0.027, 0.047};
 constexpr Rgb kHudBg{0.043, 0.063, 0.125};
 constexpr Rgb kWall{0.66, 0.76, 0.91};
@@ -24,67 +31,9 @@ constexpr Rgb kAccent{1.0, 0.85, 0.3};
 constexpr Rgb kDrain{1.0, 0.3, 0.3};
 constexpr Rgb kLit{0.45, 1.0, 0.55};
 constexpr Rgb kOverlay{1.0, 0.62, 0.2};
-// Heights (fractions of the table's height) of the prompts and messages; drawing and the
-// damage boxes both use them.
-constexpr double kPromptY = 0.36, kBigMessageY = 0.42, kSmallMessageY = 0.86;
-
-void set(cairo_t* cr, const Rgb& c, double a = 1.0) {
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, a);
-}
-
-// Font size in pixels for a size given in metres of table scale, with a readable minimum.
-double font_px(const Layout& l, double metres, double min_px = 9) {
-  return std::max(min_px, metres * l.scale);
-}
-
-enum class Align { kLeft, kCentre, kRight };
-
-// Device-space text with its baseline at y; returns the advance width.
-double text(cairo_t* cr, const std::string& s, double x, double y, double size, const Rgb& c,
-            Align align = Align::kLeft, bool bold = false, double alpha = 1.0) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  double x0 = x;
-  if (align == Align::kCentre) x0 = x - e.x_advance / 2;
-  if (align == Align::kRight) x0 = x - e.x_advance;
-  cairo_move_to(cr, std::round(x0), std::round(y));
-  set(cr, c, alpha);
-  cairo_show_text(cr, s.c_str());
-  return e.x_advance;
-}
-
-double text_width(cairo_t* cr, const std::string& s, double size, bool bold) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
-}
-
-void rounded_rect(cairo_t* cr, double x, double y, double w, double h, double r) {
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, x + w - r, y + r, r, -kPi / 2, 0);
-  cairo_arc(cr, x + w - r, y + h - r, r, 0, kPi / 2);
-  cairo_arc(cr, x + r, y + h - r, r, kPi / 2, kPi);
-  cairo_arc(cr, x + r, y + r, r, kPi, 3 * kPi / 2);
-  cairo_close_path(cr);
-}
-
-// Model coordinates (metres, y up) on top of the device transform.
-void model_space(cairo_t* cr, const Layout& l) {
-  cairo_identity_matrix(cr);
-  cairo_translate(cr, l.origin_x, l.origin_y);
-  cairo_scale(cr, l.scale, -l.scale);
-}
-
-// Stroke width in metres that is never thinner than `min_px` pixels.
-double stroke_m(const Layout& l, double metres, double min_px) {
-  return std::max(metres, min_px / l.scale);
-}
+// A ball faster than this (m/s) draws a motion trail: as long as the way it covers in
+// kTrailFrames frames at (speed - kTrailOnset), at most kTrailMax.
+constexpr double kTrailSpeed = 2.0, kTrailOnset = 1.5, kTrailFrames = 1.6, kTrailMax = 0.09;
 
 // The uneven capsule of a flipper: base circle r1 at the pivot, tip circle r2 at `length`
 // along `angle`, joined by the two outer tangents.
@@ -99,8 +48,9 @@ void flipper_path(cairo_t* cr, const FlipperSpec& f, double angle) {
   cairo_close_path(cr);
 }
 
-void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle, double alpha) {
-  // Shadow, body, rim, pivot.
+void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle, double alpha,
+                  bool rubber) {
+  // Shadow, body, rim (a red rubber on the art's tables), pivot.
   cairo_save(cr);
   cairo_translate(cr, 0.002, -0.003);
   flipper_path(cr, f, angle);
@@ -110,11 +60,20 @@ void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double ang
   flipper_path(cr, f, angle);
   set(cr, kFlipperColour, alpha);
   cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, stroke_m(l, 0.0012, 1.2));
-  cairo_set_source_rgba(cr, 1.0, 0.86, 0.7, 0.9 * alpha);
+  if (rubber) {
+    cairo_set_line_width(cr, stroke_m(l, 0.0024, 1.6));
+    cairo_set_source_rgba(cr, 0.78, 0.08, 0.12, alpha);
+  } else {
+    cairo_set_line_width(cr, stroke_m(l, 0.0012, 1.2));
+    cairo_set_source_rgba(cr, 1.0, 0.86, 0.7, 0.9 * alpha);
+  }
   cairo_stroke(cr);
   cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius * 0.35, 0, 2 * kPi);
-  cairo_set_source_rgba(cr, 0.35, 0.14, 0.05, alpha);
+  if (rubber) {
+    cairo_set_source_rgba(cr, 0.8, 0.82, 0.88, alpha);
+  } else {
+    cairo_set_source_rgba(cr, 0.35, 0.14, 0.05, alpha);
+  }
   cairo_fill(cr);
 }
 
@@ -141,18 +100,6 @@ std::string speed_text(double s) {
     std::snprintf(buf, sizeof buf, "1/%gx", 1 / s);
   }
   return buf;
-}
-
-void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
-  cairo_move_to(cr, pts[0].x(), pts[0].y());
-  for (std::size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, pts[i].x(), pts[i].y());
-}
-
-void arc_path(cairo_t* cr, const ArcSpec& a) {
-  double end = a.end;
-  while (end <= a.start) end += 2 * kPi;
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, a.centre.x(), a.centre.y(), a.radius, a.start, end);
 }
 
 // Whole-pixel box around a fractional one, clamped to the target.
@@ -189,121 +136,61 @@ std::vector<IntBox> merge(std::vector<IntBox> v) {
   return v;
 }
 
-}  // namespace
-
-static HudText hud_text(const Session& s, const FrameStats& stats) {
-  const Game& game = s.game();
-  HudText h;
-  h.score = std::to_string(game.score());
-  char ball[48];
-  if (game.game_over()) {
-    std::snprintf(ball, sizeof ball, "GAME OVER");
-  } else {
-    std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
+bool touches(const std::vector<IntBox>& damage, const IntBox& b) {
+  for (const IntBox& d : damage) {
+    if (overlap(d, b)) return true;
   }
-  h.ball = ball;
-  h.high = "HIGH  —";
-  if (const auto& hs = s.high_score()) {
-    h.high = "HIGH  ";
-    h.high += std::to_string(hs->score);
-    h.high += "  ";
-    h.high += hs->player;
-  }
-  h.who = s.person_playing() ? "you: " : "agent: ";
-  h.who += s.player_name();
-  char right[128];
-  if (stats.fps > 0) {
-    std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str(), stats.fps);
-  } else {
-    std::snprintf(right, sizeof right, "%s   speed %s   idle", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str());
-  }
-  h.right = right;
-  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
-    char slow[64];
-    std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
-    h.slow = slow;
-  }
-  return h;
+  return false;
 }
 
-std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
-  const Layout& l = layout_;
-  const TableSpec& t = s.table();
-  const Game& game = s.game();
-  const World& world = game.world();
-  std::vector<PixelBox> out;
-  // A model-space box grown by `m` metres and `px` pixels.
-  auto add = [&](Vec2 lo, Vec2 hi, double m, double px) {
-    lo -= Vec2(m, m);
-    hi += Vec2(m, m);
-    const Vec2 a = l.to_px(Vec2(lo.x(), hi.y())), b = l.to_px(Vec2(hi.x(), lo.y()));
-    out.push_back(PixelBox{a.x() - px, a.y() - px, b.x() - a.x() + 2 * px, b.y() - a.y() + 2 * px});
-  };
-  for (const FlipperSpec& f : t.flippers) {
-    Vec2 lo = f.pivot - Vec2(f.base_radius, f.base_radius);
-    Vec2 hi = f.pivot + Vec2(f.base_radius, f.base_radius);
-    const double a0 = std::min(f.rest_angle, f.up_angle), a1 = std::max(f.rest_angle, f.up_angle);
-    for (int i = 0; i <= 32; ++i) {
-      const double a = a0 + (a1 - a0) * i / 32.0;
-      const Vec2 tip = f.pivot + f.length * Vec2(std::cos(a), std::sin(a));
-      lo = lo.cwiseMin(tip - Vec2(f.tip_radius, f.tip_radius));
-      hi = hi.cwiseMax(tip + Vec2(f.tip_radius, f.tip_radius));
-    }
-    add(lo, hi, 0.005, 3);  // shadow offset, rim stroke, antialiasing
-  }
-  const double r = t.ball_radius;
-  if (world.has_ball() || game.waiting_for_launch()) {
-    const Vec2 p = world.has_ball() ? world.ball_position() : t.launcher.position;
-    add(p - Vec2(r, r), p + Vec2(r, r), 0.5 * r, 3);
-  }
-  for (const ObstacleSpec& o : t.obstacles) {
-    if (o.points <= 0) continue;
-    const Vec2 e(o.radius * 2.9, o.radius * 2.9);
-    add(o.centre - e, o.centre + e, 0.004, 3);
-  }
-  const double popup_px = font_px(l, 0.018, 10);
-  for (const Popup& p : s.popups()) {
-    const double half = std::max(0.03, 3 * popup_px / l.scale);
-    add(p.at + Vec2(-half, 0), p.at + Vec2(half, 0.05 + 1.5 * popup_px / l.scale), 0, 3);
-  }
-  const double band_l = l.field.x - 2, band_w = l.field.w + 4;
-  if (game.game_over() || (game.waiting_for_launch() && s.person_playing())) {
-    const double size = font_px(l, 0.018, 10);
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
-    out.push_back(PixelBox{band_l, c.y() - size * 6, band_w, size * 8.5});
-  }
-  for (const Message& m : s.messages()) {
-    if (m.big) {
-      const double size = font_px(l, 0.045, 18);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kBigMessageY));
-      out.push_back(PixelBox{band_l, c.y() - size * 1.5, band_w, size * 2.3});
-    } else {
-      const double size = font_px(l, 0.016, 9);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kSmallMessageY));
-      out.push_back(PixelBox{band_l, c.y() - size * 1.6, band_w, size * 2.4});
-    }
-  }
-  return out;
+// The tail of a fast ball's motion trail (model space); nothing for a slow ball.
+std::optional<Vec2> trail_tail(const Session& s) {
+  const World& w = s.game().world();
+  if (!w.ball_in_play()) return std::nullopt;
+  const Vec2 v = w.ball_velocity();
+  const double speed = v.norm();
+  if (!(speed > kTrailSpeed)) return std::nullopt;
+  const double per_frame = std::clamp(s.speed(), 0.25, 4.0) / 60;
+  const double len = std::min(kTrailMax, (speed - kTrailOnset) * per_frame * kTrailFrames);
+  return w.ball_position() - v / speed * len;
 }
 
-Renderer::~Renderer() {
-  if (static_) cairo_surface_destroy(static_);
+// A fading, tapering streak from the ball back to `tail`, with a few ghosts of the ball on it.
+void draw_trail(cairo_t* cr, const Vec2& p, const Vec2& tail, double r) {
+  const Vec2 d = p - tail;
+  const double len = d.norm();
+  if (len <= 1e-9) return;
+  const Vec2 n = perp(d / len);
+  const Vec2 a = p + n * (0.9 * r), b = p - n * (0.9 * r);
+  const Vec2 c = tail - n * (0.15 * r), e = tail + n * (0.15 * r);
+  cairo_move_to(cr, a.x(), a.y());
+  cairo_line_to(cr, e.x(), e.y());
+  cairo_line_to(cr, c.x(), c.y());
+  cairo_line_to(cr, b.x(), b.y());
+  cairo_close_path(cr);
+  cairo_pattern_t* g = cairo_pattern_create_linear(p.x(), p.y(), tail.x(), tail.y());
+  cairo_pattern_add_color_stop_rgba(g, 0, 0.86, 0.9, 1.0, 0.5);
+  cairo_pattern_add_color_stop_rgba(g, 1, 0.6, 0.7, 1.0, 0);
+  cairo_set_source(cr, g);
+  cairo_fill(cr);
+  cairo_pattern_destroy(g);
+  for (int k = 1; k <= 3; ++k) {
+    const Vec2 q = p - d * (k / 4.0);
+    cairo_arc(cr, q.x(), q.y(), r * (1 - 0.2 * k), 0, 2 * kPi);
+    cairo_set_source_rgba(cr, 0.8, 0.84, 0.92, 0.22 * (1 - 0.25 * k));
+    cairo_fill(cr);
+  }
 }
 
-void Renderer::build_static(const Session& s, int w, int h) {
-  if (static_) cairo_surface_destroy(static_);
-  static_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  static_w_ = w;
-  static_h_ = h;
-  static_gen_ = s.table_generation();
-  ++static_builds_;
-  const TableSpec& t = s.table();
-  const Layout& l = layout_;
-  cairo_t* cr = cairo_create(static_);
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
 
+// ---- Static layer passes ------------------------------------------------------------------
+
+// The letterbox, the HUD strip's and footer's backgrounds and the footer's keys.
+void paint_frame(cairo_t* cr, const Layout& l) {
   set(cr, kLetterbox);
   cairo_paint(cr);
 
@@ -329,7 +216,10 @@ void Renderer::build_static(const Session& s, int w, int h) {
     text(cr, keys, l.footer.x + l.footer.w / 2, l.footer.y + l.footer.h / 2 + size * 0.36, size,
          kLabel, Align::kCentre);
   }
+}
 
+// The paper's tables: a dark field, the drain line, the launcher, the walls and arcs.
+void paint_paper_field(cairo_t* cr, const Layout& l, const TableSpec& t) {
   // Playfield: a dark gradient inside the outline, with a faint vignette.
   model_space(cr, l);
   cairo_pattern_t* g = cairo_pattern_create_linear(0, t.height, 0, 0);
@@ -405,7 +295,11 @@ void Renderer::build_static(const Session& s, int w, int h) {
     arc_path(cr, a);
     stroke_twice(a.thickness, a.thickness > 0 ? kGuard : kWall);
   }
+}
 
+// The paper's tables: obstacles, their points, the table's name.
+void paint_paper_obstacles(cairo_t* cr, const Layout& l, const TableSpec& t) {
+  model_space(cr, l);
   // Obstacles: scoring targets glow pink; guard posts (no points) are grey.
   for (const ObstacleSpec& o : t.obstacles) {
     const bool scores = o.points > 0;
@@ -447,61 +341,13 @@ void Renderer::build_static(const Session& s, int w, int h) {
   // The table name, faint, low in the field.
   text(cr, t.name, l.field.x + l.field.w / 2, l.to_px(Vec2(0, 0.47)).y(), font_px(l, 0.02, 10),
        kLabel, Align::kCentre, true, 0.18);
-  cairo_destroy(cr);
-  cairo_surface_flush(static_);
 }
 
-void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
-  const int w = cairo_image_surface_get_width(target);
-  const int h = cairo_image_surface_get_height(target);
-  const bool rebuilt =
-      !static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_;
-  if (rebuilt) {
-    layout_ = compute_layout(s.table(), w, h);
-    build_static(s, w, h);
-  }
-  const Layout& l = layout_;
+// ---- Per-frame passes ----------------------------------------------------------------------
+
+// Under the moving parts: the control region, the controller's grid, heat and the ball's cell.
+void draw_overlay_under(cairo_t* cr, const Layout& l, const Session& s, const OverlayInfo& info) {
   const TableSpec& t = s.table();
-  const Game& game = s.game();
-  const World& world = game.world();
-
-  const HudText hud = hud_text(s, stats);
-  // Incremental drawing: restore the static layer and redraw only where something was or is
-  // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
-  const bool full_mode = s.overlay() || s.help() || s.paused();
-  const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
-  std::vector<PixelBox> boxes = dynamic_boxes(s);
-  damage_.clear();
-  bool hud_changed = full || !(hud == prev_hud_);
-  if (full) {
-    damage_.push_back(IntBox{0, 0, w, h});
-  } else {
-    for (const PixelBox& b : prev_boxes_) damage_.push_back(to_int(b, w, h));
-    for (const PixelBox& b : boxes) damage_.push_back(to_int(b, w, h));
-    // The HUD is redrawn when its text changed or anything else reaches into it (the ball
-    // at the very top of the table).
-    const IntBox hud_box =
-        to_int(PixelBox{l.hud.x - 1, l.hud.y - 1, l.hud.w + 2, l.hud.h + 2}, w, h);
-    for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
-    if (hud_changed) damage_.push_back(hud_box);
-    damage_ = merge(std::move(damage_));
-  }
-  prev_hud_ = hud;
-  prev_boxes_ = std::move(boxes);
-  prev_full_ = full_mode;
-  last_target_ = target;
-
-  cairo_t* cr = cairo_create(target);
-  for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-  cairo_clip(cr);
-  cairo_set_source_surface(cr, static_, 0, 0);
-  cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
-  cairo_paint(cr);
-  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
-
-  // Overlay underneath the moving parts: region, grid, heat, the ball's cell.
-  const OverlayInfo info =
-      s.overlay() && s.controller() ? s.controller()->overlay(game) : OverlayInfo{};
   if (s.overlay()) {
     model_space(cr, l);
     const Rect r = s.controller() ? info.region : t.control;
@@ -551,9 +397,14 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     set(cr, kOverlay, 0.8);
     cairo_stroke(cr);
   }
+}
 
+// The paper's tables: obstacle flashes and the bonus group members struck this ball.
+void draw_obstacle_effects(cairo_t* cr, const Layout& l, const Session& s) {
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const World& world = game.world();
   model_space(cr, l);
-  // Obstacle flashes and the bonus group members struck this ball.
   const auto& bodies = world.bodies();
   std::vector<int> member_index(bodies.size(), -1);
   {
@@ -586,21 +437,31 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
       cairo_pattern_destroy(glow);
     }
   }
+}
 
-  // Flippers at their current angle; an agent's strike shows as a brief ghost at full stroke
-  // (it presses and releases within one tick, so the real flipper is back at rest already).
+// Flippers at the angle the session draws them at: they swing over a few frames after each
+// press, an agent's one-tick strike included, so every strike is seen.
+void draw_flippers(cairo_t* cr, const Layout& l, const Session& s, bool rubber) {
+  const TableSpec& t = s.table();
+  model_space(cr, l);
   for (int side = 0; side < 2 && side < static_cast<int>(t.flippers.size()); ++side) {
     const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
-    const double kick = s.flipper_kick(side);
-    if (kick > 0) draw_flipper(cr, l, f, f.up_angle, 0.45 * kick);
-    draw_flipper(cr, l, f, world.flipper_angle(side), 1.0);
+    draw_flipper(cr, l, f, s.flipper_visual_angle(side), 1.0, rubber);
   }
+}
 
-  // The ball: in play, or waiting at the launcher.
+// The ball: in play (with its trail when fast), or waiting in the lane (on the plunger).
+void draw_ball_pass(cairo_t* cr, const Layout& l, const Session& s, const TableArt* art) {
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const World& world = game.world();
+  model_space(cr, l);
   if (world.has_ball()) {
+    if (const auto tail = trail_tail(s))
+      draw_trail(cr, world.ball_position(), *tail, t.ball_radius);
     draw_ball(cr, world.ball_position(), t.ball_radius);
   } else if (game.waiting_for_launch()) {
-    draw_ball(cr, t.launcher.position, t.ball_radius);
+    draw_ball(cr, art ? art->waiting_ball(s) : t.launcher.position, t.ball_radius);
   }
   if (s.overlay() && world.ball_in_play()) {
     const Vec2 p = world.ball_position();
@@ -612,18 +473,21 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     cairo_stroke(cr);
   }
   cairo_identity_matrix(cr);
+}
 
-  // Popups rising from struck obstacles.
+// Popups rising from struck obstacles.
+void draw_popups(cairo_t* cr, const Layout& l, const Session& s) {
   for (const Popup& p : s.popups()) {
     const double age = (s.wall_time() - p.born) / std::max(1e-6, p.until - p.born);
     const Vec2 at = l.to_px(p.at + Vec2(0, 0.01 + 0.04 * age));
     text(cr, p.text, at.x(), at.y(), font_px(l, 0.018, 10), kAccent, Align::kCentre, true,
          std::clamp(1.3 - age, 0.0, 1.0));
   }
+}
 
-  // HUD: score (big), ball n of N, high score; second row: player, speed, frame rate. Drawn
-  // only when its text changed (or the frame is whole).
-  if (hud_changed) {
+// HUD: score (big), ball n of N, high score; second row: player, speed, frame rate.
+void draw_hud(cairo_t* cr, const Layout& l, const Session& s, const HudText& hud) {
+  {
     const double pad = l.hud.h * 0.16;
     const double big = font_px(l, 0.034, 14), small = font_px(l, 0.0125, 8);
     const double y1 = l.hud.y + pad + big * 0.85, y2 = l.hud.y + l.hud.h - pad * 0.9;
@@ -638,45 +502,127 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
       text(cr, hud.slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
     }
   }
+}
 
-  // Messages: small ones under the top arc, big ones mid-table on a panel.
+// Sizes of the big messages' headline and detail lines.
+double big_size(const Layout& l) {
+  return font_px(l, 0.045, 18);
+}
+
+// A big message mid-table on a panel. "headline: detail" is two lines, the detail smaller;
+// both shrink to fit the table's width.
+void draw_big_message(cairo_t* cr, const Layout& l, const TableSpec& t, const std::string& msg,
+                      double a, const TextZones& z, bool art) {
+  std::string head = msg, detail;
+  if (const auto colon = msg.find(": "); colon != std::string::npos) {
+    head = upper(msg.substr(0, colon));
+    detail = msg.substr(colon + 2);
+  }
+  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.big_y));
+  const double room = l.field.w * 0.9;
+  const double size = fit_size(cr, head, big_size(l), room - big_size(l) * 1.2, true);
+  const double dsize =
+      detail.empty() ? 0 : fit_size(cr, detail, font_px(l, 0.018, 10), room - size * 1.2, true);
+  const double tw = std::max(text_width(cr, head, size, true),
+                             detail.empty() ? 0.0 : text_width(cr, detail, dsize, true));
+  rounded_rect(cr, c.x() - tw / 2 - size * 0.6, c.y() - size * 1.1, tw + size * 1.2,
+               size * 1.55 + dsize * 1.5, size * 0.3);
+  if (art) {
+    cairo_set_source_rgba(cr, 0.04, 0.03, 0.1, 0.82 * a);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, 2);
+    set(cr, kAccent, 0.7 * a);
+    cairo_stroke(cr);
+  } else {
+    cairo_set_source_rgba(cr, 0.05, 0.05, 0.1, 0.75 * a);
+    cairo_fill(cr);
+  }
+  text(cr, head, c.x(), c.y(), size, kAccent, Align::kCentre, true, a);
+  if (!detail.empty()) {
+    text(cr, detail, c.x(), c.y() + dsize * 1.45, dsize, kText, Align::kCentre, true, a);
+  }
+}
+
+// Messages: small ones near the top of the table, big ones mid-table on a panel.
+void draw_messages(cairo_t* cr, const Layout& l, const Session& s, const TextZones& z, bool art) {
+  const TableSpec& t = s.table();
   for (const Message& m : s.messages()) {
     const double left = m.until - s.wall_time();
     const double a = std::clamp(left / 0.4, 0.0, 1.0);
     if (m.big) {
-      const double size = font_px(l, 0.045, 18);
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kBigMessageY));
-      const double tw = text_width(cr, m.text, size, true);
-      rounded_rect(cr, c.x() - tw / 2 - size * 0.6, c.y() - size * 1.1, tw + size * 1.2,
-                   size * 1.55, size * 0.3);
-      cairo_set_source_rgba(cr, 0.05, 0.05, 0.1, 0.75 * a);
-      cairo_fill(cr);
-      text(cr, m.text, c.x(), c.y(), size, kAccent, Align::kCentre, true, a);
+      draw_big_message(cr, l, t, m.text, a, z, art);
     } else {
-      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kSmallMessageY));
-      text(cr, m.text, c.x(), c.y(), font_px(l, 0.016, 9), kText, Align::kCentre, true, a);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.small_y));
+      const double size = fit_size(cr, m.text, font_px(l, 0.016, 9), l.field.w * 0.94, true);
+      text(cr, m.text, c.x(), c.y(), size, kText, Align::kCentre, true, a);
     }
   }
+}
 
-  // Persistent prompts.
+bool bonus_showing(const Session& s) {
+  return s.bonus_count().until > s.wall_time();
+}
+
+// The end-of-ball bonus counted up, one step per tick of its sound (sound_cues.cpp).
+void draw_bonus_count(cairo_t* cr, const Layout& l, const Session& s, const TextZones& z) {
+  if (!bonus_showing(s)) return;
+  const Session::BonusCount& b = s.bonus_count();
+  const TableSpec& t = s.table();
+  const int n = bonus_ticks(static_cast<double>(b.base), b.multiplier);
+  const double gap = bonus_tick_interval(n);
+  const double age = s.wall_time() - b.born;
+  // The first tick sounds at once, then one every `gap`.
+  const int ticks = n <= 0 || gap <= 0 ? n : std::clamp(static_cast<int>(age / gap) + 1, 0, n);
+  const long long shown = n > 0 ? std::llround(static_cast<double>(b.total) * ticks / n)
+                                : static_cast<long long>(b.total);
+  std::string head = "BONUS  " + grouped(b.base);
+  if (b.multiplier > 1) head += "  \u00d7 " + std::to_string(b.multiplier);
+  const std::string count = grouped(shown);
+  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.prompt_y));
+  const double small = font_px(l, 0.018, 10), big = font_px(l, 0.04, 16);
+  const double tw =
+      std::max(text_width(cr, head, small, true), text_width(cr, "0" + count, big, true));
+  const double a = std::clamp((b.until - s.wall_time()) / 0.3, 0.0, 1.0);
+  rounded_rect(cr, c.x() - tw / 2 - small, c.y() - small * 1.9, tw + 2 * small,
+               small * 1.6 + big * 1.45, small * 0.5);
+  cairo_set_source_rgba(cr, 0.04, 0.03, 0.1, 0.85 * a);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 2);
+  set(cr, kAccent, 0.7 * a);
+  cairo_stroke(cr);
+  text(cr, head, c.x(), c.y() - small * 0.5, small, kText, Align::kCentre, true, a);
+  text(cr, count, c.x(), c.y() + big * 1.0, big, kAccent, Align::kCentre, true, a);
+}
+
+// Persistent prompts: game over, or the ball waiting for a person's launch (not while the
+// bonus is being counted there).
+void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, const TextZones& z,
+                  bool plunger) {
+  if (bonus_showing(s)) return;
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.prompt_y));
+  const double size = font_px(l, 0.018, 10);
+  if (game.game_over()) {
+    text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
+         true);
+    text(cr, "score " + std::to_string(game.score()), c.x(), c.y() - size * 0.6, size, kText,
+         Align::kCentre, true);
+    if (s.person_playing()) {
+      text(cr, "Space: play again", c.x(), c.y() + size * 1.0, size, kLabel, Align::kCentre);
+    }
+  } else if (game.waiting_for_launch() && s.person_playing()) {
+    std::string prompt = "Space to launch";
+    if (plunger)
+      prompt = s.plunger_pull() > 0 ? "release Space to launch" : "hold Space, release to launch";
+    text(cr, prompt, c.x(), c.y(), size, kText, Align::kCentre, true, 0.85);
+  }
+}
+
+// Overlay text: the controller's last decision and its values.
+void draw_overlay_text(cairo_t* cr, const Layout& l, const Session& s, const OverlayInfo& info) {
+  const World& world = s.game().world();
   {
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
-    const double size = font_px(l, 0.018, 10);
-    if (game.game_over()) {
-      text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
-           true);
-      text(cr, "score " + std::to_string(game.score()), c.x(), c.y() - size * 0.6, size, kText,
-           Align::kCentre, true);
-      if (s.person_playing()) {
-        text(cr, "Space: play again", c.x(), c.y() + size * 1.0, size, kLabel, Align::kCentre);
-      }
-    } else if (game.waiting_for_launch() && s.person_playing()) {
-      text(cr, "Space to launch", c.x(), c.y(), size, kText, Align::kCentre, true, 0.85);
-    }
-  }
-
-  // Overlay text: the controller's last decision and its values.
-  if (s.overlay()) {
     const double size = font_px(l, 0.0125, 8);
     double y = l.field.y + size * 1.6;
     const double x = l.field.x + size;
@@ -710,9 +656,12 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
       line(b);
     }
   }
+}
 
-  // Pause veil and the help panel on top of everything.
-  if (s.paused()) {
+// The pause veil.
+void draw_pause(cairo_t* cr, const Layout& l, const Session& s) {
+  const TableSpec& t = s.table();
+  {
     cairo_rectangle(cr, l.field.x, l.field.y, l.field.w, l.field.h);
     cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
     cairo_fill(cr);
@@ -721,7 +670,11 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     text(cr, "P to resume", c.x(), c.y() + font_px(l, 0.03, 12), font_px(l, 0.016, 9), kLabel,
          Align::kCentre);
   }
-  if (s.help()) {
+}
+
+// The help panel (F1).
+void draw_help(cairo_t* cr, const Layout& l) {
+  {
     static const char* const kKeys[][2] = {
         {"Left Shift / Z", "left flipper (hold)"},
         {"Right Shift / slash", "right flipper (hold)"},
@@ -755,8 +708,262 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
       y += row;
     }
   }
+}
+
+}  // namespace
+
+static HudText hud_text(const Session& s, const FrameStats& stats) {
+  const Game& game = s.game();
+  HudText h;
+  h.score = std::to_string(game.score());
+  char ball[48];
+  if (game.game_over()) {
+    std::snprintf(ball, sizeof ball, "GAME OVER");
+  } else {
+    std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
+  }
+  h.ball = ball;
+  h.high = "HIGH  —";
+  if (const auto& hs = s.high_score()) {
+    h.high = "HIGH  ";
+    h.high += std::to_string(hs->score);
+    h.high += "  ";
+    h.high += hs->player;
+  }
+  h.who = s.person_playing() ? "you: " : "agent: ";
+  h.who += s.player_name();
+  char right[128];
+  if (stats.fps > 0) {
+    std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", s.table().name.c_str(),
+                  speed_text(s.speed()).c_str(), stats.fps);
+  } else {
+    std::snprintf(right, sizeof right, "%s   speed %s   idle", s.table().name.c_str(),
+                  speed_text(s.speed()).c_str());
+  }
+  h.right = right;
+  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
+    char slow[64];
+    std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
+    h.slow = slow;
+  }
+  return h;
+}
+
+Renderer::Renderer() = default;
+
+Renderer::~Renderer() {
+  if (static_) cairo_surface_destroy(static_);
+}
+
+// Where the texts go: the art's tables have their own places for them.
+static TextZones zones_of(const TableArt* art) {
+  return art ? TableArt::zones() : TextZones{};
+}
+
+double Renderer::next_change(const Session& s) const {
+  return art_ ? art_->next_change(s) : std::numeric_limits<double>::max();
+}
+
+std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
+  const Layout& l = layout_;
+  const TableSpec& t = s.table();
+  const Game& game = s.game();
+  const World& world = game.world();
+  const TextZones z = zones_of(art_.get());
+  std::vector<PixelBox> out;
+  // A model-space box grown by `m` metres and `px` pixels.
+  auto add = [&](Vec2 lo, Vec2 hi, double m, double px) {
+    out.push_back(px_box(l, lo, hi, m, px));
+  };
+  for (const FlipperSpec& f : t.flippers) {
+    Vec2 lo = f.pivot - Vec2(f.base_radius, f.base_radius);
+    Vec2 hi = f.pivot + Vec2(f.base_radius, f.base_radius);
+    const double a0 = std::min(f.rest_angle, f.up_angle), a1 = std::max(f.rest_angle, f.up_angle);
+    for (int i = 0; i <= 32; ++i) {
+      const double a = a0 + (a1 - a0) * i / 32.0;
+      const Vec2 tip = f.pivot + f.length * Vec2(std::cos(a), std::sin(a));
+      lo = lo.cwiseMin(tip - Vec2(f.tip_radius, f.tip_radius));
+      hi = hi.cwiseMax(tip + Vec2(f.tip_radius, f.tip_radius));
+    }
+    add(lo, hi, 0.005, 3);  // shadow offset, rim stroke, antialiasing
+  }
+  const double r = t.ball_radius;
+  if (world.has_ball()) {
+    Vec2 lo = world.ball_position(), hi = lo;
+    if (const auto tail = trail_tail(s)) lo = lo.cwiseMin(*tail), hi = hi.cwiseMax(*tail);
+    add(lo - Vec2(r, r), hi + Vec2(r, r), 0.5 * r, 3);
+  } else if (game.waiting_for_launch()) {
+    // Waiting in the lane: on a plunger table anywhere the pull may take it.
+    const Vec2 p = t.launcher.position;
+    const double back = art_ ? art_->plunger_travel() : 0;
+    add(p - Vec2(r, r + back), p + Vec2(r, r), 0.5 * r, 3);
+  }
+  if (!art_) {
+    for (const ObstacleSpec& o : t.obstacles) {
+      if (o.points <= 0) continue;
+      const Vec2 e(o.radius * 2.9, o.radius * 2.9);
+      add(o.centre - e, o.centre + e, 0.004, 3);
+    }
+  }
+  const double popup_px = font_px(l, 0.018, 10);
+  for (const Popup& p : s.popups()) {
+    const double half = std::max(0.03, 3 * popup_px / l.scale);
+    add(p.at + Vec2(-half, 0), p.at + Vec2(half, 0.05 + 1.5 * popup_px / l.scale), 0, 3);
+  }
+  const double band_l = l.field.x - 2, band_w = l.field.w + 4;
+  const double size = font_px(l, 0.018, 10);
+  const Vec2 prompt = l.to_px(Vec2(t.width / 2, t.height * z.prompt_y));
+  if (game.game_over() || (game.waiting_for_launch() && s.person_playing())) {
+    out.push_back(PixelBox{band_l, prompt.y() - size * 6, band_w, size * 8.5});
+  }
+  if (bonus_showing(s)) {
+    const double big = font_px(l, 0.04, 16);
+    out.push_back(PixelBox{band_l, prompt.y() - size * 2.5, band_w, size * 3 + big * 2});
+  }
+  for (const Message& m : s.messages()) {
+    if (m.big) {
+      const double big = big_size(l);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.big_y));
+      out.push_back(PixelBox{band_l, c.y() - big * 1.5, band_w, big * 3.0});
+    } else {
+      const double small = font_px(l, 0.016, 9);
+      const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.small_y));
+      out.push_back(PixelBox{band_l, c.y() - small * 1.6, band_w, small * 2.4});
+    }
+  }
+  return out;
+}
+
+void Renderer::build_static(const Session& s, int w, int h) {
+  if (static_) cairo_surface_destroy(static_);
+  static_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  static_w_ = w;
+  static_h_ = h;
+  static_gen_ = s.table_generation();
+  ++static_builds_;
+  const TableSpec& t = s.table();
+  const Layout& l = layout_;
+  cairo_t* cr = cairo_create(static_);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
+  paint_frame(cr, l);
+  art_.reset();
+  art_state_.clear();
+  if (TableArt::wanted(t)) {
+    art_ = std::make_unique<TableArt>(s, l, cr);
+    art_->draw_static(cr);
+  } else {
+    paint_paper_field(cr, l, t);
+    paint_paper_obstacles(cr, l, t);
+  }
+  cairo_destroy(cr);
+  cairo_surface_flush(static_);
+}
+
+void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
+  const int w = cairo_image_surface_get_width(target);
+  const int h = cairo_image_surface_get_height(target);
+  const bool rebuilt =
+      !static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_;
+  if (rebuilt) {
+    layout_ = compute_layout(s.table(), w, h);
+    build_static(s, w, h);
+  }
+  const Layout& l = layout_;
+  const HudText hud = hud_text(s, stats);
+  // Incremental drawing: restore the static layer and redraw only where something was or is
+  // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
+  const bool full_mode = s.overlay() || s.help() || s.paused();
+  const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
+  std::vector<PixelBox> boxes = dynamic_boxes(s);
+  std::vector<std::uint32_t> art_now;
+  if (art_) art_->states(s, art_now);
+  damage_.clear();
+  bool hud_changed = full || !(hud == prev_hud_);
+  if (full) {
+    damage_.push_back(IntBox{0, 0, w, h});
+  } else {
+    for (const PixelBox& b : prev_boxes_) damage_.push_back(to_int(b, w, h));
+    for (const PixelBox& b : boxes) damage_.push_back(to_int(b, w, h));
+    // The art's parts whose state changed (a lamp lit, a target dropped, a blink).
+    for (std::size_t k = 0; k < art_now.size(); ++k) {
+      if (k >= art_state_.size() || art_now[k] != art_state_[k]) {
+        damage_.push_back(to_int(art_->box(k), w, h));
+      }
+    }
+    // The HUD is redrawn when its text changed or anything else reaches into it (the ball
+    // at the very top of the table).
+    const IntBox hud_box =
+        to_int(PixelBox{l.hud.x - 1, l.hud.y - 1, l.hud.w + 2, l.hud.h + 2}, w, h);
+    for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
+    if (hud_changed) damage_.push_back(hud_box);
+    damage_ = merge(std::move(damage_));
+    grow_to_whole_parts();
+  }
+  prev_hud_ = hud;
+  prev_boxes_ = std::move(boxes);
+  prev_full_ = full_mode;
+  last_target_ = target;
+  art_state_ = std::move(art_now);
+
+  cairo_t* cr = cairo_create(target);
+  for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+  cairo_clip(cr);
+  cairo_set_source_surface(cr, static_, 0, 0);
+  cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+  cairo_paint(cr);
+  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+  draw_frame(cr, s, hud, hud_changed);
   cairo_destroy(cr);
   cairo_surface_flush(target);
+}
+
+void Renderer::grow_to_whole_parts() {
+  // A part the damage reaches is redrawn whole: drawn only in part, its gradients would come
+  // out a shade different from a full redraw's (pixman steps them along each span).
+  if (!art_) return;
+  std::vector<bool> in(art_->parts(), false);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t k = 0; k < art_->parts(); ++k) {
+      const IntBox b = to_int(art_->box(k), layout_.width, layout_.height);
+      if (in[k] || !touches(damage_, b)) continue;
+      in[k] = true;
+      damage_.push_back(b);
+      grew = true;
+    }
+    if (grew) damage_ = merge(std::move(damage_));
+  }
+}
+
+void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud,
+                          bool hud_changed) const {
+  const Layout& l = layout_;
+  const TextZones z = zones_of(art_.get());
+  const OverlayInfo info =
+      s.overlay() && s.controller() ? s.controller()->overlay(s.game()) : OverlayInfo{};
+  if (s.overlay()) draw_overlay_under(cr, l, s, info);
+  if (art_) {
+    // The parts in a damaged box (all of them in a whole frame), as their state shows them.
+    model_space(cr, l);
+    for (std::size_t k = 0; k < art_->parts(); ++k) {
+      const IntBox b = to_int(art_->box(k), l.width, l.height);
+      if (touches(damage_, b)) art_->draw_part(cr, k, art_state_[k]);
+    }
+  } else {
+    draw_obstacle_effects(cr, l, s);
+  }
+  draw_flippers(cr, l, s, art_ != nullptr);
+  draw_ball_pass(cr, l, s, art_.get());
+  draw_popups(cr, l, s);
+  // The HUD only when its text changed (or the frame is whole).
+  if (hud_changed) draw_hud(cr, l, s, hud);
+  draw_messages(cr, l, s, z, art_ != nullptr);
+  draw_bonus_count(cr, l, s, z);
+  draw_prompts(cr, l, s, z, art_ && art_->has_plunger());
+  if (s.overlay()) draw_overlay_text(cr, l, s, info);
+  // Pause veil and the help panel on top of everything.
+  if (s.paused()) draw_pause(cr, l, s);
+  if (s.help()) draw_help(cr, l);
 }
 
 }  // namespace pinball::view

@@ -13,7 +13,6 @@ namespace pinball::view {
 
 namespace {
 constexpr double kFlashSeconds = 0.35;
-constexpr double kKickSeconds = 0.09;
 constexpr double kPopupSeconds = 0.9;
 
 std::string points_text(std::int64_t n) {
@@ -72,6 +71,8 @@ void Session::show_game(const Game& game) {
                     table_.name + "'");
   }
   *game_ = game;
+  // The game jumps: draw its flippers where they are, with no swing.
+  for (int side = 0; side < 2; ++side) swing_[side] = Swing{game_->world().flipper_angle(side), {}};
 }
 
 void Session::load_table(int index) {
@@ -81,6 +82,7 @@ void Session::load_table(int index) {
   game_ = std::make_unique<Game>(table_, o_.seed, o_.balls);
   high_ = pinball::high_score(scores_, table_.name);
   flash_until_.assign(game_->world().bodies().size(), 0.0);
+  rollover_until_.assign(table_.rollovers.size(), 0.0);
   popups_.clear();
   for (int side = 0; side < 2; ++side) {
     swing_[side] = Swing{table_.flippers[static_cast<std::size_t>(side)].rest_angle, {}};
@@ -350,15 +352,6 @@ void Session::take_events() {
         say(cat("BONUS +", std::to_string(e.points)), 1.6, true);
         break;
       }
-      case EventKind::kFlipperStrike: {
-        if (controller_ && e.body >= 0) {
-          const Body& b = bodies[static_cast<std::size_t>(e.body)];
-          if (b.kind == Body::Kind::kFlipper && b.index >= 0 && b.index < 2) {
-            kick_until_[b.index] = wall_ + kKickSeconds;
-          }
-        }
-        break;
-      }
       case EventKind::kBallEnd: {
         const bool person = ball_by_person_ && person_playing();
         if (person) record_ball(e.points);
@@ -416,6 +409,10 @@ void Session::describe_event(const Event& e) {
     }
     case EventKind::kDropTarget:
     case EventKind::kRollover:
+      if (e.kind == EventKind::kRollover && e.index >= 0 &&
+          static_cast<std::size_t>(e.index) < rollover_until_.size()) {
+        rollover_until_[static_cast<std::size_t>(e.index)] = wall_ + kFlashSeconds;
+      }
       if (e.points > 0) {
         popups_.push_back(
             Popup{cat("+", std::to_string(e.points)), e.at, wall_, wall_ + kPopupSeconds});
@@ -496,9 +493,10 @@ double Session::flash(int body) const {
   return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
-double Session::flipper_kick(int side) const {
-  const double left = kick_until_[side] - wall_;
-  return left > 0 ? std::min(1.0, left / kKickSeconds) : 0.0;
+double Session::rollover_flash(int i) const {
+  if (i < 0 || static_cast<std::size_t>(i) >= rollover_until_.size()) return 0;
+  const double left = rollover_until_[static_cast<std::size_t>(i)] - wall_;
+  return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
 bool Session::animating() const {
@@ -511,7 +509,10 @@ bool Session::animating() const {
   for (double f : flash_until_) {
     if (f > wall_) return true;
   }
-  return kick_until_[0] > wall_ || kick_until_[1] > wall_;
+  for (double f : rollover_until_) {
+    if (f > wall_) return true;
+  }
+  return false;
 }
 
 std::string Session::status() const {

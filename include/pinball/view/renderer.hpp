@@ -1,11 +1,14 @@
 #pragma once
 // Draws a Session with cairo into an image surface: the cached static table layer (walls,
-// arcs, obstacles, lane, drain; rebuilt when the size or the table changes), then the moving
-// parts (flippers at their current angle, ball, flashes), the HUD, messages and overlays.
+// arcs, obstacles, lane, drain, and on tables with toys the playfield art of table_art.cpp;
+// rebuilt when the size or the table changes), then the moving parts (lamps, targets and
+// flashes that changed, flippers as they swing, the ball and its trail), the HUD, messages
+// and overlays.
 // Knows nothing about X11: the window blits the surface, the screenshot mode saves it.
 #include <cairo.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,9 +43,11 @@ struct HudText {
   bool operator==(const HudText&) const = default;
 };
 
+class TableArt;  // the playfield art of the tables with toys (src/view/table_art.hpp)
+
 class Renderer {
  public:
-  Renderer() = default;
+  Renderer();
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -61,9 +66,17 @@ class Renderer {
   const Layout& layout() const { return layout_; }
   // How many times the static layer was (re)built: once per size and table.
   int static_builds() const { return static_builds_; }
+  // The session wall time at which the picture next changes by itself (a blinking lamp) even
+  // though the session is not animating(); a huge number if never. The window wakes then to
+  // draw it, a few frames a second, instead of drawing at the frame rate.
+  double next_change(const Session& s) const;
 
  private:
   void build_static(const Session& s, int w, int h);
+  // Adds to the damage the whole box of every art part it reaches.
+  void grow_to_whole_parts();
+  // Everything over the restored static layer, clipped to the damage.
+  void draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed) const;
 
   std::vector<PixelBox> dynamic_boxes(const Session& s) const;
 
@@ -76,6 +89,8 @@ class Renderer {
   int static_w_ = 0, static_h_ = 0, static_gen_ = -1;
   int static_builds_ = 0;
   Layout layout_;
+  std::unique_ptr<TableArt> art_;         // null on the paper's tables
+  std::vector<std::uint32_t> art_state_;  // its parts' states in the last frame drawn
 };
 
 }  // namespace pinball::view

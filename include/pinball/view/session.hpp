@@ -136,9 +136,8 @@ class Session {
   int balls_recorded() const { return balls_recorded_; }
   // Fraction 0..1 of a struck body's flash still showing (1 right after the hit).
   double flash(int body) const;
-  // Fraction 0..1 of the visual kick of a flipper an agent struck with (agents press and
-  // release in one tick, so the flipper itself never shows up).
-  double flipper_kick(int side) const;
+  // The same for rollover sensor i (TableSpec::rollovers), after the ball rolled over it.
+  double rollover_flash(int i) const;
   // The angle to draw flipper `side` at (radians): it follows the physics flipper at
   // kSwingSpeed, and shows every press, an agent's one-tick strike included.
   double flipper_visual_angle(int side) const { return swing_[side].angle; }
@@ -193,8 +192,8 @@ class Session {
   std::optional<HighScore> high_;
   std::vector<ScoreRecord> scores_;
   int balls_recorded_ = 0;
-  std::vector<double> flash_until_;  // per body, wall time
-  double kick_until_[2] = {0, 0};
+  std::vector<double> flash_until_;     // per body, wall time
+  std::vector<double> rollover_until_;  // per rollover sensor, wall time
   std::vector<Message> messages_;
   std::vector<Popup> popups_;
   bool pulling_ = false;
