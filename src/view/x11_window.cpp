@@ -34,6 +34,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -383,16 +384,26 @@ class X11FrontEnd {
       sync_time();
       const double now = seconds_since(t0);
       const bool animating = s_.animating();
-      if (mapped_ && (dirty_ || (animating && now >= next_frame))) {
+      // Nothing moves but a lamp may blink (the skill lamps chase while a ball waits): draw
+      // at its changes only, a few frames a second.
+      const bool blink_due = !animating && s_.wall_time() >= blink_at_;
+      // The frame after the last moving one: it shows where things came to rest (a flipper at
+      // the end of its swing).
+      const bool settled = was_animating_ && !animating;
+      was_animating_ = animating;
+      if (mapped_ && (dirty_ || (animating && now >= next_frame) || blink_due || settled)) {
         render(now);
         dirty_ = false;
         next_frame = std::max(next_frame + period, now + period * 0.5);
+        blink_at_ = renderer_.next_change(s_);
       }
       int timeout = -1;  // nothing moves: sleep until an event arrives
       if (dirty_ && mapped_) {
         timeout = 0;
       } else if (s_.animating() && mapped_) {
         timeout = std::max(0, static_cast<int>(std::ceil((next_frame - seconds_since(t0)) * 1000)));
+      } else if (mapped_ && blink_at_ < s_.wall_time() + 3600) {
+        timeout = std::max(0, static_cast<int>(std::ceil((blink_at_ - s_.wall_time()) * 1000)) + 1);
       } else if (s_.animating() && !s_.person_playing()) {
         // Iconified while an agent plays (or learns): the game goes on, undrawn, in steps
         // well under the catch-up cap.
@@ -737,6 +748,9 @@ class X11FrontEnd {
   Atom wm_protocols_ = 0, wm_delete_ = 0;
   bool detectable_repeat_ = false;
   bool mapped_ = false, dirty_ = true, exposed_ = true;
+  // Session wall time of the next blink to draw while nothing animates (Renderer::next_change).
+  double blink_at_ = std::numeric_limits<double>::max();
+  bool was_animating_ = false;
   int width_ = 0, height_ = 0;
   std::string title_;
   std::unique_ptr<FrameBuffer> fb_;
