@@ -218,6 +218,25 @@ int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
   return n;
 }
 
+// Where two same-sized surfaces differ: "x0,y0 .. x1,y1" (for failure messages).
+std::string where_they_differ(cairo_surface_t* a, cairo_surface_t* b) {
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  const int stride = cairo_image_surface_get_stride(a);
+  int x0 = w, y0 = h, x1 = -1, y1 = -1;
+  for (int y = 0; y < h; ++y) {
+    const auto* ra =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
+    const auto* rb =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
+    for (int x = 0; x < w; ++x) {
+      if ((ra[x] & 0xffffff) == (rb[x] & 0xffffff)) continue;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  }
+  return std::to_string(x0) + "," + std::to_string(y0) + " .. " + std::to_string(x1) + "," +
+         std::to_string(y1);
+}
+
 // Redrawing only the damaged boxes gives the same picture as redrawing everything, through
 // hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
 TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
@@ -297,6 +316,7 @@ TEST(Renderer, AHeldFlipperIsDrawnUp) {
   o.tables = {shipped("single")};
   Session s(o);
   s.flipper_key(kLeft, true);
+  s.advance(0.1);  // the drawn flipper swings up over a few frames
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
   Renderer r;
   r.draw(img, s, FrameStats{});
@@ -320,6 +340,343 @@ TEST(NoDisplay, PlayExitsTwoWithOneLineNamingTheHeadlessCommands) {
   }
   Child w({"watch", "--agent", "flail"}, {"DISPLAY"});
   EXPECT_EQ(w.wait_exit(8), 2);
+}
+
+// ---- The arcade table's art ---------------------------------------------------------------
+
+// A person's session on the arcade table (the ball waits in the lane).
+SessionOptions arcade_options() {
+  SessionOptions o;
+  o.tables = {shipped("arcade")};
+  o.seed = 5;
+  return o;
+}
+
+int brightness(const Pixel& p) {
+  return p.r + p.g + p.b;
+}
+
+bool same(const Pixel& a, const Pixel& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+// The mean brightness of the pixels within `radius` px of `c` (a lamp's middle, lettering
+// and all).
+double mean_brightness(cairo_surface_t* img, const Vec2& c, double radius) {
+  double sum = 0;
+  int n = 0;
+  for (double dy = -radius; dy <= radius; dy += 1) {
+    for (double dx = -radius; dx <= radius; dx += 1) {
+      if (dx * dx + dy * dy > radius * radius) continue;
+      sum += brightness(pixel_at(img, c + Vec2(dx, dy)));
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : 0;
+}
+
+int lamp_index(const TableSpec& t, const std::string& shows) {
+  for (std::size_t i = 0; i < t.lamps.size(); ++i) {
+    if (t.lamps[i].shows == shows) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// Draws `g` (a game on the session's table) in a fresh renderer and returns the image.
+cairo_surface_t* render_game(Session& s, const Game& g, int w = 540, int h = 1080) {
+  s.show_game(g);
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  return img;
+}
+
+TEST(ArcadeArt, ADropTargetStandingLooksUnlikeItsSlotWhenDown) {
+  Session s(arcade_options());
+  const TableSpec& t = s.table();
+  ASSERT_FALSE(t.drop_targets.empty());
+  const Layout l = compute_layout(t, 540, 1080);
+  Game g(t, 1, 3);
+  cairo_surface_t* up = render_game(s, g);
+  for (int i = 0; i < g.world().drop_target_count(); ++i) g.world().set_drop_target(i, false);
+  cairo_surface_t* down = render_game(s, g);
+  for (const DropTargetSpec& d : t.drop_targets) {
+    const Vec2 face = d.a + 0.2 * (d.b - d.a);  // on the target, clear of its number
+    const Pixel a = pixel_at(up, l.to_px(face)), b = pixel_at(down, l.to_px(face));
+    EXPECT_GT(brightness(a), brightness(b) + 200)
+        << d.name << ": standing " << a.r << "," << a.g << "," << a.b << " down " << b.r << ","
+        << b.g << "," << b.b;
+  }
+  cairo_surface_destroy(up);
+  cairo_surface_destroy(down);
+}
+
+TEST(ArcadeArt, ALitLampIsBrighterThanTheSameLampOff) {
+  Session s(arcade_options());
+  const TableSpec& t = s.table();
+  const Layout l = compute_layout(t, 540, 1080);
+  Game g(t, 1, 3);
+  const int save = lamp_index(t, "ball_save"), tilt = lamp_index(t, "tilt");
+  ASSERT_GE(save, 0);
+  ASSERT_GE(tilt, 0);
+  const double middle = 0.5 * t.lamps[static_cast<std::size_t>(save)].radius * l.scale;
+  cairo_surface_t* off = render_game(s, g);
+  g.launch();                              // the ball saver is on for the first seconds of a ball
+  for (int k = 0; k < 4; ++k) g.nudge(0);  // nudges in a row: warnings, then tilt
+  ASSERT_TRUE(g.tilted());
+  ASSERT_TRUE(g.lamp_lit(tilt));
+  cairo_surface_t* on = render_game(s, g);
+  {
+    const Vec2 c = l.to_px(t.lamps[static_cast<std::size_t>(tilt)].centre);
+    EXPECT_GT(mean_brightness(on, c, middle), mean_brightness(off, c, middle) + 150) << "TILT";
+  }
+  cairo_surface_destroy(on);
+  // The ball saver's lamp (no tilt this time: a tilt switches the saver off).
+  Game h(t, 1, 3);
+  h.launch();
+  ASSERT_TRUE(h.lamp_lit(save));
+  cairo_surface_t* saved = render_game(s, h);
+  const Vec2 c = l.to_px(t.lamps[static_cast<std::size_t>(save)].centre);
+  EXPECT_GT(mean_brightness(saved, c, middle), mean_brightness(off, c, middle) + 150) << "SAVE";
+  cairo_surface_destroy(saved);
+  cairo_surface_destroy(off);
+}
+
+TEST(ArcadeArt, ALitRolloverLooksUnlikeAnUnlitOne) {
+  Session s(arcade_options());
+  const TableSpec& t = s.table();
+  const Layout l = compute_layout(t, 540, 1080);
+  Game g(t, 1, 3);
+  g.launch();
+  cairo_surface_t* unlit = render_game(s, g);
+  // Roll the ball down through lane A.
+  const RolloverSpec& a = t.rollovers[0];
+  ASSERT_EQ(a.label, "A");
+  g.world().place_ball(a.centre + Vec2(0, 0.03), Vec2(0, -0.6));
+  for (int k = 0; k < 80 && !g.rollover_lit(0); ++k) g.step();
+  ASSERT_TRUE(g.rollover_lit(0));
+  cairo_surface_t* lit = render_game(s, g);
+  const Vec2 ring = l.to_px(a.centre + Vec2(a.radius * 0.92, 0));         // its ring
+  const Vec2 insert = l.to_px(a.centre + Vec2(0.006, a.radius + 0.017));  // its letter's lamp
+  EXPECT_GT(brightness(pixel_at(lit, insert)), brightness(pixel_at(unlit, insert)) + 150);
+  EXPECT_FALSE(same(pixel_at(lit, ring), pixel_at(unlit, ring)));
+  // The other lanes stay unlit.
+  const Vec2 other = l.to_px(t.rollovers[2].centre + Vec2(0.006, t.rollovers[2].radius + 0.017));
+  EXPECT_TRUE(same(pixel_at(lit, other), pixel_at(unlit, other)));
+  cairo_surface_destroy(unlit);
+  cairo_surface_destroy(lit);
+}
+
+// The topmost pixel row (from the ball down) of the plunger's red tip in the lane's middle.
+int plunger_tip_row(cairo_surface_t* img, const Layout& l, const TableSpec& t) {
+  const Vec2 top = l.to_px(t.launcher.position), bottom = l.to_px(Vec2(t.launcher.position.x(), 0));
+  for (int y = static_cast<int>(top.y()); y <= static_cast<int>(bottom.y()); ++y) {
+    const Pixel p = pixel_at(img, Vec2(top.x(), y + 0.5));
+    if (p.r > 100 && p.r > 3 * p.g && p.r > 3 * p.b) return y;
+  }
+  return -1;
+}
+
+TEST(ArcadeArt, ThePlungerIsDrawnFurtherBackTheLongerSpaceIsHeld) {
+  Session s(arcade_options());
+  const TableSpec& t = s.table();
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  const Layout l = r.layout();
+  const int rest = plunger_tip_row(img, l, t);
+  ASSERT_GE(rest, 0) << "the plunger's tip under the ball";
+  EXPECT_TRUE(is_ball(pixel_at(img, l.to_px(t.launcher.position))));
+  s.launch_key();  // Space held: the pull grows for a second
+  s.advance(0.5);
+  r.draw(img, s, FrameStats{});
+  const int half = plunger_tip_row(img, l, t);
+  s.advance(1.0);
+  ASSERT_DOUBLE_EQ(s.plunger_pull(), 1.0);
+  r.draw(img, s, FrameStats{});
+  const int full = plunger_tip_row(img, l, t);
+  EXPECT_GT(half, rest + 3);
+  EXPECT_GT(full, half + 3);
+  // The ball rests on the tip: it went back with it.
+  EXPECT_FALSE(is_ball(pixel_at(img, l.to_px(t.launcher.position + Vec2(0, 0.8 * t.ball_radius)))));
+  EXPECT_TRUE(is_ball(pixel_at(img, l.to_px(t.launcher.position - Vec2(0, 0.015)))));
+  cairo_surface_destroy(img);
+  // The paper's tables have no plunger to pull: Space launches at once.
+  SessionOptions o;
+  o.tables = {shipped("single")};
+  Session p(o);
+  p.launch_key();
+  EXPECT_TRUE(p.game().ball_in_play());
+}
+
+TEST(Renderer, AFastBallHasATrailBehindItAndASlowOneNone) {
+  for (const char* table : {"arcade", "single"}) {
+    SessionOptions o;
+    o.tables = {shipped(table)};
+    Session s(o);
+    const TableSpec& t = s.table();
+    const Layout l = compute_layout(t, 540, 1080);
+    const double r = t.ball_radius;
+    const Vec2 at(0.38, 0.58), away(0.38, 0.40);
+    Game g(t, 1, 3);
+    g.launch();
+    g.world().place_ball(away, Vec2(0, -0.5));
+    cairo_surface_t* empty = render_game(s, g);
+    g.world().place_ball(at, Vec2(0, -0.8));
+    cairo_surface_t* slow = render_game(s, g);
+    g.world().place_ball(at, Vec2(0, -3.5));
+    cairo_surface_t* fast = render_game(s, g);
+    // Behind the ball (it moves down the table, so above it), clear of its shadow.
+    int trail = 0, ghost = 0;
+    for (double k : {1.6, 2.2, 2.8}) {
+      const Vec2 p = l.to_px(at + Vec2(0, k * r));
+      trail += same(pixel_at(fast, p), pixel_at(empty, p)) ? 0 : 1;
+      ghost += same(pixel_at(slow, p), pixel_at(empty, p)) ? 0 : 1;
+    }
+    EXPECT_EQ(trail, 3) << table << ": the fast ball's trail";
+    EXPECT_EQ(ghost, 0) << table << ": a slow ball leaves none";
+    // Ahead of it nothing either way.
+    const Vec2 ahead = l.to_px(at - Vec2(0, 2.2 * r));
+    EXPECT_TRUE(same(pixel_at(fast, ahead), pixel_at(empty, ahead))) << table;
+    for (auto* img : {empty, slow, fast}) cairo_surface_destroy(img);
+  }
+}
+
+TEST(Renderer, AFlipperIsDrawnMidSwingBetweenRestAndUp) {
+  for (const char* table : {"arcade", "single"}) {
+    SessionOptions o;
+    o.tables = {shipped(table)};
+    Session s(o);
+    const FlipperSpec& f = s.table().flippers[0];
+    s.flipper_key(kLeft, true);
+    EXPECT_TRUE(s.game().world().flipper_up(kLeft)) << "the physics flipper is up at once";
+    s.advance(1.0 / 60);
+    const double a = s.flipper_visual_angle(kLeft);
+    const double lo = std::min(f.rest_angle, f.up_angle), hi = std::max(f.rest_angle, f.up_angle);
+    ASSERT_GT(a, lo + 0.1) << table;
+    ASSERT_LT(a, hi - 0.1) << table;
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+    Renderer r;
+    r.draw(img, s, FrameStats{});
+    const Layout& l = r.layout();
+    EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, a, 0.75))))) << table << " mid-swing";
+    EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.rest_angle, 0.85))))) << table;
+    EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.85))))) << table;
+    // A few frames on it is up.
+    for (int k = 0; k < 6; ++k) s.advance(1.0 / 60);
+    r.draw(img, s, FrameStats{});
+    EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.75))))) << table;
+    cairo_surface_destroy(img);
+  }
+}
+
+// While a person's ball waits the skill lamps chase: the picture changes by itself a few
+// times a second (Renderer::next_change tells the window when), and not at all when paused.
+TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
+  Session s(arcade_options());
+  const TableSpec& t = s.table();
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  EXPECT_FALSE(s.animating());
+  const double next = r.next_change(s);
+  EXPECT_GT(next, s.wall_time());
+  EXPECT_LE(next, s.wall_time() + 0.5) << "a few changes a second";
+  std::vector<int> lit_at;
+  for (int step = 0; step < 6; ++step) {
+    s.advance(r.next_change(s) - s.wall_time() + 1e-6);
+    r.draw(img, s, FrameStats{});
+    int lit = -1, n = 0;
+    for (std::size_t i = 0; i < t.lamps.size(); ++i) {
+      if (t.lamps[i].shows.rfind("skill:", 0) != 0) continue;
+      const Pixel p = pixel_at(img, r.layout().to_px(t.lamps[i].centre));
+      if (p.g > 200) lit = static_cast<int>(i), ++n;
+    }
+    EXPECT_EQ(n, 1) << "one skill lamp at a time";
+    lit_at.push_back(lit);
+  }
+  EXPECT_NE(lit_at[0], lit_at[1]);
+  EXPECT_NE(lit_at[1], lit_at[2]);
+  s.toggle_pause();
+  EXPECT_GT(r.next_change(s), s.wall_time() + 1e6) << "paused: nothing to draw";
+  cairo_surface_destroy(img);
+}
+
+// The arcade table's art redraws only what changed, and gives a full redraw's pixels: through
+// bumper and slingshot flashes, targets, lanes, lamps, the plunger, nudges and tilt.
+TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+  SessionOptions o = arcade_options();
+  o.agents = {"flail"};
+  o.first_agent = "flail";
+  o.seed = 4;
+  o.make_controller = [](const std::string& name,
+                         const TableSpec& t) -> std::unique_ptr<Controller> {
+    return std::make_unique<AgentController>(make_agent(name, t), t);
+  };
+  Session s(o);
+  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
+  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
+  Renderer incremental, full;
+  full.set_full_redraw(true);
+  std::size_t partial_frames = 0;
+  bool saw_pull = false, saw_tilt = false, saw_bonus = false;
+  const FrameStats stats{60, 1};
+  for (int frame = 0; frame < 2400; ++frame) {
+    switch (frame) {
+      case 700:
+        s.toggle_help();
+        break;
+      case 705:
+        s.toggle_help();
+        break;
+      case 900:
+        s.toggle_pause();
+        break;
+      case 903:
+        s.toggle_pause();
+        break;
+      case 1400:
+        s.next_player();  // the person: the ball waits for Space (the skill lamps chase)
+        break;
+      case 1500:
+        s.launch_key();  // pulling the plunger ...
+        break;
+      case 1540:
+        s.launch_release();  // ... and letting go
+        break;
+      case 1600:
+      case 1602:
+      case 1604:
+      case 1606:
+        s.nudge_key(frame % 4 == 0 ? 0 : 1);  // warnings, then tilt
+        break;
+      case 1700:
+        s.flipper_key(kLeft, true);
+        break;
+      case 1720:
+        s.flipper_key(kLeft, false);
+        break;
+      default:
+        break;
+    }
+    s.advance(1.0 / 60);
+    saw_pull = saw_pull || s.plunger_pull() > 0;
+    saw_tilt = saw_tilt || s.game().tilted();
+    saw_bonus = saw_bonus || s.bonus_count().until > s.wall_time();
+    incremental.draw(inc, s, stats);
+    full.draw(ref, s, stats);
+    std::size_t area = 0;
+    for (const IntBox& b : incremental.damage()) area += static_cast<std::size_t>(b.w) * b.h;
+    if (area < 400u * 800u) ++partial_frames;
+    if (frame % 3 == 0 || frame > 1390) {
+      ASSERT_EQ(differing_pixels(inc, ref), 0)
+          << "frame " << frame << " at " << where_they_differ(inc, ref) << ": " << s.status();
+    }
+  }
+  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
+  EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus) << "the plunger, a tilt and a bonus count seen";
+  cairo_surface_destroy(inc);
+  cairo_surface_destroy(ref);
 }
 
 }  // namespace

@@ -287,6 +287,36 @@ TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
   EXPECT_NE(child_->stderr_text().find("(XPutImage)"), std::string::npos) << child_->stderr_text();
 }
 
+// Frames drawn (status lines) in the next `seconds`.
+int frames_within(Child& c, double seconds) {
+  const double deadline = now() + seconds;
+  int n = 0;
+  for (;;) {
+    const double left = deadline - now();
+    if (left <= 0) break;
+    const auto l = c.line(left);
+    if (!l) break;
+    if (l->rfind("frame ", 0) == 0) ++n;
+  }
+  return n;
+}
+
+// On the arcade table a ball waiting for Space has its skill lamps chasing: the window draws
+// a few frames a second for them, not 60; paused, it draws nothing.
+TEST_F(Window, AWaitingBallsBlinkingLampsDrawAFewFramesASecondAndPausedNone) {
+  start({"play", "--table", "arcade", "--seed", "1", "--size", "360x720"});
+  frames_within(*child_, 0.5);
+  const int waiting = frames_within(*child_, 2.0);
+  EXPECT_GE(waiting, 4) << "the chase is drawn";
+  EXPECT_LE(waiting, 24) << "but not at the frame rate";
+  key(XK_p, true);
+  key(XK_p, false);
+  frames_within(*child_, 0.5);
+  EXPECT_LE(frames_within(*child_, 1.5), 1) << "paused: nothing drawn";
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
 TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
   start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "8"});
   const auto l =
