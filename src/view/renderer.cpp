@@ -37,20 +37,19 @@ constexpr double kTrailSpeed = 2.0, kTrailOnset = 1.5, kTrailFrames = 1.6, kTrai
 
 // The uneven capsule of a flipper: base circle r1 at the pivot, tip circle r2 at `length`
 // along `angle`, joined by the two outer tangents.
-void flipper_path(cairo_t* cr, const FlipperSpec& f, double angle) {
-  const double d = f.length;
-  const double c = std::clamp((f.base_radius - f.tip_radius) / d, -1.0, 1.0);
+void flipper_path(cairo_t* cr, const FlipperSpec& f, double angle, double grow = 0) {
+  const double d = f.length, r1 = f.base_radius + grow, r2 = f.tip_radius + grow;
+  const double c = std::clamp((r1 - r2) / d, -1.0, 1.0);
   const double theta = std::acos(c);  // tangent points sit at +-theta from the axis
   const Vec2 tip = f.pivot + d * Vec2(std::cos(angle), std::sin(angle));
   cairo_new_sub_path(cr);
-  cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius, angle + theta, angle + 2 * kPi - theta);
-  cairo_arc(cr, tip.x(), tip.y(), f.tip_radius, angle - theta, angle + theta);
+  cairo_arc(cr, f.pivot.x(), f.pivot.y(), r1, angle + theta, angle + 2 * kPi - theta);
+  cairo_arc(cr, tip.x(), tip.y(), r2, angle - theta, angle + theta);
   cairo_close_path(cr);
 }
 
-void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle, double alpha,
-                  bool rubber) {
-  // Shadow, body, rim (a red rubber on the art's tables), pivot.
+void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle, double alpha) {
+  // Shadow, body, rim, pivot.
   cairo_save(cr);
   cairo_translate(cr, 0.002, -0.003);
   flipper_path(cr, f, angle);
@@ -60,20 +59,32 @@ void draw_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double ang
   flipper_path(cr, f, angle);
   set(cr, kFlipperColour, alpha);
   cairo_fill_preserve(cr);
-  if (rubber) {
-    cairo_set_line_width(cr, stroke_m(l, 0.0024, 1.6));
-    cairo_set_source_rgba(cr, 0.78, 0.08, 0.12, alpha);
-  } else {
-    cairo_set_line_width(cr, stroke_m(l, 0.0012, 1.2));
-    cairo_set_source_rgba(cr, 1.0, 0.86, 0.7, 0.9 * alpha);
-  }
+  cairo_set_line_width(cr, stroke_m(l, 0.0012, 1.2));
+  cairo_set_source_rgba(cr, 1.0, 0.86, 0.7, 0.9 * alpha);
   cairo_stroke(cr);
   cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius * 0.35, 0, 2 * kPi);
-  if (rubber) {
-    cairo_set_source_rgba(cr, 0.8, 0.82, 0.88, alpha);
-  } else {
-    cairo_set_source_rgba(cr, 0.35, 0.14, 0.05, alpha);
-  }
+  cairo_set_source_rgba(cr, 0.35, 0.14, 0.05, alpha);
+  cairo_fill(cr);
+}
+
+// The art's flipper: a red rubber round the body (two fills: cheaper than a stroke), a
+// chrome pivot.
+void draw_rubber_flipper(cairo_t* cr, const Layout& l, const FlipperSpec& f, double angle) {
+  const double band = stroke_m(l, 0.0024, 1.6);
+  cairo_save(cr);
+  cairo_translate(cr, 0.002, -0.003);
+  flipper_path(cr, f, angle, band / 2);
+  cairo_set_source_rgba(cr, 0, 0, 0, 0.35);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  flipper_path(cr, f, angle, band / 2);
+  cairo_set_source_rgb(cr, 0.78, 0.08, 0.12);
+  cairo_fill(cr);
+  flipper_path(cr, f, angle, -band / 2);
+  set(cr, kFlipperColour);
+  cairo_fill(cr);
+  cairo_arc(cr, f.pivot.x(), f.pivot.y(), f.base_radius * 0.35, 0, 2 * kPi);
+  cairo_set_source_rgb(cr, 0.8, 0.82, 0.88);
   cairo_fill(cr);
 }
 
@@ -446,7 +457,11 @@ void draw_flippers(cairo_t* cr, const Layout& l, const Session& s, bool rubber) 
   model_space(cr, l);
   for (int side = 0; side < 2 && side < static_cast<int>(t.flippers.size()); ++side) {
     const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
-    draw_flipper(cr, l, f, s.flipper_visual_angle(side), 1.0, rubber);
+    if (rubber) {
+      draw_rubber_flipper(cr, l, f, s.flipper_visual_angle(side));
+    } else {
+      draw_flipper(cr, l, f, s.flipper_visual_angle(side), 1.0);
+    }
   }
 }
 
