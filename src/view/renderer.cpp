@@ -770,6 +770,20 @@ Renderer::~Renderer() {
   if (static_) cairo_surface_destroy(static_);
 }
 
+// The box a flipper's whole sweep stays in.
+static PixelBox flipper_box(const Layout& l, const FlipperSpec& f) {
+  Vec2 lo = f.pivot - Vec2(f.base_radius, f.base_radius);
+  Vec2 hi = f.pivot + Vec2(f.base_radius, f.base_radius);
+  const double a0 = std::min(f.rest_angle, f.up_angle), a1 = std::max(f.rest_angle, f.up_angle);
+  for (int i = 0; i <= 32; ++i) {
+    const double a = a0 + (a1 - a0) * i / 32.0;
+    const Vec2 tip = f.pivot + f.length * Vec2(std::cos(a), std::sin(a));
+    lo = lo.cwiseMin(tip - Vec2(f.tip_radius, f.tip_radius));
+    hi = hi.cwiseMax(tip + Vec2(f.tip_radius, f.tip_radius));
+  }
+  return px_box(l, lo, hi, 0.005, 3);  // shadow offset, rim, antialiasing
+}
+
 // Where the texts go: the art's tables have their own places for them.
 static TextZones zones_of(const TableArt* art) {
   return art ? TableArt::zones() : TextZones{};
@@ -790,18 +804,6 @@ std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
   auto add = [&](Vec2 lo, Vec2 hi, double m, double px) {
     out.push_back(px_box(l, lo, hi, m, px));
   };
-  for (const FlipperSpec& f : t.flippers) {
-    Vec2 lo = f.pivot - Vec2(f.base_radius, f.base_radius);
-    Vec2 hi = f.pivot + Vec2(f.base_radius, f.base_radius);
-    const double a0 = std::min(f.rest_angle, f.up_angle), a1 = std::max(f.rest_angle, f.up_angle);
-    for (int i = 0; i <= 32; ++i) {
-      const double a = a0 + (a1 - a0) * i / 32.0;
-      const Vec2 tip = f.pivot + f.length * Vec2(std::cos(a), std::sin(a));
-      lo = lo.cwiseMin(tip - Vec2(f.tip_radius, f.tip_radius));
-      hi = hi.cwiseMax(tip + Vec2(f.tip_radius, f.tip_radius));
-    }
-    add(lo, hi, 0.005, 3);  // shadow offset, rim stroke, antialiasing
-  }
   const double r = t.ball_radius;
   if (world.has_ball()) {
     Vec2 lo = world.ball_position(), hi = lo;
@@ -884,6 +886,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     build_static(s, w, h);
   }
   const Layout& l = layout_;
+  const TableSpec& t = s.table();
   const HudText hud = hud_text(s, stats);
   // Incremental drawing: restore the static layer and redraw only where something was or is
   // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
@@ -899,6 +902,12 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   } else {
     for (const PixelBox& b : prev_boxes_) damage_.push_back(to_int(b, w, h));
     for (const PixelBox& b : boxes) damage_.push_back(to_int(b, w, h));
+    // A flipper that moved since the last frame (its box holds the whole sweep).
+    for (int side = 0; side < 2 && side < static_cast<int>(t.flippers.size()); ++side) {
+      if (s.flipper_visual_angle(side) != prev_flipper_[side]) {
+        damage_.push_back(to_int(flipper_box(l, t.flippers[static_cast<std::size_t>(side)]), w, h));
+      }
+    }
     // The art's parts whose state changed (a lamp lit, a target dropped, a blink).
     for (std::size_t k = 0; k < art_now.size(); ++k) {
       if (k >= art_state_.size() || art_now[k] != art_state_[k]) {
@@ -912,13 +921,14 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
     if (hud_changed) damage_.push_back(hud_box);
     damage_ = merge(std::move(damage_));
-    grow_to_whole_parts();
+    grow_to_whole_parts(t);
   }
   prev_hud_ = hud;
   prev_boxes_ = std::move(boxes);
   prev_full_ = full_mode;
   last_target_ = target;
   art_state_ = std::move(art_now);
+  for (int side = 0; side < 2; ++side) prev_flipper_[side] = s.flipper_visual_angle(side);
 
   cairo_t* cr = cairo_create(target);
   for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);
@@ -932,18 +942,24 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   cairo_surface_flush(target);
 }
 
-void Renderer::grow_to_whole_parts() {
-  // A part the damage reaches is redrawn whole: drawn only in part, its gradients would come
-  // out a shade different from a full redraw's (pixman steps them along each span).
-  if (!art_) return;
-  std::vector<bool> in(art_->parts(), false);
+void Renderer::grow_to_whole_parts(const TableSpec& t) {
+  // A part or flipper the damage reaches is redrawn whole: drawn only in part, gradients and
+  // antialiased edges come out a shade different from a full redraw's (pixman steps
+  // gradients along each span, and the rasteriser's coverage depends on the clip).
+  std::vector<IntBox> whole;
+  for (const FlipperSpec& f : t.flippers) {
+    whole.push_back(to_int(flipper_box(layout_, f), layout_.width, layout_.height));
+  }
+  for (std::size_t k = 0; art_ && k < art_->parts(); ++k) {
+    whole.push_back(to_int(art_->box(k), layout_.width, layout_.height));
+  }
+  std::vector<bool> in(whole.size(), false);
   for (bool grew = true; grew;) {
     grew = false;
-    for (std::size_t k = 0; k < art_->parts(); ++k) {
-      const IntBox b = to_int(art_->box(k), layout_.width, layout_.height);
-      if (in[k] || !touches(damage_, b)) continue;
+    for (std::size_t k = 0; k < whole.size(); ++k) {
+      if (in[k] || !touches(damage_, whole[k])) continue;
       in[k] = true;
-      damage_.push_back(b);
+      damage_.push_back(whole[k]);
       grew = true;
     }
     if (grew) damage_ = merge(std::move(damage_));

@@ -73,8 +73,8 @@ class Renderer {
 
  private:
   void build_static(const Session& s, int w, int h);
-  // Adds to the damage the whole box of every art part it reaches.
-  void grow_to_whole_parts();
+  // Adds to the damage the whole box of every art part and flipper it reaches.
+  void grow_to_whole_parts(const TableSpec& t);
   // Everything over the restored static layer, clipped to the damage.
   void draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed) const;
 
@@ -91,6 +91,7 @@ class Renderer {
   Layout layout_;
   std::unique_ptr<TableArt> art_;         // null on the paper's tables
   std::vector<std::uint32_t> art_state_;  // its parts' states in the last frame drawn
+  double prev_flipper_[2] = {0, 0};       // the flippers' drawn angles in the last frame
 };
 
 }  // namespace pinball::view
