@@ -292,11 +292,11 @@ void Game::nudge(int direction) {
 
 void Game::step() {
   if (!world_.ball_in_play()) return;
-  world_.clear_contacts();
+  if (!world_.contacts().empty() || !world_.rollovers_entered().empty()) world_.clear_contacts();
   world_.step();
   ++ticks_;
-  score_contacts();
-  score_rollovers();
+  if (!world_.contacts().empty()) score_contacts();
+  if (!world_.rollovers_entered().empty() || !world_.contacts().empty()) score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
   if (world_.ball_in_play() && rolled_back()) {
     // The plunge did not get the ball out of the shooter lane: it waits to be launched again,
@@ -307,16 +307,16 @@ void Game::step() {
   }
   if (world_.ball_in_play()) {
     if (skill_open_ && world_.ball_time() > table().rules.skill_window) skill_open_ = false;
-    stand_up_banks();
+    if (any_bank_pending_) stand_up_banks();
   }
-  update_lamps();
+  if (!lamp_rules_.empty()) update_lamps();
 }
 
 bool Game::rolled_back() const {
   const World& w = world_;
   const double r = table().ball_radius;
-  return w.ball_time() > 0.05 && w.ball_velocity().squaredNorm() < 0.05 * 0.05 &&
-         (w.ball_position() - table().launcher.position).squaredNorm() < r * r;
+  return (w.ball_position() - table().launcher.position).squaredNorm() < r * r &&
+         w.ball_time() > 0.05 && w.ball_velocity().squaredNorm() < 0.05 * 0.05;
 }
 
 void Game::award(int points, int bonus) {

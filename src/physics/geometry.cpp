@@ -96,6 +96,10 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
 
 }  // namespace
 
+bool arc_contains(const Shape& arc, const Vec2& dir) {
+  return in_arc(dir, arc.a, arc.e0, arc.e1, arc.span);
+}
+
 bool angle_in_arc(const Vec2& dir, double start, double span) {
   double a = std::atan2(dir.y(), dir.x()) - start;
   a = std::fmod(a, kTwoPi);

@@ -338,11 +338,7 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
       f.shape = -1;
     }
   }
-  const double reach = r + u.norm() * t_max;
   for (int s = 0; s < 2; ++s) {
-    const FlipperSpec& fl = spec_.flippers[s];
-    const double lim = fl.length + fl.base_radius + fl.tip_radius + reach;
-    if ((p_ - fl.pivot).squaredNorm() > lim * lim) continue;
     const Box& b = flipper_box_[s];  // the flipper as it stands, grown by the ball's radius
     if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
     for (const Shape& sh : flipper_shapes_[s]) {
@@ -470,11 +466,18 @@ World::Slide World::slide_along(int k, double& remaining, const Vec2& gravity, F
   if (speed < 1e-9 || v_.dot(radial) < -kApproachEpsilon) return Slide::kNone;
   if (s * s / rho + gravity.dot(radial) < 0) return Slide::kNone;  // gravity pulls it off
   const double dir = s > 0 ? 1.0 : -1.0;
-  double at = std::fmod(std::atan2(d.y(), d.x()) - a.start, 2 * kPi);
-  if (at < 0) at += 2 * kPi;
-  const double room = at > a.span ? 0.0 : (dir > 0 ? a.span - at : at);
   const double rest_angle = speed * remaining / rho;
-  const double ang = std::min({rest_angle, room, std::sqrt(8 * kSlideSagitta / rho)});
+  const double step_angle = std::min(rest_angle, std::sqrt(8 * kSlideSagitta / rho));
+  // The angle left to the arc's end matters only if the step would reach it: a cheap test of
+  // where the step ends first (a short step from inside an arc longer than two steps that ends
+  // inside it has not crossed an end), the exact angle only if it might.
+  double room = step_angle;
+  if (a.span < 2 * step_angle || !arc_contains(a, rotate(d, dir * step_angle))) {
+    double at = std::fmod(std::atan2(d.y(), d.x()) - a.start, 2 * kPi);
+    if (at < 0) at += 2 * kPi;
+    room = at > a.span ? 0.0 : (dir > 0 ? a.span - at : at);
+  }
+  const double ang = std::min(step_angle, room);
   if (ang <= 1e-12) {
     if (room <= 1e-12) {
       // At the arc's end, moving off it: a nanometre along the tangent (which keeps clear of

@@ -65,6 +65,9 @@ Vec2 surface_normal(const Vec2& p, const Shape& shape);
 
 // True when the direction (unit vector or any non-zero vector) lies within the arc's angles.
 bool angle_in_arc(const Vec2& dir, double start, double span);
+// The same for an arc shape, from its cached end points (no trigonometry). `dir` is measured
+// from the arc's centre.
+bool arc_contains(const Shape& arc, const Vec2& dir);
 
 // Axis-aligned box of a shape, grown by `margin` on every side.
 void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi);
