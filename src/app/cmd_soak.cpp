@@ -176,8 +176,11 @@ int run_soak(const SoakOptions& o) {
       Lane lane;
       lane.table = table;
       lane.agent_name = name;
-      lane.max_steps =
-          static_cast<std::int64_t>(std::ceil(table.max_ball_time / table.time_step)) + 2;
+      // A ball saver may put a drained ball back once, with a fresh time limit: the longest a
+      // ball can last is the save window plus max_ball_time.
+      lane.max_steps = static_cast<std::int64_t>(std::ceil(
+                           (table.max_ball_time + table.rules.ball_save) / table.time_step)) +
+                       3;
       std::unique_ptr<Agent> agent = make_agent(name, table);
       auto* learner = dynamic_cast<LearningAgent*>(agent.get());
       TrainState state;
