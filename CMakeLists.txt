@@ -62,7 +62,8 @@ endif()
 target_link_libraries(pinball_physics PUBLIC pinball_core)
 
 add_library(pinball_game
-  src/game/game.cpp)
+  src/game/game.cpp
+  src/game/replay.cpp)
 target_link_libraries(pinball_game PUBLIC pinball_physics)
 
 # The human scores file (no X11), shared by the front end and `compare`.

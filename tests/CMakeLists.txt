@@ -25,7 +25,7 @@ endif()
 pinball_test(physics_test ${physics_tests})
 target_compile_definitions(physics_test PRIVATE
   PINBALL_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/hostile")
-pinball_test(game_test game/game_test.cpp game/scores_test.cpp)
+pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/replay_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)
 pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp)

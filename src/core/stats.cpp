@@ -1,5 +1,6 @@
 #include "pinball/core/stats.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pinball {
@@ -18,6 +19,25 @@ double RunningStats::stddev() const {
 double RunningStats::ci95_half_width() const {
   if (n_ < 2) return 0.0;
   return student_t975(n_ - 1) * stddev() / std::sqrt(static_cast<double>(n_));
+}
+
+PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  RunningStats sa, sb, d;
+  for (std::size_t i = 0; i < n; ++i) {
+    sa.add(a[i]);
+    sb.add(b[i]);
+    d.add(a[i] - b[i]);
+  }
+  PairedDifference p;
+  p.n = static_cast<std::int64_t>(n);
+  p.mean_a = sa.mean();
+  p.mean_b = sb.mean();
+  p.mean_diff = d.mean();
+  p.sd_diff = d.stddev();
+  p.has_ci = n >= 2;
+  p.ci95_half_width = d.ci95_half_width();
+  return p;
 }
 
 double student_t975(std::int64_t dof) {

@@ -9,12 +9,15 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <map>
 #include <stdexcept>
 
 namespace pinball {
@@ -200,26 +203,103 @@ std::string iso8601_utc_now() {
   return buf;
 }
 
-std::string format_score_line(const ScoreRecord& r) {
-  return csv_field(r.time) + "," + csv_field(r.player) + "," + csv_field(r.table) + "," +
-         std::to_string(r.ball_score);
+const char* to_string(PlayerKind k) {
+  return k == PlayerKind::kAgent ? "agent" : "person";
 }
+
+std::string format_score_line(const ScoreRecord& r) {
+  std::string fp;
+  if (r.fingerprint) {
+    char b[24];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(*r.fingerprint));
+    fp = b;
+  }
+  std::string speed;
+  if (r.speed > 0) {
+    char b[32];
+    const auto res = std::to_chars(b, b + sizeof b, r.speed);
+    speed.assign(b, res.ptr);
+  }
+  const auto count = [](int n) { return n > 0 ? std::to_string(n) : std::string(); };
+  std::string line = csv_field(r.time);
+  for (const std::string& f :
+       {csv_field(r.player), std::string(to_string(r.kind)), csv_field(r.table), fp,
+        csv_field(r.game), count(r.ball), count(r.balls), speed, std::to_string(r.ball_score),
+        r.game_score ? std::to_string(*r.game_score) : std::string(), csv_field(r.initials)}) {
+    line += ',';
+    line += f;
+  }
+  return line;
+}
+
+namespace {
+
+// A non-negative integer, the whole field.
+template <typename Int>
+bool parse_int(const std::string& s, Int& out) {
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size() && out >= 0;
+}
+
+// The 12-field format's fields after time, player (index 2 on).
+bool parse_new_fields(const std::vector<std::string>& f, ScoreRecord& r) {
+  if (f[2] == "person") {
+    r.kind = PlayerKind::kPerson;
+  } else if (f[2] == "agent") {
+    r.kind = PlayerKind::kAgent;
+  } else {
+    return false;
+  }
+  r.table = f[3];
+  if (!f[4].empty()) {
+    if (f[4].size() != 16) return false;
+    std::uint64_t fp = 0;
+    auto [ptr, ec] = std::from_chars(f[4].data(), f[4].data() + 16, fp, 16);
+    if (ec != std::errc() || ptr != f[4].data() + 16) return false;
+    r.fingerprint = fp;
+  }
+  r.game = f[5];
+  if (!f[6].empty() && (!parse_int(f[6], r.ball) || r.ball < 1)) return false;
+  if (!f[7].empty() && (!parse_int(f[7], r.balls) || r.balls < 1)) return false;
+  if (!f[8].empty()) {
+    const std::string& v = f[8];
+    auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), r.speed);
+    if (ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(r.speed) ||
+        r.speed <= 0) {
+      return false;
+    }
+  }
+  if (!parse_int(f[9], r.ball_score)) return false;
+  if (!f[10].empty()) {
+    std::int64_t g = 0;
+    if (!parse_int(f[10], g)) return false;
+    r.game_score = g;
+  }
+  r.initials = f[11];
+  if (r.initials.size() > 3) return false;
+  for (char c : r.initials) {
+    if (c < 'A' || c > 'Z') return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 std::optional<ScoreRecord> parse_score_line(const std::string& raw) {
   std::string line = raw;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   auto f = split_csv(line);
-  if (!f || f->size() != 4) return std::nullopt;
+  if (!f || (f->size() != 4 && f->size() != 12)) return std::nullopt;
   ScoreRecord r;
   r.time = (*f)[0];
   r.player = (*f)[1];
-  r.table = (*f)[2];
-  if (!is_iso8601_utc(r.time) || r.player.empty() || r.table.empty()) return std::nullopt;
-  const std::string& s = (*f)[3];
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), r.ball_score);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || r.ball_score < 0) {
+  if (f->size() == 4) {
+    r.table = (*f)[2];
+    if (!parse_int((*f)[3], r.ball_score)) return std::nullopt;
+  } else if (!parse_new_fields(*f, r)) {
     return std::nullopt;
   }
+  if (!is_iso8601_utc(r.time) || r.player.empty() || r.table.empty()) return std::nullopt;
   return r;
 }
 
@@ -246,8 +326,9 @@ void append_score(const std::string& path, const ScoreRecord& r) {
   }
   // After a torn write the file does not end in a newline. Ending that line with a bare
   // newline could complete it into a record that parses ("...,dan,single,1" torn from "12"),
-  // so it is ended with four more fields: whatever was cut, the line has at least five fields
-  // (or an unclosed quote) and is skipped as damaged.
+  // so it is ended with four more fields, the first "torn": whatever was cut, the line has an
+  // unclosed quote, or 5 to 11 fields, or 13 or more (neither format's count), or exactly 12
+  // with "torn" as its speed, which is no number: it is always skipped as damaged.
   struct stat st {};
   if (::fstat(fd, &st) == 0 && st.st_size > 0) {
     char last = '\n';
@@ -292,7 +373,11 @@ std::vector<ScoreRecord> read_scores(std::istream& in, const std::string& name,
     // getline hit the end before a newline: the last write was cut short. Even a line that
     // parses may have lost digits of its score, so it is never counted.
     const bool torn = in.eof();
-    if (n == 1 && (line == kScoresHeader || line == std::string(kScoresHeader) + "\r")) continue;
+    if (n == 1) {
+      std::string head = line;
+      if (!head.empty() && head.back() == '\r') head.pop_back();
+      if (head == kScoresHeader || head == kScoresHeaderV1) continue;
+    }
     if (line.empty() || line == "\r") continue;
     if (torn) {
       if (warn) warn(name + ":" + std::to_string(n) + ": torn last line skipped (no newline)");
@@ -305,12 +390,42 @@ std::vector<ScoreRecord> read_scores(std::istream& in, const std::string& name,
   return out;
 }
 
-std::optional<HighScore> high_score(const std::vector<ScoreRecord>& records,
-                                    const std::string& table) {
-  std::optional<HighScore> best;
-  for (const auto& r : records) {
-    if (r.table != table) continue;
-    if (!best || r.ball_score > best->score) best = HighScore{r.ball_score, r.player};
+HumanUse human_use(const ScoreRecord& r, const std::string& table, std::uint64_t fingerprint) {
+  if (r.table != table) return HumanUse::kOtherTable;
+  if (r.kind == PlayerKind::kAgent) return HumanUse::kAgent;
+  if (r.fingerprint && *r.fingerprint != fingerprint) return HumanUse::kOtherVersion;
+  if (r.old_format()) return HumanUse::kSpeedUnknown;
+  if (r.speed != 1) return HumanUse::kOtherSpeed;
+  return HumanUse::kCounts;
+}
+
+BestScores best_scores(const std::vector<ScoreRecord>& records, const std::string& table,
+                       std::uint64_t fingerprint, int balls) {
+  BestScores best;
+  struct Game {
+    bool counts = true;
+    std::int64_t total = 0;
+    const ScoreRecord* last = nullptr;
+  };
+  std::map<std::pair<std::string, std::string>, Game> games;  // (game, player)
+  for (const ScoreRecord& r : records) {
+    const bool counts = human_use(r, table, fingerprint) == HumanUse::kCounts;
+    if (counts && (!best.ball || r.ball_score > best.ball->score)) {
+      best.ball = HighScore{r.ball_score, r.player, "", r.game};
+    }
+    if (r.game.empty() || r.table != table || r.kind != PlayerKind::kPerson) continue;
+    Game& g = games[{r.game, r.player}];
+    g.counts = g.counts && counts && r.balls == balls && r.game_score.has_value();
+    if (r.game_score && *r.game_score >= g.total) {
+      g.total = *r.game_score;
+      g.last = &r;
+    }
+  }
+  for (const auto& [key, g] : games) {
+    if (!g.counts || !g.last) continue;
+    if (!best.game || g.total > best.game->score) {
+      best.game = HighScore{g.total, g.last->player, g.last->initials, key.first};
+    }
   }
   return best;
 }

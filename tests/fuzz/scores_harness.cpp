@@ -27,7 +27,11 @@ void check_record(const ScoreRecord& r, const std::string& where) {
   const auto back = parse_score_line(line);
   if (!back) throw FuzzFailure(where + ": formatted record does not parse: " + line);
   if (back->time != printable(r.time) || back->player != printable(r.player) ||
-      back->table != printable(r.table) || back->ball_score != r.ball_score) {
+      back->table != printable(r.table) || back->ball_score != r.ball_score ||
+      back->kind != r.kind || back->fingerprint != r.fingerprint ||
+      back->game != printable(r.game) || back->ball != r.ball || back->balls != r.balls ||
+      back->speed != r.speed || back->game_score != r.game_score ||
+      back->initials != r.initials) {
     throw FuzzFailure(where + ": record changed on a round trip: " + line);
   }
 }
@@ -60,6 +64,16 @@ int scores_one(const std::uint8_t* data, std::size_t size) {
   ScoreRecord r{"2026-12-12T10:00:00Z", text.substr(0, cut), text.substr(cut),
                 static_cast<std::int64_t>(size) * 7919};
   if (!r.player.empty() && !r.table.empty()) check_record(r, "made-up record");
+  // The same with every field of the current format filled in.
+  r.kind = size % 2 ? PlayerKind::kAgent : PlayerKind::kPerson;
+  r.fingerprint = static_cast<std::uint64_t>(size) * 0x9e3779b97f4a7c15ull;
+  r.game = text.substr(0, cut / 2);
+  r.ball = static_cast<int>(size % 7) + 1;
+  r.balls = 3;
+  r.speed = size % 3 ? 1.0 : 0.25;
+  r.game_score = r.ball_score + 1;
+  r.initials = std::string(size % 4, 'Q');
+  if (!r.player.empty() && !r.table.empty()) check_record(r, "made-up full record");
   return 0;
 }
 

@@ -29,15 +29,123 @@ ScoreRecord rec(const std::string& player, const std::string& table, std::int64_
   return ScoreRecord{"2026-12-12T10:00:00Z", player, table, s};
 }
 
+// A ball as the front end records it: every field filled in.
+ScoreRecord full(const std::string& player, std::int64_t ball_score, std::int64_t game_score,
+                 const std::string& game, int ball, double speed = 1,
+                 PlayerKind kind = PlayerKind::kPerson) {
+  ScoreRecord r = rec(player, "arcade", ball_score);
+  r.kind = kind;
+  r.fingerprint = 0x00c0ffee12345678ull;
+  r.game = game;
+  r.ball = ball;
+  r.balls = 3;
+  r.speed = speed;
+  r.game_score = game_score;
+  return r;
+}
+constexpr std::uint64_t kFp = 0x00c0ffee12345678ull;
+
 TEST(Scores, FirstAppendCreatesDirectoriesAndHeaderLaterAppendsOnlyAddLines) {
   const std::string path = fresh_dir("create") + "/deep/er/scores.csv";
-  append_score(path, rec("ann", "single", 12));
-  EXPECT_EQ(slurp(path), "time,player,table,ball_score\n2026-12-12T10:00:00Z,ann,single,12\n");
+  append_score(path, full("ann", 12, 12, "g1", 1));
+  EXPECT_EQ(slurp(path),
+            "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,"
+            "initials\n"
+            "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g1,1,3,1,12,12,\n");
   const std::string before = slurp(path);
-  append_score(path, rec("bob", "composite", 104));
+  ScoreRecord r = full("bob", 104, 130, "g2", 2, 0.25);
+  r.initials = "BOB";
+  append_score(path, r);
   const std::string after = slurp(path);
   ASSERT_EQ(after.substr(0, before.size()), before) << "earlier lines are never rewritten";
-  EXPECT_EQ(after.substr(before.size()), "2026-12-12T10:00:00Z,bob,composite,104\n");
+  EXPECT_EQ(after.substr(before.size()),
+            "2026-12-12T10:00:00Z,bob,person,arcade,00c0ffee12345678,g2,2,3,0.25,104,130,BOB\n");
+}
+
+TEST(Scores, EveryFieldOfTheNewFormatRoundTrips) {
+  ScoreRecord r = full("cheat", 7, 19, "20261212T100000Z-42-1", 3, 64, PlayerKind::kAgent);
+  r.initials = "AB";
+  const auto back = parse_score_line(format_score_line(r));
+  ASSERT_TRUE(back.has_value()) << format_score_line(r);
+  EXPECT_EQ(back->player, "cheat");
+  EXPECT_EQ(back->kind, PlayerKind::kAgent);
+  EXPECT_EQ(back->table, "arcade");
+  EXPECT_EQ(back->fingerprint, kFp);
+  EXPECT_EQ(back->game, r.game);
+  EXPECT_EQ(back->ball, 3);
+  EXPECT_EQ(back->balls, 3);
+  EXPECT_EQ(back->speed, 64);
+  EXPECT_EQ(back->ball_score, 7);
+  EXPECT_EQ(back->game_score, 19);
+  EXPECT_EQ(back->initials, "AB");
+  EXPECT_FALSE(back->old_format());
+  // What was not recorded stays so: empty fields, read back as such.
+  const std::string line = format_score_line(rec("ann", "single", 5));
+  EXPECT_EQ(line, "2026-12-12T10:00:00Z,ann,person,single,,,,,,5,,");
+  const auto unknown = parse_score_line(line);
+  ASSERT_TRUE(unknown.has_value());
+  EXPECT_FALSE(unknown->fingerprint.has_value());
+  EXPECT_FALSE(unknown->game_score.has_value());
+  EXPECT_TRUE(unknown->old_format());
+}
+
+TEST(Scores, AnOldFileIsReadAndNewLinesAreAppendedUnderItsHeader) {
+  const std::string dir = fresh_dir("old");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/s.csv";
+  std::ofstream(path) << "time,player,table,ball_score\n"
+                         "2026-12-12T10:00:00Z,ann,single,12\n"
+                         "2026-12-12T10:01:00Z,bob,arcade,30\n";
+  append_score(path, full("cat", 40, 40, "g", 1));
+  const std::string text = slurp(path);
+  EXPECT_EQ(text.rfind("time,player,table,ball_score\n2026-12-12T10:00:00Z,ann,single,12\n", 0),
+            0u)
+      << "the old lines and header are left as they were";
+  const auto rs = read_scores(path, [](const std::string& w) { ADD_FAILURE() << w; });
+  ASSERT_EQ(rs.size(), 3u);
+  EXPECT_EQ(rs[0].player, "ann");
+  EXPECT_EQ(rs[0].ball_score, 12);
+  EXPECT_EQ(rs[0].kind, PlayerKind::kPerson) << "the old format recorded people only";
+  EXPECT_TRUE(rs[0].old_format());
+  EXPECT_EQ(rs[1].table, "arcade");
+  EXPECT_FALSE(rs[2].old_format());
+  EXPECT_EQ(rs[2].game_score, 40);
+}
+
+TEST(Scores, DamagedNewFormatLinesAreSkipped) {
+  const std::string good = "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,";
+  ASSERT_TRUE(parse_score_line(good).has_value());
+  for (const std::string bad : {
+           "2026-12-12T10:00:00Z,ann,robot,arcade,00c0ffee12345678,g,1,3,1,12,12,",   // kind
+           "2026-12-12T10:00:00Z,ann,person,arcade,c0ffee,g,1,3,1,12,12,",             // short fp
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee1234567z,g,1,3,1,12,12,",   // hex
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,0,3,1,12,12,",   // ball 0
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,fast,12,12,",  // speed
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,-1,12,12,",  // speed
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,-4,",   // total
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,abc",  // case
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,ABCD",
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12",  // 11 fields
+           "2026-12-12T10:00:00Z,,person,arcade,00c0ffee12345678,g,1,3,1,12,12,",   // player
+       }) {
+    EXPECT_FALSE(parse_score_line(bad).has_value()) << bad;
+  }
+}
+
+TEST(Scores, ANewFormatLineTornAfterEightFieldsStillCannotParseOnceEnded) {
+  // The one cut that the four closing fields bring back to twelve: "torn" lands in the
+  // speed field, which must be a number.
+  const std::string dir = fresh_dir("torn8");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/s.csv";
+  std::ofstream(path) << kScoresHeader << "\n"
+                      << "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3";
+  append_score(path, full("eve", 9, 9, "h", 1));
+  int warnings = 0;
+  const auto rs = read_scores(path, [&](const std::string&) { ++warnings; });
+  ASSERT_EQ(rs.size(), 1u) << slurp(path);
+  EXPECT_EQ(rs[0].player, "eve");
+  EXPECT_EQ(warnings, 1);
 }
 
 TEST(Scores, RoundTripsAwkwardNames) {
@@ -84,15 +192,53 @@ TEST(Scores, MissingFileIsNoRecords) {
   EXPECT_TRUE(read_scores(fresh_dir("missing") + "/nope.csv").empty());
 }
 
-TEST(Scores, HighScoreIsPerTable) {
-  const std::vector<ScoreRecord> rs = {rec("ann", "single", 12), rec("bob", "single", 30),
-                                       rec("cat", "composite", 200), rec("dan", "single", 18)};
-  auto h = high_score(rs, "single");
-  ASSERT_TRUE(h.has_value());
-  EXPECT_EQ(h->score, 30);
-  EXPECT_EQ(h->player, "bob");
-  EXPECT_EQ(high_score(rs, "composite")->score, 200);
-  EXPECT_FALSE(high_score(rs, "other").has_value());
+TEST(Scores, HighGameIsTheBestGameTotalAndBestBallTheBestSingleBall) {
+  // ann's game: 18 + 6 = 24 (the bug this replaced showed "HIGH 18" for it); bob: one ball of
+  // 20 in a game of 20.
+  std::vector<ScoreRecord> rs = {full("ann", 18, 18, "g1", 1), full("ann", 6, 24, "g1", 2),
+                                 full("ann", 0, 24, "g1", 3), full("bob", 20, 20, "g2", 1),
+                                 full("bob", 0, 20, "g2", 2), full("bob", 0, 20, "g2", 3)};
+  rs.back().initials = "BOB";
+  BestScores b = best_scores(rs, "arcade", kFp, 3);
+  ASSERT_TRUE(b.game.has_value());
+  EXPECT_EQ(b.game->score, 24);
+  EXPECT_EQ(b.game->player, "ann");
+  EXPECT_EQ(b.game->shown_name(), "ann");
+  ASSERT_TRUE(b.ball.has_value());
+  EXPECT_EQ(b.ball->score, 20);
+  EXPECT_EQ(b.ball->player, "bob");
+  // Other tables, versions and game lengths have their own.
+  EXPECT_FALSE(best_scores(rs, "single", kFp, 3).game.has_value());
+  EXPECT_FALSE(best_scores(rs, "arcade", kFp + 1, 3).ball.has_value());
+  EXPECT_FALSE(best_scores(rs, "arcade", kFp, 5).game.has_value());
+  EXPECT_EQ(best_scores(rs, "arcade", kFp, 5).ball->score, 20) << "a ball is a ball";
+  // A game with one ball in slow motion does not count, nor its balls; nor an agent's.
+  rs.push_back(full("cat", 50, 50, "g3", 1));
+  rs.push_back(full("cat", 45, 95, "g3", 2, 0.25));
+  rs.push_back(full("cheat", 500, 500, "g4", 1, 1, PlayerKind::kAgent));
+  rs.push_back(rec("old", "arcade", 900));  // old format: speed not recorded
+  b = best_scores(rs, "arcade", kFp, 3);
+  EXPECT_EQ(b.game->score, 24);
+  EXPECT_EQ(b.ball->score, 50) << "cat's first ball was at 1x";
+  EXPECT_EQ(b.ball->player, "cat");
+  // Initials entered for a game are shown instead of the name.
+  rs.push_back(full("dee", 30, 30, "g5", 1));
+  rs.push_back(full("dee", 0, 30, "g5", 2));
+  rs.push_back(full("dee", 1, 31, "g5", 3));
+  rs.back().initials = "DEE";
+  b = best_scores(rs, "arcade", kFp, 3);
+  EXPECT_EQ(b.game->score, 31);
+  EXPECT_EQ(b.game->shown_name(), "DEE");
+}
+
+TEST(Scores, HumanUseSaysWhyALineIsLeftOut) {
+  EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "arcade", kFp), HumanUse::kCounts);
+  EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "single", kFp), HumanUse::kOtherTable);
+  EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "arcade", 7), HumanUse::kOtherVersion);
+  EXPECT_EQ(human_use(full("a", 1, 1, "g", 1, 2), "arcade", kFp), HumanUse::kOtherSpeed);
+  EXPECT_EQ(human_use(full("a", 1, 1, "g", 1, 1, PlayerKind::kAgent), "arcade", kFp),
+            HumanUse::kAgent);
+  EXPECT_EQ(human_use(rec("a", "arcade", 1), "arcade", kFp), HumanUse::kSpeedUnknown);
 }
 
 TEST(Scores, DefaultPathFollowsXdgDataHomeThenHome) {
