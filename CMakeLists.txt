@@ -99,6 +99,7 @@ endif()
 add_library(pinball_render
   src/view/layout.cpp
   src/view/session.cpp
+  src/view/session_match.cpp
   src/view/renderer.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp

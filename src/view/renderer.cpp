@@ -203,11 +203,11 @@ static HudText hud_text(const Session& s, const FrameStats& stats) {
   }
   h.ball = ball;
   h.high = "HIGH  —";
-  if (const auto& hs = s.high_score()) {
+  if (const auto& hs = s.bests().game) {
     h.high = "HIGH  ";
     h.high += std::to_string(hs->score);
     h.high += "  ";
-    h.high += hs->player;
+    h.high += hs->shown_name();
   }
   h.who = s.person_playing() ? "you: " : "agent: ";
   h.who += s.player_name();

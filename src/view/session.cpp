@@ -41,10 +41,24 @@ Session::Session(SessionOptions options) : o_(std::move(options)) {
   table_index_ = std::clamp(o_.table_index, 0, static_cast<int>(o_.tables.size()) - 1);
   if (!o_.scores_path.empty()) scores_ = read_scores(o_.scores_path, o_.warn);
   load_table(table_index_);  // throws for a bad starting table: the user asked for it
+  if (o_.replay) {
+    check_replay_table(*o_.replay, table_);  // throws, saying why, for a changed table
+    replay_ = std::make_unique<ReplayPlayer>(*o_.replay, *game_);
+    restart_replay();
+    return;
+  }
+  if (!o_.versus.empty()) {
+    // The named agent must exist: an error, not a message in the window.
+    std::unique_ptr<Controller> c = o_.make_controller(o_.versus, table_);
+    if (!c) throw UserError("no agent '" + o_.versus + "'");
+    begin_versus(std::move(c));
+    return;
+  }
   if (!o_.first_agent.empty()) {
     auto it = std::find(o_.agents.begin(), o_.agents.end(), o_.first_agent);
     if (it == o_.agents.end()) it = o_.agents.insert(o_.agents.begin(), o_.first_agent);
     player_index_ = 1 + static_cast<int>(it - o_.agents.begin());
+    last_agent_ = o_.first_agent;
     // The named agent must exist: build it here so a bad name is an error, not a warning.
     controller_ = o_.make_controller(o_.first_agent, table_);
     if (!controller_) throw UserError("no agent '" + o_.first_agent + "'");
@@ -63,7 +77,9 @@ Session::~Session() {
 void Session::finish() {
   if (finished_) return;
   finished_ = true;
+  flush_pending();  // a high game whose initials were being typed is saved with what was typed
   if (controller_) controller_->on_exit();
+  if (opponent_) opponent_->on_exit();
 }
 
 void Session::show_game(const Game& game) {
@@ -71,15 +87,19 @@ void Session::show_game(const Game& game) {
     throw UserError("cannot show a game of table '" + game.table().name + "' in a session of '" +
                     table_.name + "'");
   }
+  recorder_->cancel();
   *game_ = game;
+  game_->set_input_log(nullptr);
 }
 
 void Session::load_table(int index) {
   table_ = pinball::load_table(o_.tables[static_cast<std::size_t>(index)]);
   table_index_ = index;
   ++table_generation_;
+  recorder_.reset();  // it points into the old game
   game_ = std::make_unique<Game>(table_, o_.seed, o_.balls);
-  high_ = pinball::high_score(scores_, table_.name);
+  recorder_ = std::make_unique<BallRecorder>(*game_);
+  refresh_bests();
   flash_until_.assign(game_->world().bodies().size(), 0.0);
   popups_.clear();
   for (int side = 0; side < 2; ++side) {
@@ -89,7 +109,13 @@ void Session::load_table(int index) {
 }
 
 void Session::start_game() {
-  game_->new_game(derive_seed(o_.seed, games_started_++));
+  flush_pending();
+  game_seed_ = derive_seed(o_.seed, games_started_++);
+  game_->new_game(game_seed_);
+  recorder_->cancel();
+  launches_ = 0;
+  game_all_1x_ = true;
+  new_game_id();
   accumulator_ = 0;
   agent_wait_ = 0;
   ball_by_person_ = false;
@@ -101,6 +127,7 @@ void Session::start_game() {
 bool Session::set_player(int index) {
   const int n = 1 + static_cast<int>(o_.agents.size());
   index = ((index % n) + n) % n;
+  recorder_->cancel();  // a ball someone else plays on is nobody's replay
   if (index == 0) {
     release_person_flippers();
     if (controller_) controller_->on_exit();
@@ -123,6 +150,7 @@ bool Session::set_player(int index) {
   if (controller_) controller_->on_exit();
   controller_ = std::move(c);
   player_index_ = index;
+  last_agent_ = o_.agents[static_cast<std::size_t>(index - 1)];
   ball_by_person_ = false;
   agent_wait_ = 0;
   controller_->on_launch(*game_);
@@ -156,7 +184,26 @@ void Session::flipper_key(int side, bool down) {
 }
 
 void Session::launch_key() {
-  if (!person_playing() || paused_) return;
+  if (paused_ || entering_) return;
+  if (replay_) {
+    restart_replay();
+    return;
+  }
+  if (match_ && match_->phase != Match::Phase::kPerson) {
+    switch (match_->phase) {
+      case Match::Phase::kAgent:
+        skip_agent_ball();
+        break;
+      case Match::Phase::kResult:
+        next_versus_ball();
+        break;
+      default:  // the final result: a new match against the same agent
+        begin_versus(std::move(opponent_));
+        break;
+    }
+    return;
+  }
+  if (!person_playing()) return;
   if (game_->game_over()) start_game();
   if (!game_->waiting_for_launch() || pulling_) return;
   if (table_.launcher.min_speed < table_.launcher.speed) {
@@ -181,7 +228,10 @@ double Session::plunger_pull() const {
 
 void Session::fire_plunger(double strength) {
   game_->world().set_time_limit(kPersonBallTime);
+  recorder_->begin(ball_seed());  // reseeds the world: every ball starts from its own seed
+  recorder_->note_speed(speed_);
   game_->launch(strength);
+  ++launches_;
   ball_by_person_ = true;
   take_events();
 }
@@ -192,7 +242,19 @@ void Session::nudge_key(int direction) {
   take_events();
 }
 
+void Session::toggle_help() {
+  help_ = !help_;
+  if (help_ && !paused_) {
+    toggle_pause();  // the ball must not drain behind the panel
+    paused_by_help_ = true;
+  } else if (!help_ && paused_by_help_) {
+    paused_by_help_ = false;
+    if (paused_) toggle_pause();
+  }
+}
+
 void Session::toggle_pause() {
+  paused_by_help_ = false;
   paused_ = !paused_;
   if (paused_) {
     pulling_ = false;
@@ -203,12 +265,24 @@ void Session::toggle_pause() {
 }
 
 void Session::new_game() {
+  if (replay_) return;
   release_person_flippers();
+  if (match_) {
+    // N in a match: the match starts again from its first ball, with new balls.
+    if (controller_) opponent_ = std::move(controller_);
+    begin_versus(std::move(opponent_));
+    return;
+  }
   start_game();
   say("new game", 1.2, false);
 }
 
 void Session::next_table() {
+  if (replay_ || match_) {
+    say(replay_ ? "a replay stays on its table" : "T: not during a versus match (V leaves it)", 2,
+        false);
+    return;
+  }
   const int n = static_cast<int>(o_.tables.size());
   for (int k = 1; k <= n; ++k) {
     const int i = (table_index_ + k) % n;
@@ -238,6 +312,11 @@ void Session::next_table() {
 }
 
 void Session::next_player() {
+  if (replay_ || match_) {
+    say(replay_ ? "a replay has no players to switch" : "A: not during a versus match (V leaves it)",
+        2, false);
+    return;
+  }
   // A broken agent (say, an unreadable file) is skipped; the person always works.
   const int n = 1 + static_cast<int>(o_.agents.size());
   for (int k = 1; k <= n; ++k) {
@@ -249,22 +328,25 @@ void Session::faster() {
   for (double s : kSpeeds) {
     if (s > speed_ * 1.0001) {
       speed_ = s;
-      return;
+      break;
     }
   }
+  recorder_->note_speed(speed_);  // a ball played partly at another speed is marked so
 }
 
 void Session::slower() {
   for (auto it = std::rbegin(kSpeeds); it != std::rend(kSpeeds); ++it) {
     if (*it < speed_ * 0.9999) {
       speed_ = *it;
-      return;
+      break;
     }
   }
+  recorder_->note_speed(speed_);
 }
 
 void Session::focus_lost() {
   pulling_ = false;
+  paused_by_help_ = false;
   release_person_flippers();
   // Watching an agent (perhaps learning) goes on in the background; a person's game waits.
   if (person_playing() && !paused_) paused_ = true;
@@ -277,6 +359,10 @@ std::int64_t Session::advance(double wall_dt) {
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
   update_swings(wall_dt);
   if (paused_) return 0;
+  if (match_ && match_->phase == Match::Phase::kResult &&
+      wall_ - match_->result_since >= kVersusResultSeconds) {
+    next_versus_ball();
+  }
   const double dt = table_.time_step;
   accumulator_ += std::max(0.0, wall_dt) * speed_;
   accumulator_ = std::min(accumulator_, kMaxCatchUp * speed_);
@@ -293,6 +379,13 @@ std::int64_t Session::advance(double wall_dt) {
 void Session::tick() {
   const double dt = table_.time_step;
   Game& g = *game_;
+  if (replay_) {
+    if (!replay_->done()) {
+      replay_->step();
+      take_events();
+    }
+    return;
+  }
   if (controller_) {
     if (g.game_over()) {
       agent_wait_ += dt;
@@ -303,8 +396,15 @@ void Session::tick() {
       agent_wait_ += dt;
       if (agent_wait_ >= kAgentLaunchDelay) {
         agent_wait_ = 0;
-        g.world().set_time_limit(table_.max_ball_time);
+        if (match_) {
+          // The person's ball again: the same seed and the same time limit.
+          g.world().set_time_limit(kPersonBallTime);
+          g.world().rng().reseed(ball_seed());
+        } else {
+          g.world().set_time_limit(table_.max_ball_time);
+        }
         g.launch();
+        ++launches_;
         controller_->on_launch(g);
         take_events();
       }
@@ -361,9 +461,23 @@ void Session::take_events() {
       }
       case EventKind::kBallEnd: {
         const bool person = ball_by_person_ && person_playing();
-        if (person) record_ball(e.points);
-        say(cat("ball ", std::to_string(g.ball_scores().size()), ": ", points_text(e.points)), 1.8,
-            false);
+        if (person) {
+          record_ball(e);
+        } else if (match_ && match_->phase == Match::Phase::kAgent) {
+          record_agent_ball(e.points);
+        }
+        if (replay_) {
+          say(cat("replay over: ", points_text(e.points), " (played: ",
+                  points_text(replay_->replay().score), ")"),
+              1e9, false);
+        } else if (match_) {
+          say(cat(person ? "your ball " : player_name() + "'s ball ",
+                  std::to_string(match_->ball + 1), ": ", points_text(e.points)),
+              2.5, false);
+        } else {
+          say(cat("ball ", std::to_string(g.ball_scores().size()), ": ", points_text(e.points)),
+              1.8, false);
+        }
         ball_by_person_ = false;
         held_[0] = held_[1] = false;  // the flippers dropped with the ball: a new press lifts
         break;
@@ -376,6 +490,7 @@ void Session::take_events() {
     }
   }
   g.clear_events();
+  if (versus_next_ != Next::kNone) after_versus_ball();  // changes the game: after the loop
   if (cues_.size() > kMaxPendingCues) {
     cues_.erase(cues_.begin(), cues_.end() - static_cast<std::ptrdiff_t>(kMaxPendingCues));
   }
@@ -467,20 +582,6 @@ void Session::toggle_mute() {
   say(muted_ ? "sound off (M)" : "sound on", 1.2, false);
 }
 
-void Session::record_ball(std::int64_t score) {
-  ScoreRecord r{iso8601_utc_now(), o_.player, table_.name, score};
-  scores_.push_back(r);
-  if (!high_ || score > high_->score) high_ = HighScore{score, o_.player};
-  if (o_.scores_path.empty()) return;
-  try {
-    append_score(o_.scores_path, r);
-    ++balls_recorded_;
-  } catch (const std::exception& e) {
-    if (o_.warn) o_.warn(std::string("score not saved: ") + e.what());
-    say("score not saved (see terminal)", 3, false);
-  }
-}
-
 void Session::say(const std::string& text, double seconds, bool big) {
   if (big) {
     std::erase_if(messages_, [](const Message& m) { return m.big; });
@@ -503,6 +604,8 @@ double Session::flipper_kick(int side) const {
 
 bool Session::animating() const {
   if (paused_) return false;
+  if (replay_ && !replay_->done()) return true;
+  if (match_ && match_->phase == Match::Phase::kResult) return true;  // the next ball comes
   if (game_->ball_in_play() || pulling_) return true;
   if (!swing_[0].targets.empty() || !swing_[1].targets.empty()) return true;
   if (bonus_count_.until > wall_) return true;
@@ -516,11 +619,12 @@ bool Session::animating() const {
 
 std::string Session::status() const {
   const World& w = game_->world();
-  char buf[512];
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "t=%.4f steps=%llu ball=%d x=%.9g y=%.9g flippers=%d,%d angles=%.6g,%.6g "
                 "score=%lld ball_n=%d/%d over=%d paused=%d speed=%g player=%s person=%d "
-                "recorded=%d presses=%d,%d table=%s muted=%d pull=%.3f tilted=%d warnings=%d",
+                "recorded=%d presses=%d,%d table=%s muted=%d pull=%.3f tilted=%d warnings=%d "
+                "help=%d high_game=%lld best_ball=%lld initials=%d:%s save_error=%d",
                 wall_, static_cast<unsigned long long>(w.steps()), w.has_ball() ? 1 : 0,
                 w.ball_position().x(), w.ball_position().y(), w.flipper_up(0) ? 1 : 0,
                 w.flipper_up(1) ? 1 : 0, w.flipper_angle(0), w.flipper_angle(1),
@@ -528,8 +632,25 @@ std::string Session::status() const {
                 game_->balls_per_game(), game_->game_over() ? 1 : 0, paused_ ? 1 : 0, speed_,
                 player_name().c_str(), person_playing() ? 1 : 0, balls_recorded_, presses_[0],
                 presses_[1], table_.name.c_str(), muted_ ? 1 : 0, plunger_pull(),
-                game_->tilted() ? 1 : 0, game_->tilt_warnings());
-  return buf;
+                game_->tilted() ? 1 : 0, game_->tilt_warnings(), help_ ? 1 : 0,
+                static_cast<long long>(bests_.game ? bests_.game->score : -1),
+                static_cast<long long>(bests_.ball ? bests_.ball->score : -1), entering_ ? 1 : 0,
+                initials_.empty() ? "-" : initials_.c_str(), save_error_.empty() ? 0 : 1);
+  std::string out = buf;
+  if (match_) {
+    static const char* const kPhase[] = {"person", "agent", "result", "final"};
+    std::snprintf(buf, sizeof buf, " versus=%s vs_phase=%s vs_ball=%d/%d vs_you=%lld vs_agent=%lld",
+                  match_->agent.c_str(), kPhase[static_cast<int>(match_->phase)],
+                  match_->ball + 1, match_->balls, static_cast<long long>(match_->person_total()),
+                  static_cast<long long>(match_->agent_total()));
+    out += buf;
+  }
+  if (replay_) {
+    std::snprintf(buf, sizeof buf, " replay=1 replay_done=%d replay_tick=%llu",
+                  replay_->done() ? 1 : 0, static_cast<unsigned long long>(replay_->tick()));
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace pinball::view

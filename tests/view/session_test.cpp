@@ -223,17 +223,36 @@ TEST(Session, NextTableCyclesAndRebuildsTheAgentForIt) {
   EXPECT_EQ(exits, 3);
 }
 
-TEST(Session, HighScoreComesFromTheFileForThisTable) {
+// A person's ball line as the session writes it.
+ScoreRecord person_line(const std::string& player, const TableSpec& t, std::int64_t ball,
+                        std::int64_t total, const std::string& game, int balls = 3) {
+  ScoreRecord r{"2026-01-01T00:00:00Z", player, t.name, ball};
+  r.fingerprint = t.fingerprint();
+  r.game = game;
+  r.ball = 1;
+  r.balls = balls;
+  r.speed = 1;
+  r.game_score = total;
+  return r;
+}
+
+TEST(Session, HighGameAndBestBallComeFromTheFileForThisTable) {
   SessionOptions o = options();
   o.scores_path = temp_path("high.csv");
-  append_score(o.scores_path, ScoreRecord{"2026-01-01T00:00:00Z", "ann", "single", 42});
-  append_score(o.scores_path, ScoreRecord{"2026-01-01T00:00:00Z", "bob", "composite", 300});
+  const TableSpec single = load_table(shipped("single"));
+  const TableSpec composite = load_table(shipped("composite"));
+  append_score(o.scores_path, person_line("ann", single, 42, 42, "a"));
+  append_score(o.scores_path, person_line("ann", single, 8, 50, "a"));
+  append_score(o.scores_path, person_line("bob", composite, 300, 300, "b"));
+  append_score(o.scores_path, ScoreRecord{"2026-01-01T00:00:00Z", "old", "single", 99});
   Session s(o);
-  ASSERT_TRUE(s.high_score().has_value());
-  EXPECT_EQ(s.high_score()->score, 42);
-  EXPECT_EQ(s.high_score()->player, "ann");
+  ASSERT_TRUE(s.bests().game.has_value());
+  EXPECT_EQ(s.bests().game->score, 50) << "the game's total, not its best ball";
+  EXPECT_EQ(s.bests().game->player, "ann");
+  ASSERT_TRUE(s.bests().ball.has_value());
+  EXPECT_EQ(s.bests().ball->score, 42) << "an old line's speed is unknown: it is left out";
   s.next_table();
-  EXPECT_EQ(s.high_score()->score, 300);
+  EXPECT_EQ(s.bests().game->score, 300);
 }
 
 TEST(Session, AgentLaunchesOnItsOwnAndStartsANewGameAfterGameOver) {

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "pinball/core/stats.hpp"
 #include "pinball/game/controller.hpp"
 #include "pinball/game/game.hpp"
+#include "pinball/game/replay.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/view/sound_cues.hpp"
 
@@ -43,6 +45,11 @@ inline constexpr double kPersonBallTime = 1800.0;
 inline constexpr double kSwingSpeed = 22.0;
 // Sound cues kept for the front end between two take_cues() (older ones are dropped).
 inline constexpr std::size_t kMaxPendingCues = 512;
+// Versus: how long (wall s) a ball's two scores stay up before the next ball (Space: at once).
+inline constexpr double kVersusResultSeconds = 4.0;
+// Versus match k of a session with seed S is seeded derive_seed(S, kVersusStream + k); its
+// ball i, for the person and the agent alike, derive_seed(that, i).
+inline constexpr std::uint64_t kVersusStream = 1ull << 40;
 
 struct SessionOptions {
   std::vector<std::string> tables;  // table files; T cycles through them (at least one)
@@ -58,6 +65,33 @@ struct SessionOptions {
   std::function<void(const std::string&)> warn;  // non-fatal problems (stderr); may be empty
   bool overlay = false;                          // start with the H overlay shown
   bool muted = false;                            // start with the sound off (--mute)
+  std::string replays_dir;  // where a person's balls are saved as replays; empty: nowhere
+  std::string versus;       // non-empty: start in a versus match against this agent
+  std::string opponent = "cheat";  // V in play: against the agent last chosen with A, else this
+  std::optional<Replay> replay;    // show this replay (pinball replay); tables[0] is its table
+};
+
+// A versus match (docs/frontend.md, "Versus"): the person and the agent play the same balls
+// in turns, the person first; ball i of both starts from the world seed derive_seed(seed, i).
+struct Match {
+  enum class Phase : std::uint8_t {
+    kPerson,  // the person's ball (waiting for Space, or in play)
+    kAgent,   // the agent's ball on the same seed
+    kResult,  // both scores of the ball shown
+    kFinal,   // the match is over: means, paired difference, winner
+  };
+  std::string agent;  // the opponent's name
+  std::uint64_t seed = 0;
+  int balls = 3;
+  std::string id;  // the game id of both sides' lines in the scores file
+  int ball = 0;    // 0-based index of the ball being played (or last played)
+  Phase phase = Phase::kPerson;
+  std::vector<std::int64_t> person, agent_scores;  // per ball, in order
+  double result_since = 0;  // wall time the last result went up
+  std::int64_t person_total() const;
+  std::int64_t agent_total() const;
+  // person - agent on the balls both played.
+  PairedDifference paired() const;
 };
 
 // A short text shown for a while (wall time).
@@ -106,7 +140,25 @@ class Session {
   void faster();
   void slower();
   void toggle_overlay() { overlay_ = !overlay_; }
-  void toggle_help() { help_ = !help_; }
+  // F1: the help panel; opening it pauses the game (closing it resumes what it paused).
+  void toggle_help();
+  // V: starts a versus match against the opponent (SessionOptions::opponent, or the agent last
+  // chosen with A), or leaves the match being played.
+  void toggle_versus();
+  // Starts a versus match against `agent` (the factory builds it); false, and says why in the
+  // window, if it cannot be built.
+  bool start_versus(const std::string& agent);
+  const Match* match() const { return match_.get(); }
+  // Replay mode (SessionOptions::replay): the replay being shown, and whether it has ended.
+  const Replay* replay() const { return replay_ ? &replay_->replay() : nullptr; }
+  bool replay_done() const { return replay_ && replay_->done(); }
+  // A new high game total was made: the window takes up to 3 initials (letters, Backspace,
+  // Enter; Esc saves without them). The game's last line is written when they are entered.
+  bool entering_initials() const { return entering_; }
+  const std::string& initials() const { return initials_; }
+  void initials_key(char letter);
+  void initials_backspace();
+  void initials_done(bool keep);
   // M: the sound off or on (the window's mixer follows muted()); says so briefly.
   void toggle_mute();
   void focus_lost();  // releases held flippers; pauses while a person plays
@@ -122,7 +174,8 @@ class Session {
   const TableSpec& table() const { return table_; }
   int table_generation() const { return table_generation_; }  // changes when the table does
   const Controller* controller() const { return controller_.get(); }
-  bool person_playing() const { return controller_ == nullptr; }
+  // A person at the keyboard plays the ball (not an agent, not a replay).
+  bool person_playing() const { return controller_ == nullptr && !replay_; }
   // "alice" for a person, "flail" for an agent.
   std::string player_name() const;
   double speed() const { return speed_; }
@@ -131,9 +184,12 @@ class Session {
   bool help() const { return help_; }
   bool quit_requested() const { return quit_; }
   double wall_time() const { return wall_; }
-  // The table's best recorded human ball score (scores file plus this session's balls).
-  const std::optional<HighScore>& high_score() const { return high_; }
+  // People's best game total (of this many balls per game) and best single ball on this table
+  // (scores file plus this session's balls; scores.hpp, best_scores).
+  const BestScores& bests() const { return bests_; }
   int balls_recorded() const { return balls_recorded_; }
+  // Why the last scores line or replay could not be written (shown in the window); empty: ok.
+  const std::string& save_error() const { return save_error_; }
   // Fraction 0..1 of a struck body's flash still showing (1 right after the hit).
   double flash(int body) const;
   // Fraction 0..1 of the visual kick of a flipper an agent struck with (agents press and
@@ -164,10 +220,27 @@ class Session {
  private:
   void load_table(int index);
   void start_game();
+  void new_game_id();
+  std::uint64_t ball_seed() const;  // the world seed of the person's next launch
+  void record_ball(const Event& e);
+  void record_agent_ball(std::int64_t score);
+  void write_line(const ScoreRecord& r);
+  void flush_pending();
+  void refresh_bests();
+  // Versus.
+  void begin_versus(std::unique_ptr<Controller> agent);
+  void leave_versus();
+  void begin_person_turn();
+  void begin_agent_turn();
+  void after_versus_ball();
+  void next_versus_ball();
+  void skip_agent_ball();
+  void match_over();
+  // Replay mode.
+  void restart_replay();
   bool set_player(int index);  // 0 = person, i = agents[i - 1]; false if it cannot be built
   void tick();
   void take_events();
-  void record_ball(std::int64_t score);
   void say(const std::string& text, double seconds, bool big);
   void release_person_flippers();
   void fire_plunger(double strength);
@@ -190,9 +263,25 @@ class Session {
   bool held_[2] = {false, false};
   int presses_[2] = {0, 0};      // flipper presses a person made (status line, tests)
   bool ball_by_person_ = false;  // the ball in play was played by a person throughout
-  std::optional<HighScore> high_;
+  BestScores bests_;
   std::vector<ScoreRecord> scores_;
   int balls_recorded_ = 0;
+  std::string save_error_;
+  std::unique_ptr<BallRecorder> recorder_;  // the person's balls, for replays
+  std::string game_id_;                     // the scores file's game id of this game
+  std::uint64_t game_seed_ = 0;             // this game's seed: ball k gets derive_seed(it, k)
+  int launches_ = 0;                        // balls launched in this game
+  bool game_all_1x_ = true;                 // every ball of this game was played at 1x
+  std::optional<ScoreRecord> pending_;      // the last line of a new high game, for initials
+  bool entering_ = false;
+  std::string initials_;
+  bool paused_by_help_ = false;
+  std::unique_ptr<Match> match_;
+  std::unique_ptr<Controller> opponent_;    // the versus agent while the person plays
+  std::uint64_t matches_ = 0;
+  enum class Next : std::uint8_t { kNone, kAgentTurn, kResult } versus_next_ = Next::kNone;
+  std::string last_agent_;                  // the agent last chosen with A
+  std::unique_ptr<ReplayPlayer> replay_;
   std::vector<double> flash_until_;  // per body, wall time
   double kick_until_[2] = {0, 0};
   std::vector<Message> messages_;
