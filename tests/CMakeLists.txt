@@ -53,7 +53,8 @@ target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_C
 # The front end. view_test needs no display (offscreen drawing, the session); view_x11_test
 # drives the real window through a real X server (Xvfb in CI) and skips without DISPLAY. The
 # X11 tests share one display and its keyboard focus, so they never run two at a time.
-add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp)
+add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp
+               view/versus_test.cpp)
 target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
 target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
