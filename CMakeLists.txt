@@ -101,6 +101,7 @@ add_library(pinball_render
   src/view/session.cpp
   src/view/session_match.cpp
   src/view/renderer.cpp
+  src/view/hud.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp
@@ -135,6 +136,7 @@ add_executable(pinball
   src/app/cmd_compare.cpp
   src/app/cmd_experiment.cpp
   src/app/cmd_play.cpp
+  src/app/cmd_replay.cpp
   src/app/cmd_soak.cpp
   src/app/common.cpp
   src/app/json.cpp)

@@ -1,5 +1,7 @@
-// `pinball compare`: mean score per ball, std, 95% CI and n for agents and for Human (from the
-// scores file the front end writes); a table, JSON, and a bar chart (the paper's Figure 4).
+// `pinball compare`: mean score per ball, std, 95% CI and n for agents and for each person
+// (from the scores file the front end writes; --player picks people), the balls left out of
+// the people's figures and why, and the paired person - agent differences of versus matches;
+// a table, JSON, and a bar chart (the paper's Figure 4).
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -9,9 +11,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "json.hpp"
+#include "pinball/core/stats.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
@@ -32,13 +36,99 @@ struct CompareOptions {
   std::string plot;
   bool json = false;
   bool no_human = false;
+  std::vector<std::string> players;  // --player: only these people (default: everyone)
+  bool old_lines = false;            // count old-format lines (speed not recorded) too
 };
 
 struct Row {
   std::string name;
   RunningStats stats;
   std::string source;
+  std::string kind = "agent";  // "person" for a row from the scores file
 };
+
+// What the scores file gives for one table: a row per person, what was left out and why,
+// and the paired differences of each person against each agent they played in versus.
+struct HumanFigures {
+  std::vector<Row> rows;
+  std::map<HumanUse, std::int64_t> left_out;  // by reason, for the selected people
+  struct Paired {
+    std::string person, agent;
+    PairedDifference d;
+  };
+  std::vector<Paired> paired;
+};
+
+HumanFigures human_figures(const std::vector<ScoreRecord>& records, const TableSpec& table,
+                           const CompareOptions& o) {
+  HumanFigures h;
+  const auto wanted = [&](const std::string& p) {
+    return o.players.empty() || std::find(o.players.begin(), o.players.end(), p) != o.players.end();
+  };
+  std::map<std::string, RunningStats> per_player;
+  // Versus: (game, ball) -> the person's and the agent's score of that ball.
+  struct Pair {
+    std::string person, agent;
+    std::optional<std::int64_t> a, b;
+  };
+  std::map<std::pair<std::string, int>, Pair> balls;
+  for (const ScoreRecord& r : records) {
+    if (r.table != table.name) continue;
+    HumanUse use = human_use(r, table.name, table.fingerprint());
+    if (use == HumanUse::kSpeedUnknown && o.old_lines) use = HumanUse::kCounts;
+    if (r.kind == PlayerKind::kAgent) {
+      if (!r.game.empty() && r.ball > 0 && use != HumanUse::kOtherVersion) {
+        Pair& p = balls[{r.game, r.ball}];
+        p.agent = r.player;
+        p.b = r.ball_score;
+      }
+      continue;
+    }
+    if (!wanted(r.player)) continue;
+    if (use != HumanUse::kCounts) {
+      ++h.left_out[use];
+      continue;
+    }
+    per_player[r.player].add(static_cast<double>(r.ball_score));
+    if (!r.game.empty() && r.ball > 0) {
+      Pair& p = balls[{r.game, r.ball}];
+      p.person = r.player;
+      p.a = r.ball_score;
+    }
+  }
+  for (const auto& [name, stats] : per_player) {
+    Row row;
+    row.name = name;
+    row.stats = stats;
+    row.kind = "person";
+    h.rows.push_back(row);
+  }
+  std::map<std::pair<std::string, std::string>, std::pair<std::vector<double>, std::vector<double>>>
+      pairs;
+  for (const auto& [key, p] : balls) {
+    if (!p.a || !p.b) continue;
+    auto& v = pairs[{p.person, p.agent}];
+    v.first.push_back(static_cast<double>(*p.a));
+    v.second.push_back(static_cast<double>(*p.b));
+  }
+  for (const auto& [who, v] : pairs) {
+    h.paired.push_back({who.first, who.second, paired_difference(v.first, v.second)});
+  }
+  return h;
+}
+
+const char* reason(HumanUse u) {
+  switch (u) {
+    case HumanUse::kOtherSpeed:
+      return "played at a speed other than 1x";
+    case HumanUse::kSpeedUnknown:
+      return "from old-format lines, whose speed was not recorded (--old-lines counts them)";
+    case HumanUse::kOtherVersion:
+      return "played on another version of the table (its fingerprint differs)";
+    default:
+      return "other";
+  }
+}
 
 int run_compare(const CompareOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
@@ -56,6 +146,7 @@ int run_compare(const CompareOptions& o) {
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
   std::vector<Row> rows;
+  HumanFigures human;
   if (!o.no_human) {
     const std::string path = o.scores.empty() ? default_scores_path() : o.scores;
     // A missing file is no games yet; one that exists but cannot be read is bad input.
@@ -66,17 +157,23 @@ int run_compare(const CompareOptions& o) {
         throw UserError(path + ": cannot read the scores file: " + std::strerror(errno));
       }
     }
-    Row h;
-    h.name = "human";
     int skipped = 0;
-    for (const ScoreRecord& r : read_scores(path, [&](const std::string& w) {
-           ++skipped;
-           std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
-         })) {
-      if (r.table == table.name) h.stats.add(static_cast<double>(r.ball_score));
+    const auto records = read_scores(path, [&](const std::string& w) {
+      ++skipped;
+      std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
+    });
+    human = human_figures(records, table, o);
+    for (Row& r : human.rows) {
+      r.source = path;
+      rows.push_back(r);
     }
-    h.source = path;
-    rows.push_back(h);
+    if (human.rows.empty()) {
+      Row none;
+      none.name = o.players.size() == 1 ? o.players[0] : "human";
+      none.kind = "person";
+      none.source = path;
+      rows.push_back(none);
+    }
   }
   for (const std::string& name : names) {
     std::unique_ptr<Agent> agent;
@@ -111,12 +208,36 @@ int run_compare(const CompareOptions& o) {
           .add("mean_score", m)
           .add("std_score", r.stats.stddev())
           .add_raw("ci95", "[" + json_number(m - h) + ", " + json_number(m + h) + "]")
-          .add("source", r.source);
+          .add("source", r.source)
+          .add("kind", r.kind);
       arr += (arr.size() > 1 ? ", " : "") + j.str();
     }
     arr += "]";
+    std::string left = "{";
+    for (const auto& [use, n] : human.left_out) {
+      const char* key = use == HumanUse::kOtherSpeed     ? "other_speed"
+                        : use == HumanUse::kSpeedUnknown ? "speed_not_recorded"
+                                                         : "other_table_version";
+      left += std::string(left.size() > 1 ? ", " : "") + "\"" + key + "\": " + std::to_string(n);
+    }
+    left += "}";
+    std::string paired = "[";
+    for (const auto& p : human.paired) {
+      JsonObject j;
+      j.add("person", p.person).add("agent", p.agent).add("n", p.d.n).add("mean_diff", p.d.mean_diff);
+      if (p.d.has_ci) {
+        j.add_raw("ci95", "[" + json_number(p.d.low()) + ", " + json_number(p.d.high()) + "]");
+      }
+      paired += (paired.size() > 1 ? ", " : "") + j.str();
+    }
+    paired += "]";
     JsonObject top;
-    top.add("table", table.name).add("seed", seed).add("balls", o.balls).add_raw("rows", arr);
+    top.add("table", table.name)
+        .add("seed", seed)
+        .add("balls", o.balls)
+        .add_raw("rows", arr)
+        .add_raw("human_left_out", left)
+        .add_raw("versus", paired);
     std::cout << top.str() << std::endl;
   } else {
     std::printf("pinball compare: table '%s', %lld balls per agent, seed %llu\n",
@@ -133,9 +254,27 @@ int run_compare(const CompareOptions& o) {
       const double m = r.stats.mean(), h = r.stats.ci95_half_width();
       char ci[64];
       std::snprintf(ci, sizeof ci, "%.3f .. %.3f", m - h, m + h);
-      std::printf("  %-14s %8lld %10.3f %8.3f %21s  %s\n", r.name.c_str(),
+      std::printf("  %-14s %8lld %10.3f %8.3f %21s  %s%s\n", r.name.c_str(),
                   static_cast<long long>(r.stats.count()), m, r.stats.stddev(), ci,
-                  r.source.c_str());
+                  r.source.c_str(),
+                  r.stats.count() < 10 ? " (few balls: a wide CI)" : "");
+    }
+  }
+  if (!o.json && !o.no_human) {
+    for (const auto& [use, n] : human.left_out) {
+      std::printf("  left out of the people's figures: %lld ball%s %s\n",
+                  static_cast<long long>(n), n == 1 ? "" : "s", reason(use));
+    }
+    for (const auto& p : human.paired) {
+      if (p.d.has_ci) {
+        std::printf("  versus, on the same balls: %s - %s = %.3f per ball, 95%% CI %.3f .. %.3f "
+                    "(%lld balls%s)\n",
+                    p.person.c_str(), p.agent.c_str(), p.d.mean_diff, p.d.low(), p.d.high(),
+                    static_cast<long long>(p.d.n), p.d.n < 10 ? ": few balls, a wide CI" : "");
+      } else {
+        std::printf("  versus, on the same balls: %s - %s = %.3f on one ball (no CI)\n",
+                    p.person.c_str(), p.agent.c_str(), p.d.mean_diff);
+      }
     }
   }
   if (!o.plot.empty()) {
@@ -172,7 +311,11 @@ void add_compare_command(CLI::App& app, Registry& registry) {
   c->add_option("--load", o->loads, "NAME=FILE: a trained agent file (repeatable)");
   c->add_option("--scores", o->scores,
                 "Human scores file (default: $XDG_DATA_HOME/pinball/scores.csv)");
-  c->add_flag("--no-human", o->no_human, "Leave Human out");
+  c->add_flag("--no-human", o->no_human, "Leave the people out");
+  c->add_option("--player", o->players,
+                "Only this person's balls (repeatable); each person gets a line");
+  c->add_flag("--old-lines", o->old_lines,
+              "Count old-format lines of the scores file, whose speed was not recorded");
   c->add_option("--plot", o->plot, "Write a bar chart PNG here");
   c->add_flag("--json", o->json, "Print one JSON object on the last line");
   registry.push_back(Command{c, [o] { return run_compare(*o); }});

@@ -1,6 +1,7 @@
-// `pinball play`, `pinball watch` and `pinball demo`: the X11 front end (pinball_view) with
-// the agents (pinball_rl) plugged in through a controller factory, so the view never depends
-// on the agents. `pinball` with no command is `pinball play` on tables/arcade.toml, the table made for people.
+// `pinball play`, `pinball watch`, `pinball versus` and `pinball demo`: the X11 front end
+// (pinball_view) with the agents (pinball_rl) plugged in through a controller factory, so the
+// view never depends on the agents. `pinball` with no command is `pinball play` on
+// tables/arcade.toml, the table made for people. `pinball replay` (cmd_replay.cpp) runs here too.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,39 +9,21 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "front.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
 #include "pinball/rl/agent_file.hpp"
+#include "pinball/rl/learner.hpp"
+#include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/train.hpp"
 #include "pinball/view/front_end.hpp"
 
 namespace pinball::app {
 
 namespace {
-
-struct FrontOptions {
-  std::string table = "arcade";
-  int balls = 3;
-  std::string player;  // empty: the login name
-  std::string scores;  // empty: the default path
-  std::string seed;    // empty: play picks one from the clock and prints it; watch uses 1
-  double speed = 1;
-  std::string agent;  // watch: the agent to start with
-  std::string screenshot;
-  int frames = 1;
-  std::string size;  // "WxH"
-  bool stats = false;
-  bool status = false;
-  bool overlay = false;
-  std::string load;    // watch: the agent's file
-  bool learn = false;  // watch: learn while playing, save to --load on exit
-  bool mute = false;   // start with the sound off
-  int volume = 70;     // 0..100
-  std::string wav;     // render the sound offscreen to this WAV file
-};
 
 // Every shipped table (T cycles through them), with `chosen` among them.
 std::vector<std::string> table_cycle(const std::string& chosen, int& index) {
@@ -74,6 +57,23 @@ void parse_size(const std::string& s, int& w, int& h) {
   h = static_cast<int>(b);
 }
 
+// An agent under another name: a trained file's agent is "q (file)" in the window and the
+// scores file, so two files of one learner are two players.
+class Renamed : public Controller {
+ public:
+  Renamed(std::unique_ptr<Controller> c, std::string name) : c_(std::move(c)), name_(std::move(name)) {}
+  std::string name() const override { return name_; }
+  void before_step(Game& g) override { c_->before_step(g); }
+  void on_launch(Game& g) override { c_->on_launch(g); }
+  void after_step(Game& g) override { c_->after_step(g); }
+  void on_exit() override { c_->on_exit(); }
+  OverlayInfo overlay(const Game& g) const override { return c_->overlay(g); }
+
+ private:
+  std::unique_ptr<Controller> c_;
+  std::string name_;
+};
+
 // The one place that turns an agent name into a controller. The watched agent may come from
 // a file (--load) and learn live (--learn: the file is written every 50 balls and on exit;
 // a missing file starts a fresh agent seeded like `pinball train --seed`).
@@ -97,17 +97,35 @@ view::ControllerFactory agent_factory(const FrontOptions& o) {
     }
     auto ctl = std::make_unique<AgentController>(std::move(agent), table);
     if (o.learn) ctl->set_learning(o.load, state);
-    return ctl;
+    if (o.learn || o.load.empty()) return ctl;
+    const std::string named = ctl->name() + "(" + std::filesystem::path(o.load).stem().string() + ")";
+    return std::make_unique<Renamed>(std::move(ctl), named);
   };
 }
 
-int run_front_end(const FrontOptions& o, bool watch) {
+}  // namespace
+
+int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
+                  const std::string& table_path) {
+  const bool watch = mode == FrontMode::kWatch;
+  const char* command = mode == FrontMode::kPlay     ? "play"
+                        : mode == FrontMode::kWatch  ? "watch"
+                        : mode == FrontMode::kVersus ? "versus"
+                                                     : "replay";
+
   view::FrontEndOptions fe;
   view::SessionOptions& so = fe.session;
-  so.tables = table_cycle(o.table, so.table_index);
+  if (replay) {
+    so.tables = {table_path};
+    so.replay = replay;
+  } else {
+    so.tables = table_cycle(o.table, so.table_index);
+  }
   so.balls = o.balls;
   so.player = o.player.empty() ? default_player_name() : o.player;
   so.scores_path = o.scores.empty() ? default_scores_path() : o.scores;
+  if (!so.scores_path.empty() && !replay) so.replays_dir = replay_dir_for(so.scores_path);
+  if (replay) so.scores_path.clear();  // a replay records nothing
   if (o.seed.empty() && !watch) {
     so.seed =
         static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
@@ -117,6 +135,7 @@ int run_front_end(const FrontOptions& o, bool watch) {
   so.speed = o.speed;
   so.agents = agent_names();
   so.first_agent = watch ? o.agent : "";
+  if (mode == FrontMode::kVersus) so.versus = o.agent;
   so.make_controller = agent_factory(o);
   so.overlay = o.overlay;
   so.warn = [](const std::string& w) { std::fprintf(stderr, "pinball: warning: %s\n", w.c_str()); };
@@ -148,17 +167,31 @@ int run_front_end(const FrontOptions& o, bool watch) {
                 static_cast<unsigned long long>(so.seed));
     return rc;
   }
-  if (!fe.status) {
-    std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n",
-                watch ? "watch" : "play", session.table().name.c_str(),
-                static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+  // The banner once the window is open: without a display, only the error is printed.
+  fe.on_open = [&] {
+    if (fe.status) return;
+    if (replay) {
+      std::printf("pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
+                  "F1 for the keys.\n",
+                  replay->player.c_str(), replay->ball, replay->table.c_str(),
+                  static_cast<long long>(replay->score), replay->time.c_str());
+    } else if (mode == FrontMode::kVersus) {
+      std::printf("pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
+                  "F1 for the keys.\n",
+                  session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
+                  session.table().name.c_str(), so.balls,
+                  static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+    } else {
+      std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n", command,
+                  session.table().name.c_str(), static_cast<unsigned long long>(so.seed),
+                  so.scores_path.c_str());
+    }
     std::fflush(stdout);
-  }
+  };
   try {
     const int rc = view::run_window(session, fe);
     if (rc > 128) {
-      std::fprintf(stderr, "pinball %s: stopped by signal %d%s\n", watch ? "watch" : "play",
-                   rc - 128,
+      std::fprintf(stderr, "pinball %s: stopped by signal %d%s\n", command, rc - 128,
                    watch && o.learn ? ("; the learning agent was saved to " + o.load).c_str()
                                     : "; every ball a person finished is in the scores file");
     }
@@ -172,21 +205,33 @@ int run_front_end(const FrontOptions& o, bool watch) {
   }
 }
 
-void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
-  sub->add_option("--table", o.table,
-                  "Table file, or the name of a shipped table (arcade, single, composite); T cycles "
-                  "through the shipped ones")
-      ->capture_default_str();
-  sub->add_option("--balls", o.balls, "Balls per game")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  sub->add_option("--seed", o.seed,
-                  watch ? "Random seed (unsigned 64-bit), default 1"
-                        : "Random seed (unsigned 64-bit), default from the clock (printed)");
+void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
+  const bool watch = mode == FrontMode::kWatch;
+  if (mode == FrontMode::kReplay) {
+    sub->add_option("--table", o.table,
+                    "The replay's table file (default: the shipped table the replay names)")
+        ->each([&o](const std::string&) { o.table_given = true; });
+  } else {
+    sub->add_option("--table", o.table,
+                    "Table file, or the name of a shipped table (arcade, single, composite); T "
+                    "cycles through the shipped ones")
+        ->capture_default_str();
+    sub->add_option("--balls", o.balls,
+                    mode == FrontMode::kVersus ? "Balls in the match (each side plays each one)"
+                                               : "Balls per game")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    sub->add_option("--seed", o.seed,
+                    watch ? "Random seed (unsigned 64-bit), default 1"
+                          : "Random seed (unsigned 64-bit), default from the clock (printed)");
+  }
   sub->add_option("--speed", o.speed, "Simulation speed, 0.25 .. 64 (+ and - change it)")
       ->check(CLI::Range(view::kMinSpeed, view::kMaxSpeed))
       ->capture_default_str();
-  sub->add_option("--player", o.player, "Your name in the scores file (default: login name)");
+  sub->add_option("--player", o.player,
+                  mode == FrontMode::kReplay
+                      ? "Whose replay: the best (or --latest) of this player (default: you)"
+                      : "Your name in the scores file (default: login name)");
   sub->add_option("--scores", o.scores,
                   "Scores file (default $XDG_DATA_HOME/pinball/scores.csv, else "
                   "~/.local/share/pinball/scores.csv)");
@@ -213,15 +258,38 @@ void add_common(CLI::App* sub, FrontOptions& o, bool watch) {
                 "(tests, tools)");
 }
 
-}  // namespace
-
 void add_play_command(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<FrontOptions>();
   auto* play = app.add_subcommand("play",
                                   "Play at the keyboard in an X11 window (the default command); "
                                   "F1 shows the keys");
-  add_common(play, *o, false);
-  registry.push_back(Command{play, [o] { return run_front_end(*o, false); }});
+  add_front_options(play, *o, FrontMode::kPlay);
+  registry.push_back(Command{play, [o] { return run_front_end(*o, FrontMode::kPlay); }});
+}
+
+void add_versus_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<FrontOptions>();
+  o->balls = 5;
+  auto* vs = app.add_subcommand(
+      "versus",
+      "You against an agent on the same balls, in turns, in the window: each ball's two "
+      "scores, then the means, the paired difference with its 95% CI and who won");
+  std::string names;
+  for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
+  vs->add_option("--agent", o->agent, "The opponent: " + names)->required();
+  vs->add_option("--load", o->load, "The opponent's file from pinball train (a learner needs one)");
+  add_front_options(vs, *o, FrontMode::kVersus);
+  registry.push_back(Command{vs, [o] {
+                               if (o->load.empty()) {
+                                 const auto a = make_agent(o->agent, load_table(resolve_table(o->table)));
+                                 if (dynamic_cast<LearningAgent*>(a.get())) {
+                                   throw UserError("agent '" + o->agent +
+                                                   "' learns: give its trained file with --load "
+                                                   "FILE (an untrained one only waits)");
+                                 }
+                               }
+                               return run_front_end(*o, FrontMode::kVersus);
+                             }});
 }
 
 void add_watch_command(CLI::App& app, Registry& registry) {
@@ -236,13 +304,13 @@ void add_watch_command(CLI::App& app, Registry& registry) {
                     "The agent's file from pinball train (with --learn: created if missing)");
   watch->add_flag("--learn", o->learn,
                   "Learn while playing; the --load file is saved every 50 balls and on exit");
-  add_common(watch, *o, true);
+  add_front_options(watch, *o, FrontMode::kWatch);
   registry.push_back(Command{watch, [o] {
                                if (o->learn && o->load.empty()) {
                                  throw UserError(
                                      "--learn needs --load FILE (the file to learn into)");
                                }
-                               return run_front_end(*o, true);
+                               return run_front_end(*o, FrontMode::kWatch);
                              }});
 }
 
@@ -253,7 +321,7 @@ void add_demo_command(CLI::App& app, Registry& registry) {
 }
 
 int run_default() {
-  return run_front_end(FrontOptions{}, false);
+  return run_front_end(FrontOptions{}, FrontMode::kPlay);
 }
 
 }  // namespace pinball::app

@@ -31,6 +31,10 @@ void add_experiment_command(CLI::App& app, Registry& registry);
 void add_play_command(CLI::App& app, Registry& registry);
 void add_watch_command(CLI::App& app, Registry& registry);
 void add_demo_command(CLI::App& app, Registry& registry);
+// You against an agent on the same balls (cmd_play.cpp), and replays of a person's balls
+// (cmd_replay.cpp).
+void add_versus_command(CLI::App& app, Registry& registry);
+void add_replay_command(CLI::App& app, Registry& registry);
 // Long reliability run with per-step physics invariants and memory figures (cmd_soak.cpp).
 void add_soak_command(CLI::App& app, Registry& registry);
 
@@ -39,8 +43,13 @@ int run_default();
 // The headless demo (`pinball demo`): Flail, 200 balls, single table, seed 1.
 int run_demo();
 
-// A table argument is a path, or the name of a shipped table ("single", "composite").
+// A table argument is a path, or the name of a shipped table ("arcade", "single",
+// "composite"). A name that is neither throws UserError listing the shipped tables, with a
+// "did you mean" for a near miss ("composit": composite); a path is returned as it is, for
+// load_table to report.
 std::string resolve_table(const std::string& arg);
+// The shipped tables' names (tables/*.toml), sorted.
+std::vector<std::string> shipped_tables();
 // Reads a CSV of numbers whose first line starts with `header`; every data row must have at
 // least `min_fields` finite numbers. Throws UserError("path:line: ...").
 std::vector<std::vector<double>> read_numeric_csv(const std::string& path,

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -16,16 +17,61 @@
 
 namespace pinball::app {
 
+namespace {
+
+// Levenshtein distance (insertions, deletions, substitutions), for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::vector<std::string> shipped_tables() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::string resolve_table(const std::string& arg) {
   namespace fs = std::filesystem;
   if (fs::exists(arg)) return arg;
-  if (arg.find('/') == std::string::npos) {
-    for (const std::string& cand : {std::string(PINBALL_TABLES_DIR) + "/" + arg + ".toml",
-                                    std::string(PINBALL_TABLES_DIR) + "/" + arg}) {
-      if (fs::exists(cand)) return cand;
-    }
+  const bool looks_like_path = arg.find('/') != std::string::npos ||
+                               (arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0);
+  if (looks_like_path) return arg;  // load_table reports the missing file
+  for (const std::string& cand : {std::string(PINBALL_TABLES_DIR) + "/" + arg + ".toml",
+                                  std::string(PINBALL_TABLES_DIR) + "/" + arg}) {
+    if (fs::exists(cand)) return cand;
   }
-  return arg;  // load_table reports the missing file
+  // A name that is neither a file nor a shipped table: a typo, most likely.
+  const std::vector<std::string> names = shipped_tables();
+  std::string list, best;
+  std::size_t best_d = std::string::npos;
+  for (const std::string& n : names) {
+    list += (list.empty() ? "" : ", ") + n;
+    const std::size_t d = edit_distance(arg, n);
+    if (d < best_d) best_d = d, best = n;
+  }
+  std::string msg = "no table '" + arg + "': not a file, nor a shipped table (" + list + ")";
+  if (!best.empty() && best_d <= std::max<std::size_t>(2, best.size() / 3)) {
+    msg += "; did you mean " + best + "?";
+  }
+  throw UserError(msg);
 }
 
 std::uint64_t parse_seed(const std::string& s) {

@@ -28,6 +28,8 @@ int run(int argc, char** argv) {
   add_experiment_command(app, registry);
   add_play_command(app, registry);
   add_watch_command(app, registry);
+  add_versus_command(app, registry);
+  add_replay_command(app, registry);
   add_demo_command(app, registry);
   add_soak_command(app, registry);
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "hud.hpp"
+
 namespace pinball::view {
 
 namespace {
@@ -133,16 +135,6 @@ void draw_ball(cairo_t* cr, const Vec2& p, double r) {
   cairo_pattern_destroy(g);
 }
 
-std::string speed_text(double s) {
-  char buf[32];
-  if (s >= 1) {
-    std::snprintf(buf, sizeof buf, "%gx", s);
-  } else {
-    std::snprintf(buf, sizeof buf, "1/%gx", 1 / s);
-  }
-  return buf;
-}
-
 void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
   cairo_move_to(cr, pts[0].x(), pts[0].y());
   for (std::size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, pts[i].x(), pts[i].y());
@@ -190,43 +182,6 @@ std::vector<IntBox> merge(std::vector<IntBox> v) {
 }
 
 }  // namespace
-
-static HudText hud_text(const Session& s, const FrameStats& stats) {
-  const Game& game = s.game();
-  HudText h;
-  h.score = std::to_string(game.score());
-  char ball[48];
-  if (game.game_over()) {
-    std::snprintf(ball, sizeof ball, "GAME OVER");
-  } else {
-    std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
-  }
-  h.ball = ball;
-  h.high = "HIGH  —";
-  if (const auto& hs = s.bests().game) {
-    h.high = "HIGH  ";
-    h.high += std::to_string(hs->score);
-    h.high += "  ";
-    h.high += hs->shown_name();
-  }
-  h.who = s.person_playing() ? "you: " : "agent: ";
-  h.who += s.player_name();
-  char right[128];
-  if (stats.fps > 0) {
-    std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str(), stats.fps);
-  } else {
-    std::snprintf(right, sizeof right, "%s   speed %s   idle", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str());
-  }
-  h.right = right;
-  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
-    char slow[64];
-    std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
-    h.slow = slow;
-  }
-  return h;
-}
 
 std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
   const Layout& l = layout_;
@@ -317,18 +272,9 @@ void Renderer::build_static(const Session& s, int w, int h) {
   cairo_rectangle(cr, l.hud.x, l.hud.y + l.hud.h - 1, l.hud.w, 1);
   cairo_rectangle(cr, l.footer.x, l.footer.y, l.footer.w, 1);
   cairo_fill(cr);
-  {
-    const double fs = font_px(l, 0.0125, 8);
-    const std::string keys =
-        "Z ⇧  flippers  ⇧ /    Space launch    P pause    A player    M sound    F1 help    "
-        "Esc quit";
-    double size = fs;
-    const double avail = l.footer.w - 2 * fs;
-    const double tw = text_width(cr, keys, size, false);
-    if (tw > avail) size = std::max(6.0, size * avail / tw);
-    text(cr, keys, l.footer.x + l.footer.w / 2, l.footer.y + l.footer.h / 2 + size * 0.36, size,
-         kLabel, Align::kCentre);
-  }
+  footer_texts_.clear();
+  static_footer_ = hud::footer_mode(s);
+  hud::draw_footer(cr, l, static_footer_, &footer_texts_);
 
   // Playfield: a dark gradient inside the outline, with a faint vignette.
   model_space(cr, l);
@@ -454,8 +400,9 @@ void Renderer::build_static(const Session& s, int w, int h) {
 void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
   const int w = cairo_image_surface_get_width(target);
   const int h = cairo_image_surface_get_height(target);
-  const bool rebuilt =
-      !static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_;
+  const bool rebuilt = !static_ || w != static_w_ || h != static_h_ ||
+                       s.table_generation() != static_gen_ ||
+                       hud::footer_mode(s) != static_footer_;
   if (rebuilt) {
     layout_ = compute_layout(s.table(), w, h);
     build_static(s, w, h);
@@ -465,10 +412,11 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   const Game& game = s.game();
   const World& world = game.world();
 
-  const HudText hud = hud_text(s, stats);
+  const HudText hud = hud::hud_text(s, stats);
+  frame_texts_.clear();
   // Incremental drawing: restore the static layer and redraw only where something was or is
   // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
-  const bool full_mode = s.overlay() || s.help() || s.paused();
+  const bool full_mode = s.overlay() || s.help() || s.paused() || hud::panel_showing(s);
   const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
   std::vector<PixelBox> boxes = dynamic_boxes(s);
   damage_.clear();
@@ -621,22 +569,11 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
          std::clamp(1.3 - age, 0.0, 1.0));
   }
 
-  // HUD: score (big), ball n of N, high score; second row: player, speed, frame rate. Drawn
-  // only when its text changed (or the frame is whole).
+  // HUD: score (big), ball n of N, high game; second row: player, a note, table and speed.
+  // Drawn only when its text changed (or the frame is whole).
   if (hud_changed) {
-    const double pad = l.hud.h * 0.16;
-    const double big = font_px(l, 0.034, 14), small = font_px(l, 0.0125, 8);
-    const double y1 = l.hud.y + pad + big * 0.85, y2 = l.hud.y + l.hud.h - pad * 0.9;
-    const double x0 = l.hud.x + pad * 1.2, x1 = l.hud.x + l.hud.w - pad * 1.2;
-    text(cr, hud.score, x0, y1, big, kAccent, Align::kLeft, true);
-    text(cr, hud.ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
-         Align::kCentre, true);
-    text(cr, hud.high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);
-    text(cr, hud.who, x0, y2, small, s.person_playing() ? kText : kGuard, Align::kLeft, true);
-    text(cr, hud.right, x1, y2, small, kLabel, Align::kRight);
-    if (!hud.slow.empty()) {
-      text(cr, hud.slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
-    }
+    hud_texts_.clear();
+    hud::draw_hud(cr, l, hud, s, &hud_texts_);
   }
 
   // Messages: small ones under the top arc, big ones mid-table on a panel.
@@ -658,22 +595,8 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     }
   }
 
-  // Persistent prompts.
-  {
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
-    const double size = font_px(l, 0.018, 10);
-    if (game.game_over()) {
-      text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
-           true);
-      text(cr, "score " + std::to_string(game.score()), c.x(), c.y() - size * 0.6, size, kText,
-           Align::kCentre, true);
-      if (s.person_playing()) {
-        text(cr, "Space: play again", c.x(), c.y() + size * 1.0, size, kLabel, Align::kCentre);
-      }
-    } else if (game.waiting_for_launch() && s.person_playing()) {
-      text(cr, "Space to launch", c.x(), c.y(), size, kText, Align::kCentre, true, 0.85);
-    }
-  }
+  // Persistent prompts ("Space to launch", game over, whose turn).
+  hud::draw_prompts(cr, l, s, &frame_texts_);
 
   // Overlay text: the controller's last decision and its values.
   if (s.overlay()) {
@@ -721,42 +644,18 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     text(cr, "P to resume", c.x(), c.y() + font_px(l, 0.03, 12), font_px(l, 0.016, 9), kLabel,
          Align::kCentre);
   }
-  if (s.help()) {
-    static const char* const kKeys[][2] = {
-        {"Left Shift / Z", "left flipper (hold)"},
-        {"Right Shift / slash", "right flipper (hold)"},
-        {"Space / Enter", "launch the ball"},
-        {"P", "pause / resume"},
-        {"N", "new game"},
-        {"T", "next table"},
-        {"A", "next player: you, then each agent"},
-        {"+ / -", "simulation speed (1/4x .. 64x)"},
-        {"H", "overlay: control region, decisions"},
-        {"M", "sound off / on"},
-        {"F1 / ?", "this help"},
-        {"Esc", "quit"},
-    };
-    const double size = font_px(l, 0.0145, 9);
-    const double row = size * 1.6;
-    const double pw = l.field.w * 0.9, ph = row * (std::size(kKeys) + 2.2);
-    const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
-    rounded_rect(cr, px, py, pw, ph, size * 0.8);
-    cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.92);
-    cairo_fill_preserve(cr);
-    cairo_set_line_width(cr, 1.5);
-    set(cr, kGuard, 0.6);
-    cairo_stroke(cr);
-    double y = py + row * 1.3;
-    text(cr, "KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true);
-    y += row * 1.1;
-    for (const auto& k : kKeys) {
-      text(cr, k[0], px + pw * 0.42, y, size, kText, Align::kRight, true);
-      text(cr, k[1], px + pw * 0.46, y, size, kLabel, Align::kLeft);
-      y += row;
-    }
-  }
+  // Versus results and initials entry, then the help panel, over everything.
+  hud::draw_panels(cr, l, s, &frame_texts_);
+  if (s.help()) hud::draw_help(cr, l, s, &frame_texts_);
   cairo_destroy(cr);
   cairo_surface_flush(target);
+}
+
+std::vector<DrawnText> Renderer::texts() const {
+  std::vector<DrawnText> all = footer_texts_;
+  all.insert(all.end(), hud_texts_.begin(), hud_texts_.end());
+  all.insert(all.end(), frame_texts_.begin(), frame_texts_.end());
+  return all;
 }
 
 }  // namespace pinball::view

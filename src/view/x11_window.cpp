@@ -29,6 +29,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -110,6 +111,19 @@ bool g_x_error = false;
 int trap_errors(Display*, XErrorEvent*) {
   g_x_error = true;
   return 0;
+}
+
+// The connection to the X server broke (the server went away, or a client killed ours with
+// XKillClient). Xlib's default would print and exit(1) from inside the call that noticed,
+// with no chance to save; instead the handlers note it and return, Xlib then ignores the
+// dead connection, and the loop ends like a close: the session finishes and saves.
+std::atomic<bool> g_x_lost{false};
+int on_io_error(Display*) {
+  g_x_lost = true;
+  return 0;
+}
+void on_io_exit(Display*, void*) {
+  g_x_lost = true;
 }
 
 // The frame buffer: an XImage and a cairo surface over the same pixels.
@@ -276,6 +290,7 @@ enum class KeyAction {
   kOverlay,
   kHelp,
   kMute,
+  kVersus,
   kQuit
 };
 
@@ -320,6 +335,8 @@ KeyAction action_for(KeySym base, const char* text) {
       return KeyAction::kHelp;
     case XK_m:
       return KeyAction::kMute;
+    case XK_v:
+      return KeyAction::kVersus;
     case XK_Escape:
       return KeyAction::kQuit;
     default:
@@ -338,6 +355,9 @@ class X11FrontEnd {
     if (!name || !name[0]) throw NoDisplayError("no X display: DISPLAY is not set");
     dpy_ = XOpenDisplay(nullptr);
     if (!dpy_) throw NoDisplayError(std::string("cannot open X display '") + name + "'");
+    g_x_lost = false;
+    old_io_handler_ = XSetIOErrorHandler(on_io_error);
+    XSetIOErrorExitHandler(dpy_, on_io_exit, nullptr);
     screen_ = DefaultScreen(dpy_);
     visual_ = DefaultVisual(dpy_, screen_);
     depth_ = DefaultDepth(dpy_, screen_);
@@ -358,8 +378,9 @@ class X11FrontEnd {
   ~X11FrontEnd() {
     fb_.reset();
     if (gc_) XFreeGC(dpy_, gc_);
-    if (win_) XDestroyWindow(dpy_, win_);
+    if (win_ && !g_x_lost) XDestroyWindow(dpy_, win_);
     XCloseDisplay(dpy_);
+    XSetIOErrorHandler(old_io_handler_);
   }
 
   int run() {
@@ -373,13 +394,14 @@ class X11FrontEnd {
     sound_ = std::make_unique<SoundOutput>(
         sound_settings_from_env(o_.volume, s_.muted()),
         [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
-    while (!s_.quit_requested() && stop.signal() == 0) {
-      while (XPending(dpy_) > 0 && !s_.quit_requested()) {
+    if (o_.on_open) o_.on_open();
+    while (!s_.quit_requested() && stop.signal() == 0 && !g_x_lost) {
+      while (!g_x_lost && XPending(dpy_) > 0 && !s_.quit_requested()) {
         XEvent ev;
         XNextEvent(dpy_, &ev);
         handle(ev);
       }
-      if (s_.quit_requested()) break;
+      if (s_.quit_requested() || g_x_lost) break;
       sync_time();
       const double now = seconds_since(t0);
       const bool animating = s_.animating();
@@ -398,10 +420,19 @@ class X11FrontEnd {
         // well under the catch-up cap.
         timeout = 50;
       }
-      if (XPending(dpy_) > 0) continue;
+      if (g_x_lost || XPending(dpy_) > 0) continue;
       pollfd p[2] = {{fd, POLLIN, 0}, {stop.wake_fd(), POLLIN, 0}};
       const int r = ::poll(p, 2, timeout);
       if (r < 0 && errno != EINTR) throw std::runtime_error("poll on the X connection failed");
+    }
+    if (g_x_lost) {
+      std::fprintf(stderr,
+                   "pinball: the connection to the X display was lost: quitting (every ball "
+                   "finished is saved)\n");
+    } else if (destroyed_) {
+      std::fprintf(stderr,
+                   "pinball: the window was destroyed by another program: quitting (every ball "
+                   "finished is saved)\n");
     }
     s_.finish();
     if (o_.stats) print_stats();
@@ -457,8 +488,10 @@ class X11FrontEnd {
   }
 
   void set_title() {
-    const std::string title =
-        "pinball - " + s_.table().name + " - " + (s_.person_playing() ? "you" : s_.player_name());
+    std::string who = s_.person_playing() ? "you" : s_.player_name();
+    if (s_.match()) who = "you vs " + s_.match()->agent;
+    if (s_.replay()) who = "replay of " + s_.replay()->player;
+    const std::string title = "pinball - " + s_.table().name + " - " + who;
     if (title == title_) return;
     title_ = title;
     XStoreName(dpy_, win_, title.c_str());
@@ -504,6 +537,16 @@ class X11FrontEnd {
         break;
       case UnmapNotify:
         mapped_ = false;
+        break;
+      case DestroyNotify:
+        // Another client destroyed the window (xdotool windowclose, a session ending): there
+        // is nothing left to draw into or to wait on, so the game ends as on a close.
+        if (ev.xdestroywindow.window == win_) {
+          win_ = 0;
+          mapped_ = false;
+          destroyed_ = true;
+          s_.request_quit();
+        }
         break;
       case ConfigureNotify:
         if (ev.xconfigure.width != width_ || ev.xconfigure.height != height_) {
@@ -566,6 +609,12 @@ class X11FrontEnd {
       KeySym sym = 0;
       XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
       const KeySym base = XLookupKeysym(&ev.xkey, 0);
+      if (s_.entering_initials()) {
+        initials_key(base, text);
+        held_.insert({code, KeyAction::kNone});
+        dirty_ = true;
+        return;
+      }
       KeyAction a = action_for(base, nullptr);
       // "?" is Shift+slash on many layouts: a flipper chord during play, help otherwise.
       if (std::strcmp(text, "?") == 0 && !s_.game().ball_in_play()) a = KeyAction::kHelp;
@@ -618,6 +667,9 @@ class X11FrontEnd {
         case KeyAction::kMute:
           s_.toggle_mute();
           break;
+        case KeyAction::kVersus:
+          s_.toggle_versus();
+          break;
         case KeyAction::kQuit:
           s_.request_quit();
           break;
@@ -650,6 +702,22 @@ class X11FrontEnd {
       dirty_ = true;
     }
     push_sound(made);
+  }
+
+  // A key while the initials of a new high game are typed: letters, Backspace, Enter; Esc
+  // leaves them out.
+  void initials_key(KeySym base, const char* text) {
+    if (base == XK_BackSpace) {
+      s_.initials_backspace();
+    } else if (base == XK_Return || base == XK_KP_Enter) {
+      s_.initials_done(true);
+    } else if (base == XK_Escape) {
+      s_.initials_done(false);
+    } else if (text[0] && !text[1] && std::isalpha(static_cast<unsigned char>(text[0]))) {
+      s_.initials_key(text[0]);
+    } else if (base >= XK_a && base <= XK_z) {
+      s_.initials_key(static_cast<char>('a' + (base - XK_a)));
+    }
   }
 
   bool held_any(unsigned code) const {
@@ -736,7 +804,8 @@ class X11FrontEnd {
   GC gc_ = nullptr;
   Atom wm_protocols_ = 0, wm_delete_ = 0;
   bool detectable_repeat_ = false;
-  bool mapped_ = false, dirty_ = true, exposed_ = true;
+  bool mapped_ = false, dirty_ = true, exposed_ = true, destroyed_ = false;
+  XIOErrorHandler old_io_handler_ = nullptr;
   int width_ = 0, height_ = 0;
   std::string title_;
   std::unique_ptr<FrameBuffer> fb_;

@@ -139,17 +139,65 @@ TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
                         << "this line is damaged\n"
                         << "2026-12-12T10:02:00Z,bob,single,12\n"
                         << "2026-12-12T10:03:00Z,bob,composite,104\n";
-  const Result r =
-      run("compare --table single --balls 100 --scores " + scores + " --plot " + png + " --json");
+  // Old-format lines (the speed was not recorded) count only when asked to.
+  const Result r = run("compare --table single --balls 100 --old-lines --scores " + scores +
+                       " --plot " + png + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("{\"name\": \"human\", \"n\": 3, \"mean_score\": 6,"), std::string::npos)
+  EXPECT_NE(r.out.find("{\"name\": \"ann\", \"n\": 2, \"mean_score\": 3,"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("{\"name\": \"bob\", \"n\": 1, \"mean_score\": 12,"),
+            std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\"name\": \"cheat\", \"n\": 100"), std::string::npos) << r.out;
   EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
   const Result learner = run("compare --agents q --balls 10 --no-human");
   EXPECT_EQ(learner.code, 2);
   EXPECT_NE(learner.out.find("--load q=FILE"), std::string::npos) << learner.out;
+}
+
+TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
+  const std::string scores = dir() + "/scores_new.csv";
+  // The shipped single table's fingerprint, as the front end records it.
+  const Result check = run("check-table " + std::string(PINBALL_TABLES_DIR) + "/single.toml");
+  const auto at = check.out.find("fingerprint ");
+  ASSERT_NE(at, std::string::npos) << check.out;
+  std::string fp = check.out.substr(at + 12, 16);
+  fp.erase(fp.find_last_not_of(" \n)") + 1);
+  while (fp.size() < 16) fp = "0" + fp;
+  std::ofstream f(scores);
+  f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
+  auto line = [&](const std::string& who, const std::string& kind, const std::string& game,
+                  int ball, const std::string& speed, int score) {
+    f << "2026-12-12T10:00:00Z," << who << "," << kind << ",single," << fp << "," << game << ","
+      << ball << ",3," << speed << "," << score << "," << score << ",\n";
+  };
+  line("ann", "person", "v1", 1, "1", 10);
+  line("flail", "agent", "v1", 1, "1", 4);
+  line("ann", "person", "v1", 2, "1", 6);
+  line("flail", "agent", "v1", 2, "1", 6);
+  line("ann", "person", "v1", 3, "1", 14);
+  line("flail", "agent", "v1", 3, "1", 2);
+  line("ann", "person", "g2", 1, "0.25", 90);  // slow motion: left out
+  line("bob", "person", "g3", 1, "1", 3);
+  f.close();
+  const Result r = run("compare --table single --balls 20 --agents do-nothing --player ann "
+                       "--scores " + scores);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("  ann                   3     10.000"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("bob"), std::string::npos) << "--player picks: " << r.out;
+  EXPECT_NE(r.out.find("left out of the people's figures: 1 ball played at a speed other than 1x"),
+            std::string::npos)
+      << r.out;
+  // ann - flail on the same three balls: 6, 0, 12; mean 6, sd 6, t(2) = 4.303.
+  EXPECT_NE(r.out.find("versus, on the same balls: ann - flail = 6.000 per ball, 95% CI -8.906 .. "
+                       "20.906 (3 balls: few balls, a wide CI)"),
+            std::string::npos)
+      << r.out;
+  const Result both = run("compare --table single --balls 20 --agents do-nothing --player ann "
+                          "--player bob --scores " + scores);
+  EXPECT_NE(both.out.find("  bob                   1"), std::string::npos) << both.out;
 }
 
 }  // namespace

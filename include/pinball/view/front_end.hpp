@@ -2,6 +2,7 @@
 // The front end's entry points: an X11 window running a Session (play, watch), or the same
 // Session drawn offscreen on a virtual clock for --screenshot, or heard offscreen for --wav
 // (no display or sound card needed).
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -27,14 +28,16 @@ struct FrontEndOptions {
                               // frame to stdout (tests and tools)
   std::string wav;            // non-empty: render the sound offscreen, write this WAV, exit
   int volume = 70;            // sound volume 0..100 (mute: SessionOptions::muted)
+  std::function<void()> on_open;  // run_window: called once the window exists (a banner)
 };
 
 inline constexpr int kScreenshotHeight = 960;
 inline constexpr double kFrameRate = 60.0;  // frames per second the window aims for
 
-// Opens the window and runs the session until Esc or the window manager's close; returns the
-// process exit code (0). Throws NoDisplayError when there is no display, UserError for bad
-// options.
+// Opens the window and runs the session until Esc, the window manager's close, the window's
+// destruction by another client or the loss of the X connection (each of which ends it as a
+// close: the session finishes and saves); returns the process exit code (0, or 128 + the
+// signal that stopped it). Throws NoDisplayError when there is no display.
 int run_window(Session& session, const FrontEndOptions& options);
 
 // Runs the session for options.frames frames of 1/kFrameRate s each on a virtual clock,

@@ -34,10 +34,22 @@ struct IntBox {
   int x = 0, y = 0, w = 0, h = 0;
 };
 
-// The HUD's strings; the HUD is redrawn only when they change.
+// The HUD's strings; the HUD is redrawn only when they change. Row 1: score (big), ball,
+// high (the high game, or the versus opponent's total); row 2: who, a note (alert first,
+// then slow, then best ball), right (table, speed, frame rate).
 struct HudText {
-  std::string score, ball, high, who, right, slow;
+  std::string score, ball, high, who, right, slow, best, alert;
+  bool versus = false;  // high is the opponent's total (drawn as a score, in its colour)
+  bool agent = false;   // an agent plays (who in the agents' colour)
   bool operator==(const HudText&) const = default;
+};
+
+// A text the last draw() put in the HUD, the footer, a prompt or a panel: what, where it went
+// (its advance width times the font's ascent + descent) and the box it must stay inside.
+struct DrawnText {
+  std::string text;
+  PixelBox box, within;
+  std::string where;  // "hud", "footer", "prompt", "panel", "help"
 };
 
 class Renderer {
@@ -59,8 +71,11 @@ class Renderer {
   void set_full_redraw(bool on) { full_redraw_ = on; }
   // The layout of the last frame drawn.
   const Layout& layout() const { return layout_; }
-  // How many times the static layer was (re)built: once per size and table.
+  // How many times the static layer was (re)built: once per size, table and footer.
   int static_builds() const { return static_builds_; }
+  // The texts of the HUD, footer, prompts, panels and help as last drawn (tests check that
+  // none runs out of its box or into another).
+  std::vector<DrawnText> texts() const;
 
  private:
   void build_static(const Session& s, int w, int h);
@@ -73,7 +88,8 @@ class Renderer {
   bool prev_full_ = true, full_redraw_ = false;
   std::vector<IntBox> damage_;
   HudText prev_hud_;
-  int static_w_ = 0, static_h_ = 0, static_gen_ = -1;
+  int static_w_ = 0, static_h_ = 0, static_gen_ = -1, static_footer_ = -1;
+  std::vector<DrawnText> footer_texts_, hud_texts_, frame_texts_;
   int static_builds_ = 0;
   Layout layout_;
 };

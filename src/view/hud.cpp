@@ -1,0 +1,585 @@
+#include "hud.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pinball::view::hud {
+
+namespace {
+
+constexpr const char* kFont = "DejaVu Sans";
+constexpr Rgb kText{0.91, 0.93, 0.99};
+constexpr Rgb kLabel{0.5, 0.56, 0.7};
+constexpr Rgb kAccent{1.0, 0.85, 0.3};
+constexpr Rgb kAlert{1.0, 0.38, 0.33};
+constexpr Rgb kAgent{0.5, 0.84, 1.0};
+constexpr Rgb kWin{0.45, 1.0, 0.55};
+// Type smaller than this is not drawn at full length: items are dropped or cut instead.
+constexpr double kMinText = 6.5;
+// The prompt band's height above the table's middle, as the renderer's damage boxes use it.
+constexpr double kPromptY = 0.36;
+
+enum class Align { kLeft, kCentre, kRight };
+
+double font_px(const Layout& l, double metres, double min_px) {
+  return std::max(min_px, metres * l.scale);
+}
+
+std::string speed_text(double s) {
+  char buf[32];
+  if (s >= 1) {
+    std::snprintf(buf, sizeof buf, "%gx", s);
+  } else {
+    std::snprintf(buf, sizeof buf, "1/%gx", 1 / s);
+  }
+  return buf;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Text drawn with cairo's toy API and logged with its box.
+class Painter {
+ public:
+  Painter(cairo_t* cr, std::vector<DrawnText>* log) : cr_(cr), log_(log) {}
+  void font(double size, bool bold) {
+    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size);
+  }
+  double width(const std::string& s, double size, bool bold) {
+    font(size, bold);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e.x_advance;
+  }
+  // Ascent and descent of the font, per pixel of size.
+  double ascent(double size) {
+    font(size, true);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr_, &fe);
+    return fe.ascent;
+  }
+  double descent(double size) {
+    font(size, true);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr_, &fe);
+    return fe.descent;
+  }
+  // `s` cut with an ellipsis to at most `w` pixels wide.
+  std::string cut(const std::string& s, double size, bool bold, double w) {
+    if (width(s, size, bold) <= w) return s;
+    std::string t = s;
+    while (!t.empty()) {
+      t.pop_back();
+      while (!t.empty() && (static_cast<unsigned char>(t.back()) & 0xc0) == 0x80) t.pop_back();
+      if (!t.empty()) t.pop_back();  // the lead byte of a multi-byte character, or a char
+      if (width(t + "…", size, bold) <= w) return t + "…";
+    }
+    return "";
+  }
+  // Draws `s` with its baseline at y; returns its width.
+  double draw(const std::string& s, double x, double y, double size, const Rgb& c, Align a,
+              bool bold, const PixelBox& within, const char* where, double alpha = 1.0) {
+    if (s.empty()) return 0;
+    const double w = width(s, size, bold);
+    double x0 = x;
+    if (a == Align::kCentre) x0 = x - w / 2;
+    if (a == Align::kRight) x0 = x - w;
+    x0 = std::round(x0);
+    const double y0 = std::round(y);
+    font(size, bold);
+    cairo_move_to(cr_, x0, y0);
+    cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha);
+    cairo_show_text(cr_, s.c_str());
+    if (log_) {
+      const double asc = ascent(size), desc = descent(size);
+      log_->push_back(DrawnText{s, PixelBox{x0, y0 - asc, w, asc + desc}, within, where});
+    }
+    return w;
+  }
+  cairo_t* cr() const { return cr_; }
+
+ private:
+  cairo_t* cr_;
+  std::vector<DrawnText>* log_;
+};
+
+void rounded_rect(cairo_t* cr, double x, double y, double w, double h, double r) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x + w - r, y + r, r, -kPi / 2, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, kPi / 2);
+  cairo_arc(cr, x + r, y + h - r, r, kPi / 2, kPi);
+  cairo_arc(cr, x + r, y + r, r, kPi, 3 * kPi / 2);
+  cairo_close_path(cr);
+}
+
+// One HUD row: at most one item per alignment, fitted between x0 and x1. Too wide, the row's
+// type shrinks (not below kMinText); still too wide, the least important item goes; a lone
+// item is cut.
+struct Item {
+  std::string text;
+  double size = 10;
+  bool bold = false;
+  Rgb colour = kText;
+  int priority = 0;
+  Align align = Align::kLeft;
+  double y = 0;  // baseline
+};
+
+void place_row(Painter& p, std::vector<Item> items, double x0, double x1, const PixelBox& within) {
+  std::erase_if(items, [](const Item& i) { return i.text.empty(); });
+  const double avail = x1 - x0;
+  while (!items.empty()) {
+    double smallest = 1e9, largest = 0;
+    for (const Item& i : items) smallest = std::min(smallest, i.size), largest = std::max(largest, i.size);
+    for (double k = 1.0;; k *= 0.93) {
+      const bool last_try = smallest * k * 0.93 < kMinText;
+      std::vector<double> w;
+      double total = 0;
+      for (const Item& i : items) total += w.emplace_back(p.width(i.text, i.size * k, i.bold));
+      // The gap between items: a few characters of the row's smallest type.
+      const double gap = std::max(6.0, 1.2 * smallest * k);
+      total += gap * static_cast<double>(items.size() - 1);
+      if (total <= avail || (items.size() == 1 && last_try)) {
+        double left_end = x0, right_start = x1;
+        for (std::size_t n = 0; n < items.size(); ++n) {
+          if (items[n].align == Align::kLeft) left_end = x0 + w[n] + gap;
+          if (items[n].align == Align::kRight) right_start = x1 - w[n] - gap;
+        }
+        for (std::size_t n = 0; n < items.size(); ++n) {
+          const Item& i = items[n];
+          const double size = i.size * k;
+          std::string text = i.text;
+          if (total > avail) text = p.cut(text, size, i.bold, avail);  // a lone item, cut
+          if (i.align == Align::kLeft) {
+            p.draw(text, x0, i.y, size, i.colour, Align::kLeft, i.bold, within, "hud");
+          } else if (i.align == Align::kRight) {
+            p.draw(text, x1, i.y, size, i.colour, Align::kRight, i.bold, within, "hud");
+          } else {
+            const double cx = std::clamp((x0 + x1) / 2 - w[n] / 2, left_end,
+                                         std::max(left_end, right_start - w[n]));
+            p.draw(text, cx, i.y, size, i.colour, Align::kLeft, i.bold, within, "hud");
+          }
+        }
+        return;
+      }
+      if (last_try) break;
+    }
+    // Drop the least important item (the last of equals).
+    auto drop = items.begin();
+    for (auto it = items.begin(); it != items.end(); ++it) {
+      if (it->priority <= drop->priority) drop = it;
+    }
+    items.erase(drop);
+  }
+}
+
+// Lines of a centred panel, each fitted to the panel's width.
+struct Line {
+  std::string text;
+  double size = 10;  // before the panel's fit
+  Rgb colour = kText;
+  bool bold = false;
+  std::vector<std::string> cells;  // a table row instead of `text`: three columns
+};
+
+void draw_panel(Painter& p, const Layout& l, std::vector<Line> lines, const char* where) {
+  const double pw = std::min(l.field.w * 0.94, l.content.w - 4);
+  const double pad = std::max(6.0, lines.empty() ? 6.0 : lines[0].size * 0.6);
+  const double room = l.field.h * 0.92 - 2 * pad;
+  // A line's height: 1.5 times its type, or the font's own height where that is more.
+  const auto line_h = [&](double size) {
+    return std::max(size * 1.5, p.ascent(size) + p.descent(size) + 0.5);
+  };
+  double k = 1.0, total = 0;
+  for (int i = 0; i < 60; ++i, k *= 0.95) {
+    total = 0;
+    for (const Line& ln : lines) total += line_h(std::max(4.0, ln.size * k));
+    if (total <= room) break;
+  }
+  const double ph = total + 2 * pad;
+  const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
+  cairo_t* cr = p.cr();
+  rounded_rect(cr, px, py, pw, ph, std::min(pad, 10.0));
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.94);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
+  cairo_stroke(cr);
+  const PixelBox inside{px + pad * 0.5, py, pw - pad, ph};
+  const double inner = pw - 2 * pad;
+  double y = py + pad;
+  for (const Line& ln : lines) {
+    double size = std::max(4.0, ln.size * k);
+    y += line_h(size);
+    const double base = y - p.descent(size) - 0.25;
+    if (ln.cells.empty()) {
+      const double w = p.width(ln.text, size, ln.bold);
+      if (w > inner) size = std::max(kMinText, size * inner / w);
+      p.draw(p.cut(ln.text, size, ln.bold, inner), px + pw / 2, base, size, ln.colour,
+             Align::kCentre, ln.bold, inside, where);
+      continue;
+    }
+    const double col = inner / static_cast<double>(ln.cells.size());
+    for (std::size_t c = 0; c < ln.cells.size(); ++c) {
+      const double cx = px + pad + col * (static_cast<double>(c) + 0.5);
+      p.draw(p.cut(ln.cells[c], size, ln.bold, col - 4), cx, base, size, c == 0 ? kLabel : ln.colour,
+             Align::kCentre, ln.bold, inside, where);
+    }
+  }
+}
+
+std::string points(std::int64_t n) {
+  return std::to_string(n);
+}
+
+std::string fixed(double v, int digits = 1) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+// The versus panel: the balls so far, and at the end the means, the paired difference with
+// its 95% CI and who won.
+std::vector<Line> versus_lines(const Session& s, double size) {
+  const Match& m = *s.match();
+  std::vector<Line> out;
+  const bool final = m.phase == Match::Phase::kFinal;
+  const std::string agent = m.agent;
+  out.push_back({final ? "MATCH OVER" : "BALL " + std::to_string(m.ball + 1) + " OF " + std::to_string(m.balls),
+                 size * 1.5, kAccent, true, {}});
+  out.push_back({"", size, kLabel, true, {"ball", "you", agent}});
+  const std::size_t n = m.agent_scores.size();
+  const std::size_t first = n > 8 ? n - 8 : 0;
+  for (std::size_t i = first; i < n; ++i) {
+    out.push_back({"", size, kText, false,
+                   {std::to_string(i + 1), points(m.person[i]), points(m.agent_scores[i])}});
+  }
+  out.push_back({"", size, kAccent, true, {"total", points(m.person_total()), points(m.agent_total())}});
+  if (!final) {
+    out.push_back({"next ball: Space (or wait)", size, kLabel, false, {}});
+    return out;
+  }
+  const PairedDifference d = m.paired();
+  out.push_back({"mean per ball: you " + fixed(d.mean_a) + ", " + agent + " " + fixed(d.mean_b),
+                 size, kText, false, {}});
+  if (d.has_ci) {
+    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " per ball, 95% CI " +
+                       fixed(d.low()) + " to " + fixed(d.high()),
+                   size, kText, true, {}});
+  } else {
+    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " (one ball: no CI)", size,
+                   kText, true, {}});
+  }
+  const std::int64_t a = m.person_total(), b = m.agent_total();
+  out.push_back({a > b ? "YOU WIN" : (a < b ? upper(agent) + " WINS" : "A DRAW"), size * 1.4,
+                 a >= b ? kWin : kAlert, true, {}});
+  out.push_back({d.excludes_zero() ? "the CI excludes 0: a real difference on these balls"
+                                   : "the CI includes 0: over " + std::to_string(d.n) +
+                                         " balls this could be luck",
+                 size * 0.9, kLabel, false, {}});
+  out.push_back({"a handful of balls gives a wide CI (--balls N for more)", size * 0.9, kLabel,
+                 false, {}});
+  out.push_back({"you had the plunger and nudges; agents launch at full", size * 0.9, kLabel,
+                 false, {}});
+  out.push_back({"strength and never nudge (the game's rule)", size * 0.9, kLabel, false, {}});
+  out.push_back({"Space: a new match    V: free play", size, kText, false, {}});
+  return out;
+}
+
+std::vector<Line> initials_lines(const Session& s, double size) {
+  std::string slots;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (i) slots += ' ';
+    slots += i < s.initials().size() ? s.initials()[i] : '_';
+  }
+  const std::int64_t total = s.match() ? s.match()->person_total() : s.game().score();
+  return {{"NEW HIGH GAME", size * 1.5, kAccent, true, {}},
+          {points(total), size * 1.8, kText, true, {}},
+          {"your initials", size, kLabel, false, {}},
+          {slots, size * 2.0, kAccent, true, {}},
+          {"letters, Backspace, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
+}
+
+}  // namespace
+
+HudText hud_text(const Session& s, const FrameStats& stats) {
+  const Game& game = s.game();
+  HudText h;
+  h.agent = !s.person_playing() && !s.replay();
+  if (const Match* m = s.match()) {
+    h.versus = true;
+    h.score = "YOU " + points(m->person_total());
+    h.ball = "BALL " + std::to_string(m->ball + 1) + " / " + std::to_string(m->balls);
+    h.high = upper(m->agent) + " " + points(m->agent_total());
+    switch (m->phase) {
+      case Match::Phase::kPerson:
+        h.who = "your ball";
+        break;
+      case Match::Phase::kAgent:
+        h.who = m->agent + "'s ball (Space skips)";
+        break;
+      case Match::Phase::kResult:
+        h.who = "ball " + std::to_string(m->ball + 1) + " done";
+        break;
+      case Match::Phase::kFinal:
+        h.who = "match over";
+        break;
+    }
+  } else if (const Replay* r = s.replay()) {
+    h.score = points(game.score());
+    h.ball = "REPLAY  ball " + std::to_string(r->ball);
+    h.high = "played " + points(r->score);
+    h.who = "replay: " + r->player + " " + r->time.substr(0, 10);
+  } else {
+    h.score = points(game.score());
+    h.ball = game.game_over() ? "GAME OVER"
+                              : "BALL " + std::to_string(game.ball_number()) + " / " +
+                                    std::to_string(game.balls_per_game());
+    const auto& hg = s.bests().game;
+    h.high = hg ? "HIGH GAME " + points(hg->score) + " " + hg->shown_name() : "HIGH GAME —";
+    if (const auto& bb = s.bests().ball) h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
+    h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
+  }
+  char right[128];
+  std::snprintf(right, sizeof right, "%s  speed %s  %s", s.table().name.c_str(),
+                speed_text(s.speed()).c_str(),
+                stats.fps > 0 ? (std::to_string(static_cast<int>(std::lround(stats.fps))) + " fps").c_str()
+                              : "idle");
+  h.right = right;
+  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
+    h.slow = "(running at " + fixed(stats.sim_rate) + "x)";
+  } else if (s.speed() != 1 && s.person_playing()) {
+    h.slow = "not 1x: no high score";
+  }
+  h.alert = s.save_error();
+  return h;
+}
+
+void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
+              std::vector<DrawnText>* log) {
+  Painter p(cr, log);
+  const PixelBox& b = l.hud;
+  const double pad = std::max(1.0, b.h * 0.12);
+  double big = font_px(l, 0.034, 14), mid = font_px(l, 0.016, 9), small = font_px(l, 0.0125, 8);
+  // Two rows in the strip's height: the type shrinks with a small window (measured at each
+  // size: hinted fonts are relatively taller when small).
+  const double room = b.h - 2 * pad;
+  for (int i = 0; i < 60 && p.ascent(big) + p.descent(big) + p.ascent(small) + p.descent(small) > room;
+       ++i) {
+    big *= 0.95;
+    small *= 0.95;
+  }
+  mid = std::min(mid, big);
+  const double y1 = b.y + pad + p.ascent(big);
+  const double y2 = b.y + b.h - pad - p.descent(small);
+  const double x0 = b.x + pad * 1.2, x1 = b.x + b.w - pad * 1.2;
+  // The smaller row-1 items sit a little above the big score's baseline, still inside row 1.
+  const double y1s = std::max(b.y + pad + p.ascent(mid), y1 - big * 0.22);
+  place_row(p,
+            {{h.score, big, true, kAccent, 5, Align::kLeft, y1},
+             {h.ball, mid, true, kText, 4, Align::kCentre, y1s},
+             {h.high, h.versus ? mid : small, true, h.versus ? kAgent : kLabel, 3, Align::kRight,
+              y1s}},
+            x0, x1, b);
+  Item note{h.best, small, true, kLabel, 1, Align::kCentre, y2};
+  if (!h.slow.empty()) note = Item{h.slow, small, false, kAlert, 2, Align::kCentre, y2};
+  if (!h.alert.empty()) note = Item{h.alert, small, true, kAlert, 6, Align::kCentre, y2};
+  place_row(p,
+            {{h.who, small, true, h.agent ? kAgent : kText, 3, Align::kLeft, y2}, note,
+             {h.right, small, false, kLabel, 2, Align::kRight, y2}},
+            x0, x1, b);
+}
+
+int footer_mode(const Session& s) {
+  if (s.entering_initials()) return 1;
+  if (s.replay()) return 2;
+  if (const Match* m = s.match()) {
+    switch (m->phase) {
+      case Match::Phase::kPerson:
+        return 3;
+      case Match::Phase::kAgent:
+        return 4;
+      case Match::Phase::kResult:
+        return 5;
+      case Match::Phase::kFinal:
+        return 6;
+    }
+  }
+  return s.person_playing() ? 7 : 8;
+}
+
+void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
+  // Longest first: the first that fits in readable type is shown.
+  static const std::vector<std::vector<std::string>> kVariants = {
+      {},
+      {"type your initials    Backspace    Enter done    Esc none", "initials: letters, Enter",
+       "Enter"},
+      {"Space restart    + - speed    P pause    F1 help    Esc quit", "Space restart   Esc quit",
+       "Esc quit"},
+      {"Z ⇧ flippers ⇧ /    hold Space plunger    X . ↑ nudge    P pause    V leave versus    "
+       "F1 help    Esc quit",
+       "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"},
+      {"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help    Esc "
+       "quit",
+       "Space skip   + - speed   F1 help", "F1 help   Esc quit"},
+      {"Space next ball    V leave versus    F1 help    Esc quit", "Space next ball   Esc quit",
+       "Esc quit"},
+      {"Space new match    V free play    F1 help    Esc quit", "Space new match   Esc quit",
+       "Esc quit"},
+      {"Z ⇧ flippers ⇧ /    hold Space plunger    X . ↑ nudge    P pause    V versus    A player"
+       "    F1 help    Esc quit",
+       "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"},
+      {"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    Esc "
+       "quit",
+       "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"},
+  };
+  Painter p(cr, log);
+  const PixelBox& b = l.footer;
+  const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
+  const double per_px = (p.ascent(100) + p.descent(100)) / 100;
+  const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
+  const auto& variants = kVariants[static_cast<std::size_t>(std::clamp(mode, 1, 8))];
+  std::string keys = variants.back();
+  double size = nominal;
+  for (const std::string& v : variants) {
+    const double w = p.width(v, nominal, false);
+    const double fit = w > avail ? nominal * avail / w : nominal;
+    if (fit >= 7 || &v == &variants.back()) {
+      keys = v;
+      size = std::max(std::min(fit, nominal), 4.0);
+      break;
+    }
+  }
+  keys = p.cut(keys, size, false, avail);
+  const double base = b.y + b.h / 2 + (p.ascent(size) - p.descent(size)) / 2;
+  p.draw(keys, b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
+}
+
+void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
+  const Game& game = s.game();
+  if (panel_showing(s)) return;
+  const bool waiting = game.waiting_for_launch() && s.person_playing();
+  if (!game.game_over() && !waiting) return;
+  Painter p(cr, log);
+  const TableSpec& t = s.table();
+  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * kPromptY));
+  const double size = font_px(l, 0.018, 10);
+  // The band the renderer redraws for prompts: [c.y - 6 size, c.y + 2.5 size] over the field.
+  const PixelBox band{l.field.x, c.y() - size * 6, l.field.w, size * 8.5};
+  const double avail = l.field.w - 2 * size;
+  auto line = [&](const std::string& text, double y, double sz, const Rgb& col, bool bold,
+                  double alpha = 1.0) {
+    const double w = p.width(text, sz, bold);
+    if (w > avail) sz = std::max(kMinText, sz * avail / w);
+    p.draw(p.cut(text, sz, bold, avail), c.x(), y, sz, col, Align::kCentre, bold, band, "prompt",
+           alpha);
+  };
+  if (game.game_over()) {
+    line("GAME OVER", c.y() - size * 2.2, font_px(l, 0.04, 16), kAlert, true);
+    line("score " + points(game.score()), c.y() - size * 0.6, size, kText, true);
+    if (s.person_playing()) line("Space: play again", c.y() + size * 1.0, size, kLabel, false);
+    return;
+  }
+  const bool plunger = t.launcher.min_speed < t.launcher.speed;
+  if (const Match* m = s.match()) {
+    line("ball " + std::to_string(m->ball + 1) + " of " + std::to_string(m->balls) +
+             ": your turn, then " + m->agent + "'s on the same ball",
+         c.y() - size * 3.2, size * 0.85, kAccent, true);
+    if (m->ball == 0) {
+      line("you have the plunger and nudges; agents launch at full strength, no nudges",
+           c.y() - size * 1.7, size * 0.75, kLabel, false);
+    }
+  }
+  line(plunger ? "hold Space, release to launch" : "Space to launch", c.y(), size, kText, true,
+       0.85);
+}
+
+bool panel_showing(const Session& s) {
+  if (s.entering_initials()) return true;
+  const Match* m = s.match();
+  return m && (m->phase == Match::Phase::kResult || m->phase == Match::Phase::kFinal);
+}
+
+void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
+  if (!panel_showing(s)) return;
+  Painter p(cr, log);
+  const double size = font_px(l, 0.017, 9);
+  draw_panel(p, l, s.entering_initials() ? initials_lines(s, size) : versus_lines(s, size),
+             "panel");
+}
+
+void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
+  static const char* const kKeys[][2] = {
+      {"Left Shift / Z", "left flipper (hold)"},
+      {"Right Shift / slash", "right flipper (hold)"},
+      {"Space (hold)", "plunger: pull, release to launch"},
+      {"Enter", "launch, as Space"},
+      {"X / . / Up", "nudge left, right, up (too many: tilt)"},
+      {"P", "pause / resume"},
+      {"N", "new game (in versus: a new match)"},
+      {"V", "versus: you and an agent, same balls"},
+      {"T", "next table"},
+      {"A", "next player: you, then each agent"},
+      {"+ / -", "speed 1/4x .. 64x (not 1x: no high score)"},
+      {"H", "overlay: control region, decisions"},
+      {"M", "sound off / on"},
+      {"F1 / ?", "this help (it pauses the game)"},
+      {"Esc", "quit"},
+  };
+  Painter p(cr, log);
+  std::string mode;
+  if (s.replay()) mode = "a replay: Space restarts it";
+  if (s.match()) mode = "versus: Space skips the agent's ball, then the next";
+  const double n = static_cast<double>(std::size(kKeys)) + (mode.empty() ? 0 : 1);
+  const double pw = std::min(l.field.w * 0.94, l.content.w - 4), ph = l.field.h * 0.9;
+  const double px = l.field.x + (l.field.w - pw) / 2;
+  double size = font_px(l, 0.0145, 9);
+  // Fit the two columns across and the rows (title, keys, mode line) down; measured again at
+  // the new size, since hinted widths do not scale exactly.
+  double kw = 0, dw = 0, pad = 0, gap = 0;
+  for (int pass = 0; pass < 8; ++pass) {
+    kw = dw = 0;
+    for (const auto& k : kKeys) {
+      kw = std::max(kw, p.width(k[0], size, true));
+      dw = std::max(dw, p.width(k[1], size, false));
+    }
+    pad = std::max(4.0, size * 0.9);
+    gap = size * 0.9;
+    const double rh = std::max(size * 1.55, p.ascent(size) + p.descent(size) + 0.5);
+    const double across = (pw - 2 * pad - gap) / (kw + dw);
+    const double down = ph / ((n + 2.6) * rh);
+    const double k = std::min(across, down);
+    if (k >= 1.0) break;
+    size *= std::min(k, 0.98);
+  }
+  const double row = std::max(size * 1.55, p.ascent(size) + p.descent(size) + 0.5);
+  const double height = row * (n + 2.6);
+  const double py = l.field.y + (l.field.h - height) / 2;
+  rounded_rect(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.92);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
+  cairo_stroke(cr);
+  const PixelBox inside{px + 1, py + 1, pw - 2, height - 2};
+  double y = py + row * 1.3;
+  p.draw("KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true, inside, "help");
+  y += row * 1.1;
+  const double split = px + pad + kw;
+  for (const auto& key : kKeys) {
+    p.draw(key[0], split, y, size, kText, Align::kRight, true, inside, "help");
+    p.draw(key[1], split + gap, y, size, kLabel, Align::kLeft, false, inside, "help");
+    y += row;
+  }
+  if (!mode.empty()) {
+    p.draw(p.cut(mode, size, false, pw - 2 * pad), px + pw / 2, y, size, kAccent, Align::kCentre,
+           false, inside, "help");
+  }
+}
+
+}  // namespace pinball::view::hud

@@ -1,0 +1,34 @@
+#pragma once
+// The renderer's text furniture (private to src/view): the HUD strip, the key footer, the
+// prompts, the F1 help panel and the panels of versus matches and initials entry. Each text
+// is fitted to its box (smaller type, then fewer items, then cut with an ellipsis) and logged
+// with its box, so tests can check that nothing runs into anything at any window size.
+#include <cairo.h>
+
+#include <string>
+#include <vector>
+
+#include "pinball/view/layout.hpp"
+#include "pinball/view/renderer.hpp"
+#include "pinball/view/session.hpp"
+
+namespace pinball::view::hud {
+
+// The HUD's strings for this frame (the HUD is redrawn only when they change).
+HudText hud_text(const Session& s, const FrameStats& stats);
+// The HUD strip's texts, fitted into l.hud.
+void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session& s,
+              std::vector<DrawnText>* log);
+// Which footer the session's mode shows (the keys that do something now); the renderer
+// rebuilds its static layer, which holds the footer, when it changes.
+int footer_mode(const Session& s);
+void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log);
+// The lasting prompts in the table's prompt band ("Space to launch", game over, whose turn).
+void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
+// A panel covers the table (versus results, initials entry): frames are then drawn whole.
+bool panel_showing(const Session& s);
+void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
+// The F1 help panel: every key, fitted inside its border.
+void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
+
+}  // namespace pinball::view::hud

@@ -1,0 +1,252 @@
+// The HUD, footer, prompts, help and versus panels as drawn: every text inside its box and
+// clear of the others at every window size, the footer naming only keys that work, the
+// scores file's failure said in the window, incremental drawing still exact in a match.
+#include <cairo.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../test_tables.hpp"
+#include "pinball/game/scores.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/view/layout.hpp"
+#include "pinball/view/renderer.hpp"
+#include "pinball/view/session.hpp"
+
+namespace pinball::view {
+namespace {
+
+using testing_support::shipped;
+
+class Idle : public Controller {
+ public:
+  std::string name() const override { return "idle"; }
+  void before_step(Game&) override {}
+};
+
+std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/hud_" + std::to_string(getpid()) + "_" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+SessionOptions options(const std::string& dir) {
+  SessionOptions o;
+  o.tables = {shipped("arcade"), shipped("single")};
+  o.player = "Maximiliana-Longname";
+  o.seed = 18;
+  o.agents = {"idle"};
+  o.make_controller = [](const std::string&, const TableSpec&) -> std::unique_ptr<Controller> {
+    return std::make_unique<Idle>();
+  };
+  o.scores_path = dir + "/scores.csv";
+  return o;
+}
+
+template <typename F>
+void run_until(Session& s, F done, double max_s) {
+  for (int f = 0; f < max_s * 60 && !done(); ++f) s.advance(1.0 / 60);
+}
+
+void full_plunge(Session& s) {
+  s.launch_key();
+  s.advance(1.05);
+  s.launch_release();
+}
+
+bool inside(const PixelBox& a, const PixelBox& b) {
+  const double e = 0.5;  // rounding of the baseline to whole pixels
+  return a.x >= b.x - e && a.y >= b.y - e && a.x + a.w <= b.x + b.w + e &&
+         a.y + a.h <= b.y + b.h + e;
+}
+
+bool overlap(const PixelBox& a, const PixelBox& b) {
+  const double e = 0.25;
+  return a.x + e < b.x + b.w && b.x + e < a.x + a.w && a.y + e < b.y + b.h && b.y + e < a.y + a.h;
+}
+
+// Draws `s` at w x h and checks every logged text: inside its box, apart from the others of
+// its kind (table cells of one row and key/description pairs share a line, never a box).
+void check_texts(Session& s, int w, int h, const std::string& what) {
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  Renderer r;
+  r.draw(img, s, FrameStats{60, 1});
+  const std::vector<DrawnText> texts = r.texts();
+  ASSERT_FALSE(texts.empty());
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    const DrawnText& a = texts[i];
+    EXPECT_TRUE(inside(a.box, a.within))
+        << what << " " << w << "x" << h << ": " << a.where << " text '" << a.text << "' at "
+        << a.box.x << "," << a.box.y << " " << a.box.w << "x" << a.box.h << " runs out of "
+        << a.within.x << "," << a.within.y << " " << a.within.w << "x" << a.within.h;
+    for (std::size_t j = i + 1; j < texts.size(); ++j) {
+      const DrawnText& b = texts[j];
+      if (a.where != b.where) continue;
+      EXPECT_FALSE(overlap(a.box, b.box))
+          << what << " " << w << "x" << h << ": '" << a.text << "' runs into '" << b.text << "'";
+    }
+  }
+  cairo_surface_destroy(img);
+}
+
+const std::vector<std::pair<int, int>> kSizes = {
+    {160, 240}, {300, 300}, {400, 300}, {640, 480}, {800, 600}, {900, 600}, {480, 960},
+    {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}};
+
+TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
+  const std::string dir = fresh_dir("sizes");
+  const TableSpec arcade = load_table(shipped("arcade"));
+  ScoreRecord r{"2026-01-01T00:00:00Z", "Bartholomew-the-Magnificent", "arcade", 1234567};
+  r.fingerprint = arcade.fingerprint();
+  r.game = "g";
+  r.ball = 1;
+  r.balls = 3;
+  r.speed = 1;
+  r.game_score = 12345678;
+  append_score(dir + "/scores.csv", r);
+  SessionOptions o = options(dir);
+  Session play(o);
+  play.slower();  // a note in row 2: "not 1x"
+  for (const auto& [w, h] : kSizes) check_texts(play, w, h, "play");
+  SessionOptions wo = options(dir);
+  wo.first_agent = "idle";
+  Session watch(wo);
+  for (const auto& [w, h] : kSizes) check_texts(watch, w, h, "watch");
+  play.toggle_help();
+  for (const auto& [w, h] : kSizes) check_texts(play, w, h, "help");
+}
+
+TEST(Hud, VersusPanelsFitAtEverySize) {
+  SessionOptions o = options(fresh_dir("versus"));
+  o.versus = "idle";
+  o.balls = 2;
+  Session s(o);
+  for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus, ball 1");
+  for (int ball = 0; ball < 2; ++ball) {
+    full_plunge(s);
+    run_until(s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 600);
+    s.launch_key();  // skip the agent's ball
+    ASSERT_EQ(s.match()->phase, Match::Phase::kResult);
+    if (ball == 0) {
+      for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus result");
+    }
+    s.launch_key();
+  }
+  ASSERT_EQ(s.match()->phase, Match::Phase::kFinal);
+  ASSERT_TRUE(s.entering_initials()) << "a first versus game is a new high game";
+  for (const auto& [w, h] : kSizes) check_texts(s, w, h, "initials");
+  s.initials_done(false);
+  for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus final");
+  // The final panel says who won, with the paired difference's CI and the warning about it.
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  std::string all;
+  for (const DrawnText& t : r.texts()) all += t.text + "\n";
+  EXPECT_NE(all.find("MATCH OVER"), std::string::npos) << all;
+  EXPECT_NE(all.find("A DRAW"), std::string::npos) << "idle and a person who does nothing: " << all;
+  EXPECT_NE(all.find("95% CI 0.0 to 0.0"), std::string::npos) << all;
+  EXPECT_NE(all.find("a handful of balls gives a wide CI"), std::string::npos) << all;
+  EXPECT_NE(all.find("never nudge"), std::string::npos) << "the asymmetry is said: " << all;
+  cairo_surface_destroy(img);
+}
+
+std::string footer_of(Session& s) {
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 900, 1000);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  std::string f;
+  for (const DrawnText& t : r.texts()) {
+    if (t.where == "footer") f += t.text;
+  }
+  cairo_surface_destroy(img);
+  return f;
+}
+
+TEST(Hud, TheFooterListsOnlyKeysThatWorkNow) {
+  SessionOptions o = options(fresh_dir("footer"));
+  Session play(o);
+  const std::string p = footer_of(play);
+  EXPECT_NE(p.find("flippers"), std::string::npos) << p;
+  EXPECT_NE(p.find("plunger"), std::string::npos) << p;
+  o.first_agent = "idle";
+  Session watch(o);
+  const std::string w = footer_of(watch);
+  EXPECT_EQ(w.find("flippers"), std::string::npos) << "an agent owns the flippers: " << w;
+  EXPECT_EQ(w.find("plunger"), std::string::npos) << w;
+  EXPECT_EQ(w.find("launch"), std::string::npos) << w;
+  EXPECT_NE(w.find("A player"), std::string::npos) << w;
+  watch.next_player();  // the person again: the footer follows
+  EXPECT_NE(footer_of(watch).find("flippers"), std::string::npos);
+}
+
+TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {
+  const std::string dir = fresh_dir("unwritable");
+  std::ofstream(dir + "/file") << "x";
+  SessionOptions o = options(dir);
+  o.scores_path = dir + "/file/scores.csv";
+  o.warn = [](const std::string&) {};
+  Session s(o);
+  full_plunge(s);
+  run_until(s, [&] { return !s.game().ball_scores().empty(); }, 600);
+  ASSERT_FALSE(s.save_error().empty());
+  for (const auto& [w, h] : kSizes) check_texts(s, w, h, "alert");
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  Renderer r;
+  r.draw(img, s, FrameStats{});
+  bool shown = false;
+  for (const DrawnText& t : r.texts()) {
+    shown = shown || (t.where == "hud" && t.text.find("scores not saved") == 0);
+  }
+  EXPECT_TRUE(shown) << s.save_error();
+  cairo_surface_destroy(img);
+}
+
+int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
+  cairo_surface_flush(a);
+  cairo_surface_flush(b);
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  int n = 0;
+  for (int y = 0; y < h; ++y) {
+    const auto* ra = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) +
+                                                            y * cairo_image_surface_get_stride(a));
+    const auto* rb = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) +
+                                                            y * cairo_image_surface_get_stride(b));
+    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
+  }
+  return n;
+}
+
+TEST(Hud, IncrementalDrawingMatchesAFullRedrawThroughAVersusMatch) {
+  SessionOptions o = options(fresh_dir("incremental"));
+  o.versus = "idle";
+  o.balls = 2;
+  Session s(o);
+  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 360, 720);
+  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 360, 720);
+  Renderer incremental, full;
+  full.set_full_redraw(true);
+  int phases = 0;
+  Match::Phase last = s.match()->phase;
+  for (int frame = 0; frame < 3000 && s.match()->phase != Match::Phase::kFinal; ++frame) {
+    if (s.match()->phase == Match::Phase::kPerson && s.game().waiting_for_launch() &&
+        frame % 90 == 10) {
+      s.launch_key();
+    }
+    if (s.match()->phase == Match::Phase::kPerson && frame % 90 == 40) s.launch_release();
+    s.advance(1.0 / 60);
+    if (s.match()->phase != last) ++phases, last = s.match()->phase;
+    incremental.draw(inc, s, FrameStats{60, 1});
+    full.draw(ref, s, FrameStats{60, 1});
+    ASSERT_EQ(differing_pixels(inc, ref), 0) << "frame " << frame << ": " << s.status();
+  }
+  EXPECT_GE(phases, 4) << "person, agent, result, person, ...";
+  cairo_surface_destroy(inc);
+  cairo_surface_destroy(ref);
+}
+
+}  // namespace
+}  // namespace pinball::view
