@@ -205,7 +205,7 @@ void draw_panel(Painter& p, const Layout& l, std::vector<Line> lines, const char
   const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
   cairo_t* cr = p.cr();
   rounded_rect(cr, px, py, pw, ph, std::min(pad, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.94);
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
   cairo_fill_preserve(cr);
   cairo_set_line_width(cr, 1.5);
   cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
@@ -447,15 +447,18 @@ void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>*
   std::string keys = variants.back();
   double size = nominal;
   for (const std::string& v : variants) {
+    // The largest size up to nominal at which it fits (hinted widths do not scale exactly).
+    double fit = nominal;
     const double w = p.width(v, nominal, false);
-    const double fit = w > avail ? nominal * avail / w : nominal;
+    if (w > avail) fit = nominal * avail / w;
+    while (fit >= 4 && p.width(v, fit, false) > avail) fit *= 0.97;
     if (fit >= 7 || &v == &variants.back()) {
       keys = v;
-      size = std::max(std::min(fit, nominal), 4.0);
+      size = std::max(fit, 4.0);
       break;
     }
   }
-  keys = p.cut(keys, size, false, avail);
+  keys = p.cut(keys, size, false, avail);  // only in a window too narrow for any
   const double base = b.y + b.h / 2 + (p.ascent(size) - p.descent(size)) / 2;
   p.draw(keys, b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
 }
@@ -561,7 +564,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   const double height = row * (n + 2.6);
   const double py = l.field.y + (l.field.h - height) / 2;
   rounded_rect(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.92);
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
   cairo_fill_preserve(cr);
   cairo_set_line_width(cr, 1.5);
   cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);

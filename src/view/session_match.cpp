@@ -114,7 +114,6 @@ void Session::record_ball(const Event& e) {
       pending_ = r;  // written when the initials are in (or the session ends)
       entering_ = !match_;  // a match asks at its end
       initials_.clear();
-      if (entering_) say("NEW HIGH GAME", 3.0, true);
       return;
     }
   }
@@ -275,9 +274,8 @@ void Session::skip_agent_ball() {
 void Session::match_over() {
   match_->phase = Match::Phase::kFinal;
   if (pending_) {
-    entering_ = true;
+    entering_ = true;  // the initials panel says it: a new high game
     initials_.clear();
-    say("NEW HIGH GAME", 3.0, true);
   }
 }
 

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include "../test_tables.hpp"
 #include "child.hpp"
+#include "pinball/game/replay.hpp"
+#include "pinball/game/scores.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
+#include <cairo.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/extensions/XTest.h>
@@ -123,6 +126,38 @@ class Window : public ::testing::Test {
     XFlush(dpy_);
   }
 
+  // Holds Space past the plunger's full pull (1 s of wall time): strength 1, as agents launch.
+  void full_plunge() {
+    key(XK_space, true);
+    const double until = now() + 1.15;
+    while (now() < until) {
+      child_->drain();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    key(XK_space, false);
+  }
+  void tap(KeySym sym) {
+    key(sym, true);
+    key(sym, false);
+  }
+  // The window's pixels as a PNG (the docs' versus figure is made this way).
+  void save_png(const std::string& path) {
+    XImage* img = XGetImage(dpy_, win_, 0, 0, static_cast<unsigned>(width_),
+                            static_cast<unsigned>(height_), AllPlanes, ZPixmap);
+    ASSERT_NE(img, nullptr);
+    cairo_surface_t* out = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
+    auto* data = cairo_image_surface_get_data(out);
+    const int stride = cairo_image_surface_get_stride(out);
+    for (int y = 0; y < height_; ++y) {
+      auto* row = reinterpret_cast<std::uint32_t*>(data + y * stride);
+      for (int x = 0; x < width_; ++x) row[x] = static_cast<std::uint32_t>(XGetPixel(img, x, y));
+    }
+    cairo_surface_mark_dirty(out);
+    EXPECT_EQ(cairo_surface_write_to_png(out, path.c_str()), CAIRO_STATUS_SUCCESS) << path;
+    cairo_surface_destroy(out);
+    XDestroyImage(img);
+  }
+
   Display* dpy_ = nullptr;
   std::unique_ptr<Child> child_;
   ::Window win_ = 0;
@@ -220,8 +255,10 @@ TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
   std::vector<std::string> lines;
   for (std::string s; std::getline(in, s);) lines.push_back(s);
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0], "time,player,table,ball_score");
-  EXPECT_NE(lines[1].find(",xtest,single,0"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[0], kScoresHeader);
+  EXPECT_NE(lines[1].find(",xtest,person,single,"), std::string::npos) << lines[1];
+  // Ball 1 of a 3-ball game at 4x, 0 points, the game 0 so far: recorded as played at 4x.
+  EXPECT_NE(lines[1].find(",1,3,4,0,0,"), std::string::npos) << lines[1];
 }
 
 TEST_F(Window, FocusLossPausesAndReleasesTheFlippers) {
@@ -375,6 +412,176 @@ TEST_F(Window, AnAgentsGameIsMixedLiveWithinThirtyMilliseconds) {
   EXPECT_GT(std::stoi(line.substr(open + 1)), 5) << "flipper cues were played: " << line;
   EXPECT_GT(median, 0) << line;
   EXPECT_LT(median, 30) << line;
+}
+
+// --- the window's rough edges -------------------------------------------------------------------
+
+// `xdotool windowclose` (XDestroyWindow from another client), which a window manager or a
+// session ending can do: the process must not hang in its poll loop, and the finished balls
+// must be in the scores file.
+TEST_F(Window, AWindowDestroyedByAnotherClientEndsCleanlyWithTheBallsSaved) {
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
+         "--player", "xtest"});
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8))
+      << child_->stderr_text();
+  XDestroyWindow(dpy_, win_);
+  XSync(dpy_, False);
+  EXPECT_EQ(child_->wait_exit(5), 0) << "it hung, or failed: " << child_->stderr_text();
+  EXPECT_NE(child_->stderr_text().find("the window was destroyed"), std::string::npos)
+      << child_->stderr_text();
+  const auto recs = read_scores(dir_ + "/scores.csv");
+  ASSERT_EQ(recs.size(), 1u);
+  EXPECT_EQ(recs[0].player, "xtest");
+}
+
+// The X connection itself lost (XKillClient, what xkill does; or the server going away):
+// Xlib would exit(1) from inside a call; the game ends as on a close instead.
+TEST_F(Window, ALostXConnectionEndsCleanlyWithTheBallsSaved) {
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
+         "--player", "xtest"});
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8));
+  XKillClient(dpy_, win_);
+  XSync(dpy_, False);
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  EXPECT_NE(child_->stderr_text().find("connection to the X display was lost"), std::string::npos)
+      << child_->stderr_text();
+  EXPECT_EQ(read_scores(dir_ + "/scores.csv").size(), 1u);
+}
+
+TEST_F(Window, F1PausesAPersonsBallAndF1AgainResumesIt) {
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 3));
+  tap(XK_F1);
+  const auto paused = child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; }, 2);
+  ASSERT_TRUE(paused.has_value());
+  // Two seconds behind the panel: the ball does not move (a drain takes about 1.4 s).
+  const double until = now() + 2;
+  while (now() < until) {
+    child_->drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  tap(XK_F1);
+  const auto resumed = child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "0" && field(s, "paused") == "0"; }, 2);
+  ASSERT_TRUE(resumed.has_value());
+  EXPECT_EQ(field(*resumed, "x"), field(*paused, "x"));
+  EXPECT_EQ(field(*resumed, "y"), field(*paused, "y")) << "the ball waited behind the panel";
+  EXPECT_EQ(field(*resumed, "recorded"), "0");
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
+// --- versus and replays, with real keys ------------------------------------------------------
+
+// A whole match through the window: Space launches the person's ball (held: the plunger),
+// Space skips the agent's ball, Space goes on; at the end the initials of the new high game
+// are typed with letter keys and Enter, and the final panel covers the table.
+TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
+  table_ = load_table(shipped("arcade"));
+  start({"versus", "--agent", "cheat", "--table", "arcade", "--balls", "2", "--seed", "1",
+         "--size", "480x960", "--player", "xtest"});  // 1x: a high game counts
+  const auto first = child_->wait_line(
+      [](const std::string& s) { return field(s, "vs_phase") == "person"; }, 3);
+  ASSERT_TRUE(first.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*first, "versus"), "cheat");
+  const Layout l = compute_layout(table_, width_, height_);
+  const double panel_x = l.field.x + (l.field.w - std::min(l.field.w * 0.94, l.content.w - 4)) / 2;
+  const Vec2 probe = l.to_model(Vec2(panel_x + 3, l.field.y + l.field.h * 0.5));
+  const unsigned long before = window_pixel(probe);
+  for (int ball = 1; ball <= 2; ++ball) {
+    const std::string n = std::to_string(ball) + "/2";
+    ASSERT_TRUE(child_->wait_line(
+        [&](const std::string& s) {
+          return field(s, "vs_phase") == "person" && field(s, "vs_ball") == n;
+        },
+        5));
+    full_plunge();
+    ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "agent"; },
+                                  60))
+        << child_->stderr_text();
+    tap(XK_space);  // skip the agent's ball
+    ASSERT_TRUE(child_->wait_line(
+        [](const std::string& s) { return field(s, "vs_phase") == "result"; }, 10));
+    if (ball == 2) break;
+    tap(XK_space);  // on to the next ball
+  }
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line(
+      [](const std::string& s) { return field(s, "vs_phase") == "final"; }, 5));
+  // The person's 200 + 400 (this seed, no flips, at 1x) is the file's first game: a new high game.
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:-"; }, 3));
+  tap(XK_x);
+  tap(XK_t);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:XT"; }, 3));
+  tap(XK_Return);
+  const auto done = child_->wait_line(
+      [](const std::string& s) { return field(s, "initials") == "0:-"; }, 3);
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(field(*done, "vs_you"), "600");
+  // The final panel covers the middle of the table: its pixels are not the playfield's.
+  const auto panel = [before](unsigned long v) { return v != before; };
+  EXPECT_TRUE(wait_pixel(probe, +[](unsigned long v) {
+    return ((v >> 16) & 0xff) < 14 && ((v >> 8) & 0xff) < 20 && (v & 0xff) < 34;
+  }, 2)) << "the panel's dark fill";
+  EXPECT_TRUE(panel(window_pixel(probe)));
+  if (const char* shots = std::getenv("PINBALL_SHOT_DIR")) save_png(std::string(shots) + "/versus.png");
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  // Both sides in the scores file, the agent's lines marked; the initials on the last line.
+  const auto recs = read_scores(dir_ + "/scores.csv", [](const std::string& w) { ADD_FAILURE() << w; });
+  ASSERT_EQ(recs.size(), 4u);
+  int agents = 0;
+  for (const ScoreRecord& r : recs) agents += r.kind == PlayerKind::kAgent;
+  EXPECT_EQ(agents, 2);
+  const ScoreRecord* last_person = nullptr;
+  for (const ScoreRecord& r : recs) {
+    if (r.kind == PlayerKind::kPerson) last_person = &r;
+  }
+  ASSERT_NE(last_person, nullptr);
+  EXPECT_EQ(last_person->initials, "XT");
+  EXPECT_EQ(last_person->game_score, 600);
+}
+
+// A ball played in the window is watched again with `pinball replay`: the same score; Space
+// starts it over; Esc quits.
+TEST_F(Window, AReplayOfABallPlayedInTheWindowShowsTheSameBall) {
+  table_ = load_table(shipped("arcade"));
+  start({"play", "--table", "arcade", "--seed", "18", "--size", "400x800", "--player", "xtest",
+         "--speed", "2"});
+  full_plunge();
+  key(XK_z, true);  // a flip on the way: an input the replay must repeat
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  key(XK_z, false);
+  const auto ended = child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 60);
+  ASSERT_TRUE(ended.has_value()) << child_->stderr_text();
+  close_via_wm();
+  ASSERT_EQ(child_->wait_exit(5), 0);
+  const auto recs = read_scores(dir_ + "/scores.csv");
+  ASSERT_EQ(recs.size(), 1u);
+  const std::int64_t score = recs[0].ball_score;
+  const auto replays = list_replays(dir_ + "/replays");
+  ASSERT_EQ(replays.size(), 1u);
+  EXPECT_EQ(replays[0].header.score, score);
+  EXPECT_EQ(replays[0].header.speed, 2) << "played at 2x, and the replay says so";
+
+  // `start` adds --scores DIR/scores.csv: replay finds the player's best ball beside it.
+  start({"replay", "--player", "xtest", "--size", "400x800", "--speed", "8"});
+  const std::string want = std::to_string(score);
+  const auto over = child_->wait_line(
+      [](const std::string& s) { return field(s, "replay_done") == "1"; }, 60);
+  ASSERT_TRUE(over.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*over, "score"), want);
+  EXPECT_EQ(field(*over, "recorded"), "0") << "a replay records nothing";
+  tap(XK_space);  // again from the start
+  EXPECT_TRUE(child_->wait_line(
+      [](const std::string& s) { return field(s, "replay_done") == "0"; }, 3));
+  tap(XK_Escape);
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  EXPECT_EQ(read_scores(dir_ + "/scores.csv").size(), 1u);
 }
 
 }  // namespace
