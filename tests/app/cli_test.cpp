@@ -139,8 +139,11 @@ TEST(Cli, NoArgumentsPlaysAndWithoutADisplayExitsTwo) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   const int status = pclose(p);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << r.out;
-  EXPECT_NE(r.out.find("pinball play"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("DISPLAY is not set"), std::string::npos) << r.out;
+  // Only the error: the "F1 for the keys" banner waits for a window that never opened.
+  EXPECT_EQ(r.out.find("F1 for the keys"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.rfind("pinball: ", 0), 0u) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
 }
 
 }  // namespace
