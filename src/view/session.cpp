@@ -469,7 +469,7 @@ void Session::take_events() {
         if (replay_) {
           say(cat("replay over: ", points_text(e.points), " (played: ",
                   points_text(replay_->replay().score), ")"),
-              1e9, false);
+              8, false);
         } else if (match_) {
           say(cat(person ? "your ball " : player_name() + "'s ball ",
                   std::to_string(match_->ball + 1), ": ", points_text(e.points)),

@@ -93,6 +93,8 @@ void check_texts(Session& s, int w, int h, const std::string& what) {
 }
 
 const std::vector<std::pair<int, int>> kSizes = {
+    // The screenshot's default (natural width at 960 high) and the window's (at most 1000).
+    {424, 960}, {442, 1000},
     {160, 240}, {300, 300}, {400, 300}, {640, 480}, {800, 600}, {900, 600}, {480, 960},
     {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}};
 
@@ -101,7 +103,7 @@ TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
   const TableSpec arcade = load_table(shipped("arcade"));
   ScoreRecord r{"2026-01-01T00:00:00Z", "Bartholomew-the-Magnificent", "arcade", 1234567};
   r.fingerprint = arcade.fingerprint();
-  r.game = "g";
+  r.game = std::string(40, 'g');  // (a short literal: GCC 12's -Wrestrict misfires)
   r.ball = 1;
   r.balls = 3;
   r.speed = 1;

@@ -271,7 +271,9 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   s.advance(1.05);
   s.launch_release();
   ASSERT_TRUE(run_until(s, [&] { return s.game().game_over(); }, 600));
-  if (s.game().score() <= s.bests().game->score) EXPECT_FALSE(s.entering_initials());
+  if (s.game().score() <= s.bests().game->score) {
+    EXPECT_FALSE(s.entering_initials());
+  }
 }
 
 TEST(Session, QuittingDuringTheInitialsStillSavesTheGame) {
