@@ -130,6 +130,90 @@ const char* reason(HumanUse u) {
   }
 }
 
+// One JSON object: the rows, the people's balls left out by reason, the versus pairs.
+void print_json(const std::vector<Row>& rows, const HumanFigures& human, const TableSpec& table,
+                std::uint64_t seed, const CompareOptions& o) {
+  std::string arr = "[";
+  for (const Row& r : rows) {
+    const double m = r.stats.mean(), h = r.stats.ci95_half_width();
+    JsonObject j;
+    j.add("name", r.name)
+        .add("n", r.stats.count())
+        .add("mean_score", m)
+        .add("std_score", r.stats.stddev())
+        .add_raw("ci95", "[" + json_number(m - h) + ", " + json_number(m + h) + "]")
+        .add("source", r.source)
+        .add("kind", r.kind);
+    arr += (arr.size() > 1 ? ", " : "") + j.str();
+  }
+  arr += "]";
+  std::string left = "{";
+  for (const auto& [use, n] : human.left_out) {
+    const char* key = use == HumanUse::kOtherSpeed     ? "other_speed"
+                      : use == HumanUse::kSpeedUnknown ? "speed_not_recorded"
+                                                       : "other_table_version";
+    left += std::string(left.size() > 1 ? ", " : "") + "\"" + key + "\": " + std::to_string(n);
+  }
+  left += "}";
+  std::string paired = "[";
+  for (const auto& p : human.paired) {
+    JsonObject j;
+    j.add("person", p.person).add("agent", p.agent).add("n", p.d.n).add("mean_diff", p.d.mean_diff);
+    if (p.d.has_ci) {
+      j.add_raw("ci95", "[" + json_number(p.d.low()) + ", " + json_number(p.d.high()) + "]");
+    }
+    paired += (paired.size() > 1 ? ", " : "") + j.str();
+  }
+  paired += "]";
+  JsonObject top;
+  top.add("table", table.name)
+      .add("seed", seed)
+      .add("balls", o.balls)
+      .add_raw("rows", arr)
+      .add_raw("human_left_out", left)
+      .add_raw("versus", paired);
+  std::cout << top.str() << std::endl;
+}
+
+// The table of rows, then what was left out of the people's figures and the versus pairs.
+void print_text(const std::vector<Row>& rows, const HumanFigures& human, const TableSpec& table,
+                std::uint64_t seed, const CompareOptions& o) {
+  std::printf("pinball compare: table '%s', %lld balls per agent, seed %llu\n", table.name.c_str(),
+              static_cast<long long>(o.balls), static_cast<unsigned long long>(seed));
+  std::printf("  %-14s %8s %10s %8s %21s  %s\n", "player", "n", "mean", "std", "95% CI", "source");
+  for (const Row& r : rows) {
+    if (r.stats.count() == 0) {
+      std::printf("  %-14s %8d %10s %8s %21s  %s (no balls recorded on this table)\n",
+                  r.name.c_str(), 0, "-", "-", "-", r.source.c_str());
+      continue;
+    }
+    const double m = r.stats.mean(), h = r.stats.ci95_half_width();
+    char ci[64];
+    std::snprintf(ci, sizeof ci, "%.3f .. %.3f", m - h, m + h);
+    std::printf("  %-14s %8lld %10.3f %8.3f %21s  %s%s\n", r.name.c_str(),
+                static_cast<long long>(r.stats.count()), m, r.stats.stddev(), ci, r.source.c_str(),
+                r.stats.count() < 10 ? " (few balls: a wide CI)" : "");
+  }
+  if (!o.no_human) {
+    for (const auto& [use, n] : human.left_out) {
+      std::printf("  left out of the people's figures: %lld ball%s %s\n", static_cast<long long>(n),
+                  n == 1 ? "" : "s", reason(use));
+    }
+    for (const auto& p : human.paired) {
+      if (p.d.has_ci) {
+        std::printf(
+            "  versus, on the same balls: %s - %s = %.3f per ball, 95%% CI %.3f .. %.3f "
+            "(%lld balls%s)\n",
+            p.person.c_str(), p.agent.c_str(), p.d.mean_diff, p.d.low(), p.d.high(),
+            static_cast<long long>(p.d.n), p.d.n < 10 ? ": few balls, a wide CI" : "");
+      } else {
+        std::printf("  versus, on the same balls: %s - %s = %.3f on one ball (no CI)\n",
+                    p.person.c_str(), p.agent.c_str(), p.d.mean_diff);
+      }
+    }
+  }
+}
+
 int run_compare(const CompareOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
   const TableSpec table = load_table(resolve_table(o.table));
@@ -199,83 +283,9 @@ int run_compare(const CompareOptions& o) {
   }
 
   if (o.json) {
-    std::string arr = "[";
-    for (const Row& r : rows) {
-      const double m = r.stats.mean(), h = r.stats.ci95_half_width();
-      JsonObject j;
-      j.add("name", r.name)
-          .add("n", r.stats.count())
-          .add("mean_score", m)
-          .add("std_score", r.stats.stddev())
-          .add_raw("ci95", "[" + json_number(m - h) + ", " + json_number(m + h) + "]")
-          .add("source", r.source)
-          .add("kind", r.kind);
-      arr += (arr.size() > 1 ? ", " : "") + j.str();
-    }
-    arr += "]";
-    std::string left = "{";
-    for (const auto& [use, n] : human.left_out) {
-      const char* key = use == HumanUse::kOtherSpeed     ? "other_speed"
-                        : use == HumanUse::kSpeedUnknown ? "speed_not_recorded"
-                                                         : "other_table_version";
-      left += std::string(left.size() > 1 ? ", " : "") + "\"" + key + "\": " + std::to_string(n);
-    }
-    left += "}";
-    std::string paired = "[";
-    for (const auto& p : human.paired) {
-      JsonObject j;
-      j.add("person", p.person).add("agent", p.agent).add("n", p.d.n).add("mean_diff", p.d.mean_diff);
-      if (p.d.has_ci) {
-        j.add_raw("ci95", "[" + json_number(p.d.low()) + ", " + json_number(p.d.high()) + "]");
-      }
-      paired += (paired.size() > 1 ? ", " : "") + j.str();
-    }
-    paired += "]";
-    JsonObject top;
-    top.add("table", table.name)
-        .add("seed", seed)
-        .add("balls", o.balls)
-        .add_raw("rows", arr)
-        .add_raw("human_left_out", left)
-        .add_raw("versus", paired);
-    std::cout << top.str() << std::endl;
+    print_json(rows, human, table, seed, o);
   } else {
-    std::printf("pinball compare: table '%s', %lld balls per agent, seed %llu\n",
-                table.name.c_str(), static_cast<long long>(o.balls),
-                static_cast<unsigned long long>(seed));
-    std::printf("  %-14s %8s %10s %8s %21s  %s\n", "player", "n", "mean", "std", "95% CI",
-                "source");
-    for (const Row& r : rows) {
-      if (r.stats.count() == 0) {
-        std::printf("  %-14s %8d %10s %8s %21s  %s (no balls recorded on this table)\n",
-                    r.name.c_str(), 0, "-", "-", "-", r.source.c_str());
-        continue;
-      }
-      const double m = r.stats.mean(), h = r.stats.ci95_half_width();
-      char ci[64];
-      std::snprintf(ci, sizeof ci, "%.3f .. %.3f", m - h, m + h);
-      std::printf("  %-14s %8lld %10.3f %8.3f %21s  %s%s\n", r.name.c_str(),
-                  static_cast<long long>(r.stats.count()), m, r.stats.stddev(), ci,
-                  r.source.c_str(),
-                  r.stats.count() < 10 ? " (few balls: a wide CI)" : "");
-    }
-  }
-  if (!o.json && !o.no_human) {
-    for (const auto& [use, n] : human.left_out) {
-      std::printf("  left out of the people's figures: %lld ball%s %s\n",
-                  static_cast<long long>(n), n == 1 ? "" : "s", reason(use));
-    }
-    for (const auto& p : human.paired) {
-      if (p.d.has_ci) {
-        std::printf("  versus, on the same balls: %s - %s = %.3f per ball, 95%% CI %.3f .. %.3f "
-                    "(%lld balls%s)\n",
-                    p.person.c_str(), p.agent.c_str(), p.d.mean_diff, p.d.low(), p.d.high(),
-                    static_cast<long long>(p.d.n), p.d.n < 10 ? ": few balls, a wide CI" : "");
-      } else {
-        std::printf("  versus, on the same balls: %s - %s = %.3f on one ball (no CI)\n",
-                    p.person.c_str(), p.agent.c_str(), p.d.mean_diff);
-      }
-    }
+    print_text(rows, human, table, seed, o);
   }
   if (!o.plot.empty()) {
     BarChart c;

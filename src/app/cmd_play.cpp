@@ -13,11 +13,11 @@
 #include "pinball/core/check.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/learner.hpp"
-#include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/train.hpp"
 #include "pinball/view/front_end.hpp"
 
@@ -61,7 +61,8 @@ void parse_size(const std::string& s, int& w, int& h) {
 // scores file, so two files of one learner are two players.
 class Renamed : public Controller {
  public:
-  Renamed(std::unique_ptr<Controller> c, std::string name) : c_(std::move(c)), name_(std::move(name)) {}
+  Renamed(std::unique_ptr<Controller> c, std::string name)
+      : c_(std::move(c)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
   void before_step(Game& g) override { c_->before_step(g); }
   void on_launch(Game& g) override { c_->on_launch(g); }
@@ -98,7 +99,8 @@ view::ControllerFactory agent_factory(const FrontOptions& o) {
     auto ctl = std::make_unique<AgentController>(std::move(agent), table);
     if (o.learn) ctl->set_learning(o.load, state);
     if (o.learn || o.load.empty()) return ctl;
-    const std::string named = ctl->name() + "(" + std::filesystem::path(o.load).stem().string() + ")";
+    const std::string named =
+        ctl->name() + "(" + std::filesystem::path(o.load).stem().string() + ")";
     return std::make_unique<Renamed>(std::move(ctl), named);
   };
 }
@@ -171,16 +173,18 @@ int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Rep
   fe.on_open = [&] {
     if (fe.status) return;
     if (replay) {
-      std::printf("pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
-                  "F1 for the keys.\n",
-                  replay->player.c_str(), replay->ball, replay->table.c_str(),
-                  static_cast<long long>(replay->score), replay->time.c_str());
+      std::printf(
+          "pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
+          "F1 for the keys.\n",
+          replay->player.c_str(), replay->ball, replay->table.c_str(),
+          static_cast<long long>(replay->score), replay->time.c_str());
     } else if (mode == FrontMode::kVersus) {
-      std::printf("pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
-                  "F1 for the keys.\n",
-                  session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
-                  session.table().name.c_str(), so.balls,
-                  static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+      std::printf(
+          "pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
+          "F1 for the keys.\n",
+          session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
+          session.table().name.c_str(), so.balls, static_cast<unsigned long long>(so.seed),
+          so.scores_path.c_str());
     } else {
       std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n", command,
                   session.table().name.c_str(), static_cast<unsigned long long>(so.seed),
@@ -281,7 +285,8 @@ void add_versus_command(CLI::App& app, Registry& registry) {
   add_front_options(vs, *o, FrontMode::kVersus);
   registry.push_back(Command{vs, [o] {
                                if (o->load.empty()) {
-                                 const auto a = make_agent(o->agent, load_table(resolve_table(o->table)));
+                                 const auto a =
+                                     make_agent(o->agent, load_table(resolve_table(o->table)));
                                  if (dynamic_cast<LearningAgent*>(a.get())) {
                                    throw UserError("agent '" + o->agent +
                                                    "' learns: give its trained file with --load "

@@ -59,8 +59,9 @@ int run_replay_command(ReplayOptions o) {
     const std::string player = o.front.player.empty() ? default_player_name() : o.front.player;
     const ReplayEntry e = find_replay(list_replays(dir), player, table_name, !o.latest);
     if (e.path.empty()) {
-      throw UserError("no replay of " + player + (table_name.empty() ? "" : " on '" + table_name + "'") +
-                      " in " + dir + " (every ball a person finishes is kept there; --list shows them)");
+      throw UserError("no replay of " + player +
+                      (table_name.empty() ? "" : " on '" + table_name + "'") + " in " + dir +
+                      " (every ball a person finishes is kept there; --list shows them)");
     }
     path = e.path;
   }

@@ -26,11 +26,11 @@ struct FrontOptions {
   bool stats = false;
   bool status = false;
   bool overlay = false;
-  std::string load;    // watch, versus: the agent's file
-  bool learn = false;  // watch: learn while playing, save to --load on exit
-  bool mute = false;   // start with the sound off
-  int volume = 70;     // 0..100
-  std::string wav;     // render the sound offscreen to this WAV file
+  std::string load;          // watch, versus: the agent's file
+  bool learn = false;        // watch: learn while playing, save to --load on exit
+  bool mute = false;         // start with the sound off
+  int volume = 70;           // 0..100
+  std::string wav;           // render the sound offscreen to this WAV file
   bool table_given = false;  // --table was on the command line (replay: else the replay's)
 };
 

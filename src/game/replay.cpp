@@ -109,8 +109,7 @@ Input parse_input(Reader& rd, const std::string& l) {
     if (end != a.c_str() + a.size() || !(in.strength >= 0 && in.strength <= 1)) {
       rd.fail("launch strength '" + a + "' is not a number in [0, 1]");
     }
-  } else if (kind == "flip" && (a == "0" || a == "1") && (b == "0" || b == "1") &&
-             extra.empty()) {
+  } else if (kind == "flip" && (a == "0" || a == "1") && (b == "0" || b == "1") && extra.empty()) {
     in.kind = Input::Kind::kFlipper;
     in.arg = a == "1" ? 1 : 0;
     in.on = b == "1";
@@ -118,8 +117,8 @@ Input parse_input(Reader& rd, const std::string& l) {
     in.kind = Input::Kind::kNudge;
     in.arg = a[0] - '0';
   } else {
-    rd.fail("not an input ('TICK launch STRENGTH', 'TICK flip SIDE 0|1', 'TICK nudge DIR'): '" +
-            l + "'");
+    rd.fail("not an input ('TICK launch STRENGTH', 'TICK flip SIDE 0|1', 'TICK nudge DIR'): '" + l +
+            "'");
   }
   return in;
 }
@@ -176,7 +175,8 @@ std::string format_replay(const Replay& r) {
 Replay parse_replay(const std::string& text, const std::string& name, bool header_only) {
   Reader rd(text, name);
   const std::string magic = rd.next();
-  if (magic.rfind(kMagic, 0) != 0) rd.fail("not a pinball replay (no '" + std::string(kMagic) + "' line)");
+  if (magic.rfind(kMagic, 0) != 0)
+    rd.fail("not a pinball replay (no '" + std::string(kMagic) + "' line)");
   if (magic != std::string(kMagic) + " " + std::to_string(kReplayVersion)) {
     rd.fail("replay format '" + magic.substr(std::strlen(kMagic)) +
             "' is not the one this pinball reads (" + std::to_string(kReplayVersion) + ")");
@@ -189,7 +189,8 @@ Replay parse_replay(const std::string& text, const std::string& name, bool heade
   r.game = rd.value("game");
   r.ball = static_cast<int>(std::min<std::uint64_t>(rd.u64("ball"), 1000000));
   r.balls_per_game = static_cast<int>(std::min<std::uint64_t>(rd.u64("balls"), 1000000));
-  if (r.table.empty() || r.ball < 1 || r.balls_per_game < 1) rd.fail("table, ball or balls missing");
+  if (r.table.empty() || r.ball < 1 || r.balls_per_game < 1)
+    rd.fail("table, ball or balls missing");
   r.seed = rd.u64("seed");
   r.time_limit = rd.real("time_limit");
   r.speed = rd.real("speed");
@@ -241,9 +242,9 @@ void check_replay_table(const Replay& r, const TableSpec& table) {
                     "' (give --table " + r.table + ")");
   }
   if (r.fingerprint != table.fingerprint()) {
-    throw UserError("this replay was played on table '" + r.table + "' as it was then (fingerprint " +
-                    hex64(r.fingerprint) + "); the table has changed since (fingerprint " +
-                    hex64(table.fingerprint()) +
+    throw UserError("this replay was played on table '" + r.table +
+                    "' as it was then (fingerprint " + hex64(r.fingerprint) +
+                    "); the table has changed since (fingerprint " + hex64(table.fingerprint()) +
                     "), so the same inputs would not give the same ball: refused");
   }
 }
@@ -401,8 +402,8 @@ std::vector<ReplayEntry> list_replays(const std::string& dir,
 
 std::string store_replay(const std::string& dir, const Replay& r) {
   if (r.inputs.size() > kMaxReplayInputs) {
-    throw UserError("the ball had " + std::to_string(r.inputs.size()) + " inputs, more than a replay keeps (" +
-                    std::to_string(kMaxReplayInputs) + ")");
+    throw UserError("the ball had " + std::to_string(r.inputs.size()) +
+                    " inputs, more than a replay keeps (" + std::to_string(kMaxReplayInputs) + ")");
   }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -427,9 +428,9 @@ std::string store_replay(const std::string& dir, const Replay& r) {
   }
   std::vector<const ReplayEntry*> by_score;
   for (const ReplayEntry& e : mine) by_score.push_back(&e);
-  std::stable_sort(by_score.begin(), by_score.end(), [](const ReplayEntry* a, const ReplayEntry* b) {
-    return a->header.score > b->header.score;
-  });
+  std::stable_sort(
+      by_score.begin(), by_score.end(),
+      [](const ReplayEntry* a, const ReplayEntry* b) { return a->header.score > b->header.score; });
   for (int i = 0; i < kKeepBestReplays && i < static_cast<int>(by_score.size()); ++i) {
     keep.insert(by_score[static_cast<std::size_t>(i)]->path);
   }

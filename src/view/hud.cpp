@@ -135,7 +135,8 @@ void place_row(Painter& p, std::vector<Item> items, double x0, double x1, const 
   const double avail = x1 - x0;
   while (!items.empty()) {
     double smallest = 1e9, largest = 0;
-    for (const Item& i : items) smallest = std::min(smallest, i.size), largest = std::max(largest, i.size);
+    for (const Item& i : items)
+      smallest = std::min(smallest, i.size), largest = std::max(largest, i.size);
     for (double k = 1.0;; k *= 0.93) {
       const bool last_try = smallest * k * 0.93 < kMinText;
       std::vector<double> w;
@@ -227,8 +228,8 @@ void draw_panel(Painter& p, const Layout& l, std::vector<Line> lines, const char
     const double col = inner / static_cast<double>(ln.cells.size());
     for (std::size_t c = 0; c < ln.cells.size(); ++c) {
       const double cx = px + pad + col * (static_cast<double>(c) + 0.5);
-      p.draw(p.cut(ln.cells[c], size, ln.bold, col - 4), cx, base, size, c == 0 ? kLabel : ln.colour,
-             Align::kCentre, ln.bold, inside, where);
+      p.draw(p.cut(ln.cells[c], size, ln.bold, col - 4), cx, base, size,
+             c == 0 ? kLabel : ln.colour, Align::kCentre, ln.bold, inside, where);
     }
   }
 }
@@ -250,42 +251,65 @@ std::vector<Line> versus_lines(const Session& s, double size) {
   std::vector<Line> out;
   const bool final = m.phase == Match::Phase::kFinal;
   const std::string agent = m.agent;
-  out.push_back({final ? "MATCH OVER" : "BALL " + std::to_string(m.ball + 1) + " OF " + std::to_string(m.balls),
-                 size * 1.5, kAccent, true, {}});
+  out.push_back({final ? "MATCH OVER"
+                       : "BALL " + std::to_string(m.ball + 1) + " OF " + std::to_string(m.balls),
+                 size * 1.5,
+                 kAccent,
+                 true,
+                 {}});
   out.push_back({"", size, kLabel, true, {"ball", "you", agent}});
   const std::size_t n = m.agent_scores.size();
   const std::size_t first = n > 8 ? n - 8 : 0;
   for (std::size_t i = first; i < n; ++i) {
-    out.push_back({"", size, kText, false,
+    out.push_back({"",
+                   size,
+                   kText,
+                   false,
                    {std::to_string(i + 1), points(m.person[i]), points(m.agent_scores[i])}});
   }
-  out.push_back({"", size, kAccent, true, {"total", points(m.person_total()), points(m.agent_total())}});
+  out.push_back(
+      {"", size, kAccent, true, {"total", points(m.person_total()), points(m.agent_total())}});
   if (!final) {
     out.push_back({"next ball: Space (or wait)", size, kLabel, false, {}});
     return out;
   }
   const PairedDifference d = m.paired();
   out.push_back({"mean per ball: you " + fixed(d.mean_a) + ", " + agent + " " + fixed(d.mean_b),
-                 size, kText, false, {}});
+                 size,
+                 kText,
+                 false,
+                 {}});
   if (d.has_ci) {
     out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " per ball, 95% CI " +
                        fixed(d.low()) + " to " + fixed(d.high()),
-                   size, kText, true, {}});
+                   size,
+                   kText,
+                   true,
+                   {}});
   } else {
-    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " (one ball: no CI)", size,
-                   kText, true, {}});
+    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " (one ball: no CI)",
+                   size,
+                   kText,
+                   true,
+                   {}});
   }
   const std::int64_t a = m.person_total(), b = m.agent_total();
-  out.push_back({a > b ? "YOU WIN" : (a < b ? upper(agent) + " WINS" : "A DRAW"), size * 1.4,
-                 a >= b ? kWin : kAlert, true, {}});
+  out.push_back({a > b ? "YOU WIN" : (a < b ? upper(agent) + " WINS" : "A DRAW"),
+                 size * 1.4,
+                 a >= b ? kWin : kAlert,
+                 true,
+                 {}});
   out.push_back({d.excludes_zero() ? "the CI excludes 0: a real difference on these balls"
                                    : "the CI includes 0: over " + std::to_string(d.n) +
                                          " balls this could be luck",
-                 size * 0.9, kLabel, false, {}});
-  out.push_back({"a handful of balls gives a wide CI (--balls N for more)", size * 0.9, kLabel,
-                 false, {}});
-  out.push_back({"you had the plunger and nudges; agents launch at full", size * 0.9, kLabel,
-                 false, {}});
+                 size * 0.9,
+                 kLabel,
+                 false,
+                 {}});
+  out.push_back(
+      {"a handful of balls gives a wide CI (--balls N for more)", size * 0.9, kLabel, false, {}});
+  out.push_back(
+      {"you had the plunger and nudges; agents launch at full", size * 0.9, kLabel, false, {}});
   out.push_back({"strength and never nudge (the game's rule)", size * 0.9, kLabel, false, {}});
   out.push_back({"Space: a new match    V: free play", size, kText, false, {}});
   return out;
@@ -342,14 +366,16 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
                                     std::to_string(game.balls_per_game());
     const auto& hg = s.bests().game;
     h.high = hg ? "HIGH GAME " + points(hg->score) + " " + hg->shown_name() : "HIGH GAME —";
-    if (const auto& bb = s.bests().ball) h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
+    if (const auto& bb = s.bests().ball)
+      h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
   }
   char right[128];
   std::snprintf(right, sizeof right, "%s  speed %s  %s", s.table().name.c_str(),
                 speed_text(s.speed()).c_str(),
-                stats.fps > 0 ? (std::to_string(static_cast<int>(std::lround(stats.fps))) + " fps").c_str()
-                              : "idle");
+                stats.fps > 0
+                    ? (std::to_string(static_cast<int>(std::lround(stats.fps))) + " fps").c_str()
+                    : "idle");
   h.right = right;
   if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
     h.slow = "(running at " + fixed(stats.sim_rate) + "x)";
@@ -369,8 +395,8 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
   // Two rows in the strip's height: the type shrinks with a small window (measured at each
   // size: hinted fonts are relatively taller when small).
   const double room = b.h - 2 * pad;
-  for (int i = 0; i < 60 && p.ascent(big) + p.descent(big) + p.ascent(small) + p.descent(small) > room;
-       ++i) {
+  for (int i = 0;
+       i < 60 && p.ascent(big) + p.descent(big) + p.ascent(small) + p.descent(small) > room; ++i) {
     big *= 0.95;
     small *= 0.95;
   }
@@ -380,17 +406,18 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
   const double x0 = b.x + pad * 1.2, x1 = b.x + b.w - pad * 1.2;
   // The smaller row-1 items sit a little above the big score's baseline, still inside row 1.
   const double y1s = std::max(b.y + pad + p.ascent(mid), y1 - big * 0.22);
-  place_row(p,
-            {{h.score, big, true, kAccent, 5, Align::kLeft, y1},
-             {h.ball, mid, true, kText, 4, Align::kCentre, y1s},
-             {h.high, h.versus ? mid : small, true, h.versus ? kAgent : kLabel, 3, Align::kRight,
-              y1s}},
-            x0, x1, b);
+  place_row(
+      p,
+      {{h.score, big, true, kAccent, 5, Align::kLeft, y1},
+       {h.ball, mid, true, kText, 4, Align::kCentre, y1s},
+       {h.high, h.versus ? mid : small, true, h.versus ? kAgent : kLabel, 3, Align::kRight, y1s}},
+      x0, x1, b);
   Item note{h.best, small, true, kLabel, 1, Align::kCentre, y2};
   if (!h.slow.empty()) note = Item{h.slow, small, false, kAlert, 2, Align::kCentre, y2};
   if (!h.alert.empty()) note = Item{h.alert, small, true, kAlert, 6, Align::kCentre, y2};
   place_row(p,
-            {{h.who, small, true, h.agent ? kAgent : kText, 3, Align::kLeft, y2}, note,
+            {{h.who, small, true, h.agent ? kAgent : kText, 3, Align::kLeft, y2},
+             note,
              {h.right, small, false, kLabel, 2, Align::kRight, y2}},
             x0, x1, b);
 }

@@ -401,8 +401,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   const int w = cairo_image_surface_get_width(target);
   const int h = cairo_image_surface_get_height(target);
   const bool rebuilt = !static_ || w != static_w_ || h != static_h_ ||
-                       s.table_generation() != static_gen_ ||
-                       hud::footer_mode(s) != static_footer_;
+                       s.table_generation() != static_gen_ || hud::footer_mode(s) != static_footer_;
   if (rebuilt) {
     layout_ = compute_layout(s.table(), w, h);
     build_static(s, w, h);

@@ -313,7 +313,8 @@ void Session::next_table() {
 
 void Session::next_player() {
   if (replay_ || match_) {
-    say(replay_ ? "a replay has no players to switch" : "A: not during a versus match (V leaves it)",
+    say(replay_ ? "a replay has no players to switch"
+                : "A: not during a versus match (V leaves it)",
         2, false);
     return;
   }
@@ -467,8 +468,8 @@ void Session::take_events() {
           record_agent_ball(e.points);
         }
         if (replay_) {
-          say(cat("replay over: ", points_text(e.points), " (played: ",
-                  points_text(replay_->replay().score), ")"),
+          say(cat("replay over: ", points_text(e.points),
+                  " (played: ", points_text(replay_->replay().score), ")"),
               8, false);
         } else if (match_) {
           say(cat(person ? "your ball " : player_name() + "'s ball ",
@@ -640,8 +641,8 @@ std::string Session::status() const {
   if (match_) {
     static const char* const kPhase[] = {"person", "agent", "result", "final"};
     std::snprintf(buf, sizeof buf, " versus=%s vs_phase=%s vs_ball=%d/%d vs_you=%lld vs_agent=%lld",
-                  match_->agent.c_str(), kPhase[static_cast<int>(match_->phase)],
-                  match_->ball + 1, match_->balls, static_cast<long long>(match_->person_total()),
+                  match_->agent.c_str(), kPhase[static_cast<int>(match_->phase)], match_->ball + 1,
+                  match_->balls, static_cast<long long>(match_->person_total()),
                   static_cast<long long>(match_->agent_total()));
     out += buf;
   }

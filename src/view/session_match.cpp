@@ -55,7 +55,8 @@ std::uint64_t Session::ball_seed() const {
 }
 
 void Session::refresh_bests() {
-  bests_ = best_scores(scores_, table_.name, table_.fingerprint(), match_ ? match_->balls : o_.balls);
+  bests_ =
+      best_scores(scores_, table_.name, table_.fingerprint(), match_ ? match_->balls : o_.balls);
 }
 
 void Session::write_line(const ScoreRecord& r) {
@@ -93,7 +94,8 @@ void Session::record_ball(const Event& e) {
     r.game_score = game_->score();
   }
   game_all_1x_ = game_all_1x_ && r.speed == 1;
-  if (recorder_->recording() && !o_.replays_dir.empty() && recorder_->inputs() <= kMaxReplayInputs) {
+  if (recorder_->recording() && !o_.replays_dir.empty() &&
+      recorder_->inputs() <= kMaxReplayInputs) {
     try {
       store_replay(o_.replays_dir, recorder_->finish(o_.player, now, r.game, r.ball));
     } catch (const std::exception& ex) {
@@ -111,7 +113,7 @@ void Session::record_ball(const Event& e) {
     }
     const BestScores before = best_scores(others, table_.name, table_.fingerprint(), r.balls);
     if (!before.game || *r.game_score > before.game->score) {
-      pending_ = r;  // written when the initials are in (or the session ends)
+      pending_ = r;         // written when the initials are in (or the session ends)
       entering_ = !match_;  // a match asks at its end
       initials_.clear();
       return;
@@ -266,8 +268,9 @@ void Session::next_versus_ball() {
 
 void Session::skip_agent_ball() {
   // The agent's ball run to its end now (it cannot outlast the ball time limit).
-  const auto cap = static_cast<std::int64_t>((2 * kPersonBallTime + kAgentLaunchDelay) /
-                                             table_.time_step) + 1000;
+  const auto cap =
+      static_cast<std::int64_t>((2 * kPersonBallTime + kAgentLaunchDelay) / table_.time_step) +
+      1000;
   for (std::int64_t n = 0; match_ && match_->phase == Match::Phase::kAgent && n < cap; ++n) tick();
 }
 

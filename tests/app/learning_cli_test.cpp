@@ -144,11 +144,9 @@ TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
                        " --plot " + png + " --json");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("{\"name\": \"ann\", \"n\": 2, \"mean_score\": 3,"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("{\"name\": \"ann\", \"n\": 2, \"mean_score\": 3,"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("{\"name\": \"bob\", \"n\": 1, \"mean_score\": 12,"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("{\"name\": \"bob\", \"n\": 1, \"mean_score\": 12,"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\"name\": \"cheat\", \"n\": 100"), std::string::npos) << r.out;
   EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
@@ -182,8 +180,10 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
   line("ann", "person", "g2", 1, "0.25", 90);  // slow motion: left out
   line("bob", "person", "g3", 1, "1", 3);
   f.close();
-  const Result r = run("compare --table single --balls 20 --agents do-nothing --player ann "
-                       "--scores " + scores);
+  const Result r =
+      run("compare --table single --balls 20 --agents do-nothing --player ann "
+          "--scores " +
+          scores);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("  ann                   3     10.000"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("bob"), std::string::npos) << "--player picks: " << r.out;
@@ -195,8 +195,10 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
                        "20.906 (3 balls: few balls, a wide CI)"),
             std::string::npos)
       << r.out;
-  const Result both = run("compare --table single --balls 20 --agents do-nothing --player ann "
-                          "--player bob --scores " + scores);
+  const Result both =
+      run("compare --table single --balls 20 --agents do-nothing --player ann "
+          "--player bob --scores " +
+          scores);
   EXPECT_NE(both.out.find("  bob                   1"), std::string::npos) << both.out;
 }
 

@@ -65,14 +65,14 @@ TEST(ReplayCli, ARecordedBallReplaysHeadlessToTheSameBall) {
   pinball::save_replay(file, r);
   const auto ok = run("replay " + file + " --check");
   EXPECT_EQ(ok.code, 0) << ok.out;
-  EXPECT_NE(ok.out.find(std::to_string(r.score) + " points in " + std::to_string(r.ticks) +
-                        " steps"),
-            std::string::npos)
+  EXPECT_NE(
+      ok.out.find(std::to_string(r.score) + " points in " + std::to_string(r.ticks) + " steps"),
+      std::string::npos)
       << ok.out;
   EXPECT_NE(ok.out.find("the same ball"), std::string::npos) << ok.out;
   // Offscreen, with no display: the replay drawn to a PNG.
   const auto shot = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) + " replay " + file +
-                        " --screenshot " + dir() + "/replay.png --frames 120 --size 300x600");
+                            " --screenshot " + dir() + "/replay.png --frames 120 --size 300x600");
   EXPECT_EQ(shot.code, 0) << shot.out;
   EXPECT_EQ(slurp(dir() + "/replay.png").substr(1, 3), "PNG");
 }
@@ -120,7 +120,8 @@ TEST(ReplayCli, BestAndLatestAreFoundBesideTheScoresFile) {
   const auto found = run("replay --player ann --check --scores " + scores);
   EXPECT_EQ(found.code, 0) << "the best is the real one: " << found.out;
   const auto latest = run("replay --player ann --latest --check --scores " + scores);
-  EXPECT_EQ(latest.code, 1) << "the latest is the made-up one, which does not replay: " << latest.out;
+  EXPECT_EQ(latest.code, 1) << "the latest is the made-up one, which does not replay: "
+                            << latest.out;
   EXPECT_NE(latest.out.find("NOT the same ball"), std::string::npos) << latest.out;
   const auto none = run("replay --player nobody --scores " + scores);
   EXPECT_EQ(none.code, 2);
@@ -129,13 +130,13 @@ TEST(ReplayCli, BestAndLatestAreFoundBesideTheScoresFile) {
 
 TEST(VersusCli, OffscreenNoDisplayAndAnUntrainedLearner) {
   const auto shot = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) +
-                        " versus --agent cheat --seed 2 --scores " + dir() + "/v.csv" +
-                        " --screenshot " + dir() + "/versus.png --size 300x600");
+                            " versus --agent cheat --seed 2 --scores " + dir() + "/v.csv" +
+                            " --screenshot " + dir() + "/versus.png --size 300x600");
   EXPECT_EQ(shot.code, 0) << shot.out;
   EXPECT_EQ(slurp(dir() + "/versus.png").substr(1, 3), "PNG");
   // In a window, without a display: the error alone, no banner first.
   const auto nodisplay = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) +
-                             " versus --agent cheat --scores " + dir() + "/v.csv");
+                                 " versus --agent cheat --scores " + dir() + "/v.csv");
   EXPECT_EQ(nodisplay.code, 2) << nodisplay.out;
   EXPECT_EQ(nodisplay.out.find("F1 for the keys"), std::string::npos) << nodisplay.out;
   EXPECT_NE(nodisplay.out.find("DISPLAY is not set"), std::string::npos) << nodisplay.out;

@@ -30,8 +30,7 @@ void check_record(const ScoreRecord& r, const std::string& where) {
       back->table != printable(r.table) || back->ball_score != r.ball_score ||
       back->kind != r.kind || back->fingerprint != r.fingerprint ||
       back->game != printable(r.game) || back->ball != r.ball || back->balls != r.balls ||
-      back->speed != r.speed || back->game_score != r.game_score ||
-      back->initials != r.initials) {
+      back->speed != r.speed || back->game_score != r.game_score || back->initials != r.initials) {
     throw FuzzFailure(where + ": record changed on a round trip: " + line);
   }
 }

@@ -74,8 +74,9 @@ TEST(Replay, APersonLikeBallReplaysToTheSameScoreAndFinalState) {
   EXPECT_GT(nudges, 0) << "and nudged";
   EXPECT_GT(r.ticks, 1000u);
   EXPECT_GT(r.score, 0) << "a ball that scored: the replay must hit the same targets";
-  std::printf("replayed ball: %lld points, %llu ticks, %zu inputs\n", static_cast<long long>(r.score),
-              static_cast<unsigned long long>(r.ticks), r.inputs.size());
+  std::printf("replayed ball: %lld points, %llu ticks, %zu inputs\n",
+              static_cast<long long>(r.score), static_cast<unsigned long long>(r.ticks),
+              r.inputs.size());
 
   const ReplayResult again = run_replay(r, table);
   EXPECT_EQ(again.score, score);
@@ -122,7 +123,8 @@ TEST(Replay, DamagedFilesAreRefusedNamingTheLine) {
   Replay r;
   r.table = "arcade";
   r.time_limit = 1800;
-  r.inputs = {Input{0, Input::Kind::kLaunch, 0, false, 0.5}, Input{9, Input::Kind::kFlipper, 1, true, 1}};
+  r.inputs = {Input{0, Input::Kind::kLaunch, 0, false, 0.5},
+              Input{9, Input::Kind::kFlipper, 1, true, 1}};
   const std::string good = format_replay(r);
   EXPECT_NO_THROW(parse_replay(good, "x"));
   auto fails = [](const std::string& text, const std::string& says) {

@@ -98,8 +98,7 @@ TEST(Scores, AnOldFileIsReadAndNewLinesAreAppendedUnderItsHeader) {
                          "2026-12-12T10:01:00Z,bob,arcade,30\n";
   append_score(path, full("cat", 40, 40, "g", 1));
   const std::string text = slurp(path);
-  EXPECT_EQ(text.rfind("time,player,table,ball_score\n2026-12-12T10:00:00Z,ann,single,12\n", 0),
-            0u)
+  EXPECT_EQ(text.rfind("time,player,table,ball_score\n2026-12-12T10:00:00Z,ann,single,12\n", 0), 0u)
       << "the old lines and header are left as they were";
   const auto rs = read_scores(path, [](const std::string& w) { ADD_FAILURE() << w; });
   ASSERT_EQ(rs.size(), 3u);
@@ -116,17 +115,17 @@ TEST(Scores, DamagedNewFormatLinesAreSkipped) {
   const std::string good = "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,";
   ASSERT_TRUE(parse_score_line(good).has_value());
   for (const std::string bad : {
-           "2026-12-12T10:00:00Z,ann,robot,arcade,00c0ffee12345678,g,1,3,1,12,12,",   // kind
-           "2026-12-12T10:00:00Z,ann,person,arcade,c0ffee,g,1,3,1,12,12,",             // short fp
-           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee1234567z,g,1,3,1,12,12,",   // hex
-           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,0,3,1,12,12,",   // ball 0
+           "2026-12-12T10:00:00Z,ann,robot,arcade,00c0ffee12345678,g,1,3,1,12,12,",      // kind
+           "2026-12-12T10:00:00Z,ann,person,arcade,c0ffee,g,1,3,1,12,12,",               // short fp
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee1234567z,g,1,3,1,12,12,",     // hex
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,0,3,1,12,12,",     // ball 0
            "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,fast,12,12,",  // speed
-           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,-1,12,12,",  // speed
-           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,-4,",   // total
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,-1,12,12,",    // speed
+           "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,-4,",     // total
            "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,abc",  // case
            "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12,ABCD",
            "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3,1,12,12",  // 11 fields
-           "2026-12-12T10:00:00Z,,person,arcade,00c0ffee12345678,g,1,3,1,12,12,",   // player
+           "2026-12-12T10:00:00Z,,person,arcade,00c0ffee12345678,g,1,3,1,12,12,",    // player
        }) {
     EXPECT_FALSE(parse_score_line(bad).has_value()) << bad;
   }
@@ -196,8 +195,8 @@ TEST(Scores, HighGameIsTheBestGameTotalAndBestBallTheBestSingleBall) {
   // ann's game: 18 + 6 = 24 (the bug this replaced showed "HIGH 18" for it); bob: one ball of
   // 20 in a game of 20.
   std::vector<ScoreRecord> rs = {full("ann", 18, 18, "g1", 1), full("ann", 6, 24, "g1", 2),
-                                 full("ann", 0, 24, "g1", 3), full("bob", 20, 20, "g2", 1),
-                                 full("bob", 0, 20, "g2", 2), full("bob", 0, 20, "g2", 3)};
+                                 full("ann", 0, 24, "g1", 3),  full("bob", 20, 20, "g2", 1),
+                                 full("bob", 0, 20, "g2", 2),  full("bob", 0, 20, "g2", 3)};
   rs.back().initials = "BOB";
   BestScores b = best_scores(rs, "arcade", kFp, 3);
   ASSERT_TRUE(b.game.has_value());

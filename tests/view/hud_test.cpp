@@ -94,9 +94,8 @@ void check_texts(Session& s, int w, int h, const std::string& what) {
 
 const std::vector<std::pair<int, int>> kSizes = {
     // The screenshot's default (natural width at 960 high) and the window's (at most 1000).
-    {424, 960}, {442, 1000},
-    {160, 240}, {300, 300}, {400, 300}, {640, 480}, {800, 600}, {900, 600}, {480, 960},
-    {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}};
+    {424, 960}, {442, 1000}, {160, 240},  {300, 300},  {400, 300},   {640, 480},  {800, 600},
+    {900, 600}, {480, 960},  {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}};
 
 TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
   const std::string dir = fresh_dir("sizes");
@@ -129,7 +128,8 @@ TEST(Hud, VersusPanelsFitAtEverySize) {
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus, ball 1");
   for (int ball = 0; ball < 2; ++ball) {
     full_plunge(s);
-    run_until(s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 600);
+    run_until(
+        s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 600);
     s.launch_key();  // skip the agent's ball
     ASSERT_EQ(s.match()->phase, Match::Phase::kResult);
     if (ball == 0) {
@@ -193,7 +193,8 @@ TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {
   o.warn = [](const std::string&) {};
   Session s(o);
   full_plunge(s);
-  run_until(s, [&] { return !s.game().ball_scores().empty(); }, 600);
+  run_until(
+      s, [&] { return !s.game().ball_scores().empty(); }, 600);
   ASSERT_FALSE(s.save_error().empty());
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "alert");
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);

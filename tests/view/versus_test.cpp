@@ -71,13 +71,15 @@ TEST(Versus, ThePersonAndTheAgentPlayTheSameBallsAndBothAreRecorded) {
     EXPECT_TRUE(s.person_playing());
     full_plunge(s);
     ASSERT_TRUE(s.game().ball_in_play());
-    ASSERT_TRUE(run_until(s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
+    ASSERT_TRUE(run_until(
+        s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
     EXPECT_FALSE(s.person_playing()) << "the agent's turn";
-    ASSERT_TRUE(run_until(s, [&] { return s.match()->phase == Match::Phase::kResult; }, 300));
+    ASSERT_TRUE(run_until(
+        s, [&] { return s.match()->phase == Match::Phase::kResult; }, 300));
     // Neither flips, both launch at full strength from the same seed: the same ball.
     EXPECT_EQ(s.match()->person.back(), s.match()->agent_scores.back()) << "ball " << ball;
-    ASSERT_TRUE(run_until(s, [&] { return s.match()->phase != Match::Phase::kResult; },
-                          kVersusResultSeconds + 1));
+    ASSERT_TRUE(run_until(
+        s, [&] { return s.match()->phase != Match::Phase::kResult; }, kVersusResultSeconds + 1));
   }
   ASSERT_EQ(s.match()->phase, Match::Phase::kFinal);
   const Match& m = *s.match();
@@ -117,7 +119,8 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   o.versus = "idle";
   Session s(o);
   full_plunge(s);
-  ASSERT_TRUE(run_until(s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
+  ASSERT_TRUE(run_until(
+      s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
   s.launch_key();  // Space: skip to the agent's score
   ASSERT_EQ(s.match()->phase, Match::Phase::kResult) << s.status();
   EXPECT_EQ(s.match()->agent_scores.size(), 1u);
@@ -200,7 +203,8 @@ TEST(Session, APersonsBallIsAReplayThatPlaysBackToTheSameScore) {
   ro.replay = r;
   Session rs(ro);
   EXPECT_FALSE(rs.person_playing());
-  ASSERT_TRUE(run_until(rs, [&] { return rs.replay_done(); }, 600));
+  ASSERT_TRUE(run_until(
+      rs, [&] { return rs.replay_done(); }, 600));
   EXPECT_EQ(rs.game().ball_scores().back(), score);
   EXPECT_EQ(rs.balls_recorded(), 0) << "a replay records nothing";
 }
@@ -230,7 +234,8 @@ TEST(Session, ABallPlayedInSlowMotionIsMarkedAndMakesNoHighGame) {
   s.slower();  // 1/2x for a moment during the ball
   s.advance(0.2);
   s.faster();
-  ASSERT_TRUE(run_until(s, [&] { return s.game().game_over(); }, 600));
+  ASSERT_TRUE(run_until(
+      s, [&] { return s.game().game_over(); }, 600));
   EXPECT_FALSE(s.entering_initials()) << "slow motion makes no high score";
   const auto recs = read_scores(o.scores_path);
   ASSERT_EQ(recs.size(), 1u);
@@ -245,7 +250,8 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   o.balls = 1;
   Session s(o);
   full_plunge(s);
-  ASSERT_TRUE(run_until(s, [&] { return s.game().game_over(); }, 600));
+  ASSERT_TRUE(run_until(
+      s, [&] { return s.game().game_over(); }, 600));
   ASSERT_GT(s.game().score(), 0) << "this seed's ball scores without flipping";
   ASSERT_TRUE(s.entering_initials());
   EXPECT_EQ(s.balls_recorded(), 0) << "the line waits for the initials";
@@ -270,7 +276,8 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   s.launch_key();
   s.advance(1.05);
   s.launch_release();
-  ASSERT_TRUE(run_until(s, [&] { return s.game().game_over(); }, 600));
+  ASSERT_TRUE(run_until(
+      s, [&] { return s.game().game_over(); }, 600));
   if (s.game().score() <= s.bests().game->score) {
     EXPECT_FALSE(s.entering_initials());
   }
@@ -283,7 +290,8 @@ TEST(Session, QuittingDuringTheInitialsStillSavesTheGame) {
   {
     Session s(o);
     full_plunge(s);
-    ASSERT_TRUE(run_until(s, [&] { return s.game().game_over(); }, 600));
+    ASSERT_TRUE(run_until(
+        s, [&] { return s.game().game_over(); }, 600));
     ASSERT_TRUE(s.entering_initials());
     s.initials_key('z');
   }  // the window closed: finish()
@@ -320,7 +328,8 @@ TEST(Session, AScoresFileThatCannotBeWrittenIsSaidInTheSession) {
   o.warn = [&](const std::string& w) { warnings.push_back(w); };
   Session s(o);
   full_plunge(s);
-  ASSERT_TRUE(run_until(s, [&] { return !s.game().ball_scores().empty(); }, 600));
+  ASSERT_TRUE(run_until(
+      s, [&] { return !s.game().ball_scores().empty(); }, 600));
   EXPECT_NE(s.save_error().find("scores not saved"), std::string::npos) << s.save_error();
   EXPECT_NE(s.save_error().find("file"), std::string::npos) << s.save_error();
   EXPECT_NE(s.status().find("save_error=1"), std::string::npos);

@@ -423,7 +423,8 @@ TEST_F(Window, AWindowDestroyedByAnotherClientEndsCleanlyWithTheBallsSaved) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
          "--player", "xtest"});
   tap(XK_space);
-  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8))
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8))
       << child_->stderr_text();
   XDestroyWindow(dpy_, win_);
   XSync(dpy_, False);
@@ -441,7 +442,8 @@ TEST_F(Window, ALostXConnectionEndsCleanlyWithTheBallsSaved) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
          "--player", "xtest"});
   tap(XK_space);
-  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8));
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8));
   XKillClient(dpy_, win_);
   XSync(dpy_, False);
   EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
@@ -482,10 +484,10 @@ TEST_F(Window, F1PausesAPersonsBallAndF1AgainResumesIt) {
 // are typed with letter keys and Enter, and the final panel covers the table.
 TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   table_ = load_table(shipped("arcade"));
-  start({"versus", "--agent", "cheat", "--table", "arcade", "--balls", "2", "--seed", "1",
-         "--size", "480x960", "--player", "xtest"});  // 1x: a high game counts
-  const auto first = child_->wait_line(
-      [](const std::string& s) { return field(s, "vs_phase") == "person"; }, 3);
+  start({"versus", "--agent", "cheat", "--table", "arcade", "--balls", "2", "--seed", "1", "--size",
+         "480x960", "--player", "xtest"});  // 1x: a high game counts
+  const auto first =
+      child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "person"; }, 3);
   ASSERT_TRUE(first.has_value()) << child_->stderr_text();
   EXPECT_EQ(field(*first, "versus"), "cheat");
   const Layout l = compute_layout(table_, width_, height_);
@@ -500,8 +502,8 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
         },
         5));
     full_plunge();
-    ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "agent"; },
-                                  60))
+    ASSERT_TRUE(
+        child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "agent"; }, 60))
         << child_->stderr_text();
     tap(XK_space);  // skip the agent's ball
     ASSERT_TRUE(child_->wait_line(
@@ -510,29 +512,37 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
     tap(XK_space);  // on to the next ball
   }
   tap(XK_space);
-  ASSERT_TRUE(child_->wait_line(
-      [](const std::string& s) { return field(s, "vs_phase") == "final"; }, 5));
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "final"; }, 5));
   // The person's 200 + 400 (this seed, no flips, at 1x) is the file's first game: a new high game.
-  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:-"; }, 3));
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:-"; }, 3));
   tap(XK_x);
   tap(XK_t);
-  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:XT"; }, 3));
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:XT"; }, 3));
   tap(XK_Return);
-  const auto done = child_->wait_line(
-      [](const std::string& s) { return field(s, "initials") == "0:-"; }, 3);
+  const auto done =
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "0:-"; }, 3);
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(field(*done, "vs_you"), "600");
   // The final panel covers the middle of the table: its pixels are not the playfield's.
   const auto panel = [before](unsigned long v) { return v != before; };
-  EXPECT_TRUE(wait_pixel(probe, +[](unsigned long v) {
-    return ((v >> 16) & 0xff) < 14 && ((v >> 8) & 0xff) < 20 && (v & 0xff) < 34;
-  }, 2)) << "the panel's dark fill";
+  EXPECT_TRUE(wait_pixel(
+      probe,
+      +[](unsigned long v) {
+        return ((v >> 16) & 0xff) < 14 && ((v >> 8) & 0xff) < 20 && (v & 0xff) < 34;
+      },
+      2))
+      << "the panel's dark fill";
   EXPECT_TRUE(panel(window_pixel(probe)));
-  if (const char* shots = std::getenv("PINBALL_SHOT_DIR")) save_png(std::string(shots) + "/versus.png");
+  if (const char* shots = std::getenv("PINBALL_SHOT_DIR"))
+    save_png(std::string(shots) + "/versus.png");
   close_via_wm();
   EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
   // Both sides in the scores file, the agent's lines marked; the initials on the last line.
-  const auto recs = read_scores(dir_ + "/scores.csv", [](const std::string& w) { ADD_FAILURE() << w; });
+  const auto recs =
+      read_scores(dir_ + "/scores.csv", [](const std::string& w) { ADD_FAILURE() << w; });
   ASSERT_EQ(recs.size(), 4u);
   int agents = 0;
   for (const ScoreRecord& r : recs) agents += r.kind == PlayerKind::kAgent;
@@ -546,6 +556,21 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   EXPECT_EQ(last_person->game_score, 600);
 }
 
+// The way into versus from the play window: V plays the default opponent, V again leaves.
+TEST_F(Window, VInThePlayWindowStartsAVersusMatchAndVLeavesIt) {
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
+  tap(XK_v);
+  const auto in = child_->wait_line(
+      [](const std::string& s) { return field(s, "versus") == "cheat"; }, 3);
+  ASSERT_TRUE(in.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*in, "vs_phase"), "person");
+  EXPECT_EQ(field(*in, "vs_ball"), "1/3") << "play's --balls: 3";
+  tap(XK_v);
+  EXPECT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "versus").empty(); }, 3));
+  close_via_wm();
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
 // A ball played in the window is watched again with `pinball replay`: the same score; Space
 // starts it over; Esc quits.
 TEST_F(Window, AReplayOfABallPlayedInTheWindowShowsTheSameBall) {
@@ -556,7 +581,8 @@ TEST_F(Window, AReplayOfABallPlayedInTheWindowShowsTheSameBall) {
   key(XK_z, true);  // a flip on the way: an input the replay must repeat
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   key(XK_z, false);
-  const auto ended = child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 60);
+  const auto ended =
+      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 60);
   ASSERT_TRUE(ended.has_value()) << child_->stderr_text();
   close_via_wm();
   ASSERT_EQ(child_->wait_exit(5), 0);
@@ -571,14 +597,14 @@ TEST_F(Window, AReplayOfABallPlayedInTheWindowShowsTheSameBall) {
   // `start` adds --scores DIR/scores.csv: replay finds the player's best ball beside it.
   start({"replay", "--player", "xtest", "--size", "400x800", "--speed", "8"});
   const std::string want = std::to_string(score);
-  const auto over = child_->wait_line(
-      [](const std::string& s) { return field(s, "replay_done") == "1"; }, 60);
+  const auto over =
+      child_->wait_line([](const std::string& s) { return field(s, "replay_done") == "1"; }, 60);
   ASSERT_TRUE(over.has_value()) << child_->stderr_text();
   EXPECT_EQ(field(*over, "score"), want);
   EXPECT_EQ(field(*over, "recorded"), "0") << "a replay records nothing";
   tap(XK_space);  // again from the start
-  EXPECT_TRUE(child_->wait_line(
-      [](const std::string& s) { return field(s, "replay_done") == "0"; }, 3));
+  EXPECT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "replay_done") == "0"; }, 3));
   tap(XK_Escape);
   EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
   EXPECT_EQ(read_scores(dir_ + "/scores.csv").size(), 1u);

@@ -27,10 +27,10 @@ class RunningStats {
 struct PairedDifference {
   std::int64_t n = 0;
   double mean_a = 0, mean_b = 0;
-  double mean_diff = 0;         // mean of a[i] - b[i] (= mean_a - mean_b)
-  double sd_diff = 0;           // sample standard deviation of the differences
-  double ci95_half_width = 0;   // t(0.975, n - 1) sd_diff / sqrt(n)
-  bool has_ci = false;          // n >= 2
+  double mean_diff = 0;        // mean of a[i] - b[i] (= mean_a - mean_b)
+  double sd_diff = 0;          // sample standard deviation of the differences
+  double ci95_half_width = 0;  // t(0.975, n - 1) sd_diff / sqrt(n)
+  bool has_ci = false;         // n >= 2
   double low() const { return mean_diff - ci95_half_width; }
   double high() const { return mean_diff + ci95_half_width; }
   // The interval lies wholly above or below 0.

@@ -32,12 +32,12 @@ struct ScoreRecord {
   std::int64_t ball_score = 0;
   PlayerKind kind = PlayerKind::kPerson;
   std::optional<std::uint64_t> fingerprint{};  // TableSpec::fingerprint(), 16 hex digits
-  std::string game{};                // the game (or versus match) the ball belongs to
-  int ball = 0;                      // 1-based launch in its game; 0: not recorded
-  int balls = 0;                     // balls per game (--balls); 0: not recorded
-  double speed = 0;                  // simulation speed it was played at; 0: not recorded
-  std::optional<std::int64_t> game_score{};  // the game's total after this ball
-  std::string initials{};            // up to 3 letters, A-Z, entered for a new high game
+  std::string game{};                          // the game (or versus match) the ball belongs to
+  int ball = 0;                                // 1-based launch in its game; 0: not recorded
+  int balls = 0;                               // balls per game (--balls); 0: not recorded
+  double speed = 0;                            // simulation speed it was played at; 0: not recorded
+  std::optional<std::int64_t> game_score{};    // the game's total after this ball
+  std::string initials{};                      // up to 3 letters, A-Z, entered for a new high game
   bool old_format() const { return speed == 0; }
 };
 

@@ -65,8 +65,8 @@ struct SessionOptions {
   std::function<void(const std::string&)> warn;  // non-fatal problems (stderr); may be empty
   bool overlay = false;                          // start with the H overlay shown
   bool muted = false;                            // start with the sound off (--mute)
-  std::string replays_dir;  // where a person's balls are saved as replays; empty: nowhere
-  std::string versus;       // non-empty: start in a versus match against this agent
+  std::string replays_dir;         // where a person's balls are saved as replays; empty: nowhere
+  std::string versus;              // non-empty: start in a versus match against this agent
   std::string opponent = "cheat";  // V in play: against the agent last chosen with A, else this
   std::optional<Replay> replay;    // show this replay (pinball replay); tables[0] is its table
 };
@@ -87,7 +87,7 @@ struct Match {
   int ball = 0;    // 0-based index of the ball being played (or last played)
   Phase phase = Phase::kPerson;
   std::vector<std::int64_t> person, agent_scores;  // per ball, in order
-  double result_since = 0;  // wall time the last result went up
+  double result_since = 0;                         // wall time the last result went up
   std::int64_t person_total() const;
   std::int64_t agent_total() const;
   // person - agent on the balls both played.
@@ -277,10 +277,10 @@ class Session {
   std::string initials_;
   bool paused_by_help_ = false;
   std::unique_ptr<Match> match_;
-  std::unique_ptr<Controller> opponent_;    // the versus agent while the person plays
+  std::unique_ptr<Controller> opponent_;  // the versus agent while the person plays
   std::uint64_t matches_ = 0;
   enum class Next : std::uint8_t { kNone, kAgentTurn, kResult } versus_next_ = Next::kNone;
-  std::string last_agent_;                  // the agent last chosen with A
+  std::string last_agent_;  // the agent last chosen with A
   std::unique_ptr<ReplayPlayer> replay_;
   std::vector<double> flash_until_;  // per body, wall time
   double kick_until_[2] = {0, 0};
