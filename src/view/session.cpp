@@ -116,6 +116,7 @@ void Session::start_game() {
   launches_ = 0;
   game_all_1x_ = true;
   new_game_id();
+  refresh_bests();
   accumulator_ = 0;
   agent_wait_ = 0;
   ball_by_person_ = false;

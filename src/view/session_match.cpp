@@ -55,8 +55,18 @@ std::uint64_t Session::ball_seed() const {
 }
 
 void Session::refresh_bests() {
-  bests_ =
-      best_scores(scores_, table_.name, table_.fingerprint(), match_ ? match_->balls : o_.balls);
+  const int balls = match_ ? match_->balls : o_.balls;
+  bests_ = best_scores(scores_, table_.name, table_.fingerprint(), balls);
+  // The game in progress is no high game yet (its first balls are in scores_): HIGH GAME is
+  // of the games played to the end, and this one's once it is over.
+  const bool in_progress = match_ ? match_->phase != Match::Phase::kFinal : !game_->game_over();
+  const std::string& current = match_ ? match_->id : game_id_;
+  if (!in_progress || !bests_.game || bests_.game->game != current) return;
+  std::vector<ScoreRecord> others;
+  for (const ScoreRecord& r : scores_) {
+    if (r.game != current) others.push_back(r);
+  }
+  bests_.game = best_scores(others, table_.name, table_.fingerprint(), balls).game;
 }
 
 void Session::write_line(const ScoreRecord& r) {
@@ -276,6 +286,7 @@ void Session::skip_agent_ball() {
 
 void Session::match_over() {
   match_->phase = Match::Phase::kFinal;
+  refresh_bests();
   if (pending_) {
     entering_ = true;  // the initials panel says it: a new high game
     initials_.clear();
