@@ -63,7 +63,8 @@ endif()
 target_link_libraries(pinball_physics PUBLIC pinball_core)
 
 add_library(pinball_game
-  src/game/game.cpp)
+  src/game/game.cpp
+  src/game/replay.cpp)
 target_link_libraries(pinball_game PUBLIC pinball_physics)
 
 # The human scores file (no X11), shared by the front end and `compare`.
@@ -99,8 +100,10 @@ endif()
 add_library(pinball_render
   src/view/layout.cpp
   src/view/session.cpp
+  src/view/session_match.cpp
   src/view/renderer.cpp
   src/view/table_art.cpp
+  src/view/hud.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp
@@ -135,6 +138,7 @@ add_executable(pinball
   src/app/cmd_compare.cpp
   src/app/cmd_experiment.cpp
   src/app/cmd_play.cpp
+  src/app/cmd_replay.cpp
   src/app/cmd_soak.cpp
   src/app/common.cpp
   src/app/json.cpp)

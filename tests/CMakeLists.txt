@@ -25,10 +25,12 @@ endif()
 pinball_test(physics_test ${physics_tests})
 target_compile_definitions(physics_test PRIVATE
   PINBALL_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/hostile")
-pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp)
+pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp
+             game/replay_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/learning_test.cpp)
-pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp)
+pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp
+             app/versus_cli_test.cpp)
 add_dependencies(app_test pinball)
 # Bad files, arguments and output paths through the real binary (as root: mounts, setpriv).
 pinball_test(bad_input_test app/bad_input_test.cpp)
@@ -53,7 +55,8 @@ target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_C
 # The front end. view_test needs no display (offscreen drawing, the session); view_x11_test
 # drives the real window through a real X server (Xvfb in CI) and skips without DISPLAY. The
 # X11 tests share one display and its keyboard focus, so they never run two at a time.
-add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp)
+add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp
+               view/versus_test.cpp view/hud_test.cpp)
 target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
 target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"

@@ -9,6 +9,7 @@
 
 #include "paint.hpp"
 #include "pinball/view/sound_cues.hpp"
+#include "hud.hpp"
 #include "table_art.hpp"
 
 namespace pinball::view {
@@ -103,16 +104,6 @@ void draw_ball(cairo_t* cr, const Vec2& p, double r) {
   cairo_pattern_destroy(g);
 }
 
-std::string speed_text(double s) {
-  char buf[32];
-  if (s >= 1) {
-    std::snprintf(buf, sizeof buf, "%gx", s);
-  } else {
-    std::snprintf(buf, sizeof buf, "1/%gx", 1 / s);
-  }
-  return buf;
-}
-
 // Whole-pixel box around a fractional one, clamped to the target.
 IntBox to_int(const PixelBox& b, int w, int h) {
   const int x0 = std::max(0, static_cast<int>(std::floor(b.x)));
@@ -200,7 +191,7 @@ std::string upper(std::string s) {
 
 // ---- Static layer passes ------------------------------------------------------------------
 
-// The letterbox, the HUD strip's and footer's backgrounds and the footer's keys.
+// The letterbox and the HUD strip's and footer's backgrounds (the footer's keys: hud.cpp).
 void paint_frame(cairo_t* cr, const Layout& l) {
   set(cr, kLetterbox);
   cairo_paint(cr);
@@ -215,18 +206,6 @@ void paint_frame(cairo_t* cr, const Layout& l) {
   cairo_rectangle(cr, l.hud.x, l.hud.y + l.hud.h - 1, l.hud.w, 1);
   cairo_rectangle(cr, l.footer.x, l.footer.y, l.footer.w, 1);
   cairo_fill(cr);
-  {
-    const double fs = font_px(l, 0.0125, 8);
-    const std::string keys =
-        "Z ⇧  flippers  ⇧ /    Space launch    P pause    A player    M sound    F1 help    "
-        "Esc quit";
-    double size = fs;
-    const double avail = l.footer.w - 2 * fs;
-    const double tw = text_width(cr, keys, size, false);
-    if (tw > avail) size = std::max(6.0, size * avail / tw);
-    text(cr, keys, l.footer.x + l.footer.w / 2, l.footer.y + l.footer.h / 2 + size * 0.36, size,
-         kLabel, Align::kCentre);
-  }
 }
 
 // The paper's tables: a dark field, the drain line, the launcher, the walls and arcs.
@@ -500,25 +479,6 @@ void draw_popups(cairo_t* cr, const Layout& l, const Session& s) {
   }
 }
 
-// HUD: score (big), ball n of N, high score; second row: player, speed, frame rate.
-void draw_hud(cairo_t* cr, const Layout& l, const Session& s, const HudText& hud) {
-  {
-    const double pad = l.hud.h * 0.16;
-    const double big = font_px(l, 0.034, 14), small = font_px(l, 0.0125, 8);
-    const double y1 = l.hud.y + pad + big * 0.85, y2 = l.hud.y + l.hud.h - pad * 0.9;
-    const double x0 = l.hud.x + pad * 1.2, x1 = l.hud.x + l.hud.w - pad * 1.2;
-    text(cr, hud.score, x0, y1, big, kAccent, Align::kLeft, true);
-    text(cr, hud.ball, l.hud.x + l.hud.w / 2, y1 - big * 0.25, font_px(l, 0.016, 9), kText,
-         Align::kCentre, true);
-    text(cr, hud.high, x1, y1 - big * 0.25, small, kLabel, Align::kRight, true);
-    text(cr, hud.who, x0, y2, small, s.person_playing() ? kText : kGuard, Align::kLeft, true);
-    text(cr, hud.right, x1, y2, small, kLabel, Align::kRight);
-    if (!hud.slow.empty()) {
-      text(cr, hud.slow, l.hud.x + l.hud.w / 2, y2, small, kDrain, Align::kCentre);
-    }
-  }
-}
-
 // Sizes of the big messages' headline and detail lines.
 double big_size(const Layout& l) {
   return font_px(l, 0.045, 18);
@@ -609,31 +569,6 @@ void draw_bonus_count(cairo_t* cr, const Layout& l, const Session& s, const Text
   text(cr, count, c.x(), c.y() + big * 1.0, big, kAccent, Align::kCentre, true, a);
 }
 
-// Persistent prompts: game over, or the ball waiting for a person's launch (not while the
-// bonus is being counted there).
-void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, const TextZones& z,
-                  bool plunger) {
-  if (bonus_showing(s)) return;
-  const TableSpec& t = s.table();
-  const Game& game = s.game();
-  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * z.prompt_y));
-  const double size = font_px(l, 0.018, 10);
-  if (game.game_over()) {
-    text(cr, "GAME OVER", c.x(), c.y() - size * 2.2, font_px(l, 0.04, 16), kDrain, Align::kCentre,
-         true);
-    text(cr, "score " + std::to_string(game.score()), c.x(), c.y() - size * 0.6, size, kText,
-         Align::kCentre, true);
-    if (s.person_playing()) {
-      text(cr, "Space: play again", c.x(), c.y() + size * 1.0, size, kLabel, Align::kCentre);
-    }
-  } else if (game.waiting_for_launch() && s.person_playing()) {
-    std::string prompt = "Space to launch";
-    if (plunger)
-      prompt = s.plunger_pull() > 0 ? "release Space to launch" : "hold Space, release to launch";
-    text(cr, prompt, c.x(), c.y(), size, kText, Align::kCentre, true, 0.85);
-  }
-}
-
 // Overlay text: the controller's last decision and its values.
 void draw_overlay_text(cairo_t* cr, const Layout& l, const Session& s, const OverlayInfo& info) {
   const World& world = s.game().world();
@@ -687,82 +622,7 @@ void draw_pause(cairo_t* cr, const Layout& l, const Session& s) {
   }
 }
 
-// The help panel (F1).
-void draw_help(cairo_t* cr, const Layout& l) {
-  {
-    static const char* const kKeys[][2] = {
-        {"Left Shift / Z", "left flipper (hold)"},
-        {"Right Shift / slash", "right flipper (hold)"},
-        {"Space / Enter", "launch the ball"},
-        {"P", "pause / resume"},
-        {"N", "new game"},
-        {"T", "next table"},
-        {"A", "next player: you, then each agent"},
-        {"+ / -", "simulation speed (1/4x .. 64x)"},
-        {"H", "overlay: control region, decisions"},
-        {"M", "sound off / on"},
-        {"F1 / ?", "this help"},
-        {"Esc", "quit"},
-    };
-    const double size = font_px(l, 0.0145, 9);
-    const double row = size * 1.6;
-    const double pw = l.field.w * 0.9, ph = row * (std::size(kKeys) + 2.2);
-    const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
-    rounded_rect(cr, px, py, pw, ph, size * 0.8);
-    cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.92);
-    cairo_fill_preserve(cr);
-    cairo_set_line_width(cr, 1.5);
-    set(cr, kGuard, 0.6);
-    cairo_stroke(cr);
-    double y = py + row * 1.3;
-    text(cr, "KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true);
-    y += row * 1.1;
-    for (const auto& k : kKeys) {
-      text(cr, k[0], px + pw * 0.42, y, size, kText, Align::kRight, true);
-      text(cr, k[1], px + pw * 0.46, y, size, kLabel, Align::kLeft);
-      y += row;
-    }
-  }
-}
-
 }  // namespace
-
-static HudText hud_text(const Session& s, const FrameStats& stats) {
-  const Game& game = s.game();
-  HudText h;
-  h.score = std::to_string(game.score());
-  char ball[48];
-  if (game.game_over()) {
-    std::snprintf(ball, sizeof ball, "GAME OVER");
-  } else {
-    std::snprintf(ball, sizeof ball, "BALL %d / %d", game.ball_number(), game.balls_per_game());
-  }
-  h.ball = ball;
-  h.high = "HIGH  —";
-  if (const auto& hs = s.high_score()) {
-    h.high = "HIGH  ";
-    h.high += std::to_string(hs->score);
-    h.high += "  ";
-    h.high += hs->player;
-  }
-  h.who = s.person_playing() ? "you: " : "agent: ";
-  h.who += s.player_name();
-  char right[128];
-  if (stats.fps > 0) {
-    std::snprintf(right, sizeof right, "%s   speed %s   %.0f fps", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str(), stats.fps);
-  } else {
-    std::snprintf(right, sizeof right, "%s   speed %s   idle", s.table().name.c_str(),
-                  speed_text(s.speed()).c_str());
-  }
-  h.right = right;
-  if (stats.sim_rate > 0 && s.speed() > 1 && stats.sim_rate < s.speed() * 0.9) {
-    char slow[64];
-    std::snprintf(slow, sizeof slow, "(running at %.1fx)", stats.sim_rate);
-    h.slow = slow;
-  }
-  return h;
-}
 
 Renderer::Renderer() = default;
 
@@ -863,6 +723,9 @@ void Renderer::build_static(const Session& s, int w, int h) {
   cairo_t* cr = cairo_create(static_);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
   paint_frame(cr, l);
+  footer_texts_.clear();
+  static_footer_ = hud::footer_mode(s);
+  hud::draw_footer(cr, l, static_footer_, &footer_texts_);
   art_.reset();
   art_state_.clear();
   if (TableArt::wanted(t)) {
@@ -879,18 +742,19 @@ void Renderer::build_static(const Session& s, int w, int h) {
 void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
   const int w = cairo_image_surface_get_width(target);
   const int h = cairo_image_surface_get_height(target);
-  const bool rebuilt =
-      !static_ || w != static_w_ || h != static_h_ || s.table_generation() != static_gen_;
+  const bool rebuilt = !static_ || w != static_w_ || h != static_h_ ||
+                       s.table_generation() != static_gen_ || hud::footer_mode(s) != static_footer_;
   if (rebuilt) {
     layout_ = compute_layout(s.table(), w, h);
     build_static(s, w, h);
   }
   const Layout& l = layout_;
   const TableSpec& t = s.table();
-  const HudText hud = hud_text(s, stats);
+  const HudText hud = hud::hud_text(s, stats);
+  frame_texts_.clear();
   // Incremental drawing: restore the static layer and redraw only where something was or is
   // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
-  const bool full_mode = s.overlay() || s.help() || s.paused();
+  const bool full_mode = s.overlay() || s.help() || s.paused() || hud::panel_showing(s);
   const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
   std::vector<PixelBox> boxes = dynamic_boxes(s);
   std::vector<std::uint32_t> art_now;
@@ -967,7 +831,7 @@ void Renderer::grow_to_whole_parts(const TableSpec& t) {
 }
 
 void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud,
-                          bool hud_changed) const {
+                          bool hud_changed) {
   const Layout& l = layout_;
   const TextZones z = zones_of(art_.get());
   const OverlayInfo info =
@@ -987,14 +851,27 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud,
   draw_ball_pass(cr, l, s, art_.get());
   draw_popups(cr, l, s);
   // The HUD only when its text changed (or the frame is whole).
-  if (hud_changed) draw_hud(cr, l, s, hud);
+  if (hud_changed) {
+    hud_texts_.clear();
+    hud::draw_hud(cr, l, hud, s, &hud_texts_);
+  }
   draw_messages(cr, l, s, z, art_ != nullptr);
   draw_bonus_count(cr, l, s, z);
-  draw_prompts(cr, l, s, z, art_ && art_->has_plunger());
+  // Persistent prompts ("Space to launch", game over, whose turn), not while the bonus is
+  // being counted where they go.
+  if (!bonus_showing(s)) hud::draw_prompts(cr, l, s, z.prompt_y, &frame_texts_);
   if (s.overlay()) draw_overlay_text(cr, l, s, info);
-  // Pause veil and the help panel on top of everything.
+  // The pause veil, versus results and initials entry, then the help panel, over everything.
   if (s.paused()) draw_pause(cr, l, s);
-  if (s.help()) draw_help(cr, l);
+  hud::draw_panels(cr, l, s, &frame_texts_);
+  if (s.help()) hud::draw_help(cr, l, s, &frame_texts_);
+}
+
+std::vector<DrawnText> Renderer::texts() const {
+  std::vector<DrawnText> all = footer_texts_;
+  all.insert(all.end(), hud_texts_.begin(), hud_texts_.end());
+  all.insert(all.end(), frame_texts_.begin(), frame_texts_.end());
+  return all;
 }
 
 }  // namespace pinball::view

@@ -636,7 +636,8 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
         s.toggle_pause();
         break;
       case 1400:
-        s.next_player();  // the person: the ball waits for Space (the skill lamps chase)
+        s.next_player();  // the person, in a new game: the ball waits for Space (the skill
+        s.new_game();     // lamps chase) whether or not the agent's ball had ended
         break;
       case 1500:
         s.launch_key();  // pulling the plunger ...
@@ -674,7 +675,8 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
     }
   }
   EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
-  EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus) << "the plunger, a tilt and a bonus count seen";
+  EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus) << "the plunger, a tilt and a bonus count seen: pull " << saw_pull << ", tilt " << saw_tilt
+      << ", bonus " << saw_bonus;
   cairo_surface_destroy(inc);
   cairo_surface_destroy(ref);
 }

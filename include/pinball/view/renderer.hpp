@@ -37,10 +37,22 @@ struct IntBox {
   int x = 0, y = 0, w = 0, h = 0;
 };
 
-// The HUD's strings; the HUD is redrawn only when they change.
+// The HUD's strings; the HUD is redrawn only when they change. Row 1: score (big), ball,
+// high (the high game, or the versus opponent's total); row 2: who, a note (alert first,
+// then slow, then best ball), right (table, speed, frame rate).
 struct HudText {
-  std::string score, ball, high, who, right, slow;
+  std::string score, ball, high, who, right, slow, best, alert;
+  bool versus = false;  // high is the opponent's total (drawn as a score, in its colour)
+  bool agent = false;   // an agent plays (who in the agents' colour)
   bool operator==(const HudText&) const = default;
+};
+
+// A text the last draw() put in the HUD, the footer, a prompt or a panel: what, where it went
+// (its advance width times the font's ascent + descent) and the box it must stay inside.
+struct DrawnText {
+  std::string text;
+  PixelBox box, within;
+  std::string where;  // "hud", "footer", "prompt", "panel", "help"
 };
 
 class TableArt;  // the playfield art of the tables with toys (src/view/table_art.hpp)
@@ -64,8 +76,11 @@ class Renderer {
   void set_full_redraw(bool on) { full_redraw_ = on; }
   // The layout of the last frame drawn.
   const Layout& layout() const { return layout_; }
-  // How many times the static layer was (re)built: once per size and table.
+  // How many times the static layer was (re)built: once per size, table and footer.
   int static_builds() const { return static_builds_; }
+  // The texts of the HUD, footer, prompts, panels and help as last drawn (tests check that
+  // none runs out of its box or into another).
+  std::vector<DrawnText> texts() const;
   // The session wall time at which the picture next changes by itself (a blinking lamp) even
   // though the session is not animating(); a huge number if never. The window wakes then to
   // draw it, a few frames a second, instead of drawing at the frame rate.
@@ -76,7 +91,7 @@ class Renderer {
   // Adds to the damage the whole box of every art part and flipper it reaches.
   void grow_to_whole_parts(const TableSpec& t);
   // Everything over the restored static layer, clipped to the damage.
-  void draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed) const;
+  void draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed);
 
   std::vector<PixelBox> dynamic_boxes(const Session& s) const;
 
@@ -86,7 +101,8 @@ class Renderer {
   bool prev_full_ = true, full_redraw_ = false;
   std::vector<IntBox> damage_;
   HudText prev_hud_;
-  int static_w_ = 0, static_h_ = 0, static_gen_ = -1;
+  int static_w_ = 0, static_h_ = 0, static_gen_ = -1, static_footer_ = -1;
+  std::vector<DrawnText> footer_texts_, hud_texts_, frame_texts_;
   int static_builds_ = 0;
   Layout layout_;
   std::unique_ptr<TableArt> art_;         // null on the paper's tables
