@@ -856,7 +856,7 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud,
     hud::draw_hud(cr, l, hud, s, &hud_texts_);
   }
   draw_messages(cr, l, s, z, art_ != nullptr);
-  draw_bonus_count(cr, l, s, z);
+  if (!hud::panel_showing(s)) draw_bonus_count(cr, l, s, z);  // a versus panel covers it
   // Persistent prompts ("Space to launch", game over, whose turn), not while the bonus is
   // being counted where they go.
   if (!bonus_showing(s)) hud::draw_prompts(cr, l, s, z.prompt_y, &frame_texts_);
