@@ -209,6 +209,9 @@ std::optional<std::string> InvariantChecker::check_state() const {
   }
   for (int s = 0; s < 2; ++s) {
     const FlipperSpec& f = t.flippers[static_cast<std::size_t>(s)];
+    // Beyond the flipper's reach in any pose the ball cannot overlap it.
+    const double reach = f.length + std::max(f.base_radius, f.tip_radius) + t.ball_radius;
+    if ((p - f.pivot).squaredNorm() > reach * reach) continue;
     const double d = flipper_distance(p, f.pivot, f.length, f.base_radius, f.tip_radius,
                                       w.flipper_angle(s), nullptr);
     if (d < t.ball_radius - kOverlapTolerance) {
@@ -225,8 +228,14 @@ std::optional<std::string> InvariantChecker::check_state() const {
              fmt("%.6f mm", (t.ball_radius - d) * 1e3);
     }
   }
-  for (const Shape& sh : w.static_shapes()) {
+  const auto& shapes = w.static_shapes();
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Shape& sh = shapes[i];
     if (sh.one_way) continue;  // a gate may be passed from behind
+    // Outside the shape's box grown by the ball's radius the ball is clear of it.
+    if ((p.array() < bounds_lo_[i].array()).any() || (p.array() > bounds_hi_[i].array()).any()) {
+      continue;
+    }
     const double d = signed_distance(p, sh);
     if (d < t.ball_radius - kOverlapTolerance) {
       return "the ball overlaps " + describe(w, sh) + " by " +
