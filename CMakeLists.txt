@@ -144,9 +144,19 @@ add_executable(pinball
   src/app/json.cpp)
 target_link_libraries(pinball PRIVATE pinball_rl pinball_view pinball_chart pinball_scores CLI11::CLI11)
 target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
-target_compile_definitions(pinball PRIVATE
-  PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
-  PINBALL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(pinball PRIVATE PINBALL_VERSION="${PROJECT_VERSION}")
+# The binary finds its tables at run time (tables_dir() in src/app/common.cpp): in a build
+# tree through this link beside it, once installed in ../share/pinball/tables.
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/tables" "${CMAKE_BINARY_DIR}/tables" SYMBOLIC)
+
+# `cmake --install build/default --prefix P`: P/bin/pinball, P/share/pinball/tables/*.toml,
+# a desktop entry and an icon where a Linux desktop looks for them.
+include(GNUInstallDirs)
+install(TARGETS pinball RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY tables/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pinball/tables
+        FILES_MATCHING PATTERN "*.toml")
+install(FILES data/pinball.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES data/pinball.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 
 if(PINBALL_BUILD_TESTS)
   enable_testing()

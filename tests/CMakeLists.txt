@@ -80,3 +80,9 @@ target_compile_definitions(view_x11_test PRIVATE
 add_dependencies(view_x11_test pinball)
 gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60
   PROPERTIES RESOURCE_LOCK x11_display ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
+
+# `cmake --install` into a temporary prefix; the installed binary finds its tables there.
+add_test(NAME install_test
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+                 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test_prefix
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -15,7 +15,8 @@ std::string warning_line(const std::string& w) {
   return "pinball: warning: " + w.substr(0, at) + ": " + w.substr(at + tag.size());
 }
 
-int run_check_table(const std::string& path, bool strict) {
+int run_check_table(const std::string& arg, bool strict) {
+  const std::string path = resolve_table(arg);  // a file, or a shipped table's name
   const TableSpec t = load_table(path);
   for (const auto& w : t.warnings) std::cerr << warning_line(w) << "\n";
   if (strict && !t.warnings.empty()) {
@@ -35,7 +36,7 @@ void add_check_table_command(CLI::App& app, Registry& registry) {
   auto* check = app.add_subcommand("check-table",
                                    "Validate a table file; print a one-line "
                                    "summary, or the error with file:line:column");
-  check->add_option("FILE", *path, "Table file (TOML)")->required();
+  check->add_option("FILE", *path, "Table file (TOML), or the name of a shipped table")->required();
   check->add_flag("--strict", *strict,
                   "Treat warnings (suspicious but loadable geometry) as errors: exit 2");
   registry.push_back(Command{check, [path, strict] { return run_check_table(*path, *strict); }});

@@ -29,11 +29,11 @@ namespace {
 std::vector<std::string> table_cycle(const std::string& chosen, int& index) {
   namespace fs = std::filesystem;
   std::vector<std::string> tables;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
-    if (e.path().extension() == ".toml") tables.push_back(e.path().string());
+  try {
+    tables = shipped_table_paths();
+  } catch (const UserError&) {
+    // No shipped tables found: T cycles through the one given.
   }
-  std::sort(tables.begin(), tables.end());
   const std::string path = resolve_table(chosen);
   const auto same = [&](const std::string& t) {
     std::error_code e2;

@@ -61,18 +61,6 @@ Memory read_memory() {
   return m;
 }
 
-std::vector<std::string> shipped_tables() {
-  namespace fs = std::filesystem;
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
-    if (e.path().extension() == ".toml") out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
-  if (out.empty()) throw UserError(std::string("no tables found in ") + PINBALL_TABLES_DIR);
-  return out;
-}
-
 // One table played by one agent; the agent (and a learner's table) lives for the whole soak.
 struct Lane {
   TableSpec table;
@@ -162,7 +150,7 @@ int run_soak(const SoakOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
   std::vector<std::string> paths;
   for (const auto& t : o.tables) paths.push_back(resolve_table(t));
-  if (paths.empty()) paths = shipped_tables();
+  if (paths.empty()) paths = shipped_table_paths();
   if (o.agents.empty()) throw UserError("--agents needs at least one agent");
 
   Soak soak;

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -37,14 +38,60 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string tables_dir(std::vector<std::string>* searched) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> places;
+  if (const char* env = std::getenv("PINBALL_TABLES_DIR"); env && *env) places.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    places.push_back((exe.parent_path().parent_path() / "share/pinball/tables").string());
+    places.push_back((exe.parent_path() / "tables").string());
+  }
+  const char* home = std::getenv("HOME");
+  const char* data_home = std::getenv("XDG_DATA_HOME");
+  if (data_home && *data_home) {
+    places.push_back(std::string(data_home) + "/pinball/tables");
+  } else if (home && *home) {
+    places.push_back(std::string(home) + "/.local/share/pinball/tables");
+  }
+  const char* dirs = std::getenv("XDG_DATA_DIRS");
+  std::stringstream list(dirs && *dirs ? dirs : "/usr/local/share:/usr/share");
+  for (std::string d; std::getline(list, d, ':');) {
+    if (!d.empty()) places.push_back(d + "/pinball/tables");
+  }
+  if (searched) *searched = places;
+  for (const std::string& dir : places) {
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (e.path().extension() == ".toml") return fs::path(dir).lexically_normal().string();
+    }
+  }
+  return "";
+}
+
+std::vector<std::string> shipped_table_paths() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> searched;
+  const std::string dir = tables_dir(&searched);
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir.empty() ? fs::path() : fs::path(dir), ec)) {
+    if (e.path().extension() == ".toml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  if (out.empty()) {
+    std::string where;
+    for (const std::string& p : searched) where += (where.empty() ? "" : ", ") + p;
+    throw UserError("no shipped tables found (looked in " + where +
+                    "; set PINBALL_TABLES_DIR to the folder of the *.toml tables)");
+  }
+  return out;
+}
+
 std::vector<std::string> shipped_tables() {
   namespace fs = std::filesystem;
   std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(PINBALL_TABLES_DIR, ec)) {
-    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
+  for (const std::string& p : shipped_table_paths()) names.push_back(fs::path(p).stem().string());
   return names;
 }
 
@@ -54,9 +101,9 @@ std::string resolve_table(const std::string& arg) {
   const bool looks_like_path = arg.find('/') != std::string::npos ||
                                (arg.size() > 5 && arg.compare(arg.size() - 5, 5, ".toml") == 0);
   if (looks_like_path) return arg;  // load_table reports the missing file
-  for (const std::string& cand : {std::string(PINBALL_TABLES_DIR) + "/" + arg + ".toml",
-                                  std::string(PINBALL_TABLES_DIR) + "/" + arg}) {
-    if (fs::exists(cand)) return cand;
+  const std::string dir = tables_dir();
+  for (const std::string& cand : {dir + "/" + arg + ".toml", dir + "/" + arg}) {
+    if (!dir.empty() && fs::exists(cand)) return cand;
   }
   // A name that is neither a file nor a shipped table: a typo, most likely.
   const std::vector<std::string> names = shipped_tables();
