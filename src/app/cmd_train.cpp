@@ -34,6 +34,7 @@ struct TrainOptions {
   std::string save;
   std::string curve;
   std::int64_t block = 1000;
+  bool block_given = false;  // --block was on the command line (a resumed run checks it)
   std::int64_t checkpoint_every = 5000;
   bool resume = false;
   bool json = false;
@@ -86,7 +87,7 @@ int run_train(const TrainOptions& o) {
       throw UserError("--seed " + o.seed + " differs from the checkpoint's seed " +
                       std::to_string(state.seed) + " (omit --seed to resume)");
     }
-    if (state.block != o.block && o.block != 1000) {
+    if (o.block_given && state.block != o.block) {
       throw UserError("--block differs from the checkpoint's block of " +
                       std::to_string(state.block));
     }
@@ -96,7 +97,7 @@ int run_train(const TrainOptions& o) {
     auto* l = dynamic_cast<LearningAgent*>(a.get());
     if (!l)
       throw UserError("agent '" + o.agent +
-                      "' does not learn; train one of q, directed-q, switched-q");
+                      "' does not learn; train one of " + learning_agent_list());
     agent.reset(l);
     a.release();
     start_training(*agent, state, parse_seed(o.seed.empty() ? "1" : o.seed), o.block);
@@ -204,7 +205,7 @@ int run_train(const TrainOptions& o) {
 void add_train_command(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<TrainOptions>();
   auto* c = app.add_subcommand("train", "Train a learning agent headless at full speed");
-  c->add_option("--agent", o->agent, "Learning agent: q, directed-q or switched-q");
+  c->add_option("--agent", o->agent, "Learning agent: " + learning_agent_list());
   c->add_option("--table", o->table, "Table file or shipped table name")->capture_default_str();
   c->add_option("--balls", o->balls, "Train until this many balls in all")
       ->required()
@@ -212,16 +213,19 @@ void add_train_command(CLI::App& app, Registry& registry) {
   c->add_option("--seed", o->seed, "Random seed (default 1; a resumed run keeps its own)");
   c->add_option("--save", o->save, "Agent file to write (checkpoints too)")->required();
   c->add_option("--curve", o->curve, "Learning-curve CSV: mean score per block of balls");
-  c->add_option("--block", o->block, "Balls per learning-curve point")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
-      ->capture_default_str();
+  auto* block = c->add_option("--block", o->block, "Balls per learning-curve point")
+                    ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
+                    ->capture_default_str();
   c->add_option("--checkpoint-every", o->checkpoint_every, "Balls between checkpoints")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
       ->capture_default_str();
   c->add_flag("--resume", o->resume, "Continue the run saved in --save exactly where it stopped");
   c->add_option("--set", o->settings, "Hyper-parameter key=value (repeatable; see pinball agents)");
   c->add_flag("--json", o->json, "Print a JSON summary on the last line");
-  registry.push_back(Command{c, [o] { return run_train(*o); }});
+  registry.push_back(Command{c, [o, block] {
+                               o->block_given = block->count() > 0;
+                               return run_train(*o);
+                             }});
 }
 
 }  // namespace pinball::app

@@ -20,7 +20,7 @@ void AgentController::set_learning(const std::string& save_path, TrainState stat
                                    std::int64_t save_every) {
   if (!dynamic_cast<LearningAgent*>(agent_.get())) {
     throw UserError("agent '" + agent_->name() +
-                    "' does not learn (--learn needs q, directed-q or switched-q)");
+                    "' does not learn (--learn needs " + learning_agent_list() + ")");
   }
   learning_ = true;
   save_path_ = save_path;

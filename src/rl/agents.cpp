@@ -7,35 +7,83 @@
 
 namespace pinball {
 
+namespace {
+
+// The one registry of built-in agents: every list, message and help text comes from it.
+struct AgentKind {
+  const char* name;
+  const char* description;
+  bool learns;  // a LearningAgent: train, --learn and --load apply
+  std::unique_ptr<Agent> (*make)(const TableSpec&);
+};
+
+template <class A>
+std::unique_ptr<Agent> make_plain(const TableSpec&) {
+  return std::make_unique<A>();
+}
+template <class A>
+std::unique_ptr<Agent> make_for_table(const TableSpec& t) {
+  return std::make_unique<A>(t);
+}
+
+const AgentKind kAgents[] = {
+    {"do-nothing", "never flips (calibration)", false, make_plain<DoNothingAgent>},
+    {"flail", "flips at every decision point near the flippers (calibration)", false,
+     make_plain<FlailAgent>},
+    {"cheat", "knowledge engineering: strikes when the shot reaches a target, or to save the ball",
+     false, make_for_table<CheatAgent>},
+    {"q", "tabular one-step Q-learning, semi-MDP target, epsilon-greedy (Watkins 1989)", true,
+     make_for_table<QAgent>},
+    {"directed-q", "Q-learning whose exploration follows Cheat (some random exploration kept)",
+     true, make_for_table<DirectedQAgent>},
+    {"switched-q", "Singh-style Q-maps with a learning stochastic switch over the composite state",
+     true, make_for_table<SwitchedQAgent>},
+    {"tile-q", "beyond 1996: Q-learning with tile coding (linear, generalising)", true,
+     make_for_table<TileQAgent>},
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k > 0) out += k + 1 == names.size() ? " or " : ", ";
+    out += names[k];
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::string> agent_names() {
-  return {"do-nothing", "flail", "cheat", "q", "directed-q", "switched-q", "tile-q"};
+  std::vector<std::string> out;
+  for (const AgentKind& k : kAgents) out.emplace_back(k.name);
+  return out;
+}
+
+std::vector<std::string> learning_agent_names() {
+  std::vector<std::string> out;
+  for (const AgentKind& k : kAgents) {
+    if (k.learns) out.emplace_back(k.name);
+  }
+  return out;
+}
+
+std::string learning_agent_list() {
+  return joined(learning_agent_names());
 }
 
 std::string agent_description(const std::string& name) {
-  if (name == "do-nothing") return "never flips (calibration)";
-  if (name == "flail") return "flips at every decision point near the flippers (calibration)";
-  if (name == "cheat")
-    return "knowledge engineering: strikes when the shot reaches a target, or to save the ball";
-  if (name == "q")
-    return "tabular one-step Q-learning, semi-MDP target, epsilon-greedy (Watkins 1989)";
-  if (name == "directed-q")
-    return "Q-learning whose exploration follows Cheat (some random exploration kept)";
-  if (name == "switched-q")
-    return "Singh-style Q-maps with a learning stochastic switch over the composite state";
-  if (name == "tile-q") return "beyond 1996: Q-learning with tile coding (linear, generalising)";
+  for (const AgentKind& k : kAgents) {
+    if (name == k.name) return k.description;
+  }
   return "";
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& table,
                                   const std::vector<std::string>& settings) {
   std::unique_ptr<Agent> a;
-  if (name == "do-nothing") a = std::make_unique<DoNothingAgent>();
-  if (name == "flail") a = std::make_unique<FlailAgent>();
-  if (name == "cheat") a = std::make_unique<CheatAgent>(table);
-  if (name == "q") a = std::make_unique<QAgent>(table);
-  if (name == "directed-q") a = std::make_unique<DirectedQAgent>(table);
-  if (name == "switched-q") a = std::make_unique<SwitchedQAgent>(table);
-  if (name == "tile-q") a = std::make_unique<TileQAgent>(table);
+  for (const AgentKind& k : kAgents) {
+    if (name == k.name) a = k.make(table);
+  }
   if (!a) {
     std::string known;
     for (const auto& n : agent_names()) known += (known.empty() ? "" : ", ") + n;

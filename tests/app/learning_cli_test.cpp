@@ -69,6 +69,17 @@ TEST(TrainCli, ResumedRunEqualsTheUninterruptedRunByteForByte) {
   EXPECT_EQ(slurp(whole), slurp(part));
   // Resuming with another seed is refused.
   EXPECT_EQ(run("train --balls 300 --resume --seed 1 --table composite --save " + part).code, 2);
+  // So is another block, even the default's value given explicitly (the run's block is 50).
+  const Result b = run("train --balls 300 --resume --block 1000 --table composite --save " + part);
+  EXPECT_EQ(b.code, 2) << b.out;
+  EXPECT_NE(b.out.find("block of 50"), std::string::npos) << b.out;
+  EXPECT_EQ(run("train --balls 250 --resume --block 50 --table composite --save " + part).code, 0);
+}
+
+TEST(TrainCli, NamesEveryLearningAgentWhenGivenOneThatDoesNotLearn) {
+  const Result r = run("train --agent cheat --balls 10 --save " + dir() + "/c.agent");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("q, directed-q, switched-q or tile-q"), std::string::npos) << r.out;
 }
 
 TEST(TrainCli, SigintSavesACheckpointThatResumes) {

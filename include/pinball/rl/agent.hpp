@@ -34,6 +34,10 @@ class FlailAgent : public Agent {
 // Names accepted by make_agent(), and a one-line description of each.
 std::vector<std::string> agent_names();
 std::string agent_description(const std::string& name);
+// The names of the agents that learn (LearningAgent), in the same order, and as a list for
+// messages ("q, directed-q, switched-q or tile-q").
+std::vector<std::string> learning_agent_names();
+std::string learning_agent_list();
 // Builds an agent by name for the given table, applies "key=value" parameter settings and
 // configures it. Throws UserError for an unknown name, key or value.
 std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& table,
