@@ -136,8 +136,17 @@ void World::build_static() {
         std::clamp(static_cast<int>((lo.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
     const int y1 =
         std::clamp(static_cast<int>((hi.y() - grid_origin_.y()) / cell_), 0, grid_h_ - 1);
+    // A cell of the box lists the shape only if the shape, grown by the ball's radius, can reach
+    // into it: the distance to the surface changes by at most the distance moved, so a cell
+    // whose centre is further than that plus half its diagonal holds no point within reach
+    // (a long diagonal wall's box covers many cells it never comes near).
+    const double reach = spec_.ball_radius + 1e-6 + 0.5 * std::sqrt(2.0) * cell_ + 1e-9;
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) cells[static_cast<std::size_t>(y * grid_w_ + x)].push_back(i);
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 centre = grid_origin_ + Vec2((x + 0.5) * cell_, (y + 0.5) * cell_);
+        if (signed_distance(centre, shapes_[i]) > reach) continue;
+        cells[static_cast<std::size_t>(y * grid_w_ + x)].push_back(i);
+      }
     }
   }
   cell_start_.assign(cells.size() + 1, 0);
