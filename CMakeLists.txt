@@ -42,7 +42,8 @@ add_library(pinball_core
   src/core/rng.cpp
   src/core/stats.cpp
   src/core/hash.cpp
-  src/core/file.cpp)
+  src/core/file.cpp
+  src/core/stop_signals.cpp)
 target_include_directories(pinball_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pinball_core PUBLIC Eigen3::Eigen)
 

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -29,13 +30,6 @@ namespace pinball::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-void on_interrupt(int sig) {
-  g_signal = sig;
-  g_interrupted = true;
-}
 
 struct ExperimentOptions {
   std::string figure;
@@ -371,21 +365,15 @@ int run_experiment(ExperimentOptions o) {
               o.out.c_str());
   std::fflush(stdout);
 
-  g_interrupted = false;
-  g_signal = 0;
-  // No SA_RESTART: an interrupt must wake waitpid() so the runs can be told to checkpoint.
-  struct sigaction sa {};
-  sa.sa_handler = on_interrupt;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // No restarting: an interrupt must wake waitpid() so the runs can be told to checkpoint.
+  const StopSignals signals(StopSignals::Options{.restart_syscalls = false});
   const auto t0 = std::chrono::steady_clock::now();
   std::map<pid_t, std::pair<const Run*, std::chrono::steady_clock::time_point>> running;
   std::size_t next = 0, done = 0, failed = 0;
   bool forwarded = false;
   std::string timing = "{";
-  while ((next < todo.size() && !g_interrupted) || !running.empty()) {
-    while (!g_interrupted && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+  while ((next < todo.size() && !signals.stop()) || !running.empty()) {
+    while (!signals.stop() && next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const Run* r = todo[next++];
       fs::create_directories(r->dir, ec);
       if (ec) throw UserError(r->dir.string() + ": cannot create: " + ec.message());
@@ -404,7 +392,7 @@ int run_experiment(ExperimentOptions o) {
       setpgid(pid, pid);
       running[pid] = {r, std::chrono::steady_clock::now()};
     }
-    if (g_interrupted && !forwarded) {
+    if (signals.stop() && !forwarded) {
       // Each run has its own process group (a terminal's Ctrl-C reaches only this process):
       // tell every running one to checkpoint and stop.
       for (const auto& [p, info] : running) kill(-p, SIGINT);
@@ -435,25 +423,23 @@ int run_experiment(ExperimentOptions o) {
       timing += std::string(timing.size() > 1 ? ", " : "") +
                 json_quote(r->agent + "/seed-" + std::to_string(r->seed)) + ": " +
                 json_number(secs);
-    } else if (!g_interrupted) {
+    } else if (!signals.stop()) {
       ++failed;
     }
     std::printf(
         "  [%zu/%zu] %s seed %llu: %s (%.1f s)\n", done + failed, todo.size(), r->agent.c_str(),
         static_cast<unsigned long long>(r->seed),
-        ok ? "done" : (g_interrupted ? "interrupted (checkpoint kept)" : "FAILED, see its log.txt"),
+        ok ? "done" : (signals.stop() ? "interrupted (checkpoint kept)" : "FAILED, see its log.txt"),
         secs);
     std::fflush(stdout);
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (g_interrupted) {
+  if (signals.stop()) {
     std::fprintf(stderr,
                  "pinball experiment: interrupted by signal %d; %zu runs finished. Run the same "
                  "command again to resume.\n",
-                 g_signal.load(), done);
-    return 128 + g_signal.load();  // as train does
+                 signals.signal(), done);
+    return 128 + signals.signal();  // as train does
   }
   if (failed > 0) {
     std::fprintf(stderr, "pinball experiment: %zu runs failed (see their log.txt)\n", failed);

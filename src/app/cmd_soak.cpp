@@ -8,7 +8,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/physics/invariants.hpp"
@@ -28,13 +28,6 @@
 namespace pinball::app {
 
 namespace {
-
-std::atomic<bool> g_soak_stop{false};
-std::atomic<int> g_soak_signal{0};
-void on_soak_signal(int sig) {
-  g_soak_signal = sig;
-  g_soak_stop = true;
-}
 
 struct SoakOptions {
   std::int64_t balls = 20000;
@@ -193,14 +186,11 @@ int run_soak(const SoakOptions& o) {
       fmt_mb(m0.rss_kb).c_str());
   std::fflush(stdout);
 
-  g_soak_stop = false;
-  g_soak_signal = 0;
-  std::signal(SIGINT, on_soak_signal);
-  std::signal(SIGTERM, on_soak_signal);
+  const StopSignals signals;  // SIGINT / SIGTERM: stop after the ball in play, report
   const auto t0 = std::chrono::steady_clock::now();
   auto last_print = t0;
   long rss_max_kb = m0.rss_kb;
-  for (std::int64_t i = 0; i < o.balls && !g_soak_stop; ++i) {
+  for (std::int64_t i = 0; i < o.balls && !signals.stop(); ++i) {
     Lane& lane = soak.lanes[static_cast<std::size_t>(i) % soak.lanes.size()];
     soak.play_ball(lane, i, derive_seed(seed, static_cast<std::uint64_t>(i)));
     ++soak.balls;
@@ -218,8 +208,6 @@ int run_soak(const SoakOptions& o) {
       }
     }
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Memory m1 = read_memory();
   rss_max_kb = std::max(rss_max_kb, m1.rss_kb);
@@ -260,9 +248,9 @@ int run_soak(const SoakOptions& o) {
         .add("failures", soak.failures);
     std::cout << j.str() << std::endl;
   }
-  if (g_soak_stop) {
+  if (signals.stop()) {
     std::fprintf(stderr, "pinball soak: interrupted by signal %d after %lld of %lld balls\n",
-                 g_soak_signal.load(), static_cast<long long>(soak.balls),
+                 signals.signal(), static_cast<long long>(soak.balls),
                  static_cast<long long>(o.balls));
   }
   if (soak.failures > 0) {
@@ -273,7 +261,7 @@ int run_soak(const SoakOptions& o) {
     for (const auto& r : soak.reports) std::fprintf(stderr, "  %s\n", r.c_str());
     return 1;
   }
-  if (g_soak_stop) return 128 + g_soak_signal.load();
+  if (signals.stop()) return 128 + signals.signal();
   std::printf(
       "  ok: no NaN, no escape, no path through a wall, obstacle or flipper, no ball inside one, "
       "no energy from nothing, every ball ended\n");

@@ -4,12 +4,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -18,13 +18,6 @@
 namespace pinball::app {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-extern "C" void on_stop_signal(int sig) {
-  g_signal = sig;
-  g_stop = true;
-}
 
 struct TrainOptions {
   std::string agent;
@@ -106,6 +99,8 @@ int run_train(const TrainOptions& o) {
     throw UserError("--balls " + std::to_string(o.balls) + " is fewer than the " +
                     std::to_string(state.balls_done) + " balls already trained");
   }
+  // From here on SIGINT / SIGTERM stop the run after the ball in play, with its state saved.
+  const StopSignals signals;
   // Fail early on an unwritable destination rather than after the work.
   save_agent(o.save, *agent, table, state);
   if (!o.curve.empty()) write_curve(o.curve, state);
@@ -116,9 +111,6 @@ int run_train(const TrainOptions& o) {
               static_cast<long long>(o.balls), o.save.c_str());
   std::fflush(stdout);
 
-  g_stop = false;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_print = t0;
@@ -128,7 +120,7 @@ int run_train(const TrainOptions& o) {
   double last_mean = 0;
   TrainHooks hooks;
   hooks.checkpoint_every = o.checkpoint_every;
-  hooks.stop = &g_stop;
+  hooks.stop = &signals.stop();
   hooks.on_checkpoint = [&](const TrainState& st) {
     save_agent(o.save, *agent, table, st);
     if (!o.curve.empty()) write_curve(o.curve, st);
@@ -163,8 +155,6 @@ int run_train(const TrainOptions& o) {
     recent = RunningStats{};
   };
   const bool finished = train(*agent, table, state, o.balls, hooks);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double balls_s = wall > 0 ? static_cast<double>(state.balls_done - first) / wall : 0;
   const double updates_s = wall > 0 ? static_cast<double>(agent->updates() - updates0) / wall : 0;
@@ -173,8 +163,8 @@ int run_train(const TrainOptions& o) {
     std::fprintf(stderr,
                  "pinball train: interrupted by signal %d after ball %lld: checkpoint saved to %s; "
                  "continue with the same command and --resume\n",
-                 g_signal.load(), static_cast<long long>(state.balls_done), o.save.c_str());
-    return 128 + g_signal.load();
+                 signals.signal(), static_cast<long long>(state.balls_done), o.save.c_str());
+    return 128 + signals.signal();
   }
   const double final_mean = state.curve.empty() ? last_mean : state.curve.back();
   if (o.json) {

@@ -4,6 +4,7 @@
 // render at about 60 Hz, then poll() on the X connection until the next frame is due (or
 // forever when nothing moves).
 // Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
+#include "pinball/core/stop_signals.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/view/front_end.hpp"
 #include "pinball/view/layout.hpp"
@@ -42,62 +43,6 @@
 #include <vector>
 
 namespace pinball::view {
-
-namespace {
-// SIGINT / SIGTERM end the loop like Esc: the session finishes (a learning agent saves its
-// file) and run_window returns 128 + the signal. The handler records the signal and writes a
-// byte to a pipe that the loop polls beside the X connection, so a signal that arrives between
-// the check and the wait still wakes it at once. SA_RESETHAND: a second signal (Ctrl-C again
-// while an agent file is saved) takes the default action. A signal that was ignored when the
-// window opened (`pinball watch &` from a script) stays ignored.
-std::atomic<int> g_stop_signal{0};
-std::atomic<int> g_wake_fd{-1};
-void on_front_end_signal(int sig) {
-  g_stop_signal = sig;
-  const int fd = g_wake_fd;
-  if (fd >= 0) {
-    const char b = 1;
-    [[maybe_unused]] const ssize_t n = ::write(fd, &b, 1);
-  }
-}
-
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) {
-      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-    }
-    g_wake_fd = fds_[1];
-    struct sigaction sa {};
-    sa.sa_handler = on_front_end_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    for (int k = 0; k < 2; ++k) {
-      sigaction(kSignals[k], nullptr, &old_[k]);
-      if (old_[k].sa_handler != SIG_IGN) installed_[k] = sigaction(kSignals[k], &sa, nullptr) == 0;
-    }
-  }
-  ~StopSignals() {  // also on an exception: the handlers and the pipe never outlive the loop
-    for (int k = 0; k < 2; ++k) {
-      if (installed_[k]) sigaction(kSignals[k], &old_[k], nullptr);
-    }
-    g_wake_fd = -1;
-    ::close(fds_[0]);
-    ::close(fds_[1]);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-  int wake_fd() const { return fds_[0]; }
-  int signal() const { return g_stop_signal; }
-
- private:
-  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
-  int fds_[2] = {-1, -1};
-  struct sigaction old_[2]{};
-  bool installed_[2] = {false, false};
-};
-}  // namespace
 
 namespace {
 
@@ -390,7 +335,12 @@ class X11FrontEnd {
     double next_frame = 0;
     const double period = 1.0 / kFrameRate;
     const int fd = ConnectionNumber(dpy_);
-    const StopSignals stop;
+    // SIGINT / SIGTERM end the loop like Esc: the session finishes (a learning agent saves
+    // its file) and run_window returns 128 + the signal. The loop polls the guard's pipe
+    // beside the X connection, so a signal between the check and the wait still wakes it at
+    // once. A second signal (Ctrl-C again while an agent file is saved) takes the default
+    // action.
+    const StopSignals stop(StopSignals::Options{.restart_syscalls = false, .second_one_kills = true});
     // Sound: its own thread opens the device and mixes; this loop only hands it cues.
     sound_ = std::make_unique<SoundOutput>(
         sound_settings_from_env(o_.volume, s_.muted()),

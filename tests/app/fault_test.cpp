@@ -206,15 +206,28 @@ void stop_with(int sig) {
   const pid_t pid =
       spawn("train --balls " + std::to_string(kBalls) + " --save " + agent + kRun, log);
   ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(log);
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  // The signal lands mid-run however fast training is: the run is stopped as soon as its
+  // first checkpoint (ball 100 of 6,000; the file first appears at ball 0) is on disk, sent
+  // the signal, and continued, so it handles the signal long before it could have finished.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (bool past = false; !past;) {
+    try {
+      past = pinball::load_agent(agent, table).train.balls_done >= 100;
+    } catch (const std::exception&) {
+      // being replaced: read it again
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << slurp(log);
+    if (!past) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(pid, SIGSTOP);
   kill(pid, sig);
+  kill(pid, SIGCONT);
   bool hung = false;
   const int status = wait_for(pid, 30, &hung);
   ASSERT_FALSE(hung) << "no exit within 30 s of the signal";
   const std::string out = slurp(log);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    GTEST_SKIP() << "finished before the signal";
-  }
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "the run finished instead of stopping at the signal: " << out;
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping: " << out;
   EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
   EXPECT_NE(out.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << out;

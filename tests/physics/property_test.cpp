@@ -3,6 +3,8 @@
 // playfield, and every ball ends.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <cmath>
 
 #include "../test_tables.hpp"
@@ -72,7 +74,7 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
   const TableSpec t = load_table(testing_support::shipped(GetParam()));
   Game g(t, 1, 1);
   Rng rng(2024);
-  int placed = 0;
+  int guarded = 0;  // balls that bounced off an arc (a guard or the top arc) on the way down
   for (int ball = 0; ball < 2000; ++ball) {
     g.new_game(static_cast<std::uint64_t>(ball));
     g.launch();
@@ -89,11 +91,22 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
         free = free && ((p - a.centre).norm() > a.radius + 0.03 || a.radius > 0.2);
     }
     g.world().place_ball(p, Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.0)));
-    ++placed;
-    while (g.ball_in_play()) g.step();
+    bool met_guard = false;
+    while (g.ball_in_play()) {
+      g.clear_events();
+      g.step();
+      for (const Event& e : g.events()) {  // every bounce is an event (contact, hit)
+        if (e.body < 0) continue;
+        const Body& b = g.world().bodies()[static_cast<std::size_t>(e.body)];
+        met_guard = met_guard || b.kind == Body::Kind::kArc;
+      }
+    }
     ASSERT_EQ(g.score(), 0) << "ball " << ball << " from (" << p.x() << ", " << p.y() << ")";
+    guarded += met_guard;
   }
-  EXPECT_EQ(placed, 2000);
+  // Not a vacuous pass: many of the balls were turned away by a guard (an arc) on the way.
+  std::cout << "[ info ] " << GetParam() << ": " << guarded << " of 2000 balls bounced off an arc\n";
+  EXPECT_GT(guarded, 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Guards, ::testing::ValuesIn(testing_support::kShippedTables));

@@ -106,6 +106,9 @@ TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
   }
   std::cout << "[ info ] " << GetParam() << ": " << kShots << " shots, " << bounces
             << " bounces, energy never grew\n";
+  // Not a vacuous pass: the balls did bounce, several times each before they drained (about
+  // 9 a shot on the paper's tables).
+  EXPECT_GT(bounces, 3 * kShots);
 }
 
 TEST_P(Stress, FlippersNeverCrossOrHoldTheBallWhateverThePressTiming) {

@@ -25,18 +25,23 @@ TEST(SweptCollision, FastBallNeverCrossesThinWall) {
   mid.restitution = 1.0;
   t.walls.push_back(mid);
   World w(t, 1);
-  int runs = 0;
+  const int mid_wall = static_cast<int>(t.walls.size()) - 1;
   for (int i = 0; i < 60; ++i) {
     const double ang = -kPi / 2 + (i - 30) * 0.05;  // mostly downward, into the wall
     w.place_ball(Vec2(0.1 + 0.013 * i, 0.52 + 0.003 * (i % 7)),
                  Vec2(std::cos(ang), std::sin(ang)) * 30.0);
+    int hits = 0;  // bounces off the thin wall: the run did test it
     for (int s = 0; s < 1000; ++s) {
+      w.clear_contacts();
       w.step();
       ASSERT_GT(w.ball_position().y(), 0.5 + 0.0005) << "run " << i << " step " << s;
+      for (const Contact& c : w.contacts()) {
+        const Body& b = w.bodies()[static_cast<std::size_t>(c.body)];
+        hits += b.kind == Body::Kind::kWall && b.index == mid_wall;
+      }
     }
-    ++runs;
+    EXPECT_GE(hits, 1) << "run " << i << ": the ball never struck the thin wall";
   }
-  EXPECT_EQ(runs, 60);
 }
 
 TEST(SweptCollision, BallInCornerBetweenTwoSegmentsLeavesIt) {
