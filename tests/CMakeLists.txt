@@ -87,3 +87,9 @@ add_test(NAME install_test
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test_prefix
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+
+# The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
+add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layer_check_finds_a_breach
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layer_check_breach.sh
+                 ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)

@@ -9,8 +9,7 @@ namespace pinball {
 AgentController::AgentController(std::unique_ptr<Agent> agent, const TableSpec& table)
     : agent_(std::move(agent)),
       table_(table),
-      ticks_per_decision_(
-          std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)))) {}
+      ticks_per_decision_(Environment::ticks_per_decision(table)) {}
 
 std::string AgentController::name() const {
   return learning_ ? agent_->name() + " (learning)" : agent_->name();
@@ -40,8 +39,7 @@ void AgentController::on_launch(Game& game) {
 
 void AgentController::before_step(Game& game) {
   if (!game.ball_in_play()) return;
-  const World& w = game.world();
-  const bool in_region = game.table().control.contains(w.ball_position());
+  const bool in_region = Environment::in_control_region(game);
   if (in_region && (!decided_once_ || ticks_since_ >= ticks_per_decision_)) {
     const Observation o = Environment::observe(game);
     if (learning_) {

@@ -14,8 +14,7 @@ TableSpec without_jitter(TableSpec t) {
 CheatAgent::CheatAgent(const TableSpec& table)
     : model_(without_jitter(table), 0, 1),
       probe_(model_.table(), 0, 1),
-      ticks_per_decision_(
-          std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)))) {
+      ticks_per_decision_(Environment::ticks_per_decision(table)) {
   params_.declare("horizon", 1.2, 0.1, 10, "seconds of flight a strike is followed for");
   params_.declare("composite_state", 1, 0, 1,
                   "1: aims at the bonus group's unstruck members; 0: at any scoring obstacle",

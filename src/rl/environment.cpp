@@ -7,9 +7,16 @@
 namespace pinball {
 
 Environment::Environment(const TableSpec& spec)
-    : game_(spec, 0, 1),
-      ticks_per_decision_(
-          std::max(1, static_cast<int>(std::lround(spec.decision_interval / spec.time_step)))) {}
+    : game_(spec, 0, 1), ticks_per_decision_(ticks_per_decision(spec)) {}
+
+int Environment::ticks_per_decision(const TableSpec& table) {
+  return std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)));
+}
+
+bool Environment::in_control_region(const Game& game) {
+  const World& w = game.world();
+  return w.ball_in_play() && game.table().control.contains(w.ball_position());
+}
 
 Observation Environment::observe(const Game& game) {
   Observation o;
@@ -17,7 +24,7 @@ Observation Environment::observe(const Game& game) {
   o.position = w.ball_position();
   o.velocity = w.ball_velocity();
   o.composite = game.composite_state();
-  o.in_region = w.ball_in_play() && game.table().control.contains(o.position);
+  o.in_region = in_control_region(game);
   return o;
 }
 
@@ -32,14 +39,13 @@ void Environment::apply_action(Game& game, int action) {
 TimeStep Environment::run_to_decision(int min_ticks) {
   TimeStep ts;
   const std::int64_t before = game_.score();
-  const Rect& region = table().control;
   while (game_.ball_in_play()) {
     game_.step();
     ++ts.ticks;
     // A ball that rolled back into the launcher is launched again (agents always launch).
     if (game_.waiting_for_launch() && game_.ball_scores().empty()) game_.launch();
     if (!game_.ball_in_play()) break;
-    if (ts.ticks >= min_ticks && region.contains(game_.world().ball_position())) break;
+    if (ts.ticks >= min_ticks && in_control_region(game_)) break;
   }
   ts.reward = static_cast<double>(game_.score() - before);
   total_ticks_ += static_cast<std::uint64_t>(ts.ticks);

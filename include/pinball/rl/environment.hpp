@@ -49,6 +49,12 @@ class Environment {
   static void apply_action(Game& game, int action);
   // What an agent sees of the live game now (shared with the front end's agents).
   static Observation observe(const Game& game);
+  // The decision clock, the one place it is defined (the environment, the front end's agents
+  // and Cheat's planning all use it): decisions are at least this many physics ticks apart
+  // (decision_interval / time_step, rounded, at least 1), and only while the ball is in the
+  // control region.
+  static int ticks_per_decision(const TableSpec& table);
+  static bool in_control_region(const Game& game);
 
  private:
   TimeStep run_to_decision(int min_ticks);
