@@ -27,10 +27,6 @@ const Param* Params::find(const std::string& name) const {
   return nullptr;
 }
 
-bool Params::has(const std::string& name) const {
-  return find(name) != nullptr;
-}
-
 double Params::get(const std::string& name) const {
   const Param* p = find(name);
   if (!p) throw std::logic_error("no parameter '" + name + "'");
@@ -81,16 +77,6 @@ std::string Params::serialize() const {
     out += p.name + "=" + std::string(buf, res.ptr) + ";";
   }
   return out;
-}
-
-void Params::deserialize(const std::string& text) {
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const auto semi = text.find(';', start);
-    if (semi == std::string::npos) throw UserError("malformed parameter list");
-    set_from_string(text.substr(start, semi - start));
-    start = semi + 1;
-  }
 }
 
 }  // namespace pinball

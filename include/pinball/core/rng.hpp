@@ -17,7 +17,8 @@ class Rng {
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Uniform integer in [0, n), n > 0 (Lemire's nearly-divisionless method, unbiased).
+  // Uniform integer in [0, n), n > 0: draws below 2^64 mod n are rejected, then x % n
+  // (unbiased; one division per draw).
   std::uint64_t below(std::uint64_t n);
 
   using State = std::array<std::uint64_t, 4>;

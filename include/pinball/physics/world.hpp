@@ -113,7 +113,8 @@ class World {
   std::uint64_t energy_inputs() const { return energy_inputs_; }
   // Steps whose collision loop hit its iteration cap (the ball then waits out the step).
   std::uint64_t capped_steps() const { return capped_steps_; }
-  // Hash of the full dynamic state (ball, flippers, clock, RNG), bit for bit.
+  // Hash of the state that decides what happens next: ball, flippers, ball clock, end reason,
+  // RNG and drop targets, bit for bit (not the stuck detector, sensors or counters).
   std::uint64_t state_hash() const;
   Rng& rng() { return rng_; }
 

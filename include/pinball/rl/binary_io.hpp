@@ -1,6 +1,9 @@
 #pragma once
-// Little-endian binary encoding for agent files. The reader checks every bound and throws
+// Little-endian binary encoding for agent files: numbers are copied in the machine's byte
+// order, which the static_assert below pins to little-endian (x86-64, arm64), so a file is the
+// same bytes everywhere it builds. The reader checks every bound and throws
 // UserError("... truncated ...") instead of reading past the end.
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -9,6 +12,9 @@
 #include "pinball/core/check.hpp"
 
 namespace pinball {
+
+static_assert(std::endian::native == std::endian::little,
+              "agent files are little-endian; a big-endian build needs byte swaps here");
 
 class BinaryWriter {
  public:

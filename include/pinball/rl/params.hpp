@@ -20,14 +20,13 @@ class Params {
                bool integer = false);
   double get(const std::string& name) const;
   int get_int(const std::string& name) const { return static_cast<int>(get(name)); }
-  bool has(const std::string& name) const;
   // Throws UserError naming the key for an unknown key, a non-number or a value out of range.
   void set(const std::string& name, double value);
   void set_from_string(const std::string& key_equals_value);
   const std::vector<Param>& all() const { return params_; }
-  // "name=value;..." with round-trip precision, and its inverse (strict).
+  // "name=value;..." with round-trip precision (agent files store it; a file's parameters are
+  // read back by the agent's own reader, agent_file.cpp).
   std::string serialize() const;
-  void deserialize(const std::string& text);
 
  private:
   Param* find(const std::string& name);
