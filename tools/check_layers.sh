@@ -43,31 +43,23 @@ for layer in "${!allowed[@]}"; do
   done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]+"pinball/[a-z_]+/' "${dirs[@]}" \
              --include='*.cpp' --include='*.hpp' --include='*.h' || true)
 done
-# System libraries that belong to one file or one layer.
-while IFS= read -r hit; do
-  file="${hit%%:*}"
-  case "$file" in
-    src/view/x11_window.cpp) ;;
-    *) report "${hit%%:#*}" "X11 outside src/view/x11_window.cpp" ;;
-  esac
-done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<X11/' src include python \
-           --include='*.cpp' --include='*.hpp' 2>/dev/null || true)
-while IFS= read -r hit; do
-  file="${hit%%:*}"
-  case "$file" in
-    src/view/audio_alsa.cpp) ;;
-    *) report "${hit%%:#*}" "ALSA outside src/view/audio_alsa.cpp" ;;
-  esac
-done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<alsa/' src include python \
-           --include='*.cpp' --include='*.hpp' 2>/dev/null || true)
-while IFS= read -r hit; do
-  file="${hit%%:*}"
-  case "$file" in
-    src/view/* | include/pinball/view/* | python/src/frame.hpp) ;;
-    *) report "${hit%%:#*}" "cairo outside the view" ;;
-  esac
-done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<cairo' src include python \
-           --include='*.cpp' --include='*.hpp' 2>/dev/null || true)
+# System libraries that belong to one file or one layer: only_in PATTERN WHAT ALLOWED-GLOB...
+only_in() {
+  local pattern="$1" what="$2"
+  shift 2
+  while IFS= read -r hit; do
+    local file="${hit%%:*}" ok=0 glob
+    for glob in "$@"; do
+      # shellcheck disable=SC2053  # the glob is meant to match
+      [[ "$file" == $glob ]] && ok=1
+    done
+    [ "$ok" -eq 1 ] || report "${hit%%:#*}" "$what"
+  done < <(grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*<$pattern" src include python \
+             --include='*.cpp' --include='*.hpp' 2>/dev/null || true)
+}
+only_in 'X11/' "X11 outside src/view/x11_window.cpp" src/view/x11_window.cpp
+only_in 'alsa/' "ALSA outside src/view/audio_alsa.cpp" src/view/audio_alsa.cpp
+only_in 'cairo' "cairo outside the view" 'src/view/*' 'include/pinball/view/*' python/src/frame.hpp
 if [ "$bad" -ne 0 ]; then
   echo "check_layers: the include rules above are broken (docs/architecture.md)" >&2
   exit 1

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "paint.hpp"
+
 namespace pinball::view::hud {
 
 namespace {
@@ -106,14 +108,7 @@ class Painter {
   std::vector<DrawnText>* log_;
 };
 
-void rounded_rect(cairo_t* cr, double x, double y, double w, double h, double r) {
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, x + w - r, y + r, r, -kPi / 2, 0);
-  cairo_arc(cr, x + w - r, y + h - r, r, 0, kPi / 2);
-  cairo_arc(cr, x + r, y + h - r, r, kPi / 2, kPi);
-  cairo_arc(cr, x + r, y + r, r, kPi, 3 * kPi / 2);
-  cairo_close_path(cr);
-}
+using paint::rounded_rect;
 
 // One HUD row: at most one item per alignment, fitted between x0 and x1. Too wide, the row's
 // type shrinks (not below kMinText); still too wide, the least important item goes; a lone
