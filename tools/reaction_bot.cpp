@@ -53,10 +53,9 @@ int main(int argc, char** argv) {
         const Vec2 p = g.world().ball_position(), v = g.world().ball_velocity();
         for (int side = 0; side < 2; ++side) {
           const FlipperSpec& f = t.flippers[static_cast<std::size_t>(side)];
-          const bool my_side = side == kLeft ? p.x() < 0.5 * (t.flippers[0].pivot.x() +
-                                                              t.flippers[1].pivot.x())
-                                             : p.x() >= 0.5 * (t.flippers[0].pivot.x() +
-                                                               t.flippers[1].pivot.x());
+          const bool my_side =
+              side == kLeft ? p.x() < 0.5 * (t.flippers[0].pivot.x() + t.flippers[1].pivot.x())
+                            : p.x() >= 0.5 * (t.flippers[0].pivot.x() + t.flippers[1].pivot.x());
           const bool near = (p - f.pivot).norm() < 1.6 * f.length + t.ball_radius;
           if (my_side && near && v.y() < 0.2 && tick >= next_allowed[side]) {
             presses.emplace_back(tick + reaction_ticks, side);

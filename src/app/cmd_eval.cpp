@@ -62,8 +62,8 @@ int run_feel(const EvalOptions& o, const TableSpec& table, std::unique_ptr<Agent
     std::cout << j.str() << std::endl;
     return 0;
   }
-  std::printf("pinball eval --feel: agent %s on table '%s', seed %llu, %lld balls\n",
-              name.c_str(), table.name.c_str(), static_cast<unsigned long long>(seed),
+  std::printf("pinball eval --feel: agent %s on table '%s', seed %llu, %lld balls\n", name.c_str(),
+              table.name.c_str(), static_cast<unsigned long long>(seed),
               static_cast<long long>(o.balls));
   std::printf("  ball life              median %.3f s, mean %.3f s\n", median(f.life), life.mean());
   std::printf("  within a flipper's reach median %.3f s, mean %.3f s per ball (%zu balls never)\n",

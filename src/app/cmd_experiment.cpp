@@ -19,9 +19,9 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/learner.hpp"
 
@@ -426,11 +426,11 @@ int run_experiment(ExperimentOptions o) {
     } else if (!signals.stop()) {
       ++failed;
     }
-    std::printf(
-        "  [%zu/%zu] %s seed %llu: %s (%.1f s)\n", done + failed, todo.size(), r->agent.c_str(),
-        static_cast<unsigned long long>(r->seed),
-        ok ? "done" : (signals.stop() ? "interrupted (checkpoint kept)" : "FAILED, see its log.txt"),
-        secs);
+    std::printf("  [%zu/%zu] %s seed %llu: %s (%.1f s)\n", done + failed, todo.size(),
+                r->agent.c_str(), static_cast<unsigned long long>(r->seed),
+                ok ? "done"
+                   : (signals.stop() ? "interrupted (checkpoint kept)" : "FAILED, see its log.txt"),
+                secs);
     std::fflush(stdout);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "pinball/physics/invariants.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_controller.hpp"

@@ -9,9 +9,9 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "pinball/core/stop_signals.hpp"
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/train.hpp"
 
@@ -89,8 +89,8 @@ int run_train(const TrainOptions& o) {
     std::unique_ptr<Agent> a = make_agent(o.agent, table, o.settings);
     auto* l = dynamic_cast<LearningAgent*>(a.get());
     if (!l)
-      throw UserError("agent '" + o.agent +
-                      "' does not learn; train one of " + learning_agent_list());
+      throw UserError("agent '" + o.agent + "' does not learn; train one of " +
+                      learning_agent_list());
     agent.reset(l);
     a.release();
     start_training(*agent, state, parse_seed(o.seed.empty() ? "1" : o.seed), o.block);

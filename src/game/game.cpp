@@ -124,7 +124,8 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
           } else if (m.drop >= 0) {
             n = spec.drop_targets[static_cast<std::size_t>(m.drop)].name;
           } else {
-            n = spec.obstacles[static_cast<std::size_t>(bodies[static_cast<std::size_t>(m.body)].index)]
+            n = spec.obstacles[static_cast<std::size_t>(
+                                   bodies[static_cast<std::size_t>(m.body)].index)]
                     .name;
           }
           if (n == name) {
@@ -186,11 +187,14 @@ int Game::composite_bit(int body) const {
 
 bool Game::rollover_lit(int i) const {
   const int g = rollover_group_[static_cast<std::size_t>(i)];
-  return g >= 0 && ((progress_[static_cast<std::size_t>(g)] >> rollover_bit_[static_cast<std::size_t>(i)]) & 1u);
+  return g >= 0 &&
+         ((progress_[static_cast<std::size_t>(g)] >> rollover_bit_[static_cast<std::size_t>(i)]) &
+          1u);
 }
 
 bool Game::ball_save_on() const {
-  return world_.ball_in_play() && !saved_ && !tilted_ && world_.ball_time() < table().rules.ball_save;
+  return world_.ball_in_play() && !saved_ && !tilted_ &&
+         world_.ball_time() < table().rules.ball_save;
 }
 
 void Game::log_input(Input::Kind kind, int arg, bool on, double strength) {
@@ -267,8 +271,8 @@ void Game::nudge(int direction) {
   const NudgeSpec& n = table().nudge;
   if (n.speed <= 0 || !world_.ball_in_play() || tilted_ || direction < 0 || direction > 2) return;
   log_input(Input::Kind::kNudge, direction, false, 1);
-  const Vec2 dv = direction == 0 ? Vec2(n.speed, 0)
-                                 : (direction == 1 ? Vec2(-n.speed, 0) : Vec2(0, n.speed));
+  const Vec2 dv =
+      direction == 0 ? Vec2(n.speed, 0) : (direction == 1 ? Vec2(-n.speed, 0) : Vec2(0, n.speed));
   world_.nudge(dv);
   {
     Event& e = emit(EventKind::kNudge);
@@ -373,7 +377,8 @@ void Game::stand_up_banks() {
       if (m.drop < 0 || world_.drop_target_up(m.drop)) continue;
       const Shape& sh = world_.drop_shapes()[static_cast<std::size_t>(m.drop)];
       const double clear = table().ball_radius + sh.half_thickness + 1e-4;
-      if (!world_.has_ball() || signed_distance(world_.ball_position(), sh) + sh.half_thickness > clear) {
+      if (!world_.has_ball() ||
+          signed_distance(world_.ball_position(), sh) + sh.half_thickness > clear) {
         world_.set_drop_target(m.drop, true);
       } else {
         all = false;

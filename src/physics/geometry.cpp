@@ -369,7 +369,8 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
     const Vec2 q = p - pivot;
     const Vec2 a0(std::cos(from), std::sin(from)), a1(std::cos(to), std::sin(to));
     const double m = std::max(r1, r2) + r + 1e-9;
-    if (sgn * cross(a0, q) < -m || sgn * cross(q, a1) < -m || q.squaredNorm() > (length + m) * (length + m)) {
+    if (sgn * cross(a0, q) < -m || sgn * cross(q, a1) < -m ||
+        q.squaredNorm() > (length + m) * (length + m)) {
       if (sweep <= kPi) return std::nullopt;
     }
   }

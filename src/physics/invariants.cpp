@@ -297,8 +297,8 @@ std::optional<std::string> InvariantChecker::check_piece(const PathPoint& a,
       if (!w.drop_target_up(i)) continue;
       const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
       if (segment_segment(a.p, b.p, sh.a, sh.b) < 0.5 * (r + sh.half_thickness)) {
-        return "the ball's path from " + fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(),
-                                             b.p.x(), b.p.y()) +
+        return "the ball's path from " +
+               fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
                " went through " + describe(w, sh);
       }
     }

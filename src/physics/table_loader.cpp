@@ -427,7 +427,8 @@ void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, Inside&&
     l.radius = rd.number_or(s, "radius", w, 0.012, 0.001, std::min(W, H) / 4);
     l.shape = rd.string_or(s, "shape", w, "circle");
     if (l.shape != "circle" && l.shape != "arrow" && l.shape != "triangle" && l.shape != "rect") {
-      rd.fail(*s.get("shape"), w + ".shape must be \"circle\", \"arrow\", \"triangle\" or \"rect\"");
+      rd.fail(*s.get("shape"),
+              w + ".shape must be \"circle\", \"arrow\", \"triangle\" or \"rect\"");
     }
     l.angle = deg_to_rad(rd.number_or(s, "angle_deg", w, 90, -360, 360));
     l.colour = rd.string_or(s, "colour", w, "#ffcc33");
@@ -453,7 +454,8 @@ void check_groups(const toml::table& root, const Reader& rd, const TableSpec& t)
     if (g.empty() || has_bonus(g)) return;
     const toml::node* n = root.get(key)->as_array()->get(i)->as_table()->get("group");
     rd.fail(*n, std::string(key) + "[" + std::to_string(i) + "]: group '" + g +
-                    "' has no [[bonus]] (a [[bonus]] with group = \"" + g + "\" says what it pays)");
+                    "' has no [[bonus]] (a [[bonus]] with group = \"" + g +
+                    "\" says what it pays)");
   };
   // Obstacles and posts share t.obstacles (obstacles first); only obstacles have groups.
   for (std::size_t i = 0; i < t.obstacles.size(); ++i) {
@@ -524,7 +526,8 @@ void read_rules(const toml::table& root, const Reader& rd, TableSpec& t) {
       for (const auto& o : t.obstacles) found |= o.name == m && !o.group.empty();
       for (const auto& d : t.drop_targets) found |= d.name == m && !d.group.empty();
       for (const auto& r : t.rollovers) found |= r.name == m && !r.group.empty();
-      if (!found) rd.fail(at, w + ": no obstacle, drop target or rollover named '" + m + "' in a group");
+      if (!found)
+        rd.fail(at, w + ": no obstacle, drop target or rollover named '" + m + "' in a group");
       continue;
     }
     if (const std::string m = named("skill:"); !m.empty()) {
@@ -535,7 +538,8 @@ void read_rules(const toml::table& root, const Reader& rd, TableSpec& t) {
       }
       continue;
     }
-    rd.fail(at, w + ": '" + sh + "' is not something a lamp can show (ball_save, extra_ball, tilt, "
+    rd.fail(at, w + ": '" + sh +
+                    "' is not something a lamp can show (ball_save, extra_ball, tilt, "
                     "multiplier:N, member:NAME, skill:NAME)");
   }
 }
@@ -633,8 +637,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
 
   // [[wall]]
   rd.each_table(root, "wall", [&](const toml::table& s, const std::string& w) {
-    rd.check_keys(s, {"points", "restitution", "thickness", "one_way", "kick", "score", "bonus", "name"},
-                  w);
+    rd.check_keys(
+        s, {"points", "restitution", "thickness", "one_way", "kick", "score", "bonus", "name"}, w);
     WallSpec wall;
     const toml::node* pn = rd.need(s, "points", w);
     const toml::array* pts = pn->as_array();
@@ -657,7 +661,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     wall.bonus = rd.integer_or(s, "bonus", w, 0, 0, 1000000);
     wall.name = rd.string_or(s, "name", w, w);
     if (wall.one_way && (wall.kick > 0 || wall.score > 0)) {
-      rd.fail(*s.get(wall.kick > 0 ? "kick" : "score"), w + ": a one-way gate cannot kick or score");
+      rd.fail(*s.get(wall.kick > 0 ? "kick" : "score"),
+              w + ": a one-way gate cannot kick or score");
     }
     t.walls.push_back(std::move(wall));
   });
@@ -690,9 +695,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     if (post) {
       rd.check_keys(s, {"name", "centre", "radius", "restitution"}, w);
     } else {
-      rd.check_keys(s,
-                    {"name", "centre", "radius", "restitution", "points", "kick", "group", "bonus"},
-                    w);
+      rd.check_keys(
+          s, {"name", "centre", "radius", "restitution", "points", "kick", "group", "bonus"}, w);
     }
     ObstacleSpec o;
     o.name = rd.string_or(s, "name", w, w);
@@ -833,8 +837,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
     if (b.group.empty()) rd.need(s, "group", w), rd.fail(*s.get("group"), w + ".group is empty");
     const int members = group_members(t, b.group);
     if (members == 0) {
-      rd.fail(*s.get("group"), w + ": no obstacle, drop target or rollover is in group '" +
-                                   b.group + "'");
+      rd.fail(*s.get("group"),
+              w + ": no obstacle, drop target or rollover is in group '" + b.group + "'");
     }
     for (const auto& o : t.bonuses) {
       if (o.group == b.group)

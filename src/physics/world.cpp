@@ -177,8 +177,10 @@ void World::build_flipper(int side) {
   sh[1] = Shape{ShapeKind::kCircle, tip, {0, 0}, f.tip_radius, 0, 0, 0, false, body};
   {
     const double g = spec_.ball_radius + 1e-6;
-    const Vec2 lo = f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
-    const Vec2 hi = f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+    const Vec2 lo =
+        f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+    const Vec2 hi =
+        f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
     flipper_box_[side] = Box{lo.x(), lo.y(), hi.x(), hi.y()};
   }
   for (int k = 0; k < 2; ++k) {

@@ -18,8 +18,8 @@ std::string AgentController::name() const {
 void AgentController::set_learning(const std::string& save_path, TrainState state,
                                    std::int64_t save_every) {
   if (!dynamic_cast<LearningAgent*>(agent_.get())) {
-    throw UserError("agent '" + agent_->name() +
-                    "' does not learn (--learn needs " + learning_agent_list() + ")");
+    throw UserError("agent '" + agent_->name() + "' does not learn (--learn needs " +
+                    learning_agent_list() + ")");
   }
   learning_ = true;
   save_path_ = save_path;

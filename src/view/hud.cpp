@@ -519,7 +519,7 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
            c.y() - size * 1.7, size * 0.75, kLabel, false);
     }
   }
-  const char* prompt = !plunger                ? "Space to launch"
+  const char* prompt = !plunger               ? "Space to launch"
                        : s.plunger_pull() > 0 ? "release Space to launch"
                                               : "hold Space, release to launch";
   line(prompt, c.y(), size, kText, true, 0.85);

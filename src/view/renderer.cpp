@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "hud.hpp"
 #include "paint.hpp"
 #include "pinball/view/sound_cues.hpp"
-#include "hud.hpp"
 #include "table_art.hpp"
 
 namespace pinball::view {
@@ -830,8 +830,7 @@ void Renderer::grow_to_whole_parts(const TableSpec& t) {
   }
 }
 
-void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud,
-                          bool hud_changed) {
+void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed) {
   const Layout& l = layout_;
   const TextZones z = zones_of(art_.get());
   const OverlayInfo info =

@@ -561,15 +561,14 @@ void Session::describe_event(const Event& e) {
       say("TILT", 3.0, true);
       break;
     case EventKind::kEndBonus:
-      bonus_count_ = BonusCount{static_cast<std::int64_t>(e.value), e.points, e.index, wall_,
-                                wall_ + 1.6};
+      bonus_count_ =
+          BonusCount{static_cast<std::int64_t>(e.value), e.points, e.index, wall_, wall_ + 1.6};
       break;
     case EventKind::kBallEnd:
       // A ball that did not drain says why it ended.
       if (e.end == BallEnd::kTimeout) {
         char b[64];
-        std::snprintf(b, sizeof b, "time up: a ball lasts at most %.0f s",
-                      g.world().time_limit());
+        std::snprintf(b, sizeof b, "time up: a ball lasts at most %.0f s", g.world().time_limit());
         say(b, 3.0, true);
       } else if (e.end == BallEnd::kStuck) {
         say("ball stuck: taken off", 2.5, true);

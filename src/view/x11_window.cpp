@@ -4,8 +4,8 @@
 // render at about 60 Hz, then poll() on the X connection until the next frame is due (or
 // forever when nothing moves).
 // Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
-#include "pinball/core/stop_signals.hpp"
 #include "pinball/core/check.hpp"
+#include "pinball/core/stop_signals.hpp"
 #include "pinball/view/front_end.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
@@ -340,7 +340,8 @@ class X11FrontEnd {
     // beside the X connection, so a signal between the check and the wait still wakes it at
     // once. A second signal (Ctrl-C again while an agent file is saved) takes the default
     // action.
-    const StopSignals stop(StopSignals::Options{.restart_syscalls = false, .second_one_kills = true});
+    const StopSignals stop(
+        StopSignals::Options{.restart_syscalls = false, .second_one_kills = true});
     // Sound: its own thread opens the device and mixes; this loop only hands it cues.
     sound_ = std::make_unique<SoundOutput>(
         sound_settings_from_env(o_.volume, s_.muted()),

@@ -357,9 +357,9 @@ TEST(FrontEndFault, SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
   const std::string dir = temp_dir("fe_learn");
   const std::string agent = dir + "/w.agent";
   bool hung = false;
-  const int status = signal_front_end(
-      "watch --table single --agent q --learn --load " + agent + " --speed 64 --scores " + dir + "/s.csv", SIGTERM,
-      dir, &hung);
+  const int status = signal_front_end("watch --table single --agent q --learn --load " + agent +
+                                          " --speed 64 --scores " + dir + "/s.csv",
+                                      SIGTERM, dir, &hung);
   ASSERT_FALSE(hung);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: nothing saved since the last 50 balls";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);

@@ -230,9 +230,10 @@ TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
   EXPECT_NE(e.out.find("\"agent\": \"q\""), std::string::npos) << e.out;
   // Watching a trained file without --learn leaves it untouched.
   const std::string before = slurp(agent);
-  ASSERT_EQ(
-      run("watch --table single --agent q --load " + agent + " --frames 60 --screenshot " + dir() + "/w.png").code,
-      0);
+  ASSERT_EQ(run("watch --table single --agent q --load " + agent + " --frames 60 --screenshot " +
+                dir() + "/w.png")
+                .code,
+            0);
   EXPECT_EQ(slurp(agent), before);
   EXPECT_EQ(run("watch --agent q --learn --frames 1 --screenshot " + dir() + "/w.png").code, 2);
   EXPECT_EQ(run("watch --agent flail --learn --load " + dir() +

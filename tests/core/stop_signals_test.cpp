@@ -16,7 +16,8 @@ extern "C" void custom_handler(int sig) {
 }
 
 TEST(StopSignals, RecordsTheSignalWakesAPollAndRestoresTheHandlerBefore) {
-  struct sigaction sa {}, old {};
+  struct sigaction sa {
+  }, old{};
   sa.sa_handler = custom_handler;
   sigemptyset(&sa.sa_mask);
   ASSERT_EQ(sigaction(SIGTERM, &sa, &old), 0);
@@ -39,7 +40,8 @@ TEST(StopSignals, RecordsTheSignalWakesAPollAndRestoresTheHandlerBefore) {
 }
 
 TEST(StopSignals, AnIgnoredSignalStaysIgnoredAndANewGuardStartsClean) {
-  struct sigaction ign {}, old {};
+  struct sigaction ign {
+  }, old{};
   ign.sa_handler = SIG_IGN;
   sigemptyset(&ign.sa_mask);
   ASSERT_EQ(sigaction(SIGINT, &ign, &old), 0);

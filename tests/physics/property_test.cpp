@@ -105,7 +105,8 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
     guarded += met_guard;
   }
   // Not a vacuous pass: many of the balls were turned away by a guard (an arc) on the way.
-  std::cout << "[ info ] " << GetParam() << ": " << guarded << " of 2000 balls bounced off an arc\n";
+  std::cout << "[ info ] " << GetParam() << ": " << guarded
+            << " of 2000 balls bounced off an arc\n";
   EXPECT_GT(guarded, 200);
 }
 

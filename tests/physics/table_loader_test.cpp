@@ -901,7 +901,9 @@ TEST_F(TableLoaderFile, DevZeroIsRejectedWithoutReadingForever) {
 namespace pinball {
 namespace {
 
-std::string arcade_text() { return read_text(shipped_path("arcade")); }
+std::string arcade_text() {
+  return read_text(shipped_path("arcade"));
+}
 
 TEST(TableLoader, ShippedArcadeTableHasEveryToy) {
   const TableSpec t = parse_table(arcade_text(), kName);

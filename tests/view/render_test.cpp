@@ -675,7 +675,8 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
     }
   }
   EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
-  EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus) << "the plunger, a tilt and a bonus count seen: pull " << saw_pull << ", tilt " << saw_tilt
+  EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus)
+      << "the plunger, a tilt and a bonus count seen: pull " << saw_pull << ", tilt " << saw_tilt
       << ", bonus " << saw_bonus;
   cairo_surface_destroy(inc);
   cairo_surface_destroy(ref);

@@ -287,7 +287,8 @@ TEST(Session, TheGameInProgressIsNoHighGameYetItsBallsAreBestBalls) {
   const std::string dir = fresh_dir("progress");
   Session s(arcade(dir));  // 3 balls
   full_plunge(s);
-  ASSERT_TRUE(run_until(s, [&] { return !s.game().ball_scores().empty(); }, 600));
+  ASSERT_TRUE(run_until(
+      s, [&] { return !s.game().ball_scores().empty(); }, 600));
   ASSERT_GT(s.game().score(), 0);
   EXPECT_FALSE(s.bests().game.has_value()) << "one ball of three is not a game";
   ASSERT_TRUE(s.bests().ball.has_value());

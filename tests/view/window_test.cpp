@@ -240,8 +240,8 @@ TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
 }
 
 TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
-  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--balls", "3", "--player", "xtest", "--speed",
-         "4"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--balls", "3",
+         "--player", "xtest", "--speed", "4"});
   const std::string path = dir_ + "/scores.csv";
   key(XK_space, true);
   key(XK_space, false);
@@ -309,7 +309,8 @@ TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
 
 // Without MIT-SHM (a remote display) the frames go by XPutImage and look the same.
 TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
-  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--stats"}, {"PINBALL_NO_SHM=1"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--stats"},
+        {"PINBALL_NO_SHM=1"});
   const FlipperSpec& f = table_.flippers[0];
   EXPECT_TRUE(
       wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle)),
@@ -355,7 +356,8 @@ TEST_F(Window, AWaitingBallsBlinkingLampsDrawAFewFramesASecondAndPausedNone) {
 }
 
 TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
-  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "8"});
+  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720",
+         "--speed", "8"});
   const auto l =
       child_->wait_line([](const std::string& s) { return field(s, "ball_n") == "2/3"; }, 8);
   ASSERT_TRUE(l.has_value()) << child_->stderr_text();
@@ -372,7 +374,9 @@ TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
 // or by PINBALL_AUDIO=none) the game plays on, silent, says so in one line and exits 0.
 TEST_F(Window, WithoutAnAudioDeviceTheGamePlaysSilentAndSaysSoOnce) {
   for (const std::string env : {"PINBALL_AUDIO=pinball_no_such_device", "PINBALL_AUDIO=none"}) {
-    start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--speed", "4"}, {env});
+    start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720",
+           "--speed", "4"},
+          {env});
     const auto l = child_->wait_line(
         [](const std::string& s) {
           const std::string v = field(s, "steps");
@@ -400,7 +404,8 @@ TEST_F(Window, WithoutAnAudioDeviceTheGamePlaysSilentAndSaysSoOnce) {
 }
 
 TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
-  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--mute"}, {"PINBALL_AUDIO=null"});
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--mute"},
+        {"PINBALL_AUDIO=null"});
   EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "1"; }, 2));
   key(XK_m, true);
   key(XK_m, false);
@@ -416,7 +421,8 @@ TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
 // DAC clock is emulated): an agent's game is mixed and each cue reaches the (emulated) DAC
 // well under 30 ms after the event, as --stats reports.
 TEST_F(Window, AnAgentsGameIsMixedLiveWithinThirtyMilliseconds) {
-  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720", "--stats"},
+  start({"watch", "--table", "single", "--agent", "flail", "--seed", "2", "--size", "360x720",
+         "--stats"},
         {"PINBALL_AUDIO=null"});
   const auto l = child_->wait_line(
       [](const std::string& s) {
@@ -591,13 +597,14 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
 TEST_F(Window, VInThePlayWindowStartsAVersusMatchAndVLeavesIt) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   tap(XK_v);
-  const auto in = child_->wait_line(
-      [](const std::string& s) { return field(s, "versus") == "cheat"; }, 3);
+  const auto in =
+      child_->wait_line([](const std::string& s) { return field(s, "versus") == "cheat"; }, 3);
   ASSERT_TRUE(in.has_value()) << child_->stderr_text();
   EXPECT_EQ(field(*in, "vs_phase"), "person");
   EXPECT_EQ(field(*in, "vs_ball"), "1/3") << "play's --balls: 3";
   tap(XK_v);
-  EXPECT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "versus").empty(); }, 3));
+  EXPECT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "versus").empty(); }, 3));
   close_via_wm();
   EXPECT_EQ(child_->wait_exit(5), 0);
 }
@@ -684,14 +691,14 @@ TEST_F(Window, NudgeKeysWarnAndThreeQuickNudgesInARowTilt) {
   key(XK_space, false);
   ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 3));
   // Wait until the ball is out on the playfield.
-  ASSERT_TRUE(child_->wait_line(
-      [](const std::string& s) { return std::stod(field(s, "y")) > 0.9; }, 5));
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return std::stod(field(s, "y")) > 0.9; }, 5));
   for (KeySym k : {XK_x, XK_period, XK_Up}) {
     key(k, true), key(k, false);
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
   }
-  const auto warned = child_->wait_line(
-      [](const std::string& s) { return field(s, "warnings") == "2"; }, 3);
+  const auto warned =
+      child_->wait_line([](const std::string& s) { return field(s, "warnings") == "2"; }, 3);
   ASSERT_TRUE(warned.has_value()) << "three nudges within 1.5 s give two warnings";
   EXPECT_EQ(field(*warned, "tilted"), "0");
   key(XK_x, true), key(XK_x, false);

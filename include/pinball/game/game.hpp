@@ -13,27 +13,27 @@ namespace pinball {
 // What happened in the game, in order, for the front end (drawing, sound), agents and tests.
 // Events only report: nothing that consumes them can change the simulation.
 enum class EventKind : std::uint8_t {
-  kLaunch,         // a ball was put into play; `value` = launch strength 0..1 (1: the fixed launcher)
-  kHit,            // a scoring contact: `body`, `points`, `speed`, `at`
-  kBonus,          // a bonus group was completed: `group`, `points`
+  kLaunch,  // a ball was put into play; `value` = launch strength 0..1 (1: the fixed launcher)
+  kHit,     // a scoring contact: `body`, `points`, `speed`, `at`
+  kBonus,   // a bonus group was completed: `group`, `points`
   kFlipperStrike,  // a flipper struck the ball: `body` (the flipper), `index` = side, `speed`, `at`
   kBallEnd,        // the ball ended: `end`, `points` = the ball's score
   kGameOver,       // the last ball ended: `points` = the game's score
   kFlipper,        // a flipper button moved: `index` = side, `on` = pressed
-  kContact,        // a bouncing contact that scores nothing (wall, post, guard): `body`, `speed`, `at`
-  kDropTarget,     // a drop target went down: `body`, `index` = target, `speed`, `at`
-  kBankReset,      // a bank of drop targets stood up again: `index` = bank
-  kRollover,       // the ball rolled over a sensor: `index` = sensor, `points`, `at`
-  kLamp,           // a lamp changed: `index` = lamp, `on`
-  kSkillShot,      // the launch reached the lit skill-shot sensor: `points`
-  kBallSaved,      // the ball saver returned a drained ball to the launcher
-  kExtraBall,      // an extra ball was earned
-  kEndBonus,       // the end-of-ball bonus: `points` = total, `index` = multiplier, `value` = base
-  kMultiplier,     // the bonus multiplier went up: `index` = the new multiplier
-  kNudge,          // the player nudged the table: `index` = direction (0 left, 1 right, 2 up)
-  kTiltWarning,    // a nudge too many: `index` = warnings so far this ball
-  kTilt,           // tilt: the flippers are dead for the rest of the ball
-  kRearm,          // a plunge too weak to leave the shooter lane rolled back: launch again
+  kContact,     // a bouncing contact that scores nothing (wall, post, guard): `body`, `speed`, `at`
+  kDropTarget,  // a drop target went down: `body`, `index` = target, `speed`, `at`
+  kBankReset,   // a bank of drop targets stood up again: `index` = bank
+  kRollover,    // the ball rolled over a sensor: `index` = sensor, `points`, `at`
+  kLamp,        // a lamp changed: `index` = lamp, `on`
+  kSkillShot,   // the launch reached the lit skill-shot sensor: `points`
+  kBallSaved,   // the ball saver returned a drained ball to the launcher
+  kExtraBall,   // an extra ball was earned
+  kEndBonus,    // the end-of-ball bonus: `points` = total, `index` = multiplier, `value` = base
+  kMultiplier,  // the bonus multiplier went up: `index` = the new multiplier
+  kNudge,       // the player nudged the table: `index` = direction (0 left, 1 right, 2 up)
+  kTiltWarning,  // a nudge too many: `index` = warnings so far this ball
+  kTilt,         // tilt: the flippers are dead for the rest of the ball
+  kRearm,        // a plunge too weak to leave the shooter lane rolled back: launch again
 };
 const char* to_string(EventKind k);
 
@@ -139,7 +139,7 @@ class Game {
   struct LampRule {
     enum class Kind : std::uint8_t { kBallSave, kExtraBall, kTilt, kMultiplier, kMember, kSkill };
     Kind kind = Kind::kBallSave;
-    int arg = 0;    // kMultiplier: N; kSkill: rollover index
+    int arg = 0;     // kMultiplier: N; kSkill: rollover index
     int group = -1;  // kMember: the group and bit
     int bit = 0;
   };

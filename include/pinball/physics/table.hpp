@@ -108,19 +108,19 @@ struct BonusSpec {  // what completing a group pays
 
 // Rules people know, as data; all off by default (the paper's tables use none of them).
 struct RulesSpec {
-  double ball_save = 0;       // s after a launch during which a drain gives the ball back
-  int max_multiplier = 1;     // cap of the end-of-ball bonus multiplier
-  int max_extra_balls = 1;    // extra balls a game can earn
-  std::string skill_shot;     // a group of rollovers: one is lit at launch ...
-  int skill_points = 0;       // ... and is worth this if it is the first the launch rolls over
-  double skill_window = 4;    // s after the launch
-  std::string lane_change;    // a group of rollovers whose lit lanes the flipper buttons shift
+  double ball_save = 0;     // s after a launch during which a drain gives the ball back
+  int max_multiplier = 1;   // cap of the end-of-ball bonus multiplier
+  int max_extra_balls = 1;  // extra balls a game can earn
+  std::string skill_shot;   // a group of rollovers: one is lit at launch ...
+  int skill_points = 0;     // ... and is worth this if it is the first the launch rolls over
+  double skill_window = 4;  // s after the launch
+  std::string lane_change;  // a group of rollovers whose lit lanes the flipper buttons shift
 };
 
-struct NudgeSpec {  // a person's nudge: a push of the table, felt as an impulse on the ball
-  double speed = 0;      // m/s given to the ball; 0: no nudging on this table
-  double window = 1.5;   // s: a nudge this soon after the previous one is a warning ...
-  int warnings = 2;      // ... and the one after this many warnings in a ball tilts
+struct NudgeSpec {      // a person's nudge: a push of the table, felt as an impulse on the ball
+  double speed = 0;     // m/s given to the ball; 0: no nudging on this table
+  double window = 1.5;  // s: a nudge this soon after the previous one is a warning ...
+  int warnings = 2;     // ... and the one after this many warnings in a ball tilts
 };
 
 struct Rect {

@@ -173,7 +173,7 @@ class World {
   struct Box {
     double x0, y0, x1, y1;
   };
-  std::vector<Box> boxes_;  // per static shape: its bounds grown by the ball's radius
+  std::vector<Box> boxes_;            // per static shape: its bounds grown by the ball's radius
   std::array<Box, 2> flipper_box_{};  // per flipper at its current angle, grown likewise
   double inv_cell_ = 25;
   std::uint32_t stamp_now_ = 0;

@@ -19,15 +19,15 @@ class NoDisplayError : public std::runtime_error {
 
 struct FrontEndOptions {
   SessionOptions session;
-  int width = 0, height = 0;  // window / image size in pixels; 0 = fit the screen (window)
-                              // or kScreenshotHeight (screenshot), keeping the table's aspect
-  std::string screenshot;     // non-empty: render offscreen, write this PNG, exit
-  int frames = 1;             // screenshot: frames rendered (1/60 s apart); the last is saved
-  bool stats = false;         // on exit, print frame-time statistics to stderr
-  bool status = false;        // print "window 0x..." once mapped and one status line per
-                              // frame to stdout (tests and tools)
-  std::string wav;            // non-empty: render the sound offscreen, write this WAV, exit
-  int volume = 70;            // sound volume 0..100 (mute: SessionOptions::muted)
+  int width = 0, height = 0;      // window / image size in pixels; 0 = fit the screen (window)
+                                  // or kScreenshotHeight (screenshot), keeping the table's aspect
+  std::string screenshot;         // non-empty: render offscreen, write this PNG, exit
+  int frames = 1;                 // screenshot: frames rendered (1/60 s apart); the last is saved
+  bool stats = false;             // on exit, print frame-time statistics to stderr
+  bool status = false;            // print "window 0x..." once mapped and one status line per
+                                  // frame to stdout (tests and tools)
+  std::string wav;                // non-empty: render the sound offscreen, write this WAV, exit
+  int volume = 70;                // sound volume 0..100 (mute: SessionOptions::muted)
   std::function<void()> on_open;  // run_window: called once the window exists (a banner)
 };
 
