@@ -14,23 +14,17 @@
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
+#include "view_support.hpp"
 
 namespace pinball::view {
 namespace {
 
 using testing_support::shipped;
 
-class Idle : public Controller {
- public:
-  std::string name() const override { return "idle"; }
-  void before_step(Game&) override {}
-};
+using view_testing::Idle;
 
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/hud_" + std::to_string(getpid()) + "_" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return view_testing::fresh_dir("hud", name);
 }
 
 SessionOptions options(const std::string& dir) {

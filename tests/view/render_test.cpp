@@ -237,11 +237,10 @@ std::string where_they_differ(cairo_surface_t* a, cairo_surface_t* b) {
          std::to_string(y1);
 }
 
-// Redrawing only the damaged boxes gives the same picture as redrawing everything, through
-// hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
-TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+// Flail watched on these tables, seed 4 (the incremental-drawing tests).
+SessionOptions watching_flail(std::vector<std::string> tables) {
   SessionOptions o;
-  o.tables = {shipped("composite"), shipped("single")};
+  o.tables = std::move(tables);
   o.agents = {"flail"};
   o.first_agent = "flail";
   o.seed = 4;
@@ -249,7 +248,13 @@ TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
                          const TableSpec& t) -> std::unique_ptr<Controller> {
     return std::make_unique<AgentController>(make_agent(name, t), t);
   };
-  Session s(o);
+  return o;
+}
+
+// Redrawing only the damaged boxes gives the same picture as redrawing everything, through
+// hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
+TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+  Session s(watching_flail({shipped("composite"), shipped("single")}));
   cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   Renderer incremental, full;
@@ -605,15 +610,7 @@ TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
 // The arcade table's art redraws only what changed, and gives a full redraw's pixels: through
 // bumper and slingshot flashes, targets, lanes, lamps, the plunger, nudges and tilt.
 TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
-  SessionOptions o = arcade_options();
-  o.agents = {"flail"};
-  o.first_agent = "flail";
-  o.seed = 4;
-  o.make_controller = [](const std::string& name,
-                         const TableSpec& t) -> std::unique_ptr<Controller> {
-    return std::make_unique<AgentController>(make_agent(name, t), t);
-  };
-  Session s(o);
+  Session s(watching_flail({shipped("arcade")}));
   cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   Renderer incremental, full;

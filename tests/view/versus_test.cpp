@@ -11,24 +11,17 @@
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/view/session.hpp"
+#include "view_support.hpp"
 
 namespace pinball::view {
 namespace {
 
 using testing_support::shipped;
 
-// Never flips: a person who does nothing plays the same ball.
-class Idle : public Controller {
- public:
-  std::string name() const override { return "idle"; }
-  void before_step(Game&) override {}
-};
+using view_testing::Idle;
 
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/versus_" + std::to_string(getpid()) + "_" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return view_testing::fresh_dir("versus", name);
 }
 
 SessionOptions arcade(const std::string& dir) {
