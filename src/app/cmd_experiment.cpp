@@ -152,6 +152,14 @@ std::string run_command(const Run& r, const ExperimentOptions& o, const std::str
   return cmd;
 }
 
+// run_command with its output into the run's log.txt, as every run is started (run_all and
+// each --dry-run line).
+std::string logged_command(const Run& r, const ExperimentOptions& o, const std::string& table,
+                           const std::string& exe) {
+  return "(" + run_command(r, o, table, exe) + ") > " + quote((r.dir / "log.txt").string()) +
+         " 2>&1";
+}
+
 void apply_figure(ExperimentOptions& o) {
   auto set = [](auto& field, const auto& value, bool given) {
     if (!given) field = value;
@@ -529,8 +537,7 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
       fs::create_directories(r->dir, ec);
       if (ec) throw UserError(r->dir.string() + ": cannot create: " + ec.message());
       write_file_atomic((r->dir / "run.txt").string(), run_description(*r, o, table.name));
-      const std::string cmd = "(" + run_command(*r, o, table_path, exe) + ") > " +
-                              quote((r->dir / "log.txt").string()) + " 2>&1";
+      const std::string cmd = logged_command(*r, o, table_path, exe);
       const pid_t pid = fork();
       if (pid < 0) throw UserError("cannot start a run: fork failed");
       if (pid == 0) {
@@ -616,11 +623,16 @@ int run_experiment(ExperimentOptions o) {
   const TableSpec table = load_table(table_path);
   const std::vector<Run> runs = plan_runs(o, table);
   if (o.dry_run) {
-    // One line per run: feed it to GNU parallel, xargs -P or a Slurm array.
+    // One line per run: feed it to GNU parallel, xargs -P or a Slurm array. Each line makes
+    // its folder as run_all does (run.txt first, the output into log.txt), so the folders
+    // aggregate, resume and refuse other settings exactly like a plain run's.
     const std::string exe = self_exe();
     for (const Run& r : runs) {
-      std::printf("mkdir -p %s && %s\n", quote(r.dir.string()).c_str(),
-                  run_command(r, o, table_path, exe).c_str());
+      std::string desc = run_description(r, o, table.name);
+      desc.pop_back();  // its newline: printf '%s\n' writes it back
+      std::printf("mkdir -p %s && printf '%%s\\n' %s > %s && %s\n", quote(r.dir.string()).c_str(),
+                  quote(desc).c_str(), quote((r.dir / "run.txt").string()).c_str(),
+                  logged_command(r, o, table_path, exe).c_str());
     }
     return 0;
   }

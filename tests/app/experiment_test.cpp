@@ -3,12 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 
@@ -165,6 +167,56 @@ TEST(Experiment, DryRunPrintsOneCommandPerRunForAnExternalScheduler) {
   const Result agg = run("experiment --aggregate-only --out " + d.string() + kArgs);
   EXPECT_EQ(agg.code, 0) << agg.out;
   EXPECT_TRUE(fs::exists(d / "aggregate.csv"));
+}
+
+// Every file under `root` (relative paths), but the logs and the wall-time record, which
+// hold timings.
+std::vector<std::string> result_files(const fs::path& root) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    const std::string name = e.path().filename().string();
+    if (name == "log.txt" || name == "timing.json") continue;
+    out.push_back(fs::relative(e.path(), root).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Beyond one machine (docs/results.md, "Running an experiment elsewhere"): the --dry-run lines
+// through GNU parallel, then --aggregate-only, give the same folder as a plain run, file for
+// file and byte for byte (PNG charts included).
+TEST(Experiment, GnuParallelRunningTheDryRunLinesGivesThePlainRunsFiles) {
+  ASSERT_EQ(std::system("command -v parallel >/dev/null 2>&1"), 0)
+      << "GNU parallel is missing: apt-get install parallel (./build.sh installs it)";
+  const fs::path plain = fresh_dir("exp_par_plain"), par = fresh_dir("exp_par");
+  const Result p = run("experiment --out " + plain.string() + kArgs + " --greedy-every 100 --greedy-balls 20");
+  ASSERT_EQ(p.code, 0) << p.out;
+  const Result dry = run("experiment --dry-run --out " + par.string() + kArgs +
+                         " --greedy-every 100 --greedy-balls 20");
+  ASSERT_EQ(dry.code, 0) << dry.out;
+  const fs::path lines = fs::path(::testing::TempDir()) / "exp_par_commands.txt";
+  {
+    std::ofstream f(lines);
+    f << dry.out;
+  }
+  const std::string cmd = "parallel --will-cite --halt now,fail=1 --jobs 2 < " + lines.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const Result agg = run("experiment --aggregate-only --out " + par.string() + kArgs +
+                         " --greedy-every 100 --greedy-balls 20");
+  ASSERT_EQ(agg.code, 0) << agg.out;
+  const std::vector<std::string> files = result_files(plain);
+  EXPECT_EQ(result_files(par), files);
+  EXPECT_GT(files.size(), 20u);
+  for (const std::string& f : files) EXPECT_EQ(slurp(par / f), slurp(plain / f)) << f;
+  // The lines record what each run was made with: other settings are refused, as for a
+  // plain run's folder.
+  std::string other_args = kArgs;
+  other_args.replace(other_args.find("--eval-balls 100"), 16, "--eval-balls 99");
+  const Result other = run("experiment --aggregate-only --out " + par.string() + other_args +
+                           " --greedy-every 100 --greedy-balls 20");
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("made with other settings"), std::string::npos) << other.out;
 }
 
 TEST(Experiment, SetReachesTheAgentItNamesLearnerOrNotAndAllOnlyTheLearners) {
