@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries compile side by side instead of layer after layer (a static library
+# links nothing, so it need not wait for the ones below it); only the executables wait.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -15,6 +18,7 @@ option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
 option(PINBALL_PCH "With clang++: precompile the Eigen, GoogleTest and CLI11 headers (shorter builds)" ON)
 option(PINBALL_PYTHON "Build the Python module in python/ (skipped if pybind11 or Python's headers are missing)" ON)
+option(PINBALL_UNITY "Compile the command-line front end and the test binaries as unity builds (shorter full builds; OFF: one file at a time, quicker rebuilds of one file)" ON)
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
@@ -147,6 +151,12 @@ add_executable(pinball
   src/app/common.cpp
   src/app/json.cpp)
 target_link_libraries(pinball PRIVATE pinball_rl pinball_view pinball_chart pinball_scores CLI11::CLI11)
+# Every command's file includes CLI11 (header-only): compiled one by one, g++ 12 spends most
+# of each file's time on it again (a file with only an option and CLI11_PARSE takes 7 to 11 s
+# at -O3). As a unity build (batches of 8 files) it is compiled twice, not 13 times.
+if(PINBALL_UNITY)
+  set_target_properties(pinball PROPERTIES UNITY_BUILD ON)
+endif()
 target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
 target_compile_definitions(pinball PRIVATE PINBALL_VERSION="${PROJECT_VERSION}")
 # The binary finds its tables at run time (tables_dir() in src/physics/table_paths.cpp): in a build

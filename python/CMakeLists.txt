@@ -67,5 +67,6 @@ if(PINBALL_BUILD_TESTS)
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES
     TIMEOUT 300
+    COST 100
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PINBALL_BINARY=$<TARGET_FILE:pinball>;PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -48,7 +48,8 @@ target_compile_definitions(fault_test PRIVATE
 add_dependencies(fault_test pinball)
 # Only the FrontEndFault tests open windows: they alone take the display's lock.
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 TEST_FILTER "FrontEndFault.*"
-  TEST_LIST fault_test_x11 PROPERTIES RESOURCE_LOCK x11_display ENVIRONMENT "${PINBALL_TEST_ENV}")
+  TEST_LIST fault_test_x11 PROPERTIES RESOURCE_LOCK x11_display COST 1000
+  ENVIRONMENT "${PINBALL_TEST_ENV}")
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-FrontEndFault.*"
   TEST_LIST fault_test_rest PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
 # The fuzzers' saved inputs (crashes found and fixed, seed corpora) through the same harnesses.
@@ -83,8 +84,11 @@ target_compile_definitions(view_x11_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
   PINBALL_BINARY="$<TARGET_FILE:pinball>")
 add_dependencies(view_x11_test pinball)
+# COST: ctest -j starts the costliest tests first. The display's tests run one at a time (a
+# minute in all, more under the sanitizers), so they go first, beside the rest, instead of
+# last on one core while the other idles (a fresh checkout has no measured costs).
 gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60
-  PROPERTIES RESOURCE_LOCK x11_display ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
+  PROPERTIES RESOURCE_LOCK x11_display COST 1000 ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
 
 # `cmake --install` into a temporary prefix; the installed binary finds its tables there.
 add_test(NAME install_test
@@ -104,4 +108,26 @@ if(PINBALL_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
             fuzz_regress_test view_test view_x11_test)
     target_precompile_headers(${t} PRIVATE <gtest/gtest.h> <Eigen/Core> <vector> <string>)
   endforeach()
+endif()
+
+# The tests' own files compile at -O1 in the optimised and sanitized builds: g++ 12 takes a
+# third to two fifths less time on them than at -O3 (world_test.cpp 7.6 -> 5.1 s,
+# table_loader_test.cpp 21.5 -> 12.2 s), and their running time is spent in the libraries,
+# which keep the build's level. No result changes: with -ffp-contract=off and no fast-math
+# the arithmetic is IEEE at every level.
+foreach(t core_test physics_test game_test rl_test app_test bad_input_test fault_test
+          fuzz_regress_test view_test view_x11_test)
+  target_compile_options(${t} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+endforeach()
+
+# Unity builds (PINBALL_UNITY, the top CMakeLists.txt): each test binary's files compile as
+# one (GoogleTest's and our headers once, not once a file: core_test's four files take 4.7 s
+# together against 9.1 s apart). table_loader_test.cpp, the largest, stays apart (its
+# helpers share names with table_check_test.cpp's), and so does view_test, whose files each
+# define their own session helpers.
+if(PINBALL_UNITY)
+  foreach(t core_test physics_test game_test rl_test app_test fuzz_regress_test)
+    set_target_properties(${t} PROPERTIES UNITY_BUILD ON)
+  endforeach()
+  set_source_files_properties(physics/table_loader_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

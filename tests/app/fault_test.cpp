@@ -24,6 +24,7 @@
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
+#include "../sanitized.hpp"
 
 namespace {
 
@@ -110,9 +111,9 @@ pinball::ScoreRecord rec(const std::string& player, std::int64_t score) {
 const std::string kRun =
     " --agent q --table single --seed 7 --block 500 --checkpoint-every 100 --set nvx=3 --set "
     "nvy=3 --set nx=5 --set ny=5";
-// Long enough that a kill lands mid-run (about 1 s of training in the optimised build, 7 under
-// the sanitizers), short enough for the suite.
-const std::int64_t kBalls = 3000;
+// Long enough that a kill lands mid-run (about 1 s of training in the optimised build, 2 to 3
+// under the sanitizers with a third of the balls), short enough for the suite.
+const std::int64_t kBalls = pinball_test::cases(3000);
 
 pinball::TableSpec single() {
   return pinball::load_table(std::string(PINBALL_TABLES_DIR) + "/single.toml");
@@ -208,7 +209,7 @@ void stop_with(int sig) {
       spawn("train --balls " + std::to_string(kBalls) + " --save " + agent + kRun, log);
   ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(log);
   // The signal lands mid-run however fast training is: the run is stopped as soon as its
-  // first checkpoint (ball 100 of 3,000; the file first appears at ball 0) is on disk, sent
+  // first checkpoint (ball 100 of 3,000, or 1,000 under the sanitizers; the file first appears at ball 0) is on disk, sent
   // the signal, and continued, so it handles the signal long before it could have finished.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (bool past = false; !past;) {

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "../test_tables.hpp"
+#include "../sanitized.hpp"
 #include "pinball/physics/invariants.hpp"
 #include "pinball/physics/world.hpp"
 
@@ -106,7 +107,8 @@ TEST(FlipperPress, BallMovingOffTheLeftRootIsStruckNotPassedThrough) {
 TEST(FlipperPress, FirstTouchIsExactNotSampled) {
   Rng rng(7);
   int touched = 0;
-  for (int i = 0; i < 3000; ++i) {
+  const int kCases = pinball_test::cases(3000);
+  for (int i = 0; i < kCases; ++i) {
     const Vec2 pivot(0, 0);
     const double length = rng.uniform(0.02, 0.45);
     const double r1 = rng.uniform(0.002, 0.015), r2 = rng.uniform(0.0001, std::min(r1, 0.01));
@@ -132,7 +134,7 @@ TEST(FlipperPress, FirstTouchIsExactNotSampled) {
     EXPECT_NEAR(flipper_distance(p, pivot, length, r1, r2, *got, nullptr) - r, 0, 1e-9)
         << "case " << i;
   }
-  EXPECT_GT(touched, 300);
+  EXPECT_GT(touched, kCases / 10);
 }
 
 // A long thin flipper (45 cm, 0.1 mm tip) and a 1 mm ball: a 1-degree sampled sweep stepped over
@@ -242,7 +244,7 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
   const TableSpec t = load_table(path);
   World w(t, 1);
   InvariantChecker c(w);
-  const int balls = t.time_step < 1e-4 ? 4 : 120;
+  const int balls = pinball_test::cases(t.time_step < 1e-4 ? 4 : 120);
   const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
   std::int64_t steps = 0;
   int ends[5] = {0, 0, 0, 0, 0};

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "../test_tables.hpp"
+#include "../sanitized.hpp"
 #include "pinball/game/game.hpp"
 
 namespace pinball {
@@ -25,7 +26,7 @@ TEST_P(EveryShippedTable, RandomLaunchesStayInsideAndEnd) {
   const double r = t.ball_radius - 2e-4;
   const std::int64_t max_steps = static_cast<std::int64_t>(t.max_ball_time / t.time_step) + 2;
   int ends[5] = {0, 0, 0, 0, 0};
-  const int kBalls = 2000;
+  const int kBalls = pinball_test::cases(2000);
   for (int ball = 0; ball < kBalls; ++ball) {
     g.new_game(derive_seed(12345, static_cast<std::uint64_t>(ball)));
     g.launch();

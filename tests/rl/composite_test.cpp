@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
+#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "pinball/rl/switched_q.hpp"
@@ -18,7 +19,7 @@ using testing_support::shipped;
 using testing_support::composite;
 using testing_support::single;
 
-Observation obs_at(double x, double y, std::uint32_t c) {
+Observation composite_obs(double x, double y, std::uint32_t c) {
   Observation o;
   o.position = Vec2(x, y);
   o.velocity = Vec2(0, -1);
@@ -27,23 +28,14 @@ Observation obs_at(double x, double y, std::uint32_t c) {
   return o;
 }
 
-std::unique_ptr<LearningAgent> learner(const std::string& name, const TableSpec& t,
-                                       const std::vector<std::string>& sets = {}) {
-  auto a = make_agent(name, t, sets);
-  auto* l = dynamic_cast<LearningAgent*>(a.release());
-  EXPECT_NE(l, nullptr);
-  return std::unique_ptr<LearningAgent>(l);
-}
+using testing_support::learner;
 
 std::unique_ptr<CompositionalQAgent> cql(const std::vector<std::string>& sets) {
   auto a = learner("cq-l", composite(), sets);
   return std::unique_ptr<CompositionalQAgent>(dynamic_cast<CompositionalQAgent*>(a.release()));
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using testing_support::read_bytes;
 
 // Elemental modules as Singh trains them first: module 0 knows the task "flip here" (flip
 // is worth 6, waiting 0), module 1 the task "wait here". The composite task is "flip" in
@@ -64,7 +56,7 @@ double composite_reward(std::uint32_t c, int action) {
 TEST(CqL, ResponsibilitiesAreTheGaussianPosteriorOfTheModules) {
   auto a =
       cql({"nx=2", "ny=2", "nvx=1", "nvy=1", "modules=2", "sigma=10", "bias=0", "init_spread=0"});
-  const Observation s = obs_at(0.2, 0.15, 0);
+  const Observation s = composite_obs(0.2, 0.15, 0);
   a->module(1).q(a->state(s), kFlip) = 10;
   // Equal priors: h_1 = 1 / (1 + exp(-(10^2 - 0^2) / (2 * 10^2))) = 1 / (1 + exp(-0.5)).
   const std::vector<double> h = a->responsibilities(s, kFlip, 10.0);
@@ -77,7 +69,7 @@ TEST(CqL, GateComesToPreferTheModuleThatPredictsTheCompositeValues) {
   auto a = cql({"nx=2", "ny=2", "nvx=1", "nvy=1", "modules=2", "gate_lr=0.1", "sigma=2", "bias=0",
                 "init_spread=0"});
   a->seed(4);
-  const Observation s0 = obs_at(0.2, 0.15, 0), s1 = obs_at(0.2, 0.15, 1);
+  const Observation s0 = composite_obs(0.2, 0.15, 0), s1 = composite_obs(0.2, 0.15, 1);
   pretrain(*a, s0);
   ASSERT_EQ(a->state(s0), a->state(s1));  // the modules see the ball, not the composite state
   for (int ball = 0; ball < 300; ++ball) {
@@ -104,7 +96,7 @@ TEST(CqL, TheBiasModuleAbsorbsAnOffsetCommonToBothActions) {
   auto a = cql({"nx=2", "ny=2", "nvx=1", "nvy=1", "modules=2", "alpha_count=0", "alpha=0",
                 "alpha_final=0", "bias_lr=0.05", "sigma=3", "init_spread=0"});
   a->seed(6);
-  const Observation s0 = obs_at(0.2, 0.15, 0);
+  const Observation s0 = composite_obs(0.2, 0.15, 0);
   pretrain(*a, s0);
   for (int ball = 0; ball < 600; ++ball) {
     a->begin_ball();
@@ -113,7 +105,7 @@ TEST(CqL, TheBiasModuleAbsorbsAnOffsetCommonToBothActions) {
     a->end_ball();
   }
   EXPECT_NEAR(a->bias(s0), 20.0, 1.0);
-  EXPECT_NEAR(a->bias(obs_at(0.2, 0.15, 3)), 0.0, 1e-12);  // another composite state
+  EXPECT_NEAR(a->bias(composite_obs(0.2, 0.15, 3)), 0.0, 1e-12);  // another composite state
   EXPECT_GT(a->gate_probabilities(0)[0], 0.9);
   EXPECT_NEAR(a->composite_q(0, s0, kFlip), 26.0, 1.0);
   EXPECT_EQ(a->act(s0), kFlip);
@@ -132,7 +124,7 @@ TEST(CqL, ModulesSpecialiseWithoutPretrainingOnlyWhenTheirSymmetryIsBroken) {
     auto a = cql({"nx=2", "ny=2", "nvx=1", "nvy=1", "modules=2", "gate_lr=0.1", "sigma=2", "bias=0",
                   spread});
     a->seed(9);
-    const Observation s0 = obs_at(0.2, 0.15, 0), s1 = obs_at(0.2, 0.15, 1);
+    const Observation s0 = composite_obs(0.2, 0.15, 0), s1 = composite_obs(0.2, 0.15, 1);
     for (int ball = 0; ball < 2000; ++ball) {
       const Observation& s = ball % 2 ? s1 : s0;
       a->begin_ball();

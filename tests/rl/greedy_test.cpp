@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
+#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "pinball/rl/train.hpp"
@@ -17,18 +18,9 @@ using testing_support::shipped;
 using testing_support::composite;
 using testing_support::single;
 
-std::unique_ptr<LearningAgent> learner(const std::string& name, const TableSpec& t,
-                                       const std::vector<std::string>& sets = {}) {
-  auto a = make_agent(name, t, sets);
-  auto* l = dynamic_cast<LearningAgent*>(a.release());
-  EXPECT_NE(l, nullptr);
-  return std::unique_ptr<LearningAgent>(l);
-}
+using testing_support::learner;
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using testing_support::read_bytes;
 
 struct GreedyRun {
   std::string agent_bytes;

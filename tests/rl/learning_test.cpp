@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
+#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/cheat.hpp"
 #include "pinball/rl/discretiser.hpp"
@@ -35,21 +36,12 @@ std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "/" + name;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 void write_file(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
 
-std::unique_ptr<LearningAgent> learner(const std::string& name, const TableSpec& t,
-                                       const std::vector<std::string>& sets = {}) {
-  auto a = make_agent(name, t, sets);
-  auto* l = dynamic_cast<LearningAgent*>(a.release());
-  EXPECT_NE(l, nullptr);
-  return std::unique_ptr<LearningAgent>(l);
-}
+using testing_support::learner;
+using testing_support::read_bytes;
 
 TEST(Discretiser, CellBoundariesAreHalfOpenAndClampAtTheEdges) {
   // [0, 1) in 4 cells: 0.25 belongs to cell 1, just below it to cell 0.
@@ -179,7 +171,7 @@ TEST(AgentFile, RoundTripIsBitExactForEveryLearner) {
     EXPECT_EQ(back.train.curve, st.curve);
     EXPECT_EQ(back.agent->rng().state(), a->rng().state());
     save_agent(p2, *back.agent, t, back.train);
-    EXPECT_EQ(read_file(p1), read_file(p2)) << name;
+    EXPECT_EQ(read_bytes(p1), read_bytes(p2)) << name;
     // Same greedy play.
     EXPECT_EQ(evaluate(*a, t, 20, 9).ball_scores, evaluate(*back.agent, t, 20, 9).ball_scores);
   }
@@ -189,7 +181,7 @@ TEST(AgentFile, DamagedWrongKindAndWrongTableAreClearErrors) {
   auto [a, st] = trained("q", single(), 20, {"nvx=3", "nvy=3"});
   const std::string good = temp_path("good.agent");
   save_agent(good, *a, single(), st);
-  const std::string bytes = read_file(good);
+  const std::string bytes = read_bytes(good);
   auto expect_error = [&](const std::string& path, const TableSpec& t, const std::string& kind,
                           const std::string& words) {
     try {
@@ -248,7 +240,7 @@ TEST(Training, ResumeEqualsAnUninterruptedRun) {
     const std::string a1 = temp_path("w.agent"), a2 = temp_path("r.agent");
     save_agent(a1, *whole, t, whole_st);
     save_agent(a2, *back.agent, t, back.train);
-    EXPECT_EQ(read_file(a1), read_file(a2)) << name;
+    EXPECT_EQ(read_bytes(a1), read_bytes(a2)) << name;
   }
 }
 
