@@ -96,6 +96,11 @@ add_test(NAME install_test
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test_prefix
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 
+# tools/figures.py: the docs' figures and tables regenerated from committed data, and drift caught.
+add_test(NAME figures_tool
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:pinball>
+                 ${PROJECT_SOURCE_DIR}/tools/figures.py)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach

@@ -202,6 +202,16 @@ std::string fmt17(double x) {
   return buf;
 }
 
+// Two decimals, for the Markdown tables (final.md, comparisons.md) the docs take verbatim.
+std::string fmt2(double x, bool sign = false) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, sign ? "%+.2f" : "%.2f", x);
+  return buf;
+}
+std::string fmt_ci(const Interval& i, bool sign = false) {
+  return fmt2(i.point, sign) + " [" + fmt2(i.lo) + ", " + fmt2(i.hi) + "]";
+}
+
 // Across seeds, one task: the mean and the IQM with their stratified bootstrap intervals.
 struct Robust {
   Interval mean, iqm;
@@ -325,6 +335,9 @@ std::string write_finals(const ExperimentOptions& o, const std::vector<AgentRuns
       "agent,seeds,eval_balls_per_seed,mean,mean_ci95_low,mean_ci95_high,"
       "iqm,iqm_ci95_low,iqm_ci95_high\n";
   std::string rows_json;
+  std::string md =
+      "| agent | seeds | mean [95% bootstrap CI] | IQM [95% bootstrap CI] | per seed |\n"
+      "|---|---|---|---|---|\n";
   BarChart bars;
   bars.title = "Greedy mean score per ball on table '" + table.name + "'";
   bars.y_label = "mean score per ball (95% bootstrap CI across seeds)";
@@ -369,6 +382,10 @@ std::string write_finals(const ExperimentOptions& o, const std::vector<AgentRuns
         .add_raw("per_seed_mean_scores", seeds_json);
     if (!a.curves.empty()) j.add("final_training_block_mean", final_block);
     rows_json += (rows_json.empty() ? "" : ",\n  ") + j.str();
+    std::string per_seed;
+    for (double x : a.finals) per_seed += (per_seed.empty() ? "" : " ") + fmt2(x);
+    md += "| " + a.agent + " | " + n_seeds + " | " + fmt_ci(f.mean) + " | " + fmt_ci(f.iqm) +
+          " | " + per_seed + " |\n";
     bars.bars.push_back(Bar{a.agent, f.mean.point, f.mean.lo, f.mean.hi, f.t.n * o.eval_balls});
     std::printf("  %-12s %5lld %9.3f %9.3f .. %-9.3f %9.3f %9.3f .. %-9.3f\n", a.agent.c_str(),
                 static_cast<long long>(f.t.n), f.mean.point, f.mean.lo, f.mean.hi, f.iqm.point,
@@ -376,6 +393,7 @@ std::string write_finals(const ExperimentOptions& o, const std::vector<AgentRuns
   }
   write_file_atomic((fs::path(o.out) / "aggregate.csv").string(), agg_csv);
   write_file_atomic((fs::path(o.out) / "final.csv").string(), final_csv);
+  write_file_atomic((fs::path(o.out) / "final.md").string(), md);
   write_bar_chart_png(bars, (fs::path(o.out) / "final.png").string());
   return rows_json;
 }
@@ -396,6 +414,9 @@ std::string write_comparisons(const ExperimentOptions& o, const std::vector<Agen
       "a,b,scores,pairs,mean_a,mean_b,diff,diff_ci95_low,diff_ci95_high,p_a_better,"
       "p_ci95_low,p_ci95_high\n";
   std::string json;
+  std::string md =
+      "| a - b | scores | pairs | paired difference [95% bootstrap CI] | P(a > b) [95% CI] |\n"
+      "|---|---|---|---|---|\n";
   if (agents.size() > 1) std::printf("\n  paired by seed (a - b), and P(a > b):\n");
   for (std::size_t j = 1; j < agents.size(); ++j) {
     for (std::size_t i = 0; i < j; ++i) {
@@ -422,6 +443,9 @@ std::string write_comparisons(const ExperimentOptions& o, const std::vector<Agen
             .add("p_a_better", p.point)
             .add_raw("p_ci95", "[" + json_number(p.lo) + ", " + json_number(p.hi) + "]");
         json += (json.empty() ? "" : ",\n  ") + e.str();
+        md += "| " + a.agent + " - " + c.agent + " | " + what + " | " +
+              std::to_string(v.first.size()) + " | " + fmt_ci(d, true) + " | " + fmt_ci(p) +
+              " |\n";
         std::printf(
             "  %s - %s (%s balls): %+.3f per ball, 95%% CI %.3f .. %.3f; "
             "P(%s > %s) = %.2f [%.2f, %.2f]\n",
@@ -431,6 +455,7 @@ std::string write_comparisons(const ExperimentOptions& o, const std::vector<Agen
     }
   }
   write_file_atomic((fs::path(o.out) / "comparisons.csv").string(), csv);
+  write_file_atomic((fs::path(o.out) / "comparisons.md").string(), md);
   return json;
 }
 
@@ -459,7 +484,7 @@ void aggregate(const ExperimentOptions& o, const std::vector<Run>& runs, const T
   top.add_raw("agents", "[\n  " + rows_json + "\n]")
       .add_raw("comparisons", "[\n  " + comparisons_json + "\n]");
   write_file_atomic((fs::path(o.out) / "aggregate.json").string(), top.str() + "\n");
-  std::printf("  wrote %s/aggregate.{csv,json}, final.{png,csv}, comparisons.csv%s%s\n",
+  std::printf("  wrote %s/aggregate.{csv,json}, final.{png,csv,md}, comparisons.{csv,md}%s%s\n",
               o.out.c_str(), agents.front().curves.empty() ? "" : ", curves.{png,csv}",
               o.greedy_every > 0 ? ", greedy.{png,csv}" : "");
 }

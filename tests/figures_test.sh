@@ -1,0 +1,63 @@
+#!/bin/sh
+# tools/figures.py as a user runs it: a small experiment collected into a scratch repository's
+# docs, its tables spliced into results.md, `check` passing, and `check` failing once a table
+# in the prose or a committed aggregate file no longer matches the data.
+#   figures_test.sh PINBALL FIGURES_PY
+set -eu
+pinball=$1
+tool=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/docs/figures"
+cat >"$tmp/docs/results.md" <<'DOC'
+# Results
+
+<!-- figures.py tiny/final.md -->
+a stale table
+<!-- /figures.py -->
+
+Prose between the tables stays as it is.
+
+<!-- figures.py tiny/comparisons.md -->
+<!-- /figures.py -->
+DOC
+flags="--table single --agents q,flail --seeds 1-2 --balls 100 --block 50 --eval-balls 50 --jobs 2 --set q:nvx=3 --set q:nvy=3"
+# shellcheck disable=SC2086
+"$pinball" experiment $flags --out "$tmp/results" >"$tmp/exp.log" 2>&1 || { cat "$tmp/exp.log"; exit 1; }
+# shellcheck disable=SC2086
+python3 "$tool" --root "$tmp" --pinball "$pinball" collect tiny "$tmp/results" $flags
+
+fail() { echo "figures_test: $*" >&2; exit 1; }
+doc="$tmp/docs/results.md"
+grep -q '^| q | 2 | ' "$doc" || fail "no q row in the spliced final table"
+grep -q '^| flail | 2 | ' "$doc" || fail "no flail row in the spliced final table"
+grep -q '^| flail - q | eval | 2 | ' "$doc" || fail "no comparison row"
+grep -q 'a stale table' "$doc" && fail "the stale table is still there"
+grep -q '^Prose between the tables stays as it is.$' "$doc" || fail "the prose changed"
+# The table is the aggregate's: q's mean there, to two decimals.
+q_mean=$(awk -F, '$1 == "q" { printf "%.2f", $4 }' "$tmp/docs/figures/data/tiny/final.csv")
+grep -q "^| q | 2 | $q_mean \[" "$doc" || fail "q's mean $q_mean is not in the table"
+for p in curves final; do
+  [ -s "$tmp/docs/figures/tiny-$p.png" ] || fail "no tiny-$p.png"
+done
+[ ! -e "$tmp/docs/figures/data/tiny/q/seed-1/agent.agent" ] || fail "the agent file was copied"
+[ -s "$tmp/docs/figures/data/tiny/q/seed-1/curve.csv" ] || fail "no curve.csv in the data"
+
+python3 "$tool" --root "$tmp" --pinball "$pinball" check || fail "check fails right after regen"
+
+# A number edited in the prose's table: check must say so.
+cp "$doc" "$tmp/kept.md"
+sed -i "s/^| q | 2 | $q_mean /| q | 2 | 99.99 /" "$doc"
+if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; then
+  fail "check passed with an edited table"
+fi
+grep -q 'results.md: a spliced table differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
+cp "$tmp/kept.md" "$doc"
+
+# A committed aggregate that is not what the data gives.
+echo "q,0,0,0" >>"$tmp/docs/figures/data/tiny/final.csv"
+if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; then
+  fail "check passed with a tampered final.csv"
+fi
+grep -q 'tiny/final.csv: differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
+echo "figures_test: ok"
