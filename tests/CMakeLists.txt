@@ -5,6 +5,13 @@ include(GoogleTest)
 # the tests that draw text and in the `pinball` processes the CLI tests start (plot, compare,
 # play --screenshot): every test gets the suppressions (harmless without LeakSanitizer).
 set(PINBALL_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# Each build tree's tests keep their files in a folder of their own (GoogleTest's TempDir()
+# honours TEST_TMPDIR): the optimised and sanitized suites, or two checkouts' suites, running
+# at the same time on one machine never share /tmp/exp_d and the like.
+set(PINBALL_TEST_TMPDIR "${CMAKE_BINARY_DIR}/test-tmp")
+file(MAKE_DIRECTORY "${PINBALL_TEST_TMPDIR}")
+# (a property of its own: a list in ENVIRONMENT would not survive gtest_discover_tests)
+set(PINBALL_TEST_TMP "TEST_TMPDIR=set:${PINBALL_TEST_TMPDIR}")
 
 # One test binary per layer; tests sit beside the layer they test.
 function(pinball_test name)
@@ -13,7 +20,8 @@ function(pinball_test name)
   target_compile_definitions(${name} PRIVATE
     PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
     PINBALL_BINARY="$<TARGET_FILE:pinball>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+    ENVIRONMENT_MODIFICATION "${PINBALL_TEST_TMP}")
 endfunction()
 
 pinball_test(core_test core/rng_test.cpp core/stats_test.cpp core/file_test.cpp
@@ -49,9 +57,10 @@ add_dependencies(fault_test pinball)
 # Only the FrontEndFault tests open windows: they alone take the display's lock.
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 TEST_FILTER "FrontEndFault.*"
   TEST_LIST fault_test_x11 PROPERTIES RESOURCE_LOCK x11_display COST 1000
-  ENVIRONMENT "${PINBALL_TEST_ENV}")
+  ENVIRONMENT "${PINBALL_TEST_ENV}" ENVIRONMENT_MODIFICATION "${PINBALL_TEST_TMP}")
 gtest_discover_tests(fault_test DISCOVERY_TIMEOUT 60 TEST_FILTER "-FrontEndFault.*"
-  TEST_LIST fault_test_rest PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
+  TEST_LIST fault_test_rest PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+  ENVIRONMENT_MODIFICATION "${PINBALL_TEST_TMP}")
 # The fuzzers' saved inputs (crashes found and fixed, seed corpora) through the same harnesses.
 pinball_test(fuzz_regress_test fuzz/regress_test.cpp fuzz/table_harness.cpp
              fuzz/agent_harness.cpp fuzz/scores_harness.cpp)
@@ -71,7 +80,7 @@ add_dependencies(view_test pinball)
 # Under the asan preset, LeakSanitizer would report fontconfig's process-lifetime caches.
 set(PINBALL_VIEW_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 gtest_discover_tests(view_test DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
+  PROPERTIES ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}" ENVIRONMENT_MODIFICATION "${PINBALL_TEST_TMP}")
 
 find_package(X11 REQUIRED)
 if(NOT TARGET X11::Xtst)
@@ -88,7 +97,8 @@ add_dependencies(view_x11_test pinball)
 # minute in all, more under the sanitizers), so they go first, beside the rest, instead of
 # last on one core while the other idles (a fresh checkout has no measured costs).
 gtest_discover_tests(view_x11_test DISCOVERY_TIMEOUT 60
-  PROPERTIES RESOURCE_LOCK x11_display COST 1000 ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}")
+  PROPERTIES RESOURCE_LOCK x11_display COST 1000 ENVIRONMENT "${PINBALL_VIEW_TEST_ENV}"
+  ENVIRONMENT_MODIFICATION "${PINBALL_TEST_TMP}")
 
 # `cmake --install` into a temporary prefix; the installed binary finds its tables there.
 add_test(NAME install_test

@@ -20,11 +20,11 @@ std::shared_ptr<const TableSpec> load_shared_table(const std::string& table) {
   return std::make_shared<const TableSpec>(load_table(resolve_table_path(table)));
 }
 
+// One bit per composite-state member (the rule in table.hpp, which the loader and Game
+// enforce: a table that loaded has at most kMaxCompositeMembers).
 ObsLayout obs_layout(const TableSpec& table) {
-  const Game game(table, 0, 1);
   ObsLayout l;
-  for (int g = 0; g < game.group_count(); ++g) l.composite_bits += game.group_size(g);
-  if (l.composite_bits > 32) throw UserError("a table with more than 32 bonus-group members");
+  l.composite_bits = composite_members(table);
   return l;
 }
 
