@@ -1,5 +1,8 @@
 #pragma once
 // Tables built in code for physics tests, and the shipped ones by name.
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "pinball/physics/table.hpp"
@@ -19,6 +22,20 @@ inline const TableSpec& single() {
 inline const TableSpec& composite() {
   static const TableSpec t = load_table(shipped("composite"));
   return t;
+}
+// The shipped composite table with its bonus made sequential: [[bonus]].order = `order` (a
+// TOML array of the members' names), nothing else changed.
+inline TableSpec sequential_composite(
+    const std::string& order = "[\"left\", \"middle\", \"right\"]") {
+  std::ifstream in(shipped("composite"), std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  std::string text = os.str();
+  const std::string bonus = "group = \"abc\"\npoints = 100\n";
+  const std::size_t at = text.find(bonus);
+  if (at == std::string::npos) throw std::logic_error("test setup: composite's bonus moved");
+  text.insert(at + bonus.size(), "order = " + order + "\n");
+  return parse_table(text, "sequential.toml");
 }
 
 // A 1 m x 1 m box with no gravity and no jitter; two tiny flippers tucked in the bottom

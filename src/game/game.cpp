@@ -93,6 +93,19 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
   if (composite_members(spec) > kMaxCompositeMembers) {
     throw UserError("the bonus groups have more members than the composite state holds");
   }
+  for (std::size_t g = 0; g < members_.size(); ++g) {
+    // A sequential group's order is each member's bit once (the loader builds it so; a spec
+    // made in code is checked here).
+    std::vector<int> order = spec.bonuses[g].order;
+    if (order.empty()) continue;
+    std::sort(order.begin(), order.end());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (order.size() != members_[g].size() || order[k] != static_cast<int>(k)) {
+        throw UserError("bonus group '" + spec.bonuses[g].group +
+                        "': its order must list each of its members exactly once");
+      }
+    }
+  }
   progress_.assign(members_.size(), 0);
   bank_pending_.assign(members_.size(), 0);
   for (const LampSpec& l : spec.lamps) {
@@ -238,6 +251,33 @@ int Game::composite_bit(int body) const {
     shift += static_cast<int>(m.size());
   }
   return -1;
+}
+
+bool Game::advances_group(int group, int bit, std::uint32_t progress) const {
+  if ((progress >> bit) & 1u) return false;  // marked already
+  const std::vector<int>& order = table().bonuses[static_cast<std::size_t>(group)].order;
+  if (order.empty()) return true;
+  // The next member is the first in the order not marked yet (the marked ones are a prefix).
+  for (int next : order) {
+    if (!((progress >> next) & 1u)) return next == bit;
+  }
+  return false;
+}
+
+bool Game::advances_bonus(int body, std::uint32_t composite) const {
+  int shift = 0;
+  for (std::size_t g = 0; g < members_.size(); ++g) {
+    const auto& m = members_[g];
+    const std::uint32_t mask = m.size() >= 32 ? ~0u : (1u << m.size()) - 1;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      if (m[i].body == body) {
+        return advances_group(static_cast<int>(g), static_cast<int>(i),
+                              (composite >> shift) & mask);
+      }
+    }
+    shift += static_cast<int>(m.size());
+  }
+  return false;
 }
 
 bool Game::rollover_lit(int i) const {
@@ -482,9 +522,12 @@ void Game::score_contacts() {
     }
     if (drop) world_.set_drop_target(b.index, false);
     if (b.group < 0) continue;
-    const auto& m = members_[static_cast<std::size_t>(b.group)];
+    const auto g = static_cast<std::size_t>(b.group);
+    const auto& m = members_[g];
     for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m[i].body == c.body) mark(b.group, static_cast<int>(i), c.point);
+      if (m[i].body == c.body && advances_group(b.group, static_cast<int>(i), progress_[g])) {
+        mark(b.group, static_cast<int>(i), c.point);
+      }
     }
   }
 }
@@ -518,7 +561,10 @@ void Game::score_rollovers() {
       }
     }
     const int g = rollover_group_[static_cast<std::size_t>(i)];
-    if (g >= 0) mark(g, rollover_bit_[static_cast<std::size_t>(i)], r.centre);
+    const int bit = g >= 0 ? rollover_bit_[static_cast<std::size_t>(i)] : -1;
+    if (g >= 0 && advances_group(g, bit, progress_[static_cast<std::size_t>(g)])) {
+      mark(g, bit, r.centre);
+    }
   }
   world_.clear_contacts();
 }

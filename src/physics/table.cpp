@@ -64,6 +64,11 @@ std::uint64_t TableSpec::fingerprint() const {
       h.add(static_cast<std::uint64_t>(b.multiplier)), h.add(static_cast<std::uint64_t>(b.extra_ball));
     }
   }
+  for (std::size_t i = 0; i < bonuses.size(); ++i) {
+    if (bonuses[i].order.empty()) continue;
+    h.add(static_cast<std::uint64_t>(i));  // a sequential group plays differently
+    for (int bit : bonuses[i].order) h.add(static_cast<std::uint64_t>(bit));
+  }
   if (launcher.min_speed != launcher.speed) h.add(launcher.min_speed);
   const RulesSpec def_rules;
   if (rules.ball_save != def_rules.ball_save || rules.max_multiplier != def_rules.max_multiplier ||

@@ -454,6 +454,10 @@ constexpr TableKey kBonusKeys[] = {
           "required unless `multiplier` or `extra_ball` is given"),
     integer("multiplier", value(0), 0, 10, "added to the bonus multiplier"),
     boolean("extra_ball", false, "completing the group earns an extra ball"),
+    ranged(make_key("order", KeyType::kStrings, "", computed("none (any order)"),
+                    "the members' names in the order they must be struck"),
+           "each member of the group exactly once, by name; not with drop targets or the "
+           "`lane_change` group"),
 };
 constexpr TableKey kDropTargetKeys[] = {
     kName,
@@ -642,6 +646,25 @@ class Section {
     return p;
   }
 
+  // An array of strings, each with its node (to blame it); empty if the key is not given.
+  std::vector<std::pair<std::string, const toml::node*>> strings(std::string_view key) const {
+    spec(key, KeyType::kStrings);
+    std::vector<std::pair<std::string, const toml::node*>> out;
+    const toml::node* n = s_.get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) rd_.fail(*n, what(key) + " must be an array of strings, not " + Reader::type_name(*n));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      if (!e.is_string()) {
+        rd_.fail(e, what(key) + "[" + std::to_string(i) + "] must be a string, not " +
+                        Reader::type_name(e));
+      }
+      out.emplace_back(e.as_string()->get(), &e);
+    }
+    return out;
+  }
+
   static std::vector<std::string_view> split_choices(std::string_view c) {
     std::vector<std::string_view> out;
     for (std::size_t i = 0; i <= c.size();) {
@@ -748,6 +771,8 @@ std::string describe_type(KeyType t) {
       return "array of points";
     case KeyType::kNumbers4:
       return "array of 4 numbers";
+    case KeyType::kStrings:
+      return "array of strings";
   }
   return "?";
 }
@@ -776,6 +801,7 @@ std::string describe_range(const TableKey& k) {
     case KeyType::kString:
       return !k.choices.empty() ? describe_choices(k.choices) : k.non_empty ? "non-empty" : "";
     case KeyType::kBoolean:
+    case KeyType::kStrings:
       return "";
   }
   return "";
@@ -810,6 +836,71 @@ int group_members(const TableSpec& t, const std::string& g) {
   for (const auto& d : t.drop_targets) n += d.group == g;
   for (const auto& r : t.rollovers) n += r.group == g;
   return n;
+}
+
+// [[bonus]].order of group `g`: each member once, by name, as the members' bits in that order
+// (BonusSpec::order).
+std::vector<int> read_order(const Section& s, const TableSpec& t, const std::string& g) {
+  const Reader& rd = s.reader();
+  const std::string what = s.where() + ".order";
+  const toml::node& at = s.at("order");
+  const auto names = s.strings("order");
+  // The members as the composite state numbers them: obstacles, drop targets, rollovers.
+  std::vector<std::string> members;
+  for (const auto& o : t.obstacles) {
+    if (o.group == g) members.push_back(o.name);
+  }
+  for (const auto& d : t.drop_targets) {
+    if (d.group != g) continue;
+    rd.fail(at, what + ": group '" + g + "' has a drop target ('" + d.name +
+                    "'), and a bank cannot be ordered (a target knocked down out of order "
+                    "could not be struck again until the next ball)");
+  }
+  for (const auto& r : t.rollovers) {
+    if (r.group == g) members.push_back(r.name);
+  }
+  std::string list;
+  for (const auto& m : members) list += (list.empty() ? "" : ", ") + m;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    for (std::size_t j = i + 1; j < members.size(); ++j) {
+      if (members[i] == members[j]) {
+        rd.fail(at, what + ": group '" + g + "' has two members named '" + members[i] +
+                        "'; give them distinct names to order them");
+      }
+    }
+  }
+  std::vector<int> order;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto& [name, node] = names[i];
+    const std::string item = what + "[" + std::to_string(i) + "]";
+    const auto it = std::find(members.begin(), members.end(), name);
+    if (it == members.end()) {
+      std::string near;
+      std::size_t best = 3;  // a near miss: at most two edits, and fewer than the name's length
+      for (const auto& m : members) {
+        const std::size_t d = edit_distance(name, m);
+        if (d < best && d < std::max(name.size(), m.size())) best = d, near = m;
+      }
+      rd.fail(*node, item + ": '" + name + "' is not a member of group '" + g + "' (" + list + ")" +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    const int bit = static_cast<int>(it - members.begin());
+    if (std::find(order.begin(), order.end(), bit) != order.end()) {
+      rd.fail(*node, item + ": '" + name + "' is listed twice (each member exactly once)");
+    }
+    order.push_back(bit);
+  }
+  if (order.size() < members.size()) {
+    std::string missing;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      if (std::find(order.begin(), order.end(), static_cast<int>(k)) == order.end()) {
+        missing += (missing.empty() ? "'" : ", '") + members[k] + "'";
+      }
+    }
+    rd.fail(at, what + " leaves out " + missing + " (it must list each member of group '" + g +
+                    "' exactly once: " + list + ")");
+  }
+  return order;
 }
 
 // A required [section] (missing: an error at 1:1) or an optional one (nullptr if absent).
@@ -1105,6 +1196,7 @@ void read_bonuses(const toml::table& root, const Reader& rd, TableSpec& t, const
     b.multiplier = s.integer("multiplier");
     b.extra_ball = s.boolean("extra_ball");
     if (!s.given("points") && b.multiplier == 0 && !b.extra_ball) s.at("points");
+    if (s.given("order")) b.order = read_order(s, t, b.group);
     t.bonuses.push_back(b);
   });
 }
@@ -1161,6 +1253,13 @@ void read_rules(const toml::table& root, const Reader& rd, TableSpec& t, const C
     t.rules.lane_change = s.string("lane_change");
     if (!t.rules.skill_shot.empty()) rollover_group("skill_shot", t.rules.skill_shot, 1);
     if (!t.rules.lane_change.empty()) rollover_group("lane_change", t.rules.lane_change, 2);
+    for (const auto& b : t.bonuses) {
+      if (b.group == t.rules.lane_change && !b.order.empty()) {
+        rd.fail(s.at("lane_change"), "[rules].lane_change: group '" + b.group +
+                                         "' has an order ([[bonus]].order), which a lane "
+                                         "change would break (it moves the lit lanes)");
+      }
+    }
   });
   read_single(root, rd, c, "nudge", [&](Section& s) {
     t.nudge.speed = s.number("speed");

@@ -21,9 +21,12 @@ CheatAgent::CheatAgent(const TableSpec& table)
                   true);
 }
 
+// A strike of `body` is wanted if it is in no group, if Cheat is blind to the composite state,
+// or if the game's bonus rule says it would advance its group (an unstruck member; in an
+// ordered group, the next one).
 bool CheatAgent::wanted(const Game& g, int body, std::uint32_t composite) const {
-  const int bit = g.composite_bit(body);
-  return bit < 0 || params_.get_int("composite_state") == 0 || !(composite & (1u << bit));
+  return g.composite_bit(body) < 0 || params_.get_int("composite_state") == 0 ||
+         g.advances_bonus(body, composite);
 }
 
 void CheatAgent::take_situation(const Observation& obs) {

@@ -962,6 +962,73 @@ TEST(TableLoader, AGroupWithNoBonusIsRefusedWhereItIsNamed) {
   EXPECT_FALSE(rejects(r.text, r.at, {"did you mean"})) << "no near miss, no suggestion";
 }
 
+// [[bonus]].order: a sequential group. The members' names become their bits in that order.
+TEST(TableLoader, ABonusOrderIsReadAsTheMembersBitsInThatOrder) {
+  const Edit e = insert_after(composite_text(), "group = \"abc\"\npoints",
+                              "order = [\"right\", \"left\", \"middle\"]");
+  const TableSpec t = parse_table(e.text, kName);
+  ASSERT_EQ(t.bonuses.size(), 1u);
+  EXPECT_EQ(t.bonuses[0].order, (std::vector<int>{2, 0, 1}));
+  const TableSpec plain = load_table(shipped_path("composite"));
+  EXPECT_TRUE(plain.bonuses[0].order.empty()) << "no order: any order, as before";
+  EXPECT_NE(t.fingerprint(), plain.fingerprint()) << "an agent file must not mix them up";
+  const Edit f = insert_after(composite_text(), "group = \"abc\"\npoints",
+                              "order = [\"left\", \"middle\", \"right\"]");
+  EXPECT_NE(parse_table(f.text, kName).fingerprint(), t.fingerprint());
+}
+
+// Each bad order is refused where it is wrong: a misspelt or repeated name at that element
+// (with the nearest member's name when there is a near miss), a member left out at the array.
+TEST(TableLoader, ABadBonusOrderIsRefusedAtTheElementWithTheNearestName) {
+  const std::string text = composite_text();
+  const std::string after = "group = \"abc\"\npoints";
+  auto edit = [&](const std::string& line, const std::string& blamed) {
+    return insert_after(text, after, line, line.find(blamed));
+  };
+  const Edit typo = edit("order = [\"left\", \"midle\", \"right\"]", "\"midle\"");
+  EXPECT_TRUE(rejects(typo.text, typo.at,
+                      {"bonus[0].order[1]", "'midle' is not a member of group 'abc'",
+                       "(left, middle, right)", "did you mean 'middle'?"}));
+  const Edit far = edit("order = [\"left\", \"xyzzy\", \"right\"]", "\"xyzzy\"");
+  EXPECT_TRUE(rejects(far.text, far.at, {"bonus[0].order[1]", "'xyzzy' is not a member"}));
+  EXPECT_FALSE(rejects(far.text, far.at, {"did you mean"})) << "no near miss, no suggestion";
+  const Edit twice = edit("order = [\"left\", \"right\", \"left\"]", "\"left\"]");
+  EXPECT_TRUE(rejects(twice.text, twice.at, {"bonus[0].order[2]", "'left' is listed twice"}));
+  const Edit missing = edit("order = [\"left\", \"right\"]", "[");
+  EXPECT_TRUE(rejects(missing.text, missing.at,
+                      {"bonus[0].order leaves out 'middle'", "exactly once: left, middle, right"}));
+  const Edit empty = edit("order = []", "[");
+  EXPECT_TRUE(rejects(empty.text, empty.at, {"leaves out 'left', 'middle', 'right'"}));
+  const Edit scalar = edit("order = \"left\"", "\"");
+  EXPECT_TRUE(rejects(scalar.text, scalar.at, {"bonus[0].order must be an array of strings"}));
+  const Edit number = edit("order = [\"left\", 2, \"right\"]", "2");
+  EXPECT_TRUE(rejects(number.text, number.at, {"bonus[0].order[1] must be a string"}));
+}
+
+// An order is refused where it cannot work: a bank of drop targets (a target down out of
+// order could not be struck again this ball), the lane-change group (a lane change moves the
+// marks), two members with one name.
+TEST(TableLoader, AnOrderIsRefusedForDropTargetsLaneChangesAndTwinNames) {
+  const std::string arcade = arcade_text();
+  const std::string drops_line = "order = [\"drop 1\", \"drop 2\", \"drop 3\"]";
+  const Edit drops =
+      insert_after(arcade, "group = \"drops\"\npoints", drops_line, drops_line.find('['));
+  EXPECT_TRUE(rejects(drops.text, drops.at, {"bonus[1].order", "drop target", "'drop 1'"}));
+  const Edit lanes = insert_after(arcade, "group = \"lanes\"\npoints",
+                                  "order = [\"lane A\", \"lane B\", \"lane C\"]");
+  const std::size_t lc =
+      offset_of(lanes.text, "lane_change = ") + std::string("lane_change = ").size();
+  EXPECT_TRUE(rejects(lanes.text, position(lanes.text, lc),
+                      {"[rules].lane_change", "'lanes' has an order"}));
+  // Two members named alike: rename the middle obstacle "left".
+  std::string twins = composite_text();
+  twins.replace(offset_of(twins, "name = \"middle\""), std::string("name = \"middle\"").size(),
+                "name = \"left\"");
+  const std::string line = "order = [\"left\", \"left\", \"right\"]";
+  const Edit t = insert_after(twins, "group = \"abc\"\npoints", line, line.find('['));
+  EXPECT_TRUE(rejects(t.text, t.at, {"bonus[0].order", "two members named 'left'"}));
+}
+
 TEST(TableLoader, LampsMustShowSomethingTheGameKnows) {
   const Edit e = set_value(arcade_text(), "[[lamp]]", "shows", "\"multiplier:9\"");
   EXPECT_TRUE(rejects(e.text, e.at, {"lamp[0].shows", "max_multiplier"}));

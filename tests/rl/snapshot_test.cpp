@@ -2,6 +2,8 @@
 // Cheat plans from the live game's exact snapshot.
 #include <gtest/gtest.h>
 
+#include <bit>
+
 #include "../test_tables.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/rl/agent.hpp"
@@ -191,6 +193,58 @@ TEST(Snapshot, CheatPlansFromTheLiveGameAndItsShotsComeTrueWithoutJitter) {
     }
   }
   ASSERT_GT(called, 20);
+  EXPECT_EQ(came_true, called);
+  EXPECT_GT(disagreements, 0);
+}
+
+// On a sequential table ([[bonus]].order) the aware Cheat aims only at the next member in the
+// order: without jitter its model is the game, so every shot it calls ("aim: target") strikes
+// that member within the horizon; and it declines shots the blind Cheat takes. The order is not
+// the members' file order, so bits and order differ.
+TEST(Snapshot, AwareCheatOnASequentialTableCallsShotsOnlyAtTheNextMember) {
+  TableSpec t = testing_support::sequential_composite("[\"middle\", \"right\", \"left\"]");
+  t.jitter = 0;
+  const std::vector<int> order = t.bonuses.at(0).order;
+  ASSERT_EQ(order, (std::vector<int>{1, 2, 0}));
+  auto aware = make_agent("cheat", t);
+  auto blind = make_agent("cheat", t, {"composite_state=0"});
+  const auto& exact = dynamic_cast<const CheatAgent&>(*aware);
+  const int horizon_ticks = static_cast<int>(1.2 / t.time_step);
+  int called = 0, called_later = 0, came_true = 0, disagreements = 0;
+  Environment env(t);
+  for (int ball = 0; ball < 40; ++ball) {
+    TimeStep ts = env.reset(derive_seed(21, static_cast<std::uint64_t>(ball)));
+    while (!env.done()) {
+      const Observation& o = ts.observation;
+      // The marked members are a prefix of the order.
+      const int marked = std::popcount(o.composite);
+      std::uint32_t prefix = 0;
+      for (int k = 0; k < marked; ++k) prefix |= 1u << order[static_cast<std::size_t>(k)];
+      ASSERT_EQ(o.composite, prefix);
+      const int a = aware->act(o);
+      if (blind->act(o) != a) ++disagreements;
+      if (reason(exact, o) == "reason: aim: target") {
+        ++called;
+        if (o.composite != 0) ++called_later;
+        const int next = order[static_cast<std::size_t>(marked)];
+        Game g = env.game();  // play the called shot out on a copy of the live game
+        Environment::apply_action(g, kFlip);
+        bool hit_next = false;
+        for (int s = 0; s <= horizon_ticks && !hit_next; ++s) {
+          for (const Event& e : g.events()) {
+            if (e.kind == EventKind::kHit && g.composite_bit(e.body) == next) hit_next = true;
+          }
+          g.clear_events();
+          if (!g.ball_in_play()) break;
+          g.step();
+        }
+        if (hit_next) ++came_true;
+      }
+      ts = env.step(a);
+    }
+  }
+  ASSERT_GT(called, 10);
+  EXPECT_GT(called_later, 0) << "shots at the second or third member were called too";
   EXPECT_EQ(came_true, called);
   EXPECT_GT(disagreements, 0);
 }

@@ -100,6 +100,15 @@ class Game {
   std::uint32_t composite_state() const;
   // The bit of composite_state() that body `body` sets when struck, or -1 if none.
   int composite_bit(int body) const;
+  // The bonus rule, the one place it is written: whether a scoring strike of member `bit` of
+  // group `group`, whose progress is `progress` (group_progress's bits), counts towards the
+  // group's bonus. In a group without an order: if the member is not marked yet. In a
+  // sequential group ([[bonus]].order): only if it is the next member in that order; a strike
+  // out of order scores its own points and leaves the progress as it is.
+  bool advances_group(int group, int bit, std::uint32_t progress) const;
+  // The same for a strike of body `body` when the composite state is `composite` (as
+  // composite_state() packs it): false for a body in no bonus group.
+  bool advances_bonus(int body, std::uint32_t composite) const;
   int group_count() const { return static_cast<int>(members_.size()); }
   int group_size(int g) const {
     return static_cast<int>(members_[static_cast<std::size_t>(g)].size());

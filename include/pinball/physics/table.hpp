@@ -104,6 +104,10 @@ struct BonusSpec {  // what completing a group pays
   int points = 0;
   int multiplier = 0;       // added to the end-of-ball bonus multiplier
   bool extra_ball = false;  // an extra ball (shoot again)
+  // A sequential group ([[bonus]].order): the members' bits (their index in the group:
+  // obstacles, drop targets, rollovers, each in file order) in the order they must be struck.
+  // Empty: any order. The rule itself is Game::advances_group.
+  std::vector<int> order;
 };
 
 // Rules people know, as data; all off by default (the paper's tables use none of them).

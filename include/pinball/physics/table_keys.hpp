@@ -17,7 +17,8 @@ enum class KeyType {
   kBoolean,
   kPoint,    // [x, y]
   kPoints,   // [[x0, y0], [x1, y1], ...]
-  kNumbers4  // [a, b, c, d]
+  kNumbers4,  // [a, b, c, d]
+  kStrings    // ["a", "b", ...]
 };
 
 // A range limit: k, or k times something the table already has.

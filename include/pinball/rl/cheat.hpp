@@ -6,8 +6,9 @@
 // to it):
 //  1. if flipping now would not touch the ball, wait;
 //  2. if the ball, struck now, would reach a wanted scoring obstacle within `horizon`
-//     seconds (one not yet struck in the current bonus group, else any scoring one; with
-//     composite_state = 0, any scoring one), flip;
+//     seconds (a member whose strike would advance its bonus group by the game's rule,
+//     Game::advances_bonus: one not yet struck, and in an ordered group the next in the
+//     order; or a scoring one in no group; with composite_state = 0, any scoring one), flip;
 //  3. if waiting would lose the ball (it drains, or is out of the flippers' reach, by the
 //     next decision point), flip to save it;
 //  4. otherwise wait for a better moment.
