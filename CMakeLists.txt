@@ -157,8 +157,9 @@ file(CREATE_LINK "${PROJECT_SOURCE_DIR}/tables" "${CMAKE_BINARY_DIR}/tables" SYM
 # a desktop entry and an icon where a Linux desktop looks for them.
 include(GNUInstallDirs)
 install(TARGETS pinball RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# tables/composite-test/ holds research tables (docs/results.md), not shipped ones: not installed.
 install(DIRECTORY tables/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pinball/tables
-        FILES_MATCHING PATTERN "*.toml")
+        FILES_MATCHING PATTERN "*.toml" PATTERN "composite-test" EXCLUDE)
 install(FILES data/pinball.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES data/pinball.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 

@@ -92,6 +92,14 @@ add_test(NAME install_test
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test_prefix
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 
+# The tables of the composite claim's fair test (tables/composite-test/): the generated ones are
+# the generator's bytes, and every one passes check-table.
+add_test(NAME composite_test_tables
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DPINBALL=$<TARGET_FILE:pinball>
+                 -DPYTHON=/usr/bin/python3
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/composite_test_tables
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/composite_tables_test.cmake)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach

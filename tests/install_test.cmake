@@ -15,6 +15,10 @@ foreach(f bin/pinball share/pinball/tables/arcade.toml share/pinball/tables/sing
     message(FATAL_ERROR "not installed: ${PREFIX}/${f}")
   endif()
 endforeach()
+# The composite claim's research tables (tables/composite-test/) are not shipped.
+if(EXISTS "${PREFIX}/share/pinball/tables/composite-test")
+  message(FATAL_ERROR "installed, but not a shipped table: ${PREFIX}/share/pinball/tables/composite-test")
+endif()
 file(READ "${PREFIX}/share/applications/pinball.desktop" desktop)
 foreach(key "Exec=pinball play" "Icon=pinball" "Type=Application")
   string(FIND "${desktop}" "${key}" at)

@@ -63,7 +63,13 @@ run_one() {
   local seeds=("tests/fuzz/corpus/$t")
   # What broke once seeds the search too (the folder is absent from a clone while empty).
   [ -d "tests/fuzz/regress/$t" ] && seeds+=("tests/fuzz/regress/$t")
-  [ "$t" = table ] && seeds+=(tables)  # the shipped tables seed the table fuzzer
+  if [ "$t" = table ]; then
+    # The shipped tables seed the table fuzzer: tables/*.toml only (libFuzzer reads a folder
+    # recursively, and tables/composite-test/ holds research tables, not shipped ones).
+    rm -rf "$build/seeds/table" && mkdir -p "$build/seeds/table"
+    cp tables/*.toml "$build/seeds/table/"
+    seeds+=("$build/seeds/table")
+  fi
   if nice "$build/tests/fuzz/fuzz_$t" "$corpus" "${seeds[@]}" \
       -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$findings/" -seed="${FUZZ_SEED:-0}" \
