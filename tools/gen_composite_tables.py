@@ -31,8 +31,10 @@ three is rejected, and the next one drawn from the same stream, unless:
   5. the opening is not shadowed: that line, from the guard's mouth down to y = 0.20, passes
      no other guard closer than 53 mm + the ball's radius (13.5 mm).
 
-The random stream is Python's random.Random(seed) and only its random() is used, so a seed
-gives the same bytes on every run and Python version. Plain Python 3 standard library.
+The random stream is Python's random.Random(seed) and only its random() is used (the seeding
+from an int and random() have been the same since Python 3.2), and numbers are written with
+fixed formats, so a seed gives the same bytes on every run. Plain Python 3 standard library;
+the test composite_test_tables runs it with /usr/bin/python3.
 """
 import argparse
 import math
