@@ -111,6 +111,14 @@ add_test(NAME figures_tool
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:pinball>
                  ${PROJECT_SOURCE_DIR}/tools/figures.py)
 
+# The tables of the composite claim's fair test (tables/composite-test/): the generated ones are
+# the generator's bytes, and every one passes check-table.
+add_test(NAME composite_test_tables
+         COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DPINBALL=$<TARGET_FILE:pinball>
+                 -DPYTHON=/usr/bin/python3
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/composite_test_tables
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/composite_tables_test.cmake)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach
