@@ -297,6 +297,27 @@ def write_readme(seed, runs, data, argv):
     (Path(data) / "README.md").write_text("\n".join(lines))
 
 
+def summary_table(seed, runs):
+    """The one-line-per-arm table of docs/agents.md: defaults against the chosen configuration."""
+    head = ("| arm | training balls | configuration 0 (defaults) | chosen | its score | "
+            "chosen - defaults (per seed) | chosen values |")
+    lines = [head, "|---|---|---|---|---|---|---|"]
+    for arm in ARMS:
+        configs, results, _ = arm_rows(arm, seed, runs)
+        if not all(results):
+            lines.append(f"| `{arm[2]}` ({arm[0]}) | {arm[3]:,} | "
+                         + (f"{results[0]['score']:.2f}" if results[0] else "") +
+                         f" | not tuned ({sum(1 for r in results if r)} of {CONFIGS} done) | | | |")
+            continue
+        best = max(range(CONFIGS), key=lambda i: results[i]["score"])
+        d = [m - m0 for (m, _), (m0, _) in zip(results[best]["per_seed"], results[0]["per_seed"])]
+        vals = ", ".join(f"`{k}={v}`" for k, v in configs[best].items())
+        lines.append(f"| `{arm[2]}` ({arm[0]}) | {arm[3]:,} | {results[0]['score']:.2f} | {best} | "
+                     f"{results[best]['score']:.2f} | {results[best]['score'] - results[0]['score']:+.2f} "
+                     f"({', '.join(f'{x:+.2f}' for x in d)}) | {vals if best else '(the defaults)'} |")
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--pinball", default="/tmp/ci1/build/default/pinball")
@@ -306,12 +327,17 @@ def main():
     ap.add_argument("--arms", default="", help="comma-separated subset, e.g. fig5-q,fig5-directed-q")
     ap.add_argument("--plan", action="store_true", help="print the configurations and commands only")
     ap.add_argument("--report-only", action="store_true", help="only rewrite the CSVs and README")
+    ap.add_argument("--summary", action="store_true",
+                    help="print the one-line-per-arm table of docs/agents.md only")
     a = ap.parse_args()
     arms = [x for x in ARMS if not a.arms or arm_id(x) in a.arms.split(",")]
     if a.arms and len(arms) != len(a.arms.split(",")):
         raise SystemExit(f"tune.py: unknown arm in {a.arms}; arms: {', '.join(map(arm_id, ARMS))}")
     print(f"tune.py: random-search seed {a.seed}", flush=True)
     argv = "/usr/bin/python3 tools/tune.py --pinball " + a.pinball
+    if a.summary:
+        print(summary_table(a.seed, a.runs))
+        return
     if a.plan:
         for arm in arms:
             for k, c in enumerate(draw(arm, a.seed)):
