@@ -110,6 +110,8 @@ add_test(NAME install_test
 add_test(NAME figures_tool
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:pinball>
                  ${PROJECT_SOURCE_DIR}/tools/figures.py)
+# (it draws charts: fontconfig's caches would be reported as leaks under the asan preset)
+set_tests_properties(figures_tool PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
 
 # The tables of the composite claim's fair test (tables/composite-test/): the generated ones are
 # the generator's bytes, and every one passes check-table.

@@ -54,6 +54,16 @@ fi
 grep -q 'results.md: a spliced table differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
 cp "$tmp/kept.md" "$doc"
 
+# A chart that is not what the data gives: check says so; --no-png leaves the charts out.
+cp "$tmp/docs/figures/tiny-final.png" "$tmp/kept.png"
+printf 'x' >>"$tmp/docs/figures/tiny-final.png"
+if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; then
+  fail "check passed with an edited chart"
+fi
+grep -q 'tiny-final.png: differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
+python3 "$tool" --root "$tmp" --pinball "$pinball" --no-png check || fail "--no-png looked at a chart"
+cp "$tmp/kept.png" "$tmp/docs/figures/tiny-final.png"
+
 # A committed aggregate that is not what the data gives.
 echo "q,0,0,0" >>"$tmp/docs/figures/data/tiny/final.csv"
 if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; then

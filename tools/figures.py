@@ -21,7 +21,8 @@ comparisons.csv, final.md, comparisons.md), and experiment.txt, the experiment's
       is committed: the prose's tables and the data cannot drift apart
 
 Options (before the command): --root DIR (the repository; default: this file's ../),
---pinball PATH (default: ROOT/build/default/pinball).
+--pinball PATH (default: ROOT/build/default/pinball), --no-png (check: leave the charts'
+bytes out, which depend on the installed cairo and fonts; the suite's docs test uses it).
 """
 
 import argparse
@@ -116,7 +117,7 @@ def tree_diff(a, b):
         os.path.join(a, f), os.path.join(b, f), shallow=False)})
 
 
-def check(root, pinball, names):
+def check(root, pinball, names, pngs=True):
     data_root = os.path.join(root, "docs", "figures", "data")
     names = names_in(data_root, names)
     problems = []
@@ -130,8 +131,9 @@ def check(root, pinball, names):
         regen(root, pinball, names, t_data, t_fig, t_doc)
         for n in names:
             problems += ["%s/%s: differs from its regeneration" % (n, f)
-                         for f in tree_diff(os.path.join(data_root, n), os.path.join(t_data, n))]
-            for p in PNGS:
+                         for f in tree_diff(os.path.join(data_root, n), os.path.join(t_data, n))
+                         if pngs or not f.endswith(".png")]
+            for p in PNGS if pngs else ():
                 made = os.path.join(t_fig, "%s-%s.png" % (n, p))
                 kept = os.path.join(root, "docs", "figures", "%s-%s.png" % (n, p))
                 if os.path.exists(made) and (not os.path.exists(kept) or
@@ -195,6 +197,7 @@ def main():
                                  epilog="\n".join(__doc__.split("\n")[1:]))
     ap.add_argument("--root", default=os.path.dirname(here))
     ap.add_argument("--pinball")
+    ap.add_argument("--no-png", action="store_true")
     ap.add_argument("command", choices=["collect", "regen", "check"])
     ap.add_argument("args", nargs=argparse.REMAINDER)
     o = ap.parse_args()
@@ -210,7 +213,7 @@ def main():
     if o.command == "regen":
         regen(root, pinball, o.args)
         return 0
-    return check(root, pinball, o.args)
+    return check(root, pinball, o.args, pngs=not o.no_png)
 
 
 if __name__ == "__main__":
