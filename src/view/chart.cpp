@@ -24,13 +24,19 @@ const Rgb kPalette[] = {{0.0, 0.447, 0.698},   {0.835, 0.369, 0.0},   {0.0, 0.62
                         {0.941, 0.894, 0.259}, {0.3, 0.3, 0.3}};
 constexpr int kPaletteSize = 8;
 
+// Text at (x, y), aligned by align_x (0 left, 0.5 centred); wider than max_width (when given),
+// it is set smaller until it fits, so a long title is never cut at the image's edges.
 void text(cairo_t* cr, const std::string& s, double x, double y, double size, double align_x,
-          bool bold = false) {
+          bool bold = false, double max_width = 0) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
+  if (max_width > 0 && e.x_advance > max_width) {
+    cairo_set_font_size(cr, size * max_width / e.x_advance);
+    cairo_text_extents(cr, s.c_str(), &e);
+  }
   cairo_move_to(cr, x - align_x * e.x_advance, y);
   cairo_show_text(cr, s.c_str());
 }
@@ -104,7 +110,7 @@ void background(cairo_t* cr, double w, double h, const std::string& title) {
   cairo_rectangle(cr, 0, 0, w, h);
   cairo_fill(cr);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  text(cr, title, w / 2, 32, 19, 0.5, true);
+  text(cr, title, w / 2, 32, 19, 0.5, true, w - 24);
 }
 
 void write_png(cairo_surface_t* s, const std::string& path) {
