@@ -112,6 +112,13 @@ add_test(NAME figures_tool
                  ${PROJECT_SOURCE_DIR}/tools/figures.py)
 # (it draws charts: fontconfig's caches would be reported as leaks under the asan preset)
 set_tests_properties(figures_tool PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
+# The docs themselves: every figure with data in docs/figures/data is what its data give, and
+# so is every table spliced from it into docs/results.md (the charts' bytes left out: they
+# depend on the installed cairo and fonts; `tools/figures.py check` compares them too).
+add_test(NAME docs_figures
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/figures.py --root ${PROJECT_SOURCE_DIR}
+                 --pinball $<TARGET_FILE:pinball> --no-png check)
+set_tests_properties(docs_figures PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}")
 
 # The tables of the composite claim's fair test (tables/composite-test/): the generated ones are
 # the generator's bytes, and every one passes check-table.

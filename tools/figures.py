@@ -3,7 +3,8 @@
 
 Each figure in docs/results.md that `pinball experiment` makes keeps its data in
 docs/figures/data/NAME/: what each run left that the aggregate reads (run.txt, eval.csv,
-curve.csv, greedy.csv and summary.json per agent and seed; not the agent files or the logs),
+curve.csv and greedy.csv per agent and seed; not the agent files, the logs or summary.json,
+which names paths on the machine that ran it),
 the aggregate files made from them (aggregate.csv/json, curves.csv, greedy.csv, final.csv,
 comparisons.csv, final.md, comparisons.md), and experiment.txt, the experiment's flags.
 
@@ -35,7 +36,7 @@ import subprocess
 import sys
 import tempfile
 
-RUN_FILES = ("run.txt", "eval.csv", "curve.csv", "greedy.csv", "summary.json")
+RUN_FILES = ("run.txt", "eval.csv", "curve.csv", "greedy.csv")
 PNGS = ("curves", "greedy", "final")
 SPLICED = ("final.md", "comparisons.md")
 MARK = re.compile(r"<!-- figures\.py (\S+)/(\S+) -->\n(.*?)<!-- /figures\.py -->", re.S)
