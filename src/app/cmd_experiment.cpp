@@ -444,8 +444,7 @@ std::string write_comparisons(const ExperimentOptions& o, const std::vector<Agen
             .add_raw("p_ci95", "[" + json_number(p.lo) + ", " + json_number(p.hi) + "]");
         json += (json.empty() ? "" : ",\n  ") + e.str();
         md += "| " + a.agent + " - " + c.agent + " | " + what + " | " +
-              std::to_string(v.first.size()) + " | " + fmt_ci(d, true) + " | " + fmt_ci(p) +
-              " |\n";
+              std::to_string(v.first.size()) + " | " + fmt_ci(d, true) + " | " + fmt_ci(p) + " |\n";
         std::printf(
             "  %s - %s (%s balls): %+.3f per ball, 95%% CI %.3f .. %.3f; "
             "P(%s > %s) = %.2f [%.2f, %.2f]\n",

@@ -61,7 +61,8 @@ std::uint64_t TableSpec::fingerprint() const {
   }
   for (const auto& b : bonuses) {
     if (b.multiplier != 0 || b.extra_ball) {
-      h.add(static_cast<std::uint64_t>(b.multiplier)), h.add(static_cast<std::uint64_t>(b.extra_ball));
+      h.add(static_cast<std::uint64_t>(b.multiplier));
+      h.add(static_cast<std::uint64_t>(b.extra_ball));
     }
   }
   for (std::size_t i = 0; i < bonuses.size(); ++i) {

@@ -190,7 +190,8 @@ TEST(Experiment, GnuParallelRunningTheDryRunLinesGivesThePlainRunsFiles) {
   ASSERT_EQ(std::system("command -v parallel >/dev/null 2>&1"), 0)
       << "GNU parallel is missing: apt-get install parallel (./build.sh installs it)";
   const fs::path plain = fresh_dir("exp_par_plain"), par = fresh_dir("exp_par");
-  const Result p = run("experiment --out " + plain.string() + kArgs + " --greedy-every 100 --greedy-balls 20");
+  const Result p =
+      run("experiment --out " + plain.string() + kArgs + " --greedy-every 100 --greedy-balls 20");
   ASSERT_EQ(p.code, 0) << p.out;
   const Result dry = run("experiment --dry-run --out " + par.string() + kArgs +
                          " --greedy-every 100 --greedy-balls 20");

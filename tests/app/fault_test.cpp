@@ -21,10 +21,10 @@
 #include <thread>
 #include <vector>
 
+#include "../sanitized.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
-#include "../sanitized.hpp"
 
 namespace {
 
@@ -209,8 +209,9 @@ void stop_with(int sig) {
       spawn("train --balls " + std::to_string(kBalls) + " --save " + agent + kRun, log);
   ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(log);
   // The signal lands mid-run however fast training is: the run is stopped as soon as its
-  // first checkpoint (ball 100 of 3,000, or 1,000 under the sanitizers; the file first appears at ball 0) is on disk, sent
-  // the signal, and continued, so it handles the signal long before it could have finished.
+  // first checkpoint (ball 100 of 3,000, or 1,000 under the sanitizers; the file first appears at
+  // ball 0) is on disk, sent the signal, and continued, so it handles the signal long before it
+  // could have finished.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (bool past = false; !past;) {
     try {

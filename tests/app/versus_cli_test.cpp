@@ -71,8 +71,9 @@ TEST(ReplayCli, ARecordedBallReplaysHeadlessToTheSameBall) {
       << ok.out;
   EXPECT_NE(ok.out.find("the same ball"), std::string::npos) << ok.out;
   // Offscreen, with no display: the replay drawn to a PNG.
-  const auto shot = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) + " replay " + file +
-                            " --screenshot " + versus_dir() + "/replay.png --frames 120 --size 300x600");
+  const auto shot =
+      run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) + " replay " + file +
+              " --screenshot " + versus_dir() + "/replay.png --frames 120 --size 300x600");
   EXPECT_EQ(shot.code, 0) << shot.out;
   EXPECT_EQ(slurp(versus_dir() + "/replay.png").substr(1, 3), "PNG");
 }

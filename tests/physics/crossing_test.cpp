@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "../test_tables.hpp"
 #include "../sanitized.hpp"
+#include "../test_tables.hpp"
 #include "pinball/physics/invariants.hpp"
 #include "pinball/physics/world.hpp"
 

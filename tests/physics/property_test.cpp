@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "../test_tables.hpp"
 #include "../sanitized.hpp"
+#include "../test_tables.hpp"
 #include "pinball/game/game.hpp"
 
 namespace pinball {

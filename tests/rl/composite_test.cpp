@@ -5,11 +5,11 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
-#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "pinball/rl/switched_q.hpp"
 #include "pinball/rl/train.hpp"
+#include "rl_support.hpp"
 
 namespace pinball {
 namespace {

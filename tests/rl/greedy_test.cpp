@@ -5,10 +5,10 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
-#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "pinball/rl/train.hpp"
+#include "rl_support.hpp"
 
 namespace pinball {
 namespace {

@@ -15,8 +15,8 @@ enum class KeyType {
   kNumber,
   kInteger,
   kBoolean,
-  kPoint,    // [x, y]
-  kPoints,   // [[x0, y0], [x1, y1], ...]
+  kPoint,     // [x, y]
+  kPoints,    // [[x0, y0], [x1, y1], ...]
   kNumbers4,  // [a, b, c, d]
   kStrings    // ["a", "b", ...]
 };
