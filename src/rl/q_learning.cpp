@@ -69,7 +69,8 @@ TabularAgent::TabularAgent(const TableSpec& table) : region_(table.control) {
                   "learning rate after alpha_balls balls (linear); the floor of 1/n");
   params_.declare("alpha_balls", 0, 0, 1e9, "balls over which alpha goes to alpha_final", true);
   params_.declare("gamma", 0.99995, 0, 1,
-                  "discount per physics tick (1 ms): gamma^k per step (0.99995: half-life 14 s)");
+                  "discount per physics tick (1 ms): gamma^k per step; half-life ln 2 / (1 - "
+                  "gamma) ticks (0.99995: 14 s)");
   params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
   params_.declare("epsilon_final", 0.05, 0, 1, "exploration after epsilon_balls balls (linear)");
   params_.declare("epsilon_balls", 30000, 0, 1e9, "balls over which epsilon decays", true);
@@ -145,7 +146,15 @@ void TabularAgent::fill_grid(const Observation& o, OverlayInfo& info) const {
   info.cell_y = o.in_region ? disc_->cell_y(o.position.y()) : -1;
 }
 
-QAgent::QAgent(const TableSpec& table) : TabularAgent(table) {}
+// The defaults each learner's tuning chose (docs/agents.md, "How the defaults were tuned";
+// data/tuning/): q's is configuration 3 of Figure 5's arm (single table, 30,000 balls). On the
+// composite table the tuning chose configuration 5 (within noise of the defaults); Figure 6
+// gives it with --set. The base values above are configuration 0, still switched-q's.
+QAgent::QAgent(const TableSpec& table) : TabularAgent(table) {
+  params_.set("alpha_final", 0.00264);
+  params_.set("epsilon_final", 0.0409);
+  params_.set("gamma", 0.999808);
+}
 
 void QAgent::configure() {
   TabularAgent::configure();
@@ -194,8 +203,12 @@ void QAgent::fill_overlay(const Observation& obs, OverlayInfo& info) const {
 }
 
 DirectedQAgent::DirectedQAgent(const TableSpec& table) : QAgent(table), cheat_(table) {
-  params_.declare("random_fraction", 0.25, 0, 1,
+  params_.declare("random_fraction", 0.146, 0, 1,
                   "share of exploratory steps that take a random action instead of Cheat's");
+  // Tuned: configuration 1 of Figure 5's directed-q arm (docs/agents.md).
+  params_.set("alpha_final", 0.087);
+  params_.set("epsilon_final", 0.165);
+  params_.set("gamma", 0.999768);
 }
 
 int DirectedQAgent::exploratory_action(const Observation& obs) {

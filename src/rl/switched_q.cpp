@@ -212,6 +212,13 @@ CompositionalQAgent::CompositionalQAgent(const TableSpec& table) : TabularAgent(
   params_.declare("init_spread", 1.0, 0, 1e6,
                   "module m starts at q_init + u_m(s), u_m(s) uniform in [-init_spread, "
                   "init_spread] from a fixed hash of (m, s): breaks the modules' symmetry");
+  // Tuned: configuration 7 of Figure 6's cq-l arm (docs/agents.md, data/tuning/fig6-cq-l.csv).
+  params_.set("alpha_final", 0.0908);
+  params_.set("epsilon_final", 0.0533);
+  params_.set("gamma", 0.999514);
+  params_.set("gate_lr", 0.342);
+  params_.set("sigma", 16.4);
+  params_.set("bias_lr", 0.00945);
 }
 
 void CompositionalQAgent::configure() {
