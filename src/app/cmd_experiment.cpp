@@ -405,57 +405,70 @@ std::vector<double> final_greedy(const AgentRuns& a) {
   return v;
 }
 
-// Paired comparisons of every later agent with every earlier one, on the final greedy scores
-// (the eval balls, and the held-out balls when there are greedy curves): the per-seed
-// difference with its bootstrap interval, and the probability of improvement.
+constexpr const char* kComparisonsCsvHeader =
+    "a,b,scores,pairs,mean_a,mean_b,diff,diff_ci95_low,diff_ci95_high,p_a_better,"
+    "p_ci95_low,p_ci95_high\n";
+constexpr const char* kComparisonsMdHeader =
+    "| a - b | scores | pairs | paired difference [95% bootstrap CI] | P(a > b) [95% CI] |\n"
+    "|---|---|---|---|---|\n";
+
+// What a set of paired comparisons writes: comparisons.csv, .md and the JSON entries.
+struct ComparisonRows {
+  std::string csv = kComparisonsCsvHeader, md = kComparisonsMdHeader, json;
+};
+
+// One pair of agents, seed by seed (a.seeds == c.seeds), named `name_a` - `name_c`: the
+// paired difference of the final greedy scores with its bootstrap interval and the
+// probability of improvement, on the eval balls and, when both have greedy curves, on the
+// held-out balls. The one rule for `experiment`'s comparisons and `pinball paired`.
+void compare_pair(const std::string& name_a, const AgentRuns& a, const std::string& name_c,
+                  const AgentRuns& c, const BootstrapOptions& b, ComparisonRows& out) {
+  std::vector<std::pair<std::string, std::pair<std::vector<double>, std::vector<double>>>> sets;
+  sets.push_back({"eval", {a.finals, c.finals}});
+  if (!a.greedy.empty() && !c.greedy.empty())
+    sets.push_back({"held-out", {final_greedy(a), final_greedy(c)}});
+  for (const auto& [what, v] : sets) {
+    const Interval d = paired_bootstrap_difference({v.first}, {v.second}, b);
+    const Interval p = probability_of_improvement_ci({v.first}, {v.second}, b);
+    out.csv += name_a + "," + name_c + "," + what + "," + std::to_string(v.first.size()) + "," +
+               fmt17(mean_of(v.first)) + "," + fmt17(mean_of(v.second)) + "," + fmt17(d.point) +
+               "," + fmt17(d.lo) + "," + fmt17(d.hi) + "," + fmt17(p.point) + "," + fmt17(p.lo) +
+               "," + fmt17(p.hi) + "\n";
+    JsonObject e;
+    e.add("a", name_a)
+        .add("b", name_c)
+        .add("scores", what)
+        .add("pairs", static_cast<std::int64_t>(v.first.size()))
+        .add("diff", d.point)
+        .add_raw("diff_ci95", "[" + json_number(d.lo) + ", " + json_number(d.hi) + "]")
+        .add("p_a_better", p.point)
+        .add_raw("p_ci95", "[" + json_number(p.lo) + ", " + json_number(p.hi) + "]");
+    out.json += (out.json.empty() ? "" : ",\n  ") + e.str();
+    out.md += "| " + name_a + " - " + name_c + " | " + what + " | " +
+              std::to_string(v.first.size()) + " | " + fmt_ci(d, true) + " | " + fmt_ci(p) + " |\n";
+    std::printf(
+        "  %s - %s (%s balls): %+.3f per ball, 95%% CI %.3f .. %.3f; "
+        "P(%s > %s) = %.2f [%.2f, %.2f]\n",
+        name_a.c_str(), name_c.c_str(), what.c_str(), d.point, d.lo, d.hi, name_a.c_str(),
+        name_c.c_str(), p.point, p.lo, p.hi);
+  }
+}
+
+// Paired comparisons of every later agent with every earlier one, on the final greedy scores.
 std::string write_comparisons(const ExperimentOptions& o, const std::vector<AgentRuns>& agents,
                               const BootstrapOptions& b) {
-  std::string csv =
-      "a,b,scores,pairs,mean_a,mean_b,diff,diff_ci95_low,diff_ci95_high,p_a_better,"
-      "p_ci95_low,p_ci95_high\n";
-  std::string json;
-  std::string md =
-      "| a - b | scores | pairs | paired difference [95% bootstrap CI] | P(a > b) [95% CI] |\n"
-      "|---|---|---|---|---|\n";
+  ComparisonRows rows;
   if (agents.size() > 1) std::printf("\n  paired by seed (a - b), and P(a > b):\n");
   for (std::size_t j = 1; j < agents.size(); ++j) {
     for (std::size_t i = 0; i < j; ++i) {
       const AgentRuns &a = agents[j], &c = agents[i];
       if (a.seeds != c.seeds) continue;  // every agent runs every seed: never skipped
-      std::vector<std::pair<std::string, std::pair<std::vector<double>, std::vector<double>>>> sets;
-      sets.push_back({"eval", {a.finals, c.finals}});
-      if (!a.greedy.empty() && !c.greedy.empty())
-        sets.push_back({"held-out", {final_greedy(a), final_greedy(c)}});
-      for (const auto& [what, v] : sets) {
-        const Interval d = paired_bootstrap_difference({v.first}, {v.second}, b);
-        const Interval p = probability_of_improvement_ci({v.first}, {v.second}, b);
-        csv += a.agent + "," + c.agent + "," + what + "," + std::to_string(v.first.size()) + "," +
-               fmt17(mean_of(v.first)) + "," + fmt17(mean_of(v.second)) + "," + fmt17(d.point) +
-               "," + fmt17(d.lo) + "," + fmt17(d.hi) + "," + fmt17(p.point) + "," + fmt17(p.lo) +
-               "," + fmt17(p.hi) + "\n";
-        JsonObject e;
-        e.add("a", a.agent)
-            .add("b", c.agent)
-            .add("scores", what)
-            .add("pairs", static_cast<std::int64_t>(v.first.size()))
-            .add("diff", d.point)
-            .add_raw("diff_ci95", "[" + json_number(d.lo) + ", " + json_number(d.hi) + "]")
-            .add("p_a_better", p.point)
-            .add_raw("p_ci95", "[" + json_number(p.lo) + ", " + json_number(p.hi) + "]");
-        json += (json.empty() ? "" : ",\n  ") + e.str();
-        md += "| " + a.agent + " - " + c.agent + " | " + what + " | " +
-              std::to_string(v.first.size()) + " | " + fmt_ci(d, true) + " | " + fmt_ci(p) + " |\n";
-        std::printf(
-            "  %s - %s (%s balls): %+.3f per ball, 95%% CI %.3f .. %.3f; "
-            "P(%s > %s) = %.2f [%.2f, %.2f]\n",
-            a.agent.c_str(), c.agent.c_str(), what.c_str(), d.point, d.lo, d.hi, a.agent.c_str(),
-            c.agent.c_str(), p.point, p.lo, p.hi);
-      }
+      compare_pair(a.agent, a, c.agent, c, b, rows);
     }
   }
-  write_file_atomic((fs::path(o.out) / "comparisons.csv").string(), csv);
-  write_file_atomic((fs::path(o.out) / "comparisons.md").string(), md);
-  return json;
+  write_file_atomic((fs::path(o.out) / "comparisons.csv").string(), rows.csv);
+  write_file_atomic((fs::path(o.out) / "comparisons.md").string(), rows.md);
+  return rows.json;
 }
 
 void aggregate(const ExperimentOptions& o, const std::vector<Run>& runs, const TableSpec& table) {
@@ -692,7 +705,161 @@ int run_experiment(ExperimentOptions o) {
   return 0;
 }
 
+// ---------------------------------------------------------------------------------------------
+// `pinball paired`: the comparisons of runs made in different experiment folders (an
+// experiment runs each agent name once, so "q with the composite state" against "q" are two
+// folders). Pairs are valid when seed S trained and was evaluated on the same balls in both:
+// the same table, the same seeds, the same eval balls (and held-out balls), which it checks.
+
+struct PairedOptions {
+  std::vector<std::string> folders;  // A1 B1 A2 B2 ...: agent folders, DIR/AGENT
+  std::vector<std::string> names;    // a label per folder (default: its last two components)
+  std::string csv, md;
+  int bootstrap = 10000;
+  std::uint64_t stats_seed = 1;
+};
+
+// One run's run.txt, the fields a pairing must agree on.
+struct Recorded {
+  std::string agent, table, eval_balls, held_out;  // held_out: "" without greedy curves
+};
+
+std::string field_of(const std::string& line, const std::string& key, const fs::path& file) {
+  const std::string k = key + " ";
+  std::size_t at = line.rfind(k, 0) == 0 ? 0 : line.find(", " + k);
+  if (at == std::string::npos) throw UserError(file.string() + ": no '" + key + "' in it");
+  at += (at == 0 ? 0 : 2) + k.size();
+  return line.substr(at, line.find(',', at) - at);
+}
+
+Recorded read_recorded(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line))
+    throw UserError(file.string() + ": missing or empty (not a run of pinball experiment)");
+  Recorded r{field_of(line, "agent", file), field_of(line, "table", file),
+             field_of(line, "eval balls", file), ""};
+  const auto over = line.find(" balls over ");
+  if (line.find(", greedy every ") != std::string::npos && over != std::string::npos)
+    r.held_out = line.substr(over + 12, line.find(' ', over + 12) - over - 12);
+  return r;
+}
+
+// The finished runs in an agent folder (DIR/AGENT/seed-N/eval.csv), in seed order.
+std::pair<AgentRuns, std::vector<Recorded>> read_agent_folder(const fs::path& dir) {
+  if (!fs::is_directory(dir))
+    throw UserError(dir.string() + ": not a folder (give an experiment's agent folder, DIR/AGENT)");
+  std::vector<Run> runs;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (!e.is_directory() || n.rfind("seed-", 0) != 0) continue;
+    Run r;
+    r.agent = dir.filename().string();
+    r.seed = parse_seed(n.substr(5));
+    r.dir = e.path();
+    r.learner = fs::exists(e.path() / "curve.csv");
+    if (!fs::exists(r.dir / "eval.csv"))
+      throw UserError(r.dir.string() + ": this run is not finished (no eval.csv)");
+    runs.push_back(r);
+  }
+  if (runs.empty()) throw UserError(dir.string() + ": no seed-N runs in it");
+  std::sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) { return x.seed < y.seed; });
+  std::vector<Recorded> rec;
+  bool greedy = true;
+  for (const Run& r : runs) {
+    rec.push_back(read_recorded(r.dir / "run.txt"));
+    greedy = greedy && !rec.back().held_out.empty() && fs::exists(r.dir / "greedy.csv");
+  }
+  auto agents = read_runs(runs, greedy);
+  return {agents.front(), rec};
+}
+
+std::string seeds_text(const std::vector<std::uint64_t>& s) {
+  std::string out;
+  for (auto x : s) out += (out.empty() ? "" : ",") + std::to_string(x);
+  return out;
+}
+
+std::string default_label(const fs::path& dir) {
+  const fs::path d = dir.filename().empty() ? dir.parent_path() : dir;
+  const std::string parent = d.parent_path().filename().string();
+  return parent.empty() ? d.filename().string() : parent + "/" + d.filename().string();
+}
+
+int run_paired(const PairedOptions& o) {
+  if (o.folders.size() % 2 != 0)
+    throw UserError("give the agent folders in pairs: A1 B1 [A2 B2 ...] (each pair is A - B)");
+  if (!o.names.empty() && o.names.size() != o.folders.size())
+    throw UserError("--names: give one label per folder (" + std::to_string(o.folders.size()) +
+                    "), comma-separated");
+  BootstrapOptions b;
+  b.resamples = o.bootstrap;
+  b.seed = o.stats_seed;
+  std::printf(
+      "pinball paired: paired by seed (a - b), and P(a > b); stratified bootstrap, %d "
+      "resamples, seed %llu\n",
+      b.resamples, static_cast<unsigned long long>(b.seed));
+  ComparisonRows rows;
+  for (std::size_t i = 0; i < o.folders.size(); i += 2) {
+    const fs::path pa = fs::path(o.folders[i]).lexically_normal(),
+                   pb = fs::path(o.folders[i + 1]).lexically_normal();
+    auto [a, ra] = read_agent_folder(pa);
+    auto [c, rc] = read_agent_folder(pb);
+    if (a.seeds != c.seeds) {
+      throw UserError("cannot pair " + pa.string() + " (seeds " + seeds_text(a.seeds) + ") with " +
+                      pb.string() + " (seeds " + seeds_text(c.seeds) + "): the seeds differ");
+    }
+    for (std::size_t k = 0; k < ra.size(); ++k) {
+      const std::string where =
+          "seed " + std::to_string(a.seeds[k]) + " of " + pa.string() + " and of " + pb.string();
+      if (ra[k].table != rc[k].table)
+        throw UserError("cannot pair " + where + ": tables '" + ra[k].table + "' and '" +
+                        rc[k].table + "'");
+      if (ra[k].eval_balls != rc[k].eval_balls)
+        throw UserError("cannot pair " + where + ": " + ra[k].eval_balls + " and " +
+                        rc[k].eval_balls + " eval balls");
+    }
+    if (!a.greedy.empty() && !c.greedy.empty() && ra[0].held_out != rc[0].held_out) {
+      std::printf("  (no held-out row for %s - %s: %s and %s held-out balls)\n",
+                  pa.string().c_str(), pb.string().c_str(), ra[0].held_out.c_str(),
+                  rc[0].held_out.c_str());
+      a.greedy.clear();
+    }
+    const std::string na = o.names.empty() ? default_label(pa) : o.names[i],
+                      nb = o.names.empty() ? default_label(pb) : o.names[i + 1];
+    compare_pair(na, a, nb, c, b, rows);
+  }
+  if (!o.csv.empty()) write_file_atomic(o.csv, rows.csv);
+  if (!o.md.empty()) write_file_atomic(o.md, rows.md);
+  return 0;
+}
+
 }  // namespace
+
+void add_paired_command(CLI::App& app, Registry& registry) {
+  auto o = std::make_shared<PairedOptions>();
+  auto* c = app.add_subcommand(
+      "paired",
+      "Paired comparisons (bootstrap CI of the per-seed difference, probability of "
+      "improvement) of agents run in different experiment folders, as experiment's own");
+  c->add_option("folders", o->folders,
+                "Agent folders in pairs, A1 B1 [A2 B2 ...]: each is an experiment's DIR/AGENT; "
+                "each pair gives A - B")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--names", o->names,
+                "A label per folder, comma-separated (default: DIR/AGENT's "
+                "last two parts)")
+      ->delimiter(',');
+  c->add_option("--csv", o->csv, "Write the rows as CSV (experiment's comparisons.csv columns)");
+  c->add_option("--md", o->md, "Write the rows as a Markdown table (as comparisons.md)");
+  c->add_option("--bootstrap", o->bootstrap, "Resamples of every bootstrap interval")
+      ->check(CLI::Range(100, 10000000))
+      ->capture_default_str();
+  c->add_option("--stats-seed", o->stats_seed, "Seed of the bootstrap resampling")
+      ->capture_default_str();
+  registry.push_back(Command{c, [o] { return run_paired(*o); }});
+}
 
 void add_experiment_command(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<ExperimentOptions>();

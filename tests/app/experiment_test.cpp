@@ -220,6 +220,83 @@ TEST(Experiment, GnuParallelRunningTheDryRunLinesGivesThePlainRunsFiles) {
   EXPECT_NE(other.out.find("made with other settings"), std::string::npos) << other.out;
 }
 
+// `pinball paired`: comparisons across experiment folders. Within one folder it must give
+// exactly the experiment's own comparisons.csv and comparisons.md (the same rule, the same
+// bootstrap); across folders it pairs what was made on the same balls and refuses the rest.
+TEST(Paired, WithinOneFolderGivesTheExperimentsOwnComparisons) {
+  const std::string args =
+      " --table single --agents q,switched-q --seeds 1-3 --balls 200 --block 50"
+      " --eval-balls 100 --greedy-every 100 --greedy-balls 20 --jobs 2"
+      " --set all:nvx=3 --set all:nvy=3";
+  const fs::path d = fresh_dir("paired_one");
+  ASSERT_EQ(run("experiment --out " + d.string() + args).code, 0);
+  const fs::path csv = d / "paired.csv", md = d / "paired.md";
+  const Result r = run("paired " + (d / "switched-q").string() + " " + (d / "q").string() +
+                       " --names switched-q,q --csv " + csv.string() + " --md " + md.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(csv), slurp(d / "comparisons.csv"));
+  EXPECT_EQ(slurp(md), slurp(d / "comparisons.md"));
+  EXPECT_NE(slurp(csv).find("held-out"), std::string::npos);
+  // Other bootstrap settings give other intervals (the options reach the statistics).
+  const Result other =
+      run("paired " + (d / "switched-q").string() + " " + (d / "q").string() +
+          " --names switched-q,q --bootstrap 100 --stats-seed 7 --csv " + csv.string());
+  ASSERT_EQ(other.code, 0) << other.out;
+  EXPECT_NE(slurp(csv), slurp(d / "comparisons.csv"));
+}
+
+TEST(Paired, PairsFoldersMadeOnTheSameBallsAndRefusesTheRest) {
+  const std::string base = " --seeds 1-3 --balls 200 --block 50 --jobs 2";
+  const fs::path a = fresh_dir("paired_a"), b = fresh_dir("paired_b"),
+                 seeds = fresh_dir("paired_seeds"), eval = fresh_dir("paired_eval"),
+                 table = fresh_dir("paired_table");
+  ASSERT_EQ(run("experiment --table single --agents q --eval-balls 100 --set q:nvx=3 --out " +
+                a.string() + base)
+                .code,
+            0);
+  ASSERT_EQ(run("experiment --table single --agents q --eval-balls 100 --set q:nvx=4 --out " +
+                b.string() + base)
+                .code,
+            0);
+  ASSERT_EQ(run("experiment --table single --agents flail --eval-balls 100 --seeds 1-2 --out " +
+                seeds.string())
+                .code,
+            0);
+  ASSERT_EQ(run("experiment --table single --agents flail --eval-balls 50 --seeds 1-3 --out " +
+                eval.string())
+                .code,
+            0);
+  ASSERT_EQ(run("experiment --table composite --agents flail --eval-balls 100 --seeds 1-3 "
+                "--out " +
+                table.string())
+                .code,
+            0);
+  const fs::path csv = a / "p.csv";
+  const Result ok =
+      run("paired " + (b / "q").string() + " " + (a / "q").string() + " --csv " + csv.string());
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  const std::string rows = slurp(csv);
+  EXPECT_NE(rows.find("paired_b/q,paired_a/q,eval,3,"), std::string::npos) << rows;
+  // The difference is the difference of the two folders' own per-seed means.
+  EXPECT_NEAR(csv_field(csv, 1, 6), csv_field(csv, 1, 4) - csv_field(csv, 1, 5), 1e-6);
+  EXPECT_NEAR(csv_field(csv, 1, 4), csv_field(b / "aggregate.csv", 1, 3), 1e-6);
+  EXPECT_NEAR(csv_field(csv, 1, 5), csv_field(a / "aggregate.csv", 1, 3), 1e-6);
+  EXPECT_NE(csv_field(csv, 1, 6), 0.0);
+  struct Bad {
+    fs::path x;
+    const char* why;
+  };
+  for (const Bad& bad : {Bad{seeds / "flail", "the seeds differ"},
+                         Bad{eval / "flail", "eval balls"}, Bad{table / "flail", "tables"}}) {
+    const Result r = run("paired " + bad.x.string() + " " + (a / "q").string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(bad.why), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(run("paired " + (a / "q").string()).code, 2);                     // not a pair
+  EXPECT_EQ(run("paired " + a.string() + " " + (b / "q").string()).code, 2);  // not DIR/AGENT
+  EXPECT_EQ(run("paired " + (a / "q").string() + " " + (b / "q").string() + " --names x").code, 2);
+}
+
 TEST(Experiment, SetReachesTheAgentItNamesLearnerOrNotAndAllOnlyTheLearners) {
   const fs::path d = fresh_dir("exp_s");
   const Result r = run("experiment --dry-run --out " + d.string() +
