@@ -4,7 +4,7 @@
 # in the prose or a committed aggregate file no longer matches the data.
 #   figures_test.sh PINBALL FIGURES_PY
 set -eu
-pinball=$1
+pinball=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 tool=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -70,4 +70,35 @@ if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; 
   fail "check passed with a tampered final.csv"
 fi
 grep -q 'tiny/final.csv: differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
+python3 "$tool" --root "$tmp" --pinball "$pinball" regen >/dev/null
+
+# A pairing across two collected experiments (pinball paired): q with other settings, in a
+# second experiment, against the first's q. Spliced, checked, and its numbers are paired's.
+cat >>"$doc" <<'DOC'
+
+<!-- figures.py tiny2/final.md -->
+<!-- /figures.py -->
+
+<!-- figures.py tiny-pair/paired.md -->
+<!-- /figures.py -->
+DOC
+flags2="--table single --agents q --seeds 1-2 --balls 100 --block 50 --eval-balls 50 --jobs 2 --set q:nvx=4 --set q:nvy=3"
+# shellcheck disable=SC2086
+"$pinball" experiment $flags2 --out "$tmp/results2" >"$tmp/exp2.log" 2>&1 || { cat "$tmp/exp2.log"; exit 1; }
+# shellcheck disable=SC2086
+python3 "$tool" --root "$tmp" --pinball "$pinball" collect tiny2 "$tmp/results2" $flags2 >/dev/null
+python3 "$tool" --root "$tmp" --pinball "$pinball" pair tiny-pair tiny2/q tiny/q --names "q 4,q 3" \
+  >/dev/null || fail "pair failed"
+grep -q '^| q 4 - q 3 | eval | 2 | ' "$doc" || fail "no paired row in results.md"
+(cd "$tmp/docs/figures/data" && "$pinball" paired tiny2/q tiny/q --names "q 4,q 3" --csv "$tmp/p.csv" >/dev/null)
+cmp -s "$tmp/p.csv" "$tmp/docs/figures/data/tiny-pair/paired.csv" || fail "paired.csv is not pinball paired's"
+python3 "$tool" --root "$tmp" --pinball "$pinball" check >/dev/null || fail "check fails after pair"
+sed -i 's/^| q 4 - q 3 | eval | 2 | [^|]*|/| q 4 - q 3 | eval | 2 | +9.99 [9.00, 9.99] |/' "$doc"
+if python3 "$tool" --root "$tmp" --pinball "$pinball" check 2>"$tmp/check.err"; then
+  fail "check passed with an edited paired table"
+fi
+grep -q 'results.md: a spliced table differs' "$tmp/check.err" || fail "$(cat "$tmp/check.err")"
+python3 "$tool" --root "$tmp" --pinball "$pinball" pair tiny-pair tiny2/q nothing/q 2>"$tmp/pair.err" &&
+  fail "pair accepted a folder that is not collected"
+grep -q 'nothing/q: not a collected' "$tmp/pair.err" || fail "$(cat "$tmp/pair.err")"
 echo "figures_test: ok"

@@ -17,6 +17,11 @@ comparisons.csv, final.md, comparisons.md), and experiment.txt, the experiment's
       docs/results.md between the markers
           <!-- figures.py NAME/final.md -->
           <!-- /figures.py -->
+  tools/figures.py pair NAME A B [A2 B2 ...] [--names LABELS]
+      a pairing of agents run in different collected experiments (A, B: NAME2/AGENT, data
+      folders above): docs/figures/data/NAME/paired.txt keeps the arguments, and regen runs
+      `pinball paired` on them into paired.csv and paired.md (spliced as NAME/paired.md);
+      pairings are regenerated after every experiment
   tools/figures.py check [NAME...]
       regenerates into a temporary copy and exits 1 if any file or table differs from what
       is committed: the prose's tables and the data cannot drift apart
@@ -38,7 +43,7 @@ import tempfile
 
 RUN_FILES = ("run.txt", "eval.csv", "curve.csv", "greedy.csv")
 PNGS = ("curves", "greedy", "final")
-SPLICED = ("final.md", "comparisons.md")
+SPLICED = ("final.md", "comparisons.md", "paired.md")
 MARK = re.compile(r"<!-- figures\.py (\S+)/(\S+) -->\n(.*?)<!-- /figures\.py -->", re.S)
 
 
@@ -47,9 +52,14 @@ def fail(msg):
     sys.exit(2)
 
 
+def is_pairing(data_dir):
+    return os.path.isfile(os.path.join(data_dir, "paired.txt"))
+
+
 def names_in(data_root, wanted):
     have = sorted(d for d in os.listdir(data_root)
-                  if os.path.isfile(os.path.join(data_root, d, "experiment.txt"))) \
+                  if os.path.isfile(os.path.join(data_root, d, "experiment.txt")) or
+                  is_pairing(os.path.join(data_root, d))) \
         if os.path.isdir(data_root) else []
     for w in wanted:
         if w not in have:
@@ -58,10 +68,19 @@ def names_in(data_root, wanted):
 
 
 def aggregate(pinball, data_dir):
-    with open(os.path.join(data_dir, "experiment.txt")) as f:
-        flags = shlex.split(f.read())
-    cmd = [pinball, "experiment"] + flags + ["--out", data_dir, "--aggregate-only"]
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if is_pairing(data_dir):
+        # The folders are relative to the data root, so a copy of it (check) pairs its own.
+        with open(os.path.join(data_dir, "paired.txt")) as f:
+            args = shlex.split(f.read())
+        cmd = [pinball, "paired"] + args + ["--csv", os.path.join(data_dir, "paired.csv"),
+                                            "--md", os.path.join(data_dir, "paired.md")]
+        r = subprocess.run(cmd, cwd=os.path.dirname(data_dir), stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True)
+    else:
+        with open(os.path.join(data_dir, "experiment.txt")) as f:
+            flags = shlex.split(f.read())
+        cmd = [pinball, "experiment"] + flags + ["--out", data_dir, "--aggregate-only"]
+        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if r.returncode != 0:
         fail("%s failed (exit %d):\n%s" % (" ".join(map(shlex.quote, cmd)), r.returncode, r.stdout))
 
@@ -89,6 +108,8 @@ def regen(root, pinball, names, data_root=None, figures_dir=None, doc=None):
     figures_dir = figures_dir or os.path.join(root, "docs", "figures")
     doc = doc or os.path.join(root, "docs", "results.md")
     names = names_in(data_root, names)
+    # Experiments first, then the pairings that read their runs.
+    names = sorted(names, key=lambda n: is_pairing(os.path.join(data_root, n)))
     for n in names:
         d = os.path.join(data_root, n)
         aggregate(pinball, d)
@@ -125,8 +146,8 @@ def check(root, pinball, names, pngs=True):
     with tempfile.TemporaryDirectory() as tmp:
         t_data, t_fig = os.path.join(tmp, "data"), os.path.join(tmp, "figures")
         os.makedirs(t_fig)
-        for n in names:
-            shutil.copytree(os.path.join(data_root, n), os.path.join(t_data, n))
+        # All of the data, since a pairing reads the experiments' runs.
+        shutil.copytree(data_root, t_data)
         t_doc = os.path.join(tmp, "results.md")
         shutil.copyfile(os.path.join(root, "docs", "results.md"), t_doc)
         regen(root, pinball, names, t_data, t_fig, t_doc)
@@ -191,6 +212,27 @@ def collect(root, pinball, name, results, flags):
     regen(root, pinball, [name])
 
 
+def pair(root, pinball, name, args):
+    if not re.fullmatch(r"[a-z0-9][a-z0-9_-]*", name):
+        fail("pairing name '%s': use lower-case letters, digits, - and _" % name)
+    data_root = os.path.join(root, "docs", "figures", "data")
+    folders = [a for a in args if not a.startswith("--")]
+    if "--names" in args:
+        folders.remove(args[args.index("--names") + 1])
+    if not folders or len(folders) % 2:
+        fail("pair NAME A B [A2 B2 ...]: folders in pairs")
+    for f in folders:
+        if not os.path.isdir(os.path.join(data_root, f)):
+            fail("%s: not a collected experiment's agent folder under %s" % (f, data_root))
+    dest = os.path.join(data_root, name)
+    if os.path.exists(os.path.join(dest, "experiment.txt")):
+        fail("%s is an experiment's data, not a pairing" % name)
+    os.makedirs(dest, exist_ok=True)
+    with open(os.path.join(dest, "paired.txt"), "w") as f:
+        f.write(" ".join(shlex.quote(x) for x in args) + "\n")
+    regen(root, pinball, [name])
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
@@ -199,17 +241,22 @@ def main():
     ap.add_argument("--root", default=os.path.dirname(here))
     ap.add_argument("--pinball")
     ap.add_argument("--no-png", action="store_true")
-    ap.add_argument("command", choices=["collect", "regen", "check"])
+    ap.add_argument("command", choices=["collect", "pair", "regen", "check"])
     ap.add_argument("args", nargs=argparse.REMAINDER)
     o = ap.parse_args()
     root = os.path.abspath(o.root)
-    pinball = o.pinball or os.path.join(root, "build", "default", "pinball")
+    pinball = os.path.abspath(o.pinball or os.path.join(root, "build", "default", "pinball"))
     if not os.access(pinball, os.X_OK):
         fail(pinball + ": no pinball binary (build it: ./build.sh, or give --pinball)")
     if o.command == "collect":
         if len(o.args) < 2:
             fail("collect NAME RESULTS_DIR FLAGS...")
         collect(root, pinball, o.args[0], o.args[1], o.args[2:])
+        return 0
+    if o.command == "pair":
+        if len(o.args) < 3:
+            fail("pair NAME A B [A2 B2 ...] [--names LABELS]")
+        pair(root, pinball, o.args[0], o.args[1:])
         return 0
     if o.command == "regen":
         regen(root, pinball, o.args)
