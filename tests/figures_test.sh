@@ -101,4 +101,14 @@ grep -q 'results.md: a spliced table differs' "$tmp/check.err" || fail "$(cat "$
 python3 "$tool" --root "$tmp" --pinball "$pinball" pair tiny-pair tiny2/q nothing/q 2>"$tmp/pair.err" &&
   fail "pair accepted a folder that is not collected"
 grep -q 'nothing/q: not a collected' "$tmp/pair.err" || fail "$(cat "$tmp/pair.err")"
+# A pairing pinball paired refuses (other eval balls) leaves nothing behind.
+flags3="--table single --agents flail --seeds 1-2 --eval-balls 40 --jobs 2"
+# shellcheck disable=SC2086
+"$pinball" experiment $flags3 --out "$tmp/results3" >"$tmp/exp3.log" 2>&1 || { cat "$tmp/exp3.log"; exit 1; }
+# shellcheck disable=SC2086
+python3 "$tool" --root "$tmp" --pinball "$pinball" collect tiny3 "$tmp/results3" $flags3 >/dev/null
+python3 "$tool" --root "$tmp" --pinball "$pinball" pair bad-pair tiny3/flail tiny/flail 2>"$tmp/pair.err" &&
+  fail "pair accepted runs on other eval balls"
+grep -q 'eval balls' "$tmp/pair.err" || fail "$(cat "$tmp/pair.err")"
+[ ! -e "$tmp/docs/figures/data/bad-pair" ] || fail "a refused pairing left its folder"
 echo "figures_test: ok"

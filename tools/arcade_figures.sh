@@ -6,7 +6,7 @@
 # Usage: tools/arcade_figures.sh [TRAIN_BALLS]   (default 20000; about 10 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pinball=build/default/pinball
+pinball=${PINBALL:-build/default/pinball}  # PINBALL=...: another build
 train=${1:-20000}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -23,11 +23,11 @@ done
 echo
 echo "| agent | training balls | mean score per ball | 95% CI | drain / timeout / stuck |"
 echo "|---|---|---|---|---|"
-for a in do-nothing flail cheat q directed-q switched-q tile-q; do
+for a in do-nothing flail cheat q directed-q switched-q cq-l tile-q; do
   load=()
   n=0
   case $a in
-    q|directed-q|switched-q|tile-q)
+    q|directed-q|switched-q|cq-l|tile-q)
       $pinball train --agent "$a" --table arcade --balls "$train" --seed 1 --save "$out/$a.agent" >/dev/null 2>&1
       load=(--load "$out/$a.agent"); n=$train ;;
     *) load=(--agent "$a") ;;

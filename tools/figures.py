@@ -216,17 +216,31 @@ def pair(root, pinball, name, args):
     if not re.fullmatch(r"[a-z0-9][a-z0-9_-]*", name):
         fail("pairing name '%s': use lower-case letters, digits, - and _" % name)
     data_root = os.path.join(root, "docs", "figures", "data")
-    folders = [a for a in args if not a.startswith("--")]
-    if "--names" in args:
-        folders.remove(args[args.index("--names") + 1])
-    if not folders or len(folders) % 2:
-        fail("pair NAME A B [A2 B2 ...]: folders in pairs")
+    folders = list(args)
+    if "--names" in folders:
+        i = folders.index("--names")
+        if i + 1 >= len(folders):
+            fail("--names needs its labels, comma-separated")
+        del folders[i:i + 2]
+    if not folders or len(folders) % 2 or any(f.startswith("-") for f in folders):
+        fail("pair NAME A B [A2 B2 ...] [--names LABELS]: agent folders in pairs")
     for f in folders:
-        if not os.path.isdir(os.path.join(data_root, f)):
-            fail("%s: not a collected experiment's agent folder under %s" % (f, data_root))
+        parts = f.split("/")
+        if len(parts) != 2 or not all(parts) or ".." in parts or \
+                not os.path.isfile(os.path.join(data_root, parts[0], "experiment.txt")) or \
+                not os.path.isdir(os.path.join(data_root, f)):
+            fail("%s: not a collected experiment's agent folder, EXPERIMENT/AGENT under %s"
+                 % (f, data_root))
     dest = os.path.join(data_root, name)
     if os.path.exists(os.path.join(dest, "experiment.txt")):
         fail("%s is an experiment's data, not a pairing" % name)
+    # Only a pairing that `pinball paired` accepts is kept.
+    with tempfile.TemporaryDirectory() as tmp:
+        r = subprocess.run([pinball, "paired"] + list(args) + ["--csv", os.path.join(tmp, "p.csv")],
+                           cwd=data_root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+    if r.returncode != 0:
+        fail("pinball paired refused the pairing (exit %d):\n%s" % (r.returncode, r.stdout))
     os.makedirs(dest, exist_ok=True)
     with open(os.path.join(dest, "paired.txt"), "w") as f:
         f.write(" ".join(shlex.quote(x) for x in args) + "\n")

@@ -721,7 +721,8 @@ struct PairedOptions {
 
 // One run's run.txt, the fields a pairing must agree on.
 struct Recorded {
-  std::string agent, table, eval_balls, held_out;  // held_out: "" without greedy curves
+  std::string agent, table, seed, eval_balls;
+  std::string balls, greedy;  // "" for a non-learner; "" without greedy curves
 };
 
 std::string field_of(const std::string& line, const std::string& key, const fs::path& file) {
@@ -737,11 +738,17 @@ Recorded read_recorded(const fs::path& file) {
   std::string line;
   if (!in || !std::getline(in, line))
     throw UserError(file.string() + ": missing or empty (not a run of pinball experiment)");
-  Recorded r{field_of(line, "agent", file), field_of(line, "table", file),
-             field_of(line, "eval balls", file), ""};
-  const auto over = line.find(" balls over ");
-  if (line.find(", greedy every ") != std::string::npos && over != std::string::npos)
-    r.held_out = line.substr(over + 12, line.find(' ', over + 12) - over - 12);
+  Recorded r{field_of(line, "agent", file),
+             field_of(line, "table", file),
+             field_of(line, "seed", file),
+             field_of(line, "eval balls", file),
+             "",
+             ""};
+  if (line.find(", balls ") != std::string::npos) r.balls = field_of(line, "balls", file);
+  // The greedy curves' field is the line's last (run_description): "greedy every N balls over
+  // M held-out balls".
+  const auto g = line.rfind(", greedy every ");
+  if (g != std::string::npos) r.greedy = line.substr(g + 2);
   return r;
 }
 
@@ -753,9 +760,17 @@ std::pair<AgentRuns, std::vector<Recorded>> read_agent_folder(const fs::path& di
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
     if (!e.is_directory() || n.rfind("seed-", 0) != 0) continue;
+    // Only experiment's own names, seed-S with S as it writes it: a copy such as seed-1.old
+    // or seed-01 is not a run of this folder.
+    const std::string digits = n.substr(5);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+        (digits.size() > 1 && digits[0] == '0') || digits.size() > 20) {
+      std::printf("  (skipped %s: not a run folder's name)\n", e.path().string().c_str());
+      continue;
+    }
     Run r;
     r.agent = dir.filename().string();
-    r.seed = parse_seed(n.substr(5));
+    r.seed = parse_seed(digits);
     r.dir = e.path();
     r.learner = fs::exists(e.path() / "curve.csv");
     if (!fs::exists(r.dir / "eval.csv"))
@@ -768,7 +783,12 @@ std::pair<AgentRuns, std::vector<Recorded>> read_agent_folder(const fs::path& di
   bool greedy = true;
   for (const Run& r : runs) {
     rec.push_back(read_recorded(r.dir / "run.txt"));
-    greedy = greedy && !rec.back().held_out.empty() && fs::exists(r.dir / "greedy.csv");
+    if (rec.back().seed != std::to_string(r.seed) || rec.back().agent != r.agent) {
+      throw UserError((r.dir / "run.txt").string() + ": it records agent " + rec.back().agent +
+                      ", seed " + rec.back().seed + ", not the folder's " + r.agent + ", seed " +
+                      std::to_string(r.seed) + " (a moved or copied run?)");
+    }
+    greedy = greedy && !rec.back().greedy.empty() && fs::exists(r.dir / "greedy.csv");
   }
   auto agents = read_runs(runs, greedy);
   return {agents.front(), rec};
@@ -819,12 +839,23 @@ int run_paired(const PairedOptions& o) {
         throw UserError("cannot pair " + where + ": " + ra[k].eval_balls + " and " +
                         rc[k].eval_balls + " eval balls");
     }
-    if (!a.greedy.empty() && !c.greedy.empty() && ra[0].held_out != rc[0].held_out) {
-      std::printf("  (no held-out row for %s - %s: %s and %s held-out balls)\n",
-                  pa.string().c_str(), pb.string().c_str(), ra[0].held_out.c_str(),
-                  rc[0].held_out.c_str());
-      a.greedy.clear();
+    // The held-out row pairs the greedy curves' last points: only when every seed's were made
+    // alike. Different training budgets pair validly (the same eval balls) but are said.
+    bool held_out_alike = !a.greedy.empty() && !c.greedy.empty();
+    for (std::size_t k = 0; k < ra.size(); ++k) {
+      held_out_alike = held_out_alike && ra[k].greedy == rc[k].greedy;
+      if (ra[k].balls != rc[k].balls && (k == 0 || ra[k - 1].balls == rc[k - 1].balls)) {
+        std::printf("  (note: seed %llu was trained on %s balls in %s, %s in %s)\n",
+                    static_cast<unsigned long long>(a.seeds[k]),
+                    ra[k].balls.empty() ? "no" : ra[k].balls.c_str(), pa.string().c_str(),
+                    rc[k].balls.empty() ? "no" : rc[k].balls.c_str(), pb.string().c_str());
+      }
     }
+    if (!a.greedy.empty() && !c.greedy.empty() && !held_out_alike) {
+      std::printf("  (no held-out row for %s - %s: their greedy curves were made differently)\n",
+                  pa.string().c_str(), pb.string().c_str());
+    }
+    if (!held_out_alike) a.greedy.clear();
     const std::string na = o.names.empty() ? default_label(pa) : o.names[i],
                       nb = o.names.empty() ? default_label(pb) : o.names[i + 1];
     compare_pair(na, a, nb, c, b, rows);

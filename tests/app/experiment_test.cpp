@@ -243,6 +243,20 @@ TEST(Paired, WithinOneFolderGivesTheExperimentsOwnComparisons) {
           " --names switched-q,q --bootstrap 100 --stats-seed 7 --csv " + csv.string());
   ASSERT_EQ(other.code, 0) << other.out;
   EXPECT_NE(slurp(csv), slurp(d / "comparisons.csv"));
+  // Greedy curves made differently in one seed only: no held-out row, the eval row stays.
+  const fs::path other_dir = fresh_dir("paired_one_copy");
+  fs::create_directories(other_dir);
+  fs::copy(d / "q", other_dir / "q", fs::copy_options::recursive);
+  const fs::path txt = other_dir / "q" / "seed-2" / "run.txt";
+  std::string made = slurp(txt);
+  made.replace(made.find("over 20 held-out"), 16, "over 19 held-out");
+  std::ofstream(txt, std::ios::trunc) << made;
+  const Result mixed = run("paired " + (d / "switched-q").string() + " " +
+                           (other_dir / "q").string() + " --csv " + csv.string());
+  ASSERT_EQ(mixed.code, 0) << mixed.out;
+  EXPECT_NE(mixed.out.find("no held-out row"), std::string::npos) << mixed.out;
+  EXPECT_EQ(slurp(csv).find("held-out"), std::string::npos) << slurp(csv);
+  EXPECT_NE(slurp(csv).find(",eval,3,"), std::string::npos) << slurp(csv);
 }
 
 TEST(Paired, PairsFoldersMadeOnTheSameBallsAndRefusesTheRest) {
@@ -292,6 +306,27 @@ TEST(Paired, PairsFoldersMadeOnTheSameBallsAndRefusesTheRest) {
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find(bad.why), std::string::npos) << r.out;
   }
+  // A copy of a's q with its seeds' folders swapped is refused (run.txt says which seed a run
+  // is); a stray folder beside the runs is skipped, not read.
+  const fs::path swapped = fresh_dir("paired_swapped");
+  fs::create_directories(swapped);
+  fs::copy(a / "q", swapped / "q", fs::copy_options::recursive);
+  fs::rename(swapped / "q" / "seed-1", swapped / "q" / "tmp");
+  fs::rename(swapped / "q" / "seed-2", swapped / "q" / "seed-1");
+  fs::rename(swapped / "q" / "tmp", swapped / "q" / "seed-2");
+  const Result sw = run("paired " + (swapped / "q").string() + " " + (a / "q").string());
+  EXPECT_EQ(sw.code, 2) << sw.out;
+  EXPECT_NE(sw.out.find("a moved or copied run"), std::string::npos) << sw.out;
+  const fs::path stray = fresh_dir("paired_stray");
+  fs::create_directories(stray);
+  fs::copy(b / "q", stray / "q", fs::copy_options::recursive);
+  fs::copy(stray / "q" / "seed-1", stray / "q" / "seed-1.old", fs::copy_options::recursive);
+  const fs::path csv2 = a / "p2.csv";
+  const Result st = run("paired " + (stray / "q").string() + " " + (a / "q").string() +
+                        " --names paired_b/q,paired_a/q --csv " + csv2.string());
+  ASSERT_EQ(st.code, 0) << st.out;
+  EXPECT_NE(st.out.find("skipped"), std::string::npos) << st.out;
+  EXPECT_EQ(slurp(csv2), rows);
   EXPECT_EQ(run("paired " + (a / "q").string()).code, 2);                     // not a pair
   EXPECT_EQ(run("paired " + a.string() + " " + (b / "q").string()).code, 2);  // not DIR/AGENT
   EXPECT_EQ(run("paired " + (a / "q").string() + " " + (b / "q").string() + " --names x").code, 2);
