@@ -865,6 +865,14 @@ int run_paired(const PairedOptions& o) {
   return 0;
 }
 
+// --bootstrap and --stats-seed, the same for experiment and paired.
+void add_bootstrap_options(CLI::App* c, int& resamples, std::uint64_t& seed) {
+  c->add_option("--bootstrap", resamples, "Resamples of every bootstrap interval")
+      ->check(CLI::Range(100, 10000000))
+      ->capture_default_str();
+  c->add_option("--stats-seed", seed, "Seed of the bootstrap resampling")->capture_default_str();
+}
+
 }  // namespace
 
 void add_paired_command(CLI::App& app, Registry& registry) {
@@ -884,11 +892,7 @@ void add_paired_command(CLI::App& app, Registry& registry) {
       ->delimiter(',');
   c->add_option("--csv", o->csv, "Write the rows as CSV (experiment's comparisons.csv columns)");
   c->add_option("--md", o->md, "Write the rows as a Markdown table (as comparisons.md)");
-  c->add_option("--bootstrap", o->bootstrap, "Resamples of every bootstrap interval")
-      ->check(CLI::Range(100, 10000000))
-      ->capture_default_str();
-  c->add_option("--stats-seed", o->stats_seed, "Seed of the bootstrap resampling")
-      ->capture_default_str();
+  add_bootstrap_options(c, o->bootstrap, o->stats_seed);
   registry.push_back(Command{c, [o] { return run_paired(*o); }});
 }
 
@@ -927,11 +931,7 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
   c->add_option("--greedy-balls", o->greedy_balls, "Held-out balls per greedy point")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
-  c->add_option("--bootstrap", o->bootstrap, "Resamples of every bootstrap interval")
-      ->check(CLI::Range(100, 10000000))
-      ->capture_default_str();
-  c->add_option("--stats-seed", o->stats_seed, "Seed of the bootstrap resampling")
-      ->capture_default_str();
+  add_bootstrap_options(c, o->bootstrap, o->stats_seed);
   registry.push_back(Command{c, [o] { return run_experiment(*o); }});
 }
 
