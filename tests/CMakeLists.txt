@@ -129,6 +129,11 @@ add_test(NAME composite_test_tables
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/composite_test_tables
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/composite_tables_test.cmake)
 
+# The composite test's verdict rule (tools/composite_verdicts.py) on made-up intervals.
+add_test(NAME composite_verdicts
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/composite_verdicts_test.sh
+                 ${PROJECT_SOURCE_DIR}/tools/composite_verdicts.py)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach
