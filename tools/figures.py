@@ -6,7 +6,8 @@ docs/figures/data/NAME/: what each run left that the aggregate reads (run.txt, e
 curve.csv and greedy.csv per agent and seed; not the agent files, the logs or summary.json,
 which names paths on the machine that ran it),
 the aggregate files made from them (aggregate.csv/json, curves.csv, greedy.csv, final.csv,
-comparisons.csv, final.md, comparisons.md), and experiment.txt, the experiment's flags.
+comparisons.csv, final.md, comparisons.md), and experiment.txt, the experiment's flags (a
+table given as a path is taken from the repository's top).
 
   tools/figures.py collect NAME RESULTS_DIR FLAGS...
       copies a finished experiment folder's data into docs/figures/data/NAME (FLAGS: the
@@ -67,7 +68,7 @@ def names_in(data_root, wanted):
     return list(wanted) or have
 
 
-def aggregate(pinball, data_dir):
+def aggregate(root, pinball, data_dir):
     if is_pairing(data_dir):
         # The folders are relative to the data root, so a copy of it (check) pairs its own.
         with open(os.path.join(data_dir, "paired.txt")) as f:
@@ -79,8 +80,11 @@ def aggregate(pinball, data_dir):
     else:
         with open(os.path.join(data_dir, "experiment.txt")) as f:
             flags = shlex.split(f.read())
-        cmd = [pinball, "experiment"] + flags + ["--out", data_dir, "--aggregate-only"]
-        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        cmd = [pinball, "experiment"] + flags + ["--out", os.path.abspath(data_dir),
+                                                 "--aggregate-only"]
+        # From the repository's top, so that a table given as a path (tables/...) is found.
+        r = subprocess.run(cmd, cwd=root, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
     if r.returncode != 0:
         fail("%s failed (exit %d):\n%s" % (" ".join(map(shlex.quote, cmd)), r.returncode, r.stdout))
 
@@ -112,7 +116,7 @@ def regen(root, pinball, names, data_root=None, figures_dir=None, doc=None):
     names = sorted(names, key=lambda n: is_pairing(os.path.join(data_root, n)))
     for n in names:
         d = os.path.join(data_root, n)
-        aggregate(pinball, d)
+        aggregate(root, pinball, d)
         for p in PNGS:
             src = os.path.join(d, p + ".png")
             if os.path.exists(src):
