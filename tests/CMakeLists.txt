@@ -134,6 +134,12 @@ add_test(NAME composite_verdicts
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/composite_verdicts_test.sh
                  ${PROJECT_SOURCE_DIR}/tools/composite_verdicts.py)
 
+# tools/composite_test.sh, the composite test's runner, on a tiny budget and one table.
+add_test(NAME composite_test_script
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/composite_test_script.sh $<TARGET_FILE:pinball>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(composite_test_script PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}" COST 100)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach
