@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "pinball/core/check.hpp"
@@ -34,8 +36,34 @@ int run(int argc, char** argv) {
   add_demo_command(app, registry);
   add_soak_command(app, registry);
 
+  // `pinball` alone is `pinball play` on the arcade table; so are its options without the word
+  // (`pinball --table single`). A first word that is no command is said to be one.
+  std::vector<char*> args(argv, argv + argc);
+  static char play[] = "play";
+  if (argc > 1) {
+    const std::string first = argv[1];
+    const bool global =
+        first == "-h" || first == "--help" || first == "--help-all" || first == "--version";
+    if (!first.empty() && first[0] == '-' && !global) {
+      args.insert(args.begin() + 1, play);
+    } else if (!first.empty() && first[0] != '-') {
+      bool known = false;
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) {
+        known = known || sub->check_name(first);
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known) {
+        std::fprintf(stderr,
+                     "pinball: error: unknown command '%s' (the commands: %s; see "
+                     "pinball --help)\n",
+                     first.c_str(), names.c_str());
+        return kExitUsage;
+      }
+    }
+  }
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -545,7 +545,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
       {"Right Shift / slash", "right flipper (hold)"},
       {"Space (hold)", "plunger: pull, release to launch"},
       {"Enter", "launch, as Space"},
-      {"X / . / Up", "nudge left, right, up (too many: tilt)"},
+      {"X / . / Up", "nudge: push the ball right, left, up (too many: tilt)"},
       {"P", "pause / resume"},
       {"N", "new game (in versus: a new match)"},
       {"V", "versus: you and an agent, same balls"},

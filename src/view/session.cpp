@@ -207,7 +207,12 @@ void Session::launch_key() {
     return;
   }
   if (!person_playing()) return;
-  if (game_->game_over()) start_game();
+  if (game_->game_over()) {
+    // Space on GAME OVER starts a new game, nothing more: its ball waits at the plunger for a
+    // press of its own (the release of this one must not fire it at no strength).
+    start_game();
+    return;
+  }
   if (!game_->waiting_for_launch() || pulling_) return;
   if (table_.launcher.min_speed < table_.launcher.speed) {
     pulling_ = true;  // the plunger: the strength comes from how long Space is held

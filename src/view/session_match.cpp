@@ -125,6 +125,7 @@ void Session::record_ball(const Event& e) {
     if (!before.game || *r.game_score > before.game->score) {
       pending_ = r;         // written when the initials are in (or the session ends)
       entering_ = !match_;  // a match asks at its end
+      initials_from_ = wall_ + kInitialsGraceSeconds;  // not the flipper keys still being hit
       initials_.clear();
       return;
     }
@@ -151,7 +152,7 @@ void Session::record_agent_ball(std::int64_t score) {
 }
 
 void Session::initials_key(char letter) {
-  if (!entering_) return;
+  if (!entering_ || wall_ < initials_from_) return;
   const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(letter)));
   if (c >= 'A' && c <= 'Z' && initials_.size() < 3) initials_ += c;
 }
@@ -288,7 +289,8 @@ void Session::match_over() {
   match_->phase = Match::Phase::kFinal;
   refresh_bests();
   if (pending_) {
-    entering_ = true;  // the initials panel says it: a new high game
+    entering_ = true;        // the initials panel says it: a new high game
+    initials_from_ = wall_;  // asked after the person's Space on the last result
     initials_.clear();
   }
 }

@@ -85,7 +85,11 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
       {"eval --seed -1 --balls 1", "--seed"},
       {"eval --table /nonexistent/t.toml --balls 1", "no such file"},
       {"eval --frobnicate", "frobnicate"},
-      {"frobnicate", "frobnicate"},
+      {"frobnicate", "unknown command 'frobnicate' (the commands: eval,"},
+      // `pinball` alone is `pinball play`, and so are play's options without the word: the
+      // table is looked up (and refused) before any window opens.
+      {"--table nosuch", "no table 'nosuch'"},
+      {"--size 0x0", "--size"},
       {"check-table", "FILE"},
       {"check-table /nonexistent.toml", "no such file"},
   };

@@ -250,6 +250,12 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   EXPECT_EQ(s.balls_recorded(), 0) << "the line waits for the initials";
   s.launch_key();  // Space does not skip the entry
   EXPECT_TRUE(s.entering_initials());
+  // The flipper keys a player is still hitting as the ball drains type nothing ('z' is Z).
+  s.initials_key('z');
+  s.advance(kInitialsGraceSeconds * 0.9);
+  s.initials_key('z');
+  EXPECT_EQ(s.initials(), "") << "letters within the grace are not taken";
+  s.advance(kInitialsGraceSeconds * 0.1 + 1e-6);
   for (char c : {'a', 'b', 'x'}) s.initials_key(c);
   s.initials_backspace();
   s.initials_key('c');
@@ -298,6 +304,7 @@ TEST(Session, QuittingDuringTheInitialsStillSavesTheGame) {
     ASSERT_TRUE(run_until(
         s, [&] { return s.game().game_over(); }, 600));
     ASSERT_TRUE(s.entering_initials());
+    s.advance(kInitialsGraceSeconds);
     s.initials_key('z');
   }  // the window closed: finish()
   const auto recs = read_scores(o.scores_path);

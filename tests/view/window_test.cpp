@@ -684,6 +684,28 @@ TEST_F(Window, HoldingSpacePullsThePlungerAndALongerHoldLaunchesHarder) {
   EXPECT_GT(got[1], got[0] + 0.3);
 }
 
+// Space on GAME OVER starts a new game and nothing more: the new ball waits at the plunger
+// for a press of its own (it used to fire at once, at the strength of a tap).
+TEST_F(Window, SpaceOnGameOverStartsAGameWhoseBallWaitsForItsOwnPlunge) {
+  start({"play", "--table", "arcade", "--seed", "3", "--size", "360x720", "--balls", "1", "--speed",
+         "4"});  // not 1x: no high game, so no initials to type
+  full_plunge();
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "over") == "1"; }, 30))
+      << child_->stderr_text();
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "over") == "0"; }, 3));
+  EXPECT_FALSE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 0.8))
+      << "the press that started the game launched its ball";
+  full_plunge();
+  const auto l = child_->wait_line(
+      [](const std::string& s) { return field(s, "ball") == "1" && field(s, "pull") == "0.000"; },
+      3);
+  ASSERT_TRUE(l.has_value()) << "no launch after a plunge of its own";
+  EXPECT_GT(std::stod(field(*l, "launch")), 0.8);
+  key(XK_Escape, true), key(XK_Escape, false);
+  EXPECT_EQ(child_->wait_exit(5), 0);
+}
+
 TEST_F(Window, NudgeKeysWarnAndThreeQuickNudgesInARowTilt) {
   start({"play", "--table", "arcade", "--seed", "3", "--size", "360x720"});
   key(XK_space, true);

@@ -37,6 +37,10 @@ inline constexpr double kAgentLaunchDelay = 0.6;
 inline constexpr double kAgentRestartDelay = 2.5;
 // Holding Space this long (wall s) pulls the plunger all the way.
 inline constexpr double kPlungerPullSeconds = 1.0;
+// The initials panel opens the moment a game's last ball drains, while the player may still be
+// hitting the flipper keys (Z is a letter): letters typed within this long (wall s) of its
+// opening are not taken.
+inline constexpr double kInitialsGraceSeconds = 1.0;
 // A person's ball may stay in play this long (simulated s): cradling is not a timeout. Agents
 // keep the table's max_ball_time.
 inline constexpr double kPersonBallTime = 1800.0;
@@ -154,6 +158,7 @@ class Session {
   bool replay_done() const { return replay_ && replay_->done(); }
   // A new high game total was made: the window takes up to 3 initials (letters, Backspace,
   // Enter; Esc saves without them). The game's last line is written when they are entered.
+  // After a drain, letters are taken only kInitialsGraceSeconds after the panel opened.
   bool entering_initials() const { return entering_; }
   const std::string& initials() const { return initials_; }
   void initials_key(char letter);
@@ -273,6 +278,7 @@ class Session {
   bool game_all_1x_ = true;                 // every ball of this game was played at 1x
   std::optional<ScoreRecord> pending_;      // the last line of a new high game, for initials
   bool entering_ = false;
+  double initials_from_ = 0;  // wall time from which initials_key takes letters
   std::string initials_;
   bool paused_by_help_ = false;
   std::unique_ptr<Match> match_;
