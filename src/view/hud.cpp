@@ -237,6 +237,12 @@ std::string fixed(double v, int digits = 1) {
   return b;
 }
 
+// A mean of scores: whole points where the scores run into the hundreds (arcade), one decimal
+// where they are small (the paper's tables).
+std::string mean_points(double v) {
+  return fixed(v, std::abs(v) >= 100 ? 0 : 1);
+}
+
 // The versus panel: the balls so far, and at the end the means, the paired difference with
 // its 95% CI and who won.
 std::vector<Line> versus_lines(const Session& s, double size) {
@@ -267,20 +273,23 @@ std::vector<Line> versus_lines(const Session& s, double size) {
     return out;
   }
   const PairedDifference d = m.paired();
-  out.push_back({"mean per ball: you " + fixed(d.mean_a) + ", " + agent + " " + fixed(d.mean_b),
-                 size,
-                 kText,
-                 false,
-                 {}});
+  out.push_back(
+      {"mean per ball: you " + mean_points(d.mean_a) + ", " + agent + " " + mean_points(d.mean_b),
+       size,
+       kText,
+       false,
+       {}});
+  // Two lines: the difference, then its interval (one line did not fit a narrow panel).
   if (d.has_ci) {
-    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " per ball, 95% CI " +
-                       fixed(d.low()) + " to " + fixed(d.high()),
+    out.push_back(
+        {"you - " + agent + ": " + mean_points(d.mean_diff) + " per ball", size, kText, true, {}});
+    out.push_back({"95% CI " + mean_points(d.low()) + " to " + mean_points(d.high()),
                    size,
                    kText,
-                   true,
+                   false,
                    {}});
   } else {
-    out.push_back({"you - " + agent + ": " + fixed(d.mean_diff) + " (one ball: no CI)",
+    out.push_back({"you - " + agent + ": " + mean_points(d.mean_diff) + " (one ball: no CI)",
                    size,
                    kText,
                    true,
@@ -292,9 +301,9 @@ std::vector<Line> versus_lines(const Session& s, double size) {
                  a >= b ? kWin : kAlert,
                  true,
                  {}});
-  out.push_back({d.excludes_zero() ? "the CI excludes 0: a real difference on these balls"
-                                   : "the CI includes 0: over " + std::to_string(d.n) +
-                                         " balls this could be luck",
+  out.push_back({d.excludes_zero()
+                     ? "not luck: the whole CI is on one side of 0"
+                     : "could be luck: the CI includes 0 (" + std::to_string(d.n) + " balls)",
                  size * 0.9,
                  kLabel,
                  false,
@@ -496,17 +505,52 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
   // The band the renderer redraws for prompts: [c.y - 6 size, c.y + 2.5 size] over the field.
   const PixelBox band{l.field.x, c.y() - size * 6, l.field.w, size * 8.5};
   const double avail = l.field.w - 2 * size;
+  // The lines are gathered, then drawn on a dark plate that covers them: they sit over the
+  // table's own art (labels, lanes), which would otherwise run through them.
+  struct PromptLine {
+    std::string text;
+    double y, size;
+    Rgb colour;
+    bool bold;
+    double alpha;
+  };
+  std::vector<PromptLine> lines;
   auto line = [&](const std::string& text, double y, double sz, const Rgb& col, bool bold,
                   double alpha = 1.0) {
     const double w = p.width(text, sz, bold);
     if (w > avail) sz = std::max(kMinText, sz * avail / w);
-    p.draw(p.cut(text, sz, bold, avail), c.x(), y, sz, col, Align::kCentre, bold, band, "prompt",
-           alpha);
+    lines.push_back({p.cut(text, sz, bold, avail), y, sz, col, bold, alpha});
+  };
+  auto draw_all = [&] {
+    if (lines.empty()) return;
+    double x0 = c.x(), x1 = c.x(), y0 = lines[0].y, y1 = lines[0].y;
+    for (const PromptLine& pl : lines) {
+      const double w = p.width(pl.text, pl.size, pl.bold);
+      x0 = std::min(x0, c.x() - w / 2);
+      x1 = std::max(x1, c.x() + w / 2);
+      y0 = std::min(y0, pl.y - p.ascent(pl.size));
+      y1 = std::max(y1, pl.y + p.descent(pl.size));
+    }
+    const double pad = size * 0.5;
+    x0 = std::max(band.x, x0 - pad);
+    x1 = std::min(band.x + band.w, x1 + pad);
+    y0 = std::max(band.y, y0 - pad);
+    y1 = std::min(band.y + band.h, y1 + pad);
+    cairo_save(cr);
+    cairo_set_source_rgba(cr, 0.02, 0.03, 0.06, 0.72);
+    cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    for (const PromptLine& pl : lines) {
+      p.draw(pl.text, c.x(), pl.y, pl.size, pl.colour, Align::kCentre, pl.bold, band, "prompt",
+             pl.alpha);
+    }
   };
   if (game.game_over()) {
     line("GAME OVER", c.y() - size * 2.2, font_px(l, 0.04, 16), kAlert, true);
     line("score " + points(game.score()), c.y() - size * 0.6, size, kText, true);
     if (s.person_playing()) line("Space: play again", c.y() + size * 1.0, size, kLabel, false);
+    draw_all();
     return;
   }
   const bool plunger = t.launcher.min_speed < t.launcher.speed;
@@ -523,6 +567,7 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
                        : s.plunger_pull() > 0 ? "release Space to launch"
                                               : "hold Space, release to launch";
   line(prompt, c.y(), size, kText, true, 0.85);
+  draw_all();
 }
 
 bool panel_showing(const Session& s) {
