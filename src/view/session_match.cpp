@@ -283,6 +283,14 @@ void Session::skip_agent_ball() {
       static_cast<std::int64_t>((2 * kPersonBallTime + kAgentLaunchDelay) / table_.time_step) +
       1000;
   for (std::int64_t n = 0; match_ && match_->phase == Match::Phase::kAgent && n < cap; ++n) tick();
+  // What the skipped ball did in an instant is not shown or heard at once behind the result:
+  // its score popups, messages, lamp flashes, flipper swings and sounds.
+  popups_.clear();
+  messages_.clear();
+  cues_.clear();
+  std::fill(flash_until_.begin(), flash_until_.end(), 0.0);
+  std::fill(rollover_until_.begin(), rollover_until_.end(), 0.0);
+  for (int side = 0; side < 2; ++side) swing_[side] = Swing{game_->world().flipper_angle(side), {}};
 }
 
 void Session::match_over() {

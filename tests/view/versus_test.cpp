@@ -114,9 +114,16 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   full_plunge(s);
   ASSERT_TRUE(run_until(
       s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
+  (void)s.take_cues();
   s.launch_key();  // Space: skip to the agent's score
   ASSERT_EQ(s.match()->phase, Match::Phase::kResult) << s.status();
   EXPECT_EQ(s.match()->agent_scores.size(), 1u);
+  // The skipped ball scored (arcade's bumpers score by themselves), but what it did in that
+  // instant is neither shown behind the result nor heard at once.
+  EXPECT_GT(s.match()->agent_scores[0], 0);
+  EXPECT_TRUE(s.popups().empty()) << s.popups().size() << " popups";
+  EXPECT_TRUE(s.messages().empty()) << s.messages().size() << " messages";
+  EXPECT_TRUE(s.take_cues().empty());
   s.launch_key();  // Space: on (the last ball: the final result)
   ASSERT_EQ(s.match()->phase, Match::Phase::kFinal);
   if (s.entering_initials()) s.initials_done(false);  // a first game is a new high game
