@@ -169,7 +169,8 @@ void SwitchedQAgent::fill_overlay(const Observation& obs, OverlayInfo& info) con
 namespace {
 
 // A vector of doubles, sparse and bit-exact: the entries that are not +0.0.
-void save_sparse(BinaryWriter& w, const std::vector<double>& v) {
+template <class Vec>
+void save_sparse(BinaryWriter& w, const Vec& v) {
   std::uint64_t n = 0;
   for (double x : v) n += std::bit_cast<std::uint64_t>(x) != 0;
   w.u64(v.size());
@@ -181,7 +182,8 @@ void save_sparse(BinaryWriter& w, const std::vector<double>& v) {
   }
 }
 
-void load_sparse(BinaryReader& r, std::vector<double>& v, const char* what) {
+template <class Vec>
+void load_sparse(BinaryReader& r, Vec& v, const char* what) {
   const std::uint64_t size = r.u64();
   if (size != v.size()) r.fail(std::string(what) + " of " + std::to_string(size) + " entries");
   const std::uint64_t n = r.u64();
@@ -225,12 +227,13 @@ void CompositionalQAgent::configure() {
   TabularAgent::configure();
   const int m = params_.get_int("modules");
   modules_.assign(static_cast<std::size_t>(m), QTable(states(), q_init_));
-  weight_.assign(static_cast<std::size_t>(m), alpha_count_
-                                                  ? std::vector<double>(states() * kNumActions, 0.0)
-                                                  : std::vector<double>{});
+  // Made anew, zero without being written (ZeroedVector): only the entries used cost memory.
+  weight_.clear();
+  for (int i = 0; i < m; ++i)
+    weight_.emplace_back(alpha_count_ ? states() * kNumActions : std::size_t{0});
   prefs_.assign(static_cast<std::size_t>(composite_values_ * m), 0.0);
   use_bias_ = params_.get_int("bias") != 0;
-  bias_.assign(use_bias_ ? disc_->size() * static_cast<std::size_t>(composite_values_) : 1, 0.0);
+  bias_ = ZeroedVector(use_bias_ ? disc_->size() * static_cast<std::size_t>(composite_values_) : 1);
   beta_ = params_.get("gate_lr");
   sigma_ = params_.get("sigma");
   alpha_k_ = params_.get("bias_lr");

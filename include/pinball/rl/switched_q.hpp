@@ -15,6 +15,8 @@
 // No bias module (the paper drops it too).
 #include <vector>
 
+#include "pinball/core/zeroed.hpp"
+
 #include "pinball/rl/q_learning.hpp"
 
 namespace pinball {
@@ -112,9 +114,9 @@ class CompositionalQAgent : public TabularAgent {
   double init_offset(int m, std::size_t s) const;
 
   std::vector<QTable> modules_;
-  std::vector<std::vector<double>> weight_;  // per module: W_i(s, a), alpha_count = 1 only
-  std::vector<double> prefs_;                // gate preferences, composite_values_ x M
-  std::vector<double> bias_;                 // K(s, c), ball cells x composite_values_
+  std::vector<ZeroedVector> weight_;  // per module: W_i(s, a), alpha_count = 1 only
+  std::vector<double> prefs_;         // gate preferences, composite_values_ x M
+  ZeroedVector bias_;                 // K(s, c), ball cells x composite_values_
   double beta_ = 0, sigma_ = 1, alpha_k_ = 0, init_spread_ = 0;
   bool use_bias_ = true;
   int module_ = 0;      // the module drawn for the current decision
