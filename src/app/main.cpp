@@ -71,7 +71,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // Worded as every other bad input is: "pinball: error: ...".
+    std::fprintf(stderr, "pinball: error: %s\nRun with --help for more information.\n", e.what());
     return kExitUsage;
   }
 

@@ -90,6 +90,9 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
       // table is looked up (and refused) before any window opens.
       {"--table nosuch", "no table 'nosuch'"},
       {"--size 0x0", "--size"},
+      // CLI11's own errors are worded as ours are.
+      {"play --speed 100", "pinball: error: --speed: Value 100 not in range"},
+      {"eval --frobnicate", "pinball: error: The following argument was not expected"},
       {"check-table", "FILE"},
       {"check-table /nonexistent.toml", "no such file"},
   };
