@@ -88,8 +88,8 @@ void check_texts(Session& s, int w, int h, const std::string& what) {
 
 const std::vector<std::pair<int, int>> kSizes = {
     // The screenshot's default (natural width at 960 high) and the window's (at most 1000).
-    {424, 960}, {442, 1000}, {160, 240},  {300, 300},  {400, 300},   {640, 480},  {800, 600},
-    {900, 600}, {480, 960},  {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}};
+    {424, 960}, {442, 1000}, {160, 240},  {300, 300},  {400, 300},   {640, 480},   {800, 600},
+    {900, 600}, {480, 960},  {540, 1080}, {1280, 720}, {1920, 1080}, {1000, 1000}, {250, 400}};
 
 TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
   const std::string dir = fresh_dir("sizes");
