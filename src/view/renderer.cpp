@@ -870,6 +870,7 @@ std::vector<DrawnText> Renderer::texts() const {
   std::vector<DrawnText> all = footer_texts_;
   all.insert(all.end(), hud_texts_.begin(), hud_texts_.end());
   all.insert(all.end(), frame_texts_.begin(), frame_texts_.end());
+  if (art_) all.insert(all.end(), art_->texts().begin(), art_->texts().end());
   return all;
 }
 

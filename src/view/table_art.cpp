@@ -394,6 +394,7 @@ double TableArt::next_change(const Session& s) const {
 // ---- Static layer -------------------------------------------------------------------------
 
 void TableArt::draw_static(cairo_t* cr) const {
+  texts_.clear();
   cairo_save(cr);
   model_space(cr, l_);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -430,11 +431,23 @@ void TableArt::label(cairo_t* cr, const std::string& s, const Vec2& at, double s
 }
 
 void TableArt::text_at(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
-                       Align align, double alpha) const {
+                       Align align, double alpha, const char* where) const {
   cairo_save(cr);
   cairo_identity_matrix(cr);
   const Vec2 p = l_.to_px(at);
-  text(cr, s, p.x(), p.y() + size * 0.36, size, c, align, true, alpha);
+  const double base = p.y() + size * 0.36;
+  if (where != nullptr) {
+    select_font(cr, size, true);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    const double w = text_width(cr, s, size, true);
+    const double x =
+        align == Align::kLeft ? p.x() : (align == Align::kRight ? p.x() - w : p.x() - w / 2);
+    texts_.push_back(DrawnText{
+        s, PixelBox{x, base - fe.ascent, w, fe.ascent + fe.descent},
+        PixelBox{0, 0, static_cast<double>(l_.width), static_cast<double>(l_.height)}, where});
+  }
+  text(cr, s, p.x(), base, size, c, align, true, alpha);
   cairo_new_path(cr);
   cairo_restore(cr);
 }
@@ -680,7 +693,7 @@ void TableArt::paint_apron_texts(cairo_t* cr, double top, double left_end,
   // Left: the table's name and the rule card, left-aligned; right: how to play.
   const double name_size = fit_size(cr, upper(t.name), font_px(l_, 0.024, 10),
                                     (left_end - 2 * pad) * l_.scale * 0.75, true);
-  text_at(cr, upper(t.name), Vec2(pad, top - 0.022), name_size, kInk, Align::kLeft, 0.9);
+  text_at(cr, upper(t.name), Vec2(pad, top - 0.022), name_size, kInk, Align::kLeft, 0.9, "apron");
   std::vector<std::string> rules;
   for (const BonusSpec& b : t.bonuses) {
     std::string line = upper(b.group) + "  " + grouped(b.points);
@@ -696,22 +709,38 @@ void TableArt::paint_apron_texts(cairo_t* cr, double top, double left_end,
     keys.push_back("BALL SAVE " + std::to_string(std::lround(t.rules.ball_save)) + " S");
   }
   // A card of lines under the name's height; a line too long for its wing even at the
-  // smallest size is left out.
+  // smallest size is left out. Lines are 0.0155 m apart, or further where the smallest text
+  // is taller than that (a small window): a line never runs into the one above it, and the
+  // lines that no longer fit above the apron's foot are left out.
   const double small = font_px(l_, 0.0095, 7);
+  auto extents = [&](double size) {
+    select_font(cr, size, true);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    return fe;
+  };
+  const double px0 = l_.to_px(Vec2(0, 0)).y();  // pixel row of model y = 0; y up is px down
+  auto base_px = [&](double y, double size) { return px0 - y * l_.scale + size * 0.36; };
+  const double name_bottom = base_px(top - 0.022, name_size) + extents(name_size).descent;
   auto card = [&](const std::vector<std::string>& lines, double x, double room_m, Align align,
-                  const Rgb& c, double alpha) {
+                  const Rgb& c, double alpha, double above_px) {
     const double room = room_m * l_.scale;
     double y = top - 0.048;
     for (const std::string& line : lines) {
-      if (y < 0.01) break;
       const double size = fit_size(cr, line, small, room, true);
       if (text_width(cr, line, size, true) > room) continue;
-      text_at(cr, line, Vec2(x, y), size, c, align, alpha);
+      const cairo_font_extents_t fe = extents(size);
+      // Its top below the bottom of the line above it.
+      y = std::min(y, (px0 + size * 0.36 - fe.ascent - above_px) / l_.scale);
+      if (y < 0.01) break;
+      text_at(cr, line, Vec2(x, y), size, c, align, alpha, "apron");
+      above_px = base_px(y, size) + fe.descent;
       y -= 0.0155;
     }
   };
-  card(rules, pad, left_end - 2 * pad, Align::kLeft, kAmber, 0.85);
-  card(keys, right - pad, right - right_start - 2 * pad, Align::kRight, kInk, 0.75);
+  card(rules, pad, left_end - 2 * pad, Align::kLeft, kAmber, 0.85, name_bottom);
+  card(keys, right - pad, right - right_start - 2 * pad, Align::kRight, kInk, 0.75,
+       -std::numeric_limits<double>::infinity());
   cairo_restore(cr);
 }
 

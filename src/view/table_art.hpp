@@ -39,6 +39,9 @@ class TableArt {
   // Everything that never changes, under the moving parts; cairo's matrix is left as found.
   void draw_static(cairo_t* cr) const;
 
+  // The apron's texts as draw_static() drew them (for the tests' layout checks, as the HUD's).
+  const std::vector<DrawnText>& texts() const { return texts_; }
+
   // The parts that change.
   std::size_t parts() const { return parts_.size(); }
   const PixelBox& box(std::size_t i) const { return parts_[i].box; }
@@ -104,7 +107,8 @@ class TableArt {
   void label(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
              bool bold = true, double alpha = 1) const;
   void text_at(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
-               paint::Align align, double alpha) const;
+               paint::Align align, double alpha, const char* where = nullptr) const;
+  mutable std::vector<DrawnText> texts_;  // draw_static's logged texts
 
   TableSpec t_;
   Layout l_;
