@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 
 #include "pinball/core/check.hpp"
 #include "pinball/core/hash.hpp"
@@ -161,6 +163,109 @@ void World::build_static() {
     shape_bounds(sh, spec_.ball_radius + 1e-6, lo, hi);
     boxes_.push_back(Box{lo.x(), lo.y(), hi.x(), hi.y()});
   }
+  build_clearance();
+}
+
+// The clearance of a point x is c(x) = min over the static shapes of signed_distance(x) - r:
+// how far the ball centred at x is from touching any of them. It changes by at most the
+// distance moved, so over a cell of side h it is at least c(centre) - h / sqrt(2), and along a
+// path of length L from any point of the cell at least that bound minus L. A time-of-impact
+// query reports a contact only within kContactSlop of touching, so a path shorter than its
+// cell's bound (less a margin far above rounding) meets no static shape: find_hit may skip
+// them and return exactly what the full search would. Bounds are capped at kClearCap (longer
+// than a step's path at any ordinary speed), so only shapes within that reach of a cell are
+// measured. The grid depends on the static shapes and the ball alone, so Worlds of the same
+// table in one process share one, made once (about 3 million instructions on a shipped table,
+// which would matter where a World is made per ball).
+namespace {
+constexpr double kClearCap = 0.03;     // m
+constexpr double kClearMargin = 1e-6;  // m
+
+std::vector<double> clearance_key(const std::vector<Shape>& shapes, double r, double cell,
+                                  const Vec2& origin, int w, int h) {
+  std::vector<double> k{r, cell, origin.x(), origin.y(), static_cast<double>(w),
+                        static_cast<double>(h)};
+  for (const Shape& s : shapes) {
+    k.insert(k.end(), {static_cast<double>(s.kind), s.a.x(), s.a.y(), s.b.x(), s.b.y(), s.radius,
+                       s.half_thickness, s.start, s.span});
+  }
+  return k;
+}
+}  // namespace
+
+void World::build_clearance() {
+  const double r = spec_.ball_radius;
+  const double margin = 4 * r;
+  clear_origin_ = Vec2(-margin, std::min(0.0, spec_.drain_y) - margin);
+  const double w = spec_.width + 2 * margin, h = spec_.height - clear_origin_.y() + margin;
+  // 5 mm cells, coarser on a very large table (at most about a million cells).
+  clear_cell_ = std::max(0.005, std::sqrt(w * h / 1e6));
+  inv_clear_cell_ = 1.0 / clear_cell_;
+  clear_w_ = static_cast<int>(std::ceil(w / clear_cell_));
+  clear_rows_ = static_cast<int>(std::ceil(h / clear_cell_));
+  clear_wd_ = clear_w_;
+  clear_rowsd_ = clear_rows_;
+
+  // The last few grids made stay cached (a World made per ball would otherwise remake it).
+  constexpr std::size_t kCached = 8;
+  static std::mutex mu;
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const std::vector<float>>>>
+      made;  // most recently used last
+  std::vector<double> key =
+      clearance_key(shapes_, r, clear_cell_, clear_origin_, clear_w_, clear_rows_);
+  std::lock_guard<std::mutex> lock(mu);
+  for (std::size_t i = 0; i < made.size(); ++i) {
+    if (made[i].first == key) {
+      clear_ = made[i].second;
+      std::rotate(made.begin() + static_cast<std::ptrdiff_t>(i),
+                  made.begin() + static_cast<std::ptrdiff_t>(i) + 1, made.end());
+      return;
+    }
+  }
+  if (made.size() >= kCached) made.erase(made.begin());
+  std::vector<double> c(static_cast<std::size_t>(clear_w_) * clear_rows_, kClearCap);
+  const double half_diag = 0.5 * std::sqrt(2.0) * clear_cell_;
+  auto cell_of = [&](double v, double o, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - o) * inv_clear_cell_)), 0, n - 1);
+  };
+  for (const Shape& sh : shapes_) {
+    // Outside the shape's box grown by r + cap + a cell, every point of a cell is further
+    // than the cap from the shape.
+    Vec2 lo, hi;
+    shape_bounds(sh, r + kClearCap + clear_cell_, lo, hi);
+    const int x0 = cell_of(lo.x(), clear_origin_.x(), clear_w_);
+    const int x1 = cell_of(hi.x(), clear_origin_.x(), clear_w_);
+    const int y0 = cell_of(lo.y(), clear_origin_.y(), clear_rows_);
+    const int y1 = cell_of(hi.y(), clear_origin_.y(), clear_rows_);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 centre = clear_origin_ + Vec2((x + 0.5) * clear_cell_, (y + 0.5) * clear_cell_);
+        double& v = c[static_cast<std::size_t>(y) * clear_w_ + x];
+        v = std::min(v, signed_distance(centre, sh) - r);
+      }
+    }
+  }
+  auto grid = std::make_shared<std::vector<float>>(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double v = c[i] - half_diag - kClearMargin;
+    float f = v > 0 ? static_cast<float>(v) : 0.0f;
+    if (f > v) f = std::nextafter(f, 0.0f);  // round down: a bound must never grow
+    (*grid)[i] = f;
+  }
+  clear_ = grid;
+  made.emplace_back(std::move(key), clear_);
+}
+
+bool World::clear_of_static(const Vec2& u, double t_max) const {
+  if (!open_flight_) return false;
+  const double fx = (p_.x() - clear_origin_.x()) * inv_clear_cell_;
+  const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
+  // Outside the grid (or not a number): no bound, search in full.
+  if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return false;
+  const double c = (*clear_)[static_cast<std::size_t>(static_cast<int>(fy)) *
+                                 static_cast<std::size_t>(clear_w_) +
+                             static_cast<std::size_t>(static_cast<int>(fx))];
+  return u.squaredNorm() * (t_max * t_max) < c * c;
 }
 
 void World::build_flipper(int side) {
@@ -297,41 +402,62 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   return true;
 }
 
+bool World::path_clear(const Vec2& u, double t_max) const {
+  if (!clear_of_static(u, t_max)) return false;
+  const Vec2 end = p_ + u * t_max;
+  const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
+  const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
+  for (const Box& b : flipper_box_) {
+    if (!(bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0)) return false;
+  }
+  for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
+    if (!drop_up_[i]) continue;
+    if (!((p_.cwiseMin(end).array() > drop_hi_[i].array()).any() ||
+          (p_.cwiseMax(end).array() < drop_lo_[i].array()).any())) {
+      return false;
+    }
+  }
+  return true;
+}
+
 World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const double r = spec_.ball_radius;
   Found f;
   const Vec2 end = p_ + u * t_max;
   const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
   const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
-  // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
-  const int x0 = std::clamp(static_cast<int>((bx0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
-  const int x1 = std::clamp(static_cast<int>((bx1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
-  const int y0 = std::clamp(static_cast<int>((by0 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
-  const int y1 = std::clamp(static_cast<int>((by1 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
-  // One cell lists each shape once; over several, a shape is tested only the first time.
-  const bool one_cell = x0 == x1 && y0 == y1;
-  if (!one_cell && ++stamp_now_ == 0) {  // wrapped: clear the marks
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    stamp_now_ = 1;
-  }
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const auto c = static_cast<std::size_t>(y * grid_w_ + x);
-      for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const std::uint32_t i = cell_items_[k];
-        if (!one_cell) {
-          if (stamp_[i] == stamp_now_) continue;
-          stamp_[i] = stamp_now_;
-        }
-        // The path's box must meet the shape's box grown by the ball's radius for any contact.
-        const Box& b = boxes_[i];
-        if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
-        if (static_cast<int>(i) == skip_shape) continue;
-        auto h = time_of_impact(p_, u, r, shapes_[i], f.hit ? f.hit->t : t_max);
-        if (h && (!f.hit || h->t < f.hit->t)) {
-          f.hit = h;
-          f.body = shapes_[i].body;
-          f.shape = static_cast<int>(i);
+  // A ball in open flight, clear of every static shape by more than the path: no search.
+  if (!clear_of_static(u, t_max)) {
+    // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
+    const int x0 = std::clamp(static_cast<int>((bx0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+    const int x1 = std::clamp(static_cast<int>((bx1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+    const int y0 = std::clamp(static_cast<int>((by0 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+    const int y1 = std::clamp(static_cast<int>((by1 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+    // One cell lists each shape once; over several, a shape is tested only the first time.
+    const bool one_cell = x0 == x1 && y0 == y1;
+    if (!one_cell && ++stamp_now_ == 0) {  // wrapped: clear the marks
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      stamp_now_ = 1;
+    }
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const auto c = static_cast<std::size_t>(y * grid_w_ + x);
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const std::uint32_t i = cell_items_[k];
+          if (!one_cell) {
+            if (stamp_[i] == stamp_now_) continue;
+            stamp_[i] = stamp_now_;
+          }
+          // The path's box must meet the shape's box grown by the ball's radius for any contact.
+          const Box& b = boxes_[i];
+          if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
+          if (static_cast<int>(i) == skip_shape) continue;
+          auto h = time_of_impact(p_, u, r, shapes_[i], f.hit ? f.hit->t : t_max);
+          if (h && (!f.hit || h->t < f.hit->t)) {
+            f.hit = h;
+            f.body = shapes_[i].body;
+            f.shape = static_cast<int>(i);
+          }
         }
       }
     }
@@ -410,8 +536,11 @@ void World::advance(double duration, bool gravity) {
         return;
       }
       const Vec2 w = v_ + acc * (0.5 * remaining);
-      f = find_hit(w, remaining, -1);
-      if (!f.hit) {
+      // In open flight (most steps) nothing can be met: no search, the same move as below.
+      const bool clear = path_clear(w, remaining);
+      if (clear) ++open_moves_;
+      else f = find_hit(w, remaining, -1);
+      if (clear || !f.hit) {
         p_ += w * remaining;
         v_ += acc * remaining;
         note();

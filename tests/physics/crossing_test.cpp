@@ -234,6 +234,59 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
   EXPECT_LE(energy(), e0 * (1 + 1e-9));
 }
 
+// The open-flight shortcut (a ball provably clear of everything moves without a search)
+// changes nothing: on the shipped and the hostile tables, a World with it and one without
+// play the same balls with the same presses, and agree bit for bit after every step and
+// press. The shortcut must also have been taken, or the test would prove nothing.
+void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
+                                              int balls) {
+  World fast(t, 5), full(t, 5);
+  full.set_open_flight(false);
+  const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
+  std::int64_t steps = 0;
+  for (int ball = 0; ball < balls; ++ball) {
+    for (World* w : {&fast, &full}) {
+      w->reset(derive_seed(8, static_cast<std::uint64_t>(ball)));
+      w->launch();
+    }
+    for (std::int64_t k = 0; fast.ball_in_play() && k < 200000; ++k) {
+      if (ball % 2 == 1 && k % every == 0 && t.control.contains(fast.ball_position())) {
+        const bool up = (k / every) % 3 != 0;
+        for (World* w : {&fast, &full}) w->set_flipper((k / every) % 2, up);
+      }
+      fast.step();
+      full.step();
+      ++steps;
+      ASSERT_EQ(fast.state_hash(), full.state_hash()) << name << " ball " << ball << " step " << k;
+      ASSERT_EQ(fast.contacts(), full.contacts()) << name << " ball " << ball << " step " << k;
+      fast.clear_contacts();
+      full.clear_contacts();
+    }
+    ASSERT_EQ(fast.ball_in_play(), full.ball_in_play()) << name << " ball " << ball;
+  }
+  EXPECT_EQ(full.open_flight_moves(), 0u);
+  EXPECT_GT(fast.open_flight_moves(), 0u) << name;
+  std::cout << "[ info ] " << name << ": " << steps << " steps, "
+            << 100.0 * static_cast<double>(fast.open_flight_moves()) / static_cast<double>(steps)
+            << "% of them in open flight\n";
+}
+
+TEST(OpenFlight, ChangesNothingOnTheShippedTables) {
+  for (const char* name : {"single", "composite", "arcade"}) {
+    expect_same_with_and_without_open_flight(load_table(shipped(name)), name,
+                                             pinball_test::cases(60));
+  }
+}
+
+TEST(OpenFlight, ChangesNothingOnTheHostileTables) {
+  for (const auto& e : std::filesystem::directory_iterator(PINBALL_HOSTILE_DIR)) {
+    if (e.path().extension() != ".toml") continue;
+    const TableSpec t = load_table(e.path().string());
+    expect_same_with_and_without_open_flight(t, e.path().stem().string(),
+                                             pinball_test::cases(t.time_step < 1e-4 ? 2 : 30));
+  }
+}
+
 // Every hostile table, played by a do-nothing ball and a flailing one (both flippers pressed
 // and released every decision interval while the ball is in the control region), every step
 // and every press checked.

@@ -4,6 +4,7 @@
 // Deterministic: the same table, seed and inputs give bit-identical states.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -156,6 +157,13 @@ class World {
   // of drop targets or rollovers.
   void restore(const State& s);
 
+  // A ball in open flight, provably clear of everything for the rest of a step, moves without
+  // a collision search (the clearance grid, world.cpp). Off, every move searches in full: for
+  // tests, which check that the two give the same World bit for bit.
+  void set_open_flight(bool on) { open_flight_ = on; }
+  // Moves made that way since the World was made (not in a snapshot: it changes no outcome).
+  std::uint64_t open_flight_moves() const { return open_moves_; }
+
   // Appends every move of the ball and of the flippers to `log` (nullptr: off, the default).
   // For checkers and tests; the simulation is the same with it on or off.
   void set_path_log(std::vector<PathPoint>* log) { path_ = log; }
@@ -215,6 +223,23 @@ class World {
   std::array<Box, 2> flipper_box_{};  // per flipper at its current angle, grown likewise
   double inv_cell_ = 25;
   std::uint32_t stamp_now_ = 0;
+  // Clearance grid: per fine cell (clear_cell_ wide) a lower bound, over every point of the
+  // cell, on how far the ball's surface is from the nearest static shape (capped; see
+  // build_clearance). A path shorter than its start cell's bound meets no static shape, so
+  // find_hit skips the broad phase for it: a ball in open flight costs a lookup, not a query.
+  void build_clearance();
+  bool clear_of_static(const Vec2& u, double t_max) const;
+  // True when the path p + u t, t in [0, t_max], meets nothing for certain: clear of the static
+  // shapes, and its box apart from both flippers' and every standing drop target's. Then
+  // find_hit would find no contact; advance() moves such a ball without asking it.
+  bool path_clear(const Vec2& u, double t_max) const;
+  double clear_cell_ = 0.005, inv_clear_cell_ = 200;
+  Vec2 clear_origin_{0, 0};
+  int clear_w_ = 0, clear_rows_ = 0;
+  double clear_wd_ = 0, clear_rowsd_ = 0;  // the same, as doubles for the range test
+  std::shared_ptr<const std::vector<float>> clear_;  // shared by Worlds of the same table
+  bool open_flight_ = true;
+  std::uint64_t open_moves_ = 0;
 
   bool has_ball_ = false;
   BallEnd end_ = BallEnd::kInPlay;
