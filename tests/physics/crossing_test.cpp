@@ -287,6 +287,52 @@ TEST(OpenFlight, ChangesNothingOnTheHostileTables) {
   }
 }
 
+// A full ring (span 360 degrees) is solid in every direction: its end points coincide up to
+// rounding, and a direction test against them used to leave out a sliver (the 45-degree ray
+// here), so that the distance there was measured to the far side of the ring. The broad phase
+// then dropped the ring from cells on that ray (balls dropped onto it sank in), and the
+// open-flight grid gave those cells the cap (balls passed through; hostile/full-ring.toml).
+TEST(FullRing, IsSolidInEveryDirection) {
+  const Shape ring = make_arc(Vec2(0.5, 0.5), 0.1, 0.0, deg_to_rad(225.0), 2 * kPi, -1);
+  for (int k = 0; k < 3600; ++k) {
+    const double a = deg_to_rad(k * 0.1);
+    for (double rho : {0.05, 0.099, 0.101, 0.2}) {
+      const Vec2 p = Vec2(0.5, 0.5) + Vec2(std::cos(a), std::sin(a)) * rho;
+      ASSERT_NEAR(signed_distance(p, ring), std::abs(rho - 0.1), 1e-12) << "angle " << k * 0.1;
+    }
+  }
+  // On the diagonal through the centre exactly (the ray of the old sliver).
+  for (double t : {0.03, 0.06, 0.0707, 0.08, 0.1}) {
+    const Vec2 p(0.5 + t, 0.5 + t);
+    EXPECT_NEAR(signed_distance(p, ring), std::abs(std::sqrt(2.0) * t - 0.1), 1e-12);
+  }
+}
+
+TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
+  TableSpec t = testing_support::walled_box(0.5, 0.0, 1.11);
+  ArcSpec ring;
+  ring.centre = Vec2(0.5, 0.5);
+  ring.radius = 0.1;
+  ring.start = deg_to_rad(225.0);
+  ring.end = ring.start + 2 * kPi;
+  t.arcs.push_back(ring);
+  for (bool open : {false, true}) {
+    World w(t, 1);
+    w.set_open_flight(open);
+    InvariantChecker c(w);
+    for (int i = 0; i < 141; ++i) {
+      w.reset(7);
+      w.place_ball(Vec2(0.55 + 0.0005 * i, 0.9), Vec2(0, 0));
+      c.restart();
+      for (int k = 0; w.ball_in_play() && k < 3000; ++k) {
+        w.step();
+        const auto bad = c.check();
+        ASSERT_FALSE(bad) << "drop at x = " << 0.55 + 0.0005 * i << " step " << k << ": " << *bad;
+      }
+    }
+  }
+}
+
 // Every hostile table, played by a do-nothing ball and a flailing one (both flippers pressed
 // and released every decision interval while the ball is in the control region), every step
 // and every press checked.
