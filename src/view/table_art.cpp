@@ -679,6 +679,9 @@ void TableArt::paint_apron(cairo_t* cr) const {
   cairo_set_line_width(cr, stroke_m(l_, 0.0015, 1));
   set(cr, kApronRim, 0.5);
   cairo_stroke(cr);
+  apron_top_ = lb.y();
+  apron_gap0_ = lt.x();
+  apron_gap1_ = rt.x();
   paint_apron_texts(cr, lb.y(), lt.x(), rt.x());
 }
 
@@ -982,8 +985,16 @@ void TableArt::draw_lamp_label(cairo_t* cr, int i, bool lit) const {
   const Rgb c = lamp_colour_[static_cast<std::size_t>(i)];
   if (lamp_label_below_[static_cast<std::size_t>(i)]) {
     const double size = font_px(l_, 0.0095, 7);
-    label(cr, lp.label, lp.centre - Vec2(0, lamp_reach(lp) + 0.011), size,
-          lit ? shade(c, 1.5) : shade(c, 0.75), true, lit ? 1.0 : 0.85);
+    const Vec2 at = lp.centre - Vec2(0, lamp_reach(lp) + 0.011);
+    // On the apron (the shoot-again lamp over the drain) the label must fit between the
+    // flipper tips, or it runs into the apron's cards: in a small window it is left out (the
+    // lamp still lights). It is logged with the apron's texts, so the layout test sees it.
+    const bool on_apron = at.y() < apron_top_;
+    if (on_apron && text_width(cr, lp.label, size, true) > (apron_gap1_ - apron_gap0_) * l_.scale) {
+      return;
+    }
+    text_at(cr, lp.label, at, size, lit ? shade(c, 1.5) : shade(c, 0.75), Align::kCentre,
+            lit ? 1.0 : 0.85, on_apron && !lit ? "apron" : nullptr);
     return;
   }
   const double size = font_px(l_, lp.radius * (lp.shape == "rect" ? 0.75 : 0.8), 7);

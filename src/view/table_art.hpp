@@ -119,6 +119,9 @@ class TableArt {
   std::vector<Vec2> drop_insert_;       // per drop target: its numbered insert
   std::vector<Rgb> lamp_colour_;        // per lamp
   std::vector<bool> lamp_label_below_;  // per lamp: the label does not fit inside
+  // The apron's top (model y) and the drain's gap between the flipper tips (model x), set when
+  // the apron is painted: a lamp label below them must fit in the gap (draw_lamp_label).
+  mutable double apron_top_ = -1e9, apron_gap0_ = 0, apron_gap1_ = 0;
   std::vector<int> skill_lamps_;        // lamps that show a skill-shot lane, in file order
   std::vector<int> skill_of_lamp_;      // per lamp: the rollover it shows, or -1
   int save_lamp_ = -1;
