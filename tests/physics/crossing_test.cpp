@@ -237,7 +237,8 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
 // The open-flight shortcut (a ball provably clear of everything moves without a search)
 // changes nothing: on the shipped and the hostile tables, a World with it and one without
 // play the same balls with the same presses, and agree bit for bit after every step and
-// press. The shortcut must also have been taken, or the test would prove nothing.
+// press (compared right after each press too). The shortcut must also have been taken, or the
+// test would prove nothing.
 void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
                                               int balls) {
   World fast(t, 5), full(t, 5);
@@ -253,6 +254,8 @@ void expect_same_with_and_without_open_flight(const TableSpec& t, const std::str
       if (ball % 2 == 1 && k % every == 0 && t.control.contains(fast.ball_position())) {
         const bool up = (k / every) % 3 != 0;
         for (World* w : {&fast, &full}) w->set_flipper((k / every) % 2, up);
+        // A press moves the ball too (the struck ball flies ahead of the sweep).
+        ASSERT_EQ(fast.state_hash(), full.state_hash()) << name << " ball " << ball << " press " << k;
       }
       fast.step();
       full.step();
