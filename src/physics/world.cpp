@@ -209,7 +209,7 @@ void World::build_clearance() {
   // The last few grids made stay cached (a World made per ball would otherwise remake it).
   constexpr std::size_t kCached = 8;
   static std::mutex mu;
-  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const std::vector<float>>>>
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const std::vector<ClearCell>>>>
       made;  // most recently used last
   std::vector<double> key =
       clearance_key(shapes_, r, clear_cell_, clear_origin_, clear_w_, clear_rows_);
@@ -223,12 +223,16 @@ void World::build_clearance() {
     }
   }
   if (made.size() >= kCached) made.erase(made.begin());
-  std::vector<double> c(static_cast<std::size_t>(clear_w_) * clear_rows_, kClearCap);
+  // Per cell: the smallest bound, its shape, and the smallest over the other shapes.
+  const std::size_t n = static_cast<std::size_t>(clear_w_) * clear_rows_;
+  std::vector<double> c1(n, kClearCap), c2(n, kClearCap);
+  std::vector<std::int32_t> k1(n, -1);
   const double half_diag = 0.5 * std::sqrt(2.0) * clear_cell_;
-  auto cell_of = [&](double v, double o, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - o) * inv_clear_cell_)), 0, n - 1);
+  auto cell_of = [&](double v, double o, int m) {
+    return std::clamp(static_cast<int>(std::floor((v - o) * inv_clear_cell_)), 0, m - 1);
   };
-  for (const Shape& sh : shapes_) {
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    const Shape& sh = shapes_[i];
     // Outside the shape's box grown by r + cap + a cell, every point of a cell is further
     // than the cap from the shape.
     Vec2 lo, hi;
@@ -240,32 +244,43 @@ void World::build_clearance() {
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const Vec2 centre = clear_origin_ + Vec2((x + 0.5) * clear_cell_, (y + 0.5) * clear_cell_);
-        double& v = c[static_cast<std::size_t>(y) * clear_w_ + x];
-        v = std::min(v, signed_distance(centre, sh) - r);
+        const std::size_t j = static_cast<std::size_t>(y) * clear_w_ + x;
+        const double v = signed_distance(centre, sh) - r;
+        if (v < c1[j]) {
+          c2[j] = c1[j];
+          c1[j] = v;
+          k1[j] = static_cast<std::int32_t>(i);
+        } else if (v < c2[j]) {
+          c2[j] = v;
+        }
       }
     }
   }
-  auto grid = std::make_shared<std::vector<float>>(c.size());
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const double v = c[i] - half_diag - kClearMargin;
+  auto bound = [&](double v) {
+    v -= half_diag + kClearMargin;
     float f = v > 0 ? static_cast<float>(v) : 0.0f;
     if (f > v) f = std::nextafter(f, 0.0f);  // round down: a bound must never grow
-    (*grid)[i] = f;
-  }
+    return f;
+  };
+  auto grid = std::make_shared<std::vector<ClearCell>>(n);
+  for (std::size_t j = 0; j < n; ++j) (*grid)[j] = ClearCell{bound(c1[j]), bound(c2[j]), k1[j]};
   clear_ = grid;
   made.emplace_back(std::move(key), clear_);
 }
 
-bool World::clear_of_static(const Vec2& u, double t_max) const {
-  if (!open_flight_) return false;
+int World::static_reach(const Vec2& u, double t_max) const {
+  if (!open_flight_) return kAny;
   const double fx = (p_.x() - clear_origin_.x()) * inv_clear_cell_;
   const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
   // Outside the grid (or not a number): no bound, search in full.
-  if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return false;
-  const double c = (*clear_)[static_cast<std::size_t>(static_cast<int>(fy)) *
-                                 static_cast<std::size_t>(clear_w_) +
-                             static_cast<std::size_t>(static_cast<int>(fx))];
-  return u.squaredNorm() * (t_max * t_max) < c * c;
+  if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return kAny;
+  const ClearCell& c = (*clear_)[static_cast<std::size_t>(static_cast<int>(fy)) *
+                                     static_cast<std::size_t>(clear_w_) +
+                                 static_cast<std::size_t>(static_cast<int>(fx))];
+  const double len2 = u.squaredNorm() * (t_max * t_max);
+  if (len2 < static_cast<double>(c.all) * c.all) return kNone;
+  if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
+  return kAny;
 }
 
 void World::build_flipper(int side) {
@@ -426,8 +441,20 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const Vec2 end = p_ + u * t_max;
   const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
   const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
-  // A ball in open flight, clear of every static shape by more than the path: no search.
-  if (!clear_of_static(u, t_max)) {
+  // A ball in open flight, clear of every static shape by more than the path: no search. One
+  // near a single shape and clear of the rest: that shape alone (the grid would find no other
+  // that can be met, and the same query on it gives the same contact).
+  const int reach = static_reach(u, t_max);
+  if (reach >= 0) {
+    if (reach != skip_shape) {
+      auto h = time_of_impact(p_, u, r, shapes_[static_cast<std::size_t>(reach)], t_max);
+      if (h) {
+        f.hit = h;
+        f.body = shapes_[static_cast<std::size_t>(reach)].body;
+        f.shape = reach;
+      }
+    }
+  } else if (reach == kAny) {
     // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
     const int x0 = std::clamp(static_cast<int>((bx0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
     const int x1 = std::clamp(static_cast<int>((bx1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);

@@ -228,7 +228,12 @@ class World {
   // build_clearance). A path shorter than its start cell's bound meets no static shape, so
   // find_hit skips the broad phase for it: a ball in open flight costs a lookup, not a query.
   void build_clearance();
-  bool clear_of_static(const Vec2& u, double t_max) const;
+  bool clear_of_static(const Vec2& u, double t_max) const { return static_reach(u, t_max) == kNone; }
+  // Which static shapes the path can meet: none (kNone), only shape k (k >= 0: the ball is
+  // near one shape and clear of the others, as when it slides along a wall), or maybe any
+  // (kAny: search in full).
+  static constexpr int kNone = -2, kAny = -1;
+  int static_reach(const Vec2& u, double t_max) const;
   // True when the path p + u t, t in [0, t_max], meets nothing for certain: clear of the static
   // shapes, and its box apart from both flippers' and every standing drop target's. Then
   // find_hit would find no contact; advance() moves such a ball without asking it.
@@ -237,7 +242,12 @@ class World {
   Vec2 clear_origin_{0, 0};
   int clear_w_ = 0, clear_rows_ = 0;
   double clear_wd_ = 0, clear_rowsd_ = 0;  // the same, as doubles for the range test
-  std::shared_ptr<const std::vector<float>> clear_;  // shared by Worlds of the same table
+  struct ClearCell {
+    float all;      // the bound over every static shape
+    float others;   // the bound over every static shape but `nearest`
+    std::int32_t nearest;  // the shape of the smallest bound, or -1 (none within the cap)
+  };
+  std::shared_ptr<const std::vector<ClearCell>> clear_;  // shared by Worlds of the same table
   bool open_flight_ = true;
   std::uint64_t open_moves_ = 0;
 
