@@ -122,8 +122,8 @@ class TableArt {
   // The apron's top (model y) and the drain's gap between the flipper tips (model x), set when
   // the apron is painted: a lamp label below them must fit in the gap (draw_lamp_label).
   mutable double apron_top_ = -1e9, apron_gap0_ = 0, apron_gap1_ = 0;
-  std::vector<int> skill_lamps_;        // lamps that show a skill-shot lane, in file order
-  std::vector<int> skill_of_lamp_;      // per lamp: the rollover it shows, or -1
+  std::vector<int> skill_lamps_;    // lamps that show a skill-shot lane, in file order
+  std::vector<int> skill_of_lamp_;  // per lamp: the rollover it shows, or -1
   int save_lamp_ = -1;
   bool plunger_ = false;
   double travel_ = 0;                 // plunger pull (m)

@@ -255,7 +255,8 @@ void expect_same_with_and_without_open_flight(const TableSpec& t, const std::str
         const bool up = (k / every) % 3 != 0;
         for (World* w : {&fast, &full}) w->set_flipper((k / every) % 2, up);
         // A press moves the ball too (the struck ball flies ahead of the sweep).
-        ASSERT_EQ(fast.state_hash(), full.state_hash()) << name << " ball " << ball << " press " << k;
+        ASSERT_EQ(fast.state_hash(), full.state_hash())
+            << name << " ball " << ball << " press " << k;
       }
       fast.step();
       full.step();
