@@ -115,8 +115,7 @@ void World::build_static() {
     drop_shapes_.push_back(s);
     Vec2 lo, hi;
     shape_bounds(s, spec_.ball_radius, lo, hi);
-    drop_lo_.push_back(lo);
-    drop_hi_.push_back(hi);
+    drop_boxes_.push_back(Box{lo.x(), lo.y(), hi.x(), hi.y()});
   }
   drop_up_.assign(drop_shapes_.size(), 1);
   for (const auto& r : spec_.rollovers) sensors_.push_back(Sensor{r.centre, r.radius, false});
@@ -183,8 +182,8 @@ constexpr double kClearMargin = 1e-6;  // m
 
 std::vector<double> clearance_key(const std::vector<Shape>& shapes, double r, double cell,
                                   const Vec2& origin, int w, int h) {
-  std::vector<double> k{r, cell, origin.x(), origin.y(), static_cast<double>(w),
-                        static_cast<double>(h)};
+  std::vector<double> k{
+      r, cell, origin.x(), origin.y(), static_cast<double>(w), static_cast<double>(h)};
   for (const Shape& s : shapes) {
     k.insert(k.end(), {static_cast<double>(s.kind), s.a.x(), s.a.y(), s.b.x(), s.b.y(), s.radius,
                        s.half_thickness, s.start, s.span});
@@ -417,20 +416,20 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   return true;
 }
 
+World::Box World::path_box(const Vec2& u, double t_max) const {
+  const Vec2 end = p_ + u * t_max;
+  return Box{std::min(p_.x(), end.x()), std::min(p_.y(), end.y()), std::max(p_.x(), end.x()),
+             std::max(p_.y(), end.y())};
+}
+
 bool World::path_clear(const Vec2& u, double t_max) const {
   if (!clear_of_static(u, t_max)) return false;
-  const Vec2 end = p_ + u * t_max;
-  const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
-  const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
+  const Box path = path_box(u, t_max);
   for (const Box& b : flipper_box_) {
-    if (!(bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0)) return false;
+    if (path.meets(b)) return false;
   }
   for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
-    if (!drop_up_[i]) continue;
-    if (!((p_.cwiseMin(end).array() > drop_hi_[i].array()).any() ||
-          (p_.cwiseMax(end).array() < drop_lo_[i].array()).any())) {
-      return false;
-    }
+    if (drop_up_[i] && path.meets(drop_boxes_[i])) return false;
   }
   return true;
 }
@@ -438,9 +437,7 @@ bool World::path_clear(const Vec2& u, double t_max) const {
 World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
   const double r = spec_.ball_radius;
   Found f;
-  const Vec2 end = p_ + u * t_max;
-  const double bx0 = std::min(p_.x(), end.x()), bx1 = std::max(p_.x(), end.x());
-  const double by0 = std::min(p_.y(), end.y()), by1 = std::max(p_.y(), end.y());
+  const Box path = path_box(u, t_max);
   // A ball in open flight, clear of every static shape by more than the path: no search. One
   // near a single shape and clear of the rest: that shape alone (the grid would find no other
   // that can be met, and the same query on it gives the same contact).
@@ -456,10 +453,14 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
     }
   } else if (reach == kAny) {
     // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
-    const int x0 = std::clamp(static_cast<int>((bx0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
-    const int x1 = std::clamp(static_cast<int>((bx1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
-    const int y0 = std::clamp(static_cast<int>((by0 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
-    const int y1 = std::clamp(static_cast<int>((by1 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+    const int x0 =
+        std::clamp(static_cast<int>((path.x0 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+    const int x1 =
+        std::clamp(static_cast<int>((path.x1 - grid_origin_.x()) * inv_cell_), 0, grid_w_ - 1);
+    const int y0 =
+        std::clamp(static_cast<int>((path.y0 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
+    const int y1 =
+        std::clamp(static_cast<int>((path.y1 - grid_origin_.y()) * inv_cell_), 0, grid_h_ - 1);
     // One cell lists each shape once; over several, a shape is tested only the first time.
     const bool one_cell = x0 == x1 && y0 == y1;
     if (!one_cell && ++stamp_now_ == 0) {  // wrapped: clear the marks
@@ -476,8 +477,7 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
             stamp_[i] = stamp_now_;
           }
           // The path's box must meet the shape's box grown by the ball's radius for any contact.
-          const Box& b = boxes_[i];
-          if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
+          if (!path.meets(boxes_[i])) continue;
           if (static_cast<int>(i) == skip_shape) continue;
           auto h = time_of_impact(p_, u, r, shapes_[i], f.hit ? f.hit->t : t_max);
           if (h && (!f.hit || h->t < f.hit->t)) {
@@ -490,11 +490,7 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
     }
   }
   for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
-    if (!drop_up_[i]) continue;
-    if ((p_.cwiseMin(end).array() > drop_hi_[i].array()).any() ||
-        (p_.cwiseMax(end).array() < drop_lo_[i].array()).any()) {
-      continue;
-    }
+    if (!drop_up_[i] || !path.meets(drop_boxes_[i])) continue;
     auto h = time_of_impact(p_, u, r, drop_shapes_[i], f.hit ? f.hit->t : t_max);
     if (h && (!f.hit || h->t < f.hit->t)) {
       f.hit = h;
@@ -503,8 +499,8 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
     }
   }
   for (int s = 0; s < 2; ++s) {
-    const Box& b = flipper_box_[s];  // the flipper as it stands, grown by the ball's radius
-    if (bx0 > b.x1 || bx1 < b.x0 || by0 > b.y1 || by1 < b.y0) continue;
+    // The flipper as it stands, grown by the ball's radius.
+    if (!path.meets(flipper_box_[s])) continue;
     for (const Shape& sh : flipper_shapes_[s]) {
       auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
       if (h && (!f.hit || h->t < f.hit->t)) {
@@ -565,8 +561,10 @@ void World::advance(double duration, bool gravity) {
       const Vec2 w = v_ + acc * (0.5 * remaining);
       // In open flight (most steps) nothing can be met: no search, the same move as below.
       const bool clear = path_clear(w, remaining);
-      if (clear) ++open_moves_;
-      else f = find_hit(w, remaining, -1);
+      if (clear)
+        ++open_moves_;
+      else
+        f = find_hit(w, remaining, -1);
       if (clear || !f.hit) {
         p_ += w * remaining;
         v_ += acc * remaining;

@@ -218,7 +218,11 @@ class World {
   std::vector<std::uint32_t> stamp_;
   struct Box {
     double x0, y0, x1, y1;
+    // Whether two boxes overlap (touching counts).
+    bool meets(const Box& o) const { return !(x0 > o.x1 || x1 < o.x0 || y0 > o.y1 || y1 < o.y0); }
   };
+  // The box of the path p + u t, t in [0, t_max].
+  Box path_box(const Vec2& u, double t_max) const;
   std::vector<Box> boxes_;            // per static shape: its bounds grown by the ball's radius
   std::array<Box, 2> flipper_box_{};  // per flipper at its current angle, grown likewise
   double inv_cell_ = 25;
@@ -228,7 +232,9 @@ class World {
   // build_clearance). A path shorter than its start cell's bound meets no static shape, so
   // find_hit skips the broad phase for it: a ball in open flight costs a lookup, not a query.
   void build_clearance();
-  bool clear_of_static(const Vec2& u, double t_max) const { return static_reach(u, t_max) == kNone; }
+  bool clear_of_static(const Vec2& u, double t_max) const {
+    return static_reach(u, t_max) == kNone;
+  }
   // Which static shapes the path can meet: none (kNone), only shape k (k >= 0: the ball is
   // near one shape and clear of the others, as when it slides along a wall), or maybe any
   // (kAny: search in full).
@@ -243,8 +249,8 @@ class World {
   int clear_w_ = 0, clear_rows_ = 0;
   double clear_wd_ = 0, clear_rowsd_ = 0;  // the same, as doubles for the range test
   struct ClearCell {
-    float all;      // the bound over every static shape
-    float others;   // the bound over every static shape but `nearest`
+    float all;             // the bound over every static shape
+    float others;          // the bound over every static shape but `nearest`
     std::int32_t nearest;  // the shape of the smallest bound, or -1 (none within the cap)
   };
   std::shared_ptr<const std::vector<ClearCell>> clear_;  // shared by Worlds of the same table
@@ -267,7 +273,7 @@ class World {
   double time_limit_ = 0;
   std::vector<Shape> drop_shapes_;
   std::vector<std::uint8_t> drop_up_;
-  std::vector<Vec2> drop_lo_, drop_hi_;  // boxes grown by the ball's radius
+  std::vector<Box> drop_boxes_;  // grown by the ball's radius
   struct Sensor {
     Vec2 centre{0, 0};
     double radius = 0;
