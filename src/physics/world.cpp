@@ -197,8 +197,9 @@ void World::build_clearance() {
   const double margin = 4 * r;
   clear_origin_ = Vec2(-margin, std::min(0.0, spec_.drain_y) - margin);
   const double w = spec_.width + 2 * margin, h = spec_.height - clear_origin_.y() + margin;
-  // 5 mm cells, coarser on a very large table (at most about a million cells).
-  clear_cell_ = std::max(0.005, std::sqrt(w * h / 1e6));
+  // 2.5 mm cells (5 mm left a ball in the shooter lane, 5.5 mm from each wall, with a bound
+  // below its step), coarser on a very large table (at most about a million cells).
+  clear_cell_ = std::max(0.0025, std::sqrt(w * h / 1e6));
   inv_clear_cell_ = 1.0 / clear_cell_;
   clear_w_ = static_cast<int>(std::ceil(w / clear_cell_));
   clear_rows_ = static_cast<int>(std::ceil(h / clear_cell_));
@@ -422,8 +423,9 @@ World::Box World::path_box(const Vec2& u, double t_max) const {
              std::max(p_.y(), end.y())};
 }
 
-bool World::path_clear(const Vec2& u, double t_max) const {
-  if (!clear_of_static(u, t_max)) return false;
+bool World::path_clear(const Vec2& u, double t_max, int& reach) const {
+  reach = static_reach(u, t_max);
+  if (reach != kNone) return false;
   const Box path = path_box(u, t_max);
   for (const Box& b : flipper_box_) {
     if (path.meets(b)) return false;
@@ -434,14 +436,14 @@ bool World::path_clear(const Vec2& u, double t_max) const {
   return true;
 }
 
-World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape) {
+World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape, int reach) {
   const double r = spec_.ball_radius;
   Found f;
   const Box path = path_box(u, t_max);
   // A ball in open flight, clear of every static shape by more than the path: no search. One
   // near a single shape and clear of the rest: that shape alone (the grid would find no other
   // that can be met, and the same query on it gives the same contact).
-  const int reach = static_reach(u, t_max);
+  if (reach == kUnknown) reach = static_reach(u, t_max);
   if (reach >= 0) {
     if (reach != skip_shape) {
       auto h = time_of_impact(p_, u, r, shapes_[static_cast<std::size_t>(reach)], t_max);
@@ -560,11 +562,12 @@ void World::advance(double duration, bool gravity) {
       }
       const Vec2 w = v_ + acc * (0.5 * remaining);
       // In open flight (most steps) nothing can be met: no search, the same move as below.
-      const bool clear = path_clear(w, remaining);
+      int reach;
+      const bool clear = path_clear(w, remaining, reach);
       if (clear)
         ++open_moves_;
       else
-        f = find_hit(w, remaining, -1);
+        f = find_hit(w, remaining, -1, reach);
       if (clear || !f.hit) {
         p_ += w * remaining;
         v_ += acc * remaining;
@@ -637,7 +640,8 @@ World::Slide World::slide_along(int k, double& remaining, const Vec2& gravity, F
   // where the step ends first (a short step from inside an arc longer than two steps that ends
   // inside it has not crossed an end), the exact angle only if it might.
   double room = step_angle;
-  if (a.span < 2 * step_angle || !arc_contains(a, rotate(d, dir * step_angle))) {
+  const Vec2 ahead = rotate(d, dir * step_angle);
+  if (a.span < 2 * step_angle || !arc_contains(a, ahead)) {
     double at = std::fmod(std::atan2(d.y(), d.x()) - a.start, 2 * kPi);
     if (at < 0) at += 2 * kPi;
     room = at > a.span ? 0.0 : (dir > 0 ? a.span - at : at);
@@ -655,7 +659,7 @@ World::Slide World::slide_along(int k, double& remaining, const Vec2& gravity, F
     }
     return Slide::kNone;
   }
-  const Vec2 target = a.a + rotate(d, dir * ang);
+  const Vec2 target = a.a + (ang == step_angle ? ahead : rotate(d, dir * ang));
   const double t_c = rho * ang / speed;
   const Vec2 u = (target - p_) / t_c;
   // Climbing, it may run out of speed on the way: it stops where its energy runs out.

@@ -178,7 +178,8 @@ class World {
     int body = -1;
     int shape = -1;  // index into shapes_, or -1 for a flipper
   };
-  Found find_hit(const Vec2& u, double t_max, int skip_shape);
+  // `reach`: static_reach(u, t_max) when the caller has it already (kUnknown: not yet asked).
+  Found find_hit(const Vec2& u, double t_max, int skip_shape, int reach = kUnknown);
   // Moves the ball for `duration` seconds, colliding; with gravity (a step) or without (the
   // zero-time flight of a struck ball while the flipper finishes its sweep).
   void advance(double duration, bool gravity);
@@ -232,19 +233,17 @@ class World {
   // build_clearance). A path shorter than its start cell's bound meets no static shape, so
   // find_hit skips the broad phase for it: a ball in open flight costs a lookup, not a query.
   void build_clearance();
-  bool clear_of_static(const Vec2& u, double t_max) const {
-    return static_reach(u, t_max) == kNone;
-  }
   // Which static shapes the path can meet: none (kNone), only shape k (k >= 0: the ball is
   // near one shape and clear of the others, as when it slides along a wall), or maybe any
   // (kAny: search in full).
-  static constexpr int kNone = -2, kAny = -1;
+  static constexpr int kUnknown = -3, kNone = -2, kAny = -1;
   int static_reach(const Vec2& u, double t_max) const;
   // True when the path p + u t, t in [0, t_max], meets nothing for certain: clear of the static
   // shapes, and its box apart from both flippers' and every standing drop target's. Then
-  // find_hit would find no contact; advance() moves such a ball without asking it.
-  bool path_clear(const Vec2& u, double t_max) const;
-  double clear_cell_ = 0.005, inv_clear_cell_ = 200;
+  // find_hit would find no contact; advance() moves such a ball without asking it. `reach` is
+  // set to static_reach(u, t_max), for find_hit when the path is not clear.
+  bool path_clear(const Vec2& u, double t_max, int& reach) const;
+  double clear_cell_ = 0.0025, inv_clear_cell_ = 400;
   Vec2 clear_origin_{0, 0};
   int clear_w_ = 0, clear_rows_ = 0;
   double clear_wd_ = 0, clear_rowsd_ = 0;  // the same, as doubles for the range test
