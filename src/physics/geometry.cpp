@@ -172,12 +172,10 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double R = r + half_thickness;
   const Vec2 d = p - centre;
   const double dist_c = d.norm();
-  {
-    // Every contact (faces, end caps) is within R of the arc's circle: a path that stays more
-    // than that inside it or outside it meets nothing.
-    const double travel = std::sqrt(v.squaredNorm()) * t_max + R + 2 * kContactSlop;
-    if (dist_c + travel < radius || dist_c - travel > radius) return std::nullopt;
-  }
+  // Every contact (faces, end caps) is within R of the arc's circle: a path that stays more
+  // than that inside it or outside it meets nothing.
+  const double travel = std::sqrt(v.squaredNorm()) * t_max + R + 2 * kContactSlop;
+  if (dist_c + travel < radius || dist_c - travel > radius) return std::nullopt;
 
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
   const bool within = dist_c > 1e-12 && in_arc(d, centre, e0, e1, span);
@@ -226,8 +224,13 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       }
     }
   }
-  keep_earliest(best, enter_circle(p, v, e0, R, best ? best->t : t_max));
-  keep_earliest(best, enter_circle(p, v, e1, R, best ? best->t : t_max));
+  // An end cap further than the path's reach (a micrometre over, far above rounding) cannot
+  // be met: enter_circle would find no contact, so it is not asked.
+  const double cap_reach2 = (travel + 1e-6) * (travel + 1e-6);
+  for (const Vec2* e : {&e0, &e1}) {
+    if ((p - *e).squaredNorm() <= cap_reach2)
+      keep_earliest(best, enter_circle(p, v, *e, R, best ? best->t : t_max));
+  }
   return best;
 }
 
@@ -322,9 +325,13 @@ void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi) {
 
 double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
                         double angle, Vec2* normal) {
+  return flipper_distance(p, pivot, length, r1, r2, Vec2(std::cos(angle), std::sin(angle)), normal);
+}
+
+double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
+                        const Vec2& axis, Vec2* normal) {
   // Local frame: the flipper's axis along +x from the pivot. Uneven-capsule distance, after
   // the formulation of I. Quilez ("2D distance functions", uneven capsule).
-  const Vec2 axis(std::cos(angle), std::sin(angle));
   const Vec2 w = p - pivot;
   const double along = w.dot(axis);
   const double across = cross(axis, w);  // signed: > 0 on the left of the axis
@@ -365,12 +372,14 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
                                           double r1, double r2, double from, double to) {
   const double sweep = std::abs(to - from);
   const double sgn = to >= from ? 1.0 : -1.0;
+  const Vec2 axis(std::cos(from), std::sin(from));  // the flipper's axis at `from`
   {
     // The swept flipper stays within max(r1, r2) of the wedge its axis sweeps (a sweep is at
     // most half a turn, so the wedge is convex): a ball farther than r from that grown wedge is
     // never touched. Cheap, and exact (it only says no where the full test would).
     const Vec2 q = p - pivot;
-    const Vec2 a0(std::cos(from), std::sin(from)), a1(std::cos(to), std::sin(to));
+    const Vec2& a0 = axis;
+    const Vec2 a1(std::cos(to), std::sin(to));
     const double m = std::max(r1, r2) + r + 1e-9;
     if (sgn * cross(a0, q) < -m || sgn * cross(q, a1) < -m ||
         q.squaredNorm() > (length + m) * (length + m)) {
@@ -380,7 +389,7 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
   double min_turn = 0;
   {
     Vec2 n;
-    if (flipper_distance(p, pivot, length, r1, r2, from, &n) - r <= kContactSlop) {
+    if (flipper_distance(p, pivot, length, r1, r2, axis, &n) - r <= kContactSlop) {
       // Touching already: a contact if the flipper's surface there moves into the ball. Where
       // it does not (the base circle turns in place; the back of the flipper moves away) the
       // touch is ignored and only a later contact counts.
@@ -398,7 +407,6 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
   // starts inside) and the tip disc (r2 + r), bounded by their two outer tangents. Every point
   // of the tip circle and of the tangents lies in the closed hull, and the first point of the
   // orbit in the hull lies on one of them, so the earliest of those crossings is the contact.
-  const Vec2 axis(std::cos(from), std::sin(from));
   const Vec2 tip = pivot + axis * length;
   const double R1 = r1 + r, R2 = r2 + r;
   const double phi_p = std::atan2(d.y(), d.x());

@@ -288,6 +288,7 @@ void World::build_flipper(int side) {
   // segments. The union of their boundaries is the flipper's outline.
   const FlipperSpec& f = spec_.flippers[side];
   const Vec2 axis(std::cos(angle_[side]), std::sin(angle_[side]));
+  axis_[side] = axis;
   const Vec2 tip = f.pivot + axis * f.length;
   const double sin_a = (f.base_radius - f.tip_radius) / f.length;
   const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
@@ -714,7 +715,7 @@ void World::set_angle(int side, double angle) {
 void World::strike(int side, double omega) {
   const FlipperSpec& f = spec_.flippers[side];
   Vec2 n;
-  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, angle_[side], &n);
+  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, axis_[side], &n);
   const Vec2 cp = p_ - n * spec_.ball_radius;
   resolve(Hit{0, n, 0}, flipper_body_[side], perp(cp - f.pivot) * omega);
 }
@@ -771,7 +772,7 @@ void World::push_out_of_everything() {
       const FlipperSpec& f = spec_.flippers[s];
       Vec2 n;
       const double d =
-          flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, angle_[s], &n) - r;
+          flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, axis_[s], &n) - r;
       if (d < 0) {
         p_ += n * (-d + 1e-9);
         const double vn = v_.dot(n);

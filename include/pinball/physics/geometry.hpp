@@ -77,16 +77,19 @@ void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi);
 // is not null it receives the outward unit normal at the closest surface point.
 double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
                         double angle, Vec2* normal);
+// The same with the axis (cos angle, sin angle) given, for a caller that has it already.
+double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
+                        const Vec2& axis, Vec2* normal);
 
-// A flipper turning from angle `from` towards `to` (radians, either direction) about `pivot`
-// while a ball of radius r stays at p: the first angle at which it touches the ball, exactly
-// (no sampling): the ball's orbit about the pivot is intersected with the flipper's outline
-// grown by r. Returns `from` if it touches already, nullopt if the sweep misses the ball.
 // True when a press from rest would touch a ball of radius r at p: the ball is inside the
 // flipper's swept sector (grown by r), the only place an instant flip can reach it.
 bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length, double r1,
                       double r2, double rest, double up);
 
+// A flipper turning from angle `from` towards `to` (radians, either direction) about `pivot`
+// while a ball of radius r stays at p: the first angle at which it touches the ball, exactly
+// (no sampling): the ball's orbit about the pivot is intersected with the flipper's outline
+// grown by r. Returns `from` if it touches already, nullopt if the sweep misses the ball.
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
                                           double r1, double r2, double from, double to);
 

@@ -264,6 +264,7 @@ class World {
   double stuck_since_ = 0;
   std::array<bool, 2> up_{false, false};
   std::array<double, 2> angle_{0, 0};
+  std::array<Vec2, 2> axis_{Vec2(1, 0), Vec2(1, 0)};  // (cos, sin) of angle_, by build_flipper
   std::vector<Contact> contacts_;
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
