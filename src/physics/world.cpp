@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 
@@ -688,8 +689,9 @@ void World::step() {
   ++steps_;
 
   const double r = spec_.ball_radius;
-  if (!std::isfinite(p_.x()) || !std::isfinite(p_.y()) || p_.x() < -r || p_.x() > spec_.width + r ||
-      p_.y() > spec_.height + r) {
+  // Off the table, or not a number (every comparison with NaN is false; -inf fails the last).
+  if (!(p_.x() >= -r && p_.x() <= spec_.width + r && p_.y() <= spec_.height + r &&
+        p_.y() > -std::numeric_limits<double>::infinity())) {
     end_ball(BallEnd::kEscaped);
   } else if (p_.y() < spec_.drain_y) {
     end_ball(BallEnd::kDrained);
