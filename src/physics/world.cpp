@@ -794,7 +794,10 @@ void World::push_out_of_everything() {
         moved = true;
       }
     }
-    for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    // A ball whose clearance cell has a positive bound overlaps no static shape (a path of
+    // length 0 is then clear of them all): nothing to test.
+    const bool statics_clear = static_reach(Vec2(0, 0), 0.0) == kNone;
+    for (std::size_t i = 0; !statics_clear && i < shapes_.size(); ++i) {
       const Shape& sh = shapes_[i];
       if (sh.one_way) continue;  // a ball passing a gate from behind overlaps it: no push
       // Only a shape whose box, grown by the ball's radius, holds the centre can overlap it.
