@@ -218,6 +218,7 @@ void World::build_clearance() {
   for (std::size_t i = 0; i < made.size(); ++i) {
     if (made[i].first == key) {
       clear_ = made[i].second;
+      clear_cells_ = clear_->data();
       std::rotate(made.begin() + static_cast<std::ptrdiff_t>(i),
                   made.begin() + static_cast<std::ptrdiff_t>(i) + 1, made.end());
       return;
@@ -266,22 +267,8 @@ void World::build_clearance() {
   auto grid = std::make_shared<std::vector<ClearCell>>(n);
   for (std::size_t j = 0; j < n; ++j) (*grid)[j] = ClearCell{bound(c1[j]), bound(c2[j]), k1[j]};
   clear_ = grid;
+  clear_cells_ = clear_->data();
   made.emplace_back(std::move(key), clear_);
-}
-
-int World::static_reach(const Vec2& u, double t_max) const {
-  if (!open_flight_) return kAny;
-  const double fx = (p_.x() - clear_origin_.x()) * inv_clear_cell_;
-  const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
-  // Outside the grid (or not a number): no bound, search in full.
-  if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return kAny;
-  const ClearCell& c = (*clear_)[static_cast<std::size_t>(static_cast<int>(fy)) *
-                                     static_cast<std::size_t>(clear_w_) +
-                                 static_cast<std::size_t>(static_cast<int>(fx))];
-  const double len2 = u.squaredNorm() * (t_max * t_max);
-  if (len2 < static_cast<double>(c.all) * c.all) return kNone;
-  if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
-  return kAny;
 }
 
 void World::build_flipper(int side) {

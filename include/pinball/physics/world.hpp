@@ -237,7 +237,20 @@ class World {
   // near one shape and clear of the others, as when it slides along a wall), or maybe any
   // (kAny: search in full).
   static constexpr int kUnknown = -3, kNone = -2, kAny = -1;
-  int static_reach(const Vec2& u, double t_max) const;
+  int static_reach(const Vec2& u, double t_max) const {
+    if (!open_flight_) return kAny;
+    const double fx = (p_.x() - clear_origin_.x()) * inv_clear_cell_;
+    const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
+    // Outside the grid (or not a number): no bound, search in full.
+    if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return kAny;
+    const ClearCell& c = clear_cells_[static_cast<std::size_t>(static_cast<int>(fy)) *
+                                          static_cast<std::size_t>(clear_w_) +
+                                      static_cast<std::size_t>(static_cast<int>(fx))];
+    const double len2 = u.squaredNorm() * (t_max * t_max);
+    if (len2 < static_cast<double>(c.all) * c.all) return kNone;
+    if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
+    return kAny;
+  }
   // True when the path p + u t, t in [0, t_max], meets nothing for certain: clear of the static
   // shapes, and its box apart from both flippers' and every standing drop target's. Then
   // find_hit would find no contact; advance() moves such a ball without asking it. `reach` is
@@ -253,6 +266,7 @@ class World {
     std::int32_t nearest;  // the shape of the smallest bound, or -1 (none within the cap)
   };
   std::shared_ptr<const std::vector<ClearCell>> clear_;  // shared by Worlds of the same table
+  const ClearCell* clear_cells_ = nullptr;               // clear_'s cells
   bool open_flight_ = true;
   std::uint64_t open_moves_ = 0;
 
