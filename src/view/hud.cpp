@@ -584,6 +584,29 @@ void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<Dra
              "panel");
 }
 
+void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
+  cairo_rectangle(cr, l.field.x, l.field.y, l.field.w, l.field.h);
+  cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+  cairo_fill(cr);
+  if (s.help()) return;
+  Painter p(cr, log);
+  const TableSpec& t = s.table();
+  const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.55));
+  const double avail = l.field.w - 4;
+  auto fit = [&](const std::string& text, double size, bool bold) {
+    const double w = p.width(text, size, bold);
+    return w > avail ? std::max(kMinText, size * avail / w) : size;
+  };
+  const double big = fit("PAUSED", font_px(l, 0.045, 18), true);
+  const double small = fit("P to resume", font_px(l, 0.016, 9), false);
+  // The second line's top clear of the first's descent, however small the window.
+  const double y2 = c.y() + std::max(font_px(l, 0.03, 12), p.descent(big) + p.ascent(small) + 1);
+  p.draw(p.cut("PAUSED", big, true, avail), c.x(), c.y(), big, kText, Align::kCentre, true,
+         l.field, "pause");
+  p.draw(p.cut("P to resume", small, false, avail), c.x(), y2, small, kLabel, Align::kCentre,
+         false, l.field, "pause");
+}
+
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
   static const char* const kKeys[][2] = {
       {"Left Shift / Z", "left flipper (hold)"},
@@ -600,7 +623,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
       {"H", "overlay: control region, decisions"},
       {"M", "sound off / on"},
       {"F1 / ?", "this help (it pauses the game)"},
-      {"Esc", "quit"},
+      {"Esc", "quit (closes this help first)"},
   };
   Painter p(cr, log);
   std::string mode;

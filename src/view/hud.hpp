@@ -30,6 +30,9 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
 // A panel covers the table (versus results, initials entry): frames are then drawn whole.
 bool panel_showing(const Session& s);
 void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
+// The pause veil over the table, and "PAUSED / P to resume" on it unless the help panel,
+// which says the game waits, is shown over it (the words would show through the panel).
+void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
 // The F1 help panel: every key, fitted inside its border.
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
 

@@ -609,18 +609,6 @@ void draw_overlay_text(cairo_t* cr, const Layout& l, const Session& s, const Ove
 }
 
 // The pause veil.
-void draw_pause(cairo_t* cr, const Layout& l, const Session& s) {
-  const TableSpec& t = s.table();
-  {
-    cairo_rectangle(cr, l.field.x, l.field.y, l.field.w, l.field.h);
-    cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
-    cairo_fill(cr);
-    const Vec2 c = l.to_px(Vec2(t.width / 2, t.height * 0.55));
-    text(cr, "PAUSED", c.x(), c.y(), font_px(l, 0.045, 18), kText, Align::kCentre, true);
-    text(cr, "P to resume", c.x(), c.y() + font_px(l, 0.03, 12), font_px(l, 0.016, 9), kLabel,
-         Align::kCentre);
-  }
-}
 
 }  // namespace
 
@@ -861,7 +849,7 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, boo
   if (!bonus_showing(s)) hud::draw_prompts(cr, l, s, z.prompt_y, &frame_texts_);
   if (s.overlay()) draw_overlay_text(cr, l, s, info);
   // The pause veil, versus results and initials entry, then the help panel, over everything.
-  if (s.paused()) draw_pause(cr, l, s);
+  if (s.paused()) hud::draw_pause(cr, l, s, &frame_texts_);
   hud::draw_panels(cr, l, s, &frame_texts_);
   if (s.help()) hud::draw_help(cr, l, s, &frame_texts_);
 }

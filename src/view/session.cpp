@@ -264,11 +264,20 @@ void Session::toggle_help() {
 void Session::toggle_pause() {
   paused_by_help_ = false;
   paused_ = !paused_;
+  if (!paused_) help_ = false;  // the ball must not run behind the panel either
   if (paused_) {
     pulling_ = false;
     release_person_flippers();
   } else {
     accumulator_ = 0;  // no catch-up for the time spent paused
+  }
+}
+
+void Session::quit_key() {
+  if (help_) {
+    toggle_help();
+  } else {
+    request_quit();
   }
 }
 

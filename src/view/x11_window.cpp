@@ -652,7 +652,7 @@ class X11FrontEnd {
           s_.toggle_versus();
           break;
         case KeyAction::kQuit:
-          s_.request_quit();
+          s_.quit_key();
           break;
         case KeyAction::kNone:
           break;

@@ -112,6 +112,34 @@ TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
   for (const auto& [w, h] : kSizes) check_texts(watch, w, h, "watch");
   play.toggle_help();
   for (const auto& [w, h] : kSizes) check_texts(play, w, h, "help");
+  play.toggle_help();
+  play.toggle_pause();
+  for (const auto& [w, h] : kSizes) check_texts(play, w, h, "paused");
+}
+
+std::vector<std::string> texts_of(Session& s, const std::string& where) {
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 442, 1000);
+  Renderer r;
+  r.draw(img, s, FrameStats{60, 1});
+  std::vector<std::string> out;
+  for (const DrawnText& t : r.texts()) {
+    if (t.where == where) out.push_back(t.text);
+  }
+  cairo_surface_destroy(img);
+  return out;
+}
+
+// The pause veil says PAUSED, but not under the help panel, through which it would show.
+TEST(Hud, PausedIsWrittenOnTheVeilButNotUnderTheHelpPanel) {
+  Session s(options(fresh_dir("paused")));
+  s.toggle_pause();
+  EXPECT_EQ(texts_of(s, "pause"), (std::vector<std::string>{"PAUSED", "P to resume"}));
+  s.toggle_help();
+  ASSERT_TRUE(s.paused());
+  EXPECT_TRUE(texts_of(s, "pause").empty());
+  EXPECT_FALSE(texts_of(s, "help").empty());
+  s.toggle_help();
+  EXPECT_EQ(texts_of(s, "pause").size(), 2u) << "closed, the help leaves the pause as it was";
 }
 
 TEST(Hud, VersusPanelsFitAtEverySize) {

@@ -337,6 +337,27 @@ TEST(Session, HelpPausesAPersonsBallAndClosingItResumes) {
   EXPECT_TRUE(s.paused());
 }
 
+// The keys a player tries to leave the help with: P resumes and closes it (the ball never
+// runs behind the panel), Esc closes it instead of quitting, and quits only once it is gone.
+TEST(Session, PAndEscLeaveTheHelpPanelWithoutABallBehindItOrAQuit) {
+  Session s(arcade(fresh_dir("help-keys")));
+  full_plunge(s);
+  ASSERT_TRUE(s.game().ball_in_play());
+  s.toggle_help();
+  ASSERT_TRUE(s.help() && s.paused());
+  s.toggle_pause();
+  EXPECT_FALSE(s.paused());
+  EXPECT_FALSE(s.help()) << "resumed with the help still over the table";
+  s.toggle_help();
+  ASSERT_TRUE(s.help() && s.paused());
+  s.quit_key();
+  EXPECT_FALSE(s.help());
+  EXPECT_FALSE(s.paused()) << "Esc closes the help as F1 does, resuming what it paused";
+  EXPECT_FALSE(s.quit_requested());
+  s.quit_key();
+  EXPECT_TRUE(s.quit_requested());
+}
+
 TEST(Session, AScoresFileThatCannotBeWrittenIsSaidInTheSession) {
   const std::string dir = fresh_dir("unwritable");
   std::ofstream(dir + "/file") << "x";

@@ -488,6 +488,37 @@ TEST_F(Window, ALostXConnectionEndsCleanlyWithTheBallsSaved) {
   EXPECT_EQ(read_scores(dir_ + "/scores.csv").size(), 1u);
 }
 
+// Real key events: Esc with the help up closes it (the game goes on, the ball moving again);
+// Esc again quits; P with the help up resumes and closes it.
+TEST_F(Window, EscClosesTheHelpBeforeItQuitsAndPClosesItToo) {
+  start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
+  tap(XK_space);
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 3));
+  tap(XK_F1);
+  ASSERT_TRUE(child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; }, 2));
+  tap(XK_p);
+  ASSERT_TRUE(child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "0" && field(s, "paused") == "0"; }, 2))
+      << "P resumes and closes the help";
+  tap(XK_F1);
+  ASSERT_TRUE(child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; }, 2));
+  tap(XK_Escape);
+  const auto closed = child_->wait_line(
+      [](const std::string& s) { return field(s, "help") == "0" && field(s, "paused") == "0"; }, 2);
+  ASSERT_TRUE(closed.has_value()) << "Esc closes the help";
+  // Still running: the ball moves on.
+  ASSERT_TRUE(child_->wait_line(
+      [&](const std::string& s) {
+        return field(s, "help") == "0" && (field(s, "y") != field(*closed, "y") ||
+                                           field(s, "ball") != field(*closed, "ball"));
+      },
+      3));
+  tap(XK_Escape);
+  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+}
+
 TEST_F(Window, F1PausesAPersonsBallAndF1AgainResumesIt) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});
   tap(XK_space);

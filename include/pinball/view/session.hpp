@@ -137,6 +137,7 @@ class Session {
   double plunger_pull() const;
   // A nudge key (X: 0, period: 1, Up: 2), for a person's ball in play (Game::nudge).
   void nudge_key(int direction);
+  // P: pauses or resumes; resuming also closes the help panel (no ball runs behind it).
   void toggle_pause();
   void new_game();
   void next_table();
@@ -168,6 +169,8 @@ class Session {
   void toggle_mute();
   void focus_lost();  // releases held flippers; pauses while a person plays
   void request_quit() { quit_ = true; }
+  // Esc: closes the help panel if it is open (as F1 does), else quits.
+  void quit_key();
   // Calls the controller's on_exit() (once); the window calls it when it closes.
   void finish();
   // Makes the session's game a copy of `game`, a game on the same table that something
