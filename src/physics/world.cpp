@@ -307,6 +307,16 @@ void World::build_flipper(int side) {
   }
 }
 
+void World::loosen_clearance_for_test(double metres) {
+  auto cells = std::make_shared<std::vector<ClearCell>>(*clear_);
+  for (ClearCell& c : *cells) {
+    c.all += static_cast<float>(metres);
+    c.others += static_cast<float>(metres);
+  }
+  clear_ = std::move(cells);
+  clear_cells_ = clear_->data();
+}
+
 void World::reset(std::uint64_t seed) {
   rng_.reseed(seed);
   clear_contacts();

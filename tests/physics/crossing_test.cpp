@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "../sanitized.hpp"
 #include "../test_tables.hpp"
@@ -239,13 +241,22 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
 // play the same balls with the same presses, and agree bit for bit after every step and
 // press (compared right after each press too). The shortcut must also have been taken, or the
 // test would prove nothing.
-void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
-                                              int balls) {
+// The first step or press at which `fast` (open flight on, its clearance loosened by `loosen`
+// metres when positive) and a World without open flight disagree, or nullopt; `moves` gets
+// fast's open-flight moves and `steps` the steps played.
+std::optional<std::string> first_difference_with_and_without_open_flight(
+    const TableSpec& t, const std::string& name, int balls, double loosen, std::uint64_t& moves,
+    std::int64_t& steps) {
   World fast(t, 5), full(t, 5);
   full.set_open_flight(false);
+  if (loosen > 0) fast.loosen_clearance_for_test(loosen);
   const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
-  std::int64_t steps = 0;
-  for (int ball = 0; ball < balls; ++ball) {
+  steps = 0;
+  auto where = [&](int ball, const char* what, std::int64_t k) {
+    return name + " ball " + std::to_string(ball) + " " + what + " " + std::to_string(k);
+  };
+  std::optional<std::string> diff;
+  for (int ball = 0; ball < balls && !diff; ++ball) {
     for (World* w : {&fast, &full}) {
       w->reset(derive_seed(8, static_cast<std::uint64_t>(ball)));
       w->launch();
@@ -255,23 +266,37 @@ void expect_same_with_and_without_open_flight(const TableSpec& t, const std::str
         const bool up = (k / every) % 3 != 0;
         for (World* w : {&fast, &full}) w->set_flipper((k / every) % 2, up);
         // A press moves the ball too (the struck ball flies ahead of the sweep).
-        ASSERT_EQ(fast.state_hash(), full.state_hash())
-            << name << " ball " << ball << " press " << k;
+        if (fast.state_hash() != full.state_hash()) {
+          diff = where(ball, "press", k);
+          break;
+        }
       }
       fast.step();
       full.step();
       ++steps;
-      ASSERT_EQ(fast.state_hash(), full.state_hash()) << name << " ball " << ball << " step " << k;
-      ASSERT_EQ(fast.contacts(), full.contacts()) << name << " ball " << ball << " step " << k;
+      if (fast.state_hash() != full.state_hash() || fast.contacts() != full.contacts()) {
+        diff = where(ball, "step", k);
+        break;
+      }
       fast.clear_contacts();
       full.clear_contacts();
     }
-    ASSERT_EQ(fast.ball_in_play(), full.ball_in_play()) << name << " ball " << ball;
+    if (!diff && fast.ball_in_play() != full.ball_in_play()) diff = where(ball, "end", 0);
   }
   EXPECT_EQ(full.open_flight_moves(), 0u);
-  EXPECT_GT(fast.open_flight_moves(), 0u) << name;
+  moves = fast.open_flight_moves();
+  return diff;
+}
+
+void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
+                                              int balls) {
+  std::uint64_t moves = 0;
+  std::int64_t steps = 0;
+  const auto diff = first_difference_with_and_without_open_flight(t, name, balls, 0, moves, steps);
+  ASSERT_FALSE(diff) << "open flight changed the game at " << *diff;
+  EXPECT_GT(moves, 0u) << name;
   std::cout << "[ info ] " << name << ": " << steps << " steps, "
-            << 100.0 * static_cast<double>(fast.open_flight_moves()) / static_cast<double>(steps)
+            << 100.0 * static_cast<double>(moves) / static_cast<double>(steps)
             << "% of them in open flight\n";
 }
 
@@ -288,6 +313,20 @@ TEST(OpenFlight, ChangesNothingOnTheHostileTables) {
     const TableSpec t = load_table(e.path().string());
     expect_same_with_and_without_open_flight(t, e.path().stem().string(),
                                              pinball_test::cases(t.time_step < 1e-4 ? 2 : 30));
+  }
+}
+
+// The negative control: the comparison above does see an unsound shortcut. Every clearance
+// bound made 4 mm too generous (on both bounds, so the single-shape search is unsound too),
+// the same balls differ from the full search within a few balls on each paper table.
+TEST(OpenFlight, TheComparisonSeesClearanceBoundsMadeTooGenerous) {
+  for (const char* name : {"single", "composite"}) {
+    std::uint64_t moves = 0;
+    std::int64_t steps = 0;
+    const auto diff = first_difference_with_and_without_open_flight(
+        load_table(shipped(name)), name, 20, 0.004, moves, steps);
+    EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
+    if (diff) std::cout << "[ info ] loosened by 4 mm, " << name << " differs at " << *diff << "\n";
   }
 }
 

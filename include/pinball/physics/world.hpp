@@ -161,6 +161,10 @@ class World {
   // a collision search (the clearance grid, world.cpp). Off, every move searches in full: for
   // tests, which check that the two give the same World bit for bit.
   void set_open_flight(bool on) { open_flight_ = on; }
+  // The tests' negative control: every clearance bound of this World (its own copy; other
+  // Worlds of the table keep theirs) made `metres` too generous, so that open flight is
+  // unsound and the comparison with it off must see a difference. Never in the game.
+  void loosen_clearance_for_test(double metres);
   // Moves made that way since the World was made (not in a snapshot: it changes no outcome).
   std::uint64_t open_flight_moves() const { return open_moves_; }
 
