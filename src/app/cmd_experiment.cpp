@@ -97,21 +97,51 @@ std::string self_exe() {
   return ec ? std::string("pinball") : p.string();
 }
 
-// The --set options for run r: AGENT:key=value for that agent, all:key=value for learners.
-std::string settings_for(const Run& r, const ExperimentOptions& o) {
-  std::string out;
+// The key=value settings for run r: AGENT:key=value for that agent, all:key=value for
+// learners.
+std::vector<std::string> settings_list(const Run& r, const ExperimentOptions& o) {
+  std::vector<std::string> out;
   for (const auto& s : o.settings) {
     const auto colon = s.find(':');
     const std::string who = s.substr(0, colon);
-    if (who == r.agent || (who == "all" && r.learner))
-      out += " --set " + quote(s.substr(colon + 1));
+    if (who == r.agent || (who == "all" && r.learner)) out.push_back(s.substr(colon + 1));
   }
   return out;
 }
 
-// What a run is made with, one line: what must agree for a folder to be resumed.
-std::string run_description(const Run& r, const ExperimentOptions& o, const std::string& table) {
-  std::string d = "agent " + r.agent + ", table " + table + ", seed " + std::to_string(r.seed);
+// The same as --set options.
+std::string settings_for(const Run& r, const ExperimentOptions& o) {
+  std::string out;
+  for (const auto& s : settings_list(r, o)) out += " --set " + quote(s);
+  return out;
+}
+
+// Every parameter of the agent made with these settings ("none" for an agent without any).
+// Made once per agent and settings: some agents take seconds to build (their tables).
+std::string parameters_text(const std::string& name, const TableSpec& table,
+                            const std::vector<std::string>& settings) {
+  static std::map<std::string, std::string> made;
+  char fp[32];
+  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
+  std::string key = name + "\n" + fp;
+  for (const std::string& s : settings) key += "\n" + s;
+  auto it = made.find(key);
+  if (it == made.end()) {
+    const auto agent = make_agent(name, table, settings);
+    const auto* p = dynamic_cast<const ParamAgent*>(agent.get());
+    it = made.emplace(key, p && !p->params().all().empty() ? p->params().serialize() : "none")
+             .first;
+  }
+  return it->second;
+}
+
+// What a run is made with. The first line, what must agree for a folder to be resumed or
+// paired: the options. The second: the table's fingerprint and every parameter of the agent
+// as the build resolves it (defaults included), so that a table edited under the same name or
+// a build with other defaults is refused too. (Folders made before the second line existed
+// have only the first; check_recorded then compares that alone.)
+std::string run_description(const Run& r, const ExperimentOptions& o, const TableSpec& table) {
+  std::string d = "agent " + r.agent + ", table " + table.name + ", seed " + std::to_string(r.seed);
   if (r.learner) {
     d += ", balls " + std::to_string(o.balls) + ", block " + std::to_string(o.block);
   }
@@ -121,7 +151,10 @@ std::string run_description(const Run& r, const ExperimentOptions& o, const std:
     d += ", greedy every " + std::to_string(o.greedy_every) + " balls over " +
          std::to_string(o.greedy_balls) + " held-out balls";
   }
-  return d + "\n";
+  char fp[32];
+  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
+  return d + "\ntable fingerprint " + fp + ", parameters: " +
+         parameters_text(r.agent, table, settings_list(r, o)) + "\n";
 }
 
 // The shell command that performs one run: train (learners) then eval, every output into
@@ -545,13 +578,23 @@ void check_recorded(const std::vector<Run>& runs, const ExperimentOptions& o,
     if (!fs::exists(made)) continue;
     std::ifstream in(made);
     std::string recorded((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string wanted = run_description(r, o, table.name);
-    if (recorded != wanted) {
-      throw UserError(made.string() + ": this run was made with other settings:\n  " +
-                      recorded.substr(0, recorded.find('\n')) + "\nnot:\n  " +
-                      wanted.substr(0, wanted.find('\n')) +
-                      "\nUse another --out, or delete the folder to start it again.");
-    }
+    const std::string wanted = run_description(r, o, table);
+    const std::string first = wanted.substr(0, wanted.find('\n') + 1);
+    // A folder from before the second line: its first line alone.
+    const bool one_line = recorded.find('\n') + 1 == recorded.size();
+    if (recorded == wanted || (one_line && recorded == first)) continue;
+    const bool same_options = recorded.rfind(first, 0) == 0;
+    auto line = [](const std::string& text, bool second) {
+      std::size_t from = second ? text.find('\n') + 1 : 0;
+      if (second && from == 0) return std::string("(none)");
+      return text.substr(from, text.find('\n', from) - from);
+    };
+    throw UserError(made.string() + ": this run was made " +
+                    (same_options ? "with another table of that name, or a build with other "
+                                    "agent defaults:\n  "
+                                  : "with other settings:\n  ") +
+                    line(recorded, same_options) + "\nnot:\n  " + line(wanted, same_options) +
+                    "\nUse another --out, or delete the folder to start it again.");
   }
 }
 
@@ -573,7 +616,7 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
       const Run* r = todo[next++];
       fs::create_directories(r->dir, ec);
       if (ec) throw UserError(r->dir.string() + ": cannot create: " + ec.message());
-      write_file_atomic((r->dir / "run.txt").string(), run_description(*r, o, table.name));
+      write_file_atomic((r->dir / "run.txt").string(), run_description(*r, o, table));
       const std::string cmd = logged_command(*r, o, table_path, exe);
       const pid_t pid = fork();
       if (pid < 0) throw UserError("cannot start a run: fork failed");
@@ -665,10 +708,14 @@ int run_experiment(ExperimentOptions o) {
     // aggregate, resume and refuse other settings exactly like a plain run's.
     const std::string exe = self_exe();
     for (const Run& r : runs) {
-      std::string desc = run_description(r, o, table.name);
-      desc.pop_back();  // its newline: printf '%s\n' writes it back
-      std::printf("mkdir -p %s && printf '%%s\\n' %s > %s && %s\n", quote(r.dir.string()).c_str(),
-                  quote(desc).c_str(), quote((r.dir / "run.txt").string()).c_str(),
+      // Its two lines as two arguments (printf '%s\n' writes each with its newline), so that
+      // the command stays on one line.
+      const std::string desc = run_description(r, o, table);
+      const std::size_t nl = desc.find('\n');
+      const std::string one = desc.substr(0, nl), two = desc.substr(nl + 1, desc.size() - nl - 2);
+      std::printf("mkdir -p %s && printf '%%s\\n' %s %s > %s && %s\n",
+                  quote(r.dir.string()).c_str(), quote(one).c_str(), quote(two).c_str(),
+                  quote((r.dir / "run.txt").string()).c_str(),
                   logged_command(r, o, table_path, exe).c_str());
     }
     return 0;

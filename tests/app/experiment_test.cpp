@@ -342,6 +342,9 @@ TEST(Experiment, SetReachesTheAgentItNamesLearnerOrNotAndAllOnlyTheLearners) {
   std::string q_line, cheat_line;
   std::getline(lines, q_line);
   std::getline(lines, cheat_line);
+  // The commands, after what they write into run.txt (which lists every parameter).
+  q_line = q_line.substr(q_line.find("run.txt"));
+  cheat_line = cheat_line.substr(cheat_line.find("run.txt"));
   ASSERT_NE(cheat_line.find(" eval --agent cheat"), std::string::npos) << r.out;
   EXPECT_NE(cheat_line.find("--set 'composite_state=0'"), std::string::npos) << cheat_line;
   EXPECT_EQ(cheat_line.find("nvx"), std::string::npos) << cheat_line;
@@ -382,6 +385,39 @@ TEST(Experiment, AFolderMadeWithOtherSettingsIsRefusedNotMixed) {
   }
   EXPECT_EQ(slurp(d / "aggregate.json"), agg) << "a refused run changed the folder";
   EXPECT_EQ(run(base + " --balls 50 --set q:nvx=3").code, 0);  // the same: resumes (done)
+}
+
+// run.txt's second line: the table's fingerprint and the agent's parameters as resolved
+// (defaults included). A table edited under the same name is refused, not mixed in; a folder
+// from before the second line existed (its first line only) still resumes.
+TEST(Experiment, AFolderMadeOnAnEditedTableOfTheSameNameIsRefused) {
+  const fs::path d = fresh_dir("exp_fp"), tables = fresh_dir("exp_fp_tables");
+  const fs::path table = tables / "mine.toml";
+  fs::create_directories(tables);
+  fs::copy_file(std::string(PINBALL_TABLES_DIR) + "/single.toml", table);
+  const std::string base = "experiment --table " + table.string() +
+                           " --agents q --seeds 1 --eval-balls 20 --jobs 1 --balls 50 --out " +
+                           d.string();
+  const Result first = run(base);
+  ASSERT_EQ(first.code, 0) << first.out;
+  const fs::path txt = d / "q" / "seed-1" / "run.txt";
+  const std::string made = slurp(txt);
+  const auto nl = made.find('\n');
+  ASSERT_NE(nl, std::string::npos);
+  const std::string second = made.substr(nl + 1);
+  EXPECT_EQ(second.rfind("table fingerprint ", 0), 0u) << made;
+  EXPECT_NE(second.find("alpha="), std::string::npos) << "the defaults too: " << made;
+  EXPECT_EQ(run(base).code, 0);  // the same table: resumes (done)
+  // The same name, one number changed.
+  std::string text = slurp(table);
+  text.replace(text.find("jitter_deg = 1.0"), 16, "jitter_deg = 1.5");
+  std::ofstream(table, std::ios::trunc) << text;
+  const Result edited = run(base);
+  EXPECT_EQ(edited.code, 2) << edited.out;
+  EXPECT_NE(edited.out.find("with another table of that name"), std::string::npos) << edited.out;
+  // A folder of an older build (one line): accepted on its first line alone.
+  std::ofstream(txt, std::ios::trunc) << made.substr(0, nl + 1);
+  EXPECT_EQ(run(base).code, 0) << "a one-line run.txt of the same options resumes";
 }
 
 TEST(Experiment, BadArgumentsExitTwo) {
