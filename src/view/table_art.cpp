@@ -422,33 +422,28 @@ void TableArt::draw_static(cairo_t* cr) const {
 
 void TableArt::label(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
                      bool bold, double alpha) const {
-  cairo_save(cr);
-  cairo_identity_matrix(cr);
-  const Vec2 p = l_.to_px(at);
-  text(cr, s, p.x(), p.y() + size * 0.36, size, c, Align::kCentre, bold, alpha);
-  cairo_new_path(cr);  // show_text leaves a current point; the next arc must not join it
-  cairo_restore(cr);
+  text_at(cr, s, at, size, c, Align::kCentre, alpha, nullptr, bold);
 }
 
 void TableArt::text_at(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
-                       Align align, double alpha, const char* where) const {
+                       Align align, double alpha, const char* where, bool bold) const {
   cairo_save(cr);
   cairo_identity_matrix(cr);
   const Vec2 p = l_.to_px(at);
   const double base = p.y() + size * 0.36;
   if (where != nullptr) {
-    select_font(cr, size, true);
+    select_font(cr, size, bold);
     cairo_font_extents_t fe;
     cairo_font_extents(cr, &fe);
-    const double w = text_width(cr, s, size, true);
+    const double w = text_width(cr, s, size, bold);
     const double x =
         align == Align::kLeft ? p.x() : (align == Align::kRight ? p.x() - w : p.x() - w / 2);
     texts_.push_back(DrawnText{
         s, PixelBox{x, base - fe.ascent, w, fe.ascent + fe.descent},
         PixelBox{0, 0, static_cast<double>(l_.width), static_cast<double>(l_.height)}, where});
   }
-  text(cr, s, p.x(), base, size, c, align, true, alpha);
-  cairo_new_path(cr);
+  text(cr, s, p.x(), base, size, c, align, bold, alpha);
+  cairo_new_path(cr);  // show_text leaves a current point; the next arc must not join it
   cairo_restore(cr);
 }
 

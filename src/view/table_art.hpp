@@ -106,8 +106,11 @@ class TableArt {
   void draw_plunger(cairo_t* cr, double pull) const;
   void label(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
              bool bold = true, double alpha = 1) const;
+  // `s` at `at` (table coordinates, vertically centred), logged into texts_ as `where` when
+  // that is given. label() is the centred form.
   void text_at(cairo_t* cr, const std::string& s, const Vec2& at, double size, const Rgb& c,
-               paint::Align align, double alpha, const char* where = nullptr) const;
+               paint::Align align, double alpha, const char* where = nullptr,
+               bool bold = true) const;
   mutable std::vector<DrawnText> texts_;  // draw_static's logged texts
 
   TableSpec t_;
