@@ -422,7 +422,10 @@ World::Box World::path_box(const Vec2& u, double t_max) const {
              std::max(p_.y(), end.y())};
 }
 
-bool World::path_clear(const Vec2& u, double t_max, int& reach) const {
+// Inlined into advance(), its one caller, which asks it once a step: as a call it cost about 4%
+// of a Flail eval's instructions (registers saved and restored around a few comparisons).
+[[gnu::always_inline]] inline bool World::path_clear(const Vec2& u, double t_max,
+                                                     int& reach) const {
   reach = static_reach(u, t_max);
   if (reach != kNone) return false;
   const Box path = path_box(u, t_max);
