@@ -502,7 +502,9 @@ void Game::score_contacts() {
       continue;
     }
     const bool drop = b.kind == Body::Kind::kDropTarget;
-    if (c.normal_speed < hit_speed || (b.points <= 0 && !drop) ||
+    // Tilted: the playfield is dead for the rest of the ball (no points, no targets down, no
+    // progress), as on a real machine; the ball still bounces, and is heard.
+    if (tilted_ || c.normal_speed < hit_speed || (b.points <= 0 && !drop) ||
         (drop && !world_.drop_target_up(b.index))) {
       Event& e = emit(EventKind::kContact);
       e.body = c.body;
@@ -533,8 +535,8 @@ void Game::score_contacts() {
 }
 
 void Game::score_rollovers() {
-  if (world_.rollovers_entered().empty()) {
-    if (!world_.contacts().empty()) world_.clear_contacts();
+  if (world_.rollovers_entered().empty() || tilted_) {  // tilted: no lane scores either
+    if (!world_.contacts().empty() || tilted_) world_.clear_contacts();
     return;
   }
   for (int i : world_.rollovers_entered()) {

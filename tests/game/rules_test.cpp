@@ -199,8 +199,11 @@ TEST(Rules, TheEndOfBallBonusIsPaidTimesTheMultiplier) {
   EXPECT_EQ(g.score() - before, bonus * 2);
 }
 
-TEST(Rules, NudgesPushTheBallWarnAndTiltWhichKillsTheFlippersAndTheBonus) {
+TEST(Rules, NudgesPushTheBallWarnAndTiltWhichKillsTheFlippersTheBonusAndTheScoring) {
   Game g = in_play();
+  roll_through(g, "lane A");  // a bonus to lose
+  const std::int64_t bonus = g.end_bonus();
+  ASSERT_GT(bonus, 0);
   g.world().place_ball(Vec2(0.25, 0.6), Vec2(0, 0));
   g.clear_events();
   g.nudge(0);  // the left key: the ball goes right
@@ -219,9 +222,18 @@ TEST(Rules, NudgesPushTheBallWarnAndTiltWhichKillsTheFlippersAndTheBonus) {
   EXPECT_EQ(count(g.events(), EventKind::kTilt), 1);
   g.press(kLeft, true);  // dead
   EXPECT_FALSE(g.world().flipper_up(kLeft));
+  // Nothing scores for the rest of the ball: no lane, no drop target (it stays up).
+  const std::int64_t score = g.score();
+  g.clear_events();
+  const auto lane = roll_through(g, "lane B");
+  EXPECT_EQ(count(lane, EventKind::kRollover), 0);
+  const auto drop = hit_drop(g, 0);
+  EXPECT_EQ(count(drop, EventKind::kDropTarget), 0);
+  EXPECT_GT(count(drop, EventKind::kContact), 0) << "the ball still meets the target";
+  EXPECT_TRUE(g.world().drop_target_up(0));
+  EXPECT_EQ(g.score(), score);
+  EXPECT_EQ(g.end_bonus(), bonus);
   // The bonus is lost to the tilt.
-  roll_through(g, "lane A");
-  ASSERT_GT(g.end_bonus(), 0);
   const auto ev = drain(g);
   EXPECT_EQ(count(ev, EventKind::kEndBonus), 0);
   EXPECT_EQ(count(ev, EventKind::kBallEnd), 1);  // and no ball saver for a tilted ball
