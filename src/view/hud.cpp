@@ -618,7 +618,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
       {"N", "new game (in versus: a new match)"},
       {"V", "versus: you and an agent, same balls"},
       {"T", "next table"},
-      {"A", "next player: you, then each agent"},
+      {"A", "next player: you, then each agent (twice in a game)"},
       {"+ / -", "speed 1/4x .. 64x (not 1x: no high score)"},
       {"H", "overlay: control region, decisions"},
       {"M", "sound off / on"},

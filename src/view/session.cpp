@@ -137,7 +137,10 @@ bool Session::set_player(int index) {
     controller_.reset();
     player_index_ = 0;
     ball_by_person_ = false;  // a ball an agent started is not a person's
-    say("you play: " + o_.player, 1.5, false);
+    // A person's game is theirs from its first ball: not the agents' game played on.
+    const bool touched = game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1;
+    if (touched && !match_) start_game();
+    say("you play: " + o_.player + (touched ? ", a new game" : ""), 1.5, false);
     return true;
   }
   std::unique_ptr<Controller> c;
@@ -335,6 +338,18 @@ void Session::next_player() {
         2, false);
     return;
   }
+  // A person's game under way is not handed to an agent by one slip of the finger (A is next
+  // to Z): the first press says what a second would do.
+  const bool under_way = !game_->game_over() && (game_->ball_in_play() || game_->score() > 0 ||
+                                                 game_->ball_number() > 1);
+  if (person_playing() && under_way && wall_ > confirm_player_until_) {
+    confirm_player_until_ = wall_ + kConfirmSeconds;
+    say(game_->ball_in_play() ? "A again: an agent plays on, and this ball is not yours"
+                              : "A again: an agent plays on with this game",
+        kConfirmSeconds, false);
+    return;
+  }
+  confirm_player_until_ = -1;
   // A broken agent (say, an unreadable file) is skipped; the person always works.
   const int n = 1 + static_cast<int>(o_.agents.size());
   for (int k = 1; k <= n; ++k) {

@@ -138,12 +138,45 @@ TEST(Session, PersonsBallIsAppendedToTheScoresFileAgentsBallIsNot) {
   EXPECT_EQ(recs[0].ball_score, s.game().ball_scores()[0]);
   EXPECT_EQ(count_lines(o.scores_path), 2) << "header and one line";
 
-  s.next_player();  // the idle agent plays ball 2 on its own
+  s.next_player();  // the game is under way: this press only warns
+  ASSERT_TRUE(s.person_playing());
+  s.next_player();  // the second: the idle agent plays ball 2 on its own
   ASSERT_FALSE(s.person_playing());
   run_until(
       s, [&] { return s.game().ball_scores().size() == 2; }, 120);
   ASSERT_EQ(s.game().ball_scores().size(), 2u);
   EXPECT_EQ(count_lines(o.scores_path), 2) << "an agent's ball is not a person's";
+}
+
+// A sits next to Z: during a person's game the first press only says what a second would do;
+// the second (within 2.5 s) hands the game on; coming back, the person gets a new game of
+// their own, not the agent's game played on. An untouched game needs no second press.
+TEST(Session, ADuringAPersonsGameAsksTwiceAndComingBackIsANewGame) {
+  Session s(options());
+  s.next_player();  // nothing played yet: at once
+  EXPECT_FALSE(s.person_playing());
+  s.next_player();  // idle -> broken (skipped) -> the person
+  ASSERT_TRUE(s.person_playing());
+  s.launch_key();
+  ASSERT_TRUE(s.game().ball_in_play());
+  s.next_player();
+  EXPECT_TRUE(s.person_playing()) << "one press takes a person's ball away";
+  ASSERT_FALSE(s.messages().empty());
+  EXPECT_NE(s.messages().back().text.find("A again"), std::string::npos);
+  s.advance(3.0);  // too late for a second press: it warns again
+  s.next_player();
+  EXPECT_TRUE(s.person_playing());
+  s.advance(1.0);
+  s.next_player();  // within the window
+  EXPECT_FALSE(s.person_playing());
+  EXPECT_EQ(s.player_name(), "idle");
+  run_until(
+      s, [&] { return s.game().score() > 0 || s.game().ball_number() > 1; }, 60);
+  s.next_player();  // back to the person (the broken agent skipped): a new game
+  ASSERT_TRUE(s.person_playing());
+  EXPECT_EQ(s.game().ball_number(), 1);
+  EXPECT_EQ(s.game().score(), 0);
+  EXPECT_TRUE(s.game().waiting_for_launch());
 }
 
 TEST(Session, ABallAnAgentStartedIsNotRecordedWhenAPersonTakesOver) {
@@ -154,8 +187,9 @@ TEST(Session, ABallAnAgentStartedIsNotRecordedWhenAPersonTakesOver) {
   run_until(
       s, [&] { return s.game().ball_in_play(); }, 5);
   ASSERT_TRUE(s.game().ball_in_play());
-  s.next_player();  // idle -> broken (skipped) -> the person
+  s.next_player();  // idle -> broken (skipped) -> the person: a new game of their own
   ASSERT_TRUE(s.person_playing());
+  EXPECT_TRUE(s.game().waiting_for_launch()) << "the agent's ball is not handed on";
   run_until(
       s, [&] { return !s.game().ball_scores().empty(); }, 120);
   EXPECT_EQ(count_lines(o.scores_path), 0);

@@ -141,6 +141,8 @@ class Session {
   void toggle_pause();
   void new_game();
   void next_table();
+  // A: the next player (you, then each agent). During your game under way the first press
+  // only warns; a second within kConfirmSeconds hands it on. Back to you: a new game.
   void next_player();
   void faster();
   void slower();
@@ -284,6 +286,9 @@ class Session {
   double initials_from_ = 0;  // wall time from which initials_key takes letters
   std::string initials_;
   bool paused_by_help_ = false;
+  // A during a person's game: a second press before this wall time hands it to an agent.
+  static constexpr double kConfirmSeconds = 2.5;
+  double confirm_player_until_ = -1;
   std::unique_ptr<Match> match_;
   std::unique_ptr<Controller> opponent_;  // the versus agent while the person plays
   std::uint64_t matches_ = 0;
