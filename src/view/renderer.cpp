@@ -842,7 +842,8 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, boo
     hud_texts_.clear();
     hud::draw_hud(cr, l, hud, s, &hud_texts_);
   }
-  draw_messages(cr, l, s, z, art_ != nullptr);
+  // Paused, the messages wait (they would run into PAUSED, which takes their place).
+  if (!s.paused()) draw_messages(cr, l, s, z, art_ != nullptr);
   if (!hud::panel_showing(s)) draw_bonus_count(cr, l, s, z);  // a versus panel covers it
   // Persistent prompts ("Space to launch", game over, whose turn), not while the bonus is
   // being counted where they go.

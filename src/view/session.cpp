@@ -529,6 +529,12 @@ std::vector<SoundCue> Session::take_cues() {
 void Session::update_swings(double wall_dt) {
   for (int side = 0; side < 2; ++side) {
     Swing& w = swing_[side];
+    // The game also drops the flippers without a press (a ball's end, a tilt): with nothing
+    // queued, the drawn flipper swings to where the flipper is.
+    if (w.targets.empty() && side < static_cast<int>(table_.flippers.size())) {
+      const double actual = game_->world().flipper_angle(side);
+      if (actual != w.angle) w.targets.push_back(actual);
+    }
     double budget = kSwingSpeed * std::max(0.0, wall_dt);
     while (!w.targets.empty()) {
       const double d = w.targets.front() - w.angle;

@@ -195,6 +195,24 @@ TEST(Session, ABallAnAgentStartedIsNotRecordedWhenAPersonTakesOver) {
   EXPECT_EQ(count_lines(o.scores_path), 0);
 }
 
+// A flipper held while the ball ends is put down by the game without a press: the drawn
+// flipper follows it down (it used to stay drawn raised until the next key).
+TEST(Session, AFlipperHeldAtTheBallsEndIsDrawnDownWithIt) {
+  Session s(options());
+  s.launch_key();
+  ASSERT_TRUE(s.game().ball_in_play());
+  s.flipper_key(kLeft, true);
+  s.advance(0.2);
+  const FlipperSpec& f = s.table().flippers[kLeft];
+  EXPECT_EQ(s.flipper_visual_angle(kLeft), f.up_angle);
+  run_until(
+      s, [&] { return !s.game().ball_in_play(); }, 120);
+  ASSERT_FALSE(s.game().ball_in_play());
+  s.advance(0.5);  // the key still held
+  EXPECT_EQ(s.game().world().flipper_angle(kLeft), f.rest_angle);
+  EXPECT_EQ(s.flipper_visual_angle(kLeft), f.rest_angle);
+}
+
 TEST(Session, FocusLossReleasesTheFlippersAndPausesAPerson) {
   Session s(options());
   s.flipper_key(kLeft, true);
