@@ -198,10 +198,10 @@ void Session::launch_key() {
   if (match_ && match_->phase != Match::Phase::kPerson) {
     switch (match_->phase) {
       case Match::Phase::kAgent:
-        skip_agent_ball();
+        if (wall_ - match_->agent_since >= kVersusHurrySeconds) skip_agent_ball();
         break;
       case Match::Phase::kResult:
-        next_versus_ball();
+        if (wall_ - match_->result_since >= kVersusHurrySeconds) next_versus_ball();
         break;
       default:  // the final result: a new match against the same agent
         begin_versus(std::move(opponent_));

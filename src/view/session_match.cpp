@@ -249,6 +249,7 @@ void Session::begin_person_turn() {
 
 void Session::begin_agent_turn() {
   match_->phase = Match::Phase::kAgent;
+  match_->agent_since = wall_;
   game_->new_game(ball_seed());
   controller_ = std::move(opponent_);
   agent_wait_ = 0;

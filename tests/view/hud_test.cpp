@@ -152,11 +152,13 @@ TEST(Hud, VersusPanelsFitAtEverySize) {
     full_plunge(s);
     run_until(
         s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 600);
+    s.advance(kVersusHurrySeconds);
     s.launch_key();  // skip the agent's ball
     ASSERT_EQ(s.match()->phase, Match::Phase::kResult);
     if (ball == 0) {
       for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus result");
     }
+    s.advance(kVersusHurrySeconds);
     s.launch_key();
   }
   ASSERT_EQ(s.match()->phase, Match::Phase::kFinal);

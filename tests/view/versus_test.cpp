@@ -114,6 +114,9 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   full_plunge(s);
   ASSERT_TRUE(run_until(
       s, [&] { return s.match()->phase == Match::Phase::kAgent; }, 300));
+  s.launch_key();  // a hurried Space, as the person's ball drains: not a skip
+  EXPECT_EQ(s.match()->phase, Match::Phase::kAgent);
+  s.advance(kVersusHurrySeconds);
   (void)s.take_cues();
   s.launch_key();  // Space: skip to the agent's score
   ASSERT_EQ(s.match()->phase, Match::Phase::kResult) << s.status();
@@ -124,6 +127,9 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   EXPECT_TRUE(s.popups().empty()) << s.popups().size() << " popups";
   EXPECT_TRUE(s.messages().empty()) << s.messages().size() << " messages";
   EXPECT_TRUE(s.take_cues().empty());
+  s.launch_key();  // at once: the result stays up
+  EXPECT_EQ(s.match()->phase, Match::Phase::kResult);
+  s.advance(kVersusHurrySeconds);
   s.launch_key();  // Space: on (the last ball: the final result)
   ASSERT_EQ(s.match()->phase, Match::Phase::kFinal);
   if (s.entering_initials()) s.initials_done(false);  // a first game is a new high game

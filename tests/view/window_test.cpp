@@ -561,6 +561,15 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   const double panel_x = l.field.x + (l.field.w - std::min(l.field.w * 0.94, l.content.w - 4)) / 2;
   const Vec2 probe = l.to_model(Vec2(panel_x + 3, l.field.y + l.field.h * 0.5));
   const unsigned long before = window_pixel(probe);
+  // Space skips only once the agent's ball (or the result) has been up a second: a hurried
+  // Space as the person's ball drains is not a skip.
+  const auto settle = [&] {
+    const double until = now() + kVersusHurrySeconds + 0.1;
+    while (now() < until) {
+      child_->drain();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  };
   for (int ball = 1; ball <= 2; ++ball) {
     const std::string n = std::to_string(ball) + "/2";
     ASSERT_TRUE(child_->wait_line(
@@ -572,12 +581,15 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
     ASSERT_TRUE(
         child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "agent"; }, 60))
         << child_->stderr_text();
+    settle();
     tap(XK_space);  // skip the agent's ball
     ASSERT_TRUE(child_->wait_line(
         [](const std::string& s) { return field(s, "vs_phase") == "result"; }, 10));
     if (ball == 2) break;
+    settle();
     tap(XK_space);  // on to the next ball
   }
+  settle();
   tap(XK_space);
   ASSERT_TRUE(
       child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "final"; }, 5));

@@ -51,6 +51,10 @@ inline constexpr double kSwingSpeed = 22.0;
 inline constexpr std::size_t kMaxPendingCues = 512;
 // Versus: how long (wall s) a ball's two scores stay up before the next ball (Space: at once).
 inline constexpr double kVersusResultSeconds = 4.0;
+// Versus: Space skips the agent's ball, or the result, only once it has been up this long
+// (wall s): a Space hit as the person's ball drains (to launch the next, as in play) must not
+// skip the agent's ball the person wanted to watch.
+inline constexpr double kVersusHurrySeconds = 1.0;
 // Versus match k of a session with seed S is seeded derive_seed(S, kVersusStream + k); its
 // ball i, for the person and the agent alike, derive_seed(that, i).
 inline constexpr std::uint64_t kVersusStream = 1ull << 40;
@@ -92,6 +96,7 @@ struct Match {
   Phase phase = Phase::kPerson;
   std::vector<std::int64_t> person, agent_scores;  // per ball, in order
   double result_since = 0;                         // wall time the last result went up
+  double agent_since = 0;                          // wall time the agent's ball began
   std::int64_t person_total() const;
   std::int64_t agent_total() const;
   // person - agent on the balls both played.
