@@ -557,10 +557,11 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
   if (const Match* m = s.match()) {
     line("ball " + std::to_string(m->ball + 1) + " of " + std::to_string(m->balls) +
              ": your turn, then " + m->agent + "'s on the same ball",
-         c.y() - size * 3.2, size * 0.85, kAccent, true);
-    if (m->ball == 0) {
-      line("you have the plunger and nudges; agents launch at full strength, no nudges",
-           c.y() - size * 1.7, size * 0.75, kLabel, false);
+         c.y() - size * 3.6, size * 0.85, kAccent, true);
+    if (m->ball == 0) {  // two lines: one was cut short at the window's usual width
+      line("you have the plunger and nudges;", c.y() - size * 2.35, size * 0.75, kLabel, false);
+      line("agents launch at full strength, no nudges", c.y() - size * 1.35, size * 0.75, kLabel,
+           false);
     }
   }
   const char* prompt = !plunger               ? "Space to launch"

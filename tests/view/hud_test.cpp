@@ -148,6 +148,20 @@ TEST(Hud, VersusPanelsFitAtEverySize) {
   o.balls = 2;
   Session s(o);
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus, ball 1");
+  // At the window's and the screenshot's usual sizes the first ball's prompts are whole.
+  for (const auto& [w, h] : {std::pair{442, 1000}, std::pair{424, 960}}) {
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    Renderer r;
+    r.draw(img, s, FrameStats{60, 1});
+    int prompts = 0;
+    for (const DrawnText& t : r.texts()) {
+      if (t.where != "prompt") continue;
+      ++prompts;
+      EXPECT_EQ(t.text.find("…"), std::string::npos) << w << "x" << h << ": cut: " << t.text;
+    }
+    EXPECT_GE(prompts, 4) << w << "x" << h;
+    cairo_surface_destroy(img);
+  }
   for (int ball = 0; ball < 2; ++ball) {
     full_plunge(s);
     run_until(
