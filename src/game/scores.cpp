@@ -410,7 +410,8 @@ BestScores best_scores(const std::vector<ScoreRecord>& records, const std::strin
   std::map<std::pair<std::string, std::string>, Game> games;  // (game, player)
   for (const ScoreRecord& r : records) {
     const bool counts = human_use(r, table, fingerprint) == HumanUse::kCounts;
-    if (counts && (!best.ball || r.ball_score > best.ball->score)) {
+    // A ball or a game of no points is nobody's best (the HUD said "HIGH GAME 0").
+    if (counts && r.ball_score > 0 && (!best.ball || r.ball_score > best.ball->score)) {
       best.ball = HighScore{r.ball_score, r.player, "", r.game};
     }
     if (r.game.empty() || r.table != table || r.kind != PlayerKind::kPerson) continue;
@@ -422,7 +423,7 @@ BestScores best_scores(const std::vector<ScoreRecord>& records, const std::strin
     }
   }
   for (const auto& [key, g] : games) {
-    if (!g.counts || !g.last) continue;
+    if (!g.counts || !g.last || g.total <= 0) continue;
     if (!best.game || g.total > best.game->score) {
       best.game = HighScore{g.total, g.last->player, g.last->initials, key.first};
     }

@@ -324,8 +324,10 @@ std::vector<Line> initials_lines(const Session& s, double size) {
     slots += i < s.initials().size() ? s.initials()[i] : '_';
   }
   const std::int64_t total = s.match() ? s.match()->person_total() : s.game().score();
+  const int n = s.bests_balls();
   return {{"NEW HIGH GAME", size * 1.5, kAccent, true, {}},
-          {points(total), size * 1.8, kText, true, {}},
+          {points(total) + (n == 3 ? "" : "  (" + std::to_string(n) + " balls)"), size * 1.8,
+           kText, true, {}},
           {"your initials", size, kLabel, false, {}},
           {slots, size * 2.0, kAccent, true, {}},
           {"letters, Backspace, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
@@ -367,7 +369,10 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
                               : "BALL " + std::to_string(game.ball_number()) + " / " +
                                     std::to_string(game.balls_per_game());
     const auto& hg = s.bests().game;
-    h.high = hg ? "HIGH GAME " + points(hg->score) + " " + hg->shown_name() : "HIGH GAME —";
+    // High games are kept per game length: one of another length than the usual 3 says so.
+    const int n = s.bests_balls();
+    const std::string label = n == 3 ? "HIGH GAME" : "HIGH " + std::to_string(n) + "-BALL GAME";
+    h.high = hg ? label + " " + points(hg->score) + " " + hg->shown_name() : label + " —";
     if (const auto& bb = s.bests().ball)
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();

@@ -55,7 +55,7 @@ std::uint64_t Session::ball_seed() const {
 }
 
 void Session::refresh_bests() {
-  const int balls = match_ ? match_->balls : o_.balls;
+  const int balls = bests_balls();
   bests_ = best_scores(scores_, table_.name, table_.fingerprint(), balls);
   // The game in progress is no high game yet (its first balls are in scores_): HIGH GAME is
   // of the games played to the end, and this one's once it is over.

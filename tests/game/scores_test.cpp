@@ -230,6 +230,22 @@ TEST(Scores, HighGameIsTheBestGameTotalAndBestBallTheBestSingleBall) {
   EXPECT_EQ(b.game->shown_name(), "DEE");
 }
 
+// A game or a ball of no points is nobody's best: no "HIGH GAME 0".
+TEST(Scores, AGameOfNoPointsIsNoHighGame) {
+  std::vector<ScoreRecord> rs = {full("ann", 0, 0, "g1", 1), full("ann", 0, 0, "g1", 2),
+                                 full("ann", 0, 0, "g1", 3)};
+  BestScores b = best_scores(rs, "arcade", kFp, 3);
+  EXPECT_FALSE(b.game.has_value());
+  EXPECT_FALSE(b.ball.has_value());
+  rs.push_back(full("bob", 0, 0, "g2", 1));
+  rs.push_back(full("bob", 7, 7, "g2", 2));
+  rs.push_back(full("bob", 0, 7, "g2", 3));
+  b = best_scores(rs, "arcade", kFp, 3);
+  ASSERT_TRUE(b.game && b.ball);
+  EXPECT_EQ(b.game->player, "bob");
+  EXPECT_EQ(b.ball->score, 7);
+}
+
 TEST(Scores, HumanUseSaysWhyALineIsLeftOut) {
   EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "arcade", kFp), HumanUse::kCounts);
   EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "single", kFp), HumanUse::kOtherTable);

@@ -100,6 +100,7 @@ struct HighScore {
 // People's best game total and best single ball on a table, as the HUD shows them. A game is
 // the lines of one `game` id and player; it counts for `game` when every one of its lines
 // counts (human_use) and it has `balls` balls per game; its total is its largest game_score.
+// A game or ball of 0 points is no best.
 struct BestScores {
   std::optional<HighScore> game, ball;
 };

@@ -202,6 +202,8 @@ class Session {
   // People's best game total (of this many balls per game) and best single ball on this table
   // (scores file plus this session's balls; scores.hpp, best_scores).
   const BestScores& bests() const { return bests_; }
+  // The game length bests().game is of: the match's balls in versus, else the session's.
+  int bests_balls() const { return match_ ? match_->balls : o_.balls; }
   int balls_recorded() const { return balls_recorded_; }
   // Why the last scores line or replay could not be written (shown in the window); empty: ok.
   const std::string& save_error() const { return save_error_; }
