@@ -371,7 +371,8 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
     const auto& hg = s.bests().game;
     // High games are kept per game length: one of another length than the usual 3 says so.
     const int n = s.bests_balls();
-    const std::string label = n == 3 ? "HIGH GAME" : "HIGH " + std::to_string(n) + "-BALL GAME";
+    std::string label = n == 3 ? "HIGH GAME" : "HIGH " + std::to_string(n) + "-BALL GAME";
+    if (!s.person_playing()) label = "PEOPLE'S " + label;  // an agent's games never count
     h.high = hg ? label + " " + points(hg->score) + " " + hg->shown_name() : label + " —";
     if (const auto& bb = s.bests().ball)
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;

@@ -129,6 +129,22 @@ std::vector<std::string> texts_of(Session& s, const std::string& where) {
   return out;
 }
 
+// The high game is people's: watching an agent, the HUD says whose it is.
+TEST(Hud, WatchingAnAgentTheHighGameIsSaidToBePeoples) {
+  const auto has = [](const std::vector<std::string>& texts, const std::string& prefix) {
+    for (const std::string& t : texts) {
+      if (t.rfind(prefix, 0) == 0) return true;
+    }
+    return false;
+  };
+  SessionOptions o = options(fresh_dir("peoples"));
+  Session play(o);
+  EXPECT_TRUE(has(texts_of(play, "hud"), "HIGH GAME"));
+  o.first_agent = "idle";
+  Session watch(o);
+  EXPECT_TRUE(has(texts_of(watch, "hud"), "PEOPLE'S HIGH GAME"));
+}
+
 // The pause veil says PAUSED, but not under the help panel, through which it would show.
 TEST(Hud, PausedIsWrittenOnTheVeilButNotUnderTheHelpPanel) {
   Session s(options(fresh_dir("paused")));
