@@ -129,8 +129,8 @@ std::string parameters_text(const std::string& name, const TableSpec& table,
   if (it == made.end()) {
     const auto agent = make_agent(name, table, settings);
     const auto* p = dynamic_cast<const ParamAgent*>(agent.get());
-    it = made.emplace(key, p && !p->params().all().empty() ? p->params().serialize() : "none")
-             .first;
+    it =
+        made.emplace(key, p && !p->params().all().empty() ? p->params().serialize() : "none").first;
   }
   return it->second;
 }
@@ -153,8 +153,8 @@ std::string run_description(const Run& r, const ExperimentOptions& o, const Tabl
   }
   char fp[32];
   std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
-  return d + "\ntable fingerprint " + fp + ", parameters: " +
-         parameters_text(r.agent, table, settings_list(r, o)) + "\n";
+  return d + "\ntable fingerprint " + fp +
+         ", parameters: " + parameters_text(r.agent, table, settings_list(r, o)) + "\n";
 }
 
 // The shell command that performs one run: train (learners) then eval, every output into
@@ -770,6 +770,7 @@ struct PairedOptions {
 struct Recorded {
   std::string agent, table, seed, eval_balls;
   std::string balls, greedy;  // "" for a non-learner; "" without greedy curves
+  std::string fingerprint;    // the table's, from the second line ("" in older folders)
 };
 
 std::string field_of(const std::string& line, const std::string& key, const fs::path& file) {
@@ -790,12 +791,16 @@ Recorded read_recorded(const fs::path& file) {
              field_of(line, "seed", file),
              field_of(line, "eval balls", file),
              "",
+             "",
              ""};
   if (line.find(", balls ") != std::string::npos) r.balls = field_of(line, "balls", file);
   // The greedy curves' field is the line's last (run_description): "greedy every N balls over
   // M held-out balls".
   const auto g = line.rfind(", greedy every ");
   if (g != std::string::npos) r.greedy = line.substr(g + 2);
+  std::string second;
+  if (std::getline(in, second) && second.rfind("table fingerprint ", 0) == 0)
+    r.fingerprint = field_of(second, "table fingerprint", file);
   return r;
 }
 
@@ -882,6 +887,11 @@ int run_paired(const PairedOptions& o) {
       if (ra[k].table != rc[k].table)
         throw UserError("cannot pair " + where + ": tables '" + ra[k].table + "' and '" +
                         rc[k].table + "'");
+      if (!ra[k].fingerprint.empty() && !rc[k].fingerprint.empty() &&
+          ra[k].fingerprint != rc[k].fingerprint)
+        throw UserError("cannot pair " + where + ": two tables named '" + ra[k].table +
+                        "' that differ (fingerprints " + ra[k].fingerprint + " and " +
+                        rc[k].fingerprint + ")");
       if (ra[k].eval_balls != rc[k].eval_balls)
         throw UserError("cannot pair " + where + ": " + ra[k].eval_balls + " and " +
                         rc[k].eval_balls + " eval balls");

@@ -87,6 +87,12 @@ int run_replay_command(ReplayOptions o) {
                 static_cast<unsigned long long>(r.ticks), static_cast<long long>(replay.score),
                 static_cast<unsigned long long>(replay.ticks),
                 r.same ? "the same ball" : "NOT the same ball");
+    if (!r.same && replay.version < 2) {
+      std::printf(
+          "pinball replay: it was recorded before a tilted ball stopped scoring (replay format "
+          "%d): if the ball tilted, that is why\n",
+          replay.version);
+    }
     return r.same ? 0 : 1;
   }
   o.front.player = replay.player;

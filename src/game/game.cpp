@@ -379,6 +379,7 @@ void Game::nudge(int direction) {
     ++warnings_;
     if (warnings_ > n.warnings) {
       tilted_ = true;
+      skill_open_ = false;  // no lane scores now: no skill shot to make either
       for (int s = 0; s < 2; ++s) world_.set_flipper(s, false);
       emit(EventKind::kTilt);
     } else {

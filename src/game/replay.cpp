@@ -177,11 +177,16 @@ Replay parse_replay(const std::string& text, const std::string& name, bool heade
   const std::string magic = rd.next();
   if (magic.rfind(kMagic, 0) != 0)
     rd.fail("not a pinball replay (no '" + std::string(kMagic) + "' line)");
-  if (magic != std::string(kMagic) + " " + std::to_string(kReplayVersion)) {
+  int version = 0;
+  for (int v = 1; v <= kReplayVersion; ++v) {
+    if (magic == std::string(kMagic) + " " + std::to_string(v)) version = v;
+  }
+  if (version == 0) {
     rd.fail("replay format '" + magic.substr(std::strlen(kMagic)) +
-            "' is not the one this pinball reads (" + std::to_string(kReplayVersion) + ")");
+            "' is not one this pinball reads (1 to " + std::to_string(kReplayVersion) + ")");
   }
   Replay r;
+  r.version = version;
   r.table = rd.value("table");
   r.fingerprint = rd.u64("fingerprint", 16);
   r.player = rd.value("player");

@@ -326,8 +326,11 @@ std::vector<Line> initials_lines(const Session& s, double size) {
   const std::int64_t total = s.match() ? s.match()->person_total() : s.game().score();
   const int n = s.bests_balls();
   return {{"NEW HIGH GAME", size * 1.5, kAccent, true, {}},
-          {points(total) + (n == 3 ? "" : "  (" + std::to_string(n) + " balls)"), size * 1.8,
-           kText, true, {}},
+          {points(total) + (n == 3 ? "" : "  (" + std::to_string(n) + " balls)"),
+           size * 1.8,
+           kText,
+           true,
+           {}},
           {"your initials", size, kLabel, false, {}},
           {slots, size * 2.0, kAccent, true, {}},
           {"letters, Backspace, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
@@ -372,8 +375,9 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
     // High games are kept per game length: one of another length than the usual 3 says so.
     const int n = s.bests_balls();
     std::string label = n == 3 ? "HIGH GAME" : "HIGH " + std::to_string(n) + "-BALL GAME";
-    if (!s.person_playing()) label = "PEOPLE'S " + label;  // an agent's games never count
+    if (!s.person_playing() && !s.match()) label = "PEOPLE'S " + label;  // agents never count
     h.high = hg ? label + " " + points(hg->score) + " " + hg->shown_name() : label + " —";
+    if (!s.keeps_scores() && !hg) h.high.clear();  // no scores file (a Python frame): no bests
     if (const auto& bb = s.bests().ball)
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
@@ -608,10 +612,10 @@ void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<Draw
   const double small = fit("P to resume", font_px(l, 0.016, 9), false);
   // The second line's top clear of the first's descent, however small the window.
   const double y2 = c.y() + std::max(font_px(l, 0.03, 12), p.descent(big) + p.ascent(small) + 1);
-  p.draw(p.cut("PAUSED", big, true, avail), c.x(), c.y(), big, kText, Align::kCentre, true,
+  p.draw(p.cut("PAUSED", big, true, avail), c.x(), c.y(), big, kText, Align::kCentre, true, l.field,
+         "pause");
+  p.draw(p.cut("P to resume", small, false, avail), c.x(), y2, small, kLabel, Align::kCentre, false,
          l.field, "pause");
-  p.draw(p.cut("P to resume", small, false, avail), c.x(), y2, small, kLabel, Align::kCentre,
-         false, l.field, "pause");
 }
 
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {

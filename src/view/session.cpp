@@ -130,15 +130,23 @@ void Session::start_game() {
 bool Session::set_player(int index) {
   const int n = 1 + static_cast<int>(o_.agents.size());
   index = ((index % n) + n) % n;
+  if (index == 0 && player_index_ == 0 && !controller_) {
+    // Round every agent and back (none could be loaded): the person's game goes on as it was.
+    say("you play: " + o_.player, 1.5, false);
+    return true;
+  }
   recorder_->cancel();  // a ball someone else plays on is nobody's replay
   if (index == 0) {
+    const bool from_agent = player_index_ != 0;
     release_person_flippers();
     if (controller_) controller_->on_exit();
     controller_.reset();
     player_index_ = 0;
     ball_by_person_ = false;  // a ball an agent started is not a person's
-    // A person's game is theirs from its first ball: not the agents' game played on.
-    const bool touched = game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1;
+    // A person's game is theirs from its first ball: not the agents' game played on (and a
+    // person's own game, when every agent failed to load, stays theirs).
+    const bool touched =
+        from_agent && (game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1);
     if (touched && !match_) start_game();
     say("you play: " + o_.player + (touched ? ", a new game" : ""), 1.5, false);
     return true;
@@ -204,7 +212,7 @@ void Session::launch_key() {
         if (wall_ - match_->result_since >= kVersusHurrySeconds) next_versus_ball();
         break;
       default:  // the final result: a new match against the same agent
-        begin_versus(std::move(opponent_));
+        if (wall_ - match_->final_since >= kVersusHurrySeconds) begin_versus(std::move(opponent_));
         break;
     }
     return;
@@ -340,8 +348,9 @@ void Session::next_player() {
   }
   // A person's game under way is not handed to an agent by one slip of the finger (A is next
   // to Z): the first press says what a second would do.
-  const bool under_way = !game_->game_over() && (game_->ball_in_play() || game_->score() > 0 ||
-                                                 game_->ball_number() > 1);
+  const bool under_way = !game_->game_over() &&
+                         (game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1);
+  if (o_.agents.empty()) return;  // nobody to hand the game to
   if (person_playing() && under_way && wall_ > confirm_player_until_) {
     confirm_player_until_ = wall_ + kConfirmSeconds;
     say(game_->ball_in_play() ? "A again: an agent plays on, and this ball is not yours"
@@ -379,7 +388,6 @@ void Session::slower() {
 
 void Session::focus_lost() {
   pulling_ = false;
-  paused_by_help_ = false;
   release_person_flippers();
   // Watching an agent (perhaps learning) goes on in the background; a person's game waits.
   if (person_playing() && !paused_) paused_ = true;
@@ -387,6 +395,13 @@ void Session::focus_lost() {
 
 std::int64_t Session::advance(double wall_dt) {
   wall_ += std::max(0.0, wall_dt);
+  if (paused_) {
+    // Paused, the messages wait (they are not drawn under PAUSED): their time stands still.
+    for (Message& m : messages_) {
+      m.born += std::max(0.0, wall_dt);
+      m.until += std::max(0.0, wall_dt);
+    }
+  }
   const auto alive = [this](const auto& m) { return m.until > wall_; };
   std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });

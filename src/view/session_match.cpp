@@ -296,6 +296,7 @@ void Session::skip_agent_ball() {
 
 void Session::match_over() {
   match_->phase = Match::Phase::kFinal;
+  match_->final_since = wall_;
   refresh_bests();
   if (pending_) {
     entering_ = true;        // the initials panel says it: a new high game

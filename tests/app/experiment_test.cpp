@@ -415,6 +415,14 @@ TEST(Experiment, AFolderMadeOnAnEditedTableOfTheSameNameIsRefused) {
   const Result edited = run(base);
   EXPECT_EQ(edited.code, 2) << edited.out;
   EXPECT_NE(edited.out.find("with another table of that name"), std::string::npos) << edited.out;
+  // Runs on the edited table, in a folder of their own, are not paired with the first.
+  const fs::path d2 = fresh_dir("exp_fp_edited");
+  std::string base2 = base;
+  base2.replace(base2.rfind(d.string()), d.string().size(), d2.string());  // the --out
+  ASSERT_EQ(run(base2).code, 0);
+  const Result pair = run("paired " + (d / "q").string() + " " + (d2 / "q").string());
+  EXPECT_EQ(pair.code, 2) << pair.out;
+  EXPECT_NE(pair.out.find("that differ"), std::string::npos) << pair.out;
   // A folder of an older build (one line): accepted on its first line alone.
   std::ofstream(txt, std::ios::trunc) << made.substr(0, nl + 1);
   EXPECT_EQ(run(base).code, 0) << "a one-line run.txt of the same options resumes";

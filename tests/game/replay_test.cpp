@@ -137,6 +137,11 @@ TEST(Replay, DamagedFilesAreRefusedNamingTheLine) {
   };
   fails("hello\n", "x.replay:1: not a pinball replay");
   fails("pinball replay 9\n", "x.replay:1: replay format ' 9'");
+  // A version-1 file (before the tilt rule changed) is still read.
+  std::string v1 = good;
+  v1.replace(0, v1.find('\n'), "pinball replay 1");
+  EXPECT_EQ(parse_replay(v1, "v1.replay").version, 1);
+  EXPECT_EQ(parse_replay(good, "v2.replay").version, kReplayVersion);
   fails(good.substr(0, good.size() - 4), "ends early");
   std::string bad = good;
   bad.replace(bad.find("9 flip 1 1"), 10, "9 flip 3 1");

@@ -244,9 +244,11 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
 // The first step or press at which `fast` (open flight on, its clearance loosened by `loosen`
 // metres when positive) and a World without open flight disagree, or nullopt; `moves` gets
 // fast's open-flight moves and `steps` the steps played.
-std::optional<std::string> first_difference_with_and_without_open_flight(
-    const TableSpec& t, const std::string& name, int balls, double loosen, std::uint64_t& moves,
-    std::int64_t& steps) {
+std::optional<std::string> first_difference_with_and_without_open_flight(const TableSpec& t,
+                                                                         const std::string& name,
+                                                                         int balls, double loosen,
+                                                                         std::uint64_t& moves,
+                                                                         std::int64_t& steps) {
   World fast(t, 5), full(t, 5);
   full.set_open_flight(false);
   if (loosen > 0) fast.loosen_clearance_for_test(loosen);
@@ -323,8 +325,8 @@ TEST(OpenFlight, TheComparisonSeesClearanceBoundsMadeTooGenerous) {
   for (const char* name : {"single", "composite"}) {
     std::uint64_t moves = 0;
     std::int64_t steps = 0;
-    const auto diff = first_difference_with_and_without_open_flight(
-        load_table(shipped(name)), name, 20, 0.004, moves, steps);
+    const auto diff = first_difference_with_and_without_open_flight(load_table(shipped(name)), name,
+                                                                    20, 0.004, moves, steps);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
     if (diff) std::cout << "[ info ] loosened by 4 mm, " << name << " differs at " << *diff << "\n";
   }

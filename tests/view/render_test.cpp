@@ -351,30 +351,39 @@ TEST(NoDisplay, PlayExitsTwoWithOneLineNamingTheHeadlessCommands) {
 // ---- The arcade table's art ---------------------------------------------------------------
 
 // A person's session on the arcade table (the ball waits in the lane).
-// Paused, the messages wait: a message still showing and the same pause after it has gone
-// give the same pixels (a message under the veil ran into PAUSED: "SKILL PAUSED 2500").
-TEST(Renderer, PausedDrawsNoMessageUnderThePausedWords) {
+// Paused, the messages wait: not drawn under PAUSED (where one ran into it: "SKILL PAUSED
+// 2500"), and their time stands still, so they are seen once the game resumes.
+TEST(Renderer, PausedTheMessagesWaitUndrawnAndAreSeenAfter) {
   SessionOptions o;
   o.tables = {shipped("single")};
   o.seed = 6;
   Session s(o);
-  s.new_game();  // "new game", for 1.2 s
-  ASSERT_FALSE(s.messages().empty());
+  s.advance(3.0);  // the opening messages gone
+  ASSERT_TRUE(s.messages().empty());
   s.toggle_pause();
   cairo_surface_t* a = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   cairo_surface_t* b = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
   Renderer r;
   r.set_full_redraw(true);
   r.draw(a, s, FrameStats{60, 1});
-  s.advance(3.0);
-  ASSERT_TRUE(s.messages().empty());
+  s.toggle_mute();
+  s.toggle_mute();  // "sound on": a message, and the sound as it was
+  ASSERT_FALSE(s.messages().empty());
   r.draw(b, s, FrameStats{60, 1});
   cairo_surface_flush(a);
   cairo_surface_flush(b);
   const int n = cairo_image_surface_get_stride(a) * 800;
   EXPECT_EQ(std::memcmp(cairo_image_surface_get_data(a), cairo_image_surface_get_data(b),
                         static_cast<std::size_t>(n)),
-            0);
+            0)
+      << "a message drawn under PAUSED";
+  s.advance(3.0);
+  EXPECT_FALSE(s.messages().empty()) << "it expired unseen while paused";
+  s.toggle_pause();
+  s.advance(0.5);
+  EXPECT_FALSE(s.messages().empty());
+  s.advance(1.0);
+  EXPECT_TRUE(s.messages().empty()) << "resumed, its time runs again";
   cairo_surface_destroy(a);
   cairo_surface_destroy(b);
 }

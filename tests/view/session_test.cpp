@@ -179,6 +179,41 @@ TEST(Session, ADuringAPersonsGameAsksTwiceAndComingBackIsANewGame) {
   EXPECT_TRUE(s.game().waiting_for_launch());
 }
 
+// A twice when no agent can be loaded: round every agent and back to the person, whose game
+// and ball go on untouched (not wiped for a new game).
+TEST(Session, AWhenNoAgentLoadsLeavesThePersonsGameAsItWas) {
+  SessionOptions o = options();
+  o.agents = {"broken"};
+  o.scores_path = temp_path("no-agent.csv");
+  Session s(o);
+  s.launch_key();
+  ASSERT_TRUE(s.game().ball_in_play());
+  s.advance(0.3);
+  const auto steps = s.game().world().steps();
+  s.next_player();
+  s.next_player();
+  EXPECT_TRUE(s.person_playing());
+  EXPECT_TRUE(s.game().ball_in_play());
+  EXPECT_EQ(s.game().world().steps(), steps);
+  EXPECT_EQ(s.game().ball_number(), 1);
+  run_until(
+      s, [&] { return !s.game().ball_scores().empty(); }, 120);
+  EXPECT_EQ(s.balls_recorded(), 1) << "the person's ball is still theirs, and recorded";
+}
+
+// Help up, then the window loses the focus: closing the help still resumes what it paused
+// (a watched agent goes on).
+TEST(Session, FocusLostUnderTheHelpStillResumesWhenItCloses) {
+  SessionOptions o = options();
+  o.first_agent = "idle";
+  Session s(o);
+  s.toggle_help();
+  ASSERT_TRUE(s.paused());
+  s.focus_lost();
+  s.toggle_help();
+  EXPECT_FALSE(s.paused());
+}
+
 TEST(Session, ABallAnAgentStartedIsNotRecordedWhenAPersonTakesOver) {
   SessionOptions o = options();
   o.scores_path = temp_path("takeover.csv");

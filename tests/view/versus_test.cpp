@@ -135,6 +135,9 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   if (s.entering_initials()) s.initials_done(false);  // a first game is a new high game
   const std::uint64_t seed = s.match()->seed;
   const std::string id = s.match()->id;
+  s.launch_key();  // at once: the final result stays up
+  EXPECT_EQ(s.match()->phase, Match::Phase::kFinal);
+  s.advance(kVersusHurrySeconds);
   s.launch_key();  // Space: a new match
   ASSERT_EQ(s.match()->phase, Match::Phase::kPerson);
   EXPECT_NE(s.match()->seed, seed);

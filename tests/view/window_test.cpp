@@ -496,14 +496,16 @@ TEST_F(Window, EscClosesTheHelpBeforeItQuitsAndPClosesItToo) {
   ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "ball") == "1"; }, 3));
   tap(XK_F1);
   ASSERT_TRUE(child_->wait_line(
-      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; }, 2));
+      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; },
+      2));
   tap(XK_p);
   ASSERT_TRUE(child_->wait_line(
       [](const std::string& s) { return field(s, "help") == "0" && field(s, "paused") == "0"; }, 2))
       << "P resumes and closes the help";
   tap(XK_F1);
   ASSERT_TRUE(child_->wait_line(
-      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; }, 2));
+      [](const std::string& s) { return field(s, "help") == "1" && field(s, "paused") == "1"; },
+      2));
   tap(XK_Escape);
   const auto closed = child_->wait_line(
       [](const std::string& s) { return field(s, "help") == "0" && field(s, "paused") == "0"; }, 2);
@@ -511,8 +513,8 @@ TEST_F(Window, EscClosesTheHelpBeforeItQuitsAndPClosesItToo) {
   // Still running: the ball moves on.
   ASSERT_TRUE(child_->wait_line(
       [&](const std::string& s) {
-        return field(s, "help") == "0" && (field(s, "y") != field(*closed, "y") ||
-                                           field(s, "ball") != field(*closed, "ball"));
+        return field(s, "help") == "0" &&
+               (field(s, "y") != field(*closed, "y") || field(s, "ball") != field(*closed, "ball"));
       },
       3));
   tap(XK_Escape);

@@ -16,7 +16,10 @@
 
 namespace pinball {
 
-inline constexpr int kReplayVersion = 1;
+// 2 since 2026-12-20: a tilted ball scores nothing more (Game). Version 1 files are read too;
+// a version-1 ball that tilted and then scored plays differently now, which `replay --check`
+// says.
+inline constexpr int kReplayVersion = 2;
 // A ball with more inputs than this is not saved (a 30-minute ball of 10 presses a second
 // has 36,000); a file is then at most about 1 MB.
 inline constexpr std::size_t kMaxReplayInputs = 50000;
@@ -40,6 +43,7 @@ struct Replay {
   std::int64_t score = 0;         // the ball's score
   std::uint64_t ticks = 0;        // physics steps from the launch to the end
   std::uint64_t final_hash = 0;   // World::state_hash() when the ball ended
+  int version = kReplayVersion;   // of the file it was read from
 };
 
 // The replay as text, and back. parse_replay throws UserError("NAME:LINE: why") for anything

@@ -259,7 +259,8 @@ class World {
   // shapes, and its box apart from both flippers' and every standing drop target's. Then
   // find_hit would find no contact; advance() moves such a ball without asking it. `reach` is
   // set to static_reach(u, t_max), for find_hit when the path is not clear.
-  bool path_clear(const Vec2& u, double t_max, int& reach) const;
+  // Defined inline in world.cpp, its only user (advance asks it once a step).
+  inline bool path_clear(const Vec2& u, double t_max, int& reach) const;
   double clear_cell_ = 0.0025, inv_clear_cell_ = 400;
   Vec2 clear_origin_{0, 0};
   int clear_w_ = 0, clear_rows_ = 0;

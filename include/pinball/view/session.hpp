@@ -97,6 +97,7 @@ struct Match {
   std::vector<std::int64_t> person, agent_scores;  // per ball, in order
   double result_since = 0;                         // wall time the last result went up
   double agent_since = 0;                          // wall time the agent's ball began
+  double final_since = 0;                          // wall time the final result went up
   std::int64_t person_total() const;
   std::int64_t agent_total() const;
   // person - agent on the balls both played.
@@ -204,6 +205,8 @@ class Session {
   const BestScores& bests() const { return bests_; }
   // The game length bests().game is of: the match's balls in versus, else the session's.
   int bests_balls() const { return match_ ? match_->balls : o_.balls; }
+  // Whether a person's balls go to a scores file (not in a Python frame or a replay).
+  bool keeps_scores() const { return !o_.scores_path.empty(); }
   int balls_recorded() const { return balls_recorded_; }
   // Why the last scores line or replay could not be written (shown in the window); empty: ok.
   const std::string& save_error() const { return save_error_; }
