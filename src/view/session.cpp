@@ -488,9 +488,7 @@ void Session::take_events() {
             const auto& o = table_.obstacles[static_cast<std::size_t>(b.index)];
             at = o.centre + Vec2(0, o.radius);
           }
-          popups_.push_back(
-              Popup{cat("+", std::to_string(e.points)), at, wall_, wall_ + kPopupSeconds});
-          if (popups_.size() > 12) popups_.erase(popups_.begin());
+          popup(e.points, at);
         }
         break;
       }
@@ -581,9 +579,7 @@ void Session::describe_event(const Event& e) {
         rollover_until_[static_cast<std::size_t>(e.index)] = wall_ + kFlashSeconds;
       }
       if (e.points > 0) {
-        popups_.push_back(
-            Popup{cat("+", std::to_string(e.points)), e.at, wall_, wall_ + kPopupSeconds});
-        if (popups_.size() > 12) popups_.erase(popups_.begin());
+        popup(e.points, e.at);
       }
       break;
     case EventKind::kSkillShot:
@@ -634,6 +630,22 @@ void Session::describe_event(const Event& e) {
 void Session::toggle_mute() {
   muted_ = !muted_;
   say(muted_ ? "sound off (M)" : "sound on", 1.2, false);
+}
+
+void Session::popup(std::int64_t points, const Vec2& at) {
+  // Hits at one place while its popup is young add up in it ("+30", not three "+10" piled on
+  // one another, as at 8x on a slingshot); it then lasts from the latest hit.
+  for (Popup& p : popups_) {
+    if ((p.at - at).squaredNorm() < 1e-6 && wall_ - p.born < kPopupSeconds / 2) {
+      p.points += points;
+      p.text = cat("+", std::to_string(p.points));
+      p.until = wall_ + kPopupSeconds;
+      return;
+    }
+  }
+  popups_.push_back(
+      Popup{cat("+", std::to_string(points)), at, wall_, wall_ + kPopupSeconds, points});
+  if (popups_.size() > 12) popups_.erase(popups_.begin());
 }
 
 void Session::say(const std::string& text, double seconds, bool big) {

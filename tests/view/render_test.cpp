@@ -388,6 +388,29 @@ TEST(Renderer, PausedTheMessagesWaitUndrawnAndAreSeenAfter) {
   cairo_surface_destroy(b);
 }
 
+// Watched at 8x, hits at one place while its popup is young add up in it: never two popups
+// piled on one spot (the playtest saw an unreadable pile of "+10" on a slingshot).
+TEST(Session, PopupsAtOnePlaceAddUpInsteadOfPilingAtSpeed) {
+  Session s(watching_flail({shipped("arcade")}));
+  for (int i = 0; i < 3; ++i) s.faster();  // 2x, 4x, 8x
+  ASSERT_GE(s.speed(), 8.0);
+  int merged = 0;
+  for (int frame = 0; frame < 60 * 20; ++frame) {
+    s.advance(1.0 / 60);
+    const auto& p = s.popups();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        if ((p[i].at - p[j].at).squaredNorm() < 1e-6) {
+          ASSERT_GE(std::abs(p[i].born - p[j].born), 0.45)
+              << "frame " << frame << ": " << p[i].text << " on " << p[j].text;
+        }
+      }
+      merged += p[i].until - p[i].born > 0.9 + 1e-9;  // lasted past one popup's time: added to
+    }
+  }
+  EXPECT_GT(merged, 0) << "no hits added up in 20 s at 8x";
+}
+
 SessionOptions arcade_options() {
   SessionOptions o;
   o.tables = {shipped("arcade")};

@@ -116,6 +116,7 @@ struct Popup {
   std::string text;
   Vec2 at{0, 0};  // model position, m
   double born = 0, until = 0;
+  std::int64_t points = 0;  // what `text` says (hits at one place add up)
 };
 
 class Session {
@@ -261,6 +262,7 @@ class Session {
   void tick();
   void take_events();
   void say(const std::string& text, double seconds, bool big);
+  void popup(std::int64_t points, const Vec2& at);
   void release_person_flippers();
   void fire_plunger(double strength);
   void update_swings(double wall_dt);
