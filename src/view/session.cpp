@@ -488,7 +488,7 @@ void Session::take_events() {
             const auto& o = table_.obstacles[static_cast<std::size_t>(b.index)];
             at = o.centre + Vec2(0, o.radius);
           }
-          popup(e.points, at);
+          popup(e.points, at, e.body);
         }
         break;
       }
@@ -579,7 +579,9 @@ void Session::describe_event(const Event& e) {
         rollover_until_[static_cast<std::size_t>(e.index)] = wall_ + kFlashSeconds;
       }
       if (e.points > 0) {
-        popup(e.points, e.at);
+        // Keyed apart from the bodies' popups (a rollover is no body).
+        popup(e.points, e.at,
+              (e.kind == EventKind::kRollover ? 1 : 2) * (1 << 20) + std::max(0, e.index));
       }
       break;
     case EventKind::kSkillShot:
@@ -632,11 +634,11 @@ void Session::toggle_mute() {
   say(muted_ ? "sound off (M)" : "sound on", 1.2, false);
 }
 
-void Session::popup(std::int64_t points, const Vec2& at) {
-  // Hits at one place while its popup is young add up in it ("+30", not three "+10" piled on
-  // one another, as at 8x on a slingshot); it then lasts from the latest hit.
+void Session::popup(std::int64_t points, const Vec2& at, int key) {
+  // Hits on one thing while its popup is young add up in it ("+30", not three "+10" piled on
+  // one another, as at 8x on a slingshot); it stays where it began and lasts from the latest.
   for (Popup& p : popups_) {
-    if ((p.at - at).squaredNorm() < 1e-6 && wall_ - p.born < kPopupSeconds / 2) {
+    if (p.key == key && wall_ - p.born < kPopupSeconds / 2) {
       p.points += points;
       p.text = cat("+", std::to_string(p.points));
       p.until = wall_ + kPopupSeconds;
@@ -644,7 +646,7 @@ void Session::popup(std::int64_t points, const Vec2& at) {
     }
   }
   popups_.push_back(
-      Popup{cat("+", std::to_string(points)), at, wall_, wall_ + kPopupSeconds, points});
+      Popup{cat("+", std::to_string(points)), at, wall_, wall_ + kPopupSeconds, points, key});
   if (popups_.size() > 12) popups_.erase(popups_.begin());
 }
 

@@ -388,8 +388,8 @@ TEST(Renderer, PausedTheMessagesWaitUndrawnAndAreSeenAfter) {
   cairo_surface_destroy(b);
 }
 
-// Watched at 8x, hits at one place while its popup is young add up in it: never two popups
-// piled on one spot (the playtest saw an unreadable pile of "+10" on a slingshot).
+// Watched at 8x, hits on one thing while its popup is young add up in it: never two popups
+// piled on one slingshot (the playtest saw an unreadable pile of "+10" there).
 TEST(Session, PopupsAtOnePlaceAddUpInsteadOfPilingAtSpeed) {
   Session s(watching_flail({shipped("arcade")}));
   for (int i = 0; i < 3; ++i) s.faster();  // 2x, 4x, 8x
@@ -400,7 +400,7 @@ TEST(Session, PopupsAtOnePlaceAddUpInsteadOfPilingAtSpeed) {
     const auto& p = s.popups();
     for (std::size_t i = 0; i < p.size(); ++i) {
       for (std::size_t j = i + 1; j < p.size(); ++j) {
-        if ((p[i].at - p[j].at).squaredNorm() < 1e-6) {
+        if (p[i].key == p[j].key) {
           ASSERT_GE(std::abs(p[i].born - p[j].born), 0.45)
               << "frame " << frame << ": " << p[i].text << " on " << p[j].text;
         }

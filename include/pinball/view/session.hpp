@@ -116,7 +116,8 @@ struct Popup {
   std::string text;
   Vec2 at{0, 0};  // model position, m
   double born = 0, until = 0;
-  std::int64_t points = 0;  // what `text` says (hits at one place add up)
+  std::int64_t points = 0;  // what `text` says (hits on one thing add up)
+  int key = -1;             // what was hit: its body, or a rollover or drop target
 };
 
 class Session {
@@ -262,7 +263,7 @@ class Session {
   void tick();
   void take_events();
   void say(const std::string& text, double seconds, bool big);
-  void popup(std::int64_t points, const Vec2& at);
+  void popup(std::int64_t points, const Vec2& at, int key);
   void release_person_flippers();
   void fire_plunger(double strength);
   void update_swings(double wall_dt);
