@@ -116,13 +116,12 @@ std::string settings_for(const Run& r, const ExperimentOptions& o) {
   return out;
 }
 
-// Every parameter of the agent made with these settings ("none" for an agent without any).
+// Every parameter of the agent made with these settings ("none" for an agent without any), for
+// the table of fingerprint `fp` (as run.txt writes it).
 // Made once per agent and settings: some agents take seconds to build (their tables).
-std::string parameters_text(const std::string& name, const TableSpec& table,
+std::string parameters_text(const std::string& name, const TableSpec& table, const std::string& fp,
                             const std::vector<std::string>& settings) {
   static std::map<std::string, std::string> made;
-  char fp[32];
-  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
   std::string key = name + "\n" + fp;
   for (const std::string& s : settings) key += "\n" + s;
   auto it = made.find(key);
@@ -154,7 +153,7 @@ std::string run_description(const Run& r, const ExperimentOptions& o, const Tabl
   char fp[32];
   std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
   return d + "\ntable fingerprint " + fp +
-         ", parameters: " + parameters_text(r.agent, table, settings_list(r, o)) + "\n";
+         ", parameters: " + parameters_text(r.agent, table, fp, settings_list(r, o)) + "\n";
 }
 
 // The shell command that performs one run: train (learners) then eval, every output into

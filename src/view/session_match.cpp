@@ -94,7 +94,7 @@ void Session::record_ball(const Event& e) {
   r.fingerprint = table_.fingerprint();
   r.game = match_ ? match_->id : game_id_;
   r.ball = match_ ? match_->ball + 1 : launches_;
-  r.balls = match_ ? match_->balls : o_.balls;
+  r.balls = bests_balls();
   r.speed = recorder_->speed();
   if (match_) {
     match_->person.push_back(e.points);
