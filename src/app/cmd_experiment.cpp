@@ -22,6 +22,7 @@
 #include "json.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/core/stop_signals.hpp"
+#include "pinball/core/text.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/learner.hpp"
 #include "pinball/rl/train.hpp"
@@ -150,8 +151,7 @@ std::string run_description(const Run& r, const ExperimentOptions& o, const Tabl
     d += ", greedy every " + std::to_string(o.greedy_every) + " balls over " +
          std::to_string(o.greedy_balls) + " held-out balls";
   }
-  char fp[32];
-  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(table.fingerprint()));
+  const std::string fp = hex64(table.fingerprint());
   return d + "\ntable fingerprint " + fp +
          ", parameters: " + parameters_text(r.agent, table, fp, settings_list(r, o)) + "\n";
 }

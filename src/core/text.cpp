@@ -1,6 +1,7 @@
 #include "pinball/core/text.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 namespace pinball {
@@ -18,6 +19,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     }
   }
   return row[b.size()];
+}
+
+std::string hex64(std::uint64_t v) {
+  char b[24];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
 }
 
 }  // namespace pinball

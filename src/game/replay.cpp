@@ -16,18 +16,13 @@
 
 #include "pinball/core/check.hpp"
 #include "pinball/core/file.hpp"
+#include "pinball/core/text.hpp"
 
 namespace pinball {
 
 namespace {
 
 constexpr const char* kMagic = "pinball replay";
-
-std::string hex64(std::uint64_t v) {
-  char b[24];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
-  return b;
-}
 
 // Exact text of a double (hexadecimal floating point, read back bit for bit by strtod).
 std::string exact(double v) {

@@ -19,6 +19,9 @@
 #include <istream>
 #include <map>
 #include <stdexcept>
+#include <string>
+
+#include "pinball/core/text.hpp"
 
 namespace pinball {
 
@@ -208,12 +211,7 @@ const char* to_string(PlayerKind k) {
 }
 
 std::string format_score_line(const ScoreRecord& r) {
-  std::string fp;
-  if (r.fingerprint) {
-    char b[24];
-    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(*r.fingerprint));
-    fp = b;
-  }
+  const std::string fp = r.fingerprint ? hex64(*r.fingerprint) : std::string();
   std::string speed;
   if (r.speed > 0) {
     char b[32];
