@@ -133,6 +133,9 @@ add_test(NAME composite_test_tables
 add_test(NAME composite_verdicts
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/composite_verdicts_test.sh
                  ${PROJECT_SOURCE_DIR}/tools/composite_verdicts.py)
+# ... and docs/results.md's verdicts table is what the rule gives from the committed data.
+add_test(NAME docs_composite_verdicts
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/docs_verdicts_test.sh ${PROJECT_SOURCE_DIR})
 
 # tools/composite_test.sh, the composite test's runner, on a tiny budget and one table.
 add_test(NAME composite_test_script

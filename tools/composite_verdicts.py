@@ -12,9 +12,13 @@ folder's comparisons.csv (L - q on the final greedy scores, the evaluation balls
      otherwise "not established". Until all 7 tables are in, the overall verdict is "not yet".
 
     /usr/bin/python3 tools/composite_verdicts.py RESULTS_DIR [--tables t1,t2,...]
+    /usr/bin/python3 tools/composite_verdicts.py --data docs/figures/data
 
 RESULTS_DIR holds one folder per table (composite, harder, sequential, gen-1 .. gen-4), each
-with learners/comparisons.csv when that table's learners are done. Prints Markdown.
+with learners/comparisons.csv when that table's learners are done. With --data the folder is
+the docs' committed figure data instead (tools/figures.py), where a table's learners are
+ct-TABLE-learners/comparisons.csv: the verdicts docs/results.md states, from what is
+committed (the docs_composite_verdicts test checks that the two agree). Prints Markdown.
 """
 
 import argparse
@@ -66,13 +70,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results")
     ap.add_argument("--tables", default=",".join(TABLES))
+    ap.add_argument("--data", action="store_true",
+                    help="RESULTS is the docs' figure data (ct-TABLE-learners folders)")
     o = ap.parse_args()
     tables = o.tables.split(",")
     if not os.path.isdir(o.results):
         fail(o.results + ": no such folder")
     rows, counts, done = [], {l: [0, 0] for l in LEARNERS}, 0
     for t in tables:
-        path = os.path.join(o.results, t, "learners", "comparisons.csv")
+        path = (os.path.join(o.results, "ct-%s-learners" % t, "comparisons.csv") if o.data
+                else os.path.join(o.results, t, "learners", "comparisons.csv"))
         if not os.path.isfile(path):
             rows.append("| %s | not run yet | | | |" % t)
             continue
