@@ -25,8 +25,11 @@ Layout compute_layout(const TableSpec& table, int width, int height) {
   l.hud = PixelBox{l.content.x, l.content.y, l.content.w, kHudHeight * s};
   l.field = PixelBox{l.content.x + kFieldMargin * s, l.content.y + (kHudHeight + kFieldMargin) * s,
                      table.width * s, table.height * s};
-  l.footer = PixelBox{l.content.x, l.content.y + l.content.h - kFooterHeight * s, l.content.w,
-                      kFooterHeight * s};
+  // The footer is a status bar the width of the window: in a wide window (a maximised one,
+  // 1280x720) the keys' full line fits there in readable type, where the table's width alone
+  // would cut it to a few keys.
+  l.footer = PixelBox{0, l.content.y + l.content.h - kFooterHeight * s,
+                      static_cast<double>(l.width), kFooterHeight * s};
   l.origin_x = l.field.x;
   l.origin_y = l.field.y + l.field.h;
   return l;

@@ -239,6 +239,30 @@ TEST(Hud, TheFooterListsOnlyKeysThatWorkNow) {
   EXPECT_NE(footer_of(watch).find("flippers"), std::string::npos);
 }
 
+// A wide window (1280x720, a maximised laptop window) letterboxes the table to about 320 px;
+// the footer spans the window, so the whole key line fits in readable type, not a short cut.
+TEST(Hud, AWideWindowsFooterShowsEveryKey) {
+  SessionOptions o = options(fresh_dir("wide"));
+  Session play(o);
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1280, 720);
+  Renderer r;
+  r.draw(img, play, FrameStats{});
+  const Layout l = compute_layout(play.table(), 1280, 720);
+  ASSERT_LT(l.content.w, 400) << "the table is letterboxed";
+  std::string f;
+  for (const DrawnText& t : r.texts()) {
+    if (t.where != "footer") continue;
+    f += t.text;
+    EXPECT_GE(t.box.h, 8.0) << "readable type: " << t.text;
+    EXPECT_GT(t.box.w, l.content.w) << "wider than the table: " << t.text;
+  }
+  for (const char* key : {"P pause", "V versus", "A player", "Esc quit", "nudge", "plunger"}) {
+    EXPECT_NE(f.find(key), std::string::npos) << key << " missing from: " << f;
+  }
+  cairo_surface_destroy(img);
+  check_texts(play, 1280, 720, "wide window");
+}
+
 TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {
   const std::string dir = fresh_dir("unwritable");
   std::ofstream(dir + "/file") << "x";

@@ -1,6 +1,7 @@
 #pragma once
 // Where things go in the window: the HUD strip on top, the playfield, the key footer, all
-// scaled together to fit the window with the table's aspect kept (letterboxed). Pure
+// scaled together to fit the window with the table's aspect kept (letterboxed; the footer's
+// bar alone spans the window's width). Pure
 // arithmetic, shared by the renderer and by tests that sample pixels at model positions.
 #include "pinball/core/types.hpp"
 #include "pinball/physics/table.hpp"
@@ -20,7 +21,7 @@ struct Layout {
   PixelBox content;           // HUD + playfield + footer; outside it is letterbox
   PixelBox hud;               // score line(s)
   PixelBox field;             // the table's width x height rectangle
-  PixelBox footer;            // the key line
+  PixelBox footer;            // the key line: the content's bottom strip, the window's width
 
   // Model point (metres) to pixel centre coordinates.
   Vec2 to_px(const Vec2& m) const {
