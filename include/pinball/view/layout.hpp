@@ -1,8 +1,8 @@
 #pragma once
 // Where things go in the window: the HUD strip on top, the playfield, the key footer, all
 // scaled together to fit the window with the table's aspect kept (letterboxed; the footer's
-// bar alone spans the window's width). Pure
-// arithmetic, shared by the renderer and by tests that sample pixels at model positions.
+// bar alone spans the window's width). Pure arithmetic, shared by the renderer and by tests
+// that sample pixels at model positions.
 #include "pinball/core/types.hpp"
 #include "pinball/physics/table.hpp"
 
@@ -18,7 +18,8 @@ struct Layout {
   double scale = 1;           // pixels per metre
   double origin_x = 0;        // pixel x of model x = 0
   double origin_y = 0;        // pixel y of model y = 0 (model y grows upwards)
-  PixelBox content;           // HUD + playfield + footer; outside it is letterbox
+  PixelBox content;           // HUD + playfield + footer strip; outside it is letterbox
+                              // (but for the footer's bar, which runs to the window's edges)
   PixelBox hud;               // score line(s)
   PixelBox field;             // the table's width x height rectangle
   PixelBox footer;            // the key line: the content's bottom strip, the window's width
