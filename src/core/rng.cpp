@@ -54,7 +54,7 @@ std::uint64_t derive_seed(std::uint64_t base, std::uint64_t stream) {
 
 Vec2 rotate(const Vec2& a, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
-  return Vec2(c * a.x() - s * a.y(), s * a.x() + c * a.y());
+  return vec2(c * a.x() - s * a.y(), s * a.x() + c * a.y());
 }
 
 }  // namespace pinball

@@ -345,15 +345,15 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
   if (k < 0) {
     const double len = std::hypot(along, y);
     dist = len - r1;
-    n_local = len > 1e-12 ? Vec2(along / len, y / len) : Vec2(-1, 0);
+    n_local = len > 1e-12 ? vec2(along / len, y / len) : Vec2(-1, 0);
   } else if (k > a * length) {
     const double dx = along - length;
     const double len = std::hypot(dx, y);
     dist = len - r2;
-    n_local = len > 1e-12 ? Vec2(dx / len, y / len) : Vec2(1, 0);
+    n_local = len > 1e-12 ? vec2(dx / len, y / len) : Vec2(1, 0);
   } else {
     dist = a * y + b * along - r1;
-    n_local = Vec2(b, a);
+    n_local = vec2(b, a);
   }
   if (normal) {
     const Vec2 left = perp(axis);
@@ -370,16 +370,23 @@ bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length,
 
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
                                           double r1, double r2, double from, double to) {
+  return flipper_first_touch(p, r, pivot, length, r1, r2, from, to,
+                             vec2(std::cos(from), std::sin(from)), vec2(std::cos(to), std::sin(to)));
+}
+
+std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
+                                          double r1, double r2, double from, double to,
+                                          const Vec2& axis_from, const Vec2& axis_to) {
   const double sweep = std::abs(to - from);
   const double sgn = to >= from ? 1.0 : -1.0;
-  const Vec2 axis(std::cos(from), std::sin(from));  // the flipper's axis at `from`
+  const Vec2& axis = axis_from;  // the flipper's axis at `from`
   {
     // The swept flipper stays within max(r1, r2) of the wedge its axis sweeps (a sweep is at
     // most half a turn, so the wedge is convex): a ball farther than r from that grown wedge is
     // never touched. Cheap, and exact (it only says no where the full test would).
     const Vec2 q = p - pivot;
     const Vec2& a0 = axis;
-    const Vec2 a1(std::cos(to), std::sin(to));
+    const Vec2& a1 = axis_to;
     const double m = std::max(r1, r2) + r + 1e-9;
     if (sgn * cross(a0, q) < -m || sgn * cross(q, a1) < -m ||
         q.squaredNorm() > (length + m) * (length + m)) {

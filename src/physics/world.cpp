@@ -53,7 +53,11 @@ World::World(const TableSpec& spec, std::uint64_t seed)
     b.restitution = spec_.flippers[s].restitution;
     flipper_body_[s] = static_cast<int>(bodies_.size());
     bodies_.push_back(b);
-    angle_[s] = spec_.flippers[s].rest_angle;
+    const FlipperSpec& f = spec_.flippers[s];
+    rest_axis_[s] = Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle));
+    up_axis_[s] = Vec2(std::cos(f.up_angle), std::sin(f.up_angle));
+    flipper_grown_[s] = std::max(f.base_radius, f.tip_radius) + spec_.ball_radius + 1e-6;
+    angle_[s] = f.rest_angle;
     build_flipper(s);
   }
 }
@@ -275,7 +279,7 @@ void World::build_flipper(int side) {
   // An uneven capsule as four primitives: base circle, tip circle, and the two outer tangent
   // segments. The union of their boundaries is the flipper's outline.
   const FlipperSpec& f = spec_.flippers[side];
-  const Vec2 axis(std::cos(angle_[side]), std::sin(angle_[side]));
+  const Vec2 axis = flipper_axis(side, angle_[side]);
   axis_[side] = axis;
   const Vec2 tip = f.pivot + axis * f.length;
   const double sin_a = (f.base_radius - f.tip_radius) / f.length;
@@ -429,8 +433,8 @@ World::Box World::path_box(const Vec2& u, double t_max) const {
   reach = static_reach(u, t_max);
   if (reach != kNone) return false;
   const Box path = path_box(u, t_max);
-  for (const Box& b : flipper_box_) {
-    if (path.meets(b)) return false;
+  for (int s = 0; s < 2; ++s) {
+    if (path.meets(flipper_box_[s]) && !flipper_beyond(s, u, t_max)) return false;
   }
   for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
     if (drop_up_[i] && path.meets(drop_boxes_[i])) return false;
@@ -503,8 +507,10 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape, int re
     }
   }
   for (int s = 0; s < 2; ++s) {
-    // The flipper as it stands, grown by the ball's radius.
+    // The flipper as it stands, grown by the ball's radius (with open flight, also the nearer
+    // bound of flipper_beyond; off, every flipper whose box meets the path is searched).
     if (!path.meets(flipper_box_[s])) continue;
+    if (open_flight_ && flipper_beyond(s, u, t_max)) continue;
     for (const Shape& sh : flipper_shapes_[s]) {
       auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
       if (h && (!f.hit || h->t < f.hit->t)) {
@@ -528,31 +534,20 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape, int re
 // (slide_along). Free flight conserves v^2/2 - a.p exactly.
 void World::advance(double duration, bool gravity) {
   double remaining = duration;
-  const Vec2 g = gravity ? Vec2(0, -spec_.gravity) : Vec2(0, 0);
+  const Vec2 g = vec2(0.0, gravity ? -spec_.gravity : 0.0);
   Vec2 acc = g;
   // The holding contacts' normals (at most two: in the plane a third adds nothing). `acc` is
   // gravity projected onto what they allow: all of it, its part along one of them, or none
   // (a ball wedged in a corner).
   Vec2 hold[2];
   int holds = 0;
-  auto allowed = [&]() -> Vec2 {
-    if (holds == 0) return g;
-    const double a0 = g.dot(hold[0]);
-    if (holds == 1) return a0 < 0 ? Vec2(g - hold[0] * a0) : g;
-    const double a1 = g.dot(hold[1]);
-    if (a0 >= 0 && a1 >= 0) return g;
-    const Vec2 p0 = g - hold[0] * a0, p1 = g - hold[1] * a1;
-    if (a0 < 0 && p0.dot(hold[1]) >= 0) return p0;
-    if (a1 < 0 && p1.dot(hold[0]) >= 0) return p1;
-    return Vec2(0, 0);
-  };
   int slide = -1;  // the arc whose inside the ball slides along
   int slides = 0;
   for (int iter = 0; remaining > 0;) {
     Found f;
     if (slide >= 0 && slides < kMaxSlides) {
       ++slides;
-      const Slide r = slide_along(slide, remaining, g, f);
+      const Slide r = slide_along(slide, remaining, g.y(), f);
       if (r == Slide::kMoved) continue;
       slide = -1;
       if (r != Slide::kHit) continue;
@@ -615,7 +610,25 @@ void World::advance(double duration, bool gravity) {
         }
       }
     }
-    acc = allowed();
+    if (holds == 0) {
+      acc = g;
+    } else {
+      const double a0 = g.dot(hold[0]);
+      if (holds == 1) {
+        acc = a0 < 0 ? Vec2(g - hold[0] * a0) : g;
+      } else {
+        const double a1 = g.dot(hold[1]);
+        const Vec2 p0 = g - hold[0] * a0, p1 = g - hold[1] * a1;
+        if (a0 >= 0 && a1 >= 0)
+          acc = g;
+        else if (a0 < 0 && p0.dot(hold[1]) >= 0)
+          acc = p0;
+        else if (a1 < 0 && p1.dot(hold[0]) >= 0)
+          acc = p1;
+        else
+          acc = Vec2(0, 0);
+      }
+    }
   }
 }
 
@@ -625,7 +638,8 @@ void World::advance(double duration, bool gravity) {
 // gravity's pull away from it); its speed comes from energy, so sliding never adds any. The
 // chord is checked against every other shape. Returns kNone when the ball is not sliding
 // (separated, stopped, or past the arc's end), kHit with `found` filled when it met something.
-World::Slide World::slide_along(int k, double& remaining, const Vec2& gravity, Found& found) {
+World::Slide World::slide_along(int k, double& remaining, double gravity_y, Found& found) {
+  const Vec2 gravity = vec2(0.0, gravity_y);
   const Shape& a = shapes_[static_cast<std::size_t>(k)];
   const Vec2 d = p_ - a.a;
   const double rho = d.norm();
@@ -748,8 +762,9 @@ double World::sweep_flipper(int side, double from, double to) {
         first ? to
               : (sgn > 0 ? std::min(angle + kSweepSlice, to) : std::max(angle - kSweepSlice, to));
     if (!first) advance(std::abs(next - angle) / f.omega, false);
-    const auto touch =
-        flipper_first_touch(p_, r, f.pivot, f.length, f.base_radius, f.tip_radius, angle, next);
+    // axis_[side] is the axis at `angle` (set_angle keeps the two together).
+    const auto touch = flipper_first_touch(p_, r, f.pivot, f.length, f.base_radius, f.tip_radius,
+                                           angle, next, axis_[side], flipper_axis(side, next));
     if (!touch) {
       if (first) return to;  // the sweep misses the ball
       angle = next;

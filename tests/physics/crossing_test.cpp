@@ -248,10 +248,12 @@ std::optional<std::string> first_difference_with_and_without_open_flight(const T
                                                                          const std::string& name,
                                                                          int balls, double loosen,
                                                                          std::uint64_t& moves,
-                                                                         std::int64_t& steps) {
+                                                                         std::int64_t& steps,
+                                                                         double loosen_flippers = 0) {
   World fast(t, 5), full(t, 5);
   full.set_open_flight(false);
   if (loosen > 0) fast.loosen_clearance_for_test(loosen);
+  if (loosen_flippers > 0) fast.loosen_flipper_reach_for_test(loosen_flippers);
   const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
   steps = 0;
   auto where = [&](int ball, const char* what, std::int64_t k) {
@@ -329,6 +331,21 @@ TEST(OpenFlight, TheComparisonSeesClearanceBoundsMadeTooGenerous) {
                                                                     20, 0.004, moves, steps);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
     if (diff) std::cout << "[ info ] loosened by 4 mm, " << name << " differs at " << *diff << "\n";
+  }
+}
+
+// And for the flippers' bound (flipper_beyond: a path too far from a flipper skips its four
+// queries, and a step in open flight near a flipper needs no search): each flipper's reach
+// made 4 mm too short, the static bounds left sound, the same balls differ within a few
+// balls on each paper table.
+TEST(OpenFlight, TheComparisonSeesAFlipperReachMadeTooShort) {
+  for (const char* name : {"single", "composite"}) {
+    std::uint64_t moves = 0;
+    std::int64_t steps = 0;
+    const auto diff = first_difference_with_and_without_open_flight(
+        load_table(shipped(name)), name, 40, 0, moves, steps, 0.004);
+    EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
+    if (diff) std::cout << "[ info ] flipper reach 4 mm short, " << name << " differs at " << *diff << "\n";
   }
 }
 

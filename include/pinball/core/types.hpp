@@ -1,10 +1,28 @@
 #pragma once
 // Basic vector types shared by every layer. SI units throughout (metres, seconds, radians).
 #include <Eigen/Core>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace pinball {
 
 using Vec2 = Eigen::Vector2d;
+
+// The vector (x, y), the same as Vec2(x, y), made in one register. Vec2(x, y) stores its two
+// halves one at a time; when the vector is then read whole (Eigen's arithmetic reads both
+// doubles at once) the read waits for both stores to reach the cache, a store-forwarding
+// stall of a dozen or more cycles. In the simulation's hot paths that cost more than the
+// arithmetic (docs/performance.md, item 9). The values are the same bit for bit.
+inline Vec2 vec2(double x, double y) {
+#if defined(__SSE2__)
+  Vec2 v;
+  Eigen::internal::pstore(v.data(), _mm_set_pd(y, x));
+  return v;
+#else
+  return Vec2(x, y);
+#endif
+}
 
 // 2D cross product (z component of a x b).
 inline double cross(const Vec2& a, const Vec2& b) {
@@ -12,7 +30,7 @@ inline double cross(const Vec2& a, const Vec2& b) {
 }
 // a rotated by +90 degrees.
 inline Vec2 perp(const Vec2& a) {
-  return Vec2(-a.y(), a.x());
+  return vec2(-a.y(), a.x());
 }
 // a rotated by `angle` radians counter-clockwise.
 Vec2 rotate(const Vec2& a, double angle);

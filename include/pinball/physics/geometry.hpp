@@ -92,5 +92,10 @@ bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length,
 // grown by r. Returns `from` if it touches already, nullopt if the sweep misses the ball.
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
                                           double r1, double r2, double from, double to);
+// The same with the axes at `from` and `to` given as (cos, sin) of those angles, for a caller
+// that has them already (the World keeps its flippers' axes); the result is the same bit for bit.
+std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
+                                          double r1, double r2, double from, double to,
+                                          const Vec2& axis_from, const Vec2& axis_to);
 
 }  // namespace pinball

@@ -2,7 +2,9 @@
 // The table simulation: one ball, static walls and obstacles, two instant flippers, a fixed
 // launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.
 // Deterministic: the same table, seed and inputs give bit-identical states.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -165,6 +167,10 @@ class World {
   // Worlds of the table keep theirs) made `metres` too generous, so that open flight is
   // unsound and the comparison with it off must see a difference. Never in the game.
   void loosen_clearance_for_test(double metres);
+  // The same for flipper_beyond's bound: each flipper's reach made `metres` too short.
+  void loosen_flipper_reach_for_test(double metres) {
+    for (double& g : flipper_grown_) g -= metres;
+  }
   // Moves made that way since the World was made (not in a snapshot: it changes no outcome).
   std::uint64_t open_flight_moves() const { return open_moves_; }
 
@@ -188,8 +194,10 @@ class World {
   // zero-time flight of a struck ball while the flipper finishes its sweep).
   void advance(double duration, bool gravity);
   enum class Slide : std::uint8_t { kNone, kMoved, kHit };
-  // One inscribed chord along the inside of arc shape `k`; see world.cpp.
-  Slide slide_along(int k, double& remaining, const Vec2& gravity, Found& found);
+  // One inscribed chord along the inside of arc shape `k`, gravity (0, gravity_y); see
+  // world.cpp. (A scalar, not a Vec2 by reference: that kept advance's gravity in memory,
+  // written in halves and read whole, a store-forwarding stall in every step.)
+  Slide slide_along(int k, double& remaining, double gravity_y, Found& found);
   // Applies a contact to the ball's velocity; true for a bounce, false for a resting contact.
   bool resolve(const Hit& hit, int body, const Vec2& surface_velocity);
   // Turns flipper `side` from `from` towards `to`, striking the ball; returns where it stopped
@@ -284,6 +292,28 @@ class World {
   std::array<bool, 2> up_{false, false};
   std::array<double, 2> angle_{0, 0};
   std::array<Vec2, 2> axis_{Vec2(1, 0), Vec2(1, 0)};  // (cos, sin) of angle_, by build_flipper
+  // (cos, sin) of each flipper's rest and up angles, made once: the angles a flipper stands at
+  // almost always (the same values cos and sin give each time, without the calls).
+  std::array<Vec2, 2> rest_axis_{Vec2(1, 0), Vec2(1, 0)}, up_axis_{Vec2(1, 0), Vec2(1, 0)};
+  Vec2 flipper_axis(int side, double angle) const {
+    const FlipperSpec& f = spec_.flippers[side];
+    if (angle == f.rest_angle) return rest_axis_[side];
+    if (angle == f.up_angle) return up_axis_[side];
+    return vec2(std::cos(angle), std::sin(angle));
+  }
+  // Per flipper, max(base, tip radius) + ball radius + 1e-6 m: see flipper_beyond.
+  std::array<double, 2> flipper_grown_{0, 0};
+  // True when no path p + u t, t in [0, t_max], can meet flipper `side` as it stands: the
+  // flipper lies within max(base, tip radius) of its axis segment, so a ball further than its
+  // radius plus the path's length from that (with a micrometre to spare, far above rounding)
+  // is out of reach, and the four time-of-impact queries on its outline would find nothing.
+  bool flipper_beyond(int side, const Vec2& u, double t_max) const {
+    const FlipperSpec& f = spec_.flippers[side];
+    const Vec2 w = p_ - f.pivot;
+    const double along = std::clamp(w.dot(axis_[side]), 0.0, f.length);
+    const double reach = std::sqrt(u.squaredNorm()) * t_max + flipper_grown_[side];
+    return (w - axis_[side] * along).squaredNorm() > reach * reach;
+  }
   std::vector<Contact> contacts_;
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
