@@ -115,12 +115,12 @@ std::optional<Hit> toi_circle(const Vec2& p, const Vec2& v, double r, const Vec2
   return enter_circle(p, v, centre, radius + r, t_max);
 }
 
-std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a, const Vec2& b,
-                               double half_thickness, bool one_way, double t_max) {
+namespace {
+// toi_segment with the segment's unit direction u and length len given.
+std::optional<Hit> segment_hit(const Vec2& p, const Vec2& v, double r, const Vec2& a, const Vec2& b,
+                               const Vec2& u, double len, double half_thickness, bool one_way,
+                               double t_max) {
   const double R = r + half_thickness;
-  const Vec2 ab = b - a;
-  const double len = ab.norm();
-  const Vec2 u = ab / len;
   const Vec2 n = perp(u);
   const Vec2 ap = p - a;
   const double along0 = u.dot(ap);
@@ -155,6 +155,30 @@ std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec
   auto h = enter_circle(p, v, along < 0 ? a : b, R, t_max);
   if (h && one_way && h->normal.dot(n) < 0) return std::nullopt;
   return h;
+}
+
+}  // namespace
+
+Shape make_segment(const Vec2& a, const Vec2& b, double half_thickness, bool one_way, int body) {
+  Shape s;
+  s.kind = ShapeKind::kSegment;
+  s.a = a;
+  s.b = b;
+  s.half_thickness = half_thickness;
+  s.one_way = one_way;
+  s.body = body;
+  const Vec2 ab = b - a;
+  s.length = ab.norm();
+  s.dir = ab / s.length;
+  return s;
+}
+
+std::optional<Hit> toi_segment(const Vec2& p, const Vec2& v, double r, const Vec2& a, const Vec2& b,
+                               double half_thickness, bool one_way, double t_max) {
+  const Vec2 ab = b - a;
+  const double len = ab.norm();
+  const Vec2 u = ab / len;
+  return segment_hit(p, v, r, a, b, u, len, half_thickness, one_way, t_max);
 }
 
 std::optional<Hit> toi_arc(const Vec2& p, const Vec2& v, double r, const Vec2& centre,
@@ -240,6 +264,9 @@ std::optional<Hit> time_of_impact(const Vec2& p, const Vec2& v, double r, const 
                                   double t_max) {
   switch (s.kind) {
     case ShapeKind::kSegment:
+      if (s.length > 0) {
+        return segment_hit(p, v, r, s.a, s.b, s.dir, s.length, s.half_thickness, s.one_way, t_max);
+      }
       return toi_segment(p, v, r, s.a, s.b, s.half_thickness, s.one_way, t_max);
     case ShapeKind::kCircle:
       return toi_circle(p, v, r, s.a, s.radius, t_max);

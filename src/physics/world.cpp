@@ -75,14 +75,7 @@ void World::build_static() {
     bodies_.push_back(
         Body{Body::Kind::kWall, static_cast<int>(i), w.restitution, w.kick, w.score, -1, w.bonus});
     for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
-      Shape s;
-      s.kind = ShapeKind::kSegment;
-      s.a = w.points[k];
-      s.b = w.points[k + 1];
-      s.half_thickness = w.thickness / 2;
-      s.one_way = w.one_way;
-      s.body = body;
-      shapes_.push_back(s);
+      shapes_.push_back(make_segment(w.points[k], w.points[k + 1], w.thickness / 2, w.one_way, body));
     }
   }
   for (std::size_t i = 0; i < spec_.arcs.size(); ++i) {
@@ -111,12 +104,7 @@ void World::build_static() {
     const int body = static_cast<int>(bodies_.size());
     bodies_.push_back(Body{Body::Kind::kDropTarget, static_cast<int>(i), d.restitution, 0, d.points,
                            d.group.empty() ? -1 : group_of(d.group), d.bonus});
-    Shape s;
-    s.kind = ShapeKind::kSegment;
-    s.a = d.a;
-    s.b = d.b;
-    s.half_thickness = d.thickness / 2;
-    s.body = body;
+    const Shape s = make_segment(d.a, d.b, d.thickness / 2, false, body);
     drop_shapes_.push_back(s);
     Vec2 lo, hi;
     shape_bounds(s, spec_.ball_radius, lo, hi);
@@ -299,15 +287,7 @@ void World::build_flipper(int side) {
   for (int k = 0; k < 2; ++k) {
     const double sgn = k == 0 ? 1.0 : -1.0;
     const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
-    sh[2 + k] = Shape{ShapeKind::kSegment,
-                      f.pivot + n * f.base_radius,
-                      tip + n * f.tip_radius,
-                      0,
-                      0,
-                      0,
-                      0,
-                      false,
-                      body};
+    sh[2 + k] = make_segment(f.pivot + n * f.base_radius, tip + n * f.tip_radius, 0, false, body);
   }
 }
 

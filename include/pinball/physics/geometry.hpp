@@ -24,7 +24,15 @@ struct Shape {
   int body = -1;              // index of the element in World::bodies()
   // Arc: its end points, precomputed by make_arc() so the hot loop needs no trigonometry.
   Vec2 e0{0, 0}, e1{0, 0};
+  // Segment: (b - a) / |b - a| and |b - a|, precomputed by make_segment() (the same values the
+  // query would compute; a square root and a division off every query's critical path).
+  // length 0: not precomputed (a Shape filled in by hand), the query computes them.
+  Vec2 dir{0, 0};
+  double length = 0;
 };
+
+// A segment shape with its cached direction and length.
+Shape make_segment(const Vec2& a, const Vec2& b, double half_thickness, bool one_way, int body);
 
 // An arc shape with its cached end points.
 Shape make_arc(const Vec2& centre, double radius, double half_thickness, double start, double span,
