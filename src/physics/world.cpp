@@ -54,8 +54,8 @@ World::World(const TableSpec& spec, std::uint64_t seed)
     flipper_body_[s] = static_cast<int>(bodies_.size());
     bodies_.push_back(b);
     const FlipperSpec& f = spec_.flippers[s];
-    rest_axis_[s] = Vec2(std::cos(f.rest_angle), std::sin(f.rest_angle));
-    up_axis_[s] = Vec2(std::cos(f.up_angle), std::sin(f.up_angle));
+    make_flipper_pose(s, f.rest_angle, rest_pose_[s]);
+    make_flipper_pose(s, f.up_angle, up_pose_[s]);
     flipper_grown_[s] = std::max(f.base_radius, f.tip_radius) + spec_.ball_radius + 1e-6;
     angle_[s] = f.rest_angle;
     build_flipper(s);
@@ -264,15 +264,27 @@ void World::build_clearance() {
 }
 
 void World::build_flipper(int side) {
+  // At rest or up (almost always) the pose made once; between them, made now.
+  const FlipperSpec& f = spec_.flippers[side];
+  const double angle = angle_[side];
+  const FlipperPose& pose = angle == f.rest_angle ? rest_pose_[side]
+                            : angle == f.up_angle ? up_pose_[side]
+                                                  : make_flipper_pose(side, angle, scratch_pose_);
+  axis_[side] = pose.axis;
+  flipper_shapes_[side] = pose.shapes;
+  flipper_box_[side] = pose.box;
+}
+
+const World::FlipperPose& World::make_flipper_pose(int side, double angle, FlipperPose& out) const {
   // An uneven capsule as four primitives: base circle, tip circle, and the two outer tangent
   // segments. The union of their boundaries is the flipper's outline.
   const FlipperSpec& f = spec_.flippers[side];
-  const Vec2 axis = flipper_axis(side, angle_[side]);
-  axis_[side] = axis;
+  const Vec2 axis = vec2(std::cos(angle), std::sin(angle));
+  out.axis = axis;
   const Vec2 tip = f.pivot + axis * f.length;
   const double sin_a = (f.base_radius - f.tip_radius) / f.length;
   const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
-  auto& sh = flipper_shapes_[side];
+  auto& sh = out.shapes;
   const int body = flipper_body_[side];
   sh[0] = Shape{ShapeKind::kCircle, f.pivot, {0, 0}, f.base_radius, 0, 0, 0, false, body};
   sh[1] = Shape{ShapeKind::kCircle, tip, {0, 0}, f.tip_radius, 0, 0, 0, false, body};
@@ -282,13 +294,14 @@ void World::build_flipper(int side) {
         f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
     const Vec2 hi =
         f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
-    flipper_box_[side] = Box{lo.x(), lo.y(), hi.x(), hi.y()};
+    out.box = Box{lo.x(), lo.y(), hi.x(), hi.y()};
   }
   for (int k = 0; k < 2; ++k) {
     const double sgn = k == 0 ? 1.0 : -1.0;
     const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
     sh[2 + k] = make_segment(f.pivot + n * f.base_radius, tip + n * f.tip_radius, 0, false, body);
   }
+  return out;
 }
 
 void World::loosen_clearance_for_test(double metres) {

@@ -292,13 +292,21 @@ class World {
   std::array<bool, 2> up_{false, false};
   std::array<double, 2> angle_{0, 0};
   std::array<Vec2, 2> axis_{Vec2(1, 0), Vec2(1, 0)};  // (cos, sin) of angle_, by build_flipper
-  // (cos, sin) of each flipper's rest and up angles, made once: the angles a flipper stands at
-  // almost always (the same values cos and sin give each time, without the calls).
-  std::array<Vec2, 2> rest_axis_{Vec2(1, 0), Vec2(1, 0)}, up_axis_{Vec2(1, 0), Vec2(1, 0)};
+  // A flipper's outline at one angle: its axis (cos, sin), the four shapes and their box.
+  struct FlipperPose {
+    Vec2 axis{1, 0};
+    std::array<Shape, 4> shapes{};
+    Box box{};
+  };
+  // Each flipper's poses at rest and up, made once: the angles a flipper stands at almost
+  // always (the same values build_flipper would compute each time, without the work).
+  std::array<FlipperPose, 2> rest_pose_{}, up_pose_{};
+  FlipperPose scratch_pose_{};
+  const FlipperPose& make_flipper_pose(int side, double angle, FlipperPose& out) const;
   Vec2 flipper_axis(int side, double angle) const {
     const FlipperSpec& f = spec_.flippers[side];
-    if (angle == f.rest_angle) return rest_axis_[side];
-    if (angle == f.up_angle) return up_axis_[side];
+    if (angle == f.rest_angle) return rest_pose_[side].axis;
+    if (angle == f.up_angle) return up_pose_[side].axis;
     return vec2(std::cos(angle), std::sin(angle));
   }
   // Per flipper, max(base, tip radius) + ball radius + 1e-6 m: see flipper_beyond.
