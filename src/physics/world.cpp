@@ -202,7 +202,7 @@ void World::build_clearance() {
   // The last few grids made stay cached (a World made per ball would otherwise remake it).
   constexpr std::size_t kCached = 8;
   static std::mutex mu;
-  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const std::vector<ClearCell>>>>
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const ClearGrid>>>
       made;  // most recently used last
   std::vector<double> key =
       clearance_key(shapes_, r, clear_cell_, clear_origin_, clear_w_, clear_rows_);
@@ -210,7 +210,8 @@ void World::build_clearance() {
   for (std::size_t i = 0; i < made.size(); ++i) {
     if (made[i].first == key) {
       clear_ = made[i].second;
-      clear_cells_ = clear_->data();
+      clear_all_ = clear_->all.data();
+      clear_rest_ = clear_->rest.data();
       std::rotate(made.begin() + static_cast<std::ptrdiff_t>(i),
                   made.begin() + static_cast<std::ptrdiff_t>(i) + 1, made.end());
       return;
@@ -256,10 +257,16 @@ void World::build_clearance() {
     if (f > v) f = std::nextafter(f, 0.0f);  // round down: a bound must never grow
     return f;
   };
-  auto grid = std::make_shared<std::vector<ClearCell>>(n);
-  for (std::size_t j = 0; j < n; ++j) (*grid)[j] = ClearCell{bound(c1[j]), bound(c2[j]), k1[j]};
+  auto grid = std::make_shared<ClearGrid>();
+  grid->all.resize(n);
+  grid->rest.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    grid->all[j] = bound(c1[j]);
+    grid->rest[j] = ClearRest{bound(c2[j]), k1[j]};
+  }
   clear_ = grid;
-  clear_cells_ = clear_->data();
+  clear_all_ = clear_->all.data();
+  clear_rest_ = clear_->rest.data();
   made.emplace_back(std::move(key), clear_);
 }
 
@@ -305,13 +312,12 @@ const World::FlipperPose& World::make_flipper_pose(int side, double angle, Flipp
 }
 
 void World::loosen_clearance_for_test(double metres) {
-  auto cells = std::make_shared<std::vector<ClearCell>>(*clear_);
-  for (ClearCell& c : *cells) {
-    c.all += static_cast<float>(metres);
-    c.others += static_cast<float>(metres);
-  }
-  clear_ = std::move(cells);
-  clear_cells_ = clear_->data();
+  auto grid = std::make_shared<ClearGrid>(*clear_);
+  for (float& a : grid->all) a += static_cast<float>(metres);
+  for (ClearRest& c : grid->rest) c.others += static_cast<float>(metres);
+  clear_ = std::move(grid);
+  clear_all_ = clear_->all.data();
+  clear_rest_ = clear_->rest.data();
 }
 
 void World::reset(std::uint64_t seed) {

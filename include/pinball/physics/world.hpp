@@ -255,11 +255,13 @@ class World {
     const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
     // Outside the grid (or not a number): no bound, search in full.
     if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return kAny;
-    const ClearCell& c = clear_cells_[static_cast<std::size_t>(static_cast<int>(fy)) *
-                                          static_cast<std::size_t>(clear_w_) +
-                                      static_cast<std::size_t>(static_cast<int>(fx))];
+    const std::size_t j = static_cast<std::size_t>(static_cast<int>(fy)) *
+                              static_cast<std::size_t>(clear_w_) +
+                          static_cast<std::size_t>(static_cast<int>(fx));
     const double len2 = u.squaredNorm() * (t_max * t_max);
-    if (len2 < static_cast<double>(c.all) * c.all) return kNone;
+    const double all = clear_all_[j];
+    if (len2 < all * all) return kNone;
+    const ClearRest& c = clear_rest_[j];
     if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
     return kAny;
   }
@@ -273,13 +275,20 @@ class World {
   Vec2 clear_origin_{0, 0};
   int clear_w_ = 0, clear_rows_ = 0;
   double clear_wd_ = 0, clear_rowsd_ = 0;  // the same, as doubles for the range test
-  struct ClearCell {
-    float all;             // the bound over every static shape
+  // Per cell, the bound over every static shape (`all`, read every step) in one array, and
+  // the rest (read only when that bound is too short) in another: the first is a third of
+  // the size, so more of it stays in the cache (about 470 KB on a paper table, not 1.4 MB).
+  struct ClearRest {
     float others;          // the bound over every static shape but `nearest`
     std::int32_t nearest;  // the shape of the smallest bound, or -1 (none within the cap)
   };
-  std::shared_ptr<const std::vector<ClearCell>> clear_;  // shared by Worlds of the same table
-  const ClearCell* clear_cells_ = nullptr;               // clear_'s cells
+  struct ClearGrid {
+    std::vector<float> all;
+    std::vector<ClearRest> rest;
+  };
+  std::shared_ptr<const ClearGrid> clear_;  // shared by Worlds of the same table
+  const float* clear_all_ = nullptr;        // clear_'s arrays
+  const ClearRest* clear_rest_ = nullptr;
   bool open_flight_ = true;
   std::uint64_t open_moves_ = 0;
 
