@@ -198,7 +198,10 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double dist_c = d.norm();
   // Every contact (faces, end caps) is within R of the arc's circle: a path that stays more
   // than that inside it or outside it meets nothing.
-  const double travel = std::sqrt(v.squaredNorm()) * t_max + R + 2 * kContactSlop;
+  const double speed = std::sqrt(v.squaredNorm());
+  const double travel = speed * t_max + R + 2 * kContactSlop;
+  // v.normalized() where v is not 0, without its second square root (Eigen's is v / this).
+  auto unit_v = [&]() -> Vec2 { return v / speed; };
   if (dist_c + travel < radius || dist_c - travel > radius) return std::nullopt;
 
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
@@ -217,7 +220,7 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       // wall at once, however slowly, so it is a (grazing) contact now.
       // (Not at an end of the arc moving off it: there the wall stops and the ball goes free.)
       if (inner && nn.dot(v) < kApproachEpsilon && v.squaredNorm() > 0 &&
-          in_arc(d + v.normalized() * 1e-7, centre, e0, e1, span)) {
+          in_arc(d + unit_v() * 1e-7, centre, e0, e1, span)) {
         return Hit{0.0, nn, std::max(0.0, R - dist), true};
       }
       // Separating from the nearest point. On a curved wall the path may still leave through
@@ -243,7 +246,7 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       // The chord must go on into the wall within the arc's angles (an exit exactly at an end,
       // moving off the arc, meets no wall; the end caps are tested below).
       if (in_arc(at, centre, e0, e1, span) &&
-          in_arc(at + v.normalized() * 1e-7, centre, e0, e1, span)) {
+          in_arc(at + unit_v() * 1e-7, centre, e0, e1, span)) {
         keep_earliest(best, Hit{*t, n, 0.0, true});
       }
     }
