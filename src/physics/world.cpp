@@ -274,8 +274,8 @@ void World::build_flipper(int side) {
   // At rest or up (almost always) the pose made once; between them, made now.
   const FlipperSpec& f = spec_.flippers[side];
   const double angle = angle_[side];
-  const FlipperPose& pose = angle == f.rest_angle ? rest_pose_[side]
-                            : angle == f.up_angle ? up_pose_[side]
+  const FlipperPose& pose = same_bits(angle, f.rest_angle) ? rest_pose_[side]
+                            : same_bits(angle, f.up_angle)   ? up_pose_[side]
                                                   : make_flipper_pose(side, angle, scratch_pose_);
   axis_[side] = pose.axis;
   flipper_shapes_[side] = pose.shapes;

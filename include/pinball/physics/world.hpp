@@ -4,6 +4,7 @@
 // Deterministic: the same table, seed and inputs give bit-identical states.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -312,10 +313,14 @@ class World {
   std::array<FlipperPose, 2> rest_pose_{}, up_pose_{};
   FlipperPose scratch_pose_{};
   const FlipperPose& make_flipper_pose(int side, double angle, FlipperPose& out) const;
+  // The same double bit for bit (== would take -0 for +0, whose sine differs in sign).
+  static bool same_bits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  }
   Vec2 flipper_axis(int side, double angle) const {
     const FlipperSpec& f = spec_.flippers[side];
-    if (angle == f.rest_angle) return rest_pose_[side].axis;
-    if (angle == f.up_angle) return up_pose_[side].axis;
+    if (same_bits(angle, f.rest_angle)) return rest_pose_[side].axis;
+    if (same_bits(angle, f.up_angle)) return up_pose_[side].axis;
     return vec2(std::cos(angle), std::sin(angle));
   }
   // Per flipper, max(base, tip radius) + ball radius + 1e-6 m: see flipper_beyond.
