@@ -392,6 +392,22 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
   return dist;
 }
 
+std::array<Shape, 4> flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1,
+                                     double r2, int body) {
+  std::array<Shape, 4> sh;
+  const Vec2 tip = pivot + axis * length;
+  const double sin_a = (r1 - r2) / length;
+  const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
+  sh[0] = Shape{ShapeKind::kCircle, pivot, {0, 0}, r1, 0, 0, 0, false, body};
+  sh[1] = Shape{ShapeKind::kCircle, tip, {0, 0}, r2, 0, 0, 0, false, body};
+  for (int k = 0; k < 2; ++k) {
+    const double sgn = k == 0 ? 1.0 : -1.0;
+    const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
+    sh[2 + k] = make_segment(pivot + n * r1, tip + n * r2, 0, false, body);
+  }
+  return sh;
+}
+
 bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length, double r1,
                       double r2, double rest, double up) {
   if ((p - pivot).norm() > length + std::max(r1, r2) + r) return false;

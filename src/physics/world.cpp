@@ -56,7 +56,8 @@ World::World(const TableSpec& spec, std::uint64_t seed)
     const FlipperSpec& f = spec_.flippers[s];
     make_flipper_pose(s, f.rest_angle, rest_pose_[s]);
     make_flipper_pose(s, f.up_angle, up_pose_[s]);
-    flipper_grown_[s] = std::max(f.base_radius, f.tip_radius) + spec_.ball_radius + 1e-6;
+    flipper_grown_[s] =
+        flipper_reach_radius(f.length, f.base_radius, f.tip_radius, spec_.ball_radius);
     angle_[s] = f.rest_angle;
     build_flipper(s);
   }
@@ -283,31 +284,16 @@ void World::build_flipper(int side) {
 }
 
 const World::FlipperPose& World::make_flipper_pose(int side, double angle, FlipperPose& out) const {
-  // An uneven capsule as four primitives: base circle, tip circle, and the two outer tangent
-  // segments. The union of their boundaries is the flipper's outline.
   const FlipperSpec& f = spec_.flippers[side];
   const Vec2 axis = vec2(std::cos(angle), std::sin(angle));
   out.axis = axis;
+  out.shapes = flipper_outline(f.pivot, axis, f.length, f.base_radius, f.tip_radius,
+                               flipper_body_[side]);
   const Vec2 tip = f.pivot + axis * f.length;
-  const double sin_a = (f.base_radius - f.tip_radius) / f.length;
-  const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
-  auto& sh = out.shapes;
-  const int body = flipper_body_[side];
-  sh[0] = Shape{ShapeKind::kCircle, f.pivot, {0, 0}, f.base_radius, 0, 0, 0, false, body};
-  sh[1] = Shape{ShapeKind::kCircle, tip, {0, 0}, f.tip_radius, 0, 0, 0, false, body};
-  {
-    const double g = spec_.ball_radius + 1e-6;
-    const Vec2 lo =
-        f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
-    const Vec2 hi =
-        f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
-    out.box = Box{lo.x(), lo.y(), hi.x(), hi.y()};
-  }
-  for (int k = 0; k < 2; ++k) {
-    const double sgn = k == 0 ? 1.0 : -1.0;
-    const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
-    sh[2 + k] = make_segment(f.pivot + n * f.base_radius, tip + n * f.tip_radius, 0, false, body);
-  }
+  const double g = spec_.ball_radius + 1e-6;
+  const Vec2 lo = f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+  const Vec2 hi = f.pivot.cwiseMax(tip) + Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
+  out.box = Box{lo.x(), lo.y(), hi.x(), hi.y()};
   return out;
 }
 

@@ -342,6 +342,15 @@ TEST(OpenFlight, TheComparisonSeesAFlipperReachMadeTooShort) {
   for (const char* name : {"single", "composite"}) {
     std::uint64_t moves = 0;
     std::int64_t steps = 0;
+    // Sound, the same 40 balls agree, and the bound was used.
+    const TableSpec t = load_table(shipped(name));
+    {
+      World w(t, 5);
+      w.launch();
+      for (int k = 0; k < 20000 && w.ball_in_play(); ++k) w.step();
+      EXPECT_GT(w.flipper_skips(), 0u) << name << ": a falling ball never had a flipper skipped";
+    }
+    ASSERT_FALSE(first_difference_with_and_without_open_flight(t, name, 40, 0, moves, steps));
     const auto diff = first_difference_with_and_without_open_flight(
         load_table(shipped(name)), name, 40, 0, moves, steps, 0.004);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";

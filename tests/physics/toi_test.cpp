@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "pinball/core/rng.hpp"
 #include "pinball/physics/geometry.hpp"
 
 namespace pinball {
@@ -105,6 +106,54 @@ TEST(FlipperDistance, MatchesCirclesAndFlank) {
   const double d = flipper_distance(Vec2(-0.1, 0.05), pivot, 0.1, 0.02, 0.01, kPi / 2, &n);
   EXPECT_GT(d, 0.07);
   EXPECT_LT(n.x(), -0.99);
+}
+
+// flipper_out_of_reach may say "out of reach" only where the four time-of-impact queries on the
+// flipper's outline find nothing: random flippers (tip larger than the base too), balls and
+// paths around them, many of them passing within a few millimetres of the bound. Not vacuous:
+// both answers occur, and some "out of reach" paths end closer than 2 mm to touching.
+TEST(FlipperReach, OutOfReachOnlyWhereNoQueryFindsAContact) {
+  Rng rng(12);
+  int out = 0, in = 0, hits = 0, close_calls = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double length = rng.uniform(0.02, 0.2);
+    const double r1 = rng.uniform(0.001, 0.03), r2 = rng.uniform(0.001, 0.03);
+    const double r = rng.uniform(0.001, 0.03);
+    const double angle = rng.uniform(-kPi, kPi);
+    const Vec2 pivot(rng.uniform(0, 1), rng.uniform(0, 1));
+    const Vec2 axis(std::cos(angle), std::sin(angle));
+    const auto outline = flipper_outline(pivot, axis, length, r1, r2, 0);
+    const double reach = flipper_reach_radius(length, r1, r2, r);
+    // A start near the flipper's reach, a path of up to 5 cm in any direction.
+    const double s = rng.uniform(-0.05, length + 0.05);
+    const double off = (rng.uniform() < 0.5 ? -1 : 1) * rng.uniform(0, reach + 0.05);
+    const Vec2 p = pivot + axis * s + perp(axis) * off;
+    const double dir = rng.uniform(-kPi, kPi), len = rng.uniform(0, 0.05);
+    const double t_max = rng.uniform(0.0005, 0.002);
+    const Vec2 u = Vec2(std::cos(dir), std::sin(dir)) * (len / t_max);
+    bool met = false;
+    for (const Shape& sh : outline) met = met || time_of_impact(p, u, r, sh, t_max).has_value();
+    hits += met;
+    if (flipper_out_of_reach(p, u, t_max, pivot, axis, length, reach)) {
+      ++out;
+      ASSERT_FALSE(met) << "case " << k << ": out of reach, but a query meets the flipper";
+      // How near the path's end comes: the outline's distance less the ball's radius.
+      const Vec2 end = p + u * t_max;
+      double gap = flipper_distance(end, pivot, length, r1, r2, axis, nullptr) - r;
+      if (gap < 0.002) ++close_calls;
+    } else {
+      ++in;
+    }
+  }
+  EXPECT_GT(out, 10000);
+  EXPECT_GT(in, 10000);
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(close_calls, 100);
+  // A flipper whose radii differ by its length or more (refused by the loader) is never out
+  // of reach: its tangents reach further than max(r1, r2) from the axis.
+  EXPECT_TRUE(std::isinf(flipper_reach_radius(0.01, 0.03, 0.005, 0.01)));
+  EXPECT_FALSE(flipper_out_of_reach(Vec2(5, 5), Vec2(0, 0), 0.001, Vec2(0, 0), Vec2(1, 0), 0.01,
+                                    flipper_reach_radius(0.01, 0.03, 0.005, 0.01)));
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 // Collision primitives and the pure time-of-impact (TOI) functions of the swept ball.
 // The ball centre moves along p + v t for t in [0, t_max]; a hit is the earliest t at which the
 // ball (radius r) touches the shape while approaching it. All lengths in metres, times in s.
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "pinball/core/types.hpp"
@@ -88,6 +92,33 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
 // The same with the axis (cos angle, sin angle) given, for a caller that has it already.
 double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double r1, double r2,
                         const Vec2& axis, Vec2* normal);
+
+// A flipper's outline at the angle whose (cos, sin) is `axis`: an uneven capsule as four
+// primitives (base circle at the pivot, tip circle, the two outer tangent segments), whose
+// boundaries' union is the flipper's outline. The World's flippers are made by this.
+std::array<Shape, 4> flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1,
+                                     double r2, int body);
+
+// The distance from a flipper's axis segment (pivot to pivot + axis * length) within which its
+// outline lies, grown by a ball's radius r and a micrometre to spare (far above rounding):
+// max(r1, r2) + r + 1e-6. Infinite for a flipper with |r1 - r2| >= length (which the loader
+// refuses), whose tangents reach further than that (the bound then never says "out of reach").
+inline double flipper_reach_radius(double length, double r1, double r2, double r) {
+  if (!(std::abs(r1 - r2) < length)) return std::numeric_limits<double>::infinity();
+  return std::max(r1, r2) + r + 1e-6;
+}
+
+// True when no path p + u t, t in [0, t_max], can meet that flipper's outline (the time-of-impact
+// queries on flipper_outline's four shapes would all find nothing): the ball is further from
+// the axis segment than `reach` (flipper_reach_radius) plus the path's length. Conservative:
+// false whenever in doubt (NaN, infinities).
+inline bool flipper_out_of_reach(const Vec2& p, const Vec2& u, double t_max, const Vec2& pivot,
+                                 const Vec2& axis, double length, double reach) {
+  const Vec2 w = p - pivot;
+  const double along = std::clamp(w.dot(axis), 0.0, length);
+  const double r = std::sqrt(u.squaredNorm()) * t_max + reach;
+  return (w - axis * along).squaredNorm() > r * r;
+}
 
 // True when a press from rest would touch a ball of radius r at p: the ball is inside the
 // flipper's swept sector (grown by r), the only place an instant flip can reach it.

@@ -174,6 +174,8 @@ class World {
   }
   // Moves made that way since the World was made (not in a snapshot: it changes no outcome).
   std::uint64_t open_flight_moves() const { return open_moves_; }
+  // Times a flipper near the path was found out of its reach and not searched (the same).
+  std::uint64_t flipper_skips() const { return flipper_skips_; }
 
   // Appends every move of the ball and of the flippers to `log` (nullptr: off, the default).
   // For checkers and tests; the simulation is the same with it on or off.
@@ -323,19 +325,18 @@ class World {
     if (same_bits(angle, f.up_angle)) return up_pose_[side].axis;
     return vec2(std::cos(angle), std::sin(angle));
   }
-  // Per flipper, max(base, tip radius) + ball radius + 1e-6 m: see flipper_beyond.
+  // Per flipper, flipper_reach_radius (geometry.hpp) for the table's ball: see flipper_beyond.
   std::array<double, 2> flipper_grown_{0, 0};
-  // True when no path p + u t, t in [0, t_max], can meet flipper `side` as it stands: the
-  // flipper lies within max(base, tip radius) of its axis segment, so a ball further than its
-  // radius plus the path's length from that (with a micrometre to spare, far above rounding)
-  // is out of reach, and the four time-of-impact queries on its outline would find nothing.
+  // True when no path p + u t, t in [0, t_max], can meet flipper `side` as it stands
+  // (flipper_out_of_reach): its four time-of-impact queries would find nothing. Counted.
   bool flipper_beyond(int side, const Vec2& u, double t_max) const {
     const FlipperSpec& f = spec_.flippers[side];
-    const Vec2 w = p_ - f.pivot;
-    const double along = std::clamp(w.dot(axis_[side]), 0.0, f.length);
-    const double reach = std::sqrt(u.squaredNorm()) * t_max + flipper_grown_[side];
-    return (w - axis_[side] * along).squaredNorm() > reach * reach;
+    const bool out = flipper_out_of_reach(p_, u, t_max, f.pivot, axis_[side], f.length,
+                                          flipper_grown_[side]);
+    flipper_skips_ += out;
+    return out;
   }
+  mutable std::uint64_t flipper_skips_ = 0;
   std::vector<Contact> contacts_;
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
