@@ -392,9 +392,8 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
   return dist;
 }
 
-std::array<Shape, 4> flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1,
-                                     double r2, int body) {
-  std::array<Shape, 4> sh;
+void flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1, double r2,
+                     int body, std::array<Shape, 4>& sh) {
   const Vec2 tip = pivot + axis * length;
   const double sin_a = (r1 - r2) / length;
   const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
@@ -405,7 +404,6 @@ std::array<Shape, 4> flipper_outline(const Vec2& pivot, const Vec2& axis, double
     const Vec2 n = axis * sin_a + perp(axis) * (sgn * cos_a);
     sh[2 + k] = make_segment(pivot + n * r1, tip + n * r2, 0, false, body);
   }
-  return sh;
 }
 
 bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length, double r1,

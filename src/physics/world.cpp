@@ -287,8 +287,8 @@ const World::FlipperPose& World::make_flipper_pose(int side, double angle, Flipp
   const FlipperSpec& f = spec_.flippers[side];
   const Vec2 axis = vec2(std::cos(angle), std::sin(angle));
   out.axis = axis;
-  out.shapes = flipper_outline(f.pivot, axis, f.length, f.base_radius, f.tip_radius,
-                               flipper_body_[side]);
+  flipper_outline(f.pivot, axis, f.length, f.base_radius, f.tip_radius, flipper_body_[side],
+                  out.shapes);
   const Vec2 tip = f.pivot + axis * f.length;
   const double g = spec_.ball_radius + 1e-6;
   const Vec2 lo = f.pivot.cwiseMin(tip) - Vec2(1, 1) * (std::max(f.base_radius, f.tip_radius) + g);
@@ -495,7 +495,10 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape, int re
     // The flipper as it stands, grown by the ball's radius (with open flight, also the nearer
     // bound of flipper_beyond; off, every flipper whose box meets the path is searched).
     if (!path.meets(flipper_box_[s])) continue;
-    if (open_flight_ && flipper_beyond(s, u, t_max)) continue;
+    if (open_flight_ && flipper_beyond(s, u, t_max)) {
+      ++flipper_skips_;
+      continue;
+    }
     for (const Shape& sh : flipper_shapes_[s]) {
       auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
       if (h && (!f.hit || h->t < f.hit->t)) {

@@ -249,7 +249,8 @@ std::optional<std::string> first_difference_with_and_without_open_flight(const T
                                                                          int balls, double loosen,
                                                                          std::uint64_t& moves,
                                                                          std::int64_t& steps,
-                                                                         double loosen_flippers = 0) {
+                                                                         double loosen_flippers = 0,
+                                                                         std::uint64_t* skips = nullptr) {
   World fast(t, 5), full(t, 5);
   full.set_open_flight(false);
   if (loosen > 0) fast.loosen_clearance_for_test(loosen);
@@ -289,6 +290,7 @@ std::optional<std::string> first_difference_with_and_without_open_flight(const T
   }
   EXPECT_EQ(full.open_flight_moves(), 0u);
   moves = fast.open_flight_moves();
+  if (skips) *skips = fast.flipper_skips();
   return diff;
 }
 
@@ -344,13 +346,10 @@ TEST(OpenFlight, TheComparisonSeesAFlipperReachMadeTooShort) {
     std::int64_t steps = 0;
     // Sound, the same 40 balls agree, and the bound was used.
     const TableSpec t = load_table(shipped(name));
-    {
-      World w(t, 5);
-      w.launch();
-      for (int k = 0; k < 20000 && w.ball_in_play(); ++k) w.step();
-      EXPECT_GT(w.flipper_skips(), 0u) << name << ": a falling ball never had a flipper skipped";
-    }
-    ASSERT_FALSE(first_difference_with_and_without_open_flight(t, name, 40, 0, moves, steps));
+    std::uint64_t skips = 0;
+    ASSERT_FALSE(
+        first_difference_with_and_without_open_flight(t, name, 40, 0, moves, steps, 0, &skips));
+    EXPECT_GT(skips, 0u) << name << ": no flipper was ever skipped by the search";
     const auto diff = first_difference_with_and_without_open_flight(
         load_table(shipped(name)), name, 40, 0, moves, steps, 0.004);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";

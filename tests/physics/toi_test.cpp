@@ -122,7 +122,8 @@ TEST(FlipperReach, OutOfReachOnlyWhereNoQueryFindsAContact) {
     const double angle = rng.uniform(-kPi, kPi);
     const Vec2 pivot(rng.uniform(0, 1), rng.uniform(0, 1));
     const Vec2 axis(std::cos(angle), std::sin(angle));
-    const auto outline = flipper_outline(pivot, axis, length, r1, r2, 0);
+    std::array<Shape, 4> outline;
+    flipper_outline(pivot, axis, length, r1, r2, 0, outline);
     const double reach = flipper_reach_radius(length, r1, r2, r);
     // A start near the flipper's reach, a path of up to 5 cm in any direction.
     const double s = rng.uniform(-0.05, length + 0.05);

@@ -96,8 +96,8 @@ double flipper_distance(const Vec2& p, const Vec2& pivot, double length, double 
 // A flipper's outline at the angle whose (cos, sin) is `axis`: an uneven capsule as four
 // primitives (base circle at the pivot, tip circle, the two outer tangent segments), whose
 // boundaries' union is the flipper's outline. The World's flippers are made by this.
-std::array<Shape, 4> flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1,
-                                     double r2, int body);
+void flipper_outline(const Vec2& pivot, const Vec2& axis, double length, double r1, double r2,
+                     int body, std::array<Shape, 4>& out);
 
 // The distance from a flipper's axis segment (pivot to pivot + axis * length) within which its
 // outline lies, grown by a ball's radius r and a micrometre to spare (far above rounding):

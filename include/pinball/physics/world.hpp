@@ -174,7 +174,8 @@ class World {
   }
   // Moves made that way since the World was made (not in a snapshot: it changes no outcome).
   std::uint64_t open_flight_moves() const { return open_moves_; }
-  // Times a flipper near the path was found out of its reach and not searched (the same).
+  // Times find_hit found a flipper near the path out of its reach and did not search it (not
+  // in a snapshot: it changes no outcome).
   std::uint64_t flipper_skips() const { return flipper_skips_; }
 
   // Appends every move of the ball and of the flippers to `log` (nullptr: off, the default).
@@ -328,15 +329,13 @@ class World {
   // Per flipper, flipper_reach_radius (geometry.hpp) for the table's ball: see flipper_beyond.
   std::array<double, 2> flipper_grown_{0, 0};
   // True when no path p + u t, t in [0, t_max], can meet flipper `side` as it stands
-  // (flipper_out_of_reach): its four time-of-impact queries would find nothing. Counted.
+  // (flipper_out_of_reach): its four time-of-impact queries would find nothing.
   bool flipper_beyond(int side, const Vec2& u, double t_max) const {
     const FlipperSpec& f = spec_.flippers[side];
-    const bool out = flipper_out_of_reach(p_, u, t_max, f.pivot, axis_[side], f.length,
-                                          flipper_grown_[side]);
-    flipper_skips_ += out;
-    return out;
+    return flipper_out_of_reach(p_, u, t_max, f.pivot, axis_[side], f.length,
+                                flipper_grown_[side]);
   }
-  mutable std::uint64_t flipper_skips_ = 0;
+  std::uint64_t flipper_skips_ = 0;  // by find_hit (a counter in path_clear cost a few %)
   std::vector<Contact> contacts_;
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
