@@ -52,9 +52,4 @@ std::uint64_t derive_seed(std::uint64_t base, std::uint64_t stream) {
   return splitmix64(x);
 }
 
-Vec2 rotate(const Vec2& a, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return vec2(c * a.x() - s * a.y(), s * a.x() + c * a.y());
-}
-
 }  // namespace pinball

@@ -62,16 +62,8 @@ void keep_earliest(std::optional<Hit>& best, const std::optional<Hit>& h) {
 
 namespace {
 
-// Direction test against the cached end points, without atan2: for span <= pi the direction
-// must lie counter-clockwise of the start and clockwise of the end; a longer arc is the
-// complement of the short arc from end to start. A full ring holds every direction: its two
-// end points coincide only up to rounding, and the complement test would leave out a sliver
-// of directions between them (the ring then had a hole that distances and searches missed).
 bool in_arc(const Vec2& d, const Vec2& centre, const Vec2& e0, const Vec2& e1, double span) {
-  if (span >= kTwoPi - 1e-12) return true;
-  const Vec2 a = e0 - centre, b = e1 - centre;
-  if (span <= kPi) return cross(a, d) >= 0 && cross(d, b) >= 0;
-  return !(cross(b, d) > 0 && cross(d, a) > 0);
+  return arc_holds_direction(d, centre, e0, e1, span);
 }
 
 }  // namespace
@@ -99,9 +91,6 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
 
 }  // namespace
 
-bool arc_contains(const Shape& arc, const Vec2& dir) {
-  return in_arc(dir, arc.a, arc.e0, arc.e1, arc.span);
-}
 
 bool angle_in_arc(const Vec2& dir, double start, double span) {
   double a = std::atan2(dir.y(), dir.x()) - start;

@@ -1,5 +1,7 @@
 #pragma once
 // Basic vector types shared by every layer. SI units throughout (metres, seconds, radians).
+#include <cmath>
+
 #include <Eigen/Core>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -33,7 +35,10 @@ inline Vec2 perp(const Vec2& a) {
   return vec2(-a.y(), a.x());
 }
 // a rotated by `angle` radians counter-clockwise.
-Vec2 rotate(const Vec2& a, double angle);
+inline Vec2 rotate(const Vec2& a, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return vec2(c * a.x() - s * a.y(), s * a.x() + c * a.y());
+}
 
 inline constexpr double kPi = 3.14159265358979323846;
 inline double deg_to_rad(double deg) {

@@ -79,7 +79,22 @@ Vec2 surface_normal(const Vec2& p, const Shape& shape);
 bool angle_in_arc(const Vec2& dir, double start, double span);
 // The same for an arc shape, from its cached end points (no trigonometry). `dir` is measured
 // from the arc's centre.
-bool arc_contains(const Shape& arc, const Vec2& dir);
+// Direction test against an arc's cached end points, without atan2: for span <= pi the
+// direction d (from the centre) must lie counter-clockwise of the start and clockwise of the
+// end; a longer arc is the complement of the short arc from end to start. A full ring holds
+// every direction: its two end points coincide only up to rounding, and the complement test
+// would leave out a sliver of directions between them (the ring then had a hole that
+// distances and searches missed). Inline: the slide along an arc asks it every chord.
+inline bool arc_holds_direction(const Vec2& d, const Vec2& centre, const Vec2& e0, const Vec2& e1,
+                                double span) {
+  if (span >= 2 * kPi - 1e-12) return true;
+  const Vec2 a = e0 - centre, b = e1 - centre;
+  if (span <= kPi) return cross(a, d) >= 0 && cross(d, b) >= 0;
+  return !(cross(b, d) > 0 && cross(d, a) > 0);
+}
+inline bool arc_contains(const Shape& arc, const Vec2& dir) {
+  return arc_holds_direction(dir, arc.a, arc.e0, arc.e1, arc.span);
+}
 
 // Axis-aligned box of a shape, grown by `margin` on every side.
 void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi);
