@@ -244,13 +244,9 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
 // The first step or press at which `fast` (open flight on, its clearance loosened by `loosen`
 // metres when positive) and a World without open flight disagree, or nullopt; `moves` gets
 // fast's open-flight moves and `steps` the steps played.
-std::optional<std::string> first_difference_with_and_without_open_flight(const TableSpec& t,
-                                                                         const std::string& name,
-                                                                         int balls, double loosen,
-                                                                         std::uint64_t& moves,
-                                                                         std::int64_t& steps,
-                                                                         double loosen_flippers = 0,
-                                                                         std::uint64_t* skips = nullptr) {
+std::optional<std::string> first_difference_with_and_without_open_flight(
+    const TableSpec& t, const std::string& name, int balls, double loosen, std::uint64_t& moves,
+    std::int64_t& steps, double loosen_flippers = 0, std::uint64_t* skips = nullptr) {
   World fast(t, 5), full(t, 5);
   full.set_open_flight(false);
   if (loosen > 0) fast.loosen_clearance_for_test(loosen);
@@ -350,10 +346,11 @@ TEST(OpenFlight, TheComparisonSeesAFlipperReachMadeTooShort) {
     ASSERT_FALSE(
         first_difference_with_and_without_open_flight(t, name, 40, 0, moves, steps, 0, &skips));
     EXPECT_GT(skips, 0u) << name << ": no flipper was ever skipped by the search";
-    const auto diff = first_difference_with_and_without_open_flight(
-        load_table(shipped(name)), name, 40, 0, moves, steps, 0.004);
+    const auto diff = first_difference_with_and_without_open_flight(load_table(shipped(name)), name,
+                                                                    40, 0, moves, steps, 0.004);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
-    if (diff) std::cout << "[ info ] flipper reach 4 mm short, " << name << " differs at " << *diff << "\n";
+    if (diff)
+      std::cout << "[ info ] flipper reach 4 mm short, " << name << " differs at " << *diff << "\n";
   }
 }
 
