@@ -60,14 +60,6 @@ void keep_earliest(std::optional<Hit>& best, const std::optional<Hit>& h) {
 
 }  // namespace
 
-namespace {
-
-bool in_arc(const Vec2& d, const Vec2& centre, const Vec2& e0, const Vec2& e1, double span) {
-  return arc_holds_direction(d, centre, e0, e1, span);
-}
-
-}  // namespace
-
 Shape make_arc(const Vec2& centre, double radius, double half_thickness, double start, double span,
                int body) {
   Shape s;
@@ -90,7 +82,6 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
                            double span, double t_max);
 
 }  // namespace
-
 
 bool angle_in_arc(const Vec2& dir, double start, double span) {
   double a = std::atan2(dir.y(), dir.x()) - start;
@@ -194,7 +185,7 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   if (dist_c + travel < radius || dist_c - travel > radius) return std::nullopt;
 
   // Overlap at t = 0 (touching or drifted in): push back along the closest-point normal.
-  const bool within = dist_c > 1e-12 && in_arc(d, centre, e0, e1, span);
+  const bool within = dist_c > 1e-12 && arc_holds_direction(d, centre, e0, e1, span);
   {
     const Vec2 q = within ? Vec2(centre + d * (radius / dist_c))
                           : ((p - e0).squaredNorm() < (p - e1).squaredNorm() ? e0 : e1);
@@ -209,7 +200,7 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       // wall at once, however slowly, so it is a (grazing) contact now.
       // (Not at an end of the arc moving off it: there the wall stops and the ball goes free.)
       if (inner && nn.dot(v) < kApproachEpsilon && v.squaredNorm() > 0 &&
-          in_arc(d + unit_v() * 1e-7, centre, e0, e1, span)) {
+          arc_holds_direction(d + unit_v() * 1e-7, centre, e0, e1, span)) {
         return Hit{0.0, nn, std::max(0.0, R - dist), true};
       }
       // Separating from the nearest point. On a curved wall the path may still leave through
@@ -222,7 +213,8 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
   const double r_out = radius + R;
   if (dist_c > r_out) {
     auto h = enter_circle(p, v, centre, r_out, t_max);
-    if (h && in_arc(p + v * h->t - centre, centre, e0, e1, span)) keep_earliest(best, h);
+    if (h && arc_holds_direction(p + v * h->t - centre, centre, e0, e1, span))
+      keep_earliest(best, h);
   }
   // Inner face, approached from inside (the centre leaves the disc of radius r_in).
   const double r_in = radius - R;
@@ -234,8 +226,8 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       // Every exit is a contact, a grazing one included (the advance slides it along the face).
       // The chord must go on into the wall within the arc's angles (an exit exactly at an end,
       // moving off the arc, meets no wall; the end caps are tested below).
-      if (in_arc(at, centre, e0, e1, span) &&
-          in_arc(at + unit_v() * 1e-7, centre, e0, e1, span)) {
+      if (arc_holds_direction(at, centre, e0, e1, span) &&
+          arc_holds_direction(at + unit_v() * 1e-7, centre, e0, e1, span)) {
         keep_earliest(best, Hit{*t, n, 0.0, true});
       }
     }
@@ -286,7 +278,8 @@ Vec2 closest_point(const Vec2& p, const Shape& s) {
     case ShapeKind::kArc: {
       const Vec2 d = p - s.a;
       const double n = d.norm();
-      if (n > 1e-12 && in_arc(d, s.a, s.e0, s.e1, s.span)) return s.a + d * (s.radius / n);
+      if (n > 1e-12 && arc_holds_direction(d, s.a, s.e0, s.e1, s.span))
+        return s.a + d * (s.radius / n);
       return (p - s.e0).squaredNorm() < (p - s.e1).squaredNorm() ? s.e0 : s.e1;
     }
   }
@@ -329,7 +322,7 @@ void shape_bounds(const Shape& s, double margin, Vec2& lo, Vec2& hi) {
       hi = s.e0.cwiseMax(s.e1);
       const Vec2 axes[4] = {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)};
       for (const Vec2& d : axes) {
-        if (in_arc(d, Vec2(0, 0), s.e0 - s.a, s.e1 - s.a, s.span)) {
+        if (arc_holds_direction(d, Vec2(0, 0), s.e0 - s.a, s.e1 - s.a, s.span)) {
           lo = lo.cwiseMin(s.a + d * s.radius);
           hi = hi.cwiseMax(s.a + d * s.radius);
         }
@@ -404,7 +397,8 @@ bool in_flipper_sweep(const Vec2& p, double r, const Vec2& pivot, double length,
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,
                                           double r1, double r2, double from, double to) {
   return flipper_first_touch(p, r, pivot, length, r1, r2, from, to,
-                             vec2(std::cos(from), std::sin(from)), vec2(std::cos(to), std::sin(to)));
+                             vec2(std::cos(from), std::sin(from)),
+                             vec2(std::cos(to), std::sin(to)));
 }
 
 std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& pivot, double length,

@@ -76,7 +76,8 @@ void World::build_static() {
     bodies_.push_back(
         Body{Body::Kind::kWall, static_cast<int>(i), w.restitution, w.kick, w.score, -1, w.bonus});
     for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
-      shapes_.push_back(make_segment(w.points[k], w.points[k + 1], w.thickness / 2, w.one_way, body));
+      shapes_.push_back(
+          make_segment(w.points[k], w.points[k + 1], w.thickness / 2, w.one_way, body));
     }
   }
   for (std::size_t i = 0; i < spec_.arcs.size(); ++i) {
@@ -276,11 +277,10 @@ void World::build_flipper(int side) {
   const FlipperSpec& f = spec_.flippers[side];
   const double angle = angle_[side];
   const FlipperPose& pose = same_bits(angle, f.rest_angle) ? rest_pose_[side]
-                            : same_bits(angle, f.up_angle)   ? up_pose_[side]
-                                                  : make_flipper_pose(side, angle, scratch_pose_);
-  axis_[side] = pose.axis;
-  flipper_shapes_[side] = pose.shapes;
-  flipper_box_[side] = pose.box;
+                            : same_bits(angle, f.up_angle)
+                                ? up_pose_[side]
+                                : make_flipper_pose(side, angle, scratch_pose_);
+  pose_[side] = pose;
 }
 
 const World::FlipperPose& World::make_flipper_pose(int side, double angle, FlipperPose& out) const {
@@ -419,7 +419,7 @@ World::Box World::path_box(const Vec2& u, double t_max) const {
   if (reach != kNone) return false;
   const Box path = path_box(u, t_max);
   for (int s = 0; s < 2; ++s) {
-    if (path.meets(flipper_box_[s]) && !flipper_beyond(s, u, t_max)) return false;
+    if (path.meets(pose_[s].box) && !flipper_beyond(s, u, t_max)) return false;
   }
   for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
     if (drop_up_[i] && path.meets(drop_boxes_[i])) return false;
@@ -494,12 +494,12 @@ World::Found World::find_hit(const Vec2& u, double t_max, int skip_shape, int re
   for (int s = 0; s < 2; ++s) {
     // The flipper as it stands, grown by the ball's radius (with open flight, also the nearer
     // bound of flipper_beyond; off, every flipper whose box meets the path is searched).
-    if (!path.meets(flipper_box_[s])) continue;
+    if (!path.meets(pose_[s].box)) continue;
     if (open_flight_ && flipper_beyond(s, u, t_max)) {
       ++flipper_skips_;
       continue;
     }
-    for (const Shape& sh : flipper_shapes_[s]) {
+    for (const Shape& sh : pose_[s].shapes) {
       auto h = time_of_impact(p_, u, r, sh, f.hit ? f.hit->t : t_max);
       if (h && (!f.hit || h->t < f.hit->t)) {
         f.hit = h;
@@ -719,7 +719,7 @@ void World::set_angle(int side, double angle) {
 void World::strike(int side, double omega) {
   const FlipperSpec& f = spec_.flippers[side];
   Vec2 n;
-  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, axis_[side], &n);
+  flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, pose_[side].axis, &n);
   const Vec2 cp = p_ - n * spec_.ball_radius;
   resolve(Hit{0, n, 0}, flipper_body_[side], perp(cp - f.pivot) * omega);
 }
@@ -750,9 +750,9 @@ double World::sweep_flipper(int side, double from, double to) {
         first ? to
               : (sgn > 0 ? std::min(angle + kSweepSlice, to) : std::max(angle - kSweepSlice, to));
     if (!first) advance(std::abs(next - angle) / f.omega, false);
-    // axis_[side] is the axis at `angle` (set_angle keeps the two together).
+    // pose_[side].axis is the axis at `angle` (set_angle keeps the two together).
     const auto touch = flipper_first_touch(p_, r, f.pivot, f.length, f.base_radius, f.tip_radius,
-                                           angle, next, axis_[side], flipper_axis(side, next));
+                                           angle, next, pose_[side].axis, flipper_axis(side, next));
     if (!touch) {
       if (first) return to;  // the sweep misses the ball
       angle = next;
@@ -777,7 +777,8 @@ void World::push_out_of_everything() {
       const FlipperSpec& f = spec_.flippers[s];
       Vec2 n;
       const double d =
-          flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, axis_[s], &n) - r;
+          flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, pose_[s].axis, &n) -
+          r;
       if (d < 0) {
         p_ += n * (-d + 1e-9);
         const double vn = v_.dot(n);

@@ -2,7 +2,6 @@
 // The table simulation: one ball, static walls and obstacles, two instant flippers, a fixed
 // launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.
 // Deterministic: the same table, seed and inputs give bit-identical states.
-#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -59,7 +58,7 @@ class World {
   const TableSpec& table() const { return spec_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Shape>& static_shapes() const { return shapes_; }
-  std::span<const Shape> flipper_shapes(int side) const { return flipper_shapes_[side]; }
+  std::span<const Shape> flipper_shapes(int side) const { return pose_[side].shapes; }
 
   // Restarts the RNG stream from `seed` and removes the ball; flippers go to rest.
   void reset(std::uint64_t seed);
@@ -222,7 +221,6 @@ class World {
   Rng rng_;
   std::vector<Body> bodies_;
   std::vector<Shape> shapes_;
-  std::array<std::array<Shape, 4>, 2> flipper_shapes_{};
   std::array<int, 2> flipper_body_{};
 
   // Broad phase: a uniform grid over the table; each cell lists the static shapes whose
@@ -240,8 +238,7 @@ class World {
   };
   // The box of the path p + u t, t in [0, t_max].
   Box path_box(const Vec2& u, double t_max) const;
-  std::vector<Box> boxes_;            // per static shape: its bounds grown by the ball's radius
-  std::array<Box, 2> flipper_box_{};  // per flipper at its current angle, grown likewise
+  std::vector<Box> boxes_;  // per static shape: its bounds grown by the ball's radius
   double inv_cell_ = 25;
   std::uint32_t stamp_now_ = 0;
   // Clearance grid: per fine cell (clear_cell_ wide) a lower bound, over every point of the
@@ -259,9 +256,9 @@ class World {
     const double fy = (p_.y() - clear_origin_.y()) * inv_clear_cell_;
     // Outside the grid (or not a number): no bound, search in full.
     if (!(fx >= 0 && fy >= 0 && fx < clear_wd_ && fy < clear_rowsd_)) return kAny;
-    const std::size_t j = static_cast<std::size_t>(static_cast<int>(fy)) *
-                              static_cast<std::size_t>(clear_w_) +
-                          static_cast<std::size_t>(static_cast<int>(fx));
+    const std::size_t j =
+        static_cast<std::size_t>(static_cast<int>(fy)) * static_cast<std::size_t>(clear_w_) +
+        static_cast<std::size_t>(static_cast<int>(fx));
     const double len2 = u.squaredNorm() * (t_max * t_max);
     const double all = clear_all_[j];
     if (len2 < all * all) return kNone;
@@ -304,13 +301,14 @@ class World {
   double stuck_since_ = 0;
   std::array<bool, 2> up_{false, false};
   std::array<double, 2> angle_{0, 0};
-  std::array<Vec2, 2> axis_{Vec2(1, 0), Vec2(1, 0)};  // (cos, sin) of angle_, by build_flipper
-  // A flipper's outline at one angle: its axis (cos, sin), the four shapes and their box.
+  // A flipper's outline at one angle: its axis (cos, sin), the four shapes and their box
+  // (grown by the ball's radius).
   struct FlipperPose {
     Vec2 axis{1, 0};
     std::array<Shape, 4> shapes{};
     Box box{};
   };
+  std::array<FlipperPose, 2> pose_{};  // each flipper as it stands (at angle_), by build_flipper
   // Each flipper's poses at rest and up, made once: the angles a flipper stands at almost
   // always (the same values build_flipper would compute each time, without the work).
   std::array<FlipperPose, 2> rest_pose_{}, up_pose_{};
@@ -332,7 +330,7 @@ class World {
   // (flipper_out_of_reach): its four time-of-impact queries would find nothing.
   bool flipper_beyond(int side, const Vec2& u, double t_max) const {
     const FlipperSpec& f = spec_.flippers[side];
-    return flipper_out_of_reach(p_, u, t_max, f.pivot, axis_[side], f.length,
+    return flipper_out_of_reach(p_, u, t_max, f.pivot, pose_[side].axis, f.length,
                                 flipper_grown_[side]);
   }
   std::uint64_t flipper_skips_ = 0;  // by find_hit (a counter in path_clear cost a few %)
