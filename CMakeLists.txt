@@ -92,7 +92,10 @@ add_library(pinball_rl
   src/rl/switched_q.cpp
   src/rl/agent_file.cpp
   src/rl/train.cpp
-  src/rl/tile_q.cpp)
+  src/rl/tile_q.cpp
+  src/rl/mlp.cpp
+  src/rl/dqn.cpp
+  src/rl/planner.cpp)
 target_link_libraries(pinball_rl PUBLIC pinball_game)
 
 # The X11 front end: the only code that includes Xlib or cairo. It drives the game and a
@@ -169,7 +172,7 @@ include(GNUInstallDirs)
 install(TARGETS pinball RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # tables/composite-test/ holds research tables (docs/results.md), not shipped ones: not installed.
 install(DIRECTORY tables/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pinball/tables
-        FILES_MATCHING PATTERN "*.toml" PATTERN "composite-test" EXCLUDE)
+        FILES_MATCHING PATTERN "*.toml" PATTERN "*.agent" PATTERN "composite-test" EXCLUDE)
 install(FILES data/pinball.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES data/pinball.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 

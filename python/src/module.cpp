@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -52,24 +53,41 @@ std::uint64_t to_seed(const py::handle& h, const char* what) {
   return x;
 }
 
-// One action: an int (or numpy integer) 0 = wait or 1 = flip.
-int to_action(const py::handle& h) {
+// What the actions of `set` are, for messages: "0 (wait) or 1 (flip)", "in 0..N-1 (the player
+// action set)". Unknown `actions=` / `observation=` strings are parse_action_set's and
+// parse_obs_kind's UserError (a ValueError in Python), naming the known ones.
+std::string action_range(ActionSet set) {
+  if (set == ActionSet::kPaper) return "0 (wait) or 1 (flip)";
+  return "in 0.." + std::to_string(action_count(set) - 1) + " (the " + action_set_name(set) +
+         " action set)";
+}
+
+// After a bad value, for the paper's set: which set that is, and that there is another.
+std::string action_set_note(ActionSet set) {
+  if (set != ActionSet::kPaper) return "";
+  return " (the paper action set; actions='player' has " + std::to_string(kPlayerActions) + ")";
+}
+
+// One action: an int (or numpy integer) in the action set (paper: 0 = wait or 1 = flip).
+int to_action(const py::handle& h, ActionSet set) {
   if (!PyIndex_Check(h.ptr())) {
-    throw py::type_error("action must be an int, 0 (wait) or 1 (flip), not " + type_name(h));
+    throw py::type_error(std::string("action must be an int") +
+                         (set == ActionSet::kPaper ? ", " : " ") + action_range(set) + ", not " +
+                         type_name(h));
   }
   const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
   if (!v) throw py::error_already_set();
   int overflow = 0;
   const long long a = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
-  if (overflow != 0 || a < 0 || a >= kNumActions) {
-    throw py::value_error("action must be 0 (wait) or 1 (flip), got " +
-                          py::str(v).cast<std::string>());
+  if (overflow != 0 || a < 0 || a >= action_count(set)) {
+    throw py::value_error("action must be " + action_range(set) + ", got " +
+                          py::str(v).cast<std::string>() + action_set_note(set));
   }
   return static_cast<int>(a);
 }
 
-// n actions: a 1-D array-like of integers (or bools), each 0 or 1.
-std::vector<std::int64_t> to_actions(const py::handle& h, int n) {
+// n actions: a 1-D array-like of integers (or bools), each in the action set.
+std::vector<std::int64_t> to_actions(const py::handle& h, int n, ActionSet set) {
   const py::array a = py::array::ensure(h);
   if (!a) {
     PyErr_Clear();
@@ -78,7 +96,7 @@ std::vector<std::int64_t> to_actions(const py::handle& h, int n) {
   }
   const char kind = a.dtype().kind();
   if (kind != 'i' && kind != 'u' && kind != 'b') {
-    throw py::type_error("actions must be integers 0 (wait) or 1 (flip), got dtype " +
+    throw py::type_error("actions must be integers " + action_range(set) + ", got dtype " +
                          py::str(a.dtype()).cast<std::string>());
   }
   if (a.ndim() != 1 || a.shape(0) != n) {
@@ -88,16 +106,33 @@ std::vector<std::int64_t> to_actions(const py::handle& h, int n) {
     throw py::value_error("actions must have shape (" + std::to_string(n) + ",), got (" + shape +
                           ")");
   }
+  // Unsigned values past int64's range would wrap in the cast below: refuse them first.
+  if (kind == 'u' && a.itemsize() == 8) {
+    const auto big = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>(a);
+    for (int i = 0; i < n; ++i) {
+      if (big.data()[i] > static_cast<std::uint64_t>(action_count(set) - 1)) {
+        throw py::value_error("actions[" + std::to_string(i) + "] must be " + action_range(set) +
+                              ", got " + std::to_string(big.data()[i]) + action_set_note(set));
+      }
+    }
+  }
   const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>(a);
   std::vector<std::int64_t> out(ints.data(), ints.data() + n);
   for (int i = 0; i < n; ++i) {
-    if (out[static_cast<std::size_t>(i)] != kNoop && out[static_cast<std::size_t>(i)] != kFlip) {
-      throw py::value_error("actions[" + std::to_string(i) +
-                            "] must be 0 (wait) or 1 (flip), got " +
-                            std::to_string(out[static_cast<std::size_t>(i)]));
+    const std::int64_t v = out[static_cast<std::size_t>(i)];
+    if (v < 0 || v >= action_count(set)) {
+      throw py::value_error("actions[" + std::to_string(i) + "] must be " + action_range(set) +
+                            ", got " + std::to_string(v) + action_set_note(set));
     }
   }
   return out;
+}
+
+// The names of the actions at a decision in the control region, or at a launch decision.
+py::tuple action_names_of(ActionSet set, bool launch) {
+  py::list l;
+  for (int a = 0; a < action_count(set); ++a) l.append(action_name(set, a, launch));
+  return py::tuple(l);
 }
 
 // Marks an object busy while its GIL-free work runs, so that a second Python thread calling
@@ -121,9 +156,9 @@ py::object ball_end_name(BallEnd e) {
   return py::str(to_string(e));
 }
 
-F64Array bounds_array(const TableSpec& table, bool high) {
+F64Array bounds_array(const TableSpec& table, ObsKind kind, bool high) {
   std::vector<double> lo, hi;
-  obs_bounds(table, lo, hi);
+  obs_bounds(table, kind, lo, hi);
   const std::vector<double>& v = high ? hi : lo;
   F64Array a(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), a.mutable_data());
@@ -133,9 +168,12 @@ F64Array bounds_array(const TableSpec& table, bool high) {
 // One environment (pinball.make wraps it).
 class PyEnv {
  public:
-  PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height)
-      : table_(load_shared_table(table)),
-        env_(table_, to_seed(seed, "seed")),
+  PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height,
+        const std::string& actions, const std::string& observation)
+      : actions_(parse_action_set(actions)),
+        obs_kind_(parse_obs_kind(observation)),
+        table_(load_shared_table(table)),
+        env_(table_, to_seed(seed, "seed"), actions_, obs_kind_),
         render_w_(render_width),
         render_h_(render_height) {
     if (render_h_ < 1 || render_w_ < 0) {
@@ -150,11 +188,12 @@ class PyEnv {
     info["reward"] = ts.reward;
     info["episode"] = env_.ball_index();
     info["seed"] = env_.ball_seed();
+    if (actions_ != ActionSet::kPaper) info["launch"] = env_.launch();
     return py::make_tuple(obs(), info);
   }
 
   py::tuple step(const py::handle& action) {
-    const TimeStep& ts = env_.step(to_action(action));
+    const TimeStep& ts = env_.step(to_action(action, actions_));
     return py::make_tuple(obs(), ts.reward, ts.terminal, ts.truncated, step_info(ts));
   }
 
@@ -168,8 +207,7 @@ class PyEnv {
   py::list legal_actions() const {
     py::list l;
     if (!env_.needs_reset()) {
-      l.append(static_cast<int>(kNoop));
-      l.append(static_cast<int>(kFlip));
+      for (int a = 0; a < action_count(actions_); ++a) l.append(a);
     }
     return l;
   }
@@ -177,6 +215,8 @@ class PyEnv {
   void close() { frame_.reset(); }
   const TableSpec& table() const { return *table_; }
   const SeededEnv& env() const { return env_; }
+  ActionSet action_set() const { return actions_; }
+  ObsKind obs_kind() const { return obs_kind_; }
 
  private:
   F64Array obs() const {
@@ -189,9 +229,12 @@ class PyEnv {
     d["ticks"] = ts.ticks;
     d["ball_end"] = ball_end_name(env_.ball_end());
     d["score"] = env_.score();
+    if (actions_ != ActionSet::kPaper) d["launch"] = env_.launch();
     return d;
   }
 
+  ActionSet actions_;
+  ObsKind obs_kind_;
   std::shared_ptr<const TableSpec> table_;
   SeededEnv env_;
   int render_w_, render_h_;
@@ -219,10 +262,14 @@ std::vector<std::uint64_t> batch_seeds(const py::handle& seed, int n) {
 // n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
 class PyVectorEnv {
  public:
-  PyVectorEnv(int n, const std::string& table, const py::object& seed, int num_threads)
-      : table_(load_shared_table(check_n(n, table))),
+  PyVectorEnv(int n, const std::string& table, const py::object& seed, int num_threads,
+              const std::string& actions, const std::string& observation)
+      : actions_(parse_action_set(actions)),
+        obs_kind_(parse_obs_kind(observation)),
+        table_(load_shared_table(check_n(n, table))),
         batch_(table_, batch_seeds(seed, n),
-               num_threads > 0 ? num_threads : std::min(n, hardware_threads())) {
+               num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_,
+               obs_kind_) {
     if (num_threads < 0) throw py::value_error("num_threads must be >= 0 (0: automatic)");
   }
 
@@ -234,12 +281,14 @@ class PyVectorEnv {
     F64Array reward(n), score(n);
     py::array_t<std::int8_t> ball_end(n);
     py::array_t<std::int64_t> episode(n);
+    py::array_t<bool> launch(n);
     BatchOut out;
     out.obs = obs.mutable_data();
     out.reward = reward.mutable_data();
     out.score = score.mutable_data();
     out.ball_end = ball_end.mutable_data();
     out.episode = episode.mutable_data();
+    out.launch = launch.mutable_data();
     {
       const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
@@ -251,20 +300,22 @@ class PyVectorEnv {
     info["score"] = score;
     info["ball_end"] = ball_end;
     info["episode"] = episode;
+    if (actions_ != ActionSet::kPaper) info["launch"] = launch;
     return py::make_tuple(obs, info);
   }
 
   py::tuple step(const py::handle& actions) {
-    const std::vector<std::int64_t> a = to_actions(actions, batch_.size());
+    const std::vector<std::int64_t> a = to_actions(actions, batch_.size(), actions_);
     const py::ssize_t n = batch_.size(), d = batch_.layout().size();
     F64Array obs({n, d}), final_obs({n, d}), reward(n), score(n), reset_reward(n);
     py::array_t<bool> terminated(n), truncated(n);
     py::array_t<std::int64_t> ticks(n), episode(n);
     py::array_t<std::int8_t> ball_end(n);
+    py::array_t<bool> launch(n);
     BatchOut out{obs.mutable_data(),       reward.mutable_data(),    terminated.mutable_data(),
                  truncated.mutable_data(), ticks.mutable_data(),     ball_end.mutable_data(),
                  score.mutable_data(),     final_obs.mutable_data(), reset_reward.mutable_data(),
-                 episode.mutable_data()};
+                 episode.mutable_data(),   launch.mutable_data()};
     {
       const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
@@ -278,6 +329,7 @@ class PyVectorEnv {
     info["final_obs"] = final_obs;
     info["reset_reward"] = reset_reward;
     info["episode"] = episode;
+    if (actions_ != ActionSet::kPaper) info["launch"] = launch;
     return py::make_tuple(obs, reward, terminated, truncated, info);
   }
 
@@ -288,6 +340,8 @@ class PyVectorEnv {
   }
   const TableSpec& table() const { return *table_; }
   const BatchEnv& batch() const { return batch_; }
+  ActionSet action_set() const { return actions_; }
+  ObsKind obs_kind() const { return obs_kind_; }
   bool gil_held_while_stepping() const { return gil_held_while_stepping_; }
 
  private:
@@ -296,60 +350,90 @@ class PyVectorEnv {
     return table;
   }
 
+  ActionSet actions_;
+  ObsKind obs_kind_;
   std::shared_ptr<const TableSpec> table_;
   BatchEnv batch_;
   bool gil_held_while_stepping_ = true;
   bool busy_ = false;
 };
 
-// A built-in agent or a loaded agent file, acting greedily on flat observations.
+// A built-in agent or a loaded agent file, acting greedily on flat observations: the paper
+// layout, or the state vector for an agent that reads it (Agent::wants_state).
 class PyAgent {
  public:
   PyAgent(std::unique_ptr<Agent> agent, std::shared_ptr<const TableSpec> table)
-      : agent_(std::move(agent)), table_(std::move(table)), layout_(obs_layout(*table_)) {}
+      : agent_(std::move(agent)),
+        table_(std::move(table)),
+        layout_(obs_layout(*table_, agent_->wants_state() ? ObsKind::kState : ObsKind::kPaper)) {}
 
   // With `env` (a pinball.make() environment, or its _core.Env), obs must be env's current
-  // observation, and an agent that plans with a model (Cheat) plans from env's exact state,
-  // as in `pinball eval`; without it, from the observation alone (the ball, in a fresh game).
+  // observation, env must use the agent's action set and observation layout, and the agent
+  // acts on env's exact observation: an agent that plans with a model (Cheat) plans from env's
+  // exact state, as in `pinball eval`, and a launch decision is known in either layout. Without
+  // it, from the observation alone (the ball in a fresh game; with the state vector, the
+  // vector itself and its at_launch entry).
   int act(const F64Array& obs, const py::object& env) {
     if (obs.ndim() != 1 || obs.shape(0) != layout_.size()) {
       throw py::value_error("obs must have shape (" + std::to_string(layout_.size()) +
-                            ",) for table '" + table_->name + "'");
+                            ",) for table '" + table_->name + "'" + layout_note());
     }
     busy_guard();
-    Observation o = read_obs(layout_, obs.data());
-    if (!env.is_none()) {
-      const py::object e = py::hasattr(env, "_env") ? env.attr("_env") : env;
-      const Game& g = e.cast<const PyEnv&>().env().env().game();
-      if (g.table().name != table_->name) {
-        throw py::value_error("env plays table '" + g.table().name + "', this agent '" +
-                              table_->name + "'");
-      }
-      const Observation live = Environment::observe(g);
-      if (live.position != o.position || live.velocity != o.velocity ||
-          live.composite != o.composite) {
-        throw py::value_error(
-            "obs is not env's current observation (pass the obs env last "
-            "returned, or no env)");
-      }
-      o.game = &g;
+    if (env.is_none()) return agent_->act(read_obs(layout_, *table_, obs.data()));
+    const py::object e = py::hasattr(env, "_env") ? env.attr("_env") : env;
+    const PyEnv& pe = e.cast<const PyEnv&>();
+    const Game& g = pe.env().env().game();
+    if (g.table().name != table_->name) {
+      throw py::value_error("env plays table '" + g.table().name + "', this agent '" +
+                            table_->name + "'");
     }
+    check_env(pe.action_set(), pe.obs_kind());
+    std::vector<double> live(static_cast<std::size_t>(layout_.size()));
+    pe.env().write_obs(live.data());
+    if (!std::equal(live.begin(), live.end(), obs.data())) {
+      throw py::value_error(
+          "obs is not env's current observation (pass the obs env last "
+          "returned, or no env)");
+    }
+    Observation o = pe.env().env().observation();
+    o.game = &g;
     return agent_->act(o);
   }
 
   py::array_t<std::int64_t> act_batch(const F64Array& obs) {
     if (obs.ndim() != 2 || obs.shape(1) != layout_.size()) {
       throw py::value_error("obs must have shape (n, " + std::to_string(layout_.size()) +
-                            ") for table '" + table_->name + "'");
+                            ") for table '" + table_->name + "'" + layout_note());
     }
     busy_guard();
     const py::ssize_t n = obs.shape(0);
     py::array_t<std::int64_t> out(n);
     for (py::ssize_t i = 0; i < n; ++i) {
-      out.mutable_data()[i] = agent_->act(read_obs(layout_, obs.data(i, 0)));
+      out.mutable_data()[i] = agent_->act(read_obs(layout_, *table_, obs.data(i, 0)));
     }
     return out;
   }
+
+  // Refuses an environment whose actions or observations are not the agent's.
+  void check_env(ActionSet actions, ObsKind kind) const {
+    const ActionSet mine = agent_->action_set();
+    if (actions != mine) {
+      throw py::value_error(
+          "agent '" + agent_->name() + "' chooses among the " + action_set_name(mine) +
+          " action set's " + std::to_string(action_count(mine)) + " actions, but env takes the " +
+          action_set_name(actions) + " set's " + std::to_string(action_count(actions)) +
+          ": make the env with actions='" + action_set_name(mine) + "'");
+    }
+    if (kind != layout_.kind) {
+      throw py::value_error("agent '" + agent_->name() + "' reads the " +
+                            obs_kind_name(layout_.kind) + " observation, but env gives the " +
+                            obs_kind_name(kind) + " one: make the env with observation='" +
+                            obs_kind_name(layout_.kind) + "'");
+    }
+  }
+
+  ActionSet action_set() const { return agent_->action_set(); }
+  ObsKind obs_kind() const { return layout_.kind; }
 
   py::dict evaluate(std::int64_t balls, const py::object& seed) {
     if (balls < 1) throw py::value_error("balls must be at least 1");
@@ -384,6 +468,11 @@ class PyAgent {
   void busy_guard() const {
     if (busy_) throw std::runtime_error("this agent is busy in evaluate() on another thread");
   }
+  std::string layout_note() const {
+    if (layout_.kind == ObsKind::kPaper) return "";
+    return " (agent '" + agent_->name() + "' reads the " + obs_kind_name(layout_.kind) +
+           " observation: make the env with observation='" + obs_kind_name(layout_.kind) + "')";
+  }
 
   std::unique_ptr<Agent> agent_;
   std::shared_ptr<const TableSpec> table_;
@@ -413,9 +502,11 @@ void bind_agents(py::module_& m);
 
 void bind_env(py::module_& m) {
   py::class_<PyEnv>(m, "Env", "One pinball environment (use pinball.make)")
-      .def(py::init<const std::string&, const py::object&, int, int>(), py::arg("table"),
-           py::arg("seed") = py::none(), py::arg("render_width") = 0,
-           py::arg("render_height") = 480)
+      .def(py::init<const std::string&, const py::object&, int, int, const std::string&,
+                    const std::string&>(),
+           py::arg("table"), py::arg("seed") = py::none(), py::arg("render_width") = 0,
+           py::arg("render_height") = 480, py::arg("actions") = "paper",
+           py::arg("observation") = "paper")
       .def("reset", &PyEnv::reset, py::arg("seed") = py::none())
       .def("step", &PyEnv::step, py::arg("action"))
       .def("render", &PyEnv::render)
@@ -427,11 +518,31 @@ void bind_env(py::module_& m) {
       .def_property_readonly("table_name", [](const PyEnv& e) { return e.table().name; })
       .def_property_readonly("table_path", [](const PyEnv& e) { return e.table().source_path; })
       .def_property_readonly("observation_names",
-                             [](const PyEnv& e) { return obs_names(e.table()); })
-      .def_property_readonly("observation_low",
-                             [](const PyEnv& e) { return bounds_array(e.table(), false); })
-      .def_property_readonly("observation_high",
-                             [](const PyEnv& e) { return bounds_array(e.table(), true); })
+                             [](const PyEnv& e) { return obs_names(e.table(), e.obs_kind()); })
+      .def_property_readonly(
+          "observation_low",
+          [](const PyEnv& e) { return bounds_array(e.table(), e.obs_kind(), false); })
+      .def_property_readonly(
+          "observation_high",
+          [](const PyEnv& e) { return bounds_array(e.table(), e.obs_kind(), true); })
+      .def_property_readonly("observation_layout",
+                             [](const PyEnv& e) { return obs_kind_name(e.obs_kind()); })
+      .def_property_readonly("action_set",
+                             [](const PyEnv& e) { return action_set_name(e.action_set()); })
+      .def_property_readonly("action_count",
+                             [](const PyEnv& e) { return action_count(e.action_set()); })
+      .def_property_readonly("action_names",
+                             [](const PyEnv& e) { return action_names_of(e.action_set(), false); })
+      .def_property_readonly("launch_action_names",
+                             [](const PyEnv& e) {
+                               return e.env().env().launch_decisions()
+                                          ? action_names_of(e.action_set(), true)
+                                          : py::tuple();
+                             })
+      .def_property_readonly("launch_decisions",
+                             [](const PyEnv& e) { return e.env().env().launch_decisions(); })
+      .def_property_readonly(
+          "launch", [](const PyEnv& e) { return !e.env().needs_reset() && e.env().launch(); })
       .def_property_readonly("time_step", [](const PyEnv& e) { return e.table().time_step; })
       .def_property_readonly("total_ticks",
                              [](const PyEnv& e) { return e.env().env().total_ticks(); });
@@ -439,8 +550,10 @@ void bind_env(py::module_& m) {
 
 void bind_vector_env(py::module_& m) {
   py::class_<PyVectorEnv>(m, "VectorEnv", "n environments stepped in C++ (use pinball.VectorEnv)")
-      .def(py::init<int, const std::string&, const py::object&, int>(), py::arg("n"),
-           py::arg("table"), py::arg("seed") = py::none(), py::arg("num_threads") = 0)
+      .def(py::init<int, const std::string&, const py::object&, int, const std::string&,
+                    const std::string&>(),
+           py::arg("n"), py::arg("table"), py::arg("seed") = py::none(), py::arg("num_threads") = 0,
+           py::arg("actions") = "paper", py::arg("observation") = "paper")
       .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none())
       .def("step", &PyVectorEnv::step, py::arg("actions"))
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })
@@ -451,12 +564,24 @@ void bind_vector_env(py::module_& m) {
       .def_property_readonly("table_name", [](const PyVectorEnv& v) { return v.table().name; })
       .def_property_readonly("table_path",
                              [](const PyVectorEnv& v) { return v.table().source_path; })
-      .def_property_readonly("observation_names",
-                             [](const PyVectorEnv& v) { return obs_names(v.table()); })
-      .def_property_readonly("observation_low",
-                             [](const PyVectorEnv& v) { return bounds_array(v.table(), false); })
-      .def_property_readonly("observation_high",
-                             [](const PyVectorEnv& v) { return bounds_array(v.table(), true); });
+      .def_property_readonly(
+          "observation_names",
+          [](const PyVectorEnv& v) { return obs_names(v.table(), v.obs_kind()); })
+      .def_property_readonly(
+          "observation_low",
+          [](const PyVectorEnv& v) { return bounds_array(v.table(), v.obs_kind(), false); })
+      .def_property_readonly(
+          "observation_high",
+          [](const PyVectorEnv& v) { return bounds_array(v.table(), v.obs_kind(), true); })
+      .def_property_readonly("observation_layout",
+                             [](const PyVectorEnv& v) { return obs_kind_name(v.obs_kind()); })
+      .def_property_readonly("action_set",
+                             [](const PyVectorEnv& v) { return action_set_name(v.action_set()); })
+      .def_property_readonly("action_count",
+                             [](const PyVectorEnv& v) { return action_count(v.action_set()); })
+      .def_property_readonly("action_names", [](const PyVectorEnv& v) {
+        return action_names_of(v.action_set(), false);
+      });
 }
 
 void bind_agents(py::module_& m) {
@@ -465,11 +590,31 @@ void bind_agents(py::module_& m) {
       .def("act_batch", &PyAgent::act_batch, py::arg("obs"))
       .def("evaluate", &PyAgent::evaluate, py::arg("balls"), py::arg("seed") = 1)
       .def_property_readonly("name", &PyAgent::name)
-      .def_property_readonly("table_name", [](const PyAgent& a) { return a.table().name; });
+      .def_property_readonly("table_name", [](const PyAgent& a) { return a.table().name; })
+      .def_property_readonly("action_set",
+                             [](const PyAgent& a) { return action_set_name(a.action_set()); })
+      .def_property_readonly("action_count",
+                             [](const PyAgent& a) { return action_count(a.action_set()); })
+      .def_property_readonly(
+          "action_names", [](const PyAgent& a) { return action_names_of(a.action_set(), false); })
+      .def_property_readonly("observation_layout",
+                             [](const PyAgent& a) { return obs_kind_name(a.obs_kind()); })
+      .def_property_readonly("env_kwargs", [](const PyAgent& a) {
+        py::dict d;
+        d["actions"] = action_set_name(a.action_set());
+        d["observation"] = obs_kind_name(a.obs_kind());
+        return d;
+      });
   m.def("make_agent", &make_py_agent, py::arg("name"), py::arg("table"),
         py::arg("settings") = std::vector<std::string>{});
   m.def("load_agent", &load_py_agent, py::arg("path"), py::arg("table"), py::arg("kind") = "");
   m.def("agent_names", &agent_names);
+  m.def(
+      "action_names",
+      [](const std::string& actions, bool launch) {
+        return action_names_of(parse_action_set(actions), launch);
+      },
+      py::arg("actions"), py::arg("launch") = false);
   m.def("agent_description", &agent_description, py::arg("name"));
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 
 #include "pinball/core/check.hpp"
@@ -20,22 +21,89 @@ std::shared_ptr<const TableSpec> load_shared_table(const std::string& table) {
   return std::make_shared<const TableSpec>(load_table(resolve_table_path(table)));
 }
 
+const char* obs_kind_name(ObsKind kind) {
+  return kind == ObsKind::kState ? "state" : "paper";
+}
+
+ObsKind parse_obs_kind(const std::string& name) {
+  if (name == "paper") return ObsKind::kPaper;
+  if (name == "state") return ObsKind::kState;
+  throw UserError("unknown observation '" + name + "' (known: paper, state)");
+}
+
 // One bit per composite-state member (the rule in table.hpp, which the loader and Game
 // enforce: a table that loaded has at most kMaxCompositeMembers).
-ObsLayout obs_layout(const TableSpec& table) {
+ObsLayout obs_layout(const TableSpec& table, ObsKind kind) {
   ObsLayout l;
+  l.kind = kind;
   l.composite_bits = composite_members(table);
+  l.state_size = Environment::state_size(table);
+  // The state vector ends with the members' entries, then one per drop target.
+  l.state_members = l.state_size - static_cast<int>(table.drop_targets.size()) - l.composite_bits;
   return l;
 }
 
-std::vector<std::string> obs_names(const TableSpec& table) {
+std::vector<std::string> obs_names(const TableSpec& table, ObsKind kind) {
+  if (kind == ObsKind::kState) return Environment::state_names(table);
   std::vector<std::string> n = {"x", "y", "vx", "vy", "in_region", "left_flipper", "right_flipper"};
   const ObsLayout l = obs_layout(table);
   for (int b = 0; b < l.composite_bits; ++b) n.push_back("composite_" + std::to_string(b));
   return n;
 }
 
-void obs_bounds(const TableSpec& table, std::vector<double>& low, std::vector<double>& high) {
+namespace {
+
+// Environment::write_state, entry by entry (src/rl/environment.cpp):
+//   x, y          2 p / size - 1. In play the ball's centre is at most a radius outside the
+//                 table's rectangle (World::step ends the ball as escaped beyond that), and
+//                 the last position of a ball is one tick's travel past the drain line or that
+//                 edge: [-2, 2] holds that with half a table to spare (only an escaped ball, a
+//                 guard that never fires, can be further out, or NaN).
+//   vx, vy        v / 4: unbounded.
+//   *_u, *_v      the ball in a flipper's rest frame in flipper lengths, clamped to [-4, 4].
+//   *_angle       (angle - rest) / (up - rest), the flipper swept between the two: [0, 1].
+//   ball_time     ball time / max_ball_time: the ball times out at the first tick at or past
+//                 the limit, so up to one tick (and a float rounding) past 1.
+//   flags         0/1, and fractions 0..1 (ball save left, multiplier - 1 of max - 1, tilt
+//                 warnings of warnings + 1): [0, 1].
+// An entry not named here (a newer state vector than this module) is left unbounded.
+void state_bounds(const TableSpec& table, std::vector<double>& low, std::vector<double>& high) {
+  const double inf = std::numeric_limits<double>::infinity();
+  static const char* const kUnit[] = {"left_angle", "right_angle", "left_pressed", "right_pressed",
+                                      "in_region",  "at_launch",   "ball_save",    "multiplier",
+                                      "extra_ball", "tilted",      "tilt_warnings"};
+  static const char* const kUnitPrefixes[] = {"skill_lane_", "member_", "drop_up_"};
+  const std::vector<std::string> names = Environment::state_names(table);
+  low.assign(names.size(), -inf);
+  high.assign(names.size(), inf);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
+    bool unit = std::find(std::begin(kUnit), std::end(kUnit), n) != std::end(kUnit);
+    for (const char* prefix : kUnitPrefixes) unit = unit || n.rfind(prefix, 0) == 0;
+    if (unit) {
+      low[i] = 0;
+      high[i] = 1;
+    } else if (n == "x" || n == "y") {
+      low[i] = -2;
+      high[i] = 2;
+    } else if (n == "left_u" || n == "left_v" || n == "right_u" || n == "right_v") {
+      low[i] = -4;
+      high[i] = 4;
+    } else if (n == "ball_time") {
+      low[i] = 0;
+      high[i] = 1 + 2 * table.time_step / table.max_ball_time;
+    }
+  }
+}
+
+}  // namespace
+
+void obs_bounds(const TableSpec& table, ObsKind kind, std::vector<double>& low,
+                std::vector<double>& high) {
+  if (kind == ObsKind::kState) {
+    state_bounds(table, low, high);
+    return;
+  }
   const double inf = std::numeric_limits<double>::infinity();
   low = {0, 0, -inf, -inf, 0};
   high = {table.width, table.height, inf, inf, 1};
@@ -57,6 +125,13 @@ void obs_bounds(const TableSpec& table, std::vector<double>& low, std::vector<do
 }
 
 void write_obs(const ObsLayout& layout, const Observation& o, const World& world, double* out) {
+  if (layout.kind == ObsKind::kState) {
+    // Observation::state is always filled in a kState environment (SeededEnv asks for it).
+    for (int i = 0; i < layout.state_size; ++i) {
+      out[i] = static_cast<double>(o.state[static_cast<std::size_t>(i)]);
+    }
+    return;
+  }
   out[0] = o.position.x();
   out[1] = o.position.y();
   out[2] = o.velocity.x();
@@ -70,8 +145,24 @@ void write_obs(const ObsLayout& layout, const Observation& o, const World& world
   }
 }
 
-Observation read_obs(const ObsLayout& layout, const double* in) {
+Observation read_obs(const ObsLayout& layout, const TableSpec& table, const double* in) {
   Observation o;
+  if (layout.kind == ObsKind::kState) {
+    o.state.resize(static_cast<std::size_t>(layout.state_size));
+    // Exact: every entry came from a float.
+    for (int i = 0; i < layout.state_size; ++i) {
+      o.state[static_cast<std::size_t>(i)] = static_cast<float>(in[i]);
+    }
+    namespace si = state_index;
+    o.position = Vec2((in[si::kX] + 1) / 2 * table.width, (in[si::kY] + 1) / 2 * table.height);
+    o.velocity = Vec2(in[si::kVx] * 4, in[si::kVy] * 4);
+    o.in_region = in[si::kInRegion] != 0.0;
+    o.launch = in[si::kAtLaunch] != 0.0;
+    for (int b = 0; b < layout.composite_bits; ++b) {
+      if (in[layout.state_members + b] != 0.0) o.composite |= 1u << b;
+    }
+    return o;
+  }
   o.position = Vec2(in[0], in[1]);
   o.velocity = Vec2(in[2], in[3]);
   o.in_region = in[kObsInRegion] != 0.0;
@@ -81,8 +172,12 @@ Observation read_obs(const ObsLayout& layout, const double* in) {
   return o;
 }
 
-SeededEnv::SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed)
-    : table_(std::move(table)), env_(*table_), layout_(obs_layout(*table_)), base_(seed) {}
+SeededEnv::SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed, ActionSet actions,
+                     ObsKind obs)
+    : table_(std::move(table)),
+      env_(*table_, actions, obs == ObsKind::kState),
+      layout_(obs_layout(*table_, obs)),
+      base_(seed) {}
 
 void SeededEnv::seed(std::uint64_t base) {
   base_ = base;
@@ -122,12 +217,14 @@ void SeededEnv::write_obs(double* out) const {
 }
 
 BatchEnv::BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std::uint64_t>& seeds,
-                   int threads)
-    : layout_(obs_layout(*table)),
+                   int threads, ActionSet actions, ObsKind obs)
+    : layout_(obs_layout(*table, obs)),
       pool_(std::clamp(threads, 1, std::max(1, static_cast<int>(seeds.size())))) {
   if (seeds.empty()) throw UserError("a VectorEnv needs at least one environment");
   envs_.reserve(seeds.size());
-  for (std::uint64_t s : seeds) envs_.push_back(std::make_unique<SeededEnv>(table, s));
+  for (std::uint64_t s : seeds) {
+    envs_.push_back(std::make_unique<SeededEnv>(table, s, actions, obs));
+  }
 }
 
 void BatchEnv::reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out) {
@@ -145,6 +242,7 @@ void BatchEnv::reset(const std::vector<std::uint64_t>* seeds, const BatchOut& ou
     if (out.score) out.score[i] = e.score();
     if (out.ball_end) out.ball_end[i] = static_cast<std::int8_t>(e.ball_end());
     if (out.episode) out.episode[i] = static_cast<std::int64_t>(e.ball_index());
+    if (out.launch) out.launch[i] = e.launch();
   });
   started_ = true;
 }
@@ -167,6 +265,7 @@ void BatchEnv::step(const std::int64_t* actions, const BatchOut& out) {
     if (ts.terminal || ts.truncated) out.reset_reward[i] = e.reset().reward;
     e.write_obs(out.obs + row);
     out.episode[i] = static_cast<std::int64_t>(e.ball_index());
+    if (out.launch) out.launch[i] = e.launch();
   });
 }
 

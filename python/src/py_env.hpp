@@ -26,23 +26,40 @@ class ResetNeededError : public std::runtime_error {
 std::string resolve_table_path(const std::string& table);
 std::shared_ptr<const TableSpec> load_shared_table(const std::string& table);
 
-// The observation, float64, in this order (docs/python.md):
-//   0 x, 1 y (m)   2 vx, 3 vy (m/s)   4 in_region (0/1)
-//   5 left_flipper, 6 right_flipper (angle, rad)   7.. one 0/1 per composite-task bit
+// Which observation the Python environment gives (docs/python.md, "Observation layouts"):
+//   kPaper (the default): float64, in this order
+//     0 x, 1 y (m)   2 vx, 3 vy (m/s)   4 in_region (0/1)
+//     5 left_flipper, 6 right_flipper (angle, rad)   7.. one 0/1 per composite-task bit
+//   kState: Environment's state vector (Environment::state_names), each float converted
+//     exactly to float64.
+enum class ObsKind : std::uint8_t { kPaper = 0, kState = 1 };
+const char* obs_kind_name(ObsKind kind);  // "paper" / "state"
+// Parses "paper" / "state"; throws UserError naming the known ones for anything else.
+ObsKind parse_obs_kind(const std::string& name);
+
 inline constexpr int kObsInRegion = 4;
 inline constexpr int kObsFixed = 7;
 struct ObsLayout {
+  ObsKind kind = ObsKind::kPaper;
   int composite_bits = 0;
-  int size() const { return kObsFixed + composite_bits; }
+  int state_size = 0;     // Environment::state_size(table)
+  int state_members = 0;  // kState: the index of member_0, the first composite-state entry
+  int size() const { return kind == ObsKind::kState ? state_size : kObsFixed + composite_bits; }
 };
-ObsLayout obs_layout(const TableSpec& table);
-std::vector<std::string> obs_names(const TableSpec& table);
-// Bounds of each component: the table's rectangle, unbounded velocities, the flippers'
-// angle ranges, [0, 1] for the flags.
-void obs_bounds(const TableSpec& table, std::vector<double>& low, std::vector<double>& high);
+ObsLayout obs_layout(const TableSpec& table, ObsKind kind = ObsKind::kPaper);
+std::vector<std::string> obs_names(const TableSpec& table, ObsKind kind = ObsKind::kPaper);
+// Bounds of each component. kPaper: the table's rectangle, unbounded velocities, the
+// flippers' angle ranges, [0, 1] for the flags. kState: what Environment::write_state can
+// produce (docs/python.md): positions in [-2, 2], unbounded velocities, the ball in the
+// flippers' frames in [-4, 4], [0, 1] for flags and fractions, the ball's time up to one tick
+// past the time limit; unbounded for an entry this module does not know.
+void obs_bounds(const TableSpec& table, ObsKind kind, std::vector<double>& low,
+                std::vector<double>& high);
 void write_obs(const ObsLayout& layout, const Observation& o, const World& world, double* out);
-// What an agent sees, back from a flat observation (exact for float64).
-Observation read_obs(const ObsLayout& layout, const double* in);
+// What an agent sees, back from a flat observation: exact for float64 (kPaper) and for the
+// state vector (kState: Observation::state, launch and in_region from it, composite from the
+// member entries; position and velocity de-normalised, so only close to the game's).
+Observation read_obs(const ObsLayout& layout, const TableSpec& table, const double* in);
 
 // One environment. Ball j after seed(S) is played with derive_seed(S, j), as ball j of
 // `pinball eval --seed S`. A ball that ends before its first decision point (a table whose
@@ -50,7 +67,8 @@ Observation read_obs(const ObsLayout& layout, const double* in);
 // returns it with 0 ticks and 0 reward, ignoring the action.
 class SeededEnv {
  public:
-  SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed);
+  SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed,
+            ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper);
 
   void seed(std::uint64_t base);     // the next reset() plays ball 0 of `base`
   const TimeStep& reset();           // plays the next ball of the sequence
@@ -62,6 +80,8 @@ class SeededEnv {
   std::uint64_t ball_seed() const { return derive_seed(base_, ball_); }
   double score() const { return static_cast<double>(env_.game().score()); }  // this ball's
   BallEnd ball_end() const;  // kInPlay until the ball ended
+  // Whether the current (or last) observation is at a launch decision.
+  bool launch() const { return last_.observation.launch; }
   const Environment& env() const { return env_; }
   const ObsLayout& layout() const { return layout_; }
   void write_obs(double* out) const;
@@ -88,6 +108,7 @@ struct BatchOut {
   double* final_obs = nullptr;      // the observation before any auto-reset
   double* reset_reward = nullptr;   // what the auto-reset ball scored before its first decision
   std::int64_t* episode = nullptr;  // ball index j each env is on after the call
+  bool* launch = nullptr;           // optional: obs is at a launch decision
 };
 
 // n environments on one table, env i seeded with seeds[i], stepped in parallel. Auto-reset
@@ -96,7 +117,7 @@ struct BatchOut {
 class BatchEnv {
  public:
   BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std::uint64_t>& seeds,
-           int threads);
+           int threads, ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper);
 
   int size() const { return static_cast<int>(envs_.size()); }
   int threads() const { return pool_.threads(); }
@@ -106,7 +127,7 @@ class BatchEnv {
   // Reseeds every env (when `seeds` is non-null, one per env) and plays each one's next ball
   // to its first decision: obs, reset_reward (as `reward`), score, ball_end, episode.
   void reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out);
-  // actions[i] in {0, 1} (checked by the caller). Throws ResetNeededError before reset().
+  // actions[i] in the action set (checked by the caller). Throws ResetNeededError before reset().
   void step(const std::int64_t* actions, const BatchOut& out);
 
  private:

@@ -15,6 +15,13 @@ BUILD = ROOT / "build" / "default"
 if not any(pathlib.Path(p, "pinball", "__init__.py").exists() for p in sys.path if p):
     sys.path.insert(0, str(BUILD / "python"))
 
+# A relative PYTHONPATH (PYTHONPATH=build/default/python, from the repository root) would not
+# find the module from the subprocesses that tests start in another working directory.
+if os.environ.get("PYTHONPATH"):
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        str(pathlib.Path(p).resolve()) if p else p
+        for p in os.environ["PYTHONPATH"].split(os.pathsep))
+
 
 @pytest.fixture(scope="session")
 def binary():

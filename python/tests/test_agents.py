@@ -7,8 +7,8 @@ from helpers import play_ball
 
 
 def test_every_cli_agent_is_available():
-    assert pinball.agent_names() == ["do-nothing", "flail", "cheat", "q", "directed-q",
-                                     "switched-q", "cq-l", "tile-q"]
+    assert pinball.agent_names() == ["do-nothing", "flail", "cheat", "planner", "q",
+                                     "directed-q", "switched-q", "cq-l", "tile-q", "dqn"]
     for name in pinball.agent_names():
         a = pinball.agent(name, "composite")
         assert a.name == name and a.table_name == "composite"

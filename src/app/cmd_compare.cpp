@@ -270,12 +270,13 @@ int run_compare(const CompareOptions& o) {
       agent = load_agent(it->second, table, is_kind ? name : "").agent;
       row.source = it->second;
     } else {
-      agent = make_agent(name, table);
-      if (dynamic_cast<LearningAgent*>(agent.get())) {
-        throw UserError("agent '" + name + "' learns: give its trained file with --load " + name +
-                        "=FILE");
+      std::string shipped;
+      agent = agent_by_name(name, table, {}, false, &shipped);
+      if (shipped.empty() && dynamic_cast<LearningAgent*>(agent.get())) {
+        throw UserError("agent '" + name + "' learns and none ships trained for '" + table.name +
+                        "': give its trained file with --load " + name + "=FILE");
       }
-      row.source = "built in";
+      row.source = shipped.empty() ? "built in" : shipped;
     }
     const EvalResult r = evaluate(*agent, table, o.balls, seed);
     row.stats = r.stats;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
@@ -11,6 +12,8 @@
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
+#include "pinball/rl/learner.hpp"
+#include "pinball/view/session.hpp"
 
 namespace pinball::app {
 
@@ -24,6 +27,8 @@ struct EvalOptions {
   bool json = false;
   bool feel = false;
   bool agent_given = false;
+  bool untrained = false;
+  std::string ball_time;  // empty: the table's max_ball_time; "person": a person's limit
   std::string load;
   std::vector<std::string> settings;
   std::string summary, summary_csv;
@@ -80,13 +85,40 @@ int run_eval(const EvalOptions& o) {
     if (!o.settings.empty()) throw UserError("--set cannot change a loaded agent's parameters");
     agent = load_agent(o.load, table, o.agent_given ? o.agent : "").agent;
   } else {
-    agent = make_agent(o.agent, table, o.settings);
+    std::string shipped;
+    agent = agent_by_name(o.agent, table, o.settings, o.untrained, &shipped);
+    if (!shipped.empty()) {
+      std::fprintf(
+          stderr,
+          "pinball eval: %s is the shipped trained agent for '%s' (%s; --untrained: a fresh one)\n",
+          o.agent.c_str(), table.name.c_str(), shipped.c_str());
+    } else if (dynamic_cast<LearningAgent*>(agent.get())) {
+      std::fprintf(stderr, "pinball eval: %s is untrained (no --load, and none ships for '%s')\n",
+                   o.agent.c_str(), table.name.c_str());
+    }
   }
   if (o.feel) return run_feel(o, table, std::move(agent), seed);
+  // The ball-time limit the balls are played under: the table's (an agent's, 90 s on the
+  // shipped tables) unless --ball-time says otherwise ("person": the 30 minutes a person's
+  // ball has in the window), so agents and people can be compared on the same ball.
+  TableSpec played = table;
+  if (!o.ball_time.empty()) {
+    if (o.ball_time == "person") {
+      played.max_ball_time = view::kPersonBallTime;
+    } else {
+      char* end = nullptr;
+      const double s = std::strtod(o.ball_time.c_str(), &end);
+      if (end == o.ball_time.c_str() || *end != 0 || !(s >= 0.1 && s <= 86400)) {
+        throw UserError("--ball-time must be seconds in [0.1, 86400] or 'person', not '" +
+                        o.ball_time + "'");
+      }
+      played.max_ball_time = s;
+    }
+  }
   const bool show_progress = !o.json && isatty(STDERR_FILENO) && o.balls >= 2000;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  EvalResult r = evaluate(*agent, table, o.balls, seed, [&](std::int64_t done) {
+  EvalResult r = evaluate(*agent, played, o.balls, seed, [&](std::int64_t done) {
     if (!show_progress) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::milliseconds(200) && done != o.balls) return;
@@ -115,7 +147,10 @@ int run_eval(const EvalOptions& o) {
       .add("drained", r.ends[static_cast<int>(BallEnd::kDrained)])
       .add("timeouts", r.ends[static_cast<int>(BallEnd::kTimeout)])
       .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
-      .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)]);
+      .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)])
+      .add("ball_time_limit", played.max_ball_time)
+      .add("score_per_minute",
+           r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0);
   if (!o.summary.empty()) write_file_atomic(o.summary, j.str() + "\n");
   if (!o.summary_csv.empty()) {
     char row[160];
@@ -138,6 +173,10 @@ int run_eval(const EvalOptions& o) {
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kTimeout)]),
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kStuck)]),
                 static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kEscaped)]));
+    std::printf(
+        "  per minute of play   %.1f points; balls limited to %.0f s%s\n",
+        r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0,
+        played.max_ball_time, o.ball_time == "person" ? " (a person's limit)" : "");
     std::printf(
         "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
         "decisions)\n",
@@ -181,6 +220,11 @@ void add_eval_command(CLI::App& app, Registry& registry) {
                    "Also write balls,mean_score,std_score,ci95_low,ci95_high to this CSV file");
   eval->add_option("--load", o->load,
                    "Agent file from pinball train (plays greedily, no learning)");
+  eval->add_option("--ball-time", o->ball_time,
+                   "Ball-time limit in seconds, or 'person' for a person's (1800 s; default: the "
+                   "table's max_ball_time, an agent's limit)");
+  eval->add_flag("--untrained", o->untrained,
+                 "A learner given by name starts fresh instead of from its shipped trained file");
   eval->add_option("--set", o->settings,
                    "Hyper-parameter key=value (repeatable; see pinball agents)");
   auto* agent_opt = eval->get_option("--agent");

@@ -81,7 +81,12 @@ class Renamed : public Controller {
 view::ControllerFactory agent_factory(const FrontOptions& o) {
   return [o](const std::string& name, const TableSpec& table) -> std::unique_ptr<Controller> {
     if (name != o.agent || (o.load.empty() && !o.learn)) {
-      return std::make_unique<AgentController>(make_agent(name, table), table);
+      // A learner by name plays its shipped trained file for this table, when there is one.
+      std::string shipped;
+      auto agent = agent_by_name(name, table, {}, o.untrained && name == o.agent, &shipped);
+      auto ctl = std::make_unique<AgentController>(std::move(agent), table);
+      if (shipped.empty()) return ctl;
+      return std::make_unique<Renamed>(std::move(ctl), name + " (trained)");
     }
     std::unique_ptr<Agent> agent;
     TrainState state;
@@ -281,20 +286,25 @@ void add_versus_command(CLI::App& app, Registry& registry) {
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   vs->add_option("--agent", o->agent, "The opponent: " + names)->required();
-  vs->add_option("--load", o->load, "The opponent's file from pinball train (a learner needs one)");
+  vs->add_option("--load", o->load,
+                 "The opponent's file from pinball train (a learner needs one unless it ships "
+                 "trained for the table)");
+  vs->add_flag("--untrained", o->untrained, "A learner given by name starts fresh, not shipped");
   add_front_options(vs, *o, FrontMode::kVersus);
-  registry.push_back(Command{vs, [o] {
-                               if (o->load.empty()) {
-                                 const auto a =
-                                     make_agent(o->agent, load_table(resolve_table(o->table)));
-                                 if (dynamic_cast<LearningAgent*>(a.get())) {
-                                   throw UserError("agent '" + o->agent +
-                                                   "' learns: give its trained file with --load "
-                                                   "FILE (an untrained one only waits)");
-                                 }
-                               }
-                               return run_front_end(*o, FrontMode::kVersus);
-                             }});
+  registry.push_back(Command{
+      vs, [o] {
+        if (o->load.empty()) {
+          const auto a =
+              agent_by_name(o->agent, load_table(resolve_table(o->table)), {}, o->untrained);
+          if (dynamic_cast<LearningAgent*>(a.get()) &&
+              shipped_agent_path(o->agent, load_table(resolve_table(o->table))).empty()) {
+            throw UserError("agent '" + o->agent +
+                            "' learns: give its trained file with --load "
+                            "FILE (an untrained one only waits)");
+          }
+        }
+        return run_front_end(*o, FrontMode::kVersus);
+      }});
 }
 
 void add_watch_command(CLI::App& app, Registry& registry) {
@@ -307,6 +317,8 @@ void add_watch_command(CLI::App& app, Registry& registry) {
   watch->add_option("--agent", o->agent, "Agent: " + names)->required();
   watch->add_option("--load", o->load,
                     "The agent's file from pinball train (with --learn: created if missing)");
+  watch->add_flag("--untrained", o->untrained,
+                  "A learner given by name starts fresh instead of from its shipped trained file");
   watch->add_flag("--learn", o->learn,
                   "Learn while playing; the --load file is saved every 50 balls and on exit");
   add_front_options(watch, *o, FrontMode::kWatch);

@@ -35,6 +35,7 @@ struct TrainOptions {
   std::vector<std::string> settings;
   GreedyOptions greedy;      // greedy.every == 0: no greedy curve
   std::string greedy_curve;  // where the greedy points go
+  std::string small;         // also write the agent without its training-only state here
 };
 
 void write_curve(const std::string& path, const TrainState& st) {
@@ -177,8 +178,9 @@ struct Progress {
 
 void print_summary(const TrainOptions& o, const LearningAgent& agent, const TableSpec& table,
                    const TrainState& state, double wall, std::int64_t balls, std::uint64_t updates,
-                   double final_mean) {
+                   std::uint64_t decisions, double final_mean) {
   const double balls_s = wall > 0 ? static_cast<double>(balls) / wall : 0;
+  const double decisions_s = wall > 0 ? static_cast<double>(decisions) / wall : 0;
   const double updates_s = wall > 0 ? static_cast<double>(updates) / wall : 0;
   if (o.json) {
     JsonObject j;
@@ -191,13 +193,15 @@ void print_summary(const TrainOptions& o, const LearningAgent& agent, const Tabl
         .add("wall_seconds", wall)
         .add("balls_per_second", balls_s)
         .add("updates_per_second", updates_s)
+        .add("decisions_per_second", decisions_s)
         .add("save", o.save);
     std::cout << j.str() << std::endl;
   } else {
     std::printf(
-        "  trained %lld balls in %.1f s (%.0f balls/s, %.0f Q-updates/s); mean of the last "
-        "block %.3f; saved %s\n",
-        static_cast<long long>(balls), wall, balls_s, updates_s, final_mean, o.save.c_str());
+        "  trained %lld balls in %.1f s (%.0f balls/s, %.0f decisions/s, %.0f Q-updates/s); mean "
+        "of the last block %.3f; saved %s\n",
+        static_cast<long long>(balls), wall, balls_s, decisions_s, updates_s, final_mean,
+        o.save.c_str());
   }
 }
 
@@ -238,6 +242,8 @@ int run_train(const TrainOptions& o) {
   progress.t0 = progress.last_print = std::chrono::steady_clock::now();
   const std::uint64_t updates0 = agent->updates();
   TrainHooks hooks;
+  std::uint64_t decisions = 0;
+  hooks.decisions = &decisions;
   hooks.checkpoint_every = o.checkpoint_every;
   hooks.stop = &signals.stop();
   hooks.on_checkpoint = [&](const TrainState& st) {
@@ -266,7 +272,13 @@ int run_train(const TrainOptions& o) {
   }
   const double final_mean = state.curve.empty() ? progress.last_mean : state.curve.back();
   print_summary(o, *agent, table, state, wall, state.balls_done - progress.first,
-                agent->updates() - updates0, final_mean);
+                agent->updates() - updates0, decisions, final_mean);
+  if (!o.small.empty()) {
+    agent->compact();
+    save_agent(o.small, *agent, table, state);
+    if (!o.json)
+      std::printf("  and the agent without its training-only state: %s\n", o.small.c_str());
+  }
   return 0;
 }
 
@@ -301,6 +313,9 @@ void add_train_command(CLI::App& app, Registry& registry) {
       ->capture_default_str();
   c->add_option("--greedy-curve", o->greedy_curve,
                 "Greedy-curve CSV: balls trained, greedy mean score on the held-out balls");
+  c->add_option("--small", o->small,
+                "At the end, also write the agent without what only training needs (dqn: the "
+                "replay, target network and optimiser) to this file: for eval, watch, shipping");
   registry.push_back(Command{c, [o, block] {
                                o->block_given = block->count() > 0;
                                return run_train(*o);

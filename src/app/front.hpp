@@ -28,6 +28,7 @@ struct FrontOptions {
   bool overlay = false;
   std::string load;          // watch, versus: the agent's file
   bool learn = false;        // watch: learn while playing, save to --load on exit
+  bool untrained = false;    // watch, versus: a learner by name starts fresh, not shipped
   bool mute = false;         // start with the sound off
   int volume = 70;           // 0..100
   std::string wav;           // render the sound offscreen to this WAV file

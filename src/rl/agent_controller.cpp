@@ -9,7 +9,25 @@ namespace pinball {
 AgentController::AgentController(std::unique_ptr<Agent> agent, const TableSpec& table)
     : agent_(std::move(agent)),
       table_(table),
-      ticks_per_decision_(Environment::ticks_per_decision(table)) {}
+      ticks_per_decision_(Environment::ticks_per_decision(table)),
+      actions_(agent_->action_set()),
+      state_(agent_->wants_state()),
+      launch_decisions_(actions_ == ActionSet::kPlayer && Environment::has_plunger(table)) {}
+
+double AgentController::launch_strength(const Game& game) {
+  if (!launch_decisions_) return 1.0;
+  // The plunge is a decision as in the environment. While learning in the window it explores
+  // but records no transition for it (the ball in the lane is not a semi-MDP step here).
+  Observation o = Environment::observe(game, false);
+  o.launch = true;
+  if (state_) {
+    o.state.resize(static_cast<std::size_t>(Environment::state_size(game.table())));
+    Environment::write_state(game, true, o.state.data());
+  }
+  last_action_ = learning_ ? static_cast<LearningAgent&>(*agent_).explore(o) : agent_->act(o);
+  last_launch_ = true;
+  return Environment::launch_strength(last_action_);
+}
 
 std::string AgentController::name() const {
   return learning_ ? agent_->name() + " (learning)" : agent_->name();
@@ -41,7 +59,7 @@ void AgentController::before_step(Game& game) {
   if (!game.ball_in_play()) return;
   const bool in_region = Environment::in_control_region(game);
   if (in_region && (!decided_once_ || ticks_since_ >= ticks_per_decision_)) {
-    const Observation o = Environment::observe(game);
+    const Observation o = Environment::observe(game, state_);
     if (learning_) {
       auto& l = static_cast<LearningAgent&>(*agent_);
       if (pending_) {
@@ -57,7 +75,8 @@ void AgentController::before_step(Game& game) {
       last_action_ = agent_->act(o);
     }
     score_at_decision_ = game.score();
-    Environment::apply_action(game, last_action_);
+    last_launch_ = false;
+    Environment::apply_action(game, actions_, last_action_);
     decided_once_ = true;
     ticks_since_ = 0;
   }
@@ -95,9 +114,9 @@ void AgentController::on_exit() {
 OverlayInfo AgentController::overlay(const Game& game) const {
   OverlayInfo info;
   info.region = game.table().control;
-  info.last_decision = last_action_ < 0 ? "-" : (last_action_ == kFlip ? "flip" : "wait");
+  info.last_decision = last_action_ < 0 ? "-" : action_name(actions_, last_action_, last_launch_);
   if (const auto* p = dynamic_cast<const ParamAgent*>(agent_.get())) {
-    p->fill_overlay(Environment::observe(game), info);
+    p->fill_overlay(Environment::observe(game, state_), info);
   }
   return info;
 }

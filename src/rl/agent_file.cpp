@@ -12,6 +12,7 @@
 
 #include "pinball/core/file.hpp"
 #include "pinball/core/hash.hpp"
+#include "pinball/physics/table_paths.hpp"
 #include "pinball/rl/agent.hpp"
 
 namespace pinball {
@@ -168,6 +169,45 @@ LoadedAgent load_agent_bytes(const std::string& bytes, const std::string& path,
   out.agent->load_state(payload);
   if (payload.remaining() != 0) payload.fail("trailing bytes");
   return out;
+}
+
+std::string shipped_agent_path(const std::string& kind, const TableSpec& table) {
+  const std::string dir = tables_dir();
+  if (dir.empty()) return "";
+  const std::string path = dir + "/agents/" + table.name + "-" + kind + ".agent";
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
+  // A table of the same name but other content (an edited copy) has no shipped agent.
+  std::ifstream in(path, std::ios::binary);
+  BinaryWriter head;
+  head.bytes().resize(kMagicLen + 4 + 8 + 64 + 8);
+  in.read(head.bytes().data(), static_cast<std::streamsize>(head.bytes().size()));
+  BinaryReader r(head.bytes().data(), static_cast<std::size_t>(in.gcount()), path);
+  try {
+    std::string magic(kMagicLen, '\0');
+    r.raw(magic.data(), kMagicLen);
+    if (magic != kMagic || r.u32() != kAgentFileVersion || r.str(64) != kind) return "";
+    if (r.u64() != table.fingerprint()) return "";
+  } catch (const UserError&) {
+    return "";
+  }
+  return path;
+}
+
+std::unique_ptr<Agent> agent_by_name(const std::string& name, const TableSpec& table,
+                                     const std::vector<std::string>& settings, bool untrained,
+                                     std::string* source) {
+  if (source) source->clear();
+  const auto learners = learning_agent_names();
+  const bool learns = std::find(learners.begin(), learners.end(), name) != learners.end();
+  if (learns && !untrained && settings.empty()) {
+    const std::string path = shipped_agent_path(name, table);
+    if (!path.empty()) {
+      if (source) *source = path;
+      return std::move(load_agent(path, table, name).agent);
+    }
+  }
+  return make_agent(name, table, settings);
 }
 
 }  // namespace pinball

@@ -1,6 +1,8 @@
 #include "pinball/core/check.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/cheat.hpp"
+#include "pinball/rl/dqn.hpp"
+#include "pinball/rl/planner.hpp"
 #include "pinball/rl/q_learning.hpp"
 #include "pinball/rl/switched_q.hpp"
 #include "pinball/rl/tile_q.hpp"
@@ -32,6 +34,10 @@ const AgentKind kAgents[] = {
      make_plain<FlailAgent>},
     {"cheat", "knowledge engineering: strikes when the shot reaches a target, or to save the ball",
      false, make_for_table<CheatAgent>},
+    {"planner",
+     "the 'what is possible' line: tries each action in simulated futures from the exact "
+     "snapshot, plays the best (slow)",
+     false, make_for_table<PlannerAgent>},
     {"q", "tabular one-step Q-learning, semi-MDP target, epsilon-greedy (Watkins 1989)", true,
      make_for_table<QAgent>},
     {"directed-q", "Q-learning whose exploration follows Cheat (some random exploration kept)",
@@ -44,6 +50,10 @@ const AgentKind kAgents[] = {
      true, make_for_table<CompositionalQAgent>},
     {"tile-q", "beyond 1996: Q-learning with tile coding (linear, generalising)", true,
      make_for_table<TileQAgent>},
+    {"dqn",
+     "beyond 1996: double DQN with n-step returns on the game's state vector, the player's "
+     "actions (hold, release, nudge, plunge)",
+     true, make_for_table<DqnAgent>},
 };
 
 std::string joined(const std::vector<std::string>& names) {

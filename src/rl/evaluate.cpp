@@ -7,7 +7,7 @@ namespace pinball {
 EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, std::uint64_t seed,
                     const std::function<void(std::int64_t)>& progress) {
   EvalResult r;
-  Environment env(table);
+  Environment env(table, agent.action_set(), agent.wants_state());
   r.ball_scores.reserve(static_cast<std::size_t>(balls));
   const std::uint64_t ticks0 = env.total_ticks();
   for (std::int64_t i = 0; i < balls; ++i) {
@@ -36,7 +36,7 @@ FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, st
   const double r_ball = table.ball_radius;
   for (std::int64_t i = 0; i < balls; ++i) {
     g.new_game(derive_seed(seed, static_cast<std::uint64_t>(i)));
-    g.launch();
+    g.launch(c.launch_strength(g));
     c.on_launch(g);
     std::int64_t ticks = 0, near = 0;
     while (g.ball_in_play()) {
@@ -45,7 +45,7 @@ FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, st
       c.after_step(g);
       ++ticks;
       if (g.waiting_for_launch() && g.ball_scores().empty()) {
-        g.launch();  // rolled back into the launcher: launched again, as the environment does
+        g.launch(c.launch_strength(g));  // rolled back: launched again, as the environment does
         c.on_launch(g);
       }
       if (!g.ball_in_play()) break;

@@ -20,7 +20,7 @@ EvalResult greedy_evaluation(Agent& agent, const TableSpec& table, const GreedyO
 
 bool train(LearningAgent& agent, const TableSpec& table, TrainState& state,
            std::int64_t total_balls, const TrainHooks& hooks) {
-  Environment env(table);
+  Environment env(table, agent.action_set(), agent.wants_state());
   std::int64_t since_checkpoint = 0;
   auto greedy_point = [&] {
     const EvalResult r = greedy_evaluation(agent, table, hooks.greedy);
@@ -43,6 +43,7 @@ bool train(LearningAgent& agent, const TableSpec& table, TrainState& state,
       ts = env.step(a);
       score += ts.reward;
       agent.learn(s, a, ts.reward, ts.ticks, ts.observation, ts.terminal);
+      if (hooks.decisions) ++*hooks.decisions;
     }
     agent.end_ball();
     ++state.balls_done;

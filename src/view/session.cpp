@@ -451,7 +451,7 @@ void Session::tick() {
         } else {
           g.world().set_time_limit(table_.max_ball_time);
         }
-        g.launch();
+        g.launch(controller_->launch_strength(g));
         ++launches_;
         controller_->on_launch(g);
         take_events();

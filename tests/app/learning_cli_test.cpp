@@ -112,7 +112,8 @@ TEST(TrainCli, GreedyCurveLeavesTheAgentUnchangedAndResumesToTheSameFile) {
 TEST(TrainCli, NamesEveryLearningAgentWhenGivenOneThatDoesNotLearn) {
   const Result r = run("train --agent cheat --balls 10 --save " + dir() + "/c.agent");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("q, directed-q, switched-q, cq-l or tile-q"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("q, directed-q, switched-q, cq-l, tile-q or dqn"), std::string::npos)
+      << r.out;
 }
 
 TEST(TrainCli, SigintSavesACheckpointThatResumes) {

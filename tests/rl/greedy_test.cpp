@@ -29,7 +29,11 @@ struct GreedyRun {
 };
 
 GreedyRun run_with(const std::string& name, const TableSpec& t, std::int64_t every) {
-  auto a = learner(name, t, {"nvx=5", "nvy=5"});
+  const std::vector<std::string> sets =
+      name == "dqn"
+          ? std::vector<std::string>{"hidden=16", "replay=3000", "learn_start=100", "batch=16"}
+          : std::vector<std::string>{"nvx=5", "nvy=5"};
+  auto a = learner(name, t, sets);
   TrainState st;
   start_training(*a, st, 7, 10);
   TrainHooks hooks;

@@ -30,6 +30,9 @@ class Controller {
   // Called before every physics step while a ball is in play; presses flippers via
   // game.press() only.
   virtual void before_step(Game& game) = 0;
+  // Called when a ball waits to be launched, just before the launch: the plunge strength, 0..1
+  // (Game::launch). 1 unless the controller chooses (an agent with launch decisions).
+  virtual double launch_strength(const Game&) { return 1.0; }
   // Called when a ball is put into play.
   virtual void on_launch(Game&) {}
   // Called after every physics step (learning agents record rewards here).

@@ -14,6 +14,11 @@ class Agent {
   virtual std::string name() const = 0;
   // The action to take at a decision point (greedy: no exploration, no learning).
   virtual int act(const Observation& obs) = 0;
+  // The actions it chooses among (the paper's two unless it says otherwise), and whether it
+  // reads Observation::state: every loop that runs an agent (Environment users, the front
+  // end's AgentController) builds its observations and applies its actions accordingly.
+  virtual ActionSet action_set() const { return ActionSet::kPaper; }
+  virtual bool wants_state() const { return false; }
 };
 
 // Never flips: the calibration agent that should score (almost) nothing.

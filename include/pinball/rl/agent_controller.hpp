@@ -17,6 +17,7 @@ class AgentController : public Controller {
  public:
   AgentController(std::unique_ptr<Agent> agent, const TableSpec& table);
   std::string name() const override;
+  double launch_strength(const Game& game) override;
   void on_launch(Game& game) override;
   void before_step(Game& game) override;
   void after_step(Game& game) override;
@@ -37,6 +38,10 @@ class AgentController : public Controller {
   std::unique_ptr<Agent> agent_;
   TableSpec table_;
   int ticks_per_decision_;
+  ActionSet actions_;
+  bool state_;
+  bool launch_decisions_;
+  bool last_launch_ = false;  // the last decision was a launch decision
   int ticks_since_ = 0;
   bool decided_once_ = false;
   int last_action_ = -1;

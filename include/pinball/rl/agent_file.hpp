@@ -41,4 +41,17 @@ LoadedAgent load_agent(const std::string& path, const TableSpec& table,
 LoadedAgent load_agent_bytes(const std::string& bytes, const std::string& name,
                              const TableSpec& table, const std::string& expect_kind = "");
 
+// The trained agents that ship (docs/agents.md, "Shipped agents"): the file of learner `kind`
+// for `table`, <tables_dir()>/agents/<table.name>-<kind>.agent, when there is one whose table
+// fingerprint is this table's; empty otherwise. eval, watch, versus and compare use it for a
+// learner given by name without --load (--untrained: a fresh agent instead).
+std::string shipped_agent_path(const std::string& kind, const TableSpec& table);
+
+// An agent by name as eval, watch, versus and compare make one: a learner that ships trained
+// for `table` comes from its shipped file (unless `untrained`), anything else from
+// make_agent(name, table, settings). `source` (if given) gets the file used, or "".
+std::unique_ptr<Agent> agent_by_name(const std::string& name, const TableSpec& table,
+                                     const std::vector<std::string>& settings, bool untrained,
+                                     std::string* source = nullptr);
+
 }  // namespace pinball

@@ -4,19 +4,49 @@
 // decision_interval seconds; in between the simulation runs on and the agent waits, so one
 // step is a semi-MDP transition spanning k physics ticks.
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "pinball/game/game.hpp"
 
 namespace pinball {
 
+// The paper's two actions (the paper's agents, and the default everywhere).
 enum Action : int { kNoop = 0, kFlip = 1 };
 inline constexpr int kNumActions = 2;
+
+// Which actions an agent has (compare ALE's minimal and full action sets). Recorded in the
+// agent file and in the Python module's spaces; docs/agents.md, "Action sets".
+//   kPaper:  0 wait, 1 flip (press both flippers and release them at once).
+//   kPlayer: a person's controls. At a decision in the control region:
+//              0 release both, 1 hold left, 2 hold right, 3 hold both (held until the next
+//              decision: a held flipper cradles the ball, and a release is an action);
+//              4 tap left, 5 tap right, 6 tap both (press and release at once: the paper's
+//              flip, one flipper or both; a held flipper is released first);
+//              7, 8, 9 nudge (Game::nudge directions 0, 1, 2), the flippers kept as they are.
+//            At a launch decision (a table with a plunger: min_speed < speed), action a pulls
+//            the plunger to strength a / 9 (0: the softest plunge, 9: a full one).
+enum class ActionSet : std::uint8_t { kPaper = 0, kPlayer = 1 };
+inline constexpr int kPlayerActions = 10;
+inline constexpr int kFirstTap = 4, kFirstNudge = 7;
+int action_count(ActionSet set);
+const char* action_set_name(ActionSet set);  // "paper" / "player"
+// Parses "paper" / "player"; throws UserError for anything else.
+ActionSet parse_action_set(const std::string& name);
+// A short name of action `a` at a decision ("wait", "flip", "hold L", "nudge up", "plunge 3/6").
+std::string action_name(ActionSet set, int a, bool launch = false);
 
 struct Observation {
   Vec2 position{0, 0};          // m
   Vec2 velocity{0, 0};          // m/s
   std::uint32_t composite = 0;  // which bonus-group members were struck so far (Game bits)
   bool in_region = false;
+  // A launch decision (the player's action set on a table with a plunger): the ball waits in
+  // the shooter lane and the action sets the plunge (ActionSet).
+  bool launch = false;
+  // The game's state as a fixed-length vector (Environment::state_names gives the layout), when
+  // the environment was asked for it (set_state_vector); empty otherwise.
+  std::vector<float> state;
   // The live game at this decision point, for agents that plan with a model (Cheat restores
   // its exact snapshot: Game::State). Valid only during the act() / explore() call it is
   // passed to; learners must not keep it. nullptr in an observation built by hand (tests,
@@ -32,9 +62,37 @@ struct TimeStep {
   bool truncated = false;  // the ball hit the maximum ball time
 };
 
+// Where each entry of the state vector is (Environment::state_names has the same order).
+namespace state_index {
+enum : int {
+  kX,
+  kY,
+  kVx,
+  kVy,  // the ball: position by the table's size, velocity / 4 m/s
+  kLeftU,
+  kLeftV,
+  kRightU,
+  kRightV,  // the ball in each flipper's rest frame, in its lengths
+  kLeftAngle,
+  kRightAngle,  // 0 at rest, 1 up
+  kLeftPressed,
+  kRightPressed,  // 0/1
+  kInRegion,
+  kAtLaunch,  // 0/1: where the decision is
+  kBallSave,
+  kMultiplier,
+  kExtraBall,
+  kTiltWarnings,
+  kTilted,
+  kBallTime,  // the rules
+  kFixed      // then: a skill-lane flag per rollover, a bit per group member, one per drop target
+};
+}  // namespace state_index
+
 class Environment {
  public:
-  explicit Environment(const TableSpec& spec);
+  explicit Environment(const TableSpec& spec, ActionSet actions = ActionSet::kPaper,
+                       bool state_vector = false);
   // Not copyable (its observation points at its own game): copy a State instead.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
@@ -42,9 +100,17 @@ class Environment {
   // Launches a new ball with the given seed and runs to the first decision point (or to the
   // ball's end if it never reaches the control region). The reward is what scored meanwhile.
   TimeStep reset(std::uint64_t seed);
-  // Applies the action (kFlip: press both flippers and release them at once; agents never
-  // hold a flipper), then runs to the next decision point or the end of the ball.
+  // Applies the action (ActionSet: with the paper's, kFlip presses both flippers and releases
+  // them at once), then runs to the next decision point or the end of the ball. Throws
+  // UserError after the end of the ball or for an action outside the action set.
   TimeStep step(int action);
+
+  ActionSet action_set() const { return actions_; }
+  int action_count() const { return pinball::action_count(actions_); }
+  // Whether this environment makes launch decisions: the player's action set on a table with a
+  // plunger. Otherwise every ball is launched at full strength, as the paper's launcher does.
+  bool launch_decisions() const { return launch_decisions_; }
+  static bool has_plunger(const TableSpec& table);
 
   bool done() const { return done_; }
   const Observation& observation() const { return obs_; }
@@ -61,6 +127,7 @@ class Environment {
     Vec2 position{0, 0}, velocity{0, 0};
     std::uint32_t composite = 0;
     bool in_region = false;
+    bool launch = false;
     bool done = true;
     std::uint64_t total_ticks = 0;
     bool operator==(const State&) const = default;
@@ -70,8 +137,26 @@ class Environment {
 
   // Flip-and-release through the game's input path (shared with the front end's agents).
   static void apply_action(Game& game, int action);
-  // What an agent sees of the live game now (shared with the front end's agents).
-  static Observation observe(const Game& game);
+  // Any action set's action at a decision in the control region, through the game's input path
+  // (press, nudge); a held flipper that is already up is not pressed again.
+  static void apply_action(Game& game, ActionSet set, int action);
+  // The plunge strength of action `a` at a launch decision (ActionSet).
+  static double launch_strength(int action);
+  // What an agent sees of the live game now (shared with the front end's agents); with
+  // `state_vector`, Observation::state is filled too.
+  static Observation observe(const Game& game, bool state_vector = false);
+
+  // The game's state as a vector of floats, each about in [-1, 1] (docs/agents.md, "The state
+  // vector"): the ball (position by the table's size, velocity by 4 m/s, and its place in each
+  // flipper's rest frame, in flipper lengths, clamped to +-4), the flippers (angle
+  // from rest 0 to up 1, and pressed), where the decision is (in the control region, at the
+  // launcher), the rules (ball-save time left, bonus multiplier, extra ball lit, tilt warnings,
+  // tilted, the ball's time), then one entry per rollover (1 if it is the lit skill-shot lane),
+  // one per bonus-group member (composite_state()'s bits: lanes lit, targets down) and one per
+  // drop target (1 standing). Its length is fixed by the table.
+  static int state_size(const TableSpec& table);
+  static std::vector<std::string> state_names(const TableSpec& table);
+  static void write_state(const Game& game, bool launch, float* out);
   // The decision clock, the one place it is defined (the environment, the front end's agents
   // and Cheat's planning all use it): decisions are at least this many physics ticks apart
   // (decision_interval / time_step, rounded, at least 1), and only while the ball is in the
@@ -83,6 +168,9 @@ class Environment {
   TimeStep run_to_decision(int min_ticks);
 
   Game game_;
+  ActionSet actions_;
+  bool state_vector_;
+  bool launch_decisions_;
   int ticks_per_decision_;
   Observation obs_;
   bool done_ = true;

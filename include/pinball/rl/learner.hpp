@@ -47,6 +47,9 @@ class LearningAgent : public ParamAgent {
   virtual void save_state(BinaryWriter& w) const = 0;
   virtual void load_state(BinaryReader& r) = 0;
   void set_balls_trained(std::int64_t n) { balls_trained_ = n; }
+  // From now on save without what only training needs (a small file for eval and watch; the
+  // tabular learners have nothing to drop). Its parameters say so, so the file loads back.
+  virtual void compact() {}
   // Number of Q-value updates so far (for throughput figures).
   std::uint64_t updates() const { return updates_; }
 

@@ -37,6 +37,7 @@ struct TrainHooks {
   std::function<void(const TrainState&)> on_checkpoint;
   std::int64_t checkpoint_every = 5000;
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (signals) to end early
+  std::uint64_t* decisions = nullptr;       // if set, counts the decisions trained on
   // Greedy evaluation (off when greedy.every == 0): on_greedy gets each point, after the
   // ball that completes it and before that ball's checkpoint. A point at balls_done when
   // train() starts is made unless greedy_last (the last point already recorded, -1: none)
