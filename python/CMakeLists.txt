@@ -44,7 +44,7 @@ set_target_properties(pinball_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${PINBALL_PYTHON_DIR})
 
 # The pure-Python half, copied next to the extension at build time.
-set(pinball_py_files __init__.py _spaces.py)
+set(pinball_py_files __init__.py _spaces.py torch_export.py)
 set(pinball_py_outputs)
 foreach(f ${pinball_py_files})
   add_custom_command(OUTPUT ${PINBALL_PYTHON_DIR}/${f}

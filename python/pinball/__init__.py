@@ -308,7 +308,10 @@ def agent(name, table="single", **params):
     greedy action, ``.act_batch(obs[n, d])`` one per row, ``.evaluate(balls, seed)`` plays
     ``pinball eval``'s balls in C++. ``.action_set`` and ``.observation_layout`` tell which
     environment it acts in: ``make(table, **agent.env_kwargs)`` (dqn: the player's actions
-    and the state vector)."""
+    and the state vector). A dqn agent also gives its network: ``network_outputs(obs)`` (raw,
+    float32; ``q_values`` in points), ``network_sizes``, ``network_weights()`` (``(W, b)``
+    pairs, W as torch's Linear.weight); ``pinball.torch_export`` converts it to and from
+    PyTorch (docs/python.md, "Train in PyTorch, watch in the game")."""
     settings = [f"{k}={v}" for k, v in params.items()]
     return _core.make_agent(name, table, settings)
 

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "pinball/core/check.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
+#include "pinball/rl/dqn.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "py_env.hpp"
 
@@ -24,6 +26,7 @@ namespace pinball::python {
 namespace {
 
 using F64Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using F32Array = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
 std::string type_name(const py::handle& h) {
   return Py_TYPE(h.ptr())->tp_name;
@@ -358,6 +361,109 @@ class PyVectorEnv {
   bool busy_ = false;
 };
 
+// "(a, b)" for messages.
+std::string shape_string(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+std::string sizes_string(const std::vector<int>& sizes) {
+  std::string s;
+  for (std::size_t i = 0; i < sizes.size(); ++i) s += (i ? ", " : "") + std::to_string(sizes[i]);
+  return s;
+}
+
+// Layer l's weights (sizes[l+1] x sizes[l], as torch.nn.Linear.weight: out x in) and biases
+// as new float32 arrays.
+py::tuple layer_arrays(const Mlp& net, int l) {
+  const MatrixF& w = net.weight(l);
+  const VectorF& b = net.bias(l);
+  py::array_t<float> W({static_cast<py::ssize_t>(w.rows()), static_cast<py::ssize_t>(w.cols())});
+  for (Eigen::Index i = 0; i < w.rows(); ++i) {
+    for (Eigen::Index j = 0; j < w.cols(); ++j) W.mutable_at(i, j) = w(i, j);
+  }
+  py::array_t<float> B(static_cast<py::ssize_t>(b.size()));
+  std::copy(b.data(), b.data() + b.size(), B.mutable_data());
+  return py::make_tuple(W, B);
+}
+
+// The raw outputs of `net` for a batch `x` (n x inputs, row-major float32: one sample per row,
+// which is the column-major inputs x n the network takes): n x outputs float32.
+py::array_t<float> forward_batch(const Mlp& net, const F32Array& x) {
+  const py::ssize_t n = x.shape(0);
+  py::array_t<float> y({n, static_cast<py::ssize_t>(net.outputs())});
+  if (n > 0) {
+    Mlp::Workspace ws;
+    net.forward(x.data(), static_cast<int>(n), y.mutable_data(), ws);
+  }
+  return y;
+}
+
+// dqn's network from (W, b) pairs: make_agent("dqn", table, settings), the layers checked
+// against its network and copied in, compact(), save_agent(path). The file is a small one (the
+// online network only), as `pinball train --small` writes.
+void write_dqn_agent(const std::string& table, const std::string& path,
+                     const std::vector<std::string>& settings, const py::sequence& layers) {
+  auto spec = load_shared_table(table);
+  std::unique_ptr<Agent> agent = make_agent("dqn", *spec, settings);
+  auto* dqn = dynamic_cast<DqnAgent*>(agent.get());
+  if (!dqn) throw std::logic_error("make_agent(\"dqn\") did not make a DqnAgent");
+  Mlp net = dqn->network();
+  const std::vector<int>& sizes = net.sizes();
+  const std::string which =
+      "dqn's network on table '" + spec->name + "' (sizes " + sizes_string(sizes) + ")";
+  if (static_cast<int>(py::len(layers)) != net.layers()) {
+    throw py::value_error(which + " has " + std::to_string(net.layers()) + " layers, got " +
+                          std::to_string(py::len(layers)) + " (W, b) pairs");
+  }
+  for (int l = 0; l < net.layers(); ++l) {
+    const std::string name = "layer " + std::to_string(l);
+    const py::object item = layers[static_cast<std::size_t>(l)];
+    if (!py::isinstance<py::sequence>(item) || py::isinstance<py::str>(item) ||
+        py::len(item) != 2) {
+      throw py::type_error(name + " must be a (W, b) pair, not " + type_name(item));
+    }
+    const py::sequence pair = py::reinterpret_borrow<py::sequence>(item);
+    const F32Array W = F32Array::ensure(pair[0]);
+    const F32Array b = F32Array::ensure(pair[1]);
+    if (!W || !b) {
+      PyErr_Clear();
+      throw py::type_error(name + ": W and b must be arrays of numbers");
+    }
+    const int out = sizes[static_cast<std::size_t>(l) + 1], in = sizes[static_cast<std::size_t>(l)];
+    if (W.ndim() != 2 || W.shape(0) != out || W.shape(1) != in) {
+      throw py::value_error(name + ": W must have shape (" + std::to_string(out) + ", " +
+                            std::to_string(in) + ") (out, in) for " + which + ", got " +
+                            shape_string(W));
+    }
+    if (b.ndim() != 1 || b.shape(0) != out) {
+      throw py::value_error(name + ": b must have shape (" + std::to_string(out) + ",) for " +
+                            which + ", got " + shape_string(b));
+    }
+    MatrixF& w = net.weight(l);
+    VectorF& bias = net.bias(l);
+    for (int i = 0; i < out; ++i) {
+      for (int j = 0; j < in; ++j) {
+        const float v = W.at(i, j);
+        if (!std::isfinite(v)) {
+          throw py::value_error(name + ": W[" + std::to_string(i) + ", " + std::to_string(j) +
+                                "] is not finite");
+        }
+        w(i, j) = v;
+      }
+      const float v = b.at(i);
+      if (!std::isfinite(v)) {
+        throw py::value_error(name + ": b[" + std::to_string(i) + "] is not finite");
+      }
+      bias(i) = v;
+    }
+  }
+  dqn->set_network(net);
+  dqn->compact();
+  save_agent(path, *dqn, *spec, TrainState{});
+}
+
 // A built-in agent or a loaded agent file, acting greedily on flat observations: the paper
 // layout, or the state vector for an agent that reads it (Agent::wants_state).
 class PyAgent {
@@ -414,6 +520,49 @@ class PyAgent {
     return out;
   }
 
+  // dqn only: the network's raw outputs for a batch of state vectors (n x state size), n x
+  // actions float32; q_values multiplies them by reward_scale (points, float64). A 1-D obs is
+  // one sample and gives a 1-D result.
+  py::array network_outputs(const F64Array& obs) const {
+    const DqnAgent& d = dqn("network_outputs");
+    busy_guard();
+    return forward_batch(d.network(), state_batch(obs, "network_outputs"))
+        .reshape(result_shape(obs, d.network().outputs()));
+  }
+  py::array q_values(const F64Array& obs) const {
+    const DqnAgent& d = dqn("q_values");
+    busy_guard();
+    const py::array_t<float> raw = forward_batch(d.network(), state_batch(obs, "q_values"));
+    const double scale = d.params().get("reward_scale");
+    F64Array out(result_shape(obs, d.network().outputs()));
+    const float* r = raw.data();
+    double* o = out.mutable_data();
+    for (py::ssize_t i = 0; i < raw.size(); ++i) o[i] = static_cast<double>(r[i]) * scale;
+    return out;
+  }
+  std::vector<int> network_sizes() const { return dqn("network_sizes").network().sizes(); }
+  py::list network_weights() const {
+    const Mlp& net = dqn("network_weights").network();
+    busy_guard();
+    py::list l;
+    for (int i = 0; i < net.layers(); ++i) l.append(layer_arrays(net, i));
+    return l;
+  }
+  // The agent's hyper-parameters (pinball agents; a loaded file's own), {} for agents without.
+  py::dict parameters() const {
+    py::dict d;
+    if (const auto* p = dynamic_cast<const ParamAgent*>(agent_.get())) {
+      for (const Param& x : p->params().all()) {
+        if (x.integer) {
+          d[py::str(x.name)] = static_cast<long long>(x.value);
+        } else {
+          d[py::str(x.name)] = x.value;
+        }
+      }
+    }
+    return d;
+  }
+
   // Refuses an environment whose actions or observations are not the agent's.
   void check_env(ActionSet actions, ObsKind kind) const {
     const ActionSet mine = agent_->action_set();
@@ -467,6 +616,33 @@ class PyAgent {
  private:
   void busy_guard() const {
     if (busy_) throw std::runtime_error("this agent is busy in evaluate() on another thread");
+  }
+  const DqnAgent& dqn(const char* what) const {
+    const auto* d = dynamic_cast<const DqnAgent*>(agent_.get());
+    if (!d) {
+      throw py::type_error(std::string(what) + " needs a dqn agent (a network); this agent is '" +
+                           agent_->name() + "'");
+    }
+    return *d;
+  }
+  // obs (d,) or (n, d) as n x d float32 (exact: every state entry came from a float).
+  F32Array state_batch(const F64Array& obs, const char* what) const {
+    const py::ssize_t d = layout_.size();
+    if (!((obs.ndim() == 1 && obs.shape(0) == d) || (obs.ndim() == 2 && obs.shape(1) == d))) {
+      throw py::value_error(std::string(what) + ": obs must have shape (" + std::to_string(d) +
+                            ",) or (n, " + std::to_string(d) + ") for table '" + table_->name +
+                            "', got " + shape_string(obs) + layout_note());
+    }
+    const py::ssize_t n = obs.ndim() == 1 ? 1 : obs.shape(0);
+    F32Array x({n, d});
+    const double* in = obs.data();
+    float* out = x.mutable_data();
+    for (py::ssize_t i = 0; i < n * d; ++i) out[i] = static_cast<float>(in[i]);
+    return x;
+  }
+  static std::vector<py::ssize_t> result_shape(const F64Array& obs, int outputs) {
+    if (obs.ndim() == 1) return {outputs};
+    return {obs.shape(0), outputs};
   }
   std::string layout_note() const {
     if (layout_.kind == ObsKind::kPaper) return "";
@@ -599,6 +775,11 @@ void bind_agents(py::module_& m) {
           "action_names", [](const PyAgent& a) { return action_names_of(a.action_set(), false); })
       .def_property_readonly("observation_layout",
                              [](const PyAgent& a) { return obs_kind_name(a.obs_kind()); })
+      .def("network_outputs", &PyAgent::network_outputs, py::arg("obs"))
+      .def("q_values", &PyAgent::q_values, py::arg("obs"))
+      .def("network_weights", &PyAgent::network_weights)
+      .def_property_readonly("network_sizes", &PyAgent::network_sizes)
+      .def_property_readonly("parameters", &PyAgent::parameters)
       .def_property_readonly("env_kwargs", [](const PyAgent& a) {
         py::dict d;
         d["actions"] = action_set_name(a.action_set());
@@ -608,6 +789,8 @@ void bind_agents(py::module_& m) {
   m.def("make_agent", &make_py_agent, py::arg("name"), py::arg("table"),
         py::arg("settings") = std::vector<std::string>{});
   m.def("load_agent", &load_py_agent, py::arg("path"), py::arg("table"), py::arg("kind") = "");
+  m.def("write_dqn_agent", &write_dqn_agent, py::arg("table"), py::arg("path"), py::arg("settings"),
+        py::arg("layers"));
   m.def("agent_names", &agent_names);
   m.def(
       "action_names",

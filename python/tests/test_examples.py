@@ -1,5 +1,4 @@
-"""The examples run (briefly), and the DQN example says what is missing without PyTorch."""
-import importlib.util
+"""The examples run (briefly), and the torch examples say what is missing without PyTorch."""
 import os
 import pathlib
 import subprocess
@@ -8,6 +7,19 @@ import sys
 import pytest
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
+
+
+def _have_torch():
+    # An import, not importlib.util.find_spec: a torch that is found but does not import (a
+    # broken install, or a stand-in that raises ImportError) counts as missing.
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+needs_torch = pytest.mark.skipif(not _have_torch(), reason="python3-torch not installed")
 
 
 def run(args, timeout=120):
@@ -24,7 +36,7 @@ def test_dqn_without_torch_fails_with_a_clear_message():
     assert "needs PyTorch" in out.stderr and "apt-get install python3-torch" in out.stderr
 
 
-@pytest.mark.skipif(importlib.util.find_spec("torch") is None, reason="python3-torch not installed")
+@needs_torch
 def test_dqn_trains_briefly_and_reports_against_flail_and_cheat(run_pinball):
     out = run([str(EXAMPLES / "dqn.py"), "--decisions", "3000", "--envs", "4", "--eval-balls",
                "5", "--eval-seed", "3"])
@@ -38,6 +50,44 @@ def test_dqn_trains_briefly_and_reports_against_flail_and_cheat(run_pinball):
     # Flail's line is pinball eval's mean for the same balls.
     cli = run_pinball("eval", "--agent", "flail", "--balls", "5", "--seed", "3")
     assert means["flail"] == pytest.approx(cli["mean_score"], abs=0.005)
+
+
+def test_dqn_torch_without_torch_fails_with_a_clear_message():
+    code = ("import sys, runpy; sys.modules['torch'] = None; sys.argv = ['dqn_torch.py']; "
+            f"runpy.run_path({str(EXAMPLES / 'dqn_torch.py')!r}, run_name='__main__')")
+    out = run(["-c", code])
+    assert out.returncode == 1
+    assert "needs PyTorch" in out.stderr and "apt-get install python3-torch" in out.stderr
+
+
+@needs_torch
+def test_dqn_torch_trains_briefly_exports_and_the_game_plays_the_file(tmp_path, binary,
+                                                                      run_pinball):
+    path = tmp_path / "t.agent"
+    out = run([str(EXAMPLES / "dqn_torch.py"), "--decisions", "2000", "--envs", "4",
+               "--hidden", "16", "--learn-start", "200", "--eval-balls", "4", "--eval-seed", "3",
+               "--out", str(path)])
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert f"  pinball watch --table arcade --agent dqn --load {path}" in lines
+    diff = [ln for ln in lines if "differ from torch's by at most" in ln]
+    assert len(diff) == 1 and float(diff[0].split()[-1]) <= 1e-5
+    means = {}
+    for line in lines:
+        words = line.split()
+        if len(words) > 5 and words[1:5] == ["mean", "score", "per", "ball"]:
+            means[words[0]] = float(words[5])
+    assert set(means) == {"dqn-torch", "untrained", "flail"}
+    # The file is a dqn agent the CLI plays, and its line is pinball eval --load's mean.
+    cli = run_pinball("eval", "--load", str(path), "--table", "arcade", "--balls", "4",
+                      "--seed", "3")
+    assert means["dqn-torch"] == pytest.approx(cli["mean_score"], abs=0.05)
+    assert pinball_network_sizes(path) == [36, 16, 16, 10]
+
+
+def pinball_network_sizes(path):
+    import pinball
+    return pinball.load_agent(path, "arcade", kind="dqn").network_sizes
 
 
 def test_speed_script_runs(binary):

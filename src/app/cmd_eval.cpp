@@ -31,7 +31,7 @@ struct EvalOptions {
   std::string ball_time;  // empty: the table's max_ball_time; "person": a person's limit
   std::string load;
   std::vector<std::string> settings;
-  std::string summary, summary_csv;
+  std::string summary, summary_csv, balls_csv;
 };
 
 double median(std::vector<double> v) {
@@ -149,9 +149,29 @@ int run_eval(const EvalOptions& o) {
       .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
       .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)])
       .add("ball_time_limit", played.max_ball_time)
+      .add("cradled_decisions", r.cradled)
+      .add("flipper_moves", r.events[static_cast<int>(EventKind::kFlipper)])
+      .add("nudges", r.events[static_cast<int>(EventKind::kNudge)])
+      .add("tilt_warnings", r.events[static_cast<int>(EventKind::kTiltWarning)])
+      .add("tilts", r.events[static_cast<int>(EventKind::kTilt)])
+      .add("skill_shots", r.events[static_cast<int>(EventKind::kSkillShot)])
+      .add("bonuses", r.events[static_cast<int>(EventKind::kBonus)])
+      .add("drop_targets", r.events[static_cast<int>(EventKind::kDropTarget)])
+      .add("extra_balls", r.events[static_cast<int>(EventKind::kExtraBall)])
+      .add("balls_saved", r.events[static_cast<int>(EventKind::kBallSaved)])
       .add("score_per_minute",
            r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0);
   if (!o.summary.empty()) write_file_atomic(o.summary, j.str() + "\n");
+  if (!o.balls_csv.empty()) {
+    // One row per ball, for paired comparisons across agents (ball i: seed derive_seed(S, i)).
+    std::string out = "ball,score,seconds\n";
+    char row[96];
+    for (std::size_t i = 0; i < r.ball_scores.size(); ++i) {
+      std::snprintf(row, sizeof row, "%zu,%.17g,%.17g\n", i, r.ball_scores[i], r.ball_seconds[i]);
+      out += row;
+    }
+    write_file_atomic(o.balls_csv, out);
+  }
   if (!o.summary_csv.empty()) {
     char row[160];
     std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g\n",
@@ -177,6 +197,15 @@ int run_eval(const EvalOptions& o) {
         "  per minute of play   %.1f points; balls limited to %.0f s%s\n",
         r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0,
         played.max_ball_time, o.ball_time == "person" ? " (a person's limit)" : "");
+    const auto ev = [&](EventKind k) {
+      return static_cast<unsigned long long>(r.events[static_cast<int>(k)]);
+    };
+    std::printf(
+        "  what it did          %llu skill shots, %llu bonuses, %llu drop targets, %llu nudges, "
+        "%llu tilts, %llu balls saved, %llu of %llu decisions cradling\n",
+        ev(EventKind::kSkillShot), ev(EventKind::kBonus), ev(EventKind::kDropTarget),
+        ev(EventKind::kNudge), ev(EventKind::kTilt), ev(EventKind::kBallSaved),
+        static_cast<unsigned long long>(r.cradled), static_cast<unsigned long long>(r.decisions));
     std::printf(
         "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
         "decisions)\n",
@@ -216,6 +245,9 @@ void add_eval_command(CLI::App& app, Registry& registry) {
                  "within a flipper's reach (medians)");
   eval->add_option("--summary", o->summary,
                    "Also write the JSON summary, without wall-clock fields, to this file");
+  eval->add_option("--balls-csv", o->balls_csv,
+                   "Also write ball,score,seconds for every ball to this CSV file (for paired "
+                   "comparisons: ball i is the same ball for every agent)");
   eval->add_option("--summary-csv", o->summary_csv,
                    "Also write balls,mean_score,std_score,ci95_low,ci95_high to this CSV file");
   eval->add_option("--load", o->load,

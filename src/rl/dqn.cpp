@@ -12,8 +12,8 @@ DqnAgent::DqnAgent(const TableSpec& table) : table_(table), dim_(Environment::st
   params_.declare("layers", 2, 1, 4, "hidden layers (ReLU)", true);
   params_.declare("lr", 2.5e-4, 1e-7, 1, "Adam step size");
   params_.declare("grad_clip", 10, 0, 1e6, "global gradient-norm clip (0: off)");
-  params_.declare("gamma", 0.99998, 0, 1,
-                  "discount per physics tick (1 ms): a horizon of about 50 s");
+  params_.declare("gamma", 0.99999, 0, 1,
+                  "discount per physics tick (1 ms): a horizon of about 100 s");
   params_.declare("n_step", 3, 1, 20, "decisions in an n-step return", true);
   params_.declare("reward_scale", 1000, 1e-6, 1e9, "points per unit of the network's output");
   params_.declare("huber", 1, 1e-6, 1e9, "Huber loss threshold (scaled units)");
@@ -24,7 +24,7 @@ DqnAgent::DqnAgent(const TableSpec& table) : table_(table), dim_(Environment::st
   params_.declare("target_every", 2000, 1, 1e9, "updates between target-network copies", true);
   params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
   params_.declare("epsilon_final", 0.02, 0, 1, "exploration after epsilon_balls balls (linear)");
-  params_.declare("epsilon_balls", 3000, 0, 1e9, "balls over which epsilon decays", true);
+  params_.declare("epsilon_balls", 5000, 0, 1e9, "balls over which epsilon decays", true);
   params_.declare("explore_nudge", 0.05, 0, 1,
                   "player's set: the share of random actions that nudge");
   params_.declare("save_replay", 1, 0, 1,

@@ -238,7 +238,7 @@ TimeStep Environment::run_to_decision(int min_ticks) {
     ts.truncated = game_.last_ball_end() == BallEnd::kTimeout;
     ts.terminal = !ts.truncated;
   }
-  game_.clear_events();
+  count_events();
   obs_ = observe(game_, false);
   obs_.launch = launch;
   if (state_vector_) {
@@ -247,6 +247,11 @@ TimeStep Environment::run_to_decision(int min_ticks) {
   }
   ts.observation = obs_;
   return ts;
+}
+
+void Environment::count_events() {
+  for (const Event& e : game_.events()) ++event_counts_[static_cast<std::size_t>(e.kind)];
+  game_.clear_events();
 }
 
 TimeStep Environment::reset(std::uint64_t seed) {

@@ -11,19 +11,28 @@ EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, st
   r.ball_scores.reserve(static_cast<std::size_t>(balls));
   const std::uint64_t ticks0 = env.total_ticks();
   for (std::int64_t i = 0; i < balls; ++i) {
+    const std::uint64_t ticks_before = env.total_ticks();
     TimeStep ts = env.reset(derive_seed(seed, static_cast<std::uint64_t>(i)));
     double score = ts.reward;
     while (!env.done()) {
+      const World& w = env.game().world();
+      if (!ts.observation.launch && (w.flipper_up(kLeft) || w.flipper_up(kRight)) &&
+          ts.observation.velocity.squaredNorm() < 0.01) {
+        ++r.cradled;
+      }
       ts = env.step(agent.act(ts.observation));
       score += ts.reward;
       ++r.decisions;
     }
     r.ball_scores.push_back(score);
+    r.ball_seconds.push_back(static_cast<double>(env.total_ticks() - ticks_before) *
+                             table.time_step);
     r.stats.add(score);
     r.ends[static_cast<int>(env.game().last_ball_end())]++;
     if (progress) progress(i + 1);
   }
   r.steps = env.total_ticks() - ticks0;
+  r.events = env.event_counts();
   r.sim_seconds = static_cast<double>(r.steps) * table.time_step;
   return r;
 }

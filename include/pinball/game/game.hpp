@@ -35,6 +35,7 @@ enum class EventKind : std::uint8_t {
   kTilt,         // tilt: the flippers are dead for the rest of the ball
   kRearm,        // a plunge too weak to leave the shooter lane rolled back: launch again
 };
+inline constexpr int kEventKinds = static_cast<int>(EventKind::kRearm) + 1;
 const char* to_string(EventKind k);
 
 struct Event {

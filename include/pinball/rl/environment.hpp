@@ -3,6 +3,7 @@
 // happen only while the ball is in the table's control region, at most every
 // decision_interval seconds; in between the simulation runs on and the agent waits, so one
 // step is a semi-MDP transition spanning k physics ticks.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -118,6 +119,9 @@ class Environment {
   const TableSpec& table() const { return game_.table(); }
   int ticks_per_decision() const { return ticks_per_decision_; }
   std::uint64_t total_ticks() const { return total_ticks_; }
+  // Every event of the game since this environment was made, counted by kind (EventKind):
+  // what an agent did and earned (nudges, tilts, skill shots, bonuses, ...), for reports.
+  const std::array<std::uint64_t, kEventKinds>& event_counts() const { return event_counts_; }
 
   // A snapshot of the environment: the game's (Game::State), the observation, whether the
   // ball is done, and the tick count. Restoring it into an Environment of the same table
@@ -166,6 +170,7 @@ class Environment {
 
  private:
   TimeStep run_to_decision(int min_ticks);
+  void count_events();
 
   Game game_;
   ActionSet actions_;
@@ -175,6 +180,7 @@ class Environment {
   Observation obs_;
   bool done_ = true;
   std::uint64_t total_ticks_ = 0;
+  std::array<std::uint64_t, kEventKinds> event_counts_{};
 };
 
 }  // namespace pinball

@@ -1,5 +1,6 @@
 #pragma once
 // Headless evaluation: an agent plays N balls, greedily, at full speed.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -12,11 +13,16 @@ namespace pinball {
 
 struct EvalResult {
   std::vector<double> ball_scores;
+  std::vector<double> ball_seconds;  // each ball's simulated time
   RunningStats stats;
   double sim_seconds = 0;
   std::uint64_t steps = 0;
   std::uint64_t decisions = 0;
   std::uint64_t ends[5] = {0, 0, 0, 0, 0};  // count per BallEnd
+  // What the agent did (docs/results.md, "What was learned"): every game event by kind, and
+  // the decisions taken with the ball at rest (under 0.1 m/s) on or by a held flipper.
+  std::array<std::uint64_t, kEventKinds> events{};
+  std::uint64_t cradled = 0;
 };
 
 // Ball i is played with seed derive_seed(seed, i), so each ball is reproducible on its own.

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Regenerates the trained agents that ship in tables/agents/ (docs/agents.md, "Shipped
+# agents"), bit for bit: each is `pinball train` with a fixed seed and fixed settings, written
+# small (--small: without the replay and optimiser), and checked by `sha256sum -c` against
+# tables/agents/SHA256SUMS unless --update is given. Its cost on the 2-core machine is in
+# docs/performance.md ("Shipped agents"); the runs go two at a time.
+#   tools/ship_agents.sh [--update] [BUILD_DIR]     (default build/default)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+update=0
+if [ "${1:-}" = "--update" ]; then
+  update=1
+  shift
+fi
+build="${1:-build/default}"
+pinball="$build/pinball"
+[ -x "$pinball" ] || { echo "ship_agents.sh: no $pinball (build first: ./build.sh test)" >&2; exit 2; }
+export PINBALL_TABLES_DIR="$PWD/tables"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+out="tables/agents"
+mkdir -p "$out"
+
+# table agent balls settings...: the recipe of each shipped file (the settings are also in the
+# file's parameters: `pinball agents` explains them).
+recipes=(
+  "arcade dqn 60000"
+  "single dqn 60000"
+  "composite dqn 60000"
+  "single tile-q 100000"
+  "composite tile-q 100000"
+)
+
+run() {
+  local table=$1 agent=$2 balls=$3
+  shift 3
+  local sets=()
+  for s in "$@"; do sets+=(--set "$s"); done
+  local t0=$SECONDS
+  "$pinball" train --agent "$agent" --table "$table" --balls "$balls" --seed 1 \
+    --checkpoint-every 1000000000 --save "$work/$table-$agent.full" \
+    --small "$work/$table-$agent.agent" "${sets[@]}" >"$work/$table-$agent.log" 2>&1
+  echo "ship_agents.sh: $table $agent: $balls balls in $((SECONDS - t0)) s"
+}
+
+pids=()
+for r in "${recipes[@]}"; do
+  # shellcheck disable=SC2086
+  run $r &
+  pids+=($!)
+  if [ ${#pids[@]} -ge 2 ]; then
+    wait "${pids[0]}"
+    pids=("${pids[@]:1}")
+  fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+
+for r in "${recipes[@]}"; do
+  set -- $r
+  cp "$work/$1-$2.agent" "$out/$1-$2.agent"
+done
+if [ "$update" = 1 ]; then
+  (cd "$out" && sha256sum ./*.agent >SHA256SUMS)
+  echo "ship_agents.sh: wrote $out/ and its SHA256SUMS"
+else
+  (cd "$out" && sha256sum -c SHA256SUMS)
+fi
