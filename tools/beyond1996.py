@@ -1,10 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Paired statistics of agents evaluated on the same balls (docs/results.md, "Beyond 1996:
 mastering the people's table").
 
     tools/beyond1996.py --ref flail NAME=balls.csv [NAME=balls.csv ...] [--json OUT]
 
-Each CSV is `pinball eval --balls-csv` output (ball,score,seconds) of the same --seed and
+Each CSV (or CSV.gz) is `pinball eval --balls-csv` output (ball,score,seconds) of the same --seed and
 --balls, so row i is the same ball (derive_seed(S, i)) for every agent. For each agent: the
 mean score per ball and its 95% CI (normal, n is thousands), the interquartile mean (IQM,
 Agarwal et al. 2021) of the ball scores with a 95% percentile-bootstrap CI (10,000 resamples
@@ -13,6 +13,7 @@ difference of means with its 95% CI and the ratio of means with a paired-bootstr
 """
 import argparse
 import csv
+import gzip
 import json
 import math
 import sys
@@ -21,7 +22,8 @@ import numpy as np
 
 
 def read(path):
-    with open(path, newline="") as f:
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt", newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows or set(rows[0]) != {"ball", "score", "seconds"}:
         sys.exit(f"{path}: not a pinball eval --balls-csv file")
@@ -54,6 +56,10 @@ def main():
     if len(n) != 1:
         sys.exit(f"the files hold different numbers of balls: {sorted(n)}")
     n = n.pop()
+    # Points on the paper's tables are tens a ball, on arcade thousands.
+    big = max(s.mean() for s, _ in runs.values()) >= 1000
+    f = (lambda v: f"{v:,.0f}") if big else (lambda v: f"{v:.2f}")
+    g = (lambda v: f"{v:+,.0f}") if big else (lambda v: f"{v:+.2f}")
     rng = np.random.default_rng(a.seed)
     idx = rng.integers(0, n, size=(a.resamples, n))
     out = {"balls": n, "agents": {}}
@@ -68,8 +74,8 @@ def main():
         out["agents"][name] = {"mean": s.mean(), "ci95": [s.mean() - half, s.mean() + half],
                                "iqm": iqm(s), "iqm_ci95": [lo, hi], "life": t.mean(),
                                "per_minute": per_min}
-        print(f"| {name} | {s.mean():,.0f} [{s.mean() - half:,.0f}, {s.mean() + half:,.0f}] | "
-              f"{iqm(s):,.0f} [{lo:,.0f}, {hi:,.0f}] | {t.mean():.1f} | {per_min:,.0f} |")
+        print(f"| {name} | {f(s.mean())} [{f(s.mean() - half)}, {f(s.mean() + half)}] | "
+              f"{f(iqm(s))} [{f(lo)}, {f(hi)}] | {t.mean():.1f} | {per_min:,.0f} |")
     for ref in a.ref:
         if ref not in runs:
             sys.exit(f"--ref {ref}: no such run")
@@ -87,7 +93,7 @@ def main():
             better = float((d > 0).mean())
             out["agents"][name][f"minus_{ref}"] = [d.mean(), d.mean() - half, d.mean() + half]
             out["agents"][name][f"ratio_{ref}"] = [s.mean() / r.mean(), rlo, rhi]
-            print(f"| {name} | {d.mean():+,.0f} [{d.mean() - half:+,.0f}, {d.mean() + half:+,.0f}] | "
+            print(f"| {name} | {g(d.mean())} [{g(d.mean() - half)}, {g(d.mean() + half)}] | "
                   f"{s.mean() / r.mean():.2f} [{rlo:.2f}, {rhi:.2f}] | {better:.0%} |")
     if a.json:
         with open(a.json, "w") as f:

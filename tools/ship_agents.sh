@@ -24,9 +24,9 @@ mkdir -p "$out"
 # table agent balls settings...: the recipe of each shipped file (the settings are also in the
 # file's parameters: `pinball agents` explains them).
 recipes=(
-  "arcade dqn 60000"
-  "single dqn 60000"
-  "composite dqn 60000"
+  "arcade dqn 20000"
+  "single dqn 20000 reward_scale=5"
+  "composite dqn 20000 reward_scale=20"
   "single tile-q 100000"
   "composite tile-q 100000"
 )

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "json.hpp"
+#include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
@@ -31,7 +32,7 @@ struct EvalOptions {
   std::string ball_time;  // empty: the table's max_ball_time; "person": a person's limit
   std::string load;
   std::vector<std::string> settings;
-  std::string summary, summary_csv, balls_csv;
+  std::string summary, summary_csv, balls_csv, replay_best;
 };
 
 double median(std::vector<double> v) {
@@ -172,6 +173,18 @@ int run_eval(const EvalOptions& o) {
     }
     write_file_atomic(o.balls_csv, out);
   }
+  if (!o.replay_best.empty() && !r.ball_scores.empty()) {
+    const auto best = static_cast<std::int64_t>(
+        std::max_element(r.ball_scores.begin(), r.ball_scores.end()) - r.ball_scores.begin());
+    Replay rep = record_ball(*agent, played, seed, best, agent->name());
+    rep.time = iso8601_utc_now();
+    save_replay(o.replay_best, rep);
+    if (!o.json) {
+      std::printf("  best ball            %lld (%lld points): replay in %s (pinball replay FILE)\n",
+                  static_cast<long long>(best), static_cast<long long>(rep.score),
+                  o.replay_best.c_str());
+    }
+  }
   if (!o.summary_csv.empty()) {
     char row[160];
     std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g\n",
@@ -245,6 +258,9 @@ void add_eval_command(CLI::App& app, Registry& registry) {
                  "within a flipper's reach (medians)");
   eval->add_option("--summary", o->summary,
                    "Also write the JSON summary, without wall-clock fields, to this file");
+  eval->add_option("--replay-best", o->replay_best,
+                   "Also play the best ball again and save it as a replay to this file (pinball "
+                   "replay FILE plays it)");
   eval->add_option("--balls-csv", o->balls_csv,
                    "Also write ball,score,seconds for every ball to this CSV file (for paired "
                    "comparisons: ball i is the same ball for every agent)");

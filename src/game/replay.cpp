@@ -362,8 +362,10 @@ ReplayResult run_replay(const Replay& r, const TableSpec& table) {
   Game game(table, r.seed, r.balls_per_game);
   ReplayPlayer p(r, game);
   p.start();
-  // A ball cannot outlast its time limit; the cap only guards against a damaged file.
-  const auto cap = static_cast<std::uint64_t>(r.time_limit / table.time_step) + 1000;
+  // A ball cannot outlast its time limit, counted again from a ball saver's relaunch (within
+  // ball_save of the launch); the cap only guards against a damaged file.
+  const auto cap =
+      static_cast<std::uint64_t>((r.time_limit + table.rules.ball_save) / table.time_step) + 1000;
   while (!p.done() && game.ticks() <= cap) p.step();
   ReplayResult out;
   out.score = game.ball_scores().empty() ? game.ball_score() : game.ball_scores().back();

@@ -37,6 +37,34 @@ EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, st
   return r;
 }
 
+Replay record_ball(Agent& agent, const TableSpec& table, std::uint64_t seed, std::int64_t index,
+                   const std::string& player) {
+  Environment env(table, agent.action_set(), agent.wants_state());
+  Replay r;
+  env.set_input_log(&r.inputs);
+  const std::uint64_t ball_seed = derive_seed(seed, static_cast<std::uint64_t>(index));
+  TimeStep ts = env.reset(ball_seed);
+  double score = ts.reward;
+  while (!env.done()) {
+    ts = env.step(agent.act(ts.observation));
+    score += ts.reward;
+  }
+  env.set_input_log(nullptr);
+  const Game& g = env.game();
+  r.table = table.name;
+  r.fingerprint = table.fingerprint();
+  r.player = player;
+  r.game = "eval-" + std::to_string(seed) + "-" + std::to_string(index);
+  r.ball = 1;
+  r.balls_per_game = 1;
+  r.seed = ball_seed;
+  r.time_limit = table.max_ball_time;
+  r.score = static_cast<std::int64_t>(score);
+  r.ticks = g.ticks();
+  r.final_hash = g.world().state_hash();
+  return r;
+}
+
 FeelResult measure_feel(std::unique_ptr<Agent> agent, const TableSpec& table, std::int64_t balls,
                         std::uint64_t seed) {
   FeelResult r;

@@ -54,7 +54,9 @@ int PlannerAgent::act(const Observation& obs) {
     throw UserError("planner plans from the live game's snapshot (Observation::game)");
   }
   obs.game->save(now_);
-  ++decisions_;
+  // The futures' seeds come from the situation itself, so the planner is a function of what
+  // it sees (a ball played again alone, as a replay records it, plays the same).
+  const std::uint64_t situation = obs.game->world().state_hash() ^ obs.game->ticks();
   if (obs.launch) {
     candidates_ = {0, 3, 6, 9};
   } else {
@@ -68,7 +70,7 @@ int PlannerAgent::act(const Observation& obs) {
       // The same futures for every candidate (common random numbers): differences are the
       // actions', not the jitter's.
       sum += rollout(obs.launch, candidates_[c],
-                     derive_seed(derive_seed(base, decisions_), static_cast<std::uint64_t>(i)));
+                     derive_seed(derive_seed(base, situation), static_cast<std::uint64_t>(i)));
     }
     values_[c] = sum / rollouts_;
   }

@@ -266,3 +266,48 @@ TEST(PlayerActions, TapBothIsThePapersFlip) {
 
 }  // namespace
 }  // namespace pinball
+
+namespace pinball {
+namespace {
+
+// A player that cycles through every action of the player's set, plunging softly.
+class CyclePlayer : public Agent {
+ public:
+  explicit CyclePlayer(int period) : period_(period) {}
+  std::string name() const override { return "cycle"; }
+  ActionSet action_set() const override { return ActionSet::kPlayer; }
+  int act(const Observation& o) override {
+    if (o.launch) return 3;
+    if (period_ == 0) return 0;  // never flips: drains, and the ball saver relaunches
+    const auto t = static_cast<int>(o.game->ticks() / 40);
+    return (t / period_) % kPlayerActions;
+  }
+
+ private:
+  int period_;
+};
+
+TEST(PlayerActions, AnAgentsBallReplaysExactly) {
+  // eval --replay-best: the ball played again alone and recorded replays bit for bit, also a
+  // ball the ball saver relaunched, whose clock restarts (it outlasts max_ball_time: the
+  // replay's length cap once cut it there).
+  TableSpec t = load_table(testing_support::shipped("arcade"));
+  t.max_ball_time = 6;
+  int longer = 0;
+  for (int period : {0, 1, 3, 7}) {
+    CyclePlayer p(period);
+    const EvalResult r = evaluate(p, t, 8, 41);
+    for (std::int64_t i = 0; i < 8; ++i) {
+      const Replay rep = record_ball(p, t, 41, i, "cycle");
+      EXPECT_EQ(static_cast<double>(rep.score), r.ball_scores[static_cast<std::size_t>(i)]);
+      const ReplayResult back = run_replay(rep, t);
+      EXPECT_TRUE(back.same) << "period " << period << " ball " << i << ": " << back.score << " in "
+                             << back.ticks << ", recorded " << rep.score << " in " << rep.ticks;
+      longer += static_cast<double>(rep.ticks) * t.time_step > t.max_ball_time + 1.5;
+    }
+  }
+  EXPECT_GT(longer, 0);  // the case that once failed was played
+}
+
+}  // namespace
+}  // namespace pinball

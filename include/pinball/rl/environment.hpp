@@ -122,6 +122,9 @@ class Environment {
   // Every event of the game since this environment was made, counted by kind (EventKind):
   // what an agent did and earned (nudges, tilts, skill shots, bonuses, ...), for reports.
   const std::array<std::uint64_t, kEventKinds>& event_counts() const { return event_counts_; }
+  // Appends every input the agent makes (launch, presses, nudges) to `log` with its tick, for
+  // a replay of the ball (Game::set_input_log); nullptr: off.
+  void set_input_log(std::vector<Input>* log) { game_.set_input_log(log); }
 
   // A snapshot of the environment: the game's (Game::State), the observation, whether the
   // ball is done, and the tick count. Restoring it into an Environment of the same table

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pinball/core/stats.hpp"
+#include "pinball/game/replay.hpp"
 #include "pinball/rl/agent.hpp"
 
 namespace pinball {
@@ -29,6 +30,13 @@ struct EvalResult {
 // `progress` (optional) is called after every ball with the number of balls done.
 EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, std::uint64_t seed,
                     const std::function<void(std::int64_t)>& progress = {});
+
+// Plays ball `index` of `evaluate(agent, table, ., seed)` again, alone, recording it as a
+// replay (game/replay.hpp) that `pinball replay` plays back exactly. The agent must choose by
+// the state it sees (every built-in agent does: greedy learners, Cheat, the planner). `player`
+// names the agent in the replay.
+Replay record_ball(Agent& agent, const TableSpec& table, std::uint64_t seed, std::int64_t index,
+                   const std::string& player);
 
 // How the table feels to a player, per ball: how long the ball lives, and how long it spends
 // inside a flipper's swept sector (where a flip can reach it). Played through AgentController,

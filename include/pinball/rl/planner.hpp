@@ -36,7 +36,6 @@ class PlannerAgent : public ParamAgent {
   int ticks_per_decision_;
   int rollouts_ = 4, horizon_ticks_ = 1500;
   double drain_penalty_ = 5000;
-  std::uint64_t decisions_ = 0;
   std::vector<int> candidates_;
   std::vector<double> values_;
 };
