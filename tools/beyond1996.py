@@ -7,7 +7,7 @@ mastering the people's table").
 Each CSV (or CSV.gz) is `pinball eval --balls-csv` output (ball,score,seconds) of the same --seed and
 --balls, so row i is the same ball (derive_seed(S, i)) for every agent. For each agent: the
 mean score per ball and its 95% CI (normal, n is thousands), the interquartile mean (IQM,
-Agarwal et al. 2021) of the ball scores with a 95% percentile-bootstrap CI (10,000 resamples
+Agarwal et al. 2021) of the ball scores with a 95% percentile-bootstrap CI (2,000 resamples
 of balls, seeded), the score per minute of play, and, against each --ref agent, the paired
 difference of means with its 95% CI and the ratio of means with a paired-bootstrap 95% CI.
 """

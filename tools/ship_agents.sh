@@ -5,6 +5,7 @@
 # tables/agents/SHA256SUMS unless --update is given. Its cost on the 2-core machine is in
 # docs/performance.md ("Shipped agents"); the runs go two at a time.
 #   tools/ship_agents.sh [--update] [BUILD_DIR]     (default build/default)
+# SHIP_ONLY="arcade-dqn ..." makes only those (TABLE-KIND), checked the same way.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 update=0
@@ -43,6 +44,15 @@ run() {
   echo "ship_agents.sh: $table $agent: $balls balls in $((SECONDS - t0)) s"
 }
 
+if [ -n "${SHIP_ONLY:-}" ]; then
+  kept=()
+  for r in "${recipes[@]}"; do
+    set -- $r
+    case " $SHIP_ONLY " in *" $1-$2 "*) kept+=("$r") ;; esac
+  done
+  recipes=("${kept[@]}")
+fi
+
 pids=()
 for r in "${recipes[@]}"; do
   # shellcheck disable=SC2086
@@ -55,13 +65,26 @@ for r in "${recipes[@]}"; do
 done
 for p in "${pids[@]}"; do wait "$p"; done
 
-for r in "${recipes[@]}"; do
-  set -- $r
-  cp "$work/$1-$2.agent" "$out/$1-$2.agent"
-done
 if [ "$update" = 1 ]; then
+  for r in "${recipes[@]}"; do
+    set -- $r
+    cp "$work/$1-$2.agent" "$out/$1-$2.agent"
+  done
   (cd "$out" && sha256sum ./*.agent >SHA256SUMS)
   echo "ship_agents.sh: wrote $out/ and its SHA256SUMS"
 else
-  (cd "$out" && sha256sum -c SHA256SUMS)
+  # Check the new files where they were made, before anything shipped is touched.
+  status=0
+  for r in "${recipes[@]}"; do
+    set -- $r
+    want=$(grep " ./$1-$2.agent\$" "$out/SHA256SUMS" | cut -d' ' -f1)
+    got=$(sha256sum "$work/$1-$2.agent" | cut -d' ' -f1)
+    if [ "$want" = "$got" ]; then
+      echo "ship_agents.sh: $1-$2.agent: the same bits as shipped"
+    else
+      echo "ship_agents.sh: $1-$2.agent: DIFFERS from the shipped file ($got, shipped $want)"
+      status=1
+    fi
+  done
+  exit $status
 fi

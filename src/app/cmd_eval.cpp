@@ -93,10 +93,21 @@ int run_eval(const EvalOptions& o) {
           stderr,
           "pinball eval: %s is the shipped trained agent for '%s' (%s; --untrained: a fresh one)\n",
           o.agent.c_str(), table.name.c_str(), shipped.c_str());
+    } else if (dynamic_cast<LearningAgent*>(agent.get()) && !o.settings.empty() && !o.untrained &&
+               !shipped_agent_path(o.agent, table).empty()) {
+      std::fprintf(stderr,
+                   "pinball eval: %s is untrained (--set makes a fresh agent; the shipped one "
+                   "keeps its own parameters)\n",
+                   o.agent.c_str());
+    } else if (dynamic_cast<LearningAgent*>(agent.get()) && o.untrained) {
+      std::fprintf(stderr, "pinball eval: %s is untrained (--untrained)\n", o.agent.c_str());
     } else if (dynamic_cast<LearningAgent*>(agent.get())) {
       std::fprintf(stderr, "pinball eval: %s is untrained (no --load, and none ships for '%s')\n",
                    o.agent.c_str(), table.name.c_str());
     }
+  }
+  if (o.feel && !o.ball_time.empty()) {
+    throw UserError("--feel measures the table as it is: it takes no --ball-time");
   }
   if (o.feel) return run_feel(o, table, std::move(agent), seed);
   // The ball-time limit the balls are played under: the table's (an agent's, 90 s on the
@@ -178,6 +189,9 @@ int run_eval(const EvalOptions& o) {
         std::max_element(r.ball_scores.begin(), r.ball_scores.end()) - r.ball_scores.begin());
     Replay rep = record_ball(*agent, played, seed, best, agent->name());
     rep.time = iso8601_utc_now();
+    // The replay is of the table as shipped (its fingerprint) under this ball-time limit
+    // (time_limit, which the replay player applies): --ball-time does not make another table.
+    rep.fingerprint = table.fingerprint();
     save_replay(o.replay_best, rep);
     if (!o.json) {
       std::printf("  best ball            %lld (%lld points): replay in %s (pinball replay FILE)\n",

@@ -65,6 +65,7 @@ class Renamed : public Controller {
       : c_(std::move(c)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
   void before_step(Game& g) override { c_->before_step(g); }
+  double launch_strength(const Game& g) override { return c_->launch_strength(g); }
   void on_launch(Game& g) override { c_->on_launch(g); }
   void after_step(Game& g) override { c_->after_step(g); }
   void on_exit() override { c_->on_exit(); }

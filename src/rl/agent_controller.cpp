@@ -16,6 +16,12 @@ AgentController::AgentController(std::unique_ptr<Agent> agent, const TableSpec& 
 
 double AgentController::launch_strength(const Game& game) {
   if (!launch_decisions_) return 1.0;
+  // The environment's rule: a ball that rolled back (Game's kRearm, seen in after_step) gets at
+  // most kMaxLaunchDecisions plunges in all, then a full one; any other launch is a new ball's.
+  if (!rolled_back_) launches_this_ball_ = 0;
+  rolled_back_ = false;
+  if (launches_this_ball_ >= kMaxLaunchDecisions) return 1.0;
+  ++launches_this_ball_;
   // The plunge is a decision as in the environment. While learning in the window it explores
   // but records no transition for it (the ball in the lane is not a semi-MDP step here).
   Observation o = Environment::observe(game, false);
@@ -48,7 +54,7 @@ void AgentController::set_learning(const std::string& save_path, TrainState stat
 void AgentController::on_launch(Game& game) {
   ticks_since_ = 0;
   decided_once_ = false;
-  last_action_ = -1;
+  if (!last_launch_) last_action_ = -1;  // keep a plunge's label for the overlay
   pending_ = false;
   score_at_decision_ = game.score();
   in_ball_ = true;
@@ -84,6 +90,9 @@ void AgentController::before_step(Game& game) {
 }
 
 void AgentController::after_step(Game& game) {
+  for (const Event& e : game.events()) {
+    if (e.kind == EventKind::kRearm) rolled_back_ = true;
+  }
   if (!learning_ || !in_ball_) return;
   ++ticks_in_transition_;
   if (game.ball_in_play()) return;

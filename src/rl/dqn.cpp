@@ -60,12 +60,14 @@ void DqnAgent::configure() {
   ac.max_grad_norm = params_.get("grad_clip");
   adam_ = Adam(net_, ac);
   grads_ = Mlp::Gradients(net_);
-  const std::size_t d = static_cast<std::size_t>(dim_);
-  rs_.assign(capacity_ * d, 0.f);
-  rs2_.assign(capacity_ * d, 0.f);
-  rr_.assign(capacity_, 0.f);
-  rd_.assign(capacity_, 0.f);
-  ra_.assign(capacity_, 0);
+  const std::size_t d = static_cast<std::size_t>(dim_);  // for the scratch state below
+  // The replay is allocated when the first transition arrives (ensure_replay): an agent that
+  // only plays (eval, watch, a shipped file) needs none of its memory.
+  rs_.clear();
+  rs2_.clear();
+  rr_.clear();
+  rd_.clear();
+  ra_.clear();
   size_ = next_ = 0;
   transitions_ = decisions_ = 0;
   pending_.clear();
@@ -124,7 +126,18 @@ void DqnAgent::begin_ball() {
   last_next_valid_ = false;
 }
 
+void DqnAgent::ensure_replay() {
+  if (ra_.size() == capacity_) return;
+  const std::size_t d = static_cast<std::size_t>(dim_);
+  rs_.assign(capacity_ * d, 0.f);
+  rs2_.assign(capacity_ * d, 0.f);
+  rr_.assign(capacity_, 0.f);
+  rd_.assign(capacity_, 0.f);
+  ra_.assign(capacity_, 0);
+}
+
 void DqnAgent::emit(const std::vector<float>* bootstrap) {
+  ensure_replay();
   double g = 0, disc = 1;
   for (const Pending& p : pending_) {
     g += disc * p.r;
@@ -228,6 +241,13 @@ void DqnAgent::compact() {
   save_replay_ = false;
 }
 
+DqnAgent::Entry DqnAgent::replay_entry(std::size_t i) const {
+  const std::size_t d = static_cast<std::size_t>(dim_);
+  if (i >= size_)
+    throw UserError("dqn: replay entry " + std::to_string(i) + " of " + std::to_string(size_));
+  return Entry{ra_[i], rr_[i], rd_[i], rs_[i * d], rs2_[i * d]};
+}
+
 void DqnAgent::set_network(const Mlp& net) {
   if (net.sizes() != net_.sizes()) throw UserError("dqn: the network's layer sizes do not match");
   net_ = net;
@@ -281,6 +301,7 @@ void DqnAgent::load_state(BinaryReader& r) {
   }
   const std::size_t d = static_cast<std::size_t>(dim_);
   if (n > 0) {
+    ensure_replay();
     r.raw(rs_.data(), n * d * sizeof(float));
     r.raw(rs2_.data(), n * d * sizeof(float));
     r.raw(rr_.data(), n * sizeof(float));

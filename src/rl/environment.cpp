@@ -138,6 +138,11 @@ void Environment::write_state(const Game& game, bool launch, float* out) {
     for (int b = 0; b < game.group_size(g); ++b) out[k++] = (prog >> b) & 1u ? 1.f : 0.f;
   }
   for (int i = 0; i < w.drop_target_count(); ++i) out[k++] = w.drop_target_up(i) ? 1.f : 0.f;
+  if (k != state_size(t)) {  // always on: the callers' buffers are state_size() long
+    check_failed(
+        __FILE__, __LINE__,
+        "state vector of " + std::to_string(k) + " entries, not " + std::to_string(state_size(t)));
+  }
 }
 
 Environment::State Environment::snapshot() const {
@@ -219,10 +224,11 @@ TimeStep Environment::run_to_decision(int min_ticks) {
   while (game_.ball_in_play()) {
     game_.step();
     ++ts.ticks;
-    // A ball that rolled back into the launcher (or that the ball saver gave back) is launched
-    // again: by the agent where it makes launch decisions, else at full strength.
+    // A ball that rolled back into the launcher is launched again: by the agent where it makes
+    // launch decisions (at most kMaxLaunchDecisions a ball), else at full strength. (The ball
+    // saver relaunches by itself: Game::finish_ball.)
     if (game_.waiting_for_launch() && game_.ball_scores().empty()) {
-      if (launch_decisions_) {
+      if (launch_decisions_ && launches_this_ball_ < kMaxLaunchDecisions) {
         launch = true;
         break;
       }
@@ -257,6 +263,7 @@ void Environment::count_events() {
 TimeStep Environment::reset(std::uint64_t seed) {
   game_.new_game(seed);
   done_ = false;
+  launches_this_ball_ = 0;
   if (launch_decisions_) {
     // The first decision is the plunge.
     TimeStep ts;
@@ -281,6 +288,7 @@ TimeStep Environment::step(int action) {
                     std::to_string(action_count() - 1) + ")");
   }
   if (obs_.launch) {
+    ++launches_this_ball_;
     game_.launch(launch_strength(action));
     return run_to_decision(0);
   }

@@ -30,7 +30,7 @@ double PlannerAgent::rollout(bool launch, int action, std::uint64_t seed) {
   for (int t = 0; t < horizon_ticks_; ++t) {
     if (!model_.ball_in_play()) {
       if (model_.waiting_for_launch() && model_.ball_scores().empty()) {
-        model_.launch();  // saved or rolled back: on with a full plunge
+        model_.launch();  // rolled back: on with a full plunge
         continue;
       }
       drained = model_.last_ball_end() == BallEnd::kDrained;

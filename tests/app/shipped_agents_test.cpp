@@ -84,3 +84,20 @@ TEST(ShippedAgents, ThePaperTablesShippedLearnersBeatCheat) {
 }
 
 }  // namespace shipped_agents_test
+
+namespace shipped_agents_test {
+
+TEST(ShippedAgents, TheWindowPlaysTheShippedAgentsPlunge) {
+  // watch --agent dqn: the shipped agent, under its window name, makes its own launch decision
+  // as eval does (it plunges at 3/9 on this ball; Flail's launcher is always 1).
+  const pinball_test::Result r = pinball_test::run(
+      "watch --agent dqn --screenshot " + ::testing::TempDir() + "/w.png --frames 120 --status");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto line = r.out.rfind("frame 120 ");
+  ASSERT_NE(line, std::string::npos) << r.out;
+  const std::string last = r.out.substr(line);
+  EXPECT_NE(last.find("player=dqn (trained)"), std::string::npos) << last;
+  EXPECT_NE(last.find("launch=0.333"), std::string::npos) << last;
+}
+
+}  // namespace shipped_agents_test

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_tables.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/evaluate.hpp"
@@ -106,6 +108,85 @@ TEST(Dqn, DamagedPayloadIsRefused) {
   bytes.resize(bytes.size() / 2);
   BinaryReader r(bytes, "test");
   EXPECT_THROW(a->load_state(r), UserError);
+}
+
+}  // namespace
+}  // namespace pinball
+
+namespace pinball {
+namespace {
+
+TEST(Dqn, NStepReturnsDiscountAndBootstrapAsWritten) {
+  // The semi-MDP n-step target (dqn.hpp): G = sum_i gamma^{K_i} r_i, discount gamma^{K_m};
+  // a drain flushes the rest with no bootstrap, a timeout (end_ball after a non-terminal
+  // transition) bootstraps from the last state.
+  const TableSpec t = load_table(testing_support::shipped("arcade"));
+  auto a = testing_support::learner(
+      "dqn", t, {"n_step=3", "gamma=0.999", "reward_scale=1", "learn_start=1000000", "replay=100"});
+  auto& d = static_cast<DqnAgent&>(*a);
+  const auto dim = static_cast<std::size_t>(Environment::state_size(t));
+  auto obs = [&](float marker) {
+    Observation o;
+    o.state.assign(dim, 0.f);
+    o.state[0] = marker;
+    return o;
+  };
+  const double g = 0.999;
+  a->begin_ball();
+  a->learn(obs(0), 1, 1, 10, obs(1), false);
+  a->learn(obs(1), 2, 2, 20, obs(2), false);
+  EXPECT_EQ(d.replay_size(), 0u);  // fewer than n pending
+  a->learn(obs(2), 3, 4, 30, obs(3), false);
+  ASSERT_EQ(d.replay_size(), 1u);
+  a->learn(obs(3), 0, 8, 40, obs(4), true);  // drained
+  a->end_ball();
+  ASSERT_EQ(d.replay_size(), 4u);
+  const DqnAgent::Entry e0 = d.replay_entry(0), e1 = d.replay_entry(1), e2 = d.replay_entry(2),
+                        e3 = d.replay_entry(3);
+  EXPECT_EQ(e0.action, 1);
+  EXPECT_FLOAT_EQ(e0.reward, static_cast<float>(1 + std::pow(g, 10) * 2 + std::pow(g, 30) * 4));
+  EXPECT_FLOAT_EQ(e0.discount, static_cast<float>(std::pow(g, 60)));
+  EXPECT_EQ(e0.s0, 0.f);
+  EXPECT_EQ(e0.next0, 3.f);  // bootstraps from s_3
+  EXPECT_FLOAT_EQ(e1.reward, static_cast<float>(2 + std::pow(g, 20) * 4 + std::pow(g, 50) * 8));
+  EXPECT_EQ(e1.discount, 0.f);
+  EXPECT_FLOAT_EQ(e2.reward, static_cast<float>(4 + std::pow(g, 30) * 8));
+  EXPECT_EQ(e2.discount, 0.f);
+  EXPECT_FLOAT_EQ(e3.reward, 8.f);
+  EXPECT_EQ(e3.discount, 0.f);
+  EXPECT_EQ(e3.s0, 3.f);
+  // A ball cut by the time limit: its last transitions bootstrap from the last state.
+  a->begin_ball();
+  a->learn(obs(5), 4, 1, 5, obs(6), false);
+  a->learn(obs(6), 5, 3, 7, obs(7), false);
+  a->end_ball();
+  ASSERT_EQ(d.replay_size(), 6u);
+  EXPECT_FLOAT_EQ(d.replay_entry(4).reward, static_cast<float>(1 + std::pow(g, 5) * 3));
+  EXPECT_FLOAT_EQ(d.replay_entry(4).discount, static_cast<float>(std::pow(g, 12)));
+  EXPECT_EQ(d.replay_entry(4).next0, 7.f);
+  EXPECT_FLOAT_EQ(d.replay_entry(5).discount, static_cast<float>(std::pow(g, 7)));
+  EXPECT_EQ(d.transitions(), d.decisions());  // one transition per decision, none lost
+}
+
+TEST(Dqn, TheReplayRingWrapsAndResumesExactly) {
+  // A ring smaller than the run: it wraps, and a resume from a wrapped file is still exact.
+  const TableSpec t = load_table(testing_support::shipped("arcade"));
+  const std::vector<std::string> sets = {"hidden=16", "replay=500",      "learn_start=100",
+                                         "batch=16",  "target_every=50", "epsilon_balls=40"};
+  const std::string path = ::testing::TempDir() + "/dqn_ring.agent";
+  {
+    auto a = testing_support::learner("dqn", t, sets);
+    TrainState st;
+    start_training(*a, st, 9, 10);
+    train(*a, t, st, 20, TrainHooks{});
+    ASSERT_GT(static_cast<DqnAgent&>(*a).transitions(), 500u);  // wrapped
+    save_agent(path, *a, t, st);
+  }
+  LoadedAgent l = load_agent(path, t, "dqn");
+  train(*l.agent, t, l.train, 40, TrainHooks{});
+  BinaryWriter w;
+  l.agent->save_state(w);
+  EXPECT_EQ(w.bytes(), trained_bytes(t, 9, 40, sets));
 }
 
 }  // namespace

@@ -231,7 +231,9 @@ TEST(PlayerActions, TheFrontEndPlaysThePlayersSetAsTheEnvironmentDoes) {
       while (g.ball_in_play()) {
         ctl.before_step(g);
         g.step();
-        if (g.waiting_for_launch() && g.ball_scores().empty()) {  // saved or rolled back
+        ctl.after_step(g);
+        g.clear_events();
+        if (g.waiting_for_launch() && g.ball_scores().empty()) {  // rolled back
           g.launch(ctl.launch_strength(g));
           ctl.on_launch(g);
         }

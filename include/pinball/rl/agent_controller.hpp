@@ -42,6 +42,8 @@ class AgentController : public Controller {
   bool state_;
   bool launch_decisions_;
   bool last_launch_ = false;  // the last decision was a launch decision
+  int launches_this_ball_ = 0;
+  bool rolled_back_ = false;  // the last step's plunge rolled back (Game's kRearm)
   int ticks_since_ = 0;
   bool decided_once_ = false;
   int last_action_ = -1;

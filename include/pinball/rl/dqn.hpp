@@ -51,6 +51,15 @@ class DqnAgent : public LearningAgent {
   // Replaces the online and target networks (torch import): sizes must match.
   void set_network(const Mlp& net);
   std::size_t replay_size() const { return size_; }
+  // Replay entry i (in the order stored): its action, scaled n-step reward and bootstrap
+  // discount (0: none), and the first entry of its s and s' (for tests).
+  struct Entry {
+    int action = 0;
+    double reward = 0, discount = 0;
+    float s0 = 0, next0 = 0;
+  };
+  Entry replay_entry(std::size_t i) const;
+  std::uint64_t decisions() const { return decisions_; }
   std::uint64_t transitions() const { return transitions_; }
 
  private:
@@ -65,6 +74,7 @@ class DqnAgent : public LearningAgent {
   void emit(const std::vector<float>* bootstrap);  // the oldest pending transition
   void flush(const std::vector<float>* bootstrap);
   void update();
+  void ensure_replay();
 
   TableSpec table_;
   int dim_ = 0;

@@ -29,6 +29,9 @@ inline constexpr int kNumActions = 2;
 //            the plunger to strength a / 9 (0: the softest plunge, 9: a full one).
 enum class ActionSet : std::uint8_t { kPaper = 0, kPlayer = 1 };
 inline constexpr int kPlayerActions = 10;
+// A ball whose plunges keep rolling back gets this many launch decisions; after that it is
+// launched at full strength, so no agent can keep a ball in the shooter lane for ever.
+inline constexpr int kMaxLaunchDecisions = 4;
 inline constexpr int kFirstTap = 4, kFirstNudge = 7;
 int action_count(ActionSet set);
 const char* action_set_name(ActionSet set);  // "paper" / "player"
@@ -179,6 +182,7 @@ class Environment {
   ActionSet actions_;
   bool state_vector_;
   bool launch_decisions_;
+  int launches_this_ball_ = 0;  // launch decisions made for the ball in play
   int ticks_per_decision_;
   Observation obs_;
   bool done_ = true;
