@@ -24,12 +24,7 @@ double AgentController::launch_strength(const Game& game) {
   ++launches_this_ball_;
   // The plunge is a decision as in the environment. While learning in the window it explores
   // but records no transition for it (the ball in the lane is not a semi-MDP step here).
-  Observation o = Environment::observe(game, false);
-  o.launch = true;
-  if (state_) {
-    o.state.resize(static_cast<std::size_t>(Environment::state_size(game.table())));
-    Environment::write_state(game, true, o.state.data());
-  }
+  const Observation o = Environment::observe(game, state_, true);
   last_action_ = learning_ ? static_cast<LearningAgent&>(*agent_).explore(o) : agent_->act(o);
   last_launch_ = true;
   return Environment::launch_strength(last_action_);

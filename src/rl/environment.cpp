@@ -50,17 +50,18 @@ bool Environment::in_control_region(const Game& game) {
   return w.ball_in_play() && game.table().control.contains(w.ball_position());
 }
 
-Observation Environment::observe(const Game& game, bool state_vector) {
+Observation Environment::observe(const Game& game, bool state_vector, bool launch) {
   Observation o;
   const World& w = game.world();
   o.position = w.ball_position();
   o.velocity = w.ball_velocity();
   o.composite = game.composite_state();
   o.in_region = in_control_region(game);
+  o.launch = launch;
   o.game = &game;
   if (state_vector) {
     o.state.resize(static_cast<std::size_t>(state_size(game.table())));
-    write_state(game, false, o.state.data());
+    write_state(game, launch, o.state.data());
   }
   return o;
 }
@@ -245,12 +246,7 @@ TimeStep Environment::run_to_decision(int min_ticks) {
     ts.terminal = !ts.truncated;
   }
   count_events();
-  obs_ = observe(game_, false);
-  obs_.launch = launch;
-  if (state_vector_) {
-    obs_.state.resize(static_cast<std::size_t>(state_size(game_.table())));
-    write_state(game_, launch, obs_.state.data());
-  }
+  obs_ = observe(game_, state_vector_, launch);
   ts.observation = obs_;
   return ts;
 }
@@ -267,12 +263,7 @@ TimeStep Environment::reset(std::uint64_t seed) {
   if (launch_decisions_) {
     // The first decision is the plunge.
     TimeStep ts;
-    obs_ = observe(game_, false);
-    obs_.launch = true;
-    if (state_vector_) {
-      obs_.state.resize(static_cast<std::size_t>(state_size(game_.table())));
-      write_state(game_, true, obs_.state.data());
-    }
+    obs_ = observe(game_, state_vector_, true);
     ts.observation = obs_;
     return ts;
   }

@@ -154,7 +154,8 @@ class Environment {
   static double launch_strength(int action);
   // What an agent sees of the live game now (shared with the front end's agents); with
   // `state_vector`, Observation::state is filled too.
-  static Observation observe(const Game& game, bool state_vector = false);
+  // `launch`: the observation is of a launch decision.
+  static Observation observe(const Game& game, bool state_vector = false, bool launch = false);
 
   // The game's state as a vector of floats, each about in [-1, 1] (docs/agents.md, "The state
   // vector"): the ball (position by the table's size, velocity by 4 m/s, and its place in each
