@@ -1,7 +1,8 @@
 // `pinball soak`: a long run over every shipped table and a mix of agents (do-nothing, flail,
-// cheat, and a q agent learning as it goes), checking physics invariants after every step and
-// reporting memory (VmHWM / VmRSS) at the start and the end. Exit 1 on any violation, with its
-// details; a soak is a reliability check, not a benchmark.
+// cheat, and q and dqn learning as they go: dqn plays the player's actions, holds, taps and
+// nudges), checking physics invariants after every step and reporting memory (VmHWM / VmRSS) at the
+// start and the end. Exit 1 on any violation, with its details; a soak is a reliability check, not
+// a benchmark.
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,7 +33,7 @@ namespace {
 struct SoakOptions {
   std::int64_t balls = 20000;
   std::vector<std::string> tables;  // empty: every shipped table
-  std::vector<std::string> agents = {"do-nothing", "flail", "cheat", "q"};
+  std::vector<std::string> agents = {"do-nothing", "flail", "cheat", "q", "dqn"};
   std::string seed = "1";
   bool json = false;
   int max_reports = 10;
