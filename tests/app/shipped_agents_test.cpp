@@ -80,6 +80,11 @@ TEST(ShippedAgents, ThePaperTablesShippedLearnersBeatCheat) {
     const double dqn = mean_of(run("eval --agent dqn" + tail).out);
     const double cheat = mean_of(run("eval --agent cheat" + tail).out);
     EXPECT_GT(dqn, cheat) << table;
+    // The shipped tile-q plays as trained: far above Flail (about level with Cheat on single,
+    // below it on composite; docs/results.md).
+    const double tile = mean_of(run("eval --agent tile-q" + tail).out);
+    const double flail = mean_of(run("eval --agent flail" + tail).out);
+    EXPECT_GT(tile, 1.5 * flail) << table;
   }
 }
 

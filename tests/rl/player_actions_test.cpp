@@ -79,21 +79,24 @@ TEST(PlayerActions, PaperTablesHaveNoPlungeAndThePaperSetIsUnchanged) {
 TEST(PlayerActions, AHeldFlipperStaysUpUntilReleased) {
   const TableSpec t = load_table(shipped("single"));
   Environment env(t, ActionSet::kPlayer, true);
-  TimeStep ts = env.reset(11);
-  ASSERT_FALSE(env.done());
-  ts = env.step(1);  // hold left
-  if (!env.done()) {
+  int checked = 0;
+  for (std::uint64_t seed = 0; seed < 40 && checked < 5; ++seed) {
+    TimeStep ts = env.reset(derive_seed(11, seed));
+    if (env.done()) continue;
+    ts = env.step(1);  // hold left
+    if (env.done()) continue;
     EXPECT_TRUE(env.game().world().flipper_up(kLeft));
     EXPECT_FALSE(env.game().world().flipper_up(kRight));
-    EXPECT_EQ(ts.observation.state[state_index::kLeftPressed], 1.f);  // left_pressed
+    EXPECT_EQ(ts.observation.state[state_index::kLeftPressed], 1.f);
     EXPECT_EQ(ts.observation.state[state_index::kRightPressed], 0.f);
-    EXPECT_NEAR(ts.observation.state[state_index::kLeftAngle], 1.f, 1e-6);  // left angle: up
+    EXPECT_NEAR(ts.observation.state[state_index::kLeftAngle], 1.f, 1e-6);  // up
     ts = env.step(2);  // hold right: left released
-    if (!env.done()) {
-      EXPECT_FALSE(env.game().world().flipper_up(kLeft));
-      EXPECT_TRUE(env.game().world().flipper_up(kRight));
-    }
+    if (env.done()) continue;
+    EXPECT_FALSE(env.game().world().flipper_up(kLeft));
+    EXPECT_TRUE(env.game().world().flipper_up(kRight));
+    ++checked;
   }
+  EXPECT_EQ(checked, 5);  // the case was played, not skipped
 }
 
 TEST(PlayerActions, HeldFlippersCradleAndAReleaseIsAnAction) {
