@@ -175,12 +175,24 @@ void Environment::restore(const State& s) {
   total_ticks_ = s.total_ticks;
 }
 
+namespace {
+// A tap of the flippers in `mask` (bit 0 left, bit 1 right): those held go down first, then up
+// and down at once. The paper's flip is a tap of both (its agents never hold a flipper).
+void tap(Game& game, int mask) {
+  for (int side = 0; side < 2; ++side) {
+    if (((mask >> side) & 1) && game.world().flipper_up(side)) game.press(side, false);
+  }
+  for (int side = 0; side < 2; ++side) {
+    if ((mask >> side) & 1) game.press(side, true);
+  }
+  for (int side = 0; side < 2; ++side) {
+    if ((mask >> side) & 1) game.press(side, false);
+  }
+}
+}  // namespace
+
 void Environment::apply_action(Game& game, int action) {
-  if (action != kFlip) return;
-  game.press(kLeft, true);
-  game.press(kRight, true);
-  game.press(kLeft, false);
-  game.press(kRight, false);
+  if (action == kFlip) tap(game, 3);
 }
 
 void Environment::apply_action(Game& game, ActionSet set, int action) {
@@ -193,18 +205,7 @@ void Environment::apply_action(Game& game, ActionSet set, int action) {
     return;
   }
   if (action >= kFirstTap) {
-    // A tap: the flippers tapped go down first if held, then up and down at once (the paper's
-    // flip, applied to one flipper or both); a flipper not tapped stays as it is.
-    const int mask = action - kFirstTap + 1;
-    for (int side = 0; side < 2; ++side) {
-      if (((mask >> side) & 1) && game.world().flipper_up(side)) game.press(side, false);
-    }
-    for (int side = 0; side < 2; ++side) {
-      if ((mask >> side) & 1) game.press(side, true);
-    }
-    for (int side = 0; side < 2; ++side) {
-      if ((mask >> side) & 1) game.press(side, false);
-    }
+    tap(game, action - kFirstTap + 1);  // a flipper not tapped stays as it is
     return;
   }
   for (int side = 0; side < 2; ++side) {
