@@ -207,6 +207,15 @@ void report(const Soak& soak, const SoakOptions& o, std::uint64_t seed, double w
   std::printf("  played %lld balls, %llu steps in %.1f s: %.0f balls/s\n",
               static_cast<long long>(soak.balls), static_cast<unsigned long long>(soak.steps), wall,
               rate);
+  std::uint64_t pushes = 0;
+  double longest = 0;
+  for (const Lane& l : soak.lanes) {
+    pushes += l.game->world().push_outs();
+    longest = std::max(longest, l.game->world().longest_push_out());
+  }
+  std::printf(
+      "  push-outs (a ball found inside a solid after a flipper's move): %llu, longest %.6f mm\n",
+      static_cast<unsigned long long>(pushes), longest * 1e3);
   std::printf("  ball ends: drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
               static_cast<unsigned long long>(ends[1]), static_cast<unsigned long long>(ends[2]),
               static_cast<unsigned long long>(ends[3]), static_cast<unsigned long long>(ends[4]));
@@ -228,6 +237,8 @@ void report(const Soak& soak, const SoakOptions& o, std::uint64_t seed, double w
       .add("timeouts", ends[2])
       .add("stuck", ends[3])
       .add("escaped", ends[4])
+      .add("push_outs", pushes)
+      .add("longest_push_out_m", longest)
       .add("peak_rss_kb_start", static_cast<std::int64_t>(m0.hwm_kb))
       .add("rss_kb_start", static_cast<std::int64_t>(m0.rss_kb))
       .add("peak_rss_kb_end", static_cast<std::int64_t>(m1.hwm_kb))

@@ -465,6 +465,19 @@ std::optional<double> flipper_first_touch(const Vec2& p, double r, const Vec2& p
   // The two tangents.
   const double sin_a = (r1 - r2) / length;
   const double cos_a = std::sqrt(std::max(0.0, 1 - sin_a * sin_a));
+  if (rho <= R1 + kContactSlop) {
+    // A ball touching the base circle (its orbit runs along the edge of the grown base disc):
+    // the outline reaches it where the leading tangent leaves the disc, at the tangent point,
+    // a double root of the crossing below that rounding can lose. Taken directly, from a turn
+    // of 0 (touching there now; or just past it, a few microradians inside).
+    const Vec2 n = axis * sin_a + perp(axis) * (sgn > 0 ? cos_a : -cos_a);
+    const Vec2 q = n;
+    double a = sgn * (phi_p - std::atan2(q.y(), q.x()));
+    a = std::fmod(a, kTwoPi);
+    if (a < 0) a += kTwoPi;
+    if (a > kTwoPi - 1e-6) a = 0;
+    if (a <= sweep && a < best) best = a;
+  }
   for (int k = 0; k < 2; ++k) {
     const Vec2 n = axis * sin_a + perp(axis) * (k == 0 ? cos_a : -cos_a);
     const Vec2 a0 = pivot + n * R1, a1 = tip + n * R2;

@@ -160,7 +160,8 @@ void InvariantChecker::restart() {
     have_last_ = true;
   }
   energy_ = energy();
-  sources_ = world_.energy_inputs();
+  supplied_ = world_.energy_supplied();
+  for (int s = 0; s < 2; ++s) up_[s] = world_.flipper_up(s);
 }
 
 double InvariantChecker::energy() const {
@@ -177,18 +178,66 @@ std::optional<std::string> InvariantChecker::check() {
   }
   log_.clear();
   if (!bad) bad = check_state();
+  if (!bad) bad = check_flippers();
+  for (int s = 0; s < 2; ++s) up_[s] = world_.flipper_up(s);
   const double e = energy();
-  const std::uint64_t sources = world_.energy_inputs();
-  if (!bad && world_.has_ball() && sources == sources_ && std::isfinite(e)) {
-    // Rounding only: a bounce, a rest or a slide never adds energy.
-    const double tol = 1e-9 * (1 + std::abs(energy_)) + world_.table().gravity * 1e-8;
-    if (e > energy_ + tol) {
-      bad = fmt("energy grew from %.9g to %.9g J/kg with nothing to supply it", energy_, e);
+  const double supplied = world_.energy_supplied();
+  if (!bad && world_.has_ball() && std::isfinite(e)) {
+    // What the sources gave, and rounding: a bounce, a rest, a slide or a push out of a solid
+    // never adds energy.
+    const double given = supplied - supplied_;
+    const double tol =
+        1e-9 * (1 + std::abs(energy_) + std::abs(given)) + world_.table().gravity * 1e-8;
+    if (e - energy_ > given + tol) {
+      bad = fmt("energy grew from %.9g to %.9g J/kg, by %.3g more than its sources gave (%.9g)",
+                energy_, e, e - energy_ - given, given);
     }
   }
   energy_ = e;
-  sources_ = sources;
+  supplied_ = supplied;
   return bad;
+}
+
+double InvariantChecker::clearance_but(int side) const {
+  const World& w = world_;
+  const TableSpec& t = w.table();
+  const Vec2& p = w.ball_position();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Shape& sh : w.static_shapes()) {
+    if (!sh.one_way) best = std::min(best, signed_distance(p, sh));
+  }
+  for (int i = 0; i < w.drop_target_count(); ++i) {
+    if (w.drop_target_up(i)) {
+      best = std::min(best, signed_distance(p, w.drop_shapes()[static_cast<std::size_t>(i)]));
+    }
+  }
+  const FlipperSpec& o = t.flippers[static_cast<std::size_t>(1 - side)];
+  const double a = w.flipper_angle(1 - side);
+  const Vec2 axis(std::cos(a), std::sin(a));
+  const Vec2 d = p - o.pivot;
+  best = std::min(best, capsule_distance(Vec2(d.dot(axis), cross(axis, d)), o.length, o.base_radius,
+                                         o.tip_radius));
+  return best - t.ball_radius;
+}
+
+std::optional<std::string> InvariantChecker::check_flippers() {
+  const World& w = world_;
+  if (!w.ball_in_play()) return std::nullopt;
+  for (int s = 0; s < 2; ++s) {
+    if (w.flipper_up(s) == up_[s]) continue;  // not pressed or released since the last check
+    const FlipperSpec& f = w.table().flippers[static_cast<std::size_t>(s)];
+    const double target = w.flipper_up(s) ? f.up_angle : f.rest_angle;
+    const double at = w.flipper_angle(s);
+    if (at == target) continue;
+    // Stopped short: only a ball it cannot move (held against another solid) may stop it.
+    const double gap = clearance_but(s);
+    if (gap > kPinTolerance) {
+      return std::string("the ") + side_name(s) + " flipper stopped at " +
+             fmt("%.3f deg, short of %.3f deg, against a free ball (%.3f mm from any other solid)",
+                 rad_to_deg(at), rad_to_deg(target), gap * 1e3);
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> InvariantChecker::check_state() const {

@@ -22,8 +22,17 @@ constexpr int kMaxSlides = 64;
 // While a struck ball flies ahead of its flipper, the flipper's remaining sweep is followed
 // in turns of this angle (radians): the ball moves, then the flipper catches up.
 const double kSweepSlice = deg_to_rad(1.0);
-// Strikes in one sweep past which the flipper stops where it is (a ball pinned to a wall).
-constexpr int kMaxStrikes = 32;
+// A strike that finds the flipper less than kStallTurn (radians) further on than the one before
+// makes no headway; after kMaxStalls of them in a row the ball is pinned (held against another
+// solid, it cannot be moved) and the flipper stops where it meets it. However a sweep goes, it
+// strikes at most kMaxStrikesPerSlice times per slice of it, and at least kMinStrikes.
+constexpr double kStallTurn = 1e-4;
+constexpr int kMaxStalls = 8;
+constexpr int kMaxStrikesPerSlice = 4;
+constexpr int kMinStrikes = 64;
+// carry() sends a struck ball this far (m) clear of the flipper's next pose: beyond the
+// contact slop, so that the next slice finds the flipper touching it only if it came back.
+constexpr double kCarryGap = 4 * kContactSlop;
 }  // namespace
 
 const char* to_string(BallEnd e) {
@@ -324,6 +333,7 @@ void World::remove_ball() {
 }
 
 void World::place_ball(const Vec2& position, const Vec2& velocity) {
+  const double e0 = energy();
   has_ball_ = true;
   end_ = BallEnd::kInPlay;
   p_ = position;
@@ -332,6 +342,7 @@ void World::place_ball(const Vec2& position, const Vec2& velocity) {
   stuck_anchor_ = p_;
   stuck_since_ = 0;
   ++energy_inputs_;
+  energy_supplied_ += energy() - e0;
   note(true);
 }
 
@@ -346,8 +357,10 @@ void World::launch(double strength) {
 
 void World::nudge(const Vec2& dv) {
   if (!ball_in_play()) return;
+  const double e0 = energy();
   v_ += dv;
   ++energy_inputs_;
+  energy_supplied_ += energy() - e0;
 }
 
 void World::sense(bool start) {
@@ -400,8 +413,12 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
     if (turned.dot(n) > 0) out = turned;
   }
   contacts_.push_back(Contact{body, -vn, p_ - n * spec_.ball_radius});
-  if (b.kick > 0) ++energy_inputs_;
+  const Vec2 v_in = v_;
   v_ = out + surface_velocity;
+  if (b.kick > 0) {
+    ++energy_inputs_;
+    energy_supplied_ += 0.5 * (v_.squaredNorm() - v_in.squaredNorm());
+  }
   return true;
 }
 
@@ -691,12 +708,13 @@ void World::step() {
   ++steps_;
 
   const double r = spec_.ball_radius;
-  // Off the table, or not a number (every comparison with NaN is false; -inf fails the last).
-  if (!(p_.x() >= -r && p_.x() <= spec_.width + r && p_.y() <= spec_.height + r &&
-        p_.y() > -std::numeric_limits<double>::infinity())) {
-    end_ball(BallEnd::kEscaped);
-  } else if (p_.y() < spec_.drain_y) {
+  // Below the drain line first: a fast ball may cross it and end the step beyond a side wall's
+  // end, and that ball drained. Then off the table, or not a number (every comparison with NaN
+  // is false; -inf is below the drain).
+  if (p_.y() < spec_.drain_y) {
     end_ball(BallEnd::kDrained);
+  } else if (!(p_.x() >= -r && p_.x() <= spec_.width + r && p_.y() <= spec_.height + r)) {
+    end_ball(BallEnd::kEscaped);
   } else if (ball_time_ >= time_limit_) {
     end_ball(BallEnd::kTimeout);
   } else {
@@ -724,21 +742,48 @@ void World::strike(int side, double omega) {
   resolve(Hit{0, n, 0}, flipper_body_[side], perp(cp - f.pivot) * omega);
 }
 
+void World::carry(int side, double at, double next) {
+  const FlipperSpec& f = spec_.flippers[side];
+  const double t = std::abs(next - at) / f.omega;
+  if (!(t > 0)) return;
+  const Vec2 axis = flipper_axis(side, next);
+  const double r = spec_.ball_radius;
+  // Where the ball would be when the flipper stands at `next`, if nothing stops it: not inside
+  // the flipper there. The normal changes a little with the push; a few rounds settle it.
+  for (int round = 0; round < 3; ++round) {
+    const Vec2 q = p_ + v_ * t;
+    Vec2 n;
+    const double d =
+        flipper_distance(q, f.pivot, f.length, f.base_radius, f.tip_radius, axis, &n) - r;
+    if (d >= kCarryGap) return;
+    v_ += n * ((kCarryGap - d) / t);
+  }
+}
+
 // Instant, as in the paper: the flipper is at once where it first touches the ball (exactly:
 // flipper_first_touch), strikes it, and is then fully extended. While the real flipper would
 // finish its sweep (|to - contact| / omega, no game time passes) the struck ball flies ahead
 // of it: the rest of the sweep is followed in slices, the ball moving with the flipper standing
 // at its current angle, then the flipper turning with the ball standing and striking again if
-// it catches up, so the ball can never pass through the flipper. Once the ball is out of the
-// flipper's reach, the flipper stands at `to` and the ball flies out the rest of the time.
+// it catches up, so the ball can never pass through the flipper. A strike where the flipper's
+// surface barely moves into the ball (near the pivot, where it turns in place) would leave it
+// in the flipper's way: carry() gives it the flipper's speed there, so the flipper pushes it
+// along as a real one does. Once the ball is out of the flipper's reach, the flipper stands at
+// `to` and the ball flies out the rest of the time. Only a ball held against another solid
+// stops the flipper (the strikes then make no headway).
 double World::sweep_flipper(int side, double from, double to) {
   const FlipperSpec& f = spec_.flippers[side];
   const double r = spec_.ball_radius;
   const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
   const double sgn = to > from ? 1.0 : -1.0;
   const double omega = sgn * f.omega;
+  const int max_strikes = std::max(
+      kMinStrikes, kMaxStrikesPerSlice * static_cast<int>(std::abs(to - from) / kSweepSlice));
+  auto slice_end = [&](double a) {
+    return sgn > 0 ? std::min(a + kSweepSlice, to) : std::max(a - kSweepSlice, to);
+  };
   double angle = from;
-  int strikes = 0;
+  int strikes = 0, stalls = 0;
   bool first = true;
   while (sgn * (to - angle) > 0) {
     if ((p_ - f.pivot).norm() > reach + kContactSlop) {
@@ -746,9 +791,7 @@ double World::sweep_flipper(int side, double from, double to) {
       if (!first) advance(std::abs(to - angle) / f.omega, false);
       return to;
     }
-    const double next =
-        first ? to
-              : (sgn > 0 ? std::min(angle + kSweepSlice, to) : std::max(angle - kSweepSlice, to));
+    const double next = first ? to : slice_end(angle);
     if (!first) advance(std::abs(next - angle) / f.omega, false);
     // pose_[side].axis is the axis at `angle` (set_angle keeps the two together).
     const auto touch = flipper_first_touch(p_, r, f.pivot, f.length, f.base_radius, f.tip_radius,
@@ -757,13 +800,17 @@ double World::sweep_flipper(int side, double from, double to) {
       if (first) return to;  // the sweep misses the ball
       angle = next;
       set_angle(side, angle);
+      stalls = 0;
       continue;
     }
+    stalls = (!first && sgn * (*touch - angle) < kStallTurn) ? stalls + 1 : 0;
     first = false;
     angle = *touch;
     set_angle(side, angle);
-    if (++strikes > kMaxStrikes) return angle;  // pinned: the flipper stops against the ball
+    // Pinned: the flipper stops against the ball.
+    if (stalls > kMaxStalls || ++strikes > max_strikes) return angle;
     strike(side, omega);
+    if (sgn * (to - angle) > 0) carry(side, angle, slice_end(angle));
   }
   return to;
 }
@@ -771,6 +818,7 @@ double World::sweep_flipper(int side, double from, double to) {
 void World::push_out_of_everything() {
   // The flipper at its new pose must not contain the ball; nor may anything else.
   const double r = spec_.ball_radius;
+  double pushed = 0;
   for (int round = 0; round < 4; ++round) {
     bool moved = false;
     for (int s = 0; s < 2; ++s) {
@@ -784,6 +832,7 @@ void World::push_out_of_everything() {
         const double vn = v_.dot(n);
         if (vn < 0) v_ -= n * vn;
         moved = true;
+        pushed += -d;
       }
     }
     for (std::size_t i = 0; i < drop_shapes_.size(); ++i) {
@@ -796,6 +845,7 @@ void World::push_out_of_everything() {
         const double vn = v_.dot(n);
         if (vn < 0) v_ -= n * vn;
         moved = true;
+        pushed += -d;
       }
     }
     // A ball whose clearance cell has a positive bound overlaps no static shape (a path of
@@ -814,10 +864,15 @@ void World::push_out_of_everything() {
         const double vn = v_.dot(n);
         if (vn < 0) v_ -= n * vn;
         moved = true;
+        pushed += -d;
       }
     }
     if (moved) note();
-    if (!moved) return;
+    if (!moved) break;
+  }
+  if (pushed > 0) {
+    ++push_outs_;
+    longest_push_ = std::max(longest_push_, pushed);
   }
 }
 
@@ -827,8 +882,17 @@ void World::set_flipper(int side, bool up) {
   const double from = angle_[side];
   const double to = up ? f.up_angle : f.rest_angle;
   up_[side] = up;
-  const double end = ball_in_play() ? sweep_flipper(side, from, to) : to;
+  if (!ball_in_play()) {
+    if (to != angle_[side]) set_angle(side, to);
+    return;
+  }
+  // The sweep is a source of energy: what it gave is what it changed (its strikes, and the
+  // struck ball's flight while the flipper finishes, in which no time passes and gravity does
+  // not act). A push out of a solid afterwards is not.
+  const double e0 = energy(), supplied = energy_supplied_;
+  const double end = sweep_flipper(side, from, to);
   if (end != angle_[side]) set_angle(side, end);
+  energy_supplied_ = supplied + (energy() - e0);
   if (ball_in_play()) push_out_of_everything();
 }
 
@@ -853,6 +917,7 @@ void World::save(State& out) const {
   out.steps = steps_;
   out.capped_steps = capped_steps_;
   out.energy_inputs = energy_inputs_;
+  out.energy_supplied = energy_supplied_;
 }
 
 void World::restore(const State& s) {
@@ -877,6 +942,7 @@ void World::restore(const State& s) {
   steps_ = s.steps;
   capped_steps_ = s.capped_steps;
   energy_inputs_ = s.energy_inputs;
+  energy_supplied_ = s.energy_supplied;
   for (int side = 0; side < 2; ++side) {
     angle_[side] = s.angle[side];
     build_flipper(side);

@@ -268,8 +268,10 @@ TEST(Paired, PairsFoldersMadeOnTheSameBallsAndRefusesTheRest) {
                 a.string() + base)
                 .code,
             0);
+  // b trains five times as long: after 200 balls two q settings may still play alike (ties
+  // broken as Flail's flips are), and the pairing must then show a difference.
   ASSERT_EQ(run("experiment --table single --agents q --eval-balls 100 --set q:nvx=4 --out " +
-                b.string() + base)
+                b.string() + " --seeds 1-3 --balls 1000 --block 50 --jobs 2")
                 .code,
             0);
   ASSERT_EQ(run("experiment --table single --agents flail --eval-balls 100 --seeds 1-2 --out " +

@@ -25,9 +25,11 @@ class InvariantChecker {
   // Checks everything that happened since the last call (call it after every step(), press or
   // release): the state is finite; the ball is inside the playfield and overlaps no shape (by
   // more than rounding); no piece of its path came through a wall, an arc, an obstacle or a
-  // flipper in the pose it had then; no flipper turned through the ball; and its energy
-  // v^2/2 + g y did not grow unless something that supplies energy acted (a flipper strike, a
-  // kicker, a launch, a nudge). Returns a description of the first violation, or nothing.
+  // flipper in the pose it had then; no flipper turned through the ball; a flipper pressed or
+  // released since the last call stands fully up (or down) unless the ball is pinned against
+  // another solid (within kPinTolerance of it); and its energy v^2/2 + g y grew by no more than
+  // the World says its energy sources (a launch, a flipper strike, a kicker, a nudge) supplied.
+  // Returns a description of the first violation, or nothing.
   std::optional<std::string> check();
 
   // Forgets the path so far (say, after the ball was removed and a new one placed by a tool).
@@ -39,9 +41,14 @@ class InvariantChecker {
 
   // How far (m) the ball may overlap a shape at the end of a move: rounding and push-out slack.
   static constexpr double kOverlapTolerance = 1e-6;
+  // How far (m) a ball that stopped a flipper may be from the solid it is pinned against.
+  static constexpr double kPinTolerance = 1e-4;
 
  private:
   std::optional<std::string> check_state() const;
+  std::optional<std::string> check_flippers();
+  // The distance (m) from the ball's surface to the nearest solid other than flipper `side`.
+  double clearance_but(int side) const;
   double energy() const;
 
   World& world_;
@@ -50,7 +57,8 @@ class InvariantChecker {
   PathPoint last_{};
   bool have_last_ = false;
   double energy_ = 0;
-  std::uint64_t sources_ = 0;
+  double supplied_ = 0;  // world_.energy_supplied() at the last check
+  bool up_[2] = {false, false};
 };
 
 }  // namespace pinball

@@ -115,6 +115,16 @@ class World {
   std::uint64_t steps() const { return steps_; }
   // Times something gave the ball energy: a launch or placement, a flipper strike, a kicker.
   std::uint64_t energy_inputs() const { return energy_inputs_; }
+  // The energy per unit mass (J/kg, signed) those sources gave the ball in all: each launch or
+  // placement, nudge and kicker's bounce adds the change it made to v^2/2 + g y, each press or
+  // release the change its sweep made (strikes and the struck ball's flight while the flipper
+  // finishes). Nothing else may add energy (InvariantChecker checks it): a bounce, a rest, a
+  // slide, a push out of a solid.
+  double energy_supplied() const { return energy_supplied_; }
+  // Times the ball was pushed out of a solid it was found inside (after a flipper's move), and
+  // the longest such push (m). Not in a snapshot: diagnostics for tests.
+  std::uint64_t push_outs() const { return push_outs_; }
+  double longest_push_out() const { return longest_push_; }
   // Steps whose collision loop hit its iteration cap (the ball then waits out the step).
   std::uint64_t capped_steps() const { return capped_steps_; }
   // Hash of the state that decides what happens next: ball, flippers, ball clock, end reason,
@@ -146,6 +156,7 @@ class World {
     std::vector<Contact> contacts;
     std::vector<int> rollovers_hit;
     std::uint64_t steps = 0, capped_steps = 0, energy_inputs = 0;
+    double energy_supplied = 0;
     bool operator==(const State&) const = default;
   };
   State snapshot() const {
@@ -207,6 +218,11 @@ class World {
   // (`to`, or short of it where it pinned the ball).
   double sweep_flipper(int side, double from, double to);
   void strike(int side, double omega);
+  // After a strike at angle `at`: the ball is given at least the speed that keeps it clear of
+  // flipper `side` when that has turned on to `next` (the flipper's surface speed where it
+  // pushes), so that a flipper always moves a free ball, wherever it touches it.
+  void carry(int side, double at, double next);
+  double energy() const { return 0.5 * v_.squaredNorm() + spec_.gravity * p_.y(); }
   void set_angle(int side, double angle);
   void push_out_of_everything();
   void end_ball(BallEnd why);
@@ -338,6 +354,9 @@ class World {
   std::uint64_t steps_ = 0;
   std::uint64_t capped_steps_ = 0;
   std::uint64_t energy_inputs_ = 0;
+  double energy_supplied_ = 0;
+  std::uint64_t push_outs_ = 0;
+  double longest_push_ = 0;
   std::vector<PathPoint>* path_ = nullptr;
   double time_limit_ = 0;
   std::vector<Shape> drop_shapes_;
