@@ -174,6 +174,7 @@ void Game::new_game(std::uint64_t seed) {
   multiplier_ = 1;
   saved_ = tilted_ = skill_open_ = false;
   warnings_ = 0;
+  rolled_time_ = 0;
   update_lamps();
 }
 
@@ -198,6 +199,7 @@ void Game::save(State& out) const {
   out.warnings = warnings_;
   out.tilted = tilted_;
   out.last_nudge = last_nudge_;
+  out.rolled_time = rolled_time_;
   out.extra_earned = extra_earned_;
   out.extra_pending = extra_pending_;
 }
@@ -227,6 +229,7 @@ void Game::restore(const State& s) {
   warnings_ = s.warnings;
   tilted_ = s.tilted;
   last_nudge_ = s.last_nudge;
+  rolled_time_ = s.rolled_time;
   extra_earned_ = s.extra_earned;
   extra_pending_ = s.extra_pending;
   events_.clear();
@@ -399,11 +402,17 @@ void Game::step() {
   if (!world_.rollovers_entered().empty() || !world_.contacts().empty()) score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
   if (world_.ball_in_play() && rolled_back()) {
-    // The plunge did not get the ball out of the shooter lane: it waits to be launched again,
-    // as on a real machine (not a lost ball).
-    world_.remove_ball();
-    skill_open_ = false;
-    emit(EventKind::kRearm).at = table().launcher.position;
+    rolled_time_ += world_.ball_time();
+    if (rolled_time_ >= world_.time_limit()) {
+      // Plunge after plunge rolled back until the ball's time ran out: it ends as a timeout.
+      finish_ball(BallEnd::kTimeout);
+    } else {
+      // The plunge did not get the ball out of the shooter lane: it waits to be launched
+      // again, as on a real machine (not a lost ball).
+      world_.remove_ball();
+      skill_open_ = false;
+      emit(EventKind::kRearm).at = table().launcher.position;
+    }
   }
   if (world_.ball_in_play()) {
     if (skill_open_ && world_.ball_time() > table().rules.skill_window) skill_open_ = false;
@@ -648,6 +657,7 @@ void Game::finish_ball(BallEnd why) {
   }
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
   skill_open_ = false;
+  rolled_time_ = 0;
   if (extra_pending_ > 0) {
     --extra_pending_;  // shoot again: the same ball number once more
   } else if (ball_ >= balls_per_game_) {

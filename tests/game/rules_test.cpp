@@ -354,6 +354,29 @@ TEST(Rules, APlungeTooSoftToLeaveTheLaneRollsBackAndWaitsForAnother) {
   EXPECT_TRUE(s.ball_in_play());
 }
 
+// Issue 28, item 3: a plunger that can never get the ball out of the lane (a table tilted to
+// 60 degrees, made in code past the loader's check) does not relaunch for ever: the plunges'
+// rolled-back time counts against the ball's time limit, and the ball then ends as a timeout.
+TEST(Rules, PlungesThatAlwaysRollBackEndTheBallWhenItsTimeRunsOut) {
+  TableSpec steep = arcade();
+  steep.gravity = 9.81 * std::sin(deg_to_rad(60.0));
+  Game g(steep, 1, 1);
+  const double limit = g.world().time_limit();
+  std::int64_t ticks = 0, rearms = 0;
+  const std::int64_t cap = static_cast<std::int64_t>(3 * limit / steep.time_step);
+  for (; ticks < cap && !g.game_over(); ++ticks) {
+    if (g.waiting_for_launch()) g.launch(1.0);
+    g.step();
+    rearms += count(g.events(), EventKind::kRearm);
+    g.clear_events();
+  }
+  ASSERT_TRUE(g.game_over()) << "still playing after " << ticks << " ticks";
+  EXPECT_GT(rearms, 3);
+  EXPECT_EQ(g.last_ball_end(), BallEnd::kTimeout);
+  // Ended within its limit (each plunge's roll-back counted), not long after.
+  EXPECT_LE(static_cast<double>(ticks) * steep.time_step, limit * 1.01 + 1.0);
+}
+
 TEST(Rules, TheInputLogRecordsEveryInputByTick) {
   Game g(arcade(), 1, 1);
   std::vector<Input> log;

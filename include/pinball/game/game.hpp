@@ -154,6 +154,7 @@ class Game {
     int warnings = 0;
     bool tilted = false;
     double last_nudge = -1e9;
+    double rolled_time = 0;
     int extra_earned = 0, extra_pending = 0;
     bool operator==(const State&) const = default;
   };
@@ -229,6 +230,9 @@ class Game {
   int warnings_ = 0;
   bool tilted_ = false;
   double last_nudge_ = -1e9;
+  // The ball clock of this ball's plunges that rolled back: they count against its time limit,
+  // so a plunger that can never get the ball out ends it (a timeout), never relaunches forever.
+  double rolled_time_ = 0;
   // Per game.
   int extra_earned_ = 0, extra_pending_ = 0;
 };
