@@ -422,10 +422,8 @@ void Game::step() {
 }
 
 bool Game::rolled_back() const {
-  const World& w = world_;
-  const double r = table().ball_radius;
-  return (w.ball_position() - table().launcher.position).squaredNorm() < r * r &&
-         w.ball_time() > 0.05 && w.ball_velocity().squaredNorm() < 0.05 * 0.05;
+  return launch_rolled_back(table(), world_.ball_position(), world_.ball_velocity(),
+                            world_.ball_time());
 }
 
 void Game::award(int points, int bonus) {

@@ -1,9 +1,11 @@
 // The loader's geometric check (src/physics/table_check.cpp): each table it must refuse, with
 // the place it blames and what it says; each warning; and the tables that must load clean.
-// Every bad table is tables/single.toml with one thing changed, written out in the test, and
-// every expected position is computed from the edited text.
+// Every bad table is a shipped table (tables/single.toml, or arcade.toml for the toys) with one
+// thing changed, written out in the test, and every expected position is computed from the
+// edited text.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -13,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pinball/game/game.hpp"
 #include "pinball/physics/table_loader.hpp"
 
 namespace pinball {
@@ -30,6 +33,9 @@ std::string read_text(const std::string& path) {
 
 std::string single_text() {
   return read_text(std::string(PINBALL_TABLES_DIR) + "/single.toml");
+}
+std::string arcade_text() {
+  return read_text(std::string(PINBALL_TABLES_DIR) + "/arcade.toml");
 }
 
 // The offset of the `nth` (from 0) occurrence of `needle`; throws if there is none, so a
@@ -101,6 +107,11 @@ testing::AssertionResult refuses(const std::string& text, const std::string& at,
     }
   }
   return testing::AssertionSuccess() << msg;
+}
+
+// The position of the value of the key on the line that starts with `start` ("speed = 1.62").
+std::string value_at(const std::string& text, const std::string& start) {
+  return position(text, offset_of(text, "\n" + start) + 1 + start.find('=') + 2);
 }
 
 // Loads `text` and checks that it gives exactly one warning, at `at`, naming each of `words`.
@@ -206,6 +217,23 @@ TEST(TableCheck, LauncherOverlappingAGateCountsOnlyOnItsSolidSide) {
   EXPECT_TRUE(refuses(front, launcher_at(front), {"inside wall[2]"}));
 }
 
+TEST(TableCheck, LauncherInsideADropTargetIsRefused) {
+  // Issue 28: a launch 18.5 mm inside a target was accepted (the soak saw the overlap at step
+  // 0). A target across the foot of the shooter lane, its face through the launcher: the ball
+  // (13.5 mm) starts 13.5 + 5 mm (half the target's 10 mm) inside it.
+  const std::string text =
+      single_text() + "\n[[drop_target]]\na = [0.482, 0.05]\nb = [0.508, 0.05]\n";
+  EXPECT_TRUE(refuses(
+      text, launcher_at(text),
+      {"[launcher].position (0.495, 0.05)", "18.5 mm inside",
+       "drop_target[0] (" + header(text, "drop_target") + ")", "which stands at every launch"}));
+  // Moved 20 mm up the lane, the target is clear of the ball (1.5 mm): no error for the start,
+  // but the target now closes the lane (below).
+  const std::string clear = replace_line(replace_line(text, "a = [0.482", "a = [0.482, 0.07]"),
+                                         "b = [0.508", "b = [0.508, 0.07]");
+  EXPECT_TRUE(refuses(clear, launcher_at(clear), {"no ball can reach the drain"}));
+}
+
 // ---- errors: no ball can reach the drain ------------------------------------------------------
 
 TEST(TableCheck, PostBlockingTheShooterLaneIsRefused) {
@@ -244,6 +272,45 @@ TEST(TableCheck, GateTheWrongWayRoundTrapsTheBallInTheLane) {
                                         "points = [[0.514, 0.79], [0.476, 0.76]]");
   EXPECT_TRUE(
       refuses(text, launcher_at(text), {"no ball can reach the drain", "wall[2]", "wall[1]"}));
+}
+
+TEST(TableCheck, DropTargetClosingTheShooterLaneIsRefused) {
+  // Every target stands at each launch, so a target across the lane (5 mm from each wall, the
+  // ball 27 mm across) is a lid no launched ball gets past: it bounces back down the lane.
+  const std::string text = single_text() +
+                           "\n[[drop_target]]\nname = \"lid\"\na = [0.486, 0.4]\nb = [0.504, "
+                           "0.4]\n";
+  EXPECT_TRUE(refuses(
+      text, launcher_at(text),
+      {"no ball can reach the drain from the launcher at (0.495, 0.05)", "held in by",
+       "drop_target[0] 'lid' (" + header(text, "drop_target") + ") closes the way while it stands",
+       "every drop target stands at each launch"}));
+  // Two targets side by side: both are named.
+  const std::string two = single_text() +
+                          "\n[[drop_target]]\na = [0.480, 0.4]\nb = [0.492, 0.4]\n"
+                          "\n[[drop_target]]\na = [0.498, 0.4]\nb = [0.510, 0.4]\n";
+  EXPECT_TRUE(refuses(two, launcher_at(two),
+                      {"drop_target[0] (" + header(two, "drop_target") + "), drop_target[1] (" +
+                       header(two, "drop_target", 1) + ") close the way while they stand"}));
+}
+
+TEST(TableCheck, LauncherInACupWhoseLidIsADropTargetIsRefused) {
+  // A box in the playfield, open at the top, and a target as its lid; the launcher inside.
+  std::string text = single_text() +
+                     "\n[[wall]]\npoints = [[0.20, 0.50], [0.20, 0.35], [0.32, 0.35], [0.32, "
+                     "0.50]]\n\n[[drop_target]]\nname = \"lid\"\na = [0.20, 0.50]\nb = [0.32, "
+                     "0.50]\n";
+  text = with_launcher_at(text, "[0.26, 0.4]");
+  EXPECT_TRUE(refuses(text, launcher_at(text),
+                      {"no ball can reach the drain from the launcher at (0.26, 0.4)",
+                       "wall[5] (" + header(text, "wall", 5) + ")",
+                       "drop_target[0] 'lid' (" + header(text, "drop_target") +
+                           ") closes the way while it stands"}));
+  // Without the lid the ball gets out over the top: the table loads.
+  std::string open = single_text() +
+                     "\n[[wall]]\npoints = [[0.20, 0.50], [0.20, 0.35], [0.32, 0.35], [0.32, "
+                     "0.50]]\n";
+  EXPECT_NO_THROW(parse_table(with_launcher_at(open, "[0.26, 0.4]"), kName));
 }
 
 TEST(TableCheck, DrainBelowThePlayfieldIsReachedThroughTheOpenBottom) {
@@ -297,12 +364,193 @@ TEST(TableCheck, WallEndingOnAFlippersBaseDoesNotWarn) {
   EXPECT_TRUE(t.warnings.empty()) << t.warnings.front();
 }
 
+TEST(TableCheck, DropTargetThroughABumperWarns) {
+  // Across the middle of the scoring obstacle (radius 20 mm), inside its guard.
+  const std::string text =
+      single_text() + "\n[[drop_target]]\na = [0.20, 0.62]\nb = [0.28, 0.62]\n";
+  EXPECT_TRUE(warns_once(text, header(text, "drop_target"),
+                         {"drop_target[0] overlaps obstacle[0] 'target' (" +
+                          header(text, "obstacle") + ") by 25.0 mm"}));
+}
+
+TEST(TableCheck, DropTargetThroughAWallWarns) {
+  // Square across the middle of the left inlane guide, wall[3] (0, 0.30) to (0.123, 0.175).
+  const std::string text =
+      single_text() + "\n[[drop_target]]\na = [0.0472, 0.2235]\nb = [0.0758, 0.2515]\n";
+  EXPECT_TRUE(
+      warns_once(text, header(text, "drop_target"),
+                 {"drop_target[0] overlaps wall[3] (" + header(text, "wall", 3) + ") by 5.0 mm"}));
+}
+
+TEST(TableCheck, DropTargetThroughAFlipperAtRestWarnsOnce) {
+  // Square across the left flipper at rest (-28 degrees), 36 mm from its pivot: one warning,
+  // the overlap; the flipper's sweep through it is the same fault and is not said twice.
+  const std::string text =
+      single_text() + "\n[[drop_target]]\na = [0.1574, 0.1254]\nb = [0.1762, 0.1608]\n";
+  EXPECT_TRUE(warns_once(text, header(text, "drop_target"),
+                         {"drop_target[0] overlaps flipper[0] (left) (" + header(text, "flipper") +
+                          ") at rest by 14.5 mm"}));
+}
+
+TEST(TableCheck, DropTargetInAFlippersSweepWarns) {
+  // As the post of FlipperSweepingThroughAPostWarns: 36 to 46 mm left of the right flipper's
+  // pivot, clear of it at rest and up, inside its sweep from 208 to 152 degrees.
+  const std::string text =
+      single_text() + "\n[[drop_target]]\na = [0.295, 0.16]\nb = [0.305, 0.16]\n";
+  EXPECT_TRUE(warns_once(
+      text, header(text, "flipper", 1),
+      {"flipper[1] (right) sweeps through drop_target[0] (" + header(text, "drop_target") + ")"}));
+}
+
+TEST(TableCheck, DropTargetsCrossingEachOtherWarnAtTheLaterOne) {
+  std::string text = single_text() + "\n[[drop_target]]\na = [0.10, 0.45]\nb = [0.16, 0.45]\n";
+  text += "\n[[drop_target]]\na = [0.13, 0.42]\nb = [0.13, 0.48]\n";
+  EXPECT_TRUE(warns_once(
+      text, header(text, "drop_target", 1),
+      {"drop_target[1] overlaps drop_target[0] (" + header(text, "drop_target") + ") by 10.0 mm"}));
+}
+
+TEST(TableCheck, DropTargetsMeetingEndToEndOrOnAWallDoNotWarn) {
+  // A bank butting into the left wall, end to end, and a guide that ends on its face: how
+  // tables are built (arcade's bank has a backstop behind it; ShippedAndHostile... covers it).
+  std::string text = single_text() + "\n[[drop_target]]\na = [0.0, 0.45]\nb = [0.04, 0.45]\n";
+  text += "\n[[drop_target]]\na = [0.04, 0.45]\nb = [0.08, 0.45]\n";
+  text += "\n[[wall]]\npoints = [[0.06, 0.40], [0.06, 0.45]]\n";
+  const TableSpec t = parse_table(text, kName);
+  EXPECT_TRUE(t.warnings.empty()) << t.warnings.front();
+}
+
+// The cup of LauncherInACupWhoseLidIsADropTargetIsRefused, the launcher outside it.
+std::string with_cup(const std::string& lid_extra, const std::string& bonus) {
+  return single_text() +
+         "\n[[wall]]\npoints = [[0.20, 0.50], [0.20, 0.35], [0.32, 0.35], [0.32, 0.50]]\n"
+         "\n[[drop_target]]\nname = \"lid\"\na = [0.20, 0.50]\nb = [0.32, 0.50]\n" +
+         lid_extra + bonus;
+}
+
+TEST(TableCheck, ABankTargetClosingAPocketIsRefused) {
+  // Issue 28: a target as the lid of a cup trapped 95 of 300 balls. Knocked down, the lid lets
+  // the ball into the cup; its bank complete, it stands again over it, and no way leads out.
+  const std::string text =
+      with_cup("group = \"lid\"\n", "\n[[bonus]]\ngroup = \"lid\"\npoints = 100\n");
+  EXPECT_TRUE(
+      refuses(text, header(text, "drop_target"),
+              {"drop_target[0] 'lid' closes a pocket", "no way leads from there", "to the drain"}));
+  // Turned over, the cup opens downwards and its lid closes it from below: the same.
+  std::string under = single_text() +
+                      "\n[[wall]]\npoints = [[0.20, 0.35], [0.20, 0.50], [0.32, 0.50], [0.32, "
+                      "0.35]]\n\n[[drop_target]]\na = [0.20, 0.35]\nb = [0.32, 0.35]\ngroup = "
+                      "\"lid\"\n\n[[bonus]]\ngroup = \"lid\"\npoints = 100\n";
+  EXPECT_TRUE(refuses(under, header(under, "drop_target"), {"drop_target[0] closes a pocket"}));
+  // A second way out of the cup (a gap in its floor, wider than the ball): no pocket.
+  std::string gap = replace_line(text, "points = [[0.20, 0.50], [0.20, 0.35]",
+                                 "points = [[0.20, 0.50], [0.20, 0.35], [0.24, 0.35]]\n\n"
+                                 "[[wall]]\npoints = [[0.28, 0.35], [0.32, 0.35], [0.32, 0.50]]");
+  const TableSpec t = parse_table(gap, kName);
+  EXPECT_TRUE(t.warnings.empty()) << t.warnings.front();
+}
+
+TEST(TableCheck, ALoneTargetOverAPocketDoesNotWarn) {
+  // A target with no bank stays down until the next ball, so the cup it covered stays open.
+  const TableSpec t = parse_table(with_cup("", ""), kName);
+  EXPECT_TRUE(t.warnings.empty()) << t.warnings.front();
+}
+
 TEST(TableCheck, ControlRegionNoBallCanEnterWarns) {
   // Above the top arc's right end, outside the playfield's wall.
   const std::string text =
       replace_line(single_text(), "region = ", "region = [0.49, 0.95, 0.51, 1.0]");
   EXPECT_TRUE(warns_once(text, position(text, offset_of(text, "region = ") + 9),
                          {"[control].region", "no ball"}));
+}
+
+// ---- errors: a launch that cannot leave the shooter lane, a nudge that can never tilt ---------
+
+// Arcade with only slope_deg changed.
+std::string arcade_at_slope(const std::string& degrees) {
+  return replace_line(arcade_text(), "slope_deg = ", "slope_deg = " + degrees);
+}
+
+TEST(TableCheck, APlungerThatCannotLeaveTheLaneIsRefused) {
+  // Issue 28: arcade at 60 degrees (g = 8.49 m/s^2). The strongest plunge, 1.62 m/s, climbs
+  // 0.15 m of the 0.75 m lane and falls back; the game would roll it back for ever.
+  const std::string text = arcade_at_slope("60");
+  EXPECT_TRUE(refuses(text, value_at(text, "speed = 1.62"),
+                      {"[launcher].speed = 1.62: even the strongest plunge cannot get the ball out "
+                       "of the shooter lane",
+                       "launched at 1.612 m/s", "comes back to rest there", "rolls it back",
+                       "min_speed = 1.4", "g = 8.493 m/s^2"}));
+  // At the shipped 6.5 degrees the same plunge leaves the lane; so it does at 9.
+  EXPECT_NO_THROW(parse_table(arcade_at_slope("9"), kName));
+}
+
+TEST(TableCheck, ALaunchThatBouncesInTheLaneUntilItsTimeRunsOutIsRefused) {
+  // hostile/heavy-elastic.toml (100 m/s^2, elastic) with the launch it had before this check:
+  // 12 m/s climbs 0.68 m of the lane, short of the gate, and bounces there until max_ball_time.
+  const std::string text =
+      replace_line(read_text(std::string(PINBALL_HOSTILE_DIR) + "/heavy-elastic.toml"),
+                   "speed = ", "speed = 12.0");
+  EXPECT_TRUE(refuses(text, value_at(text, "speed = 12.0"),
+                      {"[launcher].speed = 12: even the strongest launch cannot get the ball out",
+                       "is still in the lane when its ball ends (timeout) after 600 s"}));
+}
+
+TEST(TableCheck, APlungeCheckOutOfStepsSaysSo) {
+  // An elastic shooter lane, a 0.1 ms step and a launch too weak to climb it: the ball bounces
+  // in the lane, never at rest, for far longer than the check's 100,000 steps. Not decided, so
+  // the check says so, and the table loads.
+  std::string text = replace_line(single_text(), "time_step = ", "time_step = 0.0001");
+  text = replace_line(text, "speed = 2.2", "speed = 1.0");
+  const std::string lane = "[0.476, 0.03], [0.476, 0.76]]\nrestitution = ";
+  text.replace(offset_of(text, lane) + lane.size(), 3, "1.0");
+  const TableSpec t = parse_table(text, kName);
+  ASSERT_EQ(t.warnings.size(), 1u);
+  EXPECT_EQ(t.warnings[0].rfind(kName + ":1:1: warning: check-table's budget of 100000 "
+                                        "simulation steps ran out",
+                                0),
+            0u)
+      << t.warnings[0];
+  EXPECT_NE(t.warnings[0].find("not tested: whether a launch at full strength leaves it"),
+            std::string::npos);
+}
+
+TEST(TableCheck, TheCheckRollsBackExactlyWhereTheGameDoes) {
+  // The check decides with launch_rolled_back (table.hpp); the game rolls a ball back by its
+  // own test (Game::rolled_back). Played in the game at 60 degrees, every plunge rolls back,
+  // at the first step at which launch_rolled_back holds; at 6.5 degrees none does.
+  TableSpec t = parse_table(arcade_text(), kName);
+  for (const double slope : {60.0, 6.5}) {
+    t.gravity = 9.80665 * std::sin(deg_to_rad(slope));
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      Game g(t, seed, 1);
+      g.launch(1.0);
+      int rearms = 0;
+      bool said = false;  // launch_rolled_back held after some step
+      for (int i = 0; i < 3000 && g.ball_in_play(); ++i) {
+        g.step();
+        const World& w = g.world();
+        const bool rule =
+            launch_rolled_back(t, w.ball_position(), w.ball_velocity(), w.ball_time());
+        for (const Event& e : g.events()) rearms += e.kind == EventKind::kRearm;
+        g.clear_events();
+        ASSERT_EQ(rule, rearms > 0 && !said)
+            << slope << " degrees, seed " << seed << ", step " << i;
+        said = said || rule;
+      }
+      EXPECT_EQ(rearms, slope > 10 ? 1 : 0) << slope << " degrees, seed " << seed;
+    }
+  }
+  EXPECT_THROW(parse_table(arcade_at_slope("60"), kName), TableError);
+}
+
+TEST(TableCheck, ANudgeWindowOfZeroIsRefused) {
+  // Issue 28: with window = 0 no nudge is ever a warning, so the table can never tilt (and
+  // nudges pumped a ball to 135 m/s).
+  const std::string text = replace_line(arcade_text(), "window = ", "window = 0");
+  EXPECT_TRUE(refuses(text, value_at(text, "window = 0"),
+                      {"[nudge].window = 0", "no nudge is ever a tilt warning", "never tilt"}));
+  // Any window above 0 can warn (two nudges in one step are 0 s apart).
+  EXPECT_NO_THROW(parse_table(replace_line(arcade_text(), "window = ", "window = 0.001"), kName));
 }
 
 TEST(TableCheck, ManyWarningsAreCappedWithACount) {

@@ -285,7 +285,10 @@ TEST(TableLoader, AnglesInTheFileAreDegreesCounterClockwise) {
 }
 
 TEST(TableLoader, GravityComesFromSlopeOrIsGivenDirectly) {
-  const Edit slope = set_value(single_text(), "[table]", "slope_deg", "30.0");
+  // At 30 degrees (g = 4.9 m/s^2) the shipped 2.2 m/s launch no longer climbs the shooter
+  // lane, which the table check refuses; 5 m/s does.
+  const Edit slope = set_value(set_value(single_text(), "[launcher]", "speed", "5.0").text,
+                               "[table]", "slope_deg", "30.0");
   EXPECT_NEAR(parse_table(slope.text, kName).gravity, 9.80665 * 0.5, 1e-9);
   std::string text = single_text();
   const std::size_t line = key_line(text, "[table]", "slope_deg");

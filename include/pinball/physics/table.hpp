@@ -170,6 +170,18 @@ struct TableSpec {
   std::uint64_t fingerprint() const;
 };
 
+// The roll-back rule (docs/tables.md, "Roll-back"): a ball lying still (under 5 cm/s) within
+// one ball radius of the launcher, more than 0.05 s after it was put in play, did not leave the
+// shooter lane. The game takes it off to be launched again (Game::step, Game::rolled_back); the
+// table check refuses a table whose launch at full strength ends this way
+// (src/physics/table_check.cpp), since its every ball would be rolled back for ever.
+inline bool launch_rolled_back(const TableSpec& t, const Vec2& position, const Vec2& velocity,
+                               double ball_time) {
+  const double r = t.ball_radius;
+  return (position - t.launcher.position).squaredNorm() < r * r && ball_time > 0.05 &&
+         velocity.squaredNorm() < 0.05 * 0.05;
+}
+
 // The composite state (the paper's composite task): one bit per member of a bonus group, that
 // is per obstacle, drop target and rollover whose `group` has a [[bonus]], group after group
 // in [[bonus]] order (Game::composite_state). Agents that learn over it index 2^members
