@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 packages=(cmake make g++ libx11-dev libxext-dev libxtst-dev libeigen3-dev libgtest-dev libgmock-dev
           libbenchmark-dev libtomlplusplus-dev libcli11-dev libcairo2-dev pkg-config
           fonts-dejavu-core xvfb xauth clang libclang-rt-14-dev libasound2-dev
-          python3-dev pybind11-dev python3-numpy python3-pytest parallel)
+          python3-dev pybind11-dev python3-numpy python3-pytest parallel
+          python3-venv python3-pip python3-setuptools python3-wheel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

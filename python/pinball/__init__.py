@@ -15,6 +15,10 @@ release, tap, nudge, and the plunge at a launch decision: ``info["launch"]``) an
 vector as the observation; the defaults are the paper's two actions and its flat observation.
 """
 
+import copy as _copy
+import re as _re
+import warnings as _warnings
+
 import numpy as np
 
 from . import _core, _spaces
@@ -28,8 +32,13 @@ from ._core import (  # noqa: F401  (the public API)
     derive_seed,
 )
 
+#: The package's version: the CMake project's (``pinball --version``), compiled into the
+#: module; pyproject.toml reads this line.
+__version__ = "0.1.0"
+
 __all__ = [
     "make",
+    "make_vec",
     "PinballEnv",
     "VectorEnv",
     "agent",
@@ -37,31 +46,105 @@ __all__ = [
     "agent_names",
     "agent_description",
     "action_names",
+    "shipped_tables",
     "derive_seed",
     "ACTIONS",
     "ACTION_SETS",
     "OBSERVATIONS",
+    "AUTORESET_MODES",
     "BALL_ENDS",
+    "ENV_IDS",
+    "RESET_OPTIONS",
     "ResetNeeded",
     "TableError",
     "UserError",
+    "__version__",
 ]
 
 #: Action names by index: 0 waits, 1 presses both flippers and releases them at once (the
 #: paper's action set, the default; ``env.action_names`` gives any env's).
 ACTIONS = ("wait", "flip")
 
-#: The action sets ``make(actions=...)`` knows: the paper's two actions, a person's seven.
+#: The action sets ``make(actions=...)`` knows: the paper's two actions, a person's ten.
 ACTION_SETS = ("paper", "player")
 
 #: The observation layouts ``make(observation=...)`` knows: the paper's flat observation, the
 #: game's state vector.
 OBSERVATIONS = ("paper", "state")
 
+#: What ``VectorEnv(autoreset_mode=...)`` does with an env whose ball ended (Gymnasium's
+#: ``AutoresetMode`` SAME_STEP, NEXT_STEP, DISABLED; the enum's members are taken too).
+AUTORESET_MODES = ("same-step", "next-step", "disabled")
+
+#: The keys ``PinballEnv.reset(options=...)`` takes: ``ball`` (an int j: play ball j of the
+#: base seed, or of ``seed`` when one is given, instead of the next one).
+RESET_OPTIONS = ("ball",)
+
+#: The keys ``VectorEnv.reset(options=...)`` takes: ``reset_mask`` (n bools: reset only those
+#: envs, Gymnasium's vector API).
+VECTOR_RESET_OPTIONS = ("reset_mask",)
+
 _gym = _spaces._gym
-_EnvBase = _gym.Env if _gym is not None else object
 _RENDER_OPTIONS = ("render_mode", "render_width", "render_height")
-_gym_reset = getattr(_EnvBase, "reset", None) if _gym is not None else None
+_RENDER_MODES = ("rgb_array",)
+_GYM_AUTORESET = {
+    "same-step": "SAME_STEP", "next-step": "NEXT_STEP", "disabled": "DISABLED",
+}
+
+
+class _SeedingBase:
+    """What gymnasium.Env gives an env when Gymnasium is not installed: ``np_random``, seeded
+    by ``reset(seed=...)`` exactly as Gymnasium seeds it (PCG64 from the seed's SeedSequence),
+    ``spec``, ``metadata``, ``unwrapped``."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+    spec = None
+    _np_random = None
+    _np_random_seed = None
+
+    def _seed_np_random(self, seed):
+        seq = np.random.SeedSequence(seed)
+        self._np_random, self._np_random_seed = np.random.Generator(np.random.PCG64(seq)), \
+            seq.entropy
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            self._seed_np_random(seed)
+
+    @property
+    def np_random(self):
+        if self._np_random is None:
+            self._seed_np_random(None)
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random, self._np_random_seed = value, -1
+
+    @property
+    def np_random_seed(self):
+        if self._np_random_seed is None:
+            self._seed_np_random(None)
+        return self._np_random_seed
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def close(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
+
+
+_EnvBase = _gym.Env if _gym is not None else _SeedingBase
+_VectorBase = _gym.vector.VectorEnv if _gym is not None else _SeedingBase
 
 
 def _check_choice(value, name, known):
@@ -82,18 +165,49 @@ def _render_options(options, where):
             f"(known: {', '.join(_RENDER_OPTIONS)})"
         )
     mode = options.get("render_mode", "rgb_array")
-    if mode not in (None, "rgb_array"):
+    if mode == "human":
         raise ValueError(
-            f"render_mode must be 'rgb_array' (or None), got {mode!r}: for a window, run "
-            "`pinball watch`"
+            "render_mode must be 'rgb_array' or None, got 'human': this module draws offscreen "
+            "only and opens no window. For a window, run `pinball watch`; to show the frames, "
+            "make the env with render_mode='rgb_array' and wrap it (gymnasium.make(id, "
+            "render_mode='human') does that with Gymnasium's HumanRendering, which needs pygame)"
         )
-    return options.get("render_width", 0), options.get("render_height", 480)
+    if mode is not None and mode not in _RENDER_MODES:
+        raise ValueError(f"render_mode must be 'rgb_array' or None, got {mode!r}")
+    return mode, options.get("render_width", 0), options.get("render_height", 480)
+
+
+def _options_dict(options, known, where):
+    """`options` (None or a dict) with only `known` keys; refuses any other key by name."""
+    if options is None:
+        return {}
+    if not isinstance(options, dict):
+        raise TypeError(f"{where}: options must be a dict or None, not {type(options).__name__}")
+    unknown = sorted((k for k in options if k not in known), key=str)
+    if unknown:
+        raise ValueError(
+            f"{where}: unknown option(s) {', '.join(map(repr, unknown))} "
+            f"(known: {', '.join(known)})"
+        )
+    return options
+
+
+def _gym_seed(seed):
+    """The seed as gymnasium.Env.reset takes it (a Python int), once _core has checked it."""
+    return None if seed is None else int(seed)
 
 
 class PinballEnv(_EnvBase):
-    """One pinball environment; an episode is one ball (use :func:`make`)."""
+    """One pinball environment; an episode is one ball (use :func:`make`).
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
+    Pickle, ``copy.deepcopy`` and ``copy.copy`` give an independent env that goes on bit for bit
+    as this one would: the
+    copy replays this ball from its seed with the same actions (a ball is a pure function of
+    the two) and restores the environment's snapshot; a pickle holds the table by file and by
+    name with its fingerprint, and refuses to load against another table.
+    """
+
+    metadata = {"render_modes": list(_RENDER_MODES), "render_fps": 25}
 
     def __init__(self, table="single", seed=None, actions="paper", observation="paper",
                  **options):
@@ -102,9 +216,9 @@ class PinballEnv(_EnvBase):
                             f"{type(table).__name__}")
         _check_choice(actions, "actions", ACTION_SETS)
         _check_choice(observation, "observation", OBSERVATIONS)
-        width, height = _render_options(options, "make()")
+        mode, width, height = _render_options(options, "make()")
         self._env = _core.Env(table, seed, width, height, actions, observation)
-        self.render_mode = "rgb_array"
+        self.render_mode = mode
         self.observation_names = tuple(self._env.observation_names)
         self.observation_space = _spaces.box(self._env.observation_low,
                                              self._env.observation_high)
@@ -115,18 +229,20 @@ class PinballEnv(_EnvBase):
     def reset(self, *, seed=None, options=None):
         """Starts the next ball (ball 0 of ``seed`` when one is given): ``(obs, info)``.
 
+        ``options``: ``{"ball": j}`` plays ball j (of ``seed``, or of the base seed) instead;
+        any other key is a ValueError naming it. ``seed`` also seeds ``self.np_random`` as
+        Gymnasium's ``Env.reset`` does (the balls are seeded by pinball's own rule).
+
         info: ``reward`` (what scored before the first decision), ``score``, ``ticks``,
-        ``ball_end`` (None while in play), ``episode`` (ball index j), ``seed`` (the ball's
-        own seed, derive_seed(base, j)); with ``actions="player"`` also ``launch`` (this
-        decision is a launch decision: action a plunges at strength a / (n - 1)).
+        ``ball_end`` (None while in play), ``ball`` (ball index j), ``seed`` (the ball's own
+        seed, derive_seed(base, j), a numpy.uint64); with ``actions="player"`` also ``launch``
+        (this decision is a launch decision: action a plunges at strength a / (n - 1)).
         """
-        if options:
-            raise ValueError(f"reset() takes no options, got {options!r}")
-        out = self._env.reset(seed)
-        if _gym_reset is not None:
-            # gymnasium.Env.reset seeds self.np_random, which Gymnasium's env checker expects;
-            # the balls themselves are seeded by pinball's own rule above.
-            _gym_reset(self, seed=seed)
+        opts = _options_dict(options, RESET_OPTIONS, "reset()")
+        out = self._env.reset(seed, opts.get("ball"))
+        # gymnasium.Env.reset (or its stand-in) seeds self.np_random, as Gymnasium's checker
+        # expects; the C++ side has checked the seed above.
+        super().reset(seed=_gym_seed(seed))
         return out
 
     def step(self, action):
@@ -136,7 +252,12 @@ class PinballEnv(_EnvBase):
         return self._env.step(action)
 
     def render(self):
-        """The current state drawn by the game's renderer: uint8 array (height, width, 3)."""
+        """The current state drawn by the game's renderer: uint8 array (height, width, 3); with
+        ``render_mode=None``, nothing is drawn and this returns None (with a warning)."""
+        if self.render_mode is None:
+            _warnings.warn("render() of an env made with render_mode=None draws nothing: make it "
+                           "with render_mode='rgb_array'", stacklevel=2)
+            return None
         return self._env.render()
 
     def legal_actions(self):
@@ -205,6 +326,13 @@ class PinballEnv(_EnvBase):
             extra = f" actions={self.action_set!r} observation={self.observation_layout!r}"
         return f"<PinballEnv table={self.table!r} base_seed={self.base_seed}{extra}>"
 
+    __str__ = __repr__
+
+    def __copy__(self):
+        # A shallow copy would share the one simulator: copy.copy gives an independent env, as
+        # copy.deepcopy does.
+        return _copy.deepcopy(self)
+
 
 def make(table="single", seed=None, actions="paper", observation="paper", **options):
     """An environment on ``table`` (a shipped table's name, "single", "composite" or
@@ -212,23 +340,62 @@ def make(table="single", seed=None, actions="paper", observation="paper", **opti
     (see ``env.base_seed``). ``actions``: "paper" (0 wait, 1 flip; the default) or "player"
     (``action_names("player")``: release, hold, tap, nudge; at a launch decision, action a
     plunges at strength a / (n - 1)). ``observation``: "paper" (the flat observation; the
-    default) or "state" (the game's state vector). Options: ``render_mode`` ("rgb_array"),
-    ``render_width`` (0: the table's aspect), ``render_height`` (480)."""
+    default) or "state" (the game's state vector). Options: ``render_mode`` ("rgb_array", the
+    default, or None: render() draws nothing), ``render_width`` (0: the table's aspect),
+    ``render_height`` (480)."""
     return PinballEnv(table, seed, actions, observation, **options)
 
 
-class VectorEnv:
-    """n environments stepped in C++ in one call, spread over threads, the GIL released.
+def _autoreset_name(mode):
+    """"same-step", "next-step" or "disabled", from one of those, Gymnasium's AutoresetMode or
+    its value ("SameStep", ...)."""
+    value = getattr(mode, "value", mode)
+    if isinstance(value, str):
+        for name, member in _GYM_AUTORESET.items():
+            if value in (name, member) or value == "".join(p.capitalize() for p in
+                                                           name.split("-")):
+                return name
+    raise ValueError(f"unknown autoreset_mode {mode!r} (known: {', '.join(AUTORESET_MODES)}, "
+                     "or gymnasium.vector.AutoresetMode)")
+
+
+def _autoreset_tag(name):
+    """What metadata["autoreset_mode"] holds: Gymnasium's enum when it is installed."""
+    if _gym is not None:
+        return getattr(_gym.vector.AutoresetMode, _GYM_AUTORESET[name])
+    return name
+
+
+def _with_masks(info, mask):
+    """Gymnasium's vector info layout: every key k gets a bool array ``_k`` telling which envs
+    have it (here: every env, or those `mask` marks)."""
+    out = {}
+    for k, v in info.items():
+        out[k] = v
+        out[f"_{k}"] = mask.copy()
+    return out
+
+
+class VectorEnv(_VectorBase):
+    """n environments stepped in C++ in one call, spread over threads, the GIL released (a
+    ``gymnasium.vector.VectorEnv`` when Gymnasium is installed).
 
     Env i has base seed ``derive_seed(seed, i)`` (or ``seed[i]`` for a sequence of n ints),
-    so it plays exactly what ``make(table, seed=derive_seed(seed, i))`` plays. Auto-reset on
-    the same step: when env i's ball ends, ``step`` returns the ended transition's reward,
-    terminated and truncated, and the first observation of env i's next ball;
-    ``info["final_obs"][i]`` holds the ended ball's last observation.
+    so it plays exactly what ``make(table, seed=derive_seed(seed, i))`` plays.
+
+    ``autoreset_mode`` (``metadata["autoreset_mode"]``): "same-step" (the default): when env
+    i's ball ends, ``step`` returns the ended transition's reward, terminated and truncated,
+    and the first observation of env i's next ball; ``info["final_obs"][i]`` holds the ended
+    ball's last observation and ``info["final_info"]`` its info, each with a mask of the envs
+    that ended (``info["_final_obs"]``). "next-step": the step after the one that ended env i's
+    ball starts its next ball (action ignored, reward 0). "disabled": ``reset(options=
+    {"reset_mask": mask})`` starts the next balls of the envs in ``mask``.
     """
 
+    metadata = {"autoreset_mode": _autoreset_tag("same-step"), "render_modes": []}
+
     def __init__(self, n, table="single", seed=None, num_threads=None, actions="paper",
-                 observation="paper"):
+                 observation="paper", autoreset_mode="same-step"):
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
             raise TypeError(f"n must be an int, not {type(n).__name__}")
         if not isinstance(table, str):
@@ -239,8 +406,12 @@ class VectorEnv:
                             f"{type(num_threads).__name__}")
         _check_choice(actions, "actions", ACTION_SETS)
         _check_choice(observation, "observation", OBSERVATIONS)
+        mode = _autoreset_name(autoreset_mode)
         self._env = _core.VectorEnv(int(n), table, seed, 0 if num_threads is None else
-                                    int(num_threads), actions, observation)
+                                    int(num_threads), actions, observation, mode)
+        self.metadata = {**type(self).metadata, "autoreset_mode": _autoreset_tag(mode)}
+        self.render_mode = None
+        self.closed = False
         self.num_envs = int(n)
         self.observation_names = tuple(self._env.observation_names)
         self.action_names = tuple(self._env.action_names)
@@ -252,22 +423,62 @@ class VectorEnv:
                                              np.tile(high, (self.num_envs, 1)))
         self.action_space = _spaces.multi_discrete(np.full(self.num_envs, count))
 
+    @property
+    def autoreset_mode(self):
+        """"same-step", "next-step" or "disabled" (metadata["autoreset_mode"] as Gymnasium's
+        enum when it is installed)."""
+        return self._env.autoreset
+
     def reset(self, *, seed=None, options=None):
-        """Every env starts its next ball: ``(obs[n, d], info)`` with arrays ``reward``,
-        ``score``, ``ball_end`` (codes into BALL_ENDS), ``episode``; with the player's
-        actions also ``launch`` (bool: env i is at a launch decision)."""
-        if options:
-            raise ValueError(f"reset() takes no options, got {options!r}")
-        return self._env.reset(seed)
+        """Every env (or those of ``options["reset_mask"]``) starts its next ball: ``(obs[n, d],
+        info)`` with arrays ``reward``, ``score``, ``ball_end`` (codes into BALL_ENDS),
+        ``ball`` (j), ``seed`` (each ball's own seed, uint64), ``reset`` (which envs started a
+        ball), each with Gymnasium's mask ``_key``; with the player's actions also ``launch``
+        (bool: env i is at a launch decision). An int ``seed`` also seeds ``np_random``."""
+        opts = _options_dict(options, VECTOR_RESET_OPTIONS, "reset()")
+        mask = opts.get("reset_mask")
+        if mask is not None:
+            mask = np.asarray(mask)
+            if mask.dtype != np.bool_ or mask.shape != (self.num_envs,):
+                raise ValueError(f"options['reset_mask'] must be a bool array of shape "
+                                 f"({self.num_envs},), got {mask.dtype} {mask.shape}")
+            if not mask.any():
+                raise ValueError("options['reset_mask'] resets no env (all False)")
+        obs, info = self._env.reset(seed, mask)
+        if seed is None or isinstance(seed, (int, np.integer)):
+            super().reset(seed=_gym_seed(seed))
+        was_reset = info.pop("_reset")
+        info["reset"] = was_reset
+        return obs, _with_masks(info, was_reset)
 
     def step(self, actions):
         """``(obs, reward, terminated, truncated, info)``, stacked; info arrays: ``ticks``,
-        ``score``, ``ball_end``, ``final_obs``, ``reset_reward``, ``episode`` (and ``launch``
-        with the player's actions: ``obs[i]`` is at a launch decision)."""
-        return self._env.step(actions)
+        ``score``, ``ball_end`` (of each env's transition: for an env whose ball ended, the
+        ended one's), ``reset_reward``, ``ball``, ``reset`` (env i started a new ball in this
+        step) and ``launch`` with the player's actions (``obs[i]`` is at a launch decision),
+        each with its mask ``_key``; with autoreset "same-step" also ``final_obs`` (n, d) and
+        ``final_info`` (``ticks``, ``score``, ``ball_end`` of the ended transitions), masked
+        by ``_final_obs`` and ``_final_info``: the envs whose ball ended."""
+        obs, reward, terminated, truncated, info = self._env.step(actions)
+        was_reset = info.pop("_reset")
+        info["reset"] = was_reset
+        every = np.ones(self.num_envs, dtype=np.bool_)
+        final_obs = info.pop("final_obs", None)
+        out = _with_masks(info, every)
+        if final_obs is not None:
+            ended = terminated | truncated
+            out["final_obs"], out["_final_obs"] = final_obs, ended.copy()
+            final = {k: np.copy(info[k]) for k in ("ticks", "score", "ball_end")}
+            out["final_info"] = _with_masks(final, ended)
+            out["_final_info"] = ended.copy()
+        return obs, reward, terminated, truncated, out
 
-    def close(self):
-        pass
+    def render(self):
+        """None: a VectorEnv draws nothing (render_mode None); make single envs to render."""
+        return None
+
+    def close(self, **kwargs):
+        self.closed = True
 
     @property
     def num_threads(self):
@@ -292,7 +503,19 @@ class VectorEnv:
 
     def __repr__(self):
         return (f"<pinball.VectorEnv n={self.num_envs} table={self.table!r} "
-                f"threads={self.num_threads}>")
+                f"threads={self.num_threads} autoreset={self.autoreset_mode!r}>")
+
+    __str__ = __repr__
+
+
+def make_vec(table="single", num_envs=1, seed=None, actions="paper", observation="paper",
+             num_threads=None, autoreset_mode="same-step", render_mode=None):
+    """``VectorEnv(num_envs, table, ...)``: the vector entry point of the registered ids, so
+    ``gymnasium.make_vec(id, num_envs=n, **kwargs)`` gives pinball's own VectorEnv."""
+    if render_mode is not None:
+        raise ValueError(f"a VectorEnv draws nothing (render_mode None), got {render_mode!r}: "
+                         "make single envs with render_mode='rgb_array' to render")
+    return VectorEnv(num_envs, table, seed, num_threads, actions, observation, autoreset_mode)
 
 
 def action_names(actions="paper", launch=False):
@@ -322,12 +545,49 @@ def load_agent(path, table="single", kind=""):
     return _core.load_agent(str(path), table, kind)
 
 
+def shipped_tables():
+    """The names of the shipped tables (the *.toml files of the tables folder the module finds,
+    as the ``pinball`` binary does), in order; [] when there is none."""
+    try:
+        return list(_core.shipped_tables())
+    except UserError:
+        return []
+
+
+def _env_id_name(table):
+    """"arcade" -> "Arcade", "my-table_2" -> "MyTable2"."""
+    return "".join(p[:1].upper() + p[1:] for p in _re.split(r"[^0-9A-Za-z]+", table) if p)
+
+
+def _env_ids():
+    """Gymnasium ids: one per shipped table, and one with the player's action set for each."""
+    ids = {}
+    for table in shipped_tables():
+        name = _env_id_name(table)
+        if not name:
+            continue
+        ids[f"pinball/{name}-v0"] = {"table": table}
+        ids[f"pinball/{name}-player-v0"] = {"table": table, "actions": "player"}
+    return ids
+
+
+#: The ids ``gymnasium.make`` knows once pinball is imported (with Gymnasium installed), with
+#: the keywords each gives ``make``: ``pinball/Single-v0``, ``pinball/Composite-v0``,
+#: ``pinball/Arcade-v0`` (the paper's two actions) and ``pinball/Single-player-v0``, ...,
+#: ``pinball/Arcade-player-v0`` (the player's action set), one pair per shipped table.
+ENV_IDS = _env_ids()
+
+
 def _register_with_gymnasium():
+    """Registers ENV_IDS through Gymnasium's entry points: ``pinball:PinballEnv`` for
+    ``gymnasium.make`` (its metadata gives the render modes and fps) and ``pinball:make_vec``
+    for ``gymnasium.make_vec`` (pinball's VectorEnv, stepped in C++)."""
     if _gym is None:
         return
-    for env_id, table in (("pinball/Single-v0", "single"), ("pinball/Composite-v0", "composite")):
+    for env_id, kwargs in ENV_IDS.items():
         if env_id not in _gym.registry:
-            _gym.register(id=env_id, entry_point="pinball:make", kwargs={"table": table})
+            _gym.register(id=env_id, entry_point="pinball:PinballEnv",
+                          vector_entry_point="pinball:make_vec", kwargs=dict(kwargs))
 
 
 _register_with_gymnasium()

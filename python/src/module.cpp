@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,10 +15,12 @@
 #include "frame.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/physics/table_loader.hpp"
+#include "pinball/physics/table_paths.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/dqn.hpp"
 #include "pinball/rl/evaluate.hpp"
 #include "py_env.hpp"
+#include "snapshot.hpp"
 
 namespace py = pybind11;
 
@@ -168,15 +171,42 @@ F64Array bounds_array(const TableSpec& table, ObsKind kind, bool high) {
   return a;
 }
 
+// A ball's own seed as numpy.uint64: every seed fits (a Python int past 2**63 - 1 would not fit
+// the int64 arrays that Gymnasium's vector envs stack info values into).
+py::object uint64_scalar(std::uint64_t v) {
+  return py::module_::import("numpy").attr("uint64")(py::int_(v));
+}
+
+// A non-negative int (Python or numpy integer; not bool), for ball indices.
+std::uint64_t to_index(const py::handle& h, const char* what) {
+  if (py::isinstance<py::bool_>(h) || !PyIndex_Check(h.ptr())) {
+    throw py::type_error(std::string(what) + " must be an int >= 0, not " + type_name(h));
+  }
+  const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+  if (!v) throw py::error_already_set();
+  const unsigned long long x = PyLong_AsUnsignedLongLong(v.ptr());
+  if (x == static_cast<unsigned long long>(-1) && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + " must be in [0, 2**64 - 1], got " +
+                          py::str(v).cast<std::string>());
+  }
+  return x;
+}
+
 // One environment (pinball.make wraps it).
 class PyEnv {
  public:
   PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height,
         const std::string& actions, const std::string& observation)
-      : actions_(parse_action_set(actions)),
-        obs_kind_(parse_obs_kind(observation)),
-        table_(load_shared_table(table)),
-        env_(table_, to_seed(seed, "seed"), actions_, obs_kind_),
+      : PyEnv(load_shared_table(table), to_seed(seed, "seed"), render_width, render_height,
+              parse_action_set(actions), parse_obs_kind(observation)) {}
+
+  PyEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed, int render_width,
+        int render_height, ActionSet actions, ObsKind obs)
+      : actions_(actions),
+        obs_kind_(obs),
+        table_(std::move(table)),
+        env_(table_, seed, actions_, obs_kind_),
         render_w_(render_width),
         render_h_(render_height) {
     if (render_h_ < 1 || render_w_ < 0) {
@@ -184,13 +214,18 @@ class PyEnv {
     }
   }
 
-  py::tuple reset(const py::object& seed) {
-    if (!seed.is_none()) env_.seed(to_seed(seed, "seed"));
+  // `ball`: None, or j: the ball to play is ball j (of `seed` if given, else of the base seed).
+  py::tuple reset(const py::object& seed, const py::object& ball) {
+    const bool reseed = !seed.is_none();
+    const std::uint64_t s = reseed ? to_seed(seed, "seed") : 0;
+    const std::uint64_t j = ball.is_none() ? 0 : to_index(ball, "options['ball']");
+    if (reseed) env_.seed(s);
+    if (!ball.is_none()) env_.set_next_ball(j);
     const TimeStep& ts = env_.reset();
     py::dict info = step_info(ts);
     info["reward"] = ts.reward;
-    info["episode"] = env_.ball_index();
-    info["seed"] = env_.ball_seed();
+    info["ball"] = env_.ball_index();
+    info["seed"] = uint64_scalar(env_.ball_seed());
     if (actions_ != ActionSet::kPaper) info["launch"] = env_.launch();
     return py::make_tuple(obs(), info);
   }
@@ -221,7 +256,105 @@ class PyEnv {
   ActionSet action_set() const { return actions_; }
   ObsKind obs_kind() const { return obs_kind_; }
 
+  // deepcopy: the same table (shared: a TableSpec never changes), this env's ball replayed and
+  // its snapshot restored, so the copy goes on bit for bit as this env would.
+  std::unique_ptr<PyEnv> copy() const {
+    auto c = std::make_unique<PyEnv>(table_, env_.base_seed(), render_w_, render_h_, actions_,
+                                     obs_kind_);
+    const SeededEnv::Record r = env_.record();
+    c->env_.replay(r);
+    if (r.started) c->restore_checked(env_.snapshot(), "deepcopy");
+    return c;
+  }
+
+  // pickle: what the env was made with (the table by file and by name, with its fingerprint),
+  // its SeededEnv::Record and its snapshot (Environment::State, snapshot.hpp).
+  py::dict getstate() const {
+    const SeededEnv::Record r = env_.record();
+    py::dict d;
+    d["format"] = 1;
+    d["table_path"] = table_->source_path;
+    d["table_name"] = table_->name;
+    d["fingerprint"] = table_->fingerprint();
+    d["actions"] = action_set_name(actions_);
+    d["observation"] = obs_kind_name(obs_kind_);
+    d["render_width"] = render_w_;
+    d["render_height"] = render_h_;
+    d["base"] = r.base;
+    d["ball"] = r.ball;
+    d["next_ball"] = r.next_ball;
+    d["started"] = r.started;
+    d["actions_played"] =
+        py::bytes(reinterpret_cast<const char*>(r.actions.data()), r.actions.size());
+    d["snapshot"] = r.started ? py::bytes(encode_state(env_.snapshot())) : py::bytes();
+    return d;
+  }
+
+  static std::unique_ptr<PyEnv> from_state(const py::dict& d) {
+    if (!d.contains("format") || d["format"].cast<int>() != 1) {
+      throw UserError("not a pickled pinball env of this version (format 1)");
+    }
+    const auto path = d["table_path"].cast<std::string>();
+    const auto name = d["table_name"].cast<std::string>();
+    const auto fingerprint = d["fingerprint"].cast<std::uint64_t>();
+    // The file it was made from if it is still there and the same; else the shipped table of
+    // that name (another machine, another install), if it is the same table.
+    std::shared_ptr<const TableSpec> table;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) {
+      auto t = load_shared_table(path);
+      if (t->fingerprint() == fingerprint) table = std::move(t);
+    }
+    if (!table) {
+      std::shared_ptr<const TableSpec> t;
+      try {
+        t = load_shared_table(name);
+      } catch (const UserError&) {
+      }
+      if (!t || t->fingerprint() != fingerprint) {
+        throw UserError("cannot unpickle this env: neither " + path + " nor a shipped table '" +
+                        name + "' is the table it was pickled with (its fingerprint differs)");
+      }
+      table = std::move(t);
+    }
+    auto e = std::make_unique<PyEnv>(table, d["base"].cast<std::uint64_t>(),
+                                     d["render_width"].cast<int>(), d["render_height"].cast<int>(),
+                                     parse_action_set(d["actions"].cast<std::string>()),
+                                     parse_obs_kind(d["observation"].cast<std::string>()));
+    SeededEnv::Record r;
+    r.base = d["base"].cast<std::uint64_t>();
+    r.ball = d["ball"].cast<std::uint64_t>();
+    r.next_ball = d["next_ball"].cast<std::uint64_t>();
+    r.started = d["started"].cast<bool>();
+    const std::string played = d["actions_played"].cast<std::string>();
+    r.actions.assign(played.begin(), played.end());
+    for (std::uint8_t a : r.actions) {
+      if (a >= action_count(e->actions_)) throw UserError("a pickled env with a bad action");
+    }
+    e->env_.replay(r);
+    if (r.started) {
+      e->restore_checked(decode_state(d["snapshot"].cast<std::string>()), "unpickle");
+    }
+    return e;
+  }
+
  private:
+  // Restores `s` over the replayed ball, first checking that the replay reached the same
+  // place: what decides the rest of the ball (what World::state_hash covers: the ball, the
+  // flippers, the ball clock, the RNG, the drop targets) and the ball's score.
+  void restore_checked(const Environment::State& s, const char* what) {
+    const Environment::State now = env_.snapshot();
+    const World::State &a = now.game.world, &b = s.game.world;
+    if (a.rng != b.rng || a.has_ball != b.has_ball || a.end != b.end || a.p != b.p || a.v != b.v ||
+        a.ball_time != b.ball_time || a.up != b.up || a.angle != b.angle ||
+        a.drop_up != b.drop_up || now.game.ball_score != s.game.ball_score || now.done != s.done) {
+      throw UserError(std::string(what) +
+                      ": the ball did not replay to the saved state "
+                      "(another version of pinball, or of its table?)");
+    }
+    env_.restore(s);
+  }
+
   F64Array obs() const {
     F64Array a(env_.layout().size());
     env_.write_obs(a.mutable_data());
@@ -262,29 +395,62 @@ std::vector<std::uint64_t> batch_seeds(const py::handle& seed, int n) {
   return s;
 }
 
+Autoreset parse_autoreset(const std::string& name) {
+  if (name == "same-step") return Autoreset::kSameStep;
+  if (name == "next-step") return Autoreset::kNextStep;
+  if (name == "disabled") return Autoreset::kDisabled;
+  throw UserError("unknown autoreset_mode '" + name + "' (known: same-step, next-step, disabled)");
+}
+
+const char* autoreset_name(Autoreset a) {
+  switch (a) {
+    case Autoreset::kNextStep:
+      return "next-step";
+    case Autoreset::kDisabled:
+      return "disabled";
+    case Autoreset::kSameStep:
+      break;
+  }
+  return "same-step";
+}
+
 // n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
 class PyVectorEnv {
  public:
   PyVectorEnv(int n, const std::string& table, const py::object& seed, int num_threads,
-              const std::string& actions, const std::string& observation)
+              const std::string& actions, const std::string& observation,
+              const std::string& autoreset)
       : actions_(parse_action_set(actions)),
         obs_kind_(parse_obs_kind(observation)),
         table_(load_shared_table(check_n(n, table))),
         batch_(table_, batch_seeds(seed, n),
-               num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_,
-               obs_kind_) {
+               num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_, obs_kind_,
+               parse_autoreset(autoreset)) {
     if (num_threads < 0) throw py::value_error("num_threads must be >= 0 (0: automatic)");
   }
 
-  py::tuple reset(const py::object& seed) {
+  // `mask`: None, or n bools: only the envs it marks start a new ball (Gymnasium's
+  // options["reset_mask"]). info["_reset"] tells which did.
+  py::tuple reset(const py::object& seed, const py::object& mask) {
     std::vector<std::uint64_t> seeds;
     if (!seed.is_none()) seeds = batch_seeds(seed, batch_.size());
     const py::ssize_t n = batch_.size();
+    std::vector<char> flags;
+    if (!mask.is_none()) {
+      const auto m = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(mask);
+      if (!m || m.ndim() != 1 || m.shape(0) != n) {
+        PyErr_Clear();
+        throw py::value_error("reset_mask must be a 1-D bool array of " + std::to_string(n) +
+                              " values");
+      }
+      flags.assign(m.data(), m.data() + n);
+    }
     F64Array obs({n, static_cast<py::ssize_t>(batch_.layout().size())});
     F64Array reward(n), score(n);
     py::array_t<std::int8_t> ball_end(n);
     py::array_t<std::int64_t> episode(n);
-    py::array_t<bool> launch(n);
+    py::array_t<std::uint64_t> ball_seed(n);
+    py::array_t<bool> launch(n), was_reset(n);
     BatchOut out;
     out.obs = obs.mutable_data();
     out.reward = reward.mutable_data();
@@ -292,18 +458,23 @@ class PyVectorEnv {
     out.ball_end = ball_end.mutable_data();
     out.episode = episode.mutable_data();
     out.launch = launch.mutable_data();
+    out.was_reset = was_reset.mutable_data();
+    out.seed = ball_seed.mutable_data();
     {
       const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
       gil_held_while_stepping_ = PyGILState_Check() != 0;
-      batch_.reset(seed.is_none() ? nullptr : &seeds, out);
+      batch_.reset(seed.is_none() ? nullptr : &seeds, out,
+                   flags.empty() ? nullptr : reinterpret_cast<const bool*>(flags.data()));
     }
     py::dict info;
     info["reward"] = reward;
     info["score"] = score;
     info["ball_end"] = ball_end;
-    info["episode"] = episode;
+    info["ball"] = episode;
+    info["seed"] = ball_seed;
     if (actions_ != ActionSet::kPaper) info["launch"] = launch;
+    info["_reset"] = was_reset;
     return py::make_tuple(obs, info);
   }
 
@@ -311,14 +482,14 @@ class PyVectorEnv {
     const std::vector<std::int64_t> a = to_actions(actions, batch_.size(), actions_);
     const py::ssize_t n = batch_.size(), d = batch_.layout().size();
     F64Array obs({n, d}), final_obs({n, d}), reward(n), score(n), reset_reward(n);
-    py::array_t<bool> terminated(n), truncated(n);
+    py::array_t<bool> terminated(n), truncated(n), was_reset(n);
     py::array_t<std::int64_t> ticks(n), episode(n);
     py::array_t<std::int8_t> ball_end(n);
     py::array_t<bool> launch(n);
     BatchOut out{obs.mutable_data(),       reward.mutable_data(),    terminated.mutable_data(),
                  truncated.mutable_data(), ticks.mutable_data(),     ball_end.mutable_data(),
                  score.mutable_data(),     final_obs.mutable_data(), reset_reward.mutable_data(),
-                 episode.mutable_data(),   launch.mutable_data()};
+                 episode.mutable_data(),   launch.mutable_data(),    was_reset.mutable_data()};
     {
       const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
@@ -329,10 +500,11 @@ class PyVectorEnv {
     info["ticks"] = ticks;
     info["ball_end"] = ball_end;
     info["score"] = score;
-    info["final_obs"] = final_obs;
+    if (batch_.autoreset() == Autoreset::kSameStep) info["final_obs"] = final_obs;
     info["reset_reward"] = reset_reward;
-    info["episode"] = episode;
+    info["ball"] = episode;
     if (actions_ != ActionSet::kPaper) info["launch"] = launch;
+    info["_reset"] = was_reset;
     return py::make_tuple(obs, reward, terminated, truncated, info);
   }
 
@@ -683,8 +855,14 @@ void bind_env(py::module_& m) {
            py::arg("table"), py::arg("seed") = py::none(), py::arg("render_width") = 0,
            py::arg("render_height") = 480, py::arg("actions") = "paper",
            py::arg("observation") = "paper")
-      .def("reset", &PyEnv::reset, py::arg("seed") = py::none())
+      .def("reset", &PyEnv::reset, py::arg("seed") = py::none(), py::arg("ball") = py::none())
       .def("step", &PyEnv::step, py::arg("action"))
+      .def("copy", &PyEnv::copy)
+      .def("__copy__", &PyEnv::copy)
+      .def(
+          "__deepcopy__", [](const PyEnv& e, const py::dict&) { return e.copy(); }, py::arg("memo"))
+      .def(py::pickle([](const PyEnv& e) { return e.getstate(); },
+                      [](const py::dict& d) { return PyEnv::from_state(d); }))
       .def("render", &PyEnv::render)
       .def("legal_actions", &PyEnv::legal_actions)
       .def("close", &PyEnv::close)
@@ -727,10 +905,14 @@ void bind_env(py::module_& m) {
 void bind_vector_env(py::module_& m) {
   py::class_<PyVectorEnv>(m, "VectorEnv", "n environments stepped in C++ (use pinball.VectorEnv)")
       .def(py::init<int, const std::string&, const py::object&, int, const std::string&,
-                    const std::string&>(),
+                    const std::string&, const std::string&>(),
            py::arg("n"), py::arg("table"), py::arg("seed") = py::none(), py::arg("num_threads") = 0,
-           py::arg("actions") = "paper", py::arg("observation") = "paper")
-      .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none())
+           py::arg("actions") = "paper", py::arg("observation") = "paper",
+           py::arg("autoreset") = "same-step")
+      .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none(),
+           py::arg("reset_mask") = py::none())
+      .def_property_readonly(
+          "autoreset", [](const PyVectorEnv& v) { return autoreset_name(v.batch().autoreset()); })
       .def("step", &PyVectorEnv::step, py::arg("actions"))
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })
       .def_property_readonly("num_threads",
@@ -826,5 +1008,11 @@ PYBIND11_MODULE(_core, m) {
   m.def("derive_seed", &pinball::derive_seed, py::arg("base"), py::arg("stream"),
         "The seed of ball `stream` of a run with seed `base` (splitmix64 mixing)");
   m.def("hardware_threads", &hardware_threads);
+  m.def("shipped_tables", &pinball::shipped_tables,
+        "The names of the shipped tables (tables_dir()'s *.toml), in order");
+  m.def(
+      "tables_dir", []() { return pinball::tables_dir(); },
+      "Where the shipped tables are found ($PINBALL_TABLES_DIR, beside the module, XDG)");
+  m.attr("__version__") = PINBALL_VERSION;
   m.attr("BALL_ENDS") = py::make_tuple("in-play", "drain", "timeout", "stuck", "escaped");
 }

@@ -186,6 +186,7 @@ void SeededEnv::seed(std::uint64_t base) {
 
 const TimeStep& SeededEnv::reset() {
   ball_ = next_ball_++;
+  actions_.clear();
   last_ = env_.reset(derive_seed(base_, ball_));
   started_ = true;
   pending_end_ = env_.done();
@@ -199,13 +200,46 @@ const TimeStep& SeededEnv::step(int action) {
     pending_end_ = false;
     last_.reward = 0;
     last_.ticks = 0;
+    actions_.push_back(static_cast<std::uint8_t>(action));
     return last_;
   }
   if (env_.done()) {
     throw ResetNeededError("step() after the ball ended (terminated or truncated): call reset()");
   }
   last_ = env_.step(action);
+  actions_.push_back(static_cast<std::uint8_t>(action));
   return last_;
+}
+
+SeededEnv::Record SeededEnv::record() const {
+  Record r;
+  r.base = base_;
+  r.ball = ball_;
+  r.next_ball = next_ball_;
+  r.started = started_;
+  r.actions = actions_;
+  return r;
+}
+
+void SeededEnv::replay(const Record& rec) {
+  base_ = rec.base;
+  if (rec.started) {
+    next_ball_ = rec.ball;
+    reset();
+    for (std::uint8_t a : rec.actions) step(a);
+  } else {
+    started_ = false;
+    pending_end_ = false;
+    ball_ = rec.ball;
+    actions_.clear();
+  }
+  next_ball_ = rec.next_ball;
+}
+
+void SeededEnv::restore(const Environment::State& s) {
+  env_.restore(s);
+  last_.observation = env_.observation();
+  last_.observation.game = nullptr;
 }
 
 BallEnd SeededEnv::ball_end() const {
@@ -217,8 +251,9 @@ void SeededEnv::write_obs(double* out) const {
 }
 
 BatchEnv::BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std::uint64_t>& seeds,
-                   int threads, ActionSet actions, ObsKind obs)
+                   int threads, ActionSet actions, ObsKind obs, Autoreset autoreset)
     : layout_(obs_layout(*table, obs)),
+      autoreset_(autoreset),
       pool_(std::clamp(threads, 1, std::max(1, static_cast<int>(seeds.size())))) {
   if (seeds.empty()) throw UserError("a VectorEnv needs at least one environment");
   envs_.reserve(seeds.size());
@@ -227,32 +262,73 @@ BatchEnv::BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std
   }
 }
 
-void BatchEnv::reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out) {
+void BatchEnv::reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out,
+                     const bool* mask) {
   if (seeds && seeds->size() != envs_.size()) {
     throw UserError("reset() needs one seed per environment: got " + std::to_string(seeds->size()) +
                     " for " + std::to_string(envs_.size()));
   }
+  if (mask && !started_) {
+    for (int i = 0; i < size(); ++i) {
+      if (!mask[i]) {
+        throw ResetNeededError("the first reset() must reset every env (env " + std::to_string(i) +
+                               " is not in reset_mask)");
+      }
+    }
+  }
   const std::size_t d = static_cast<std::size_t>(layout_.size());
   pool_.run(size(), [&](int i) {
     SeededEnv& e = *envs_[static_cast<std::size_t>(i)];
-    if (seeds) e.seed((*seeds)[static_cast<std::size_t>(i)]);
-    const TimeStep& ts = e.reset();
+    const bool now = !mask || mask[i];
+    double reward = 0;
+    if (now) {
+      if (seeds) e.seed((*seeds)[static_cast<std::size_t>(i)]);
+      reward = e.reset().reward;
+    }
     e.write_obs(out.obs + d * static_cast<std::size_t>(i));
-    if (out.reward) out.reward[i] = ts.reward;
+    if (out.reward) out.reward[i] = reward;
     if (out.score) out.score[i] = e.score();
     if (out.ball_end) out.ball_end[i] = static_cast<std::int8_t>(e.ball_end());
     if (out.episode) out.episode[i] = static_cast<std::int64_t>(e.ball_index());
     if (out.launch) out.launch[i] = e.launch();
+    if (out.was_reset) out.was_reset[i] = now;
+    if (out.seed) out.seed[i] = e.ball_seed();
   });
   started_ = true;
 }
 
 void BatchEnv::step(const std::int64_t* actions, const BatchOut& out) {
   if (!started_) throw ResetNeededError("step() before reset(): call reset() first");
+  if (autoreset_ == Autoreset::kDisabled) {
+    for (int i = 0; i < size(); ++i) {
+      if (envs_[static_cast<std::size_t>(i)]->needs_reset()) {
+        throw ResetNeededError("env " + std::to_string(i) +
+                               "'s ball ended and autoreset is disabled: reset it first, "
+                               "reset(options={'reset_mask': mask})");
+      }
+    }
+  }
   const std::size_t d = static_cast<std::size_t>(layout_.size());
   pool_.run(size(), [&](int i) {
     SeededEnv& e = *envs_[static_cast<std::size_t>(i)];
     const std::size_t row = d * static_cast<std::size_t>(i);
+    if (autoreset_ == Autoreset::kNextStep && e.needs_reset()) {
+      // The ball ended in the previous step: this step starts the next one, the action ignored.
+      const double reward = e.reset().reward;
+      out.reward[i] = 0;
+      out.terminated[i] = false;
+      out.truncated[i] = false;
+      out.ticks[i] = 0;
+      out.ball_end[i] = static_cast<std::int8_t>(e.ball_end());
+      out.score[i] = e.score();
+      e.write_obs(out.final_obs + row);
+      out.reset_reward[i] = reward;
+      e.write_obs(out.obs + row);
+      out.episode[i] = static_cast<std::int64_t>(e.ball_index());
+      if (out.launch) out.launch[i] = e.launch();
+      if (out.was_reset) out.was_reset[i] = true;
+      return;
+    }
     const TimeStep& ts = e.step(static_cast<int>(actions[i]));
     out.reward[i] = ts.reward;
     out.terminated[i] = ts.terminal;
@@ -262,10 +338,12 @@ void BatchEnv::step(const std::int64_t* actions, const BatchOut& out) {
     out.score[i] = e.score();
     e.write_obs(out.final_obs + row);
     out.reset_reward[i] = 0;
-    if (ts.terminal || ts.truncated) out.reset_reward[i] = e.reset().reward;
+    const bool ended = ts.terminal || ts.truncated;
+    if (ended && autoreset_ == Autoreset::kSameStep) out.reset_reward[i] = e.reset().reward;
     e.write_obs(out.obs + row);
     out.episode[i] = static_cast<std::int64_t>(e.ball_index());
     if (out.launch) out.launch[i] = e.launch();
+    if (out.was_reset) out.was_reset[i] = ended && autoreset_ == Autoreset::kSameStep;
   });
 }
 

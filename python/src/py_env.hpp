@@ -70,9 +70,29 @@ class SeededEnv {
   SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed,
             ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper);
 
-  void seed(std::uint64_t base);     // the next reset() plays ball 0 of `base`
-  const TimeStep& reset();           // plays the next ball of the sequence
+  void seed(std::uint64_t base);  // the next reset() plays ball 0 of `base`
+  void set_next_ball(std::uint64_t j) { next_ball_ = j; }  // the next reset() plays ball j
+  const TimeStep& reset();                                 // plays the next ball of the sequence
   const TimeStep& step(int action);  // throws ResetNeededError when needs_reset()
+
+  // The ball in play as a replay (pickle, deepcopy): ball `ball` of `base`, played from its
+  // reset with `actions`. A ball is a pure function of its seed and its actions, so replay()
+  // rebuilds it, launch decisions included (how many a ball has had, kMaxLaunchDecisions, is
+  // not in Environment::State); restore() of the environment's snapshot then makes it bit
+  // for bit the recorded env, with what a replay from a fresh env does not give (the tick
+  // counts of the balls before, the tilt clock of the last nudge).
+  struct Record {
+    std::uint64_t base = 0, ball = 0, next_ball = 0;
+    bool started = false;
+    std::vector<std::uint8_t> actions;  // every step() of the current ball, in order
+  };
+  Record record() const;
+  // Makes this env (of the same table, action set and layout; fresh or not) the recorded one
+  // as far as a replay goes.
+  void replay(const Record& rec);
+  Environment::State snapshot() const { return env_.snapshot(); }
+  // Environment::restore, and the observation step() and write_obs() give from it.
+  void restore(const Environment::State& s);
 
   bool needs_reset() const { return !started_ || (env_.done() && !pending_end_); }
   std::uint64_t base_seed() const { return base_; }
@@ -94,7 +114,16 @@ class SeededEnv {
   bool started_ = false;
   bool pending_end_ = false;  // the last reset ended the ball: one 0-tick transition owed
   TimeStep last_;
+  std::vector<std::uint8_t> actions_;  // this ball's actions since its reset (Record)
 };
+
+// What VectorEnv does with an env whose ball ended (Gymnasium's AutoresetMode):
+//   kSameStep: resets it in the same step() (obs is the new ball's first; final_obs the
+//              ended ball's last), pinball's own convention;
+//   kNextStep: the next step() resets it instead of stepping it (its action is ignored, reward
+//              0, terminated and truncated false), Gymnasium's default;
+//   kDisabled: step() refuses until reset() (with a mask) starts its next ball.
+enum class Autoreset : std::uint8_t { kSameStep = 0, kNextStep = 1, kDisabled = 2 };
 
 // Where BatchEnv writes one call's results: arrays of n (obs, final_obs: n x obs size).
 struct BatchOut {
@@ -109,6 +138,8 @@ struct BatchOut {
   double* reset_reward = nullptr;   // what the auto-reset ball scored before its first decision
   std::int64_t* episode = nullptr;  // ball index j each env is on after the call
   bool* launch = nullptr;           // optional: obs is at a launch decision
+  bool* was_reset = nullptr;        // optional: env i started a new ball in this call
+  std::uint64_t* seed = nullptr;    // optional (reset): the ball's own seed
 };
 
 // n environments on one table, env i seeded with seeds[i], stepped in parallel. Auto-reset
@@ -117,22 +148,30 @@ struct BatchOut {
 class BatchEnv {
  public:
   BatchEnv(std::shared_ptr<const TableSpec> table, const std::vector<std::uint64_t>& seeds,
-           int threads, ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper);
+           int threads, ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper,
+           Autoreset autoreset = Autoreset::kSameStep);
 
   int size() const { return static_cast<int>(envs_.size()); }
   int threads() const { return pool_.threads(); }
   const ObsLayout& layout() const { return layout_; }
   const SeededEnv& env(int i) const { return *envs_[static_cast<std::size_t>(i)]; }
 
+  Autoreset autoreset() const { return autoreset_; }
+
   // Reseeds every env (when `seeds` is non-null, one per env) and plays each one's next ball
-  // to its first decision: obs, reset_reward (as `reward`), score, ball_end, episode.
-  void reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out);
-  // actions[i] in the action set (checked by the caller). Throws ResetNeededError before reset().
+  // to its first decision: obs, reset_reward (as `reward`), score, ball_end, episode. With
+  // `mask` (n flags), only the envs it marks; the others keep their ball, and their entries
+  // of `out` tell where they are (reward 0). The first reset() must reset every env.
+  void reset(const std::vector<std::uint64_t>* seeds, const BatchOut& out,
+             const bool* mask = nullptr);
+  // actions[i] in the action set (checked by the caller). Throws ResetNeededError before reset()
+  // and, with Autoreset::kDisabled, for an env whose ball ended (checked before anything moves).
   void step(const std::int64_t* actions, const BatchOut& out);
 
  private:
   std::vector<std::unique_ptr<SeededEnv>> envs_;
   ObsLayout layout_;
+  Autoreset autoreset_;
   bool started_ = false;
   ThreadPool pool_;
 };

@@ -19,8 +19,8 @@ def test_reset_and_step_have_gymnasium_shapes():
     assert env.action_space.n == 2
     assert env.observation_names == ("x", "y", "vx", "vy", "in_region", "left_flipper",
                                      "right_flipper")
-    assert set(info) == {"ticks", "ball_end", "score", "reward", "episode", "seed"}
-    assert info["ball_end"] is None and info["episode"] == 0
+    assert set(info) == {"ticks", "ball_end", "score", "reward", "ball", "seed"}
+    assert info["ball_end"] is None and info["ball"] == 0
     assert info["seed"] == pinball.derive_seed(1, 0)
     obs, reward, terminated, truncated, info = env.step(1)
     assert obs.shape == (7,) and isinstance(reward, float)
@@ -96,7 +96,7 @@ def test_reset_with_a_seed_restarts_the_sequence_and_reset_without_continues_it(
     again, _ = env.reset(seed=5)
     assert np.array_equal(first, again)
     second, info1 = env.reset()
-    assert info1["episode"] == 1 and info1["seed"] == pinball.derive_seed(5, 1)
+    assert info1["ball"] == 1 and info1["seed"] == pinball.derive_seed(5, 1)
     assert not np.array_equal(first, second)
     assert env.base_seed == 5
     # make(seed=S) + reset() is reset(seed=S).

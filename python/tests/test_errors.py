@@ -82,8 +82,18 @@ def test_bad_options():
         pinball.make("single", render_height=0)
     with pytest.raises(pinball.UserError, match="render size"):
         pinball.make("single", render_width=100000).render()
-    with pytest.raises(ValueError, match="no options"):
+    with pytest.raises(ValueError, match=r"unknown option\(s\) 'x' \(known: ball\)"):
         pinball.make("single").reset(options={"x": 1})
+    with pytest.raises(ValueError, match="'reset_mask'.*'x'.*known: ball"):
+        pinball.make("single").reset(options={"x": 1, "reset_mask": None, "ball": 2})
+    with pytest.raises(TypeError, match="options must be a dict"):
+        pinball.make("single").reset(options=[("ball", 1)])
+    with pytest.raises(TypeError, match=r"options\['ball'\] must be an int"):
+        pinball.make("single").reset(options={"ball": 1.5})
+    with pytest.raises(ValueError, match="unknown option.*'ball'.*known: reset_mask"):
+        pinball.VectorEnv(2, "single").reset(options={"ball": 1})
+    with pytest.raises(ValueError, match="unknown autoreset_mode 'later'"):
+        pinball.VectorEnv(2, "single", autoreset_mode="later")
 
 
 def test_bad_vector_arguments():

@@ -54,7 +54,24 @@ FAKE_GYMNASIUM = textwrap.dedent('''
         return getattr(importlib.import_module(module), name)(**{**spec.kwargs, **kwargs})
 
     class Env:
-        pass
+        _np_random = None
+
+        def reset(self, *, seed=None, options=None):
+            if seed is not None:
+                import numpy as np
+                self._np_random = np.random.default_rng(seed)
+
+    class vector:
+        import enum
+
+        class AutoresetMode(enum.Enum):
+            NEXT_STEP = "NextStep"
+            SAME_STEP = "SameStep"
+            DISABLED = "Disabled"
+
+        class VectorEnv:
+            def reset(self, *, seed=None, options=None):
+                pass
 
     class spaces:
         class Box:
@@ -73,7 +90,11 @@ def test_with_gymnasium_installed_pinball_registers_ids_and_uses_its_spaces(tmp_
     (tmp_path / "gymnasium.py").write_text(FAKE_GYMNASIUM)
     code = textwrap.dedent('''
         import gymnasium, pinball
-        assert set(gymnasium.registry) == {"pinball/Single-v0", "pinball/Composite-v0"}
+        assert set(gymnasium.registry) == set(pinball.ENV_IDS) == {
+            f"pinball/{t}{a}-v0" for t in ("Single", "Composite", "Arcade")
+            for a in ("", "-player")}
+        assert gymnasium.registry["pinball/Arcade-player-v0"].kwargs == {
+            "table": "arcade", "actions": "player"}
         env = gymnasium.make("pinball/Composite-v0", seed=3, render_mode="rgb_array")
         assert isinstance(env, gymnasium.Env) and env.table == "composite"
         assert isinstance(env.observation_space, gymnasium.spaces.Box)
@@ -81,6 +102,8 @@ def test_with_gymnasium_installed_pinball_registers_ids_and_uses_its_spaces(tmp_
         assert isinstance(env.action_space, gymnasium.spaces.Discrete)
         vec = pinball.VectorEnv(2, "single", seed=1)
         assert isinstance(vec.action_space, gymnasium.spaces.MultiDiscrete)
+        assert isinstance(vec, gymnasium.vector.VectorEnv)
+        assert vec.metadata["autoreset_mode"] is gymnasium.vector.AutoresetMode.SAME_STEP
         obs, info = env.reset()
         print("ok", obs.shape)
     ''')

@@ -14,7 +14,7 @@ def play_singles(table, seeds, actions):
     out = []
     for a in actions:
         step = {k: [] for k in ("obs", "reward", "terminated", "truncated", "ticks", "final_obs",
-                                "score", "reset_reward", "episode")}
+                                "score", "reset_reward", "ball")}
         for i, e in enumerate(envs):
             o, r, te, tr, info = e.step(int(a[i]))
             step["final_obs"].append(o)
@@ -24,7 +24,7 @@ def play_singles(table, seeds, actions):
                 o, rinfo = e.reset()
                 step["reset_reward"][-1] = rinfo["reward"]
             for k, v in (("obs", o), ("reward", r), ("terminated", te), ("truncated", tr),
-                         ("ticks", info["ticks"]), ("episode", e.episode)):
+                         ("ticks", info["ticks"]), ("ball", e.episode)):
                 step[k].append(v)
         out.append({k: np.array(v) for k, v in step.items()})
     return obs, out
@@ -49,7 +49,7 @@ def test_vector_env_equals_n_single_envs_bit_for_bit(table, n, threads):
         assert np.array_equal(reward, s["reward"])
         assert np.array_equal(terminated, s["terminated"])
         assert np.array_equal(truncated, s["truncated"])
-        for k in ("ticks", "final_obs", "score", "reset_reward", "episode"):
+        for k in ("ticks", "final_obs", "score", "reset_reward", "ball"):
             assert np.array_equal(info[k], s[k]), k
         ended += int(np.sum(terminated | truncated))
     assert ended >= 2 * n
@@ -66,7 +66,7 @@ def test_final_obs_is_the_ended_balls_last_and_obs_the_next_balls_first():
             assert info["final_obs"][i][4] == 0.0  # out of play
             assert obs[i][4] == 1.0  # the new ball at its first decision
             assert pinball.BALL_ENDS[info["ball_end"][i]] == "drain"
-            assert info["episode"][i] == 1
+            assert info["ball"][i] == 1
             not_done = ~done
             assert np.array_equal(info["final_obs"][not_done], obs[not_done])
             return
@@ -83,7 +83,7 @@ def test_explicit_seeds_and_reseeding_with_reset():
     again, _ = vec.reset(seed=[10, 11, 12])
     assert np.array_equal(again, obs)
     nxt, info = vec.reset()  # the next ball of each env
-    assert list(info["episode"]) == [1, 1, 1]
+    assert list(info["ball"]) == [1, 1, 1]
     assert np.array_equal(nxt[1], _second_ball(11))
     vec.reset(seed=4)
     assert vec.seeds == [pinball.derive_seed(4, i) for i in range(3)]
