@@ -89,6 +89,8 @@ struct Soak {
        << w.ball_position().x() << ", " << w.ball_position().y() << "), velocity ("
        << w.ball_velocity().x() << ", " << w.ball_velocity().y() << ")";
     reports.push_back(os.str());
+    // At once as well: a long soak stopped early (or killed) still says what it found.
+    std::fprintf(stderr, "soak: violation: %s\n", reports.back().c_str());
   }
 
   // The invariants after one step (or flipper move). Returns false if the ball must stop.
