@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../test_tables.hpp"
+#include "pinball/physics/invariants.hpp"
 
 namespace pinball {
 namespace {
@@ -104,6 +105,57 @@ TEST(SweptCollision, BouncesNeverAddEnergyWithoutKick) {
     }
   }
   EXPECT_GT(bounces, 300u);
+}
+
+// Issue 28's soak (single table, seed 28, ball 5360): a ball sliding down the inside of the
+// target's guard arc at 5.6 m/s, touching it, with 1.5e-7 m/s of its velocity away from the
+// face, was found by no contact test and ended the step 0.4 mm inside the wall. The exact
+// state, then the same kind of start all round the arc's inside: touching, fast along the face,
+// a hair away from it or into it; one step never leaves the ball inside the arc.
+TEST(SweptCollision, ABallSlidingAlongTheInsideOfAnArcNeverEndsInIt) {
+  const TableSpec t = load_table(shipped("single"));
+  {
+    World w(t, 1);
+    w.place_ball(Vec2(0.19850000153700659, 0.62001101923410262),
+                 Vec2(-0.0015638698106415522, -5.6059118575160678));
+    InvariantChecker c(w);
+    w.step();
+    const auto bad = c.check();
+    EXPECT_FALSE(bad) << *bad;
+  }
+  const Shape* guard = nullptr;
+  World probe(t, 1);
+  for (const Shape& s : probe.static_shapes()) {
+    if (s.kind == ShapeKind::kArc && s.radius < 0.1) guard = &s;
+  }
+  ASSERT_NE(guard, nullptr);
+  const double rho = guard->radius - guard->half_thickness - t.ball_radius;
+  Rng rng(28);
+  int tried = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double a = guard->start + rng.uniform(0.05, 0.95) * guard->span;
+    const Vec2 radial(std::cos(a), std::sin(a));
+    // On the face, or a hair into it (up to 0.1 nm: as rounding leaves a ball that touches).
+    const Vec2 p = guard->a + radial * (rho + rng.uniform(0, 1e-10));
+    const double along = rng.uniform(0.5, 12.0) * (rng.uniform(0, 1) < 0.5 ? -1 : 1);
+    const double away = rng.uniform(-1e-6, 1e-6);  // m/s, towards the centre when > 0
+    World w(t, 1);
+    bool free = true;
+    for (const Shape& s : w.static_shapes()) {
+      if (&s - &w.static_shapes()[0] != guard - &probe.static_shapes()[0]) {
+        free = free && signed_distance(p, s) > t.ball_radius + 1e-3;
+      }
+    }
+    if (!free) continue;
+    ++tried;
+    w.place_ball(p, perp(radial) * along - radial * away);
+    InvariantChecker c(w);
+    w.step();
+    const auto bad = c.check();
+    ASSERT_FALSE(bad) << "start " << k << " at " << rad_to_deg(a) << " deg, " << along
+                      << " m/s along, " << away << " m/s away: " << *bad;
+  }
+  EXPECT_GT(tried, 1000);
 }
 
 // The single table's left flipper, for the flipper tests.
@@ -241,7 +293,7 @@ TEST(Determinism, SameSeedSameBitsDifferentSeedDifferentRun) {
   EXPECT_NE(a, scripted_run(43));
   // Golden value: pins the physics bit for bit. If you change the physics on purpose, update
   // it (and say so in the commit); if it changes by accident, something broke determinism.
-  EXPECT_EQ(a, 0x34eb2822e14fbd4cull) << std::hex << "golden hash is now 0x" << a;
+  EXPECT_EQ(a, 0x0f014fc0365371aaull) << std::hex << "golden hash is now 0x" << a;
 }
 
 }  // namespace

@@ -291,8 +291,13 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   s.launch_key();
   s.advance(1.05);
   s.launch_release();
-  ASSERT_TRUE(run_until(
-      s, [&] { return s.game().game_over(); }, 600));
+  // Played out: a ball it shoots again (an extra ball earned) is plunged again too.
+  for (int k = 0; k < 10 && !s.game().game_over(); ++k) {
+    run_until(
+        s, [&] { return s.game().game_over() || s.game().waiting_for_launch(); }, 600);
+    if (s.game().waiting_for_launch()) full_plunge(s);
+  }
+  ASSERT_TRUE(s.game().game_over());
   if (s.game().score() <= s.bests().game->score) {
     EXPECT_FALSE(s.entering_initials());
   }
