@@ -198,13 +198,16 @@ std::optional<Hit> arc_hit(const Vec2& p, const Vec2& v, double r, const Vec2& c
       if (nn.dot(v) < -kApproachEpsilon) return Hit{0.0, nn, std::max(0.0, R - dist), inner};
       // Touching the concave face and moving along it: any straight move leaves through the
       // wall at once, however slowly, so it is a (grazing) contact now. So is a move a little
-      // away from the face that comes back to it within the step (the chord from a point of
-      // the circle meets it again after -2 d.v / v^2): a ball sliding at 5.6 m/s with 1.5e-7
-      // m/s of it away from the face was otherwise found by no test, and ended the step
-      // 0.4 mm inside the wall (issue 28's soak, single table, seed 28).
+      // away from the face from a centre on or just beyond the inner face's circle (r_in, by
+      // rounding) whose chord never gets inside that circle (b^2 < a c0: the exit test below
+      // has no root to find): a ball sliding at 5.6 m/s with 1.5e-7 m/s of it away from the
+      // face was found by no test and ended the step 0.4 mm inside the wall (issue 28's soak,
+      // single table, seed 28). A chord that does get inside is left to the exit test, which
+      // finds where it comes back to the face.
       // (Not at an end of the arc moving off it: there the wall stops and the ball goes free.)
+      const double r_in = radius - R, c0 = d.squaredNorm() - r_in * r_in, b = d.dot(v);
       if (inner && v.squaredNorm() > 0 &&
-          (nn.dot(v) < kApproachEpsilon || -2 * d.dot(v) <= v.squaredNorm() * t_max) &&
+          (nn.dot(v) < kApproachEpsilon || (c0 >= 0 && b * b - v.squaredNorm() * c0 < 0)) &&
           arc_holds_direction(d + unit_v() * 1e-7, centre, e0, e1, span)) {
         return Hit{0.0, nn, std::max(0.0, R - dist), true};
       }

@@ -293,7 +293,7 @@ TEST(Determinism, SameSeedSameBitsDifferentSeedDifferentRun) {
   EXPECT_NE(a, scripted_run(43));
   // Golden value: pins the physics bit for bit. If you change the physics on purpose, update
   // it (and say so in the commit); if it changes by accident, something broke determinism.
-  EXPECT_EQ(a, 0x0f014fc0365371aaull) << std::hex << "golden hash is now 0x" << a;
+  EXPECT_EQ(a, 0x34eb2822e14fbd4cull) << std::hex << "golden hash is now 0x" << a;
 }
 
 }  // namespace
