@@ -702,19 +702,18 @@ World::Slide World::slide_along(int k, double& remaining, double gravity_y, Foun
 
 void World::step() {
   if (!ball_in_play()) return;
+  // A flipper stopped short by a pinned ball goes on once the ball has moved clear of it.
+  for (int s = 0; s < 2; ++s) {
+    if (flipper_short(s) && ball_clear_of_flipper(s)) resume_flipper(s);
+  }
+  if (!ball_in_play()) return;
   const double dt = spec_.time_step;
   advance(dt, true);
   ball_time_ += dt;
   ++steps_;
 
-  const double r = spec_.ball_radius;
-  // Below the drain line first: a fast ball may cross it and end the step beyond a side wall's
-  // end, and that ball drained. Then off the table, or not a number (every comparison with NaN
-  // is false; -inf is below the drain).
-  if (p_.y() < spec_.drain_y) {
-    end_ball(BallEnd::kDrained);
-  } else if (!(p_.x() >= -r && p_.x() <= spec_.width + r && p_.y() <= spec_.height + r)) {
-    end_ball(BallEnd::kEscaped);
+  if (ended_off_table()) {
+    // drained or escaped
   } else if (ball_time_ >= time_limit_) {
     end_ball(BallEnd::kTimeout);
   } else {
@@ -726,6 +725,21 @@ void World::step() {
       end_ball(BallEnd::kStuck);
     }
   }
+}
+
+bool World::ended_off_table() {
+  const double r = spec_.ball_radius;
+  // Below the drain line first: a fast ball may cross it and end the step beyond a side wall's
+  // end, and that ball drained. Then off the table, or not a number (every comparison with NaN
+  // is false; -inf is below the drain).
+  if (p_.y() < spec_.drain_y) {
+    end_ball(BallEnd::kDrained);
+  } else if (!(p_.x() >= -r && p_.x() <= spec_.width + r && p_.y() <= spec_.height + r)) {
+    end_ball(BallEnd::kEscaped);
+  } else {
+    return false;
+  }
+  return true;
 }
 
 void World::set_angle(int side, double angle) {
@@ -748,6 +762,12 @@ void World::carry(int side, double at, double next) {
   if (!(t > 0)) return;
   const Vec2 axis = flipper_axis(side, next);
   const double r = spec_.ball_radius;
+  // The gap is kCarryGap over a whole slice, its share of it over a shorter one (the last slice
+  // before `to` may be as short as rounding makes it: a fixed gap over it asked 1e8 m/s).
+  const double gap = kCarryGap * std::min(1.0, std::abs(next - at) / kSweepSlice);
+  // No point of the flipper moves faster than this: what the push may give the ball at most.
+  const double fastest = f.omega * (f.length + std::max(f.base_radius, f.tip_radius) + r);
+  const Vec2 v0 = v_;
   // Where the ball would be when the flipper stands at `next`, if nothing stops it: not inside
   // the flipper there. The normal changes a little with the push; a few rounds settle it.
   for (int round = 0; round < 3; ++round) {
@@ -755,9 +775,12 @@ void World::carry(int side, double at, double next) {
     Vec2 n;
     const double d =
         flipper_distance(q, f.pivot, f.length, f.base_radius, f.tip_radius, axis, &n) - r;
-    if (d >= kCarryGap) return;
-    v_ += n * ((kCarryGap - d) / t);
+    if (d >= gap) break;
+    v_ += n * ((gap - d) / t);
   }
+  const Vec2 dv = v_ - v0;
+  const double push = dv.norm();
+  if (push > fastest) v_ = v0 + dv * (fastest / push);
 }
 
 // Instant, as in the paper: the flipper is at once where it first touches the ball (exactly:
@@ -786,6 +809,12 @@ double World::sweep_flipper(int side, double from, double to) {
   int strikes = 0, stalls = 0;
   bool first = true;
   while (sgn * (to - angle) > 0) {
+    // Within a nanoradian of the end (a touch found there by rounding): at the end. The ball is
+    // then inside the flipper by rounding at most, which the push-out takes care of.
+    if (!first && sgn * (to - angle) <= 1e-9) {
+      set_angle(side, to);
+      return to;
+    }
     if ((p_ - f.pivot).norm() > reach + kContactSlop) {
       set_angle(side, to);
       if (!first) advance(std::abs(to - angle) / f.omega, false);
@@ -803,7 +832,10 @@ double World::sweep_flipper(int side, double from, double to) {
       stalls = 0;
       continue;
     }
-    stalls = (!first && sgn * (*touch - angle) < kStallTurn) ? stalls + 1 : 0;
+    // No headway: less than kStallTurn on, or (a slice cut short by the sweep's end) less
+    // than a hundredth of the slice.
+    const double stall_turn = std::min(kStallTurn, 0.01 * std::abs(next - angle));
+    stalls = (!first && sgn * (*touch - angle) <= stall_turn) ? stalls + 1 : 0;
     first = false;
     angle = *touch;
     set_angle(side, angle);
@@ -886,6 +918,14 @@ void World::set_flipper(int side, bool up) {
     if (to != angle_[side]) set_angle(side, to);
     return;
   }
+  turn_flipper(side, from, to);
+  // The other flipper, held but stopped short by a ball pinned against this one, goes on up
+  // once this move has freed it (as its solenoid would).
+  const int o = 1 - side;
+  if (ball_in_play() && flipper_short(o)) resume_flipper(o);
+}
+
+void World::turn_flipper(int side, double from, double to) {
   // The sweep is a source of energy: what it gave is what it changed (its strikes, and the
   // struck ball's flight while the flipper finishes, in which no time passes and gravity does
   // not act). A push out of a solid afterwards is not.
@@ -893,7 +933,26 @@ void World::set_flipper(int side, bool up) {
   const double end = sweep_flipper(side, from, to);
   if (end != angle_[side]) set_angle(side, end);
   energy_supplied_ = supplied + (energy() - e0);
-  if (ball_in_play()) push_out_of_everything();
+  // The struck ball's flight may have taken it out through the drain (or off the table).
+  if (!ended_off_table()) push_out_of_everything();
+}
+
+bool World::ball_clear_of_flipper(int side) const {
+  const FlipperSpec& f = spec_.flippers[side];
+  return flipper_distance(p_, f.pivot, f.length, f.base_radius, f.tip_radius, pose_[side].axis,
+                          nullptr) -
+             spec_.ball_radius >
+         1e-6;
+}
+
+bool World::flipper_short(int side) const {
+  const FlipperSpec& f = spec_.flippers[side];
+  return !same_bits(angle_[side], up_[side] ? f.up_angle : f.rest_angle);
+}
+
+void World::resume_flipper(int side) {
+  const FlipperSpec& f = spec_.flippers[side];
+  turn_flipper(side, angle_[side], up_[side] ? f.up_angle : f.rest_angle);
 }
 
 void World::save(State& out) const {

@@ -402,7 +402,12 @@ TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
 
 // Every hostile table, played by a do-nothing ball and a flailing one (both flippers pressed
 // and released every decision interval while the ball is in the control region), every step
-// and every press checked.
+// and every press checked. On a table with [nudge], every other flailing ball nudges instead:
+// at each decision in the control region it holds the flipper on the ball's side up (for two
+// decisions in three, then lets it fall) and, while it is up, nudges the ball at the table's
+// nudge speed in each of the next three steps (a burst at a raised flipper), to the right, to
+// the left or up the table, the direction changing from one burst to the next. The World
+// applies a nudge as the Game does, with no tilt.
 class Hostile : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Hostile, EveryStepAndPressIsClean) {
@@ -412,15 +417,35 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
   InvariantChecker c(w);
   const int balls = pinball_test::cases(t.time_step < 1e-4 ? 4 : 120);
   const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
-  std::int64_t steps = 0;
+  const double n = t.nudge.speed;
+  const Vec2 nudges[3] = {Vec2(n, 0), Vec2(-n, 0), Vec2(0, n)};
+  const double middle = 0.5 * (t.flippers[kLeft].pivot.x() + t.flippers[kRight].pivot.x());
+  std::int64_t steps = 0, nudged = 0;
   int ends[5] = {0, 0, 0, 0, 0};
   for (int ball = 0; ball < balls; ++ball) {
     const bool flail = ball % 2 == 1;
+    const bool nudge = flail && n > 0 && ball % 4 == 3;
     w.reset(derive_seed(21, static_cast<std::uint64_t>(ball)));
     w.launch();
     c.restart();
+    int burst = 0;  // nudges still to come in this burst, one a step
+    int decisions = 0, bursts = 0;
     for (std::int64_t k = 0; w.ball_in_play(); ++k) {
-      if (flail && k % every == 0 && t.control.contains(w.ball_position())) {
+      if (nudge && k % every == 0 && t.control.contains(w.ball_position())) {
+        const int side = w.ball_position().x() < middle ? kLeft : kRight;
+        const int want = decisions % 3 != 2 ? side : -1;
+        for (int s = 0; s < 2 && w.ball_in_play(); ++s) {
+          if (w.flipper_up(s) == (s == want)) continue;
+          w.set_flipper(s, s == want);
+          const auto bad = c.check();
+          ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
+        }
+        if (want >= 0) {
+          burst = 3;
+          ++bursts;
+        }
+        ++decisions;
+      } else if (flail && !nudge && k % every == 0 && t.control.contains(w.ball_position())) {
         for (int side = 0; side < 2 && w.ball_in_play(); ++side) {
           w.set_flipper(side, true);
           auto bad = c.check();
@@ -430,6 +455,14 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
           ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
         }
       }
+      if (burst > 0 && w.ball_in_play()) {
+        --burst;
+        ++nudged;
+        w.nudge(nudges[bursts % 3]);
+        const auto bad = c.check();
+        ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " nudge at step " << k << ": "
+                          << *bad;
+      }
       w.step();
       ++steps;
       const auto bad = c.check();
@@ -438,8 +471,97 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
     ends[static_cast<int>(w.ball_end())]++;
   }
   EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
-  std::cout << "[ info ] " << GetParam() << ": " << balls << " balls, " << steps << " steps: drain "
-            << ends[1] << ", timeout " << ends[2] << ", stuck " << ends[3] << ", escaped 0\n";
+  if (n > 0) {
+    EXPECT_GT(nudged, 0) << GetParam() << ": no ball was nudged";
+  }
+  std::cout << "[ info ] " << GetParam() << ": " << balls << " balls, " << steps << " steps";
+  if (n > 0) std::cout << ", " << nudged << " nudges";
+  std::cout << ": drain " << ends[1] << ", timeout " << ends[2] << ", stuck " << ends[3]
+            << ", escaped 0\n";
+}
+
+// Found by `pinball soak` over the hostile tables (issue 28) and fixed in the World: a struck
+// ball's flight that leaves through the drain ends the ball (drained); carry() asks no more
+// than the flipper's fastest surface moves, and a gap in proportion to the slice; a held flipper
+// stopped short by a pinned ball goes on once the ball is freed. Hostile.* above, whose
+// do-nothing and flailing balls do not meet them, passed before the fixes too; each test below
+// is the World-level reproduction of the soak's ball (each failed before its fix).
+//
+// kick-20-thin (`pinball soak --table tests/physics/hostile/kick-20-thin.toml --balls 500
+// --seed 1`, ball 291, flail, ball seed 1572900717546672566, step 10075; and 3 balls of the
+// soak over every hostile table with `--balls 20000 --seed 1`): a ball leaves the lane between
+// the two kicking walls at 204 m/s, and a press of the right flipper strikes it near the tip;
+// its flight while the flipper finishes the sweep (no step, so no drain test) carries it 1.3 m,
+// out through the drain line and past the left edge: "the ball at (-0.586626, -0.905994) is
+// outside the playfield" (here, from the state before the press: (-0.136007, -1.102746)).
+TEST(FlipperPress, AFastBallStruckAboveTheDrainIsNotCarriedOffTheTable) {
+  const TableSpec t = load_table(std::string(PINBALL_HOSTILE_DIR) + "/kick-20-thin.toml");
+  World w(t, 1);
+  w.place_ball(Vec2(0.24959689597726009, 0.15916434070515403),
+               Vec2(77.901971010320807, -191.16779433650314));
+  InvariantChecker c(w);
+  w.set_flipper(kRight, true);
+  const auto bad = c.check();
+  EXPECT_FALSE(bad) << *bad;
+}
+
+// drop-inlanes, and the shipped arcade table (`pinball soak --table
+// tests/physics/hostile/drop-inlanes.toml --agents dqn --balls 200 --seed 1`, the learning dqn's
+// ball 28, step 19456): the ball rests on the raised right flipper near its base, 0.05 mm
+// above it; the dqn taps the held flipper (release, then press, in one tick) and the press sends
+// the ball off at 1.35e8 m/s. The World counts the 9.1e15 J/kg as the flipper's, so the checker
+// passes it, and the next step takes the ball 64 km away, below the drain, where it ends
+// "drain". On arcade one learning dqn lane does this in 3 of 3,000 balls. What gives it away in
+// the soak comes later: the World's energy ledger (energy_supplied(), a running total) then
+// holds about 1e15, whose rounding (0.25 J/kg) makes every later ball on that lane (from ball
+// 29 on) fail the energy check by 0.04 to 0.95 J/kg.
+TEST(FlipperPress, ATapOfAHeldFlipperUnderARestingBallGivesItAFlippersSpeed) {
+  const TableSpec t = load_table(shipped("arcade"));
+  World w(t, 1);
+  w.place_ball(Vec2(0.45, 0.6), Vec2(0, 0));  // out of the way while the flippers go up
+  w.set_flipper(kLeft, true);
+  w.set_flipper(kRight, true);
+  w.place_ball(Vec2(0.3330871816657815, 0.17321692313124448),
+               Vec2(0.12301485143117985, -0.05919981779608674));
+  InvariantChecker c(w);
+  w.set_flipper(kRight, false);
+  w.set_flipper(kRight, true);
+  const auto bad = c.check();
+  EXPECT_FALSE(bad) << *bad;
+  // A flipper gives at most its surface speed (the tip: omega (length + tip radius), 6.5 m/s
+  // here), about doubled by the bounce, to a ball at rest.
+  EXPECT_LT(w.ball_velocity().norm(), 20.0)
+      << "v = (" << w.ball_velocity().x() << ", " << w.ball_velocity().y() << ")";
+}
+
+// huge-ball (`pinball soak` over every hostile table, `--balls 1320 --seed 1`: ball 1319, the
+// learning dqn, step 7696, on the working tree between d110e40 and 4d18e89; at 85c619f the soak
+// no longer meets it, but this state, restored from that soak's World with its RNG, still
+// fails): the 12 cm ball lies between the flippers with the right one up. The dqn holds the left
+// and lets the right go (one tick). The left press meets the ball held against the raised right
+// flipper and stops at -54.4 degrees (the ball is pinned, rightly); the right release then
+// strikes the ball away at 11.7 m/s, and the left flipper, still held, stays at -54.4 degrees
+// beside a free ball: "the left flipper stopped at -54.358 deg, short of 28.000 deg, against a
+// free ball (21.936 mm from any other solid)".
+TEST(FlipperPinned, AHeldFlipperStoppedByAPinnedBallGoesOnUpOnceTheBallIsFreed) {
+  const TableSpec t = load_table(std::string(PINBALL_HOSTILE_DIR) + "/huge-ball.toml");
+  World w(t, 1);
+  w.place_ball(Vec2(0.3, 0.8), Vec2(0, 0));
+  w.set_flipper(kRight, true);
+  World::State s = w.snapshot();
+  s.rng = {5469424315091739431u, 8597800224382766553u, 17132008995187440382u,
+           13978803697459998377u};
+  s.p = Vec2(0.21558649438601443, 0.16294835770744201);
+  s.v = Vec2(1.7623187877713899, -2.6344780379838788);
+  s.ball_time = 7.696;
+  s.stuck_anchor = s.p;
+  s.stuck_since = s.ball_time;
+  w.restore(s);
+  InvariantChecker c(w);
+  w.set_flipper(kLeft, true);  // the dqn's "hold left": left first, then right
+  w.set_flipper(kRight, false);
+  const auto bad = c.check();
+  EXPECT_FALSE(bad) << *bad;
 }
 
 std::vector<std::string> hostile_tables() {
@@ -451,6 +573,10 @@ std::vector<std::string> hostile_tables() {
   return out;
 }
 
+// Every table in tests/physics/hostile/, found by name when the binary lists its tests (so a new
+// table is a new test after the next build). Two of them, kick-20-thin and drop-inlanes, make
+// `pinball soak` (Game-level agents) report violations that these balls did not meet: see the
+// reproductions above.
 INSTANTIATE_TEST_SUITE_P(Tables, Hostile, ::testing::ValuesIn(hostile_tables()),
                          [](const auto& info) {
                            std::string n = info.param;

@@ -218,6 +218,16 @@ class World {
   // (`to`, or short of it where it pinned the ball).
   double sweep_flipper(int side, double from, double to);
   void strike(int side, double omega);
+  // Turns flipper `side` from `from` to `to` (sweep_flipper), counting the energy it gave, and
+  // ends the ball if the struck ball's flight took it off the table; pushes it out otherwise.
+  void turn_flipper(int side, double from, double to);
+  // Whether flipper `side` stands short of where it is meant to be (up or at rest): stopped by
+  // a pinned ball. resume_flipper turns it on from there.
+  bool flipper_short(int side) const;
+  void resume_flipper(int side);
+  bool ball_clear_of_flipper(int side) const;
+  // The drain and escape tests (step() and a flipper's move): true if the ball ended.
+  bool ended_off_table();
   // After a strike at angle `at`: the ball is given at least the speed that keeps it clear of
   // flipper `side` when that has turned on to `next` (the flipper's surface speed where it
   // pushes), so that a flipper always moves a free ball, wherever it touches it.
