@@ -330,6 +330,7 @@ void World::remove_ball() {
     angle_[s] = spec_.flippers[s].rest_angle;
     build_flipper(s);
   }
+  any_short_ = false;
 }
 
 void World::place_ball(const Vec2& position, const Vec2& velocity) {
@@ -702,11 +703,14 @@ World::Slide World::slide_along(int k, double& remaining, double gravity_y, Foun
 
 void World::step() {
   if (!ball_in_play()) return;
-  // A flipper stopped short by a pinned ball goes on once the ball has moved clear of it.
-  for (int s = 0; s < 2; ++s) {
-    if (flipper_short(s) && ball_clear_of_flipper(s)) resume_flipper(s);
+  // A flipper stopped short by a pinned ball goes on once the ball has moved clear of it (one
+  // flag read a step: the hot path).
+  if (any_short_) {
+    for (int s = 0; s < 2; ++s) {
+      if (flipper_short(s) && ball_clear_of_flipper(s)) resume_flipper(s);
+    }
+    if (!ball_in_play()) return;
   }
-  if (!ball_in_play()) return;
   const double dt = spec_.time_step;
   advance(dt, true);
   ball_time_ += dt;
@@ -916,6 +920,7 @@ void World::set_flipper(int side, bool up) {
   up_[side] = up;
   if (!ball_in_play()) {
     if (to != angle_[side]) set_angle(side, to);
+    any_short_ = flipper_short(0) || flipper_short(1);
     return;
   }
   turn_flipper(side, from, to);
@@ -933,6 +938,7 @@ void World::turn_flipper(int side, double from, double to) {
   const double end = sweep_flipper(side, from, to);
   if (end != angle_[side]) set_angle(side, end);
   energy_supplied_ = supplied + (energy() - e0);
+  any_short_ = flipper_short(0) || flipper_short(1);
   // The struck ball's flight may have taken it out through the drain (or off the table).
   if (!ended_off_table()) push_out_of_everything();
 }
@@ -1006,6 +1012,7 @@ void World::restore(const State& s) {
     angle_[side] = s.angle[side];
     build_flipper(side);
   }
+  any_short_ = flipper_short(0) || flipper_short(1);
 }
 
 std::uint64_t World::state_hash() const {

@@ -327,6 +327,9 @@ class World {
   double stuck_since_ = 0;
   std::array<bool, 2> up_{false, false};
   std::array<double, 2> angle_{0, 0};
+  // Whether either flipper stands short (flipper_short): set where an angle changes, read by
+  // step(). Derived from up_ and angle_, so not in a snapshot (restore() recomputes it).
+  bool any_short_ = false;
   // A flipper's outline at one angle: its axis (cos, sin), the four shapes and their box
   // (grown by the ball's radius).
   struct FlipperPose {
