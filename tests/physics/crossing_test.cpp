@@ -291,11 +291,18 @@ std::optional<std::string> first_difference_with_and_without_open_flight(
 }
 
 void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
-                                              int balls) {
+                                              int balls, int at_most = 0) {
   std::uint64_t moves = 0;
   std::int64_t steps = 0;
-  const auto diff = first_difference_with_and_without_open_flight(t, name, balls, 0, moves, steps);
+  auto diff = first_difference_with_and_without_open_flight(t, name, balls, 0, moves, steps);
   ASSERT_FALSE(diff) << "open flight changed the game at " << *diff;
+  // A table where open flight is rare (heavy-elastic: 4 of 6,555 steps in 30 balls) may show
+  // none in the sanitized suite's third of the balls: then the whole count, so that the
+  // comparison is never vacuous.
+  if (moves == 0 && at_most > balls) {
+    diff = first_difference_with_and_without_open_flight(t, name, at_most, 0, moves, steps);
+    ASSERT_FALSE(diff) << "open flight changed the game at " << *diff;
+  }
   EXPECT_GT(moves, 0u) << name;
   std::cout << "[ info ] " << name << ": " << steps << " steps, "
             << 100.0 * static_cast<double>(moves) / static_cast<double>(steps)
@@ -313,8 +320,9 @@ TEST(OpenFlight, ChangesNothingOnTheHostileTables) {
   for (const auto& e : std::filesystem::directory_iterator(PINBALL_HOSTILE_DIR)) {
     if (e.path().extension() != ".toml") continue;
     const TableSpec t = load_table(e.path().string());
-    expect_same_with_and_without_open_flight(t, e.path().stem().string(),
-                                             pinball_test::cases(t.time_step < 1e-4 ? 2 : 30));
+    const int n = t.time_step < 1e-4 ? 2 : 30;
+    expect_same_with_and_without_open_flight(t, e.path().stem().string(), pinball_test::cases(n),
+                                             n);
   }
 }
 
