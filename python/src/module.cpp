@@ -40,13 +40,11 @@ std::uint64_t random_seed() {
   return (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
 }
 
-// An int in [0, 2**64 - 1] (Python int or numpy integer; not bool), or None: a fresh random
-// seed from the operating system.
-std::uint64_t to_seed(const py::handle& h, const char* what) {
-  if (h.is_none()) return random_seed();
+// A Python or numpy integer (not bool) in [0, 2**64 - 1]; `expected` says what was wanted in
+// the type error.
+std::uint64_t to_u64(const py::handle& h, const char* what, const char* expected) {
   if (py::isinstance<py::bool_>(h) || !PyIndex_Check(h.ptr())) {
-    throw py::type_error(std::string(what) + " must be an int in [0, 2**64 - 1] or None, not " +
-                         type_name(h));
+    throw py::type_error(std::string(what) + " must be " + expected + ", not " + type_name(h));
   }
   const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
   if (!v) throw py::error_already_set();
@@ -57,6 +55,12 @@ std::uint64_t to_seed(const py::handle& h, const char* what) {
                           py::str(v).cast<std::string>());
   }
   return x;
+}
+
+// An int in [0, 2**64 - 1], or None: a fresh random seed from the operating system.
+std::uint64_t to_seed(const py::handle& h, const char* what) {
+  if (h.is_none()) return random_seed();
+  return to_u64(h, what, "an int in [0, 2**64 - 1] or None");
 }
 
 // What the actions of `set` are, for messages: "0 (wait) or 1 (flip)", "in 0..N-1 (the player
@@ -179,18 +183,7 @@ py::object uint64_scalar(std::uint64_t v) {
 
 // A non-negative int (Python or numpy integer; not bool), for ball indices.
 std::uint64_t to_index(const py::handle& h, const char* what) {
-  if (py::isinstance<py::bool_>(h) || !PyIndex_Check(h.ptr())) {
-    throw py::type_error(std::string(what) + " must be an int >= 0, not " + type_name(h));
-  }
-  const py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
-  if (!v) throw py::error_already_set();
-  const unsigned long long x = PyLong_AsUnsignedLongLong(v.ptr());
-  if (x == static_cast<unsigned long long>(-1) && PyErr_Occurred()) {
-    PyErr_Clear();
-    throw py::value_error(std::string(what) + " must be in [0, 2**64 - 1], got " +
-                          py::str(v).cast<std::string>());
-  }
-  return x;
+  return to_u64(h, what, "an int >= 0");
 }
 
 // One environment (pinball.make wraps it).
