@@ -36,6 +36,7 @@ struct TrainOptions {
   GreedyOptions greedy;      // greedy.every == 0: no greedy curve
   std::string greedy_curve;  // where the greedy points go
   std::string small;         // also write the agent without its training-only state here
+  std::string best;          // the small agent at its best greedy point so far
 };
 
 void write_curve(const std::string& path, const TrainState& st) {
@@ -209,6 +210,8 @@ int run_train(const TrainOptions& o) {
   const TableSpec table = load_table(resolve_table(o.table));
   if (o.greedy.every > 0 && o.greedy_curve.empty())
     throw UserError("--greedy-every needs --greedy-curve FILE (where the greedy points go)");
+  if (!o.best.empty() && o.greedy.every == 0)
+    throw UserError("--best needs --greedy-every N (the greedy points it chooses among)");
   TrainState state;
   std::unique_ptr<LearningAgent> agent = start_or_resume(o, table, state);
   if (o.balls < state.balls_done) {
@@ -242,6 +245,7 @@ int run_train(const TrainOptions& o) {
   progress.t0 = progress.last_print = std::chrono::steady_clock::now();
   const std::uint64_t updates0 = agent->updates();
   TrainHooks hooks;
+  std::pair<std::int64_t, double> best{-1, 0};  // --best: this run's best greedy point
   std::uint64_t decisions = 0;
   hooks.decisions = &decisions;
   hooks.checkpoint_every = o.checkpoint_every;
@@ -255,8 +259,17 @@ int run_train(const TrainOptions& o) {
     hooks.greedy = o.greedy;
     hooks.greedy_last = greedy.points.empty() ? -1 : greedy.points.back().first;
     hooks.on_greedy = [&](const TrainState& st, const EvalResult& r) {
+      // --best: a point better than every earlier one (those of a resumed run included).
+      bool better = true;
+      for (const auto& p : greedy.points) better = better && r.stats.mean() > p.second;
       greedy.points.emplace_back(st.balls_done, r.stats.mean());
       greedy.write();
+      if (!o.best.empty() && better) {
+        agent->set_compact(true);
+        save_agent(o.best, *agent, table, st);
+        agent->set_compact(false);
+        best = {st.balls_done, r.stats.mean()};
+      }
     };
   }
   const bool finished = train(*agent, table, state, o.balls, hooks);
@@ -278,6 +291,16 @@ int run_train(const TrainOptions& o) {
     save_agent(o.small, *agent, table, state);
     if (!o.json)
       std::printf("  and the agent without its training-only state: %s\n", o.small.c_str());
+  }
+  if (!o.best.empty() && !o.json) {
+    if (best.first >= 0) {
+      std::printf(
+          "  best greedy point of this run: %lld balls, %.3f on the held-out balls; saved %s\n",
+          static_cast<long long>(best.first), best.second, o.best.c_str());
+    } else {
+      std::printf("  no greedy point of this run beat the earlier ones; %s is unchanged\n",
+                  o.best.c_str());
+    }
   }
   return 0;
 }
@@ -313,6 +336,9 @@ void add_train_command(CLI::App& app, Registry& registry) {
       ->capture_default_str();
   c->add_option("--greedy-curve", o->greedy_curve,
                 "Greedy-curve CSV: balls trained, greedy mean score on the held-out balls");
+  c->add_option("--best", o->best,
+                "Write the agent, small as with --small, at its best greedy point so far to this "
+                "file (model selection on the held-out balls; needs --greedy-every)");
   c->add_option("--small", o->small,
                 "At the end, also write the agent without what only training needs (dqn: the "
                 "replay, target network and optimiser) to this file: for eval, watch, shipping");

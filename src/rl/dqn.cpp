@@ -11,6 +11,10 @@ DqnAgent::DqnAgent(const TableSpec& table) : table_(table), dim_(Environment::st
   params_.declare("hidden", 128, 8, 1024, "units in each hidden layer", true);
   params_.declare("layers", 2, 1, 4, "hidden layers (ReLU)", true);
   params_.declare("lr", 2.5e-4, 1e-7, 1, "Adam step size");
+  params_.declare(
+      "lr_final", 0, 0, 1,
+      "Adam step size reached after lr_balls balls (linear; lr_balls 0: lr throughout)");
+  params_.declare("lr_balls", 0, 0, 1e9, "balls over which the step size falls to lr_final");
   params_.declare("grad_clip", 10, 0, 1e6, "global gradient-norm clip (0: off)");
   params_.declare("gamma", 0.99999, 0, 1,
                   "discount per physics tick (1 ms): a horizon of about 100 s");
@@ -44,11 +48,14 @@ void DqnAgent::configure() {
   target_every_ = params_.get_int("target_every");
   capacity_ = static_cast<std::size_t>(params_.get_int("replay"));
   learn_start_ = static_cast<std::size_t>(params_.get_int("learn_start"));
+  lr_[0] = params_.get("lr");
+  lr_[1] = params_.get("lr_final");
+  lr_[2] = params_.get("lr_balls");
   eps_[0] = params_.get("epsilon");
   eps_[1] = params_.get("epsilon_final");
   eps_[2] = params_.get("epsilon_balls");
   explore_nudge_ = params_.get("explore_nudge");
-  save_replay_ = params_.get_int("save_replay") != 0;
+  save_replay_ = configured_save_replay_ = params_.get_int("save_replay") != 0;
   std::vector<int> sizes{dim_};
   for (int l = 0; l < params_.get_int("layers"); ++l) sizes.push_back(params_.get_int("hidden"));
   sizes.push_back(n_actions_);
@@ -231,14 +238,15 @@ void DqnAgent::update() {
   }
   grads_.set_zero();
   net_.backward(dout_, ws_train_, grads_);
+  if (lr_[2] > 0) adam_.set_lr(linear_schedule(lr_[0], lr_[1], lr_[2], balls_trained_));
   adam_.step(net_, grads_);
   ++updates_;
   if (updates_ % static_cast<std::uint64_t>(target_every_) == 0) target_ = net_;
 }
 
-void DqnAgent::compact() {
-  params_.set("save_replay", 0);
-  save_replay_ = false;
+void DqnAgent::set_compact(bool small) {
+  save_replay_ = !small && configured_save_replay_;
+  params_.set("save_replay", save_replay_ ? 1 : 0);
 }
 
 DqnAgent::Entry DqnAgent::replay_entry(std::size_t i) const {

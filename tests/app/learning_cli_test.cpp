@@ -9,10 +9,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include "cli_run.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent_file.hpp"
 
 namespace {
 
@@ -107,6 +110,56 @@ TEST(TrainCli, GreedyCurveLeavesTheAgentUnchangedAndResumesToTheSameFile) {
       run("train --balls 10 --save " + dir() + "/g_none.agent" + base + " --greedy-every 5");
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.out.find("--greedy-curve"), std::string::npos) << none.out;
+}
+
+// --best keeps the agent of the best greedy point: a small file (dqn: no replay) whose balls
+// trained are those of the curve's best row, and the run's own --save is not changed by it.
+TEST(TrainCli, BestKeepsTheAgentOfTheBestGreedyPoint) {
+  const std::string save = dir() + "/b_run.agent", best = dir() + "/b_best.agent",
+                    curve = dir() + "/b_greedy.csv", plain = dir() + "/b_plain.agent";
+  const std::string base =
+      " --agent dqn --table single --seed 3 --set learn_start=64 --set batch=16"
+      " --set hidden=16 --set replay=2000";
+  const std::string greedy = " --greedy-every 30 --greedy-balls 20 --greedy-curve " + curve;
+  ASSERT_EQ(run("train --balls 120 --save " + plain + base).code, 0);
+  const Result r = run("train --balls 120 --save " + save + base + greedy + " --best " + best);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(save), slurp(plain));  // choosing a best point changes nothing in the run
+  // The best row of the curve (the first of equal ones).
+  std::istringstream rows(slurp(curve));
+  std::string line;
+  std::getline(rows, line);  // header
+  long best_balls = -1;
+  double best_mean = -1;
+  int points = 0;
+  while (std::getline(rows, line)) {
+    const auto c1 = line.find(',');
+    const long balls = std::stol(line.substr(0, c1));
+    const double mean = std::stod(line.substr(c1 + 1));
+    ++points;
+    if (mean > best_mean) best_mean = mean, best_balls = balls;
+  }
+  EXPECT_EQ(points, 5);  // 0, 30, 60, 90, 120
+  EXPECT_NE(r.out.find("best greedy point of this run: " + std::to_string(best_balls) + " balls"),
+            std::string::npos)
+      << r.out;
+  const pinball::TableSpec t =
+      pinball::load_table(std::string(PINBALL_TABLES_DIR) + "/single.toml");
+  const pinball::LoadedAgent a = pinball::load_agent(best, t, "dqn");
+  EXPECT_EQ(a.train.balls_done, best_balls);
+  EXPECT_LT(slurp(best).size(), slurp(save).size());  // small: the replay is not in it
+  // The best agent plays the held-out balls as the curve says.
+  const Result e =
+      run("eval --load " + best + " --table single --balls 20 --seed 29395908910085492");
+  ASSERT_EQ(e.code, 0) << e.out;
+  char want[64];
+  std::snprintf(want, sizeof want, "mean score per ball  %.3f", best_mean);
+  EXPECT_NE(e.out.find(want), std::string::npos) << want << "\n" << e.out;
+  // Without greedy points there is nothing to choose among.
+  const Result none =
+      run("train --balls 10 --save " + dir() + "/b_none.agent" + base + " --best " + best);
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.out.find("--best needs --greedy-every"), std::string::npos) << none.out;
 }
 
 TEST(TrainCli, NamesEveryLearningAgentWhenGivenOneThatDoesNotLearn) {

@@ -64,6 +64,27 @@ TEST(Dqn, LearnsAndUpdates) {
   EXPECT_GT(d.transitions(), 1000u);
 }
 
+// The step-size schedule: falling to 0 after the first ball freezes the network from then on,
+// while the same run without the schedule goes on changing; lr_final = lr is no schedule.
+TEST(Dqn, TheStepSizeFallsAsScheduled) {
+  const TableSpec t = load_table(shipped("arcade"));
+  auto network_after = [&](std::int64_t balls, std::vector<std::string> sets) {
+    sets.insert(sets.end(), kSmall.begin(), kSmall.end());
+    sets.push_back("learn_start=16");
+    auto a = learner("dqn", t, sets);
+    TrainState st;
+    start_training(*a, st, 5, 10);
+    train(*a, t, st, balls, TrainHooks{});
+    BinaryWriter w;
+    static_cast<DqnAgent&>(*a).network().save(w);
+    return w.bytes();
+  };
+  const std::vector<std::string> frozen = {"lr_final=0", "lr_balls=1"};
+  EXPECT_EQ(network_after(3, frozen), network_after(8, frozen));
+  EXPECT_NE(network_after(3, {}), network_after(8, {}));
+  EXPECT_EQ(network_after(8, {"lr_final=0.00025", "lr_balls=4"}), network_after(8, {}));
+}
+
 TEST(Dqn, ResumeContinuesExactly) {
   const TableSpec t = load_table(shipped("arcade"));
   const std::string path = ::testing::TempDir() + "/dqn_resume.agent";

@@ -40,7 +40,7 @@ class DqnAgent : public LearningAgent {
   void end_ball() override;
   void save_state(BinaryWriter& w) const override;
   void load_state(BinaryReader& r) override;
-  void compact() override;
+  void set_compact(bool small) override;
   void fill_overlay(const Observation& obs, OverlayInfo& info) const override;
 
   // Q(s, .) in points (the network's output times reward_scale), one per action.
@@ -85,6 +85,9 @@ class DqnAgent : public LearningAgent {
   int n_step_ = 3, batch_ = 64, train_every_ = 4, target_every_ = 2000;
   std::size_t capacity_ = 0, learn_start_ = 0;
   double eps_[3] = {1, 0.05, 1000};
+  bool configured_save_replay_ =
+      true;                        // save_replay as configured (set_compact(false) returns to it)
+  double lr_[3] = {2.5e-4, 0, 0};  // start, final, balls (0: constant)
   double explore_nudge_ = 0.05;
   bool save_replay_ = true;
 

@@ -49,7 +49,9 @@ class LearningAgent : public ParamAgent {
   void set_balls_trained(std::int64_t n) { balls_trained_ = n; }
   // From now on save without what only training needs (a small file for eval and watch; the
   // tabular learners have nothing to drop). Its parameters say so, so the file loads back.
-  virtual void compact() {}
+  void compact() { set_compact(true); }
+  // set_compact(false) undoes compact(): the file holds what the agent was configured to keep.
+  virtual void set_compact(bool /*small*/) {}
   // Number of Q-value updates so far (for throughput figures).
   std::uint64_t updates() const { return updates_; }
 
