@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/game/game.hpp"
 
 #include <algorithm>
@@ -628,8 +630,13 @@ void Game::finish_ball(BallEnd why) {
     // the ball, its score and its progress go on.
     saved_ = true;
     emit(EventKind::kBallSaved).at = world_.ball_position();
+    // The player's buttons are still held: their flippers stay up (issue 29, bug 1).
+    const bool held[2] = {world_.flipper_up(kLeft), world_.flipper_up(kRight)};
     world_.remove_ball();
     world_.launch(1.0);
+    for (int s = 0; s < 2; ++s) {
+      if (held[s]) world_.set_flipper(s, true);
+    }
     Event& e = emit(EventKind::kLaunch);
     e.value = 1.0;
     e.at = world_.ball_position();

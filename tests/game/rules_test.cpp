@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The people's rules on the shipped arcade table (tables/arcade.toml), through Game's public
 // calls, as the front end and the agents drive it: rollovers and lanes, the multiplier, the
 // lane change, drop targets and their bank, the extra ball, the ball saver, the end-of-ball
@@ -160,6 +162,27 @@ TEST(Rules, AnExtraBallIsTheSameBallNumberOnceMore) {
   EXPECT_TRUE(g.waiting_for_launch());
   EXPECT_EQ(g.ball_number(), 1);
   EXPECT_EQ(g.extra_balls_pending(), 0);
+}
+
+// Issue 29, bug 1: the buttons are still held when the ball saver gives the ball back, so the
+// flippers stay up (before, they dropped and stayed down while the keys were held).
+TEST(Rules, TheBallSaverKeepsHeldFlippersUp) {
+  Game g = in_play();
+  g.press(kLeft, true);
+  g.press(kRight, true);
+  ASSERT_EQ(count(drain(g), EventKind::kBallSaved), 1);
+  ASSERT_TRUE(g.ball_in_play());
+  for (int s : {kLeft, kRight}) {
+    EXPECT_TRUE(g.world().flipper_up(s)) << s;
+    EXPECT_EQ(g.world().flipper_angle(s), g.table().flippers[static_cast<std::size_t>(s)].up_angle)
+        << s;
+  }
+  g.press(kLeft, false);
+  EXPECT_FALSE(g.world().flipper_up(kLeft));
+  EXPECT_TRUE(g.world().flipper_up(kRight));
+  // A ball that is lost (not saved) still takes the flippers down with it.
+  ASSERT_EQ(count(drain(g), EventKind::kBallEnd), 1);
+  EXPECT_FALSE(g.world().flipper_up(kRight));
 }
 
 TEST(Rules, TheBallSaverGivesBackAnEarlyDrainOnceAndItsLampShowsIt) {
