@@ -1,8 +1,14 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "hud.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "paint.hpp"
 
@@ -434,7 +440,12 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
             x0, x1, b);
 }
 
-int footer_mode(const Session& s) {
+namespace {
+// footer_mode's bits above the line set: the keys the table has (a table without a plunger or a
+// nudge is not offered those keys; issue 29, bug 3).
+constexpr int kFooterPlunger = 16, kFooterNudge = 32;
+
+int footer_lines(const Session& s) {
   if (s.entering_initials()) return 1;
   if (s.replay()) return 2;
   if (const Match* m = s.match()) {
@@ -452,6 +463,25 @@ int footer_mode(const Session& s) {
   return s.person_playing() ? 7 : 8;
 }
 
+// The person's line: flippers, then the launch as this table has it, the nudge if it has one.
+std::vector<std::string> person_footer(int mode, bool plunger, bool nudge) {
+  const std::string launch_long = plunger ? "hold Space plunger" : "Space launch";
+  const std::string launch_short = plunger ? "Space plunger" : "Space launch";
+  const std::string nudge_long = nudge ? "    X . ↑ nudge" : "";
+  const std::string nudge_short = nudge ? "   X . ↑ nudge" : "";
+  const std::string versus = mode == 3 ? "V leave versus" : "V versus    A player";
+  return {"Z and / flippers    " + launch_long + nudge_long + "    P pause    " + versus +
+              "    F1 help    Esc quit",
+          "Z / flippers   " + launch_short + nudge_short + "   F1 help", "F1 help   Esc quit"};
+}
+}  // namespace
+
+int footer_mode(const Session& s) {
+  const TableSpec& t = s.game().table();
+  return footer_lines(s) | (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
+         (t.nudge.speed > 0 ? kFooterNudge : 0);
+}
+
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
   // Longest first: the first that fits in readable type is shown.
   static const std::vector<std::vector<std::string>> kVariants = {
@@ -460,9 +490,7 @@ void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>*
        "Enter"},
       {"Space restart    + - speed    P pause    F1 help    Esc quit", "Space restart   Esc quit",
        "Esc quit"},
-      {"Z ⇧ flippers ⇧ /    hold Space plunger    X . ↑ nudge    P pause    V leave versus    "
-       "F1 help    Esc quit",
-       "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"},
+      {},  // 3: person_footer
       {"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help    Esc "
        "quit",
        "Space skip   + - speed   F1 help", "F1 help   Esc quit"},
@@ -470,9 +498,7 @@ void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>*
        "Esc quit"},
       {"Space new match    V free play    F1 help    Esc quit", "Space new match   Esc quit",
        "Esc quit"},
-      {"Z ⇧ flippers ⇧ /    hold Space plunger    X . ↑ nudge    P pause    V versus    A player"
-       "    F1 help    Esc quit",
-       "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"},
+      {},  // 7: person_footer
       {"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    Esc "
        "quit",
        "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"},
@@ -482,7 +508,11 @@ void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>*
   const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
   const double per_px = (p.ascent(100) + p.descent(100)) / 100;
   const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
-  const auto& variants = kVariants[static_cast<std::size_t>(std::clamp(mode, 1, 8))];
+  const int lines = std::clamp(mode & 15, 1, 8);
+  const std::vector<std::string> variants =
+      lines == 3 || lines == 7
+          ? person_footer(lines, (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0)
+          : kVariants[static_cast<std::size_t>(lines)];
   std::string keys = variants.back();
   double size = nominal;
   for (const std::string& v : variants) {
@@ -636,11 +666,25 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
       {"F1 / ?", "this help (it pauses the game)"},
       {"Esc", "quit (closes this help first)"},
   };
+  // Only the keys this table has: no plunger, Space launches; no nudge, no nudge line.
+  const TableSpec& t = s.game().table();
+  const bool plunger = t.launcher.min_speed<t.launcher.speed, nudge = t.nudge.speed> 0;
+  std::vector<std::array<const char*, 2>> keys;
+  for (const auto& k : kKeys) {
+    const std::string_view key = k[0];
+    if (key == "X / . / Up" && !nudge) continue;
+    if (key == "Enter" && !plunger) continue;
+    if (key == "Space (hold)" && !plunger) {
+      keys.push_back({"Space / Enter", "launch the ball"});
+      continue;
+    }
+    keys.push_back({k[0], k[1]});
+  }
   Painter p(cr, log);
   std::string mode;
   if (s.replay()) mode = "a replay: Space restarts it";
   if (s.match()) mode = "versus: Space skips the agent's ball, then the next";
-  const double n = static_cast<double>(std::size(kKeys)) + (mode.empty() ? 0 : 1);
+  const double n = static_cast<double>(keys.size()) + (mode.empty() ? 0 : 1);
   const double pw = std::min(l.field.w * 0.94, l.content.w - 4), ph = l.field.h * 0.9;
   const double px = l.field.x + (l.field.w - pw) / 2;
   double size = font_px(l, 0.0145, 9);
@@ -649,7 +693,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   double kw = 0, dw = 0, pad = 0, gap = 0;
   for (int pass = 0; pass < 8; ++pass) {
     kw = dw = 0;
-    for (const auto& k : kKeys) {
+    for (const auto& k : keys) {
       kw = std::max(kw, p.width(k[0], size, true));
       dw = std::max(dw, p.width(k[1], size, false));
     }
@@ -676,7 +720,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   p.draw("KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true, inside, "help");
   y += row * 1.1;
   const double split = px + pad + kw;
-  for (const auto& key : kKeys) {
+  for (const auto& key : keys) {
     p.draw(key[0], split, y, size, kText, Align::kRight, true, inside, "help");
     p.draw(key[1], split + gap, y, size, kLabel, Align::kLeft, false, inside, "help");
     y += row;

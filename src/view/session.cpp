@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/view/session.hpp"
 
 #include <algorithm>
@@ -292,8 +294,26 @@ void Session::quit_key() {
   }
 }
 
+bool Session::confirmed(char key, const char* message) {
+  const bool under_way = person_playing() && !game_->game_over() &&
+                         (game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1);
+  if (!under_way) return true;
+  if (confirm_key_ == key && wall_ <= confirm_until_) {
+    confirm_key_ = 0;
+    return true;
+  }
+  confirm_key_ = key;
+  confirm_until_ = wall_ + kConfirmSeconds;
+  say(message, kConfirmSeconds, false);
+  return false;
+}
+
 void Session::new_game() {
   if (replay_) return;
+  if (!confirmed('N', match_ ? "N again: this match starts over, and its balls are lost"
+                             : "N again: a new game, and this one is lost")) {
+    return;
+  }
   release_person_flippers();
   if (match_) {
     // N in a match: the match starts again from its first ball, with new balls.
@@ -312,6 +332,7 @@ void Session::next_table() {
     return;
   }
   const int n = static_cast<int>(o_.tables.size());
+  if (n > 1 && !confirmed('T', "T again: the next table, and this game is lost")) return;
   for (int k = 1; k <= n; ++k) {
     const int i = (table_index_ + k) % n;
     try {
@@ -346,19 +367,13 @@ void Session::next_player() {
         2, false);
     return;
   }
-  // A person's game under way is not handed to an agent by one slip of the finger (A is next
-  // to Z): the first press says what a second would do.
-  const bool under_way = !game_->game_over() &&
-                         (game_->ball_in_play() || game_->score() > 0 || game_->ball_number() > 1);
   if (o_.agents.empty()) return;  // nobody to hand the game to
-  if (person_playing() && under_way && wall_ > confirm_player_until_) {
-    confirm_player_until_ = wall_ + kConfirmSeconds;
-    say(game_->ball_in_play() ? "A again: an agent plays on, and this ball is not yours"
-                              : "A again: an agent plays on with this game",
-        kConfirmSeconds, false);
+  // A is next to Z: one slip of the finger does not hand a person's game to an agent.
+  if (!confirmed('A', game_->ball_in_play()
+                          ? "A again: an agent plays on, and this ball is not yours"
+                          : "A again: an agent plays on with this game")) {
     return;
   }
-  confirm_player_until_ = -1;
   // A broken agent (say, an unreadable file) is skipped; the person always works.
   const int n = 1 + static_cast<int>(o_.agents.size());
   for (int k = 1; k <= n; ++k) {

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The HUD, footer, prompts, help and versus panels as drawn: every text inside its box and
 // clear of the others at every window size, the footer naming only keys that work, the
 // scores file's failure said in the window, incremental drawing still exact in a match.
@@ -237,6 +239,36 @@ TEST(Hud, TheFooterListsOnlyKeysThatWorkNow) {
   EXPECT_NE(w.find("A player"), std::string::npos) << w;
   watch.next_player();  // the person again: the footer follows
   EXPECT_NE(footer_of(watch).find("flippers"), std::string::npos);
+}
+
+// Issue 29, bug 3: a table without a plunger or a nudge (the paper's) is not offered those keys,
+// in the footer or in the F1 help; the people's table is offered both.
+TEST(Hud, TheKeysOfferedAreTheTablesOwn) {
+  SessionOptions o = options(fresh_dir("table-keys"));
+  o.table_index = 1;  // single: a fixed launcher, no nudge
+  Session single(o);
+  ASSERT_EQ(single.table().name, "single");
+  const std::string f = footer_of(single);
+  EXPECT_NE(f.find("flippers"), std::string::npos) << f;
+  EXPECT_NE(f.find("Space launch"), std::string::npos) << f;
+  EXPECT_EQ(f.find("plunger"), std::string::npos) << f;
+  EXPECT_EQ(f.find("nudge"), std::string::npos) << f;
+  single.toggle_help();
+  std::string help;
+  for (const std::string& t : texts_of(single, "help")) help += t + "\n";
+  EXPECT_NE(help.find("launch the ball"), std::string::npos) << help;
+  EXPECT_EQ(help.find("plunger"), std::string::npos) << help;
+  EXPECT_EQ(help.find("nudge"), std::string::npos) << help;
+  o.table_index = 0;
+  Session arcade(o);
+  const std::string a = footer_of(arcade);
+  EXPECT_NE(a.find("plunger"), std::string::npos) << a;
+  EXPECT_NE(a.find("nudge"), std::string::npos) << a;
+  arcade.toggle_help();
+  help.clear();
+  for (const std::string& t : texts_of(arcade, "help")) help += t + "\n";
+  EXPECT_NE(help.find("plunger: pull"), std::string::npos) << help;
+  EXPECT_NE(help.find("nudge: push"), std::string::npos) << help;
 }
 
 // A wide window (1280x720, a maximised laptop window) letterboxes the table to about 320 px;

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The front end's session without a window: clock, speed, pause, players, tables, scores.
 #include "pinball/view/session.hpp"
 
@@ -146,6 +148,38 @@ TEST(Session, PersonsBallIsAppendedToTheScoresFileAgentsBallIsNot) {
       s, [&] { return s.game().ball_scores().size() == 2; }, 120);
   ASSERT_EQ(s.game().ball_scores().size(), 2u);
   EXPECT_EQ(count_lines(o.scores_path), 2) << "an agent's ball is not a person's";
+}
+
+// Issue 29, bug 4: N and T do not throw away a person's game under way on one press. The first
+// says what a second within kConfirmSeconds would do; another key in between starts over.
+TEST(Session, NAndTDuringAPersonsGameAskTwice) {
+  Session s(options());
+  s.launch_key();
+  ASSERT_TRUE(s.game().ball_in_play());
+  s.new_game();
+  EXPECT_TRUE(s.game().ball_in_play()) << "one press of N loses the game";
+  ASSERT_FALSE(s.messages().empty());
+  EXPECT_NE(s.messages().back().text.find("N again"), std::string::npos);
+  s.next_table();  // another key: it asks for itself
+  EXPECT_EQ(s.table().name, "single");
+  EXPECT_NE(s.messages().back().text.find("T again"), std::string::npos);
+  s.new_game();  // N once more: the first N's window was left, so it asks again
+  EXPECT_TRUE(s.game().ball_in_play());
+  EXPECT_NE(s.messages().back().text.find("N again"), std::string::npos);
+  s.new_game();
+  EXPECT_FALSE(s.game().ball_in_play()) << "the second N within the window: a new game";
+  EXPECT_EQ(s.game().ball_number(), 1);
+  EXPECT_EQ(s.game().score(), 0);
+  s.next_table();  // an untouched game: at once
+  EXPECT_EQ(s.table().name, "composite");
+  s.launch_key();
+  s.next_table();
+  EXPECT_EQ(s.table().name, "composite");
+  s.advance(3.0);  // too late: it asks again
+  s.next_table();
+  EXPECT_EQ(s.table().name, "composite");
+  s.next_table();
+  EXPECT_EQ(s.table().name, "single");
 }
 
 // A sits next to Z: during a person's game the first press only says what a second would do;

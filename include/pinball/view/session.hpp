@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // One front-end session: the game being played, who plays it (a person at the keyboard or a
 // Controller), the simulation clock and speed, the tables T cycles through, the visual effects
@@ -147,6 +149,8 @@ class Session {
   void nudge_key(int direction);
   // P: pauses or resumes; resuming also closes the help panel (no ball runs behind it).
   void toggle_pause();
+  // N and T: a new game, the next table. During a person's game under way the first press only
+  // warns, as A does.
   void new_game();
   void next_table();
   // A: the next player (you, then each agent). During your game under way the first press
@@ -242,6 +246,9 @@ class Session {
   void load_table(int index);
   void start_game();
   void new_game_id();
+  // Whether the key's action may go ahead: at once when no person's game is under way, else on
+  // a second press within kConfirmSeconds (the first says `message`; issue 29, bug 4).
+  bool confirmed(char key, const char* message);
   std::uint64_t ball_seed() const;  // the world seed of the person's next launch
   void record_ball(const Event& e);
   void record_agent_ball(std::int64_t score);
@@ -301,7 +308,10 @@ class Session {
   bool paused_by_help_ = false;
   // A during a person's game: a second press before this wall time hands it to an agent.
   static constexpr double kConfirmSeconds = 2.5;
-  double confirm_player_until_ = -1;
+  // A, N and T during a person's game under way: the key pressed once, and until when a
+  // second press goes ahead (confirmed()).
+  char confirm_key_ = 0;
+  double confirm_until_ = -1;
   std::unique_ptr<Match> match_;
   std::unique_ptr<Controller> opponent_;  // the versus agent while the person plays
   std::uint64_t matches_ = 0;
