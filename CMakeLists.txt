@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 cmake_minimum_required(VERSION 3.25)
 project(pinball VERSION 0.1.0 LANGUAGES CXX)
 
@@ -19,6 +21,93 @@ option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; se
 option(PINBALL_PCH "With clang++: precompile the Eigen, GoogleTest and CLI11 headers (shorter builds)" ON)
 option(PINBALL_PYTHON "Build the Python module in python/ (skipped if pybind11 or Python's headers are missing)" ON)
 option(PINBALL_UNITY "Compile the command-line front end and the test binaries as unity builds (shorter full builds; OFF: one file at a time, quicker rebuilds of one file)" ON)
+
+# --- installed layout and the Debian package (docs/install.md) ------------------------------
+# A plain `cmake --install` puts the command `pinball` in bin/ and the tables in
+# share/pinball/tables. The Debian package (`cpack -G DEB` from a build configured with
+# PINBALL_DEBIAN_LAYOUT=ON) installs beside Debian's own `pinball` package (Emilia Pinball,
+# which owns /usr/games/pinball, pinball.desktop, pinball.6 and /usr/share/games/pinball/):
+# package and command pinball-rl in /usr/games, the tables in /usr/share/games/pinball-rl, and
+# dpkg-buildflags' hardening flags. Use a fresh build folder for it (the install folders are
+# cached at the first configure).
+option(PINBALL_DEBIAN_LAYOUT "Build the Debian package's layout (cpack -G DEB): /usr/games/pinball-rl, data in /usr/share/games/pinball-rl, hardening flags" OFF)
+option(PINBALL_HARDENING "Compile and link with dpkg-buildflags' flags, hardening=+all (dpkg-dev)" ${PINBALL_DEBIAN_LAYOUT})
+# The package's name: pinball is Emilia Pinball's, and its add-ons are pinball-data,
+# pinball-dev and pinball-table-*; -rl (reinforcement learning) says what this one is.
+set(PINBALL_PACKAGE_NAME pinball-rl CACHE STRING "The Debian package's name")
+if(PINBALL_DEBIAN_LAYOUT)
+  set(_pinball_name ${PINBALL_PACKAGE_NAME})
+  if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+    set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install path prefix" FORCE)
+  endif()
+  set(CMAKE_INSTALL_BINDIR games CACHE PATH "User executables (BINDIR)")
+  set(CMAKE_INSTALL_DATADIR share/games CACHE PATH "Read-only architecture-independent data (DATADIR)")
+  set(CMAKE_INSTALL_DOCDIR share/doc/${PINBALL_PACKAGE_NAME} CACHE PATH "Documentation root (DOCDIR)")
+else()
+  set(_pinball_name pinball)
+endif()
+# The command's name and its data folder's (under CMAKE_INSTALL_DATADIR); -D overrides them.
+if(NOT DEFINED PINBALL_EXE_NAME)
+  set(PINBALL_EXE_NAME ${_pinball_name})
+endif()
+if(NOT DEFINED PINBALL_DATA_NAME)
+  set(PINBALL_DATA_NAME ${_pinball_name})
+endif()
+# The desktop entry's, AppStream component's and icon's id, in every layout (a reverse-DNS id,
+# as AppStream asks; Emilia Pinball's desktop id is pinball). The project has no domain of its
+# own: this one follows AppStream's io.github.<owner>.<name> form (hyphens as underscores).
+set(PINBALL_APP_ID io.github.pinball_rl.pinball CACHE STRING
+    "Desktop entry, AppStream metainfo and icon id")
+set(PINBALL_MAINTAINER "The pinball authors <pinball-rl@users.noreply.github.com>" CACHE STRING
+    "The Debian package's Maintainer field")
+# The release of PROJECT_VERSION: the AppStream <release> and the package's changelog.
+set(PINBALL_RELEASE_DATE 2026-12-24)
+include(GNUInstallDirs)
+if(PINBALL_HARDENING)
+  # Debian's build flags (dpkg-buildflags, DEB_BUILD_MAINT_OPTIONS=hardening=+all unless the
+  # environment sets it; on Debian 12: -D_FORTIFY_SOURCE=2 -fstack-protector-strong -Wformat
+  # -Werror=format-security, -Wl,-z,relro -Wl,-z,now; PIE is g++'s default). They come before
+  # the build type's flags, so Release keeps -O3 (and -ffp-contract=off, below, holds); -g
+  # with them, and cpack strips the packaged binary.
+  find_program(PINBALL_DPKG_BUILDFLAGS dpkg-buildflags)
+  if(NOT PINBALL_DPKG_BUILDFLAGS)
+    message(FATAL_ERROR "PINBALL_HARDENING needs dpkg-buildflags: apt-get install dpkg-dev")
+  endif()
+  if(DEFINED ENV{DEB_BUILD_MAINT_OPTIONS})
+    set(_maint "$ENV{DEB_BUILD_MAINT_OPTIONS}")
+  else()
+    set(_maint "hardening=+all")
+  endif()
+  foreach(v CPPFLAGS CXXFLAGS LDFLAGS)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env "DEB_BUILD_MAINT_OPTIONS=${_maint}"
+                            ${PINBALL_DPKG_BUILDFLAGS} --get ${v}
+                    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE PINBALL_DPKG_${v} OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE _rc)
+    if(NOT _rc EQUAL 0)
+      message(FATAL_ERROR "dpkg-buildflags --get ${v} failed (${_rc})")
+    endif()
+  endforeach()
+  string(APPEND CMAKE_CXX_FLAGS " ${PINBALL_DPKG_CPPFLAGS} ${PINBALL_DPKG_CXXFLAGS}")
+  # What later dpkg releases add to hardening=+all: stackclash, which Debian 12's
+  # dpkg-buildflags leaves out and hardening-check asks for. (Not -fcf-protection: Debian 12's
+  # C runtime objects, Scrt1.o and crti.o, carry no IBT/SHSTK note, so the linker drops the
+  # program's and it would buy nothing; hardening-check's "Control flow integrity: no" is the
+  # same for every Debian 12 binary, /usr/bin/ls too.)
+  include(CheckCXXCompilerFlag)
+  foreach(flag -fstack-clash-protection)
+    string(MAKE_C_IDENTIFIER "PINBALL_HAS${flag}" _has)
+    check_cxx_compiler_flag(${flag} ${_has})
+    if(${_has} AND NOT CMAKE_CXX_FLAGS MATCHES "${flag}")
+      string(APPEND CMAKE_CXX_FLAGS " ${flag}")
+    endif()
+  endforeach()
+  message(STATUS "Hardening (dpkg-buildflags, ${_maint}):${CMAKE_CXX_FLAGS} | "
+                 "${PINBALL_DPKG_LDFLAGS}")
+  foreach(kind EXE SHARED MODULE)
+    string(APPEND CMAKE_${kind}_LINKER_FLAGS " ${PINBALL_DPKG_LDFLAGS}")
+  endforeach()
+endif()
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
@@ -61,6 +150,19 @@ add_library(pinball_physics
   src/physics/table_loader.cpp
   src/physics/table_paths.cpp
   src/physics/world.cpp)
+# Where an installed binary finds the tables (tables_dir()): the path from CMAKE_INSTALL_BINDIR
+# to CMAKE_INSTALL_DATADIR/PINBALL_DATA_NAME/tables, so -DCMAKE_INSTALL_DATADIR=share/games
+# (or any other) still finds them; a full path when DATADIR is one. One file's definitions,
+# so changing them recompiles only it.
+set(PINBALL_INSTALL_TABLES_DIR ${CMAKE_INSTALL_DATADIR}/${PINBALL_DATA_NAME}/tables)
+if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+  set(_tables_from_bin "${CMAKE_INSTALL_FULL_DATADIR}/${PINBALL_DATA_NAME}/tables")
+else()
+  file(RELATIVE_PATH _tables_from_bin "${CMAKE_INSTALL_FULL_BINDIR}"
+       "${CMAKE_INSTALL_FULL_DATADIR}/${PINBALL_DATA_NAME}/tables")
+endif()
+set_source_files_properties(src/physics/table_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "PINBALL_INSTALL_TABLES_REL=\"${_tables_from_bin}\";PINBALL_DATA_NAME=\"${PINBALL_DATA_NAME}\"")
 if(PINBALL_FUZZ)
   # The parser compiled in (toml++ is header-only capable), so the fuzzer sees and explores it;
   # Debian's libtomlplusplus.so is not instrumented.
@@ -161,20 +263,133 @@ if(PINBALL_UNITY)
   set_target_properties(pinball PROPERTIES UNITY_BUILD ON)
 endif()
 target_include_directories(pinball PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
-target_compile_definitions(pinball PRIVATE PINBALL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(pinball PRIVATE PINBALL_VERSION="${PROJECT_VERSION}"
+                           PINBALL_EXE_NAME="${PINBALL_EXE_NAME}")
+# The built file is the installed command's name: pinball, or pinball-rl in the Debian layout.
+set_target_properties(pinball PROPERTIES OUTPUT_NAME ${PINBALL_EXE_NAME})
 # The binary finds its tables at run time (tables_dir() in src/physics/table_paths.cpp): in a build
 # tree through this link beside it, once installed in ../share/pinball/tables.
 file(CREATE_LINK "${PROJECT_SOURCE_DIR}/tables" "${CMAKE_BINARY_DIR}/tables" SYMBOLIC)
 
-# `cmake --install build/default --prefix P`: P/bin/pinball, P/share/pinball/tables/*.toml,
-# a desktop entry and an icon where a Linux desktop looks for them.
-include(GNUInstallDirs)
+# `cmake --install build/default --prefix P`: P/bin/pinball, P/share/pinball/tables/ (the
+# *.toml tables and agents/*.agent), a desktop entry, its icon and AppStream metainfo where a
+# Linux desktop looks for them, the copyright file, and, when help2man and python3 are there,
+# the man page (section 6) and the bash and zsh completions. The Debian layout's names and
+# folders are at the top of this file; packaging/ holds the templates and the generator.
 install(TARGETS pinball RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # tables/composite-test/ holds research tables (docs/results.md), not shipped ones: not installed.
-install(DIRECTORY tables/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pinball/tables
+install(DIRECTORY tables/ DESTINATION ${PINBALL_INSTALL_TABLES_DIR}
         FILES_MATCHING PATTERN "*.toml" PATTERN "*.agent" PATTERN "composite-test" EXCLUDE)
-install(FILES data/pinball.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES data/pinball.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+set(PINBALL_PKG_DIR ${CMAKE_BINARY_DIR}/packaging)
+configure_file(packaging/desktop.in ${PINBALL_PKG_DIR}/${PINBALL_APP_ID}.desktop @ONLY)
+configure_file(packaging/metainfo.xml.in ${PINBALL_PKG_DIR}/${PINBALL_APP_ID}.metainfo.xml @ONLY)
+install(FILES ${PINBALL_PKG_DIR}/${PINBALL_APP_ID}.desktop
+        DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/applications)
+install(FILES ${PINBALL_PKG_DIR}/${PINBALL_APP_ID}.metainfo.xml
+        DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/metainfo)
+install(FILES data/pinball.svg DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/icons/hicolor/scalable/apps
+        RENAME ${PINBALL_APP_ID}.svg)
+# The Debian machine-readable copyright file (DEP-5): MIT, and the notices of the header-only
+# libraries compiled in. In the package, /usr/share/doc/pinball-rl/copyright.
+install(FILES packaging/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# The man page and the completions, generated from the built binary's help
+# (packaging/gen_cli_docs.py): nothing in them is written by hand, so they cannot drift.
+if(PINBALL_DEBIAN_LAYOUT)
+  set(PINBALL_ZSH_DIR ${CMAKE_INSTALL_DATAROOTDIR}/zsh/vendor-completions)  # Debian's zsh's
+else()
+  set(PINBALL_ZSH_DIR ${CMAKE_INSTALL_DATAROOTDIR}/zsh/site-functions)
+endif()
+find_program(PINBALL_HELP2MAN help2man)
+find_program(PINBALL_PYTHON3 python3 HINTS /usr/bin)
+if(PINBALL_HELP2MAN AND PINBALL_PYTHON3)
+  set(PINBALL_MANPAGE ${PINBALL_PKG_DIR}/${PINBALL_EXE_NAME}.6.gz)
+  set(PINBALL_BASH_COMPLETION ${PINBALL_PKG_DIR}/bash-completion/${PINBALL_EXE_NAME})
+  set(PINBALL_ZSH_COMPLETION ${PINBALL_PKG_DIR}/zsh/_${PINBALL_EXE_NAME})
+  file(GLOB _pinball_table_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tables/*.toml)
+  add_custom_command(
+    OUTPUT ${PINBALL_MANPAGE} ${PINBALL_BASH_COMPLETION} ${PINBALL_ZSH_COMPLETION}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PINBALL_PKG_DIR}/bash-completion
+            ${PINBALL_PKG_DIR}/zsh
+    COMMAND ${PINBALL_PYTHON3} ${PROJECT_SOURCE_DIR}/packaging/gen_cli_docs.py
+            --bin $<TARGET_FILE:pinball> --exe ${PINBALL_EXE_NAME}
+            --tables ${PROJECT_SOURCE_DIR}/tables
+            --data-dir ${CMAKE_INSTALL_FULL_DATADIR}/${PINBALL_DATA_NAME}/tables
+            --help2man ${PINBALL_HELP2MAN} --release-date ${PINBALL_RELEASE_DATE}
+            --man ${PINBALL_MANPAGE} --bash ${PINBALL_BASH_COMPLETION}
+            --zsh ${PINBALL_ZSH_COMPLETION}
+    DEPENDS pinball ${PROJECT_SOURCE_DIR}/packaging/gen_cli_docs.py ${_pinball_table_files}
+    COMMENT "Man page and shell completions from ${PINBALL_EXE_NAME} --help"
+    VERBATIM)
+  add_custom_target(pinball_cli_docs ALL
+                    DEPENDS ${PINBALL_MANPAGE} ${PINBALL_BASH_COMPLETION} ${PINBALL_ZSH_COMPLETION})
+  install(FILES ${PINBALL_MANPAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man6)
+  install(FILES ${PINBALL_BASH_COMPLETION}
+          DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/bash-completion/completions)
+  install(FILES ${PINBALL_ZSH_COMPLETION} DESTINATION ${PINBALL_ZSH_DIR})
+elseif(PINBALL_DEBIAN_LAYOUT)
+  message(FATAL_ERROR "The Debian package needs help2man and python3 for its man page and "
+                      "completions: apt-get install help2man python3")
+else()
+  message(STATUS "help2man or python3 not found: no man page or shell completions")
+endif()
+
+# The Debian package: `cpack -G DEB` in a build configured with -DPINBALL_DEBIAN_LAYOUT=ON
+# (docs/install.md). Dependencies from dpkg-shlibdeps; the binary stripped; a native package
+# (no Debian revision), so its changelog is changelog.gz.
+if(PINBALL_DEBIAN_LAYOUT)
+  execute_process(COMMAND date -u -R -d "${PINBALL_RELEASE_DATE} 12:00:00"
+                  OUTPUT_VARIABLE PINBALL_RELEASE_DATE_RFC2822 OUTPUT_STRIP_TRAILING_WHITESPACE)
+  configure_file(packaging/changelog.in ${PINBALL_PKG_DIR}/changelog @ONLY)
+  execute_process(COMMAND gzip -9nc INPUT_FILE ${PINBALL_PKG_DIR}/changelog
+                  OUTPUT_FILE ${PINBALL_PKG_DIR}/changelog.gz)
+  install(FILES ${PINBALL_PKG_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
+# The layout, for the install and package tests (tests/install_test.cmake,
+# tests/packaging/package_test.sh), as CMake and as shell variables.
+set(_layout "")
+foreach(v PINBALL_DEBIAN_LAYOUT PINBALL_PACKAGE_NAME PINBALL_EXE_NAME PINBALL_DATA_NAME
+          PINBALL_APP_ID PINBALL_INSTALL_TABLES_DIR CMAKE_INSTALL_PREFIX CMAKE_INSTALL_BINDIR
+          CMAKE_INSTALL_DATAROOTDIR CMAKE_INSTALL_MANDIR CMAKE_INSTALL_DOCDIR PROJECT_VERSION
+          PROJECT_SOURCE_DIR PINBALL_MANPAGE PINBALL_ZSH_DIR)
+  string(APPEND _layout "${v}='${${v}}'\n")
+endforeach()
+string(APPEND _layout "CPACK_COMMAND='${CMAKE_CPACK_COMMAND}'\n")
+file(WRITE ${PINBALL_PKG_DIR}/layout.sh "${_layout}")
+string(REGEX REPLACE "([A-Z_]+)='([^\n]*)'" "set(\\1 \"\\2\")" _layout_cmake "${_layout}")
+file(WRITE ${PINBALL_PKG_DIR}/layout.cmake "${_layout_cmake}")
+
+set(CPACK_PACKAGE_NAME ${PINBALL_PACKAGE_NAME})
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "The pinball authors")
+set(CPACK_PACKAGE_CONTACT "${PINBALL_MAINTAINER}")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "pinball game in which learning agents play too")
+set(CPACK_PACKAGE_DESCRIPTION "A 2D pinball game for X11, played with the keyboard, with learning agents.
+It rebuilds the system of N. S. Winstead's 1996 study of reinforcement learning
+applied to pinball: a pinball simulation, the study's two tables, and agents
+trained headless at full speed and compared with people; and adds an arcade
+table made for people, trained agents for every table (Q-learning, tile coding,
+a deep Q-network), versus matches against an agent, high scores and replays.
+.
+The command is pinball-rl, so that the package installs beside Debian's
+pinball package (Emilia Pinball).")
+set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
+set(CPACK_STRIP_FILES ON)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION games)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS fonts-dejavu-core)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+# After the staging install: the binary stripped as dh_strip does (no .comment or .note).
+set(CPACK_PRE_BUILD_SCRIPTS ${PROJECT_SOURCE_DIR}/packaging/cpack_strip.cmake)
+set(CPACK_PINBALL_EXE ${CMAKE_INSTALL_BINDIR}/${PINBALL_EXE_NAME})
+set(CPACK_PINBALL_STRIP ${CMAKE_STRIP})
+# A .deb of the plain layout would clash with Emilia Pinball (pinball.6.gz): refused.
+set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/packaging/cpack_project.cmake)
+set(CPACK_PINBALL_DEBIAN_LAYOUT ${PINBALL_DEBIAN_LAYOUT})
+include(CPack)
 
 if(PINBALL_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # One entry point for newcomers and CI. Installs what is missing (Debian 12, as root or with
 # sudo; clang and its runtime are for the fuzzers, tools/fuzz.sh; GNU parallel for the test of
-# `experiment --dry-run`), builds the optimised preset, then:
+# `experiment --dry-run`; help2man for the man page, docs/install.md), builds the optimised
+# preset, then:
 #   ./build.sh run [ARGS]   runs pinball with ARGS (default: the main job)
 #   ./build.sh test         runs the whole test suite (starts Xvfb if there is no display)
 #   ./build.sh bench        runs the Google Benchmark suite
@@ -12,7 +15,7 @@ packages=(cmake make g++ libx11-dev libxext-dev libxtst-dev libeigen3-dev libgte
           libbenchmark-dev libtomlplusplus-dev libcli11-dev libcairo2-dev pkg-config
           fonts-dejavu-core xvfb xauth clang libclang-rt-14-dev libasound2-dev
           python3-dev pybind11-dev python3-numpy python3-pytest parallel
-          python3-venv python3-pip python3-setuptools python3-wheel)
+          python3-venv python3-pip python3-setuptools python3-wheel help2man)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -44,7 +46,8 @@ pinball_test(rl_test rl/environment_test.cpp rl/player_actions_test.cpp rl/dqn_t
 target_compile_definitions(rl_test PRIVATE PINBALL_TUNING_DIR="${PROJECT_SOURCE_DIR}/data/tuning")
 pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp
              app/shipped_agents_test.cpp
-             app/versus_cli_test.cpp)
+             app/versus_cli_test.cpp
+             app/cli_messages_test.cpp)
 add_dependencies(app_test pinball)
 # Bad files, arguments and output paths through the real binary (as root: mounts, setpriv).
 pinball_test(bad_input_test app/bad_input_test.cpp)
@@ -75,7 +78,8 @@ target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_C
 # drives the real window through a real X server (Xvfb in CI) and skips without DISPLAY. The
 # X11 tests share one display and its keyboard focus, so they never run two at a time.
 add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp
-               view/versus_test.cpp view/hud_test.cpp)
+               view/versus_test.cpp view/hud_test.cpp
+               view/table_only_test.cpp)
 target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
 target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
@@ -90,7 +94,7 @@ find_package(X11 REQUIRED)
 if(NOT TARGET X11::Xtst)
   message(FATAL_ERROR "libXtst not found: install libxtst-dev")
 endif()
-add_executable(view_x11_test view/window_test.cpp)
+add_executable(view_x11_test view/window_test.cpp view/window_icon_test.cpp)
 target_link_libraries(view_x11_test PRIVATE pinball_view X11::X11 X11::Xtst GTest::gtest
                       GTest::gtest_main)
 target_compile_definitions(view_x11_test PRIVATE
@@ -181,3 +185,33 @@ if(PINBALL_UNITY)
   endforeach()
   set_source_files_properties(physics/table_loader_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
+
+# --- packaging (issue 30, docs/install.md) -----------------------------------------------------
+# `pinball help [CMD]` and `pinball --version` / `-V` through the real binary.
+pinball_test(help_cli_test app/help_cli_test.cpp)
+add_dependencies(help_cli_test pinball)
+target_compile_definitions(help_cli_test PRIVATE PINBALL_EXE_NAME="${PINBALL_EXE_NAME}"
+                           PINBALL_VERSION="${PROJECT_VERSION}")
+target_compile_options(help_cli_test PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+# The SPDX lines at the top of every source file (tools/spdx_headers.py --fix adds them).
+add_test(NAME spdx_headers
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/spdx_headers.py --check
+                 --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(spdx_headers PROPERTIES LABELS "package")
+# The generated completions hold every command and option of the CLI, the agents and the
+# tables, and bash completes them (zsh's file is syntax-checked when zsh is there).
+if(TARGET pinball_cli_docs)
+  add_test(NAME completions_test
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/packaging/completions_test.py
+                   --bin $<TARGET_FILE:pinball> --exe ${PINBALL_EXE_NAME}
+                   --tables ${PROJECT_SOURCE_DIR}/tables
+                   --bash ${PINBALL_BASH_COMPLETION} --zsh ${PINBALL_ZSH_COMPLETION}
+                   --man ${PINBALL_MANPAGE})
+  set_tests_properties(completions_test PROPERTIES LABELS "package")
+endif()
+# `cpack -G DEB` into a temporary folder, and the package's fields and files checked (skipped,
+# exit 77, in a build without -DPINBALL_DEBIAN_LAYOUT=ON or without cpack / dpkg-deb).
+add_test(NAME package_test
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/packaging/package_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(package_test PROPERTIES LABELS "package" SKIP_RETURN_CODE 77
+                     RUN_SERIAL ON TIMEOUT 600)

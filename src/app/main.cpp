@@ -1,5 +1,8 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The `pinball` command line: parses, dispatches to the command files, maps errors to exit
 // codes (0 ok, 1 internal error, 2 bad input, including output that cannot be written).
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,15 +12,70 @@
 
 #include "commands.hpp"
 #include "pinball/core/check.hpp"
+#include "pinball/core/text.hpp"
+
+// The installed command's name (`pinball`; `pinball-rl` in the Debian package, beside Debian's
+// own `pinball`, docs/install.md) and the project's version, both from CMakeLists.txt.
+#ifndef PINBALL_EXE_NAME
+#define PINBALL_EXE_NAME "pinball"
+#endif
 
 namespace pinball::app {
 namespace {
 
+// `pinball --version`: the first line is what help2man reads for the man page's name.
+std::string version_text() {
+  return std::string(PINBALL_EXE_NAME) + " " + PINBALL_VERSION +
+         "\nCopyright (c) 2026 The pinball authors\n"
+         "License MIT: the terms are in the LICENSE file (or the package's copyright file).\n"
+         "This is free software: you are free to change and redistribute it.\n"
+         "There is NO WARRANTY, to the extent permitted by law.";
+}
+
+// `pinball help [CMD]`: the help of `pinball --help` or of `pinball CMD --help`, exit 0; a
+// word that names no command is a usage error (exit 2) with the commands and a suggestion.
+int print_help(CLI::App& app, const std::vector<std::string>& words) {
+  if (words.empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  }
+  CLI::App* help = app.get_subcommand("help");
+  if (words.size() > 1) {
+    std::fprintf(stderr, "pinball: error: help takes one command, not %zu words (%s help CMD)\n",
+                 words.size(), PINBALL_EXE_NAME);
+    return kExitUsage;
+  }
+  const std::string& word = words.front();
+  if (word == "-h" || word == "--help") {
+    std::fputs(help->help(app.get_name()).c_str(), stdout);
+    return 0;
+  }
+  std::string names, best;
+  std::size_t best_d = std::string::npos;
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->check_name(word)) {
+      std::fputs(sub->help(app.get_name()).c_str(), stdout);
+      return 0;
+    }
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    const std::size_t d = edit_distance(word, sub->get_name());
+    if (d < best_d) best_d = d, best = sub->get_name();
+  }
+  std::string hint;
+  if (!best.empty() && best_d <= std::max<std::size_t>(2, best.size() / 3)) {
+    hint = "; did you mean " + best + "?";
+  }
+  std::fprintf(stderr, "pinball: error: no command '%s' to show the help of (the commands: %s)%s\n",
+               word.c_str(), names.c_str(), hint.c_str());
+  return kExitUsage;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{
       "pinball: a 2D pinball simulation with learning agents, after Winstead (AAAI WS-96-03, "
-      "1996)."};
-  app.set_version_flag("--version", std::string("pinball ") + PINBALL_VERSION);
+      "1996).",
+      PINBALL_EXE_NAME};
+  app.set_version_flag("-V,--version", version_text());
   app.require_subcommand(0, 1);
 
   Registry registry;
@@ -35,6 +93,16 @@ int run(int argc, char** argv) {
   add_replay_command(app, registry);
   add_demo_command(app, registry);
   add_soak_command(app, registry);
+  plain_number_messages(app);  // every command's numeric options, now that all are registered
+  // Listed among the commands (and so in the man page and the completions), but run here,
+  // before parsing: its word is a command's name, which CLI11 would take for that command.
+  CLI::App* help = app.add_subcommand(
+      "help", "Print this help, or a command's (pinball help CMD is pinball CMD --help)");
+  std::string help_topic;
+  help->add_option("command", help_topic, "The command whose help to print");
+  if (argc > 1 && std::string(argv[1]) == "help") {
+    return print_help(app, std::vector<std::string>(argv + 2, argv + argc));
+  }
 
   // `pinball` alone is `pinball play` on the arcade table; so are its options without the word
   // (`pinball --table single`). A first word that is no command is said to be one.
@@ -42,8 +110,8 @@ int run(int argc, char** argv) {
   static char play[] = "play";
   if (argc > 1) {
     const std::string first = argv[1];
-    const bool global =
-        first == "-h" || first == "--help" || first == "--help-all" || first == "--version";
+    const bool global = first == "-h" || first == "--help" || first == "--help-all" ||
+                        first == "--version" || first == "-V";
     if (!first.empty() && first[0] == '-' && !global) {
       args.insert(args.begin() + 1, play);
     } else if (!first.empty() && first[0] != '-') {

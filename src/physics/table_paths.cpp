@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/physics/table_paths.hpp"
 
 #include <dlfcn.h>
@@ -10,11 +12,28 @@
 #include "pinball/core/check.hpp"
 #include "pinball/core/text.hpp"
 
+// Where an installed tree keeps the tables, from CMakeLists.txt (GNUInstallDirs): the path
+// from the executable's folder to them (bin/ to share/pinball/tables by default; games/ to
+// share/games/pinball-rl/tables in the Debian package; a full path when CMAKE_INSTALL_DATADIR
+// is one), and the folder name under each XDG data directory.
+#ifndef PINBALL_INSTALL_TABLES_REL
+#define PINBALL_INSTALL_TABLES_REL "../share/pinball/tables"
+#endif
+#ifndef PINBALL_DATA_NAME
+#define PINBALL_DATA_NAME "pinball"
+#endif
+
 namespace pinball {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+void add_place(std::vector<std::string>& places, const std::string& p) {
+  if (!p.empty() && std::find(places.begin(), places.end(), p) == places.end()) {
+    places.push_back(p);
+  }
+}
 
 // The folders of the files this code runs from: the executable, and the shared object this
 // code is linked into when that is another file (the Python module).
@@ -39,20 +58,28 @@ std::string tables_dir(std::vector<std::string>* searched) {
   std::vector<std::string> places;
   if (const char* env = std::getenv("PINBALL_TABLES_DIR"); env && *env) places.emplace_back(env);
   for (const fs::path& dir : program_dirs()) {
-    places.push_back((dir.parent_path() / "share/pinball/tables").string());
-    places.push_back((dir / "tables").string());
+    add_place(places, (dir / PINBALL_INSTALL_TABLES_REL).lexically_normal().string());
+    add_place(places, (dir.parent_path() / "share/pinball/tables").string());
+    add_place(places, (dir / "tables").string());
   }
+  // The XDG folders: under the installed name (pinball-rl in the Debian package), then pinball.
+  std::vector<std::string> names{PINBALL_DATA_NAME};
+  if (names.front() != "pinball") names.emplace_back("pinball");
   const char* home = std::getenv("HOME");
   const char* data_home = std::getenv("XDG_DATA_HOME");
-  if (data_home && *data_home) {
-    places.push_back(std::string(data_home) + "/pinball/tables");
-  } else if (home && *home) {
-    places.push_back(std::string(home) + "/.local/share/pinball/tables");
+  for (const std::string& name : names) {
+    if (data_home && *data_home) {
+      add_place(places, std::string(data_home) + "/" + name + "/tables");
+    } else if (home && *home) {
+      add_place(places, std::string(home) + "/.local/share/" + name + "/tables");
+    }
   }
   const char* dirs = std::getenv("XDG_DATA_DIRS");
-  std::stringstream list(dirs && *dirs ? dirs : "/usr/local/share:/usr/share");
-  for (std::string d; std::getline(list, d, ':');) {
-    if (!d.empty()) places.push_back(d + "/pinball/tables");
+  for (const std::string& name : names) {
+    std::stringstream list(dirs && *dirs ? dirs : "/usr/local/share:/usr/share");
+    for (std::string d; std::getline(list, d, ':');) {
+      if (!d.empty()) add_place(places, d + "/" + name + "/tables");
+    }
   }
   if (searched) *searched = places;
   std::error_code ec;
@@ -100,17 +127,11 @@ std::string resolve_table(const std::string& arg) {
   }
   // A name that is neither a file nor a shipped table: a typo, most likely.
   const std::vector<std::string> names = shipped_tables();
-  std::string list, best;
-  std::size_t best_d = std::string::npos;
-  for (const std::string& n : names) {
-    list += (list.empty() ? "" : ", ") + n;
-    const std::size_t d = edit_distance(arg, n);
-    if (d < best_d) best_d = d, best = n;
-  }
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   std::string msg = "no table '" + arg + "': not a file, nor a shipped table (" + list + ")";
-  if (!best.empty() && best_d <= std::max<std::size_t>(2, best.size() / 3)) {
-    msg += "; did you mean " + best + "?";
-  }
+  const std::string near = nearest_name(arg, names);
+  if (!near.empty()) msg += "; did you mean " + near + "?";
   throw UserError(msg);
 }
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Where the shipped tables are, and a table argument by name: one place for the CLI and the
 // Python module.
@@ -8,11 +10,14 @@ namespace pinball {
 
 // Where the shipped tables are, found at run time, first match: $PINBALL_TABLES_DIR; beside
 // the program (the `pinball` binary, or the Python module's shared object, whichever this
-// code is linked into): <dir>/../share/pinball/tables (installed) or <dir>/tables (a build
-// tree, where CMake links it to the source's tables/); then pinball/tables in each XDG data
-// directory ($XDG_DATA_HOME, default ~/.local/share, then $XDG_DATA_DIRS, default
-// /usr/local/share:/usr/share). Empty if none holds a table. `searched` (if given) gets the
-// places looked at, for messages.
+// code is linked into): the install's tables relative to it (<dir>/../share/pinball/tables by
+// default; whatever CMAKE_INSTALL_BINDIR and CMAKE_INSTALL_DATADIR make it, such as
+// <dir>/../share/games/pinball-rl/tables in the Debian package), <dir>/../share/pinball/tables,
+// or <dir>/tables (a build tree, where CMake links it to the source's tables/); then
+// <name>/tables in each XDG data directory ($XDG_DATA_HOME, default ~/.local/share, then
+// $XDG_DATA_DIRS, default /usr/local/share:/usr/share), <name> being the installed data name
+// and then pinball. Empty if none holds a table. `searched` (if given) gets the places looked
+// at, for messages.
 std::string tables_dir(std::vector<std::string>* searched = nullptr);
 // The shipped tables' file paths (the *.toml files of tables_dir()), sorted by name. Throws
 // UserError naming the places searched when there are none.
