@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball compare`: mean score per ball, std, 95% CI and n for agents and for each person
 // (from the scores file the front end writes; --player picks people), the balls left out of
 // the people's figures and why, and the paired person - agent differences of versus matches;
@@ -27,7 +29,7 @@ namespace pinball::app {
 namespace {
 
 struct CompareOptions {
-  std::string table = "single";
+  std::string table;  // empty: the table of the last person's ball recorded (single if none)
   std::int64_t balls = 2000;
   std::string seed = "1";
   std::vector<std::string> agents = {"do-nothing", "flail", "cheat"};
@@ -214,9 +216,49 @@ void print_text(const std::vector<Row>& rows, const HumanFigures& human, const T
   }
 }
 
+// No --table: the table of the last ball a person (one of --player, if given) recorded, so
+// that the first compare after `pinball play` finds its balls (issue 29, bug 2); single, the
+// paper's Figure 4 table, when there is none.
+std::optional<std::string> last_person_table(const std::vector<ScoreRecord>& records,
+                                             const CompareOptions& o) {
+  for (auto r = records.rbegin(); r != records.rend(); ++r) {
+    if (r->kind != PlayerKind::kPerson || r->table.empty()) continue;
+    if (!o.players.empty() &&
+        std::find(o.players.begin(), o.players.end(), r->player) == o.players.end()) {
+      continue;
+    }
+    return r->table;
+  }
+  return std::nullopt;
+}
+
 int run_compare(const CompareOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
-  const TableSpec table = load_table(resolve_table(o.table));
+  std::vector<ScoreRecord> records;
+  std::string path;
+  if (!o.no_human) {
+    path = o.scores.empty() ? default_scores_path() : o.scores;
+    // A missing file is no games yet; one that exists but cannot be read is bad input.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      if (!S_ISREG(st.st_mode)) throw UserError(path + ": the scores file is not a regular file");
+      if (!std::ifstream(path)) {
+        throw UserError(path + ": cannot read the scores file: " + std::strerror(errno));
+      }
+    }
+    records = read_scores(path, [&](const std::string& w) {
+      std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
+    });
+  }
+  const std::optional<std::string> last = last_person_table(records, o);
+  const TableSpec table = load_table(resolve_table(!o.table.empty() ? o.table
+                                                   : last           ? *last
+                                                                    : "single"));
+  if (o.table.empty() && !o.json) {
+    std::printf("pinball compare: no --table given: '%s', %s\n", table.name.c_str(),
+                last ? "the table of the last person's ball recorded"
+                     : "the paper's table (no person's ball is recorded)");
+  }
   std::map<std::string, std::string> files;
   for (const auto& kv : o.loads) {
     const auto eq = kv.find('=');
@@ -232,20 +274,6 @@ int run_compare(const CompareOptions& o) {
   std::vector<Row> rows;
   HumanFigures human;
   if (!o.no_human) {
-    const std::string path = o.scores.empty() ? default_scores_path() : o.scores;
-    // A missing file is no games yet; one that exists but cannot be read is bad input.
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0) {
-      if (!S_ISREG(st.st_mode)) throw UserError(path + ": the scores file is not a regular file");
-      if (!std::ifstream(path)) {
-        throw UserError(path + ": cannot read the scores file: " + std::strerror(errno));
-      }
-    }
-    int skipped = 0;
-    const auto records = read_scores(path, [&](const std::string& w) {
-      ++skipped;
-      std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
-    });
     human = human_figures(records, table, o);
     for (Row& r : human.rows) {
       r.source = path;
@@ -311,7 +339,9 @@ void add_compare_command(CLI::App& app, Registry& registry) {
   auto* c = app.add_subcommand("compare",
                                "Mean score per ball of agents and of people (the "
                                "scores file), with 95% CIs and a bar chart");
-  c->add_option("--table", o->table, "Table file or shipped table name")->capture_default_str();
+  c->add_option("--table", o->table,
+                "Table file or shipped table name (default: the table of the last person's ball "
+                "in the scores file, else single)");
   c->add_option("--balls", o->balls, "Balls per agent")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();

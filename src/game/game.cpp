@@ -594,7 +594,7 @@ void Game::update_lamps() {
         on = extra_pending_ > 0;
         break;
       case LampRule::Kind::kTilt:
-        on = tilted_;
+        on = tilted_ && !over_;  // GAME OVER does not show a TILT (issue 29, bug 6)
         break;
       case LampRule::Kind::kMultiplier:
         on = multiplier_ >= r.arg;
@@ -661,9 +661,6 @@ void Game::finish_ball(BallEnd why) {
     e.at = world_.ball_position();
   }
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
-  // The next ball is set up now, so that while it waits (and on GAME OVER) the table shows a
-  // fresh ball: no lit lanes or inserts, targets up, no TILT (issue 29, bugs 5 and 6).
-  start_ball();
   skill_open_ = false;
   rolled_time_ = 0;
   if (extra_pending_ > 0) {

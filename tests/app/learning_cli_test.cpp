@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // train / eval --load / agents / plot / compare as a user runs them: real processes.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -298,6 +300,39 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
           "--player bob --scores " +
           scores);
   EXPECT_NE(both.out.find("  bob                   1"), std::string::npos) << both.out;
+  // Issue 29, bug 2: with no --table, compare takes the table of the last person's ball (here
+  // single, where ann played), and says so; with nothing recorded, the paper's single table.
+  const Result guess = run("compare --balls 5 --agents do-nothing --player ann --scores " + scores);
+  ASSERT_EQ(guess.code, 0) << guess.out;
+  EXPECT_NE(guess.out.find("no --table given: 'single', the table of the last person's ball"),
+            std::string::npos)
+      << guess.out;
+  EXPECT_NE(guess.out.find("  ann                   3     10.000"), std::string::npos) << guess.out;
+}
+
+TEST(CompareCli, WithNoTableItUsesTheTableThePersonLastPlayed) {
+  const std::string scores = dir() + "/scores_arcade.csv";
+  const Result check = run("check-table " + std::string(PINBALL_TABLES_DIR) + "/arcade.toml");
+  const auto at = check.out.find("fingerprint ");
+  ASSERT_NE(at, std::string::npos) << check.out;
+  std::string fp = check.out.substr(at + 12, 16);
+  fp.erase(fp.find_last_not_of(" \n)") + 1);
+  while (fp.size() < 16) fp = "0" + fp;
+  std::ofstream f(scores);
+  f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
+  f << "2026-12-12T10:00:00Z,cy,person,single,0000000000000001,g1,1,3,1,7,7,\n";
+  f << "2026-12-12T11:00:00Z,cy,person,arcade," << fp << ",g2,1,3,1,4200,4200,\n";
+  f << "2026-12-12T11:01:00Z,flail,agent,single,0000000000000001,g3,1,3,1,5,5,\n";
+  f.close();
+  const Result r = run("compare --balls 5 --agents do-nothing --player cy --scores " + scores);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("no --table given: 'arcade'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("table 'arcade'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4200.000"), std::string::npos) << "cy's arcade ball is found: " << r.out;
+  const Result none = run("compare --balls 5 --agents do-nothing --no-human");
+  ASSERT_EQ(none.code, 0) << none.out;
+  EXPECT_NE(none.out.find("no --table given: 'single', the paper's table"), std::string::npos)
+      << none.out;
 }
 
 }  // namespace
