@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // dqn's network (rl/mlp.hpp) at the shipped arcade size, 36-128-128-10: acting (batch 1),
 // a batch forward, and one whole training step (forward_train, backward, Adam) at batch 64.
 #include <benchmark/benchmark.h>

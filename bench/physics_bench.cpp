@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Google Benchmark: one physics step, whole balls, and the time-of-impact kernels.
 // Run: build/default/bench/pinball_bench --benchmark_repetitions=5
 // --benchmark_report_aggregates_only

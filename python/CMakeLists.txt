@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The Python module `pinball` (docs/python.md): pybind11 bindings over the environment API and
 # the agents (pinball_rl) and the cairo renderer (pinball_render, no X11). The package is
 # assembled in ${CMAKE_BINARY_DIR}/python/pinball/ (the extension _core*.so next to the

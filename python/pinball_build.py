@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The build step of `pip install .` (pyproject.toml's [tool.setuptools.cmdclass]).
 
 The extension pinball._core is built by the project's own CMake (python/CMakeLists.txt, target

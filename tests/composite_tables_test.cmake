@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The composite-test tables (ctest: composite_test_tables), through the path a user takes:
 # each tables/composite-test/gen-N.toml is what `/usr/bin/python3 tools/gen_composite_tables.py
 # --seed N` writes, byte for byte, and every table in tables/composite-test/ passes

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # tools/composite_test.sh as it is run, on a tiny budget and one table: every folder of the
 # protocol is made, a second run only re-aggregates, and the verdicts come out of the data.
 #   composite_test_script.sh PINBALL SOURCE_DIR

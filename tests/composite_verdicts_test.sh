@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # tools/composite_verdicts.py applies the composite test's verdict rule (docs/results.md) to
 # comparisons.csv files: made-up intervals on the 7 tables, and the verdicts they must give.
 #   composite_verdicts_test.sh TOOL

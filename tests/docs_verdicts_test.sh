@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # docs/results.md's table of the composite test's verdicts is what tools/composite_verdicts.py
 # gives from the committed figure data (docs/figures/data/ct-*-learners/comparisons.csv):
 # the block between the markers must equal the tool's output, line for line.

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # tools/figures.py as a user runs it: a small experiment collected into a scratch repository's
 # docs, its tables spliced into results.md, `check` passing, and `check` failing once a table
 # in the prose or a committed aggregate file no longer matches the data.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The layer check can fail: a physics file that includes the rl layer and a game file that
 # includes X11 must both be reported, with exit 1.
 set -uo pipefail

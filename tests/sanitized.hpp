@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Tests that repeat one check over many random cases (balls, flipper poses, kill moments) run
 // a third of their cases under AddressSanitizer + UBSan (the asan preset, where each case

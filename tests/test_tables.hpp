@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Tables built in code for physics tests, and the shipped ones by name.
 #include <fstream>

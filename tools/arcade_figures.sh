@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The arcade table's figures in docs/results.md ("The people's table"): how a do-nothing ball
 # feels (ball life, time within a flipper's reach) on every shipped table, and the mean score
 # per ball of every built-in agent on arcade over 2,000 balls (95% CIs), the learners after

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Paired statistics of agents evaluated on the same balls (docs/results.md, "Beyond 1996:
 mastering the people's table").
 

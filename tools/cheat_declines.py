@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """How often the composite state changes Cheat's decisions along real balls.
 
 Plays BALLS balls of seed SEED on TABLE with the aware Cheat (composite_state=1), then with the

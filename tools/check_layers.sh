@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The layers' include rules (docs/architecture.md), checked on the sources: a layer includes
 # only the layers below it (core < physics < game < rl, view; app and python over all), X11
 # only in src/view/x11_window.cpp, ALSA only in src/view/audio_alsa.cpp, cairo only in the

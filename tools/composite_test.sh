@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # The fair test of the composite claim: the protocol's commands (docs/results.md, "A fair test
 # of the composite claim", "The commands"), table after table, resumable: run it again after an
 # interrupt (Ctrl-C or SIGTERM checkpoints the runs) and it goes on where it stopped; a

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The verdicts of the composite claim's fair test, by the rule its protocol fixed.
 
 docs/results.md, "A fair test of the composite claim", "Primary comparisons and the verdict

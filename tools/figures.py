@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The docs' figures and tables of numbers, regenerated from committed data.
 
 Each figure in docs/results.md that `pinball experiment` makes keeps its data in

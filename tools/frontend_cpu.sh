@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # Frame times and CPU use of one front-end run, with no key presses (so no xdotool): runs
 # `pinball ARGS --stats` for 30 s, reads the process's CPU time (utime + stime from
 # /proc/PID/stat) from second 5 to second 25, and prints it with the frame-time line that

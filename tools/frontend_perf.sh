@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # Measures the front end for docs/performance.md in a 540x1080 window: the process's CPU use
 # (utime+stime from /proc/PID/stat over SECONDS s) while an agent plays at 1x and at 64x,
 # while paused, and while a person's ball waits for Space; then the draw+blit frame times

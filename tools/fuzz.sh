@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # Builds the libFuzzer harnesses (tests/fuzz) with clang++ and -fsanitize=fuzzer,address,
 # undefined into build/fuzz, then runs each for SECONDS seconds (default 60), one at a time,
 # under `nice`. Exits non-zero if any harness finds a crash, a leak, a timeout or a property

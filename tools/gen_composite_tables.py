@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Seeded layouts of the composite table, for the fair test of the composite claim.
 
     /usr/bin/python3 tools/gen_composite_tables.py --seed 3              # the table on stdout

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Developer tool: a stand-in for a person at the keyboard, to ask of a table "can a player who
 // sees the ball at F frames a second and presses R seconds later keep it alive and score?"
 // (issue 9). It plays through Game's input path (press, launch) like the window does: every

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Developer tool: draw a table file (and optionally a trajectory CSV from pinball_trace) to a
 PNG with ImageMagick, to check layouts before the X11 view exists.
 Usage: render_table.py TABLE.toml OUT.png [trace.csv]"""

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Find likely store-forwarding stalls in a built binary's hot functions.
 
 A 16-byte load (movapd and kin) of memory that was written, a few instructions before, by an

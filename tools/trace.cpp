@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Developer tool: plays balls with an agent and writes the trajectories (CSV: ball, t, x, y,
 // vx, vy, score) of the first balls that match a filter, for tools/render_table.py.
 // Usage: pinball_trace TABLE AGENT BALLS SEED [filter: 0 all, 1 scoring, 2 escaped] > trace.csv

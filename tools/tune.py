@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Issue 13's tuning protocol (docs/agents.md, "How the defaults were tuned").
 
 Every arm gets the same budget: 8 configurations x 2 tuning seeds (101, 102). Configuration 0

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """A small DQN (PyTorch) on pinball, trained on a VectorEnv, then its greedy score per ball
 against Flail and Cheat on the same balls.
 

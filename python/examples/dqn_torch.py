@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Train in PyTorch, watch in the game: a small Double DQN trained in torch on the arcade
 table with the player's actions and the state vector, exported as a `dqn` agent file that the
 C++ game plays (eval, watch) with the same weights, bit for bit.

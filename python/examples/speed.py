@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Decisions per second: one env, VectorEnv at several n, and `pinball eval` (the C++
 environment on its own) for the same work: Flail on the single table.
 

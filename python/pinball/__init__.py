@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """pinball: the pinball simulator as a Gymnasium-shaped environment (docs/python.md).
 
     import pinball
@@ -85,7 +87,7 @@ RESET_OPTIONS = ("ball",)
 VECTOR_RESET_OPTIONS = ("reset_mask",)
 
 _gym = _spaces._gym
-_RENDER_OPTIONS = ("render_mode", "render_width", "render_height")
+_RENDER_OPTIONS = ("render_mode", "render_width", "render_height", "hud")
 _RENDER_MODES = ("rgb_array",)
 _GYM_AUTORESET = {
     "same-step": "SAME_STEP", "next-step": "NEXT_STEP", "disabled": "DISABLED",
@@ -174,7 +176,11 @@ def _render_options(options, where):
         )
     if mode is not None and mode not in _RENDER_MODES:
         raise ValueError(f"render_mode must be 'rgb_array' or None, got {mode!r}")
-    return mode, options.get("render_width", 0), options.get("render_height", 480)
+    hud = options.get("hud", True)
+    if not isinstance(hud, (bool, np.bool_)):
+        raise TypeError(f"hud must be a bool (False: the table alone, without the HUD and the "
+                        f"key hints), not {type(hud).__name__}")
+    return mode, options.get("render_width", 0), options.get("render_height", 480), bool(hud)
 
 
 def _options_dict(options, known, where):
@@ -216,8 +222,8 @@ class PinballEnv(_EnvBase):
                             f"{type(table).__name__}")
         _check_choice(actions, "actions", ACTION_SETS)
         _check_choice(observation, "observation", OBSERVATIONS)
-        mode, width, height = _render_options(options, "make()")
-        self._env = _core.Env(table, seed, width, height, actions, observation)
+        mode, width, height, hud = _render_options(options, "make()")
+        self._env = _core.Env(table, seed, width, height, actions, observation, hud)
         self.render_mode = mode
         self.observation_names = tuple(self._env.observation_names)
         self.observation_space = _spaces.box(self._env.observation_low,
@@ -252,8 +258,10 @@ class PinballEnv(_EnvBase):
         return self._env.step(action)
 
     def render(self):
-        """The current state drawn by the game's renderer: uint8 array (height, width, 3); with
-        ``render_mode=None``, nothing is drawn and this returns None (with a warning)."""
+        """The current state drawn by the game's renderer: uint8 array (height, width, 3), the
+        frame the window shows (HUD, playfield, key hints) or, made with ``hud=False``, the
+        table alone at that size; with ``render_mode=None``, nothing is drawn and this returns
+        None (with a warning)."""
         if self.render_mode is None:
             _warnings.warn("render() of an env made with render_mode=None draws nothing: make it "
                            "with render_mode='rgb_array'", stacklevel=2)
@@ -279,6 +287,12 @@ class PinballEnv(_EnvBase):
     @property
     def table_path(self):
         return self._env.table_path
+
+    @property
+    def hud(self):
+        """Whether render() draws the HUD and key hints (``make(..., hud=False)``: the table
+        alone)."""
+        return self._env.hud
 
     @property
     def base_seed(self):
@@ -342,7 +356,8 @@ def make(table="single", seed=None, actions="paper", observation="paper", **opti
     plunges at strength a / (n - 1)). ``observation``: "paper" (the flat observation; the
     default) or "state" (the game's state vector). Options: ``render_mode`` ("rgb_array", the
     default, or None: render() draws nothing), ``render_width`` (0: the table's aspect),
-    ``render_height`` (480)."""
+    ``render_height`` (480), ``hud`` (True: the frame the window shows, with the HUD and key
+    hints; False: the table alone, its playfield filling the frame, for pixel observations)."""
     return PinballEnv(table, seed, actions, observation, **options)
 
 
@@ -422,6 +437,10 @@ class VectorEnv(_VectorBase):
         self.observation_space = _spaces.box(np.tile(low, (self.num_envs, 1)),
                                              np.tile(high, (self.num_envs, 1)))
         self.action_space = _spaces.multi_discrete(np.full(self.num_envs, count))
+        # send()/recv(): the raw results sent and not yet received, in the order sent, and
+        # which envs they are.
+        self._sent = []
+        self._pending = np.zeros(self.num_envs, dtype=np.bool_)
 
     @property
     def autoreset_mode(self):
@@ -435,6 +454,7 @@ class VectorEnv(_VectorBase):
         ``ball`` (j), ``seed`` (each ball's own seed, uint64), ``reset`` (which envs started a
         ball), each with Gymnasium's mask ``_key``; with the player's actions also ``launch``
         (bool: env i is at a launch decision). An int ``seed`` also seeds ``np_random``."""
+        self._nothing_sent("reset()")
         opts = _options_dict(options, VECTOR_RESET_OPTIONS, "reset()")
         mask = opts.get("reset_mask")
         if mask is not None:
@@ -459,10 +479,16 @@ class VectorEnv(_VectorBase):
         each with its mask ``_key``; with autoreset "same-step" also ``final_obs`` (n, d) and
         ``final_info`` (``ticks``, ``score``, ``ball_end`` of the ended transitions), masked
         by ``_final_obs`` and ``_final_info``: the envs whose ball ended."""
-        obs, reward, terminated, truncated, info = self._env.step(actions)
+        self._nothing_sent("step()")
+        return self._step_result(*self._env.step(actions))
+
+    @staticmethod
+    def _step_result(obs, reward, terminated, truncated, info):
+        """step()'s results as the user gets them, from the C++ side's (and send()/recv()'s,
+        with their ``env_id``): Gymnasium's masks, final_obs and final_info."""
         was_reset = info.pop("_reset")
         info["reset"] = was_reset
-        every = np.ones(self.num_envs, dtype=np.bool_)
+        every = np.ones(len(reward), dtype=np.bool_)
         final_obs = info.pop("final_obs", None)
         out = _with_masks(info, every)
         if final_obs is not None:
@@ -472,6 +498,72 @@ class VectorEnv(_VectorBase):
             out["final_info"] = _with_masks(final, ended)
             out["_final_info"] = ended.copy()
         return obs, reward, terminated, truncated, out
+
+    # --- EnvPool's asynchronous API -------------------------------------------------------
+
+    def _nothing_sent(self, what):
+        if self._sent:
+            envs = np.flatnonzero(self._pending)
+            raise RuntimeError(f"{what} while the results of send() for env(s) "
+                               f"{', '.join(map(str, envs[:8]))}{' ...' if len(envs) > 8 else ''} "
+                               "wait: recv() them first")
+
+    def async_reset(self, *, seed=None):
+        """EnvPool's ``async_reset``: every env starts its next ball (as ``reset(seed=seed)``);
+        the next ``recv()`` returns their first observations, as results of a step (reward 0,
+        not terminated, ``info["reset"]`` True, ``info["reset_reward"]`` what scored before
+        the first decision), so that a loop of ``recv()`` and ``send()`` can start."""
+        obs, info = self.reset(seed=seed)
+        n = self.num_envs
+        raw = {
+            "ticks": np.zeros(n, dtype=np.int64),
+            "ball_end": info["ball_end"],
+            "score": info["score"],
+            "reset_reward": info["reward"],
+            "ball": info["ball"],
+        }
+        if "launch" in info:
+            raw["launch"] = info["launch"]
+        raw["_reset"] = np.ones(n, dtype=np.bool_)
+        if self.autoreset_mode == "same-step":
+            raw["final_obs"] = np.copy(obs)
+        raw["env_id"] = np.arange(n, dtype=np.int64)
+        self._sent.append((obs, np.zeros(n), np.zeros(n, dtype=np.bool_),
+                           np.zeros(n, dtype=np.bool_), raw))
+        self._pending[:] = True
+
+    def send(self, actions, env_ids=None):
+        """EnvPool's ``send``: steps the envs ``env_ids`` (every env when None; distinct
+        indices) with ``actions`` (one per env id, in that order). Their results wait for
+        ``recv()``; an env sent and not yet received cannot be sent again. (The envs are stepped
+        in C++ during this call, over the threads, as step() does: the API is EnvPool's, the
+        execution synchronous.)"""
+        ids = np.arange(self.num_envs) if env_ids is None else np.asarray(env_ids)
+        if (ids.ndim == 1 and ids.size and ids.dtype.kind in "iu" and ids.min() >= 0
+                and ids.max() < self.num_envs):
+            again = ids[self._pending[ids]]
+            if again.size:
+                raise RuntimeError(f"env {again[0]} was sent and its result not received: "
+                                   "recv() it before sending it again")
+        raw = self._env.step_envs(actions, ids)  # checks ids and actions
+        self._sent.append(raw)
+        self._pending[raw[4]["env_id"]] = True
+
+    def recv(self):
+        """EnvPool's ``recv``: ``(obs, reward, terminated, truncated, info)`` of every env sent
+        (``send()``, ``async_reset()``) since the last recv(), in the order sent, row k being
+        env ``info["env_id"][k]``'s; info has step()'s keys (and masks, final_obs and final_info
+        with autoreset "same-step"), each of that length."""
+        if not self._sent:
+            raise RuntimeError("recv() with nothing sent: call send() (or async_reset()) first")
+        sent, self._sent = self._sent, []
+        self._pending[:] = False
+        if len(sent) == 1:
+            return self._step_result(*sent[0])
+        obs, reward, terminated, truncated = (np.concatenate([r[k] for r in sent])
+                                              for k in range(4))
+        info = {key: np.concatenate([r[4][key] for r in sent]) for key in sent[0][4]}
+        return self._step_result(obs, reward, terminated, truncated, info)
 
     def render(self):
         """None: a VectorEnv draws nothing (render_mode None); make single envs to render."""

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Type stubs for pinball._core, the compiled half of the package (python/src/module.cpp).
 
 Use the ``pinball`` package, not this module: ``pinball.make``, ``pinball.VectorEnv`` and
@@ -29,6 +31,7 @@ class Env:
         render_height: int = 480,
         actions: str = "paper",
         observation: str = "paper",
+        hud: bool = True,
     ) -> None: ...
     def reset(
         self, seed: _Seed = None, ball: Optional[int] = None
@@ -46,6 +49,8 @@ class Env:
     def close(self) -> None: ...
     @property
     def needs_reset(self) -> bool: ...
+    @property
+    def hud(self) -> bool: ...
     @property
     def base_seed(self) -> int: ...
     @property
@@ -97,6 +102,15 @@ class VectorEnv:
     ) -> Tuple[npt.NDArray[np.float64], Dict[str, _Array]]: ...
     def step(
         self, actions: npt.ArrayLike
+    ) -> Tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.bool_],
+        npt.NDArray[np.bool_],
+        Dict[str, _Array],
+    ]: ...
+    def step_envs(
+        self, actions: npt.ArrayLike, env_ids: npt.ArrayLike
     ) -> Tuple[
         npt.NDArray[np.float64],
         npt.NDArray[np.float64],

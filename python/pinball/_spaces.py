@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Observation and action spaces.
 
 Gymnasium is not in Debian 12, so by default these are small duck-typed stand-ins with the

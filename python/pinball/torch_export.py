@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Train in PyTorch, watch in the game: dqn's network to and from ``torch.nn.Sequential``.
 
     from pinball import torch_export

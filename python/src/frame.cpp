@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "frame.hpp"
 
 #include <string>
@@ -21,7 +23,7 @@ constexpr int kMaxSide = 8192;
 
 }  // namespace
 
-FrameRenderer::FrameRenderer(const TableSpec& table, int width, int height) {
+FrameRenderer::FrameRenderer(const TableSpec& table, int width, int height, bool hud) {
   if (height < 1 || height > kMaxSide || width < 0 || width > kMaxSide) {
     throw UserError("render size must be 1.." + std::to_string(kMaxSide) +
                     " pixels high and 0 (natural) .." + std::to_string(kMaxSide) + " wide, got " +
@@ -36,8 +38,9 @@ FrameRenderer::FrameRenderer(const TableSpec& table, int width, int height) {
   };
   session_ = std::make_unique<view::Session>(std::move(o));
   renderer_.set_full_redraw(true);  // the game jumps between frames: no incremental drawing
+  renderer_.set_table_only(!hud);
   height_ = height;
-  width_ = width > 0 ? width : view::natural_width(table, height);
+  width_ = width > 0 ? width : view::natural_width(table, height, !hud);
   surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surface_);

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // render(): an environment's game drawn by the front end's own renderer (the one --screenshot
 // uses), offscreen with cairo, into an RGB array. No X11.
@@ -14,8 +16,10 @@ namespace pinball::python {
 
 class FrameRenderer {
  public:
-  // height >= 1; width 0: the table's natural width at that height. Throws UserError.
-  FrameRenderer(const TableSpec& table, int width, int height);
+  // height >= 1; width 0: the table's natural width at that height (of the frame with the
+  // HUD, or of the table alone). `hud` false: the table alone, no HUD strip, key footer or
+  // texts over the playfield (view::Renderer::set_table_only). Throws UserError.
+  FrameRenderer(const TableSpec& table, int width, int height, bool hud = true);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // pinball._core: the pybind11 bindings of the environment API (py_env.hpp), render() and
 // the agents. The Python package (python/pinball/__init__.py) adds the spaces, make(),
 // Gymnasium registration and docstrings for users; docs/python.md is the manual.
@@ -190,18 +192,20 @@ std::uint64_t to_index(const py::handle& h, const char* what) {
 class PyEnv {
  public:
   PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height,
-        const std::string& actions, const std::string& observation)
+        const std::string& actions, const std::string& observation, bool hud)
       : PyEnv(load_shared_table(table), to_seed(seed, "seed"), render_width, render_height,
-              parse_action_set(actions), parse_obs_kind(observation)) {}
+              parse_action_set(actions), parse_obs_kind(observation), hud) {}
 
+  // `hud` false: render() draws the table alone (no HUD, key hints or prompts).
   PyEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed, int render_width,
-        int render_height, ActionSet actions, ObsKind obs)
+        int render_height, ActionSet actions, ObsKind obs, bool hud)
       : actions_(actions),
         obs_kind_(obs),
         table_(std::move(table)),
         env_(table_, seed, actions_, obs_kind_),
         render_w_(render_width),
-        render_h_(render_height) {
+        render_h_(render_height),
+        hud_(hud) {
     if (render_h_ < 1 || render_w_ < 0) {
       throw py::value_error("render_height must be >= 1 and render_width >= 0 (0: natural)");
     }
@@ -229,7 +233,7 @@ class PyEnv {
   }
 
   py::array render() {
-    if (!frame_) frame_ = std::make_unique<FrameRenderer>(*table_, render_w_, render_h_);
+    if (!frame_) frame_ = std::make_unique<FrameRenderer>(*table_, render_w_, render_h_, hud_);
     py::array_t<std::uint8_t> img({frame_->height(), frame_->width(), 3});
     frame_->draw(env_.env().game(), img.mutable_data());
     return img;
@@ -248,12 +252,13 @@ class PyEnv {
   const SeededEnv& env() const { return env_; }
   ActionSet action_set() const { return actions_; }
   ObsKind obs_kind() const { return obs_kind_; }
+  bool hud() const { return hud_; }
 
   // deepcopy: the same table (shared: a TableSpec never changes), this env's ball replayed and
   // its snapshot restored, so the copy goes on bit for bit as this env would.
   std::unique_ptr<PyEnv> copy() const {
     auto c = std::make_unique<PyEnv>(table_, env_.base_seed(), render_w_, render_h_, actions_,
-                                     obs_kind_);
+                                     obs_kind_, hud_);
     const SeededEnv::Record r = env_.record();
     c->env_.replay(r);
     if (r.started) c->restore_checked(env_.snapshot(), "deepcopy");
@@ -273,6 +278,7 @@ class PyEnv {
     d["observation"] = obs_kind_name(obs_kind_);
     d["render_width"] = render_w_;
     d["render_height"] = render_h_;
+    d["hud"] = hud_;
     d["base"] = r.base;
     d["ball"] = r.ball;
     d["next_ball"] = r.next_ball;
@@ -313,7 +319,9 @@ class PyEnv {
     auto e = std::make_unique<PyEnv>(table, d["base"].cast<std::uint64_t>(),
                                      d["render_width"].cast<int>(), d["render_height"].cast<int>(),
                                      parse_action_set(d["actions"].cast<std::string>()),
-                                     parse_obs_kind(d["observation"].cast<std::string>()));
+                                     parse_obs_kind(d["observation"].cast<std::string>()),
+                                     // pickles made before the option: with the HUD
+                                     !d.contains("hud") || d["hud"].cast<bool>());
     SeededEnv::Record r;
     r.base = d["base"].cast<std::uint64_t>();
     r.ball = d["ball"].cast<std::uint64_t>();
@@ -367,6 +375,7 @@ class PyEnv {
   std::shared_ptr<const TableSpec> table_;
   SeededEnv env_;
   int render_w_, render_h_;
+  bool hud_ = true;
   std::unique_ptr<FrameRenderer> frame_;
 };
 
@@ -471,9 +480,71 @@ class PyVectorEnv {
     return py::make_tuple(obs, info);
   }
 
-  py::tuple step(const py::handle& actions) {
-    const std::vector<std::int64_t> a = to_actions(actions, batch_.size(), actions_);
-    const py::ssize_t n = batch_.size(), d = batch_.layout().size();
+  py::tuple step(const py::handle& actions) { return step_rows(actions, nullptr); }
+
+  // VectorEnv.send: only the envs `env_ids` names step (distinct indices in [0, n)), row k of
+  // every result being env env_ids[k]'s, and info["env_id"] saying so.
+  py::tuple step_envs(const py::handle& actions, const py::handle& env_ids) {
+    const std::vector<int> ids = to_env_ids(env_ids);
+    py::tuple t = step_rows(actions, &ids);
+    py::array_t<std::int64_t> id_array(static_cast<py::ssize_t>(ids.size()));
+    std::copy(ids.begin(), ids.end(), id_array.mutable_data());
+    t[4].cast<py::dict>()["env_id"] = id_array;
+    return t;
+  }
+
+ private:
+  // A 1-D array-like of distinct env indices in [0, n), at least one.
+  std::vector<int> to_env_ids(const py::handle& h) const {
+    const int n = batch_.size();
+    const py::array a = py::array::ensure(h);
+    if (!a) {
+      PyErr_Clear();
+      throw py::type_error("env_ids must be a 1-D array of env indices, not " + type_name(h));
+    }
+    const char kind = a.dtype().kind();
+    if (kind != 'i' && kind != 'u') {
+      throw py::type_error("env_ids must be integers in [0, " + std::to_string(n) +
+                           "), got dtype " + py::str(a.dtype()).cast<std::string>());
+    }
+    if (a.ndim() != 1 || a.shape(0) < 1) {
+      throw py::value_error("env_ids must be a 1-D array of at least one env index, got shape " +
+                            py::str(a.attr("shape")).cast<std::string>());
+    }
+    // As int64, past-range unsigned values clamped to n (out of range either way).
+    std::vector<long long> v(static_cast<std::size_t>(a.shape(0)));
+    if (kind == 'u') {
+      const auto u = py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>(a);
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        v[k] =
+            u.data()[k] > static_cast<std::uint64_t>(n) ? n : static_cast<long long>(u.data()[k]);
+      }
+    } else {
+      const auto s64 = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>(a);
+      std::copy(s64.data(), s64.data() + v.size(), v.begin());
+    }
+    std::vector<int> ids;
+    std::vector<bool> seen(static_cast<std::size_t>(n), false);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k] < 0 || v[k] >= n) {
+        throw py::value_error("env_ids[" + std::to_string(k) + "] must be an env index in [0, " +
+                              std::to_string(n) + "), got " +
+                              py::str(a.attr("__getitem__")(k)).cast<std::string>());
+      }
+      if (seen[static_cast<std::size_t>(v[k])]) {
+        throw py::value_error("env_ids names env " + std::to_string(v[k]) + " twice");
+      }
+      seen[static_cast<std::size_t>(v[k])] = true;
+      ids.push_back(static_cast<int>(v[k]));
+    }
+    return ids;
+  }
+
+  // step() of every env (ids null) or of the envs `ids` names, in that order.
+  py::tuple step_rows(const py::handle& actions, const std::vector<int>* ids) {
+    const int count = ids ? static_cast<int>(ids->size()) : batch_.size();
+    const std::vector<std::int64_t> a = to_actions(actions, count, actions_);
+    const py::ssize_t n = count, d = batch_.layout().size();
     F64Array obs({n, d}), final_obs({n, d}), reward(n), score(n), reset_reward(n);
     py::array_t<bool> terminated(n), truncated(n), was_reset(n);
     py::array_t<std::int64_t> ticks(n), episode(n);
@@ -487,7 +558,7 @@ class PyVectorEnv {
       const BusyGuard busy(busy_, "this VectorEnv");
       py::gil_scoped_release release;
       gil_held_while_stepping_ = PyGILState_Check() != 0;  // for the tests
-      batch_.step(a.data(), out);
+      batch_.step(a.data(), out, ids ? ids->data() : nullptr, count);
     }
     py::dict info;
     info["ticks"] = ticks;
@@ -501,6 +572,7 @@ class PyVectorEnv {
     return py::make_tuple(obs, reward, terminated, truncated, info);
   }
 
+ public:
   std::vector<std::uint64_t> seeds() const {
     std::vector<std::uint64_t> s;
     for (int i = 0; i < batch_.size(); ++i) s.push_back(batch_.env(i).base_seed());
@@ -844,10 +916,10 @@ void bind_agents(py::module_& m);
 void bind_env(py::module_& m) {
   py::class_<PyEnv>(m, "Env", "One pinball environment (use pinball.make)")
       .def(py::init<const std::string&, const py::object&, int, int, const std::string&,
-                    const std::string&>(),
+                    const std::string&, bool>(),
            py::arg("table"), py::arg("seed") = py::none(), py::arg("render_width") = 0,
            py::arg("render_height") = 480, py::arg("actions") = "paper",
-           py::arg("observation") = "paper")
+           py::arg("observation") = "paper", py::arg("hud") = true)
       .def("reset", &PyEnv::reset, py::arg("seed") = py::none(), py::arg("ball") = py::none())
       .def("step", &PyEnv::step, py::arg("action"))
       .def("copy", &PyEnv::copy)
@@ -860,6 +932,7 @@ void bind_env(py::module_& m) {
       .def("legal_actions", &PyEnv::legal_actions)
       .def("close", &PyEnv::close)
       .def_property_readonly("needs_reset", [](const PyEnv& e) { return e.env().needs_reset(); })
+      .def_property_readonly("hud", &PyEnv::hud)
       .def_property_readonly("base_seed", [](const PyEnv& e) { return e.env().base_seed(); })
       .def_property_readonly("episode", [](const PyEnv& e) { return e.env().ball_index(); })
       .def_property_readonly("table_name", [](const PyEnv& e) { return e.table().name; })
@@ -907,6 +980,7 @@ void bind_vector_env(py::module_& m) {
       .def_property_readonly(
           "autoreset", [](const PyVectorEnv& v) { return autoreset_name(v.batch().autoreset()); })
       .def("step", &PyVectorEnv::step, py::arg("actions"))
+      .def("step_envs", &PyVectorEnv::step_envs, py::arg("actions"), py::arg("env_ids"))
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })
       .def_property_readonly("num_threads",
                              [](const PyVectorEnv& v) { return v.batch().threads(); })

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "py_env.hpp"
 
 #include <algorithm>
@@ -297,20 +299,23 @@ void BatchEnv::reset(const std::vector<std::uint64_t>* seeds, const BatchOut& ou
   started_ = true;
 }
 
-void BatchEnv::step(const std::int64_t* actions, const BatchOut& out) {
+void BatchEnv::step(const std::int64_t* actions, const BatchOut& out, const int* ids, int count) {
   if (!started_) throw ResetNeededError("step() before reset(): call reset() first");
+  const int n = ids ? count : size();
+  auto env_of = [&](int k) { return ids ? ids[k] : k; };
   if (autoreset_ == Autoreset::kDisabled) {
-    for (int i = 0; i < size(); ++i) {
-      if (envs_[static_cast<std::size_t>(i)]->needs_reset()) {
-        throw ResetNeededError("env " + std::to_string(i) +
+    for (int k = 0; k < n; ++k) {
+      if (envs_[static_cast<std::size_t>(env_of(k))]->needs_reset()) {
+        throw ResetNeededError("env " + std::to_string(env_of(k)) +
                                "'s ball ended and autoreset is disabled: reset it first, "
                                "reset(options={'reset_mask': mask})");
       }
     }
   }
   const std::size_t d = static_cast<std::size_t>(layout_.size());
-  pool_.run(size(), [&](int i) {
-    SeededEnv& e = *envs_[static_cast<std::size_t>(i)];
+  // Row i of `out` and actions[i] are those of env env_of(i).
+  pool_.run(n, [&](int i) {
+    SeededEnv& e = *envs_[static_cast<std::size_t>(env_of(i))];
     const std::size_t row = d * static_cast<std::size_t>(i);
     if (autoreset_ == Autoreset::kNextStep && e.needs_reset()) {
       // The ball ended in the previous step: this step starts the next one, the action ignored.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The C++ half of the Python module, with no Python in it: tables by name, the flat
 // observation layout, one environment seeded exactly as `pinball eval` seeds its balls, and a
@@ -166,7 +168,10 @@ class BatchEnv {
              const bool* mask = nullptr);
   // actions[i] in the action set (checked by the caller). Throws ResetNeededError before reset()
   // and, with Autoreset::kDisabled, for an env whose ball ended (checked before anything moves).
-  void step(const std::int64_t* actions, const BatchOut& out);
+  // With `ids` (`count` distinct env indices, checked by the caller), only those envs step:
+  // actions[k] and row k of `out` are env ids[k]'s (VectorEnv.send); the others stay as they are.
+  void step(const std::int64_t* actions, const BatchOut& out, const int* ids = nullptr,
+            int count = 0);
 
  private:
   std::vector<std::unique_ptr<SeededEnv>> envs_;

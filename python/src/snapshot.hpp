@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Environment::State (rl/environment.hpp: the game's snapshot, the observation, the tick count)
 // as bytes, for pickling a Python environment. Every field, in declaration order; encode()

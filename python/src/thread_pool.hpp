@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A fixed pool of std::threads that runs one parallel loop at a time: run(n, fn) calls fn(i)
 // for every i in [0, n), each index exactly once, on the pool's threads and the caller's, and

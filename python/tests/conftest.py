@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Shared fixtures. CTest runs this suite with PYTHONPATH=build/default/python and
 PINBALL_BINARY set; run by hand from the repository root after a build, it finds both in
 build/default."""

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The built-in agents and trained agent files, called from Python."""
 import numpy as np
 import pytest

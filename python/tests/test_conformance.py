@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Gymnasium's API, checked without Gymnasium (it is not a Debian package): seeding of np_random,
 reset options, info values that Gymnasium's vector envs can stack, render_mode None, pickle and
 deepcopy continuing bit for bit, the registered ids, and the vector API (autoreset modes, final

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """dqn's network from Python without PyTorch: network_outputs, q_values, network_sizes,
 network_weights, _core.write_dqn_agent and its checks; pinball.torch_export imports without
 torch and says what is missing when used."""

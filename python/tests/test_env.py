@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """One environment: the Gymnasium shape, and the same balls as `pinball eval`."""
 import os
 import subprocess

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Bad arguments raise clear Python exceptions, never crash the interpreter."""
 import numpy as np
 import pytest

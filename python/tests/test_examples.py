@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The examples run (briefly), and the torch examples say what is missing without PyTorch."""
 import os
 import pathlib

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Against Gymnasium itself (1.x; its released source is not a Debian package: CTest puts
 ../shared/third_party/gymnasium-1.3.0 on PYTHONPATH when it is there, python/CMakeLists.txt):
 Gymnasium's own check_env on every registered id, gymnasium.make_vec in each vectorization

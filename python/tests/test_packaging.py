@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The package as installed: its version, its type stubs, and `pip install .` (pyproject.toml,
 python/pinball_build.py) into a venv, imported from / (docs/python.md, "Installing")."""
 import ast

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The player's action set (actions="player": hold, release, tap, nudge, and the plunge at a
 launch decision) and the state-vector observation (observation="state"), docs/python.md."""
 import os

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """The duck-typed spaces, and the Gymnasium path (against a stand-in gymnasium module: the
 real one is not in Debian 12)."""
 import os

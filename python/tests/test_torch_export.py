@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """Train in PyTorch, watch in the game (pinball.torch_export): the C++ network and its torch
 copy give the same outputs on real states, an exported torch model loads back bit for bit and
 plays in the CLI, and models of another form are refused with a clear message. Skipped

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 """VectorEnv: n environments in C++, bit for bit the same as n single ones."""
 import threading
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball agents`: every agent with its description and hyper-parameters.
 #include <cstdio>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball check-table FILE [--strict]`: validate a table file.
 #include <iostream>
 

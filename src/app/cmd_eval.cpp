@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball eval`: an agent plays N balls headless; mean score per ball with a 95% CI.
 #include <unistd.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball experiment`: a whole figure, agents x seeds x balls, as plain child processes
 // (`pinball train` then `pinball eval`), several at a time; then one aggregate across seeds.
 // A half-finished folder resumes; a finished one is only re-aggregated.
@@ -50,6 +52,7 @@ struct ExperimentOptions {
   std::int64_t greedy_balls = 1000;
   int bootstrap = 10000;         // resamples for every bootstrap interval
   std::uint64_t stats_seed = 1;  // their seed
+  double progress_every = 60;    // seconds between progress lines when stderr is no terminal
 };
 
 struct Run {
@@ -597,8 +600,33 @@ void check_recorded(const std::vector<Run>& runs, const ExperimentOptions& o,
   }
 }
 
-// Runs `todo`, `jobs` at a time, each as `sh -c` in its own process group. Returns the exit
-// code: 0, 1 (a run failed) or 128 + signal (interrupted; the runs keep their checkpoints).
+// How far a running run is, 0..1, from the last progress line its `train` wrote to log.txt
+// ("train: 1200/30000 balls, ...", every 10 s when not on a terminal), its evaluation counted
+// as eval-balls more balls. 0 when there is none yet (eval alone writes none to a file).
+double run_fraction(const Run& r, const ExperimentOptions& o) {
+  if (!r.learner || o.balls <= 0) return 0;
+  std::ifstream in(r.dir / "log.txt", std::ios::binary);
+  if (!in) return 0;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  const auto at = tail.rfind("train: ");
+  if (at == std::string::npos) return 0;
+  long long done = 0, total = 0;
+  if (std::sscanf(tail.c_str() + at, "train: %lld/%lld balls", &done, &total) != 2 || total <= 0)
+    return 0;
+  const double train_share = static_cast<double>(total) /
+                             static_cast<double>(total + std::max<std::int64_t>(0, o.eval_balls));
+  return std::clamp(static_cast<double>(done) / static_cast<double>(total), 0.0, 1.0) * train_share;
+}
+
+// Runs `todo`, `jobs` at a time, each as `sh -c` in its own process group, with progress on
+// stderr (ProgressReport: a bar on a terminal, a line every --progress-every seconds when
+// piped). Returns the exit code: 0, 1 (a run failed) or 128 + signal (interrupted; the runs
+// keep their checkpoints).
 int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
             const std::string& table_path, const TableSpec& table, int jobs) {
   const std::string exe = self_exe();
@@ -610,6 +638,13 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
   bool forwarded = false;
   std::string timing = "{";
   std::error_code ec;
+  ProgressReport progress("experiment", "runs", static_cast<double>(todo.size()), o.progress_every);
+  auto progress_now = [&] {
+    double d = static_cast<double>(done + failed);
+    for (const auto& [p, info] : running) d += run_fraction(*info.first, o);
+    return d;
+  };
+  auto progress_note = [&] { return std::to_string(running.size()) + " running"; };
   while ((next < todo.size() && !signals.stop()) || !running.empty()) {
     while (!signals.stop() && next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const Run* r = todo[next++];
@@ -635,6 +670,7 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
       for (const auto& [p, info] : running) kill(-p, SIGINT);
       forwarded = true;
     }
+    if (progress.due()) progress.report(progress_now(), progress_note());
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid == 0) {
@@ -663,6 +699,7 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
     } else if (!signals.stop()) {
       ++failed;
     }
+    progress.clear();  // the run's line goes where the bar was; the bar comes back under it
     std::printf("  [%zu/%zu] %s seed %llu: %s (%.1f s)\n", done + failed, todo.size(),
                 r->agent.c_str(), static_cast<unsigned long long>(r->seed),
                 ok ? "done"
@@ -671,6 +708,14 @@ int run_all(const std::vector<const Run*>& todo, const ExperimentOptions& o,
     std::fflush(stdout);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!todo.empty()) {
+    if (signals.stop()) {
+      progress.clear();
+    } else {
+      progress.finish(static_cast<double>(done + failed),
+                      failed > 0 ? std::to_string(failed) + " failed" : "");
+    }
+  }
   if (signals.stop()) {
     std::fprintf(stderr,
                  "pinball experiment: interrupted by signal %d; %zu runs finished. Run the same "
@@ -986,6 +1031,11 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}));
   c->add_option("--greedy-balls", o->greedy_balls, "Held-out balls per greedy point")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
+      ->capture_default_str();
+  c->add_option("--progress-every", o->progress_every,
+                "Seconds between progress lines on stderr when it is not a terminal (a "
+                "terminal gets a bar)")
+      ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
   add_bootstrap_options(c, o->bootstrap, o->stats_seed);
   registry.push_back(Command{c, [o] { return run_experiment(*o); }});

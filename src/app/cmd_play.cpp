@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball play`, `pinball watch`, `pinball versus` and `pinball demo`: the X11 front end
 // (pinball_view) with the agents (pinball_rl) plugged in through a controller factory, so the
 // view never depends on the agents. `pinball` with no command is `pinball play` on

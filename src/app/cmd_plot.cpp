@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball plot CSV... --out PNG`: learning curves, several runs on one chart.
 #include <cmath>
 #include <cstdio>

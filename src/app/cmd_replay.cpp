@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball replay`: a ball a person played, played again exactly from its replay file (the
 // table's fingerprint, the ball's seed, the inputs by tick): in the window, offscreen with
 // --screenshot, or headless with --check (the same score and final state, or not). Without a

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball soak`: a long run over every shipped table and a mix of agents (do-nothing, flail,
 // cheat, and q and dqn learning as they go: dqn plays the player's actions, holds, taps and
 // nudges), checking physics invariants after every step and reporting memory (VmHWM / VmRSS) at the

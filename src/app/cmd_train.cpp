@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball train`: headless training at full speed, with checkpoints, --resume, a progress
 // bar and a learning-curve CSV.
 #include <unistd.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The pieces of the `pinball` command line. Each command lives in its own file and registers
 // a CLI11 subcommand with the function that runs it; main.cpp parses and dispatches.
@@ -58,5 +60,47 @@ inline constexpr const char* kEvalCsvHeader = "balls,mean_score,std_score,ci95_l
 
 // Strict unsigned 64-bit seed; throws UserError naming the bad text.
 std::uint64_t parse_seed(const std::string& text);
+
+// Plain messages for a number that is not one, on every numeric option of every command
+// (`--balls: 'abc' is not a whole number`, `--speed: 'fast' is not a number`, instead of
+// CLI11's "Value abc not in range"): just before `root` parses, every option of a numeric type
+// (CLI11's INT, UINT, FLOAT) of `root` and its subcommands gets, ahead of its own checks, one
+// that reads the text strictly: a whole number is decimal digits with an optional sign ('-'
+// only for signed options, none past 64 bits), so "010" is ten (CLI11 alone reads it as octal)
+// and "-1" is no seed; a number is what strtod reads whole and finite. Its range checks
+// (CLI::Range) still say "not in range" for a number out of range. main.cpp calls it once,
+// after every command is registered and before parsing.
+void plain_number_messages(CLI::App& root);
+
+// Progress of a long job on stderr, as `experiment` shows it (the bar and durations look as
+// `train`'s own progress draws them): on a terminal a bar redrawn in place (at most 4 times a
+// second), otherwise a line every `line_every` seconds. Each report says the work done of the
+// total, the elapsed time and the ETA, from the rate so far.
+class ProgressReport {
+ public:
+  // `what` names the job in the piped lines ("experiment"), `unit` the work counted ("runs").
+  ProgressReport(std::string what, std::string unit, double total, double line_every = 60);
+  // Whether a report is due (the first one always is).
+  bool due() const;
+  // Draws the bar or prints a line: `done` of the total (a fraction of a run counts), `note`
+  // an extra text ("3 running").
+  void report(double done, const std::string& note = "");
+  // Wipes the bar off its line before other output on the terminal (the next report draws it
+  // again); nothing when piped.
+  void clear();
+  // The last report, whatever the clock says; the bar ends its line.
+  void finish(double done, const std::string& note = "");
+  bool tty() const { return tty_; }
+
+ private:
+  std::string what_, unit_;
+  double total_, line_every_, start_, last_ = -1;
+  bool tty_;
+  std::size_t drawn_ = 0;  // characters of the bar on the terminal's line
+};
+// The bar itself: `width` characters, '#' for the part done, '.' for the rest.
+std::string progress_bar(double fraction, int width = 30);
+// "42s", "3m05s", "2h07m": how progress reports write a duration.
+std::string duration_text(double seconds);
 
 }  // namespace pinball::app

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The front-end commands' shared pieces (cmd_play.cpp: play, watch, versus; cmd_replay.cpp):
 // their options, and the one function that builds a session and runs it in the window, or

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A minimal JSON *writer* for our one-line summaries (we never parse JSON here).
 #include <cstdint>

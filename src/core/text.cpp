@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/core/text.hpp"
 
 #include <algorithm>
@@ -19,6 +21,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     }
   }
   return row[b.size()];
+}
+
+std::string nearest_name(std::string_view typed, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const std::string& n : names) {
+    const std::size_t d = edit_distance(typed, n);
+    if (d < best_d) best_d = d, best = n;
+  }
+  if (best.empty() || best_d > std::max<std::size_t>(2, best.size() / 3) || best_d >= best.size())
+    return "";
+  return best;
 }
 
 std::string hex64(std::uint64_t v) {

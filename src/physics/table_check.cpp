@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The geometric check of a parsed table. It builds the World from the table, so it tests the
 // very shapes the simulation collides with (drop targets standing, as at every launch):
 //   - errors: a ball that would start inside a solid; a launcher from which no ball can reach

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The geometric check of a table that has been read in full (internal to the loader): refuses
 // what cannot be simulated soundly and notes what looks like a mistake. docs/tables.md, "What

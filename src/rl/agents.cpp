@@ -1,4 +1,7 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/core/check.hpp"
+#include "pinball/core/text.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/cheat.hpp"
 #include "pinball/rl/dqn.hpp"
@@ -99,9 +102,16 @@ std::unique_ptr<Agent> make_agent(const std::string& name, const TableSpec& tabl
     if (name == k.name) a = k.make(table);
   }
   if (!a) {
+    // Every command that takes an agent's name comes here (eval, train, watch, versus,
+    // compare, experiment, soak, the Python module): one message, with the tables' rule for
+    // "did you mean" (nearest_name).
+    const std::vector<std::string> names = agent_names();
     std::string known;
-    for (const auto& n : agent_names()) known += (known.empty() ? "" : ", ") + n;
-    throw UserError("unknown agent '" + name + "' (known: " + known + ")");
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    const std::string near = nearest_name(name, names);
+    throw UserError("unknown agent '" + name + "'" +
+                    (near.empty() ? "" : "; did you mean " + near + "?") +
+                    " (the agents: " + known + ")");
   }
   auto* p = dynamic_cast<ParamAgent*>(a.get());
   if (!p && !settings.empty()) throw UserError("agent '" + name + "' has no parameters to --set");

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The ALSA backend: the only file that includes the audio library. A playback device opened
 // without blocking (a busy device fails at once instead of hanging), 48 kHz S16 stereo, small
 // periods; and WAV files written by ALSA's `file` plugin over its `null` device.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The audio output backend, private to the view: a playback device that takes 48 kHz
 // interleaved stereo S16 frames, and the WAV file writer. audio_alsa.cpp implements both and

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The renderer's text furniture (private to src/view): the HUD strip, the key footer, the
 // prompts, the F1 help panel and the panels of versus matches and initials entry. Each text

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Small cairo helpers shared by the renderer's passes (renderer.cpp) and the playfield art
 // (table_art.cpp): colours, text, paths, the model-space transform. Internal to src/view.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/view/renderer.hpp"
 
 #include <algorithm>
@@ -191,10 +193,12 @@ std::string upper(std::string s) {
 
 // ---- Static layer passes ------------------------------------------------------------------
 
-// The letterbox and the HUD strip's and footer's backgrounds (the footer's keys: hud.cpp).
-void paint_frame(cairo_t* cr, const Layout& l) {
+// The letterbox and the HUD strip's and footer's backgrounds (the footer's keys: hud.cpp);
+// the letterbox alone for a table-only frame.
+void paint_frame(cairo_t* cr, const Layout& l, bool table_only) {
   set(cr, kLetterbox);
   cairo_paint(cr);
+  if (table_only) return;
 
   // HUD strip and footer.
   set(cr, kHudBg);
@@ -710,10 +714,12 @@ void Renderer::build_static(const Session& s, int w, int h) {
   const Layout& l = layout_;
   cairo_t* cr = cairo_create(static_);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
-  paint_frame(cr, l);
+  paint_frame(cr, l, table_only_);
   footer_texts_.clear();
   static_footer_ = hud::footer_mode(s);
-  hud::draw_footer(cr, l, static_footer_, &footer_texts_);
+  static_table_only_ = table_only_;
+  if (table_only_) hud_texts_.clear();  // none is drawn
+  if (!table_only_) hud::draw_footer(cr, l, static_footer_, &footer_texts_);
   art_.reset();
   art_state_.clear();
   if (TableArt::wanted(t)) {
@@ -731,9 +737,10 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   const int w = cairo_image_surface_get_width(target);
   const int h = cairo_image_surface_get_height(target);
   const bool rebuilt = !static_ || w != static_w_ || h != static_h_ ||
-                       s.table_generation() != static_gen_ || hud::footer_mode(s) != static_footer_;
+                       s.table_generation() != static_gen_ ||
+                       hud::footer_mode(s) != static_footer_ || table_only_ != static_table_only_;
   if (rebuilt) {
-    layout_ = compute_layout(s.table(), w, h);
+    layout_ = compute_layout(s.table(), w, h, table_only_);
     build_static(s, w, h);
   }
   const Layout& l = layout_;
@@ -748,7 +755,7 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   std::vector<std::uint32_t> art_now;
   if (art_) art_->states(s, art_now);
   damage_.clear();
-  bool hud_changed = full || !(hud == prev_hud_);
+  bool hud_changed = !table_only_ && (full || !(hud == prev_hud_));
   if (full) {
     damage_.push_back(IntBox{0, 0, w, h});
   } else {
@@ -768,10 +775,12 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
     }
     // The HUD is redrawn when its text changed or anything else reaches into it (the ball
     // at the very top of the table).
-    const IntBox hud_box =
-        to_int(PixelBox{l.hud.x - 1, l.hud.y - 1, l.hud.w + 2, l.hud.h + 2}, w, h);
-    for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
-    if (hud_changed) damage_.push_back(hud_box);
+    if (!table_only_) {
+      const IntBox hud_box =
+          to_int(PixelBox{l.hud.x - 1, l.hud.y - 1, l.hud.w + 2, l.hud.h + 2}, w, h);
+      for (const IntBox& b : damage_) hud_changed = hud_changed || overlap(b, hud_box);
+      if (hud_changed) damage_.push_back(hud_box);
+    }
     damage_ = merge(std::move(damage_));
     grow_to_whole_parts(t);
   }
@@ -837,6 +846,7 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, boo
   draw_flippers(cr, l, s, art_ != nullptr);
   draw_ball_pass(cr, l, s, art_.get());
   draw_popups(cr, l, s);
+  if (table_only_) return;  // the table alone: none of the texts below
   // The HUD only when its text changed (or the frame is whole).
   if (hud_changed) {
     hud_texts_.clear();

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // --screenshot: the window's loop without the window. A virtual clock advances 1/60 s per
 // frame, so the same seed gives the same picture on any machine, with or without X.
 #include <cairo.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The session's records and matches: a person's balls to the scores file and to replays,
 // high-game initials, versus matches (the person and an agent on the same balls, in turns)
 // and replay mode. Split from session.cpp, whose clock, input and events drive these.

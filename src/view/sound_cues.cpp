@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Game events to sound cues: the one mapping (see sound_cues.hpp). Every EventKind is mapped
 // here, also those the shipped tables do not emit yet, so they sound the day they fire.
 #include "pinball/view/sound_cues.hpp"

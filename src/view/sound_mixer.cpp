@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The mixer: voices with level and constant-power pan, a peak limiter, the master gain.
 // See sound_synth.hpp.
 #include <algorithm>

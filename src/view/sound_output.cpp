@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The live sound's mixer thread (see sound_output.hpp). The frame loop and this thread share
 // only a single-producer single-consumer ring of cues and a few atomics.
 #include "pinball/view/sound_output.hpp"

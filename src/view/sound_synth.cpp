@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The synthesiser (each cue kind as a few layers of tones and band-passed noise) and the
 // mixer (voices, constant-power pan, peak limiter, master gain). See sound_synth.hpp.
 #include "pinball/view/sound_synth.hpp"

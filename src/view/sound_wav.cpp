@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // --wav: the session's sound rendered offscreen on the virtual clock (see sound_render.hpp),
 // written through ALSA's file plugin (audio_alsa.cpp).
 #include <algorithm>

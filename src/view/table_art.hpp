@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Playfield art for the tables made for people (tables/arcade.toml): a painted playfield,
 // chrome rails, slingshots, pop bumpers, drop targets, rollover buttons with their labels,

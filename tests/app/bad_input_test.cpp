@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Bad input, tried as a new user would: every command with missing, unreadable, empty,
 // directory, binary, truncated and huge (100 MB, sparse) files; out-of-range and malformed
 // arguments; outputs in a missing or read-only folder, on a full disk and to /dev/full. Each

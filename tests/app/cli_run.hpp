@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Runs the real `pinball` binary as a user would, for the CLI tests.
 #include <sys/wait.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The `pinball` command as a user runs it: real process, real exit codes, real output.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

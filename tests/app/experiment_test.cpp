@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The experiment runner on a tiny configuration, as a user runs it.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Faults during work: `pinball train` killed with SIGKILL at random moments and resumed,
 // stopped with SIGTERM / SIGINT; two processes appending to one scores file; a torn last line.
 // What is guaranteed (docs/reliability.md): the agent file on disk is always the last complete

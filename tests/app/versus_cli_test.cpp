@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // `pinball versus` and `pinball replay` as a user runs them (no display needed: offscreen,
 // headless --check, --list), and the table names a typo gets a suggestion for.
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // write_file_atomic (core/file.hpp): the content arrives whole, devices are refused, and a
 // temporary file left by a killed writer is cleaned up while a live writer's is kept.
 #include "pinball/core/file.hpp"

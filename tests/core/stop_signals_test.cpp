@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The one stop-signal guard: a signal is recorded and wakes a poll(), the handlers that were
 // there before come back when the guard goes, an ignored signal stays ignored.
 #include "pinball/core/stop_signals.hpp"

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // ZeroedVector: tables that start as zeros without being written (core/zeroed.hpp).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: 2026 The pinball authors
 # libFuzzer harnesses (clang only): configured from the top level with -DPINBALL_FUZZ=ON, which
 # also instruments every library (-fsanitize=fuzzer-no-link,address,undefined). tools/fuzz.sh
 # builds and runs them; tests/fuzz/regress_test.cpp replays their inputs in the normal suite.

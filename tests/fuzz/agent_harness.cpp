@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Agent-file harness: any bytes are either a valid agent file for the table or a UserError
 // naming the file; an accepted agent acts, and its learned state round-trips bit for bit.
 #include <charconv>

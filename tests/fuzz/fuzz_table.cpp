@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // libFuzzer entry point for the table harness (harness.hpp); built only with -DPINBALL_FUZZ=ON.
 #include "harness.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The bodies of the libFuzzer harnesses, shared by the fuzz targets (fuzz_*.cpp, built with
 // -DPINBALL_FUZZ=ON and clang) and by the regression test (regress_test.cpp, in the normal

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Replays every saved fuzzer input through the harnesses (harness.hpp): the crashing inputs the
 // fuzzers found (tests/fuzz/regress/<target>/, kept after each fix) and the seed corpora
 // (tests/fuzz/corpus/<target>/, and tables/*.toml for the table harness). Runs in the normal

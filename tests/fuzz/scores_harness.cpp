@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Scores-file harness: any bytes read as a scores file give only well-formed records (each one
 // survives format -> parse unchanged) and warnings naming the file; nothing throws.
 #include <sstream>

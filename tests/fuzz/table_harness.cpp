@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Table loader harness: any bytes are either a valid table or a TableError whose message
 // starts with "file:line:column: "; a valid table simulates without crashing or NaN.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Replays: a person-like ball (held flipper at the launch, a plunge, flips, nudges) recorded
 // and played again gives the same score and the same final state, bit for bit; through the
 // file format too; on a changed table it is refused; the store keeps the best and latest.

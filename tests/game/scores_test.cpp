@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The human scores file: appends only, survives damage, finds the high score per table.
 #include "pinball/game/scores.hpp"
 

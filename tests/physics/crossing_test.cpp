@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // No crossing, ever: the checker sees a path through anything, the flipper cases and the arc
 // cases that used to cross no longer do, the exact first touch of a sweep, energy at coarse
 // steps, and the hostile tables in tests/physics/hostile/ played with every step checked.

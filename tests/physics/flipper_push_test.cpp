@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // A flipper moves a free ball from any resting contact (issue 28, item 1): pressed (or released)
 // against a ball at rest touching its base circle, its flank or its tip, on every shipped
 // table, it turns fully, gives the ball speed, never pushes it out of itself, and the energy

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Property tests over every shipped table: thousands of launches with random flipper play
 // (presses, holds and releases at random moments). No NaN, the ball never leaves the
 // playfield, and every ball ends.

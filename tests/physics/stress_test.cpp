@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Physics invariants under stress, randomised over many seeds on every shipped table, all
 // checked by the physics library's InvariantChecker (the same one the soak uses): balls fired
 // at up to 25 m/s (3x the fastest the tables give) in random directions from random free

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The loader's geometric check (src/physics/table_check.cpp): each table it must refuse, with
 // the place it blames and what it says; each warning; and the tables that must load clean.
 // Every bad table is a shipped table (tables/single.toml, or arcade.toml for the toys) with one

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The table loader: the shipped tables load with their key facts, and every kind of bad table
 // is a TableError whose message names file:line:column and the problem. Each bad table is a
 // shipped table with one thing changed (found by key, not by value), so these tests follow the

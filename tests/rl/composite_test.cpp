@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Singh's CQ-L (cq-l) on toy problems.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The learners' defaults are what the tuning protocol chose (issue 13, docs/agents.md "How the
 // defaults were tuned"): read from the tuning's own tables in data/tuning/, not retyped here.
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // dqn: determinism, exact resume, small files, and that it learns.
 #include "pinball/rl/dqn.hpp"
 

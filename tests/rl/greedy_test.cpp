@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Greedy evaluation during training (train.hpp): it changes nothing in training and plays
 // the held-out balls with the greedy policy.
 #include <gtest/gtest.h>

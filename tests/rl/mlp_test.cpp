@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The multilayer perceptron and Adam (pinball/rl/mlp.hpp): gradients against finite
 // differences, bit-exact determinism (seeds, batches, save/load, resumed training), and Adam
 // learning a curve.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // planner: plans from the exact snapshot, plays the best candidate, deterministically.
 #include "pinball/rl/planner.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The player's action set (hold, release, nudge, plunge) and the state vector, through the
 // Environment and the front end's AgentController, as agents and the Python module use them.
 #include <gtest/gtest.h>

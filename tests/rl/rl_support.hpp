@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // What the rl tests share: a learning agent by name, a file's bytes.
 #include <gtest/gtest.h>

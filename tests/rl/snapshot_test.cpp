@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Snapshots of World, Game and Environment: a restored run continues bit-identically, and
 // Cheat plans from the live game's exact snapshot.
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A child process for the front-end tests: the real `pinball` binary, its stdout read line by
 // line with timeouts, its exit status waited for with a timeout, killed if a test gives up.

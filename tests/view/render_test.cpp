@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // What the front end draws, checked by its pixels: offscreen (no display needed), through the
 // real `pinball ... --screenshot` and through the renderer on a live session.
 #include <cairo.h>

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // Sound without a sound card: the event-to-cue mapping, the synthesiser and mixer, the WAV
 // of a session on the virtual clock (each cue heard within a frame of its event, levels that
 // follow the impact speed, mute and volume 0 silent), the real binary's --wav, and the live

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The session's versus matches, replays, scores lines, high-game initials and the F1 pause,
 // without a window.
 #include <gtest/gtest.h>

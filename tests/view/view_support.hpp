@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Helpers shared by the view tests that drive a Session without a window.
 #include <gtest/gtest.h>

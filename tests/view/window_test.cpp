@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 // The real window under a real X server (Xvfb in CI): it maps, real key events (XTest) move
 // the flippers as its real pixels show, the window manager's close and Esc end it with exit 0,
 // a finished ball lands in the scores file. Skipped only when there is no DISPLAY at all.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Checks for the hot loop: they print both operands. Fatal in debug builds (NDEBUG unset),
 // compiled out in release builds. Errors at the edges (files, CLI) are exceptions instead.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Writing an output file so that a crash, a full disk or Ctrl-C never leaves it half written:
 // the bytes go to PATH.tmp.PID in the same folder, are fsync'ed, renamed over PATH, and the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // FNV-1a 64-bit hashing of raw bits, for golden-hash determinism tests and fingerprints.
 #include <cstdint>

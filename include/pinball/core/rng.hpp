@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Seeded random numbers: xoshiro256** (Blackman & Vigna 2018), seeded through splitmix64.
 // Our own generator and our own conversions, so a seed gives the same stream on every

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Small statistics: running mean/variance (Welford) and a 95% confidence interval; and the
 // robust aggregates across runs of Agarwal et al. (2021, "Deep Reinforcement Learning at the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // SIGINT and SIGTERM for the life of a long command (train, soak, experiment, the window):
 // the one place they are handled. While a StopSignals lives, either signal only records

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Basic vector types shared by every layer. SI units throughout (metres, seconds, radians).
 #include <cmath>

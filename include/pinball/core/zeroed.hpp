@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A vector of numbers that starts all zero without writing them: its storage comes from
 // calloc, which hands large blocks over as untouched zero pages, so making a big table costs

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Something that plays the game through its input path (launch, flipper presses) while the
 // front end runs it: an agent adapter (rl layer) or a scripted player. The view knows only

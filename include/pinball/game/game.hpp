@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Game rules on top of the simulation: balls per game, score, per-ball score, bonus groups,
 // and events the front end and agents observe. A person and an agent drive it through the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Replays: one ball a person played, recorded so that it can be played again exactly. A ball
 // starts from its own world seed (the front end reseeds the world at every person's launch),

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The scores file: one CSV line per ball finished, under a header line:
 //   time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Collision primitives and the pure time-of-impact (TOI) functions of the swept ball.
 // The ball centre moves along p + v t for t in [0, t_max]; a hit is the earliest t at which the

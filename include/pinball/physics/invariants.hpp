@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The simulation's invariants, checked from outside the World: the one checker that the soak,
 // the stress tests and the fuzzers use. It watches the ball's whole path (a World path log):

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A table description: pure data, as read from a TOML file (docs/tables.md has every key).
 // Coordinates in metres: x to the right, y up the table (away from the player); angles in

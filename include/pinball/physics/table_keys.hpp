@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The keys of every table-file section: the one place where each key's name, type, unit,
 // range, default and meaning are written. The loader's section readers take ranges and

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Reads and validates a table file. Every error is a TableError whose message starts with
 // "file:line:column: " and says what is wrong; nothing is half-loaded.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The table simulation: one ball, static walls and obstacles, two instant flippers, a fixed
 // launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Runs an Agent in the live game with exactly the environment's decision timing: a decision
 // at the first tick the ball is in the control region, then at the first in-region tick at

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Agent files: a versioned header (kind, table fingerprint and name, parameters including
 // the discretisation, balls trained, RNG state, training progress for --resume), the agent's

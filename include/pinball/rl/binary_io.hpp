@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Little-endian binary encoding for agent files: numbers are copied in the machine's byte
 // order, which the static_assert below pins to little-endian (x86-64, arm64), so a file is the

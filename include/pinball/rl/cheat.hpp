@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Cheat: the paper's knowledge-engineered agent. It knows the table (the description handed
 // to it) and plays with a private, jitter-free model of it, which it starts from an exact

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Maps a continuous observation to a table index: x, y over the control region and vx, vy
 // over [-vmax, vmax], each into equal cells (the paper: 50 x 25 and 50 x 25). Values out of

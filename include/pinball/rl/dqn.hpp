@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Beyond 1996: a deep Q-network in the executable (docs/agents.md, "dqn"). Double DQN (van
 // Hasselt, Guez & Silver 2016) with a target network, an experience replay (Mnih et al. 2015)

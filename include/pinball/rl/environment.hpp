@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The agents' view of pinball (ALE / Gymnasium shape). One episode is one ball. Decisions
 // happen only while the ball is in the table's control region, at most every

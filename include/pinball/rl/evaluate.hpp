@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Headless evaluation: an agent plays N balls, greedily, at full speed.
 #include <array>

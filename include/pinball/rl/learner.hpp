@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Agents with hyper-parameters and, for learners, a behaviour policy and an update rule.
 // The training loop (train.hpp) drives them through the Environment only.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // A small multilayer perceptron for value-based deep RL (DQN): float32, Eigen storage, one
 // column per sample. sizes = {in, h1, ..., out}; layer l maps sizes[l] to sizes[l+1] as

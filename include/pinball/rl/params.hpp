@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Named numeric hyper-parameters with ranges and help, settable as "key=value" (`--set`),
 // listed by `pinball agents`, and stored in agent files.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Planner: the "what is possible" reference beside Cheat (docs/agents.md, "planner"). At each
 // decision it starts a private model of the game from the exact snapshot of the live one

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Tabular one-step Q-learning (Watkins 1989; the pseudo-code the paper takes from Whitehead
 // et al.), in its semi-MDP form for intermittent control (Sutton & Barto 2nd ed., sec. 17.2;

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Switched composite Q-learning, after Singh (1992, "Transfer of learning by composing
 // solutions of elemental sequential tasks"; 1994 thesis) as the paper uses it: M Q-maps over

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Beyond 1996: Q-learning with tile coding (Sutton & Barto 2nd ed., sec. 9.5.4 and 10.1),
 // a linear approximation that generalises between neighbouring ball states. T tilings of

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Headless training at full speed. Ball i of a run with seed S is played with seed
 // derive_seed(S, i) and the agent's own RNG carries its exploration, so a run resumed from a

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Charts drawn with cairo: learning curves (the paper's Figures 5 and 6) and bar charts of
 // mean score per ball with 95% confidence intervals (Figure 4). The draw_* functions paint

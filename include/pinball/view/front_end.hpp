@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The front end's entry points: an X11 window running a Session (play, watch), or the same
 // Session drawn offscreen on a virtual clock for --screenshot, or heard offscreen for --wav

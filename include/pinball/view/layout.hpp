@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Where things go in the window: the HUD strip on top, the playfield, the key footer, all
 // scaled together to fit the window with the table's aspect kept (letterboxed; the footer's
@@ -40,10 +42,12 @@ inline constexpr double kFieldMargin = 0.012;
 inline constexpr double kHudHeight = 0.092;
 inline constexpr double kFooterHeight = 0.034;
 
-// The layout of `table` in a width x height pixel window (both >= 1).
-Layout compute_layout(const TableSpec& table, int width, int height);
+// The layout of `table` in a width x height pixel window (both >= 1). `table_only`: no HUD
+// strip and no footer (their boxes are empty, at the content's top and bottom edges): the
+// playfield and its margin fill the window, as the Python module's table-only frames draw it.
+Layout compute_layout(const TableSpec& table, int width, int height, bool table_only = false);
 
 // A window size (pixels) of the given height that the layout fills without letterbox.
-int natural_width(const TableSpec& table, int height);
+int natural_width(const TableSpec& table, int height, bool table_only = false);
 
 }  // namespace pinball::view

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Draws a Session with cairo into an image surface: the cached static table layer (walls,
 // arcs, obstacles, lane, drain, and on tables with toys the playfield art of table_art.cpp;
@@ -74,6 +76,10 @@ class Renderer {
   const std::vector<IntBox>& damage() const { return damage_; }
   // Redraw every frame in full (tests compare the two ways).
   void set_full_redraw(bool on) { full_redraw_ = on; }
+  // Draw the table alone: no HUD strip, no key footer, none of the texts over the playfield
+  // (messages, prompts, the bonus count, pause, panels, help); the playfield and its margin
+  // fill the target (compute_layout's table_only). For the Python module's pixels.
+  void set_table_only(bool on) { table_only_ = on; }
   // The layout of the last frame drawn.
   const Layout& layout() const { return layout_; }
   // How many times the static layer was (re)built: once per size, table and footer.
@@ -99,6 +105,7 @@ class Renderer {
   const void* last_target_ = nullptr;
   std::vector<PixelBox> prev_boxes_;
   bool prev_full_ = true, full_redraw_ = false;
+  bool table_only_ = false, static_table_only_ = false;
   std::vector<IntBox> damage_;
   HudText prev_hud_;
   int static_w_ = 0, static_h_ = 0, static_gen_ = -1, static_footer_ = -1;

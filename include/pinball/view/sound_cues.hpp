@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Sound cues: what the game should sound like, as plain data, with no audio library. The
 // session turns every game event into cues (cues_for, the one place that maps events to

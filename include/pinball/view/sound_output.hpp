@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The live sound: a mixer thread that opens the audio device, takes cues from a lock-free
 // queue, mixes them (sound_synth.hpp) and writes periods of about 5 ms, three of them

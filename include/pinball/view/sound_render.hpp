@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Offline sound: a session's sound rendered on the screenshot mode's virtual 60 Hz clock
 // through the same mixer the live output uses, each cue starting at its exact time; and the

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // The synthesiser and the mixer, with no audio library: every cue kind's sound is made here
 // from sines, seeded noise, band-pass filters and envelopes (no recorded or downloaded

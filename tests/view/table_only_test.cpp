@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
+// The table alone (Renderer::set_table_only, compute_layout's table_only): the frame the Python
+// module's render(hud=False) gives. No HUD strip, no key footer, no texts over the playfield;
+// the playfield fills the height they took; incremental drawing still matches a full redraw.
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "../test_tables.hpp"
+#include "pinball/physics/table_loader.hpp"
+#include "pinball/rl/agent.hpp"
+#include "pinball/rl/agent_controller.hpp"
+#include "pinball/view/layout.hpp"
+#include "pinball/view/renderer.hpp"
+#include "pinball/view/session.hpp"
+
+namespace table_only_test {
+namespace {
+
+using namespace pinball;
+using namespace pinball::view;
+using testing_support::shipped;
+
+SessionOptions flail_on(const std::string& table) {
+  SessionOptions o;
+  o.tables = {shipped(table)};
+  o.agents = {"flail"};
+  o.first_agent = "flail";
+  o.seed = 7;
+  o.make_controller = [](const std::string& name,
+                         const TableSpec& t) -> std::unique_ptr<Controller> {
+    return std::make_unique<AgentController>(make_agent(name, t), t);
+  };
+  return o;
+}
+
+int pixels_differing(cairo_surface_t* a, cairo_surface_t* b) {
+  cairo_surface_flush(a);
+  cairo_surface_flush(b);
+  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+  const int stride = cairo_image_surface_get_stride(a);
+  int n = 0;
+  for (int y = 0; y < h; ++y) {
+    const auto* ra =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
+    const auto* rb =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
+    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
+  }
+  return n;
+}
+
+TEST(TableOnly, TheLayoutHasNoHudNorFooterAndTheFieldFillsTheirHeight) {
+  const TableSpec t = load_table(shipped("single"));
+  const int h = 600;
+  const int w = natural_width(t, h, true);
+  EXPECT_GT(w, natural_width(t, h)) << "without the HUD and footer the table is relatively wider";
+  const Layout window = compute_layout(t, natural_width(t, h), h);
+  const Layout alone = compute_layout(t, w, h, true);
+  EXPECT_EQ(alone.hud.h, 0);
+  EXPECT_EQ(alone.footer.h, 0);
+  EXPECT_GT(window.hud.h, 0);
+  EXPECT_GT(window.footer.h, 0);
+  // The playfield and its margin fill the frame: the field spans h less two margins.
+  EXPECT_NEAR(alone.field.y, kFieldMargin * alone.scale, 1.0);
+  EXPECT_NEAR(alone.field.y + alone.field.h, h - kFieldMargin * alone.scale, 1.0);
+  EXPECT_GT(alone.field.h, window.field.h + 0.1 * h);
+  // The default is the window's layout, unchanged.
+  const Layout dflt = compute_layout(t, 400, 800);
+  const Layout same = compute_layout(t, 400, 800, false);
+  EXPECT_EQ(dflt.scale, same.scale);
+  EXPECT_EQ(dflt.hud.h, same.hud.h);
+}
+
+TEST(TableOnly, TheRendererDrawsNoTextOfTheHudFooterOrPrompts) {
+  for (const char* table : {"single", "arcade"}) {
+    Session s(flail_on(table));
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
+    Renderer window, alone;
+    alone.set_table_only(true);
+    s.advance(1.0 / 60);
+    window.draw(img, s, FrameStats{60, 1});
+    bool hud = false, footer = false;
+    for (const DrawnText& d : window.texts()) {
+      hud = hud || d.where == "hud";
+      footer = footer || d.where == "footer";
+    }
+    EXPECT_TRUE(hud && footer) << table << ": the window's frame has both";
+    alone.draw(img, s, FrameStats{60, 1});
+    for (const DrawnText& d : alone.texts()) {
+      EXPECT_NE(d.where, "hud") << table << ": " << d.text;
+      EXPECT_NE(d.where, "footer") << table << ": " << d.text;
+      EXPECT_NE(d.where, "prompt") << table << ": " << d.text;
+      EXPECT_NE(d.where, "panel") << table << ": " << d.text;
+    }
+    EXPECT_EQ(alone.layout().hud.h, 0);
+    // Switching back gives the window's frame again (the static layer is rebuilt).
+    alone.set_table_only(false);
+    alone.draw(img, s, FrameStats{60, 1});
+    EXPECT_GT(alone.layout().hud.h, 0);
+    cairo_surface_destroy(img);
+  }
+}
+
+TEST(TableOnly, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+  for (const char* table : {"composite", "arcade"}) {
+    Session s(flail_on(table));
+    cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
+    cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
+    Renderer incremental, full;
+    incremental.set_table_only(true);
+    full.set_table_only(true);
+    full.set_full_redraw(true);
+    std::size_t partial = 0;
+    for (int frame = 0; frame < 900; ++frame) {
+      s.advance(1.0 / 60);
+      incremental.draw(inc, s, FrameStats{60, 1});
+      full.draw(ref, s, FrameStats{60, 1});
+      std::size_t area = 0;
+      for (const IntBox& b : incremental.damage()) area += static_cast<std::size_t>(b.w) * b.h;
+      if (area < 300u * 600u) ++partial;
+      if (frame % 5 == 0) {
+        ASSERT_EQ(pixels_differing(inc, ref), 0) << table << ", frame " << frame;
+      }
+    }
+    EXPECT_GT(partial, 600u) << table << ": most frames redraw only part of the frame";
+    cairo_surface_destroy(inc);
+    cairo_surface_destroy(ref);
+  }
+}
+
+}  // namespace
+}  // namespace table_only_test
