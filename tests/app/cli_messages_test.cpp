@@ -160,6 +160,11 @@ ExperimentRun tiny_experiment(const std::string& name, const std::string& extra)
                          d + "/exp " + extra + " 2>" + err,
                      false);
   e.err = slurp(err);
+  // Under the sanitizers LeakSanitizer appends its list of the suppressions used (fontconfig's,
+  // tests/lsan.supp) at exit: not the program's output.
+  const auto report =
+      e.err.find("-----------------------------------------------------\nSuppressions used:");
+  if (report != std::string::npos) e.err.erase(report);
   return e;
 }
 
