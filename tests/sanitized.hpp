@@ -23,6 +23,8 @@ inline constexpr bool kSanitized = false;
 #endif
 
 // n cases, or a third of them (rounded up) under the sanitizers.
-constexpr int cases(int n) { return kSanitized ? (n + 2) / 3 : n; }
+constexpr int cases(int n) {
+  return kSanitized ? (n + 2) / 3 : n;
+}
 
 }  // namespace pinball_test

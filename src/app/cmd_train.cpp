@@ -53,18 +53,6 @@ void write_curve(const std::string& path, const TrainState& st) {
   write_file_atomic(path, out);
 }
 
-std::string fmt_duration(double s) {
-  char buf[32];
-  if (s < 60)
-    std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 3600)
-    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600,
-                  static_cast<int>(s) % 3600 / 60);
-  return buf;
-}
-
 // A fresh agent (from --agent and --set) or the one saved in --save (--resume), with its
 // training state.
 std::unique_ptr<LearningAgent> start_or_resume(const TrainOptions& o, const TableSpec& table,
@@ -162,18 +150,14 @@ struct Progress {
     const double frac =
         static_cast<double>(st.balls_done) / static_cast<double>(std::max<std::int64_t>(1, total));
     if (tty) {
-      char bar[31];
-      const int filled = static_cast<int>(frac * 30);
-      for (int i = 0; i < 30; ++i) bar[i] = i < filled ? '#' : '.';
-      bar[30] = 0;
-      std::fprintf(stderr, "\r[%s] %lld/%lld balls  %.0f balls/s  mean %.2f  ETA %s   ", bar,
-                   static_cast<long long>(st.balls_done), static_cast<long long>(total), rate,
-                   recent.mean(), fmt_duration(eta).c_str());
+      std::fprintf(stderr, "\r%s %lld/%lld balls  %.0f balls/s  mean %.2f  ETA %s   ",
+                   progress_bar(frac).c_str(), static_cast<long long>(st.balls_done),
+                   static_cast<long long>(total), rate, recent.mean(), duration_text(eta).c_str());
       if (done) std::fprintf(stderr, "\n");
     } else {
       std::fprintf(stderr, "train: %lld/%lld balls, %.0f balls/s, mean %.2f, ETA %s\n",
                    static_cast<long long>(st.balls_done), static_cast<long long>(total), rate,
-                   recent.mean(), fmt_duration(eta).c_str());
+                   recent.mean(), duration_text(eta).c_str());
     }
     recent = RunningStats{};
   }

@@ -255,15 +255,25 @@ TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
   EXPECT_NE(learner.out.find("--load q=FILE"), std::string::npos) << learner.out;
 }
 
-TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
-  const std::string scores = dir() + "/scores_new.csv";
-  // The shipped single table's fingerprint, as the front end records it.
-  const Result check = run("check-table " + std::string(PINBALL_TABLES_DIR) + "/single.toml");
+// A shipped table's fingerprint as `check-table` prints it, in 16 hex digits as the front end
+// records it in the scores file; empty (and a failure) if check-table does not print one.
+std::string fingerprint_of(const std::string& table) {
+  const Result check =
+      run("check-table " + std::string(PINBALL_TABLES_DIR) + "/" + table + ".toml");
   const auto at = check.out.find("fingerprint ");
-  ASSERT_NE(at, std::string::npos) << check.out;
+  EXPECT_NE(at, std::string::npos) << check.out;
+  if (at == std::string::npos) return "";
   std::string fp = check.out.substr(at + 12, 16);
   fp.erase(fp.find_last_not_of(" \n)") + 1);
   while (fp.size() < 16) fp = "0" + fp;
+  return fp;
+}
+
+TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
+  const std::string scores = dir() + "/scores_new.csv";
+  // The shipped single table's fingerprint, as the front end records it.
+  const std::string fp = fingerprint_of("single");
+  ASSERT_FALSE(fp.empty());
   std::ofstream f(scores);
   f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
   auto line = [&](const std::string& who, const std::string& kind, const std::string& game,
@@ -312,12 +322,8 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
 
 TEST(CompareCli, WithNoTableItUsesTheTableThePersonLastPlayed) {
   const std::string scores = dir() + "/scores_arcade.csv";
-  const Result check = run("check-table " + std::string(PINBALL_TABLES_DIR) + "/arcade.toml");
-  const auto at = check.out.find("fingerprint ");
-  ASSERT_NE(at, std::string::npos) << check.out;
-  std::string fp = check.out.substr(at + 12, 16);
-  fp.erase(fp.find_last_not_of(" \n)") + 1);
-  while (fp.size() < 16) fp = "0" + fp;
+  const std::string fp = fingerprint_of("arcade");
+  ASSERT_FALSE(fp.empty());
   std::ofstream f(scores);
   f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
   f << "2026-12-12T10:00:00Z,cy,person,single,0000000000000001,g1,1,3,1,7,7,\n";

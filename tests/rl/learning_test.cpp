@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "../test_tables.hpp"
-#include "rl_support.hpp"
 #include "pinball/rl/agent_file.hpp"
 #include "pinball/rl/cheat.hpp"
 #include "pinball/rl/discretiser.hpp"
@@ -16,6 +15,7 @@
 #include "pinball/rl/q_learning.hpp"
 #include "pinball/rl/switched_q.hpp"
 #include "pinball/rl/train.hpp"
+#include "rl_support.hpp"
 
 namespace pinball {
 namespace {
