@@ -145,6 +145,7 @@ target_link_libraries(pinball_core PUBLIC Eigen3::Eigen)
 add_library(pinball_physics
   src/physics/geometry.cpp
   src/physics/invariants.cpp
+  src/physics/scene.cpp
   src/physics/table.cpp
   src/physics/table_check.cpp
   src/physics/table_loader.cpp

@@ -37,6 +37,8 @@ endif()
 pinball_test(physics_test ${physics_tests})
 target_compile_definitions(physics_test PRIVATE
   PINBALL_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/hostile")
+# The physics tests reach inside a World through src/physics/scene.hpp (WorldTesting).
+target_include_directories(physics_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp
              game/replay_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)

@@ -74,7 +74,7 @@ BallEnd get_end(BinaryReader& r) {
 }
 
 void put_world(BinaryWriter& w, const World::State& s) {
-  for (std::uint64_t x : s.rng) w.u64(x);
+  for (std::uint64_t x : s.rng.state()) w.u64(x);
   put_bool(w, s.has_ball);
   w.u8(static_cast<std::uint8_t>(s.end));
   put(w, s.p);
@@ -102,7 +102,9 @@ void put_world(BinaryWriter& w, const World::State& s) {
 
 World::State get_world(BinaryReader& r) {
   World::State s;
-  for (std::uint64_t& x : s.rng) x = r.u64();
+  Rng::State rng{};
+  for (std::uint64_t& x : rng) x = r.u64();
+  s.rng.set_state(rng);
   s.has_ball = get_bool(r);
   s.end = get_end(r);
   s.p = get_vec(r);

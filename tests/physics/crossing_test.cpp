@@ -13,6 +13,7 @@
 
 #include "../sanitized.hpp"
 #include "../test_tables.hpp"
+#include "physics/scene.hpp"
 #include "pinball/physics/invariants.hpp"
 #include "pinball/physics/world.hpp"
 
@@ -250,9 +251,9 @@ std::optional<std::string> first_difference_with_and_without_open_flight(
     const TableSpec& t, const std::string& name, int balls, double loosen, std::uint64_t& moves,
     std::int64_t& steps, double loosen_flippers = 0, std::uint64_t* skips = nullptr) {
   World fast(t, 5), full(t, 5);
-  full.set_open_flight(false);
-  if (loosen > 0) fast.loosen_clearance_for_test(loosen);
-  if (loosen_flippers > 0) fast.loosen_flipper_reach_for_test(loosen_flippers);
+  WorldTesting::set_open_flight(full, false);
+  if (loosen > 0) WorldTesting::loosen_clearance(fast, loosen);
+  if (loosen_flippers > 0) WorldTesting::loosen_flipper_reach(fast, loosen_flippers);
   const auto every = static_cast<std::int64_t>(std::max(1.0, t.decision_interval / t.time_step));
   steps = 0;
   auto where = [&](int ball, const char* what, std::int64_t k) {
@@ -286,9 +287,9 @@ std::optional<std::string> first_difference_with_and_without_open_flight(
     }
     if (!diff && fast.ball_in_play() != full.ball_in_play()) diff = where(ball, "end", 0);
   }
-  EXPECT_EQ(full.open_flight_moves(), 0u);
-  moves = fast.open_flight_moves();
-  if (skips) *skips = fast.flipper_skips();
+  EXPECT_EQ(WorldTesting::open_flight_moves(full), 0u);
+  moves = WorldTesting::open_flight_moves(fast);
+  if (skips) *skips = WorldTesting::flipper_skips(fast);
   return diff;
 }
 
@@ -395,7 +396,7 @@ TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
   t.arcs.push_back(ring);
   for (bool open : {false, true}) {
     World w(t, 1);
-    w.set_open_flight(open);
+    WorldTesting::set_open_flight(w, open);
     InvariantChecker c(w);
     for (int i = 0; i < 141; ++i) {
       w.reset(7);
@@ -559,8 +560,8 @@ TEST(FlipperPinned, AHeldFlipperStoppedByAPinnedBallGoesOnUpOnceTheBallIsFreed) 
   w.place_ball(Vec2(0.3, 0.8), Vec2(0, 0));
   w.set_flipper(kRight, true);
   World::State s = w.snapshot();
-  s.rng = {5469424315091739431u, 8597800224382766553u, 17132008995187440382u,
-           13978803697459998377u};
+  s.rng.set_state(
+      {5469424315091739431u, 8597800224382766553u, 17132008995187440382u, 13978803697459998377u});
   s.p = Vec2(0.21558649438601443, 0.16294835770744201);
   s.v = Vec2(1.7623187877713899, -2.6344780379838788);
   s.ball_time = 7.696;

@@ -26,6 +26,7 @@ class Rng {
   using State = std::array<std::uint64_t, 4>;
   const State& state() const { return s_; }
   void set_state(const State& s) { s_ = s; }
+  bool operator==(const Rng&) const = default;
 
  private:
   State s_{};

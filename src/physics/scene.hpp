@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
+#pragma once
+// The static scene of a World (private to src/physics): everything that is made once from the
+// table and never changes while balls are played. The resolved table, the bodies and shapes,
+// the broad-phase grid, the clearance grid, the flippers' poses at rest and up, the drop
+// targets' shapes and the rollovers' circles. Immutable once made and shared (shared_ptr to
+// const) by every World of the table and every copy of a World; what changes is World::State.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "pinball/physics/geometry.hpp"
+#include "pinball/physics/world.hpp"
+
+namespace pinball {
+
+// Named tolerances of the scene's bounds (m).
+// Every box and grid entry is grown by this beyond the ball's radius: a contact that a
+// time-of-impact query reports within kContactSlop is never outside a box.
+inline constexpr double kBoxSlack = 1e-6;
+// A broad-phase cell lists a shape whose reach is within this of the cell's half diagonal.
+inline constexpr double kCellSlack = 1e-9;
+// Clearance bounds are capped at this (longer than a step's path at any ordinary speed) ...
+inline constexpr double kClearCap = 0.03;
+// ... and lowered by this margin, far above rounding.
+inline constexpr double kClearMargin = 1e-6;
+
+// Flipper `f` (body index `body`) at `angle`, for a ball of radius `ball_radius`.
+void make_flipper_pose(const FlipperSpec& f, int body, double ball_radius, double angle,
+                       FlipperPose& out);
+
+// The clearance grid (scene.cpp): per fine cell a lower bound, over every point of the cell,
+// on how far the ball's surface is from the nearest static shape (capped). `all` is read
+// every step; `rest` only when that bound is too short (a third of the size, so more of `all`
+// stays in the cache).
+struct ClearRest {
+  float others;          // the bound over every static shape but `nearest`
+  std::int32_t nearest;  // the shape of the smallest bound, or -1 (none within the cap)
+};
+struct ClearGrid {
+  std::vector<float> all;
+  std::vector<ClearRest> rest;
+};
+
+struct StaticScene {
+  TableSpec spec;
+  std::vector<Body> bodies;   // walls, arcs, obstacles, drop targets, then the two flippers
+  std::vector<Shape> shapes;  // the static shapes (walls, arcs, obstacles)
+  std::array<int, 2> flipper_body{};
+
+  // Broad phase: a uniform grid over the table; each cell lists the static shapes whose bounds
+  // (grown by the ball radius) reach into it.
+  double cell = 0.04, inv_cell = 25;
+  Vec2 grid_origin{0, 0};
+  int grid_w = 0, grid_h = 0;
+  std::vector<std::uint32_t> cell_start;  // size grid_w * grid_h + 1
+  std::vector<std::uint32_t> cell_items;
+  std::vector<Box> boxes;  // per static shape: its bounds grown by the ball's radius
+
+  // The clearance grid: made once per table and process (cached), shared.
+  double clear_cell = 0.0025, inv_clear_cell = 400;
+  Vec2 clear_origin{0, 0};
+  int clear_w = 0, clear_rows = 0;
+  double clear_wd = 0, clear_rowsd = 0;  // the same, as doubles for the range test
+  std::shared_ptr<const ClearGrid> clear;
+  const float* clear_all = nullptr;  // clear's arrays
+  const ClearRest* clear_rest = nullptr;
+
+  // Each flipper's poses at rest and up: the angles a flipper stands at almost always.
+  std::array<FlipperPose, 2> rest_pose{}, up_pose{};
+  // Per flipper, flipper_reach_radius (geometry.hpp) for the table's ball (World::flipper_beyond).
+  std::array<double, 2> flipper_grown{0, 0};
+
+  // Drop targets: outside the grid (they come and go), each tested while it stands.
+  std::vector<Shape> drop_shapes;
+  std::vector<Box> drop_boxes;  // grown by the ball's radius
+
+  // The rollovers' circles (their inside flags are World::State::sensor_inside).
+  struct Sensor {
+    Vec2 centre{0, 0};
+    double radius = 0;
+  };
+  std::vector<Sensor> sensors;
+
+  // Builds the scene of `spec` (two flippers, resolved).
+  static std::shared_ptr<const StaticScene> make(const TableSpec& spec);
+  // Points clear_all / clear_rest at `grid`.
+  void use_clearance(std::shared_ptr<const ClearGrid> grid);
+};
+
+// The hooks the physics tests use to reach inside a World (tests/physics): never in the game.
+struct WorldTesting {
+  // Off, every move searches in full (no clearance grid): for tests, which check that the two
+  // give the same World bit for bit.
+  static void set_open_flight(World& w, bool on) { w.open_flight_ = on; }
+  // The negative control: every clearance bound of this World (its own copy of the scene;
+  // other Worlds of the table keep theirs) made `metres` too generous, so that open flight is
+  // unsound and the comparison with it off must see a difference.
+  static void loosen_clearance(World& w, double metres);
+  // The same for flipper_beyond's bound: each flipper's reach made `metres` too short.
+  static void loosen_flipper_reach(World& w, double metres);
+  // Moves made in open flight since the World was made; flippers found out of reach and not
+  // searched (neither in a snapshot: they change no outcome).
+  static std::uint64_t open_flight_moves(const World& w) { return w.open_moves_; }
+  static std::uint64_t flipper_skips(const World& w) { return w.flipper_skips_; }
+};
+
+}  // namespace pinball
