@@ -205,10 +205,11 @@ const TimeStep& SeededEnv::step(int action) {
     actions_.push_back(static_cast<std::uint8_t>(action));
     return last_;
   }
-  if (env_.done()) {
+  try {
+    last_ = env_.step(action);
+  } catch (const StepAfterEnd&) {
     throw ResetNeededError("step() after the ball ended (terminated or truncated): call reset()");
   }
-  last_ = env_.step(action);
   actions_.push_back(static_cast<std::uint8_t>(action));
   return last_;
 }

@@ -39,7 +39,7 @@ std::uint64_t Rng::next_u64() {
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {
-  PINBALL_CHECK_GT(n, 0u);
+  PINBALL_DCHECK_GT(n, 0u);
   // Reject the top sliver of the 64-bit range so that x % n is unbiased.
   const std::uint64_t threshold = (0 - n) % n;
   for (;;) {

@@ -748,6 +748,7 @@ void World::push_out_of_everything() {
 }
 
 void World::set_flipper(int side, bool up) {
+  PINBALL_CHECK(side == kLeft || side == kRight);  // an entry point: always on
   if (s_.up[side] == up) return;
   const FlipperSpec& f = scene_->spec.flippers[side];
   const double from = s_.angle[side];

@@ -11,7 +11,7 @@ namespace pinball {
 AgentController::AgentController(std::unique_ptr<Agent> agent, const TableSpec& table)
     : agent_(std::move(agent)),
       table_(table),
-      ticks_per_decision_(Environment::ticks_per_decision(table)),
+      clock_(table),
       actions_(agent_->action_set()),
       state_(agent_->wants_state()),
       launch_decisions_(actions_ == ActionSet::kPlayer && Environment::has_plunger(table)) {}
@@ -49,8 +49,7 @@ void AgentController::set_learning(const std::string& save_path, TrainState stat
 }
 
 void AgentController::on_launch(Game& game) {
-  ticks_since_ = 0;
-  decided_once_ = false;
+  clock_.restart();
   if (!last_launch_) last_action_ = -1;  // keep a plunge's label for the overlay
   pending_ = false;
   score_at_decision_ = game.score();
@@ -61,7 +60,7 @@ void AgentController::on_launch(Game& game) {
 void AgentController::before_step(Game& game) {
   if (!game.ball_in_play()) return;
   const bool in_region = Environment::in_control_region(game);
-  if (in_region && (!decided_once_ || ticks_since_ >= ticks_per_decision_)) {
+  if (clock_.due(in_region)) {
     const Observation o = Environment::observe(game, state_);
     if (learning_) {
       auto& l = static_cast<LearningAgent&>(*agent_);
@@ -80,10 +79,9 @@ void AgentController::before_step(Game& game) {
     score_at_decision_ = game.score();
     last_launch_ = false;
     Environment::apply_action(game, actions_, last_action_);
-    decided_once_ = true;
-    ticks_since_ = 0;
+    clock_.decided();
   }
-  ++ticks_since_;
+  clock_.ticked();
 }
 
 void AgentController::after_step(Game& game) {

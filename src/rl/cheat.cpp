@@ -14,21 +14,24 @@ TableSpec without_jitter(TableSpec t) {
 }  // namespace
 
 CheatAgent::CheatAgent(const TableSpec& table)
-    : model_(without_jitter(table), 0, 1),
-      probe_(model_.table(), 0, 1),
-      ticks_per_decision_(Environment::ticks_per_decision(table)) {
+    : model_(without_jitter(table), 0, 1), probe_(model_.table(), 0, 1), clock_(table) {
   params_.declare("horizon", 1.2, 0.1, 10, "seconds of flight a strike is followed for");
   params_.declare("composite_state", 1, 0, 1,
                   "1: aims at the bonus group's unstruck members; 0: at any scoring obstacle",
                   true);
+  configure();
+}
+
+void CheatAgent::configure() {
+  horizon_steps_ = static_cast<int>(params_.get("horizon") / model_.table().time_step);
+  composite_ = params_.get_int("composite_state") != 0;
 }
 
 // A strike of `body` is wanted if it is in no group, if Cheat is blind to the composite state,
 // or if the game's bonus rule says it would advance its group (an unstruck member; in an
 // ordered group, the next one).
 bool CheatAgent::wanted(const Game& g, int body, std::uint32_t composite) const {
-  return g.composite_bit(body) < 0 || params_.get_int("composite_state") == 0 ||
-         g.advances_bonus(body, composite);
+  return g.composite_bit(body) < 0 || !composite_ || g.advances_bonus(body, composite);
 }
 
 void CheatAgent::take_situation(const Observation& obs) {
@@ -56,7 +59,7 @@ bool CheatAgent::strike_touches(const Game::State& from) {
 CheatAgent::Outcome CheatAgent::strike_outcome(std::uint32_t composite) {
   model_.restore(now_);
   Environment::apply_action(model_, kFlip);
-  const int steps = static_cast<int>(params_.get("horizon") / model_.table().time_step);
+  const int steps = horizon_steps_;
   Outcome best = Outcome::kMiss;
   for (int s = 0; s < steps && model_.ball_in_play(); ++s) {
     for (const Event& e : model_.events()) {
@@ -81,19 +84,19 @@ bool CheatAgent::ball_lost_if_waiting() {
   // drains before any later decision point offers a strike.
   probe_.restore(now_);
   const Rect& region = model_.table().control;
-  int since = 0;
+  clock_.decided();  // now is a decision point
   for (int decisions = 0; decisions < 8;) {
     probe_.step();
-    ++since;
+    clock_.ticked();
     if (!probe_.ball_in_play()) return true;
     const Vec2 p = probe_.world().ball_position();
-    if (since < ticks_per_decision_ || !region.contains(p)) {
+    if (!clock_.due(region.contains(p))) {
       if (p.y() > region.y1) return false;  // up the table again: not lost
       continue;
     }
     probe_.save(later_);
     if (strike_touches(later_)) return false;
-    since = 0;
+    clock_.decided();
     ++decisions;
   }
   return false;

@@ -37,14 +37,10 @@ Environment::Environment(const TableSpec& spec, ActionSet actions, bool state_ve
       actions_(actions),
       state_vector_(state_vector),
       launch_decisions_(actions == ActionSet::kPlayer && has_plunger(spec)),
-      ticks_per_decision_(ticks_per_decision(spec)) {}
+      clock_(spec) {}
 
 bool Environment::has_plunger(const TableSpec& table) {
   return table.launcher.min_speed < table.launcher.speed;
-}
-
-int Environment::ticks_per_decision(const TableSpec& table) {
-  return std::max(1, static_cast<int>(std::lround(table.decision_interval / table.time_step)));
 }
 
 bool Environment::in_control_region(const Game& game) {
@@ -221,7 +217,7 @@ double Environment::launch_strength(int action) {
   return static_cast<double>(std::clamp(action, 0, kPlayerActions - 1)) / (kPlayerActions - 1);
 }
 
-TimeStep Environment::run_to_decision(int min_ticks) {
+TimeStep Environment::run_to_decision() {
   TimeStep ts;
   const std::int64_t before = game_.score();
   bool launch = false;
@@ -239,7 +235,8 @@ TimeStep Environment::run_to_decision(int min_ticks) {
       game_.launch();
     }
     if (!game_.ball_in_play()) break;
-    if (ts.ticks >= min_ticks && in_control_region(game_)) break;
+    clock_.ticked();
+    if (clock_.due(in_control_region(game_))) break;
   }
   ts.reward = static_cast<double>(game_.score() - before);
   total_ticks_ += static_cast<std::uint64_t>(ts.ticks);
@@ -271,11 +268,12 @@ TimeStep Environment::reset(std::uint64_t seed) {
     return ts;
   }
   game_.launch();
-  return run_to_decision(0);
+  clock_.restart();
+  return run_to_decision();
 }
 
 TimeStep Environment::step(int action) {
-  if (done_) throw UserError("Environment::step after the end of the ball (reset first)");
+  if (done_) throw StepAfterEnd("Environment::step after the end of the ball (reset first)");
   if (action < 0 || action >= action_count()) {
     throw UserError("action " + std::to_string(action) + " is outside the " +
                     action_set_name(actions_) + " action set (0.." +
@@ -284,17 +282,14 @@ TimeStep Environment::step(int action) {
   if (obs_.launch) {
     ++launches_this_ball_;
     game_.launch(launch_strength(action));
-    return run_to_decision(0);
+    clock_.restart();
+    return run_to_decision();
   }
   const std::int64_t before = game_.score();
   apply_action(game_, actions_, action);
   const double strike_reward = static_cast<double>(game_.score() - before);
-  if (!game_.ball_in_play()) {
-    TimeStep ts = run_to_decision(0);  // the strike ended the ball
-    ts.reward += strike_reward;
-    return ts;
-  }
-  TimeStep ts = run_to_decision(ticks_per_decision_);
+  clock_.decided();
+  TimeStep ts = run_to_decision();  // at once if the strike ended the ball
   ts.reward += strike_reward;
   return ts;
 }

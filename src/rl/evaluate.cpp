@@ -6,6 +6,22 @@
 
 namespace pinball {
 
+namespace {
+// One ball of `env` played by `agent` from `seed` to its end: the sum of its rewards. `each`
+// sees every observation the agent acts on, just before it acts.
+template <class Each>
+double play_ball(Environment& env, Agent& agent, std::uint64_t seed, Each&& each) {
+  TimeStep ts = env.reset(seed);
+  double score = ts.reward;
+  while (!env.done()) {
+    each(ts.observation);
+    ts = env.step(agent.act(ts.observation));
+    score += ts.reward;
+  }
+  return score;
+}
+}  // namespace
+
 EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, std::uint64_t seed,
                     const std::function<void(std::int64_t)>& progress) {
   EvalResult r;
@@ -14,18 +30,15 @@ EvalResult evaluate(Agent& agent, const TableSpec& table, std::int64_t balls, st
   const std::uint64_t ticks0 = env.total_ticks();
   for (std::int64_t i = 0; i < balls; ++i) {
     const std::uint64_t ticks_before = env.total_ticks();
-    TimeStep ts = env.reset(derive_seed(seed, static_cast<std::uint64_t>(i)));
-    double score = ts.reward;
-    while (!env.done()) {
-      const World& w = env.game().world();
-      if (!ts.observation.launch && (w.flipper_up(kLeft) || w.flipper_up(kRight)) &&
-          ts.observation.velocity.squaredNorm() < 0.01) {
-        ++r.cradled;
-      }
-      ts = env.step(agent.act(ts.observation));
-      score += ts.reward;
-      ++r.decisions;
-    }
+    const double score = play_ball(
+        env, agent, derive_seed(seed, static_cast<std::uint64_t>(i)), [&](const Observation& o) {
+          const World& w = env.game().world();
+          if (!o.launch && (w.flipper_up(kLeft) || w.flipper_up(kRight)) &&
+              o.velocity.squaredNorm() < 0.01) {
+            ++r.cradled;
+          }
+          ++r.decisions;
+        });
     r.ball_scores.push_back(score);
     r.ball_seconds.push_back(static_cast<double>(env.total_ticks() - ticks_before) *
                              table.time_step);
@@ -45,12 +58,7 @@ Replay record_ball(Agent& agent, const TableSpec& table, std::uint64_t seed, std
   Replay r;
   env.set_input_log(&r.inputs);
   const std::uint64_t ball_seed = derive_seed(seed, static_cast<std::uint64_t>(index));
-  TimeStep ts = env.reset(ball_seed);
-  double score = ts.reward;
-  while (!env.done()) {
-    ts = env.step(agent.act(ts.observation));
-    score += ts.reward;
-  }
+  const double score = play_ball(env, agent, ball_seed, [](const Observation&) {});
   env.set_input_log(nullptr);
   const Game& g = env.game();
   r.table = table.name;

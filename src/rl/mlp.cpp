@@ -401,8 +401,8 @@ void layer_forward(const MatrixF& w, const VectorF& b, bool last, const float* x
 }  // namespace
 
 void Mlp::forward(const float* x, int batch, float* y, Workspace& ws) const {
-  PINBALL_CHECK(!w_.empty());
-  PINBALL_CHECK_GE(batch, 0);
+  PINBALL_DCHECK(!w_.empty());
+  PINBALL_DCHECK_GE(batch, 0);
   if (batch == 0) return;
   int widest = 0;
   for (std::size_t l = 1; l + 1 < sizes_.size(); ++l) widest = std::max(widest, sizes_[l]);
@@ -418,14 +418,14 @@ void Mlp::forward(const float* x, int batch, float* y, Workspace& ws) const {
 }
 
 void Mlp::forward(const MatrixF& x, MatrixF& y, Workspace& ws) const {
-  PINBALL_CHECK_EQ(x.rows(), inputs());
+  PINBALL_DCHECK_EQ(x.rows(), inputs());
   y.resize(outputs(), x.cols());
   forward(x.data(), static_cast<int>(x.cols()), y.data(), ws);
 }
 
 void Mlp::forward_train(const float* x, int batch, Workspace& ws) const {
-  PINBALL_CHECK(!w_.empty());
-  PINBALL_CHECK_GE(batch, 0);
+  PINBALL_DCHECK(!w_.empty());
+  PINBALL_DCHECK_GE(batch, 0);
   const std::size_t bn = static_cast<std::size_t>(batch);
   if (ws.act_.size() < sizes_.size()) ws.act_.resize(sizes_.size());
   ws.outputs_ = outputs();
@@ -440,8 +440,8 @@ void Mlp::forward_train(const float* x, int batch, Workspace& ws) const {
 }
 
 void Mlp::backward(const float* dout, Workspace& ws, Gradients& g) const {
-  PINBALL_CHECK_EQ(g.w.size(), w_.size());
-  PINBALL_CHECK_EQ(ws.outputs_, outputs());
+  PINBALL_DCHECK_EQ(g.w.size(), w_.size());
+  PINBALL_DCHECK_EQ(ws.outputs_, outputs());
   const int batch = ws.batch_;
   if (batch == 0) return;
   int widest = 0;
@@ -453,8 +453,8 @@ void Mlp::backward(const float* dout, Workspace& ws, Gradients& g) const {
     const int out = sizes_[l + 1], in = sizes_[l];
     const float* a = ws.act_[l].data();  // layer l's input
     MatrixF& gw = g.w[l];
-    PINBALL_CHECK_EQ(gw.rows(), out);
-    PINBALL_CHECK_EQ(gw.cols(), in);
+    PINBALL_DCHECK_EQ(gw.rows(), out);
+    PINBALL_DCHECK_EQ(gw.cols(), in);
     // dW += delta a^T, summed over the batch in order.
     nn_product<Out::kAdd, 3>(NN{batch, delta, out, a, in, 1, gw.data(), out, nullptr}, out, in);
     // db += delta's rows, summed over the batch in order.
@@ -472,8 +472,8 @@ void Mlp::backward(const float* dout, Workspace& ws, Gradients& g) const {
 }
 
 void Mlp::backward(const MatrixF& dout, Workspace& ws, Gradients& g) const {
-  PINBALL_CHECK_EQ(dout.rows(), outputs());
-  PINBALL_CHECK_EQ(dout.cols(), ws.batch());
+  PINBALL_DCHECK_EQ(dout.rows(), outputs());
+  PINBALL_DCHECK_EQ(dout.cols(), ws.batch());
   backward(dout.data(), ws, g);
 }
 
@@ -564,8 +564,8 @@ void adam_update(float* theta, const float* g, float* m, float* v, Eigen::Index 
 }  // namespace
 
 void Adam::step(Mlp& net, const Mlp::Gradients& g) {
-  PINBALL_CHECK(net.sizes() == sizes_);
-  PINBALL_CHECK_EQ(g.w.size(), m_.w.size());
+  PINBALL_DCHECK(net.sizes() == sizes_);
+  PINBALL_DCHECK_EQ(g.w.size(), m_.w.size());
   ++t_;
   beta1_pow_ *= config_.beta1;
   beta2_pow_ *= config_.beta2;
@@ -585,8 +585,8 @@ void Adam::step(Mlp& net, const Mlp::Gradients& g) {
     const std::size_t li = static_cast<std::size_t>(l);
     MatrixF& w = net.weight(l);
     VectorF& b = net.bias(l);
-    PINBALL_CHECK_EQ(g.w[li].size(), w.size());
-    PINBALL_CHECK_EQ(g.b[li].size(), b.size());
+    PINBALL_DCHECK_EQ(g.w[li].size(), w.size());
+    PINBALL_DCHECK_EQ(g.b[li].size(), b.size());
     adam_update(w.data(), g.w[li].data(), m_.w[li].data(), v_.w[li].data(), w.size(), k);
     adam_update(b.data(), g.b[li].data(), m_.b[li].data(), v_.b[li].data(), b.size(), k);
   }

@@ -4,8 +4,7 @@
 
 namespace pinball {
 
-PlannerAgent::PlannerAgent(const TableSpec& table)
-    : model_(table, 0, 1), ticks_per_decision_(Environment::ticks_per_decision(table)) {
+PlannerAgent::PlannerAgent(const TableSpec& table) : model_(table, 0, 1), clock_(table) {
   params_.declare("rollouts", 4, 1, 256, "simulated futures per candidate action", true);
   params_.declare("horizon", 1.5, 0.05, 30, "seconds each future is followed for");
   params_.declare("drain_penalty", 5000, 0, 1e9, "points a future loses if the ball drains");
@@ -16,6 +15,7 @@ void PlannerAgent::configure() {
   rollouts_ = params_.get_int("rollouts");
   horizon_ticks_ = std::max(1, static_cast<int>(params_.get("horizon") / model_.table().time_step));
   drain_penalty_ = params_.get("drain_penalty");
+  seed_ = static_cast<std::uint64_t>(params_.get("seed"));
 }
 
 double PlannerAgent::rollout(bool launch, int action, std::uint64_t seed) {
@@ -27,7 +27,7 @@ double PlannerAgent::rollout(bool launch, int action, std::uint64_t seed) {
   } else {
     Environment::apply_action(model_, ActionSet::kPlayer, action);
   }
-  int since = 0;
+  clock_.decided();  // the action above
   bool drained = false;
   for (int t = 0; t < horizon_ticks_; ++t) {
     if (!model_.ball_in_play()) {
@@ -38,9 +38,12 @@ double PlannerAgent::rollout(bool launch, int action, std::uint64_t seed) {
       drained = model_.last_ball_end() == BallEnd::kDrained;
       break;
     }
-    if (++since >= ticks_per_decision_ && Environment::in_control_region(model_)) {
+    // (The roll-out counts a tick before it steps, so its decision points fall one tick
+    // before the environment's: a model's choice, kept as the planner was measured.)
+    clock_.ticked();
+    if (clock_.due(Environment::in_control_region(model_))) {
       Environment::apply_action(model_, kFlip);  // Flail after the first action
-      since = 0;
+      clock_.decided();
     }
     if (model_.ball_in_play()) model_.step();
     model_.clear_events();
@@ -65,7 +68,7 @@ int PlannerAgent::act(const Observation& obs) {
     candidates_ = {0, kFirstTap, kFirstTap + 1, kFirstTap + 2};
   }
   values_.assign(candidates_.size(), 0.0);
-  const auto base = static_cast<std::uint64_t>(params_.get("seed"));
+  const std::uint64_t base = seed_;
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     double sum = 0;
     for (int i = 0; i < rollouts_; ++i) {

@@ -213,8 +213,14 @@ DirectedQAgent::DirectedQAgent(const TableSpec& table) : QAgent(table), cheat_(t
   params_.set("gamma", 0.999768);
 }
 
+void DirectedQAgent::configure() {
+  QAgent::configure();
+  cheat_.configure();
+  random_fraction_ = params_.get("random_fraction");
+}
+
 int DirectedQAgent::exploratory_action(const Observation& obs) {
-  if (rng_.uniform() < params_.get("random_fraction")) {
+  if (rng_.uniform() < random_fraction_) {
     return static_cast<int>(rng_.below(kNumActions));
   }
   return cheat_.act(obs);

@@ -39,15 +39,13 @@ class AgentController : public Controller {
 
   std::unique_ptr<Agent> agent_;
   TableSpec table_;
-  int ticks_per_decision_;
+  DecisionClock clock_;
   ActionSet actions_;
   bool state_;
   bool launch_decisions_;
   bool last_launch_ = false;  // the last decision was a launch decision
   int launches_this_ball_ = 0;
   bool rolled_back_ = false;  // the last step's plunge rolled back (Game's kRearm)
-  int ticks_since_ = 0;
-  bool decided_once_ = false;
   int last_action_ = -1;
   // Learning state: the transition in progress.
   bool learning_ = false;

@@ -23,6 +23,9 @@ class CheatAgent : public ParamAgent {
  public:
   explicit CheatAgent(const TableSpec& table);
   std::string name() const override { return "cheat"; }
+  // Reads the parameters (horizon, composite_state) once; a CheatAgent made without it plays
+  // with their defaults.
+  void configure() override;
   int act(const Observation& obs) override;
   void fill_overlay(const Observation& obs, OverlayInfo& info) const override;
 
@@ -38,7 +41,9 @@ class CheatAgent : public ParamAgent {
   Game model_;               // strikes are tried here
   Game probe_;               // and the ball followed without a strike here
   Game::State now_, later_;  // the situation now, and at a later decision point of the probe
-  int ticks_per_decision_;
+  DecisionClock clock_;      // the look-ahead's decision points
+  int horizon_steps_;        // params: horizon / time_step
+  bool composite_ = true;    // params: composite_state
   const char* last_reason_ = "-";
 };
 

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "pinball/core/check.hpp"
 #include "pinball/game/game.hpp"
+#include "pinball/rl/decision_clock.hpp"
 
 namespace pinball {
 
@@ -95,6 +97,13 @@ enum : int {
 };
 }  // namespace state_index
 
+// Environment::step after the ball ended (reset first): a UserError of its own kind, so that
+// the Python module can raise Gymnasium's ResetNeeded for it without checking twice.
+class StepAfterEnd : public UserError {
+ public:
+  using UserError::UserError;
+};
+
 class Environment {
  public:
   explicit Environment(const TableSpec& spec, ActionSet actions = ActionSet::kPaper,
@@ -122,7 +131,7 @@ class Environment {
   const Observation& observation() const { return obs_; }
   const Game& game() const { return game_; }
   const TableSpec& table() const { return game_.table(); }
-  int ticks_per_decision() const { return ticks_per_decision_; }
+  int ticks_per_decision() const { return clock_.period(); }
   std::uint64_t total_ticks() const { return total_ticks_; }
   // Every event of the game since this environment was made, counted by kind (EventKind):
   // what an agent did and earned (nudges, tilts, skill shots, bonuses, ...), for reports.
@@ -170,15 +179,13 @@ class Environment {
   static int state_size(const TableSpec& table);
   static std::vector<std::string> state_names(const TableSpec& table);
   static void write_state(const Game& game, bool launch, float* out);
-  // The decision clock, the one place it is defined (the environment, the front end's agents
-  // and Cheat's planning all use it): decisions are at least this many physics ticks apart
-  // (decision_interval / time_step, rounded, at least 1), and only while the ball is in the
-  // control region.
-  static int ticks_per_decision(const TableSpec& table);
+  // The decision clock's period on `table` (DecisionClock, decision_clock.hpp: the one rule).
+  static int ticks_per_decision(const TableSpec& table) { return DecisionClock::period_of(table); }
   static bool in_control_region(const Game& game);
 
  private:
-  TimeStep run_to_decision(int min_ticks);
+  // Runs the physics until the clock says the next decision is due (or the ball ends).
+  TimeStep run_to_decision();
   void count_events();
 
   Game game_;
@@ -186,7 +193,7 @@ class Environment {
   bool state_vector_;
   bool launch_decisions_;
   int launches_this_ball_ = 0;  // launch decisions made for the ball in play
-  int ticks_per_decision_;
+  DecisionClock clock_;
   Observation obs_;
   bool done_ = true;
   std::uint64_t total_ticks_ = 0;

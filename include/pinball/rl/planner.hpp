@@ -35,9 +35,10 @@ class PlannerAgent : public ParamAgent {
 
   Game model_;
   Game::State now_;
-  int ticks_per_decision_;
+  DecisionClock clock_;  // the roll-outs' decision points
   int rollouts_ = 4, horizon_ticks_ = 1500;
   double drain_penalty_ = 5000;
+  std::uint64_t seed_ = 1;  // params: seed
   std::vector<int> candidates_;
   std::vector<double> values_;
 };

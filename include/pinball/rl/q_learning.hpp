@@ -95,12 +95,14 @@ class DirectedQAgent : public QAgent {
  public:
   explicit DirectedQAgent(const TableSpec& table);
   std::string name() const override { return "directed-q"; }
+  void configure() override;
 
  protected:
   int exploratory_action(const Observation& obs) override;
 
  private:
   CheatAgent cheat_;
+  double random_fraction_ = 0;  // params: random_fraction
 };
 
 }  // namespace pinball
