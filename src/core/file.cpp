@@ -8,11 +8,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <utility>
 
 #include "pinball/core/check.hpp"
 
@@ -58,7 +61,94 @@ void remove_stale_temporaries(const std::string& path) {
   ::closedir(d);
 }
 
+// "1 MiB", "8 GiB", "4096 bytes".
+std::string size_text(std::size_t bytes) {
+  constexpr std::size_t kKiB = 1024, kMiB = kKiB * 1024, kGiB = kMiB * 1024;
+  for (const auto& [unit, name] : {std::pair{kGiB, " GiB"}, {kMiB, " MiB"}, {kKiB, " KiB"}}) {
+    if (bytes >= unit && bytes % unit == 0) return std::to_string(bytes / unit) + name;
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
+// Reads `path` (at most `max_bytes`, or only `head_bytes` when `head_only`); nullopt for a
+// file that does not exist when `missing_ok`.
+std::optional<std::string> read_file(const std::string& path, std::size_t max_bytes,
+                                     const std::string& what, std::size_t head_bytes,
+                                     const std::function<void(std::string_view)>& check_head,
+                                     bool missing_ok, bool head_only) {
+  const std::string kind = what.empty() ? "" : " " + what;
+  auto fail = [&](const std::string& why) { throw UserError(path + ": " + why); };
+  struct stat st {};
+  // stat before open: opening a FIFO would wait for a writer.
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT && missing_ok) return std::nullopt;
+    fail("cannot open" + kind + ": " +
+         (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
+  }
+  if (S_ISDIR(st.st_mode)) fail("is not a regular file (it is a directory)");
+  if (!S_ISREG(st.st_mode)) fail("is not a regular file");
+  const std::string too_large = (what.empty() ? "the file" : what) + " is too large";
+  if (!head_only && static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    fail(too_large + " (" + std::to_string(st.st_size) + " bytes; the limit is " +
+         size_text(max_bytes) + ")");
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) fail("cannot open" + kind + ": " + std::strerror(errno));
+  std::string text;
+  if (!head_only)
+    text.reserve(std::min<std::size_t>(static_cast<std::size_t>(st.st_size), max_bytes) + 1);
+  // Reads until `text` holds `want` bytes or the file ends; false (errno set) on an error.
+  auto read_up_to = [&](std::size_t want) {
+    while (text.size() < want) {
+      const std::size_t at = text.size();
+      text.resize(std::min(want, at + (std::size_t{1} << 16)));
+      const ssize_t n = ::read(fd, text.data() + at, text.size() - at);
+      if (n < 0 && errno == EINTR) {
+        text.resize(at);
+        continue;
+      }
+      text.resize(at + static_cast<std::size_t>(std::max<ssize_t>(n, 0)));
+      if (n < 0) return false;
+      if (n == 0) break;
+    }
+    return true;
+  };
+  try {
+    if (!read_up_to(head_only ? head_bytes : std::min(head_bytes, max_bytes + 1))) {
+      fail("cannot read" + kind + ": " + std::strerror(errno));
+    }
+    if (check_head) check_head(std::string_view(text).substr(0, head_bytes));
+    if (!head_only && !read_up_to(max_bytes + 1)) {
+      fail("cannot read" + kind + ": " + std::strerror(errno));
+    }
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  if (!head_only && text.size() > max_bytes) {
+    fail(too_large + " (it grew while it was read; the limit is " + size_text(max_bytes) + ")");
+  }
+  return text;
+}
+
 }  // namespace
+
+std::string read_small_file(const std::string& path, std::size_t max_bytes, const std::string& what,
+                            std::size_t head_bytes,
+                            const std::function<void(std::string_view)>& check_head) {
+  return *read_file(path, max_bytes, what, head_bytes, check_head, false, false);
+}
+
+std::optional<std::string> read_small_file_if_any(
+    const std::string& path, std::size_t max_bytes, const std::string& what, std::size_t head_bytes,
+    const std::function<void(std::string_view)>& check_head) {
+  return read_file(path, max_bytes, what, head_bytes, check_head, true, false);
+}
+
+std::string read_file_head(const std::string& path, std::size_t n, const std::string& what) {
+  return *read_file(path, n, what, n, {}, false, true);
+}
 
 void write_file_atomic(const std::string& path, std::string_view content, const std::string& what) {
   const std::string kind = what.empty() ? "" : " " + what;

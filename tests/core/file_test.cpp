@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The pinball authors
 // write_file_atomic (core/file.hpp): the content arrives whole, devices are refused, and a
-// temporary file left by a killed writer is cleaned up while a live writer's is kept.
+// temporary file left by a killed writer is cleaned up while a live writer's is kept. And
+// read_small_file: the whole file, or one clear error.
 #include "pinball/core/file.hpp"
 
 #include <gtest/gtest.h>
@@ -97,6 +98,62 @@ TEST(AtomicFile, RemovesTheTemporaryOfAKilledWriterKeepsALiveOnes) {
   // A fresh one (a writer elsewhere, over NFS, whose PID this machine cannot see) is kept.
   write_file_atomic((d / "fresh.agent").string(), "agent");
   EXPECT_TRUE(fs::exists(fresh));
+}
+
+// The message of the UserError `f` throws, or "" if it throws none.
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SmallFile, ReadsTheWholeFileOrSaysWhyNot) {
+  const fs::path d = fresh_dir("small_file");
+  const std::string path = (d / "t.toml").string();
+  { std::ofstream(path, std::ios::binary) << std::string(3000, 'x'); }
+  EXPECT_EQ(read_small_file(path, 3000, "table file"), std::string(3000, 'x'));
+  EXPECT_EQ(read_file_head(path, 10, "table file"), std::string(10, 'x'));
+  EXPECT_EQ(error_of([&] { read_small_file(path, 2048, "table file"); }),
+            path + ": table file is too large (3000 bytes; the limit is 2 KiB)");
+  EXPECT_EQ(error_of([&] { read_small_file(path, 2999, ""); }),
+            path + ": the file is too large (3000 bytes; the limit is 2999 bytes)");
+  const std::string missing = (d / "none").string();
+  EXPECT_EQ(error_of([&] { read_small_file(missing, 10, "replay"); }),
+            missing + ": cannot open replay: no such file");
+  EXPECT_EQ(error_of([&] { read_small_file(missing, 10, ""); }),
+            missing + ": cannot open: no such file");
+  EXPECT_FALSE(read_small_file_if_any(missing, 10, "scores file").has_value());
+  EXPECT_EQ(error_of([&] { read_small_file_if_any(d.string(), 10, "scores file"); }),
+            d.string() + ": is not a regular file (it is a directory)");
+  EXPECT_EQ(error_of([&] { read_small_file("/dev/null", 10, "agent file"); }),
+            "/dev/null: is not a regular file");
+  EXPECT_EQ(error_of([&] { read_file_head("/dev/null", 10, "agent file"); }),
+            "/dev/null: is not a regular file");
+}
+
+TEST(SmallFile, TheHeadIsCheckedBeforeTheRestIsRead) {
+  const fs::path d = fresh_dir("small_file_head");
+  const std::string path = (d / "big").string();
+  { std::ofstream(path, std::ios::binary) << "HEAD" << std::string(100000, 'y'); }
+  std::string seen;
+  const std::string all =
+      read_small_file(path, 1 << 20, "", 4, [&](std::string_view h) { seen = std::string(h); });
+  EXPECT_EQ(seen, "HEAD");
+  EXPECT_EQ(all.size(), 100004u);
+  EXPECT_EQ(error_of([&] {
+              read_small_file(path, 1 << 20, "", 4, [](std::string_view h) {
+                if (h != "PINB") throw UserError("not mine");
+              });
+            }),
+            "not mine");
+  const std::string empty = (d / "empty").string();
+  { std::ofstream(empty, std::ios::binary); }
+  read_small_file(empty, 10, "", 4, [&](std::string_view h) { seen = std::string(h); });
+  EXPECT_EQ(seen, "");
 }
 
 }  // namespace
