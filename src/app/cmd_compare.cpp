@@ -4,19 +4,16 @@
 // (from the scores file the front end writes; --player picks people), the balls left out of
 // the people's figures and why, and the paired person - agent differences of versus matches;
 // a table, JSON, and a bar chart (the paper's Figure 4).
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "json.hpp"
+#include "pinball/core/file.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -239,16 +236,12 @@ int run_compare(const CompareOptions& o) {
   if (!o.no_human) {
     path = o.scores.empty() ? default_scores_path() : o.scores;
     // A missing file is no games yet; one that exists but cannot be read is bad input.
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0) {
-      if (!S_ISREG(st.st_mode)) throw UserError(path + ": the scores file is not a regular file");
-      if (!std::ifstream(path)) {
-        throw UserError(path + ": cannot read the scores file: " + std::strerror(errno));
-      }
+    if (auto text = read_small_file_if_any(path, kMaxScoresBytes, "scores file")) {
+      std::istringstream in(std::move(*text));
+      records = read_scores(in, path, [&](const std::string& w) {
+        std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
+      });
     }
-    records = read_scores(path, [&](const std::string& w) {
-      std::fprintf(stderr, "pinball compare: warning: %s\n", w.c_str());
-    });
   }
   const std::optional<std::string> last = last_person_table(records, o);
   const TableSpec table = load_table(resolve_table(!o.table.empty() ? o.table

@@ -2,7 +2,6 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 // Helpers shared by the command files.
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +19,7 @@
 
 #include "commands.hpp"
 #include "pinball/core/check.hpp"
+#include "pinball/core/file.hpp"
 
 namespace pinball::app {
 
@@ -36,26 +36,21 @@ std::uint64_t parse_seed(const std::string& s) {
 std::vector<std::vector<double>> read_numeric_csv(const std::string& path,
                                                   const std::string& header,
                                                   std::size_t min_fields) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    throw UserError(path + ": cannot open: " +
-                    (errno == ENOENT ? std::string("no such file") : std::strerror(errno)));
-  }
-  if (!S_ISREG(st.st_mode)) throw UserError(path + ": is not a regular file (a directory?)");
-  std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot open: " + std::strerror(errno));
+  // The header is checked before the rest is read: a large file of something else is refused
+  // unread.
+  auto check_header = [&](std::string_view head) {
+    if (head.empty()) throw UserError(path + ": empty file (expected the header '" + header + "')");
+    if (head != header) throw UserError(path + ":1: expected the header '" + header + "'");
+  };
+  std::istringstream in(
+      read_small_file(path, std::size_t{256} << 20, "", header.size(), check_header));
   std::vector<std::vector<double>> rows;
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (n == 1) {
-      if (line.rfind(header, 0) != 0) {
-        throw UserError(path + ":1: expected the header '" + header + "'");
-      }
-      continue;
-    }
+    if (n == 1) continue;  // the header, checked above
     if (line.empty()) continue;
     std::vector<double> v;
     std::stringstream ss(line);

@@ -2,8 +2,6 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #include "pinball/game/replay.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -225,17 +223,7 @@ void save_replay(const std::string& path, const Replay& r) {
 }
 
 Replay load_replay(const std::string& path, bool header_only) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    throw UserError(path + ": cannot open the replay: " + std::strerror(errno));
-  }
-  if (!S_ISREG(st.st_mode)) throw UserError(path + ": the replay is not a regular file");
-  if (st.st_size > 4 * 1024 * 1024) throw UserError(path + ": too large for a replay");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(path + ": cannot read the replay: " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_replay(s.str(), path, header_only);
+  return parse_replay(read_small_file(path, std::size_t{4} << 20, "replay"), path, header_only);
 }
 
 void check_replay_table(const Replay& r, const TableSpec& table) {

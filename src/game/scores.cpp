@@ -20,9 +20,12 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "pinball/core/check.hpp"
+#include "pinball/core/file.hpp"
 #include "pinball/core/text.hpp"
 
 namespace pinball {
@@ -346,20 +349,15 @@ void append_score(const std::string& path, const ScoreRecord& r) {
 
 std::vector<ScoreRecord> read_scores(const std::string& path,
                                      const std::function<void(const std::string&)>& warn) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    if (errno != ENOENT && warn) warn(sys_error("cannot read", path));
+  std::optional<std::string> text;
+  try {
+    text = read_small_file_if_any(path, kMaxScoresBytes, "scores file");
+  } catch (const UserError& e) {
+    if (warn) warn(std::string(e.what()) + ": no scores read");
     return {};
   }
-  if (!S_ISREG(st.st_mode)) {
-    if (warn) warn(path + ": not a regular file (a directory?): no scores read");
-    return {};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (warn) warn(sys_error("cannot read", path));
-    return {};
-  }
+  if (!text) return {};  // no file: no scores yet
+  std::istringstream in(std::move(*text));
   return read_scores(in, path, warn);
 }
 

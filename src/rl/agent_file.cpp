@@ -3,7 +3,6 @@
 #include "pinball/rl/agent_file.hpp"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,10 +23,6 @@ namespace {
 constexpr char kMagic[] = "PINBALL-AGENT\n";
 constexpr std::size_t kMagicLen = sizeof kMagic - 1;
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 33;  // 8 GiB: far beyond any table
-
-std::string errno_text() {
-  return std::strerror(errno);
-}
 
 }  // namespace
 
@@ -61,34 +56,15 @@ void save_agent(const std::string& path, const LearningAgent& agent, const Table
 
 LoadedAgent load_agent(const std::string& path, const TableSpec& table,
                        const std::string& expect_kind) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) {
-    throw UserError(path + ": cannot open agent file: " +
-                    (errno == ENOENT ? std::string("no such file") : errno_text()));
-  }
-  if (!S_ISREG(st.st_mode)) throw UserError(path + ": is not a regular file");
-  if (static_cast<std::size_t>(st.st_size) > kMaxFileBytes) {
-    throw UserError(path + ": too large to be an agent file");
-  }
-  if (st.st_size == 0) throw UserError(path + ": not a pinball agent file (the file is empty)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(path + ": cannot open agent file: " + errno_text());
-  // Look at the header before reading the whole file: a large file of something else is
+  // The header is looked at before the whole file is read: a large file of something else is
   // refused without reading it into memory.
-  {
-    char head[kMagicLen] = {};
-    in.read(head, kMagicLen);
-    if (static_cast<std::size_t>(in.gcount()) != kMagicLen ||
-        std::memcmp(head, kMagic, kMagicLen) != 0) {
-      throw UserError(path + ": not a pinball agent file (no PINBALL-AGENT header)");
-    }
-    in.seekg(0);
-  }
-  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (static_cast<std::size_t>(in.gcount()) != bytes.size()) {
-    throw UserError(path + ": cannot read agent file");
-  }
+  const std::string bytes =
+      read_small_file(path, kMaxFileBytes, "agent file", kMagicLen, [&](std::string_view head) {
+        if (head.empty()) throw UserError(path + ": not a pinball agent file (the file is empty)");
+        if (head != std::string_view(kMagic, kMagicLen)) {
+          throw UserError(path + ": not a pinball agent file (no PINBALL-AGENT header)");
+        }
+      });
   return load_agent_bytes(bytes, path, table, expect_kind);
 }
 
@@ -177,14 +153,14 @@ std::string shipped_agent_path(const std::string& kind, const TableSpec& table) 
   const std::string dir = tables_dir();
   if (dir.empty()) return "";
   const std::string path = dir + "/agents/" + table.name + "-" + kind + ".agent";
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
   // A table of the same name but other content (an edited copy) has no shipped agent.
-  std::ifstream in(path, std::ios::binary);
-  BinaryWriter head;
-  head.bytes().resize(kMagicLen + 4 + 8 + 64 + 8);
-  in.read(head.bytes().data(), static_cast<std::streamsize>(head.bytes().size()));
-  BinaryReader r(head.bytes().data(), static_cast<std::size_t>(in.gcount()), path);
+  std::string head;
+  try {
+    head = read_file_head(path, kMagicLen + 4 + 8 + 64 + 8, "agent file");
+  } catch (const UserError&) {
+    return "";  // none there, or none that can be read
+  }
+  BinaryReader r(head.data(), head.size(), path);
   try {
     std::string magic(kMagicLen, '\0');
     r.raw(magic.data(), kMagicLen);

@@ -8,6 +8,7 @@
 // old file keeps its old header and gets new lines appended. Appends only (O_APPEND, one
 // write() per line, fsync), so earlier lines are never rewritten; the reader skips damaged
 // lines with a warning. Used by the front end (HUD high scores) and by `compare`; no X11.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -70,10 +71,14 @@ std::optional<ScoreRecord> parse_score_line(const std::string& line);
 // error.
 void append_score(const std::string& path, const ScoreRecord& r);
 
+// The largest scores file read: 1 GiB, some ten million balls (read_small_file, core/file.hpp).
+inline constexpr std::size_t kMaxScoresBytes = std::size_t{1} << 30;
+
 // Reads every valid record of the file at `path` (a missing file is no records). Damaged
 // lines are skipped, and so is a last line without its newline (a torn write, even if it
 // parses); `warn` (if set) is called with "path:line: why" for each one, and with
-// "path: why" when the file exists but cannot be read (a directory, no permission).
+// "path: why: no scores read" when the file exists but cannot be read (a directory, no
+// permission, over kMaxScoresBytes).
 std::vector<ScoreRecord> read_scores(const std::string& path,
                                      const std::function<void(const std::string&)>& warn = {});
 // The same from a stream; `name` stands for the file in warnings.
