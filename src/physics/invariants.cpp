@@ -298,62 +298,80 @@ std::optional<std::string> InvariantChecker::check_state() const {
 
 std::optional<std::string> InvariantChecker::check_piece(const PathPoint& a,
                                                          const PathPoint& b) const {
+  // A legal path keeps the centre a ball radius (plus half the thickness) from every centre
+  // line; one that came within half of that went into the solid: it crossed, or nearly.
+  if ((b.p - a.p).squaredNorm() > 0) {
+    if (auto e = piece_through_statics(a, b)) return e;
+    if (auto e = piece_through_drops(a, b)) return e;
+  }
+  return piece_through_flippers(a, b);
+}
+
+std::optional<std::string> InvariantChecker::piece_through_statics(const PathPoint& a,
+                                                                   const PathPoint& b) const {
+  const World& w = world_;
+  const double r = w.table().ball_radius;
+  const Vec2 lo = a.p.cwiseMin(b.p), hi = a.p.cwiseMax(b.p);
+  const auto& shapes = w.static_shapes();
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Shape& sh = shapes[i];
+    // Only shapes whose box, grown by the ball's radius, meets the piece's box can be near.
+    if ((lo.array() > bounds_hi_[i].array()).any() || (hi.array() < bounds_lo_[i].array()).any()) {
+      continue;
+    }
+    double d = 0, limit = 0;
+    switch (sh.kind) {
+      case ShapeKind::kSegment:
+        if (sh.one_way) {
+          // A gate stops a ball on its left only: crossing from left to right is through it.
+          const double da = cross(sh.b - sh.a, a.p - sh.a), db = cross(sh.b - sh.a, b.p - sh.a);
+          if (!(da > 0 && db < 0) || segment_segment(a.p, b.p, sh.a, sh.b) > 0) continue;
+          return "the ball went through the closed side of gate " + describe(w, sh) +
+                 fmt(" from (%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y());
+        }
+        d = segment_segment(a.p, b.p, sh.a, sh.b);
+        limit = 0.5 * (r + sh.half_thickness);
+        break;
+      case ShapeKind::kCircle:
+        d = (nearest_on(a.p, b.p, sh.a) - sh.a).norm();
+        limit = sh.radius + 0.5 * r;
+        break;
+      case ShapeKind::kArc:
+        d = segment_arc(a.p, b.p, sh);
+        limit = 0.5 * (r + sh.half_thickness);
+        break;
+    }
+    if (d < limit) {
+      return "the ball's path from " +
+             fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
+             " went through " + describe(w, sh);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> InvariantChecker::piece_through_drops(const PathPoint& a,
+                                                                 const PathPoint& b) const {
+  const World& w = world_;
+  const double r = w.table().ball_radius;
+  for (int i = 0; i < w.drop_target_count(); ++i) {
+    if (!w.drop_target_up(i)) continue;
+    const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
+    if (segment_segment(a.p, b.p, sh.a, sh.b) < 0.5 * (r + sh.half_thickness)) {
+      return "the ball's path from " +
+             fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
+             " went through " + describe(w, sh);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> InvariantChecker::piece_through_flippers(const PathPoint& a,
+                                                                    const PathPoint& b) const {
   const World& w = world_;
   const TableSpec& t = w.table();
   const double r = t.ball_radius;
-  // A legal path keeps the centre a ball radius (plus half the thickness) from every centre
-  // line; one that came within half of that went into the solid: it crossed, or nearly.
   const bool moved = (b.p - a.p).squaredNorm() > 0;
-  const Vec2 lo = a.p.cwiseMin(b.p), hi = a.p.cwiseMax(b.p);
-  if (moved) {
-    const auto& shapes = w.static_shapes();
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const Shape& sh = shapes[i];
-      // Only shapes whose box, grown by the ball's radius, meets the piece's box can be near.
-      if ((lo.array() > bounds_hi_[i].array()).any() ||
-          (hi.array() < bounds_lo_[i].array()).any()) {
-        continue;
-      }
-      double d = 0, limit = 0;
-      switch (sh.kind) {
-        case ShapeKind::kSegment:
-          if (sh.one_way) {
-            // A gate stops a ball on its left only: crossing from left to right is through it.
-            const double da = cross(sh.b - sh.a, a.p - sh.a), db = cross(sh.b - sh.a, b.p - sh.a);
-            if (!(da > 0 && db < 0) || segment_segment(a.p, b.p, sh.a, sh.b) > 0) continue;
-            return "the ball went through the closed side of gate " + describe(w, sh) +
-                   fmt(" from (%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y());
-          }
-          d = segment_segment(a.p, b.p, sh.a, sh.b);
-          limit = 0.5 * (r + sh.half_thickness);
-          break;
-        case ShapeKind::kCircle:
-          d = (nearest_on(a.p, b.p, sh.a) - sh.a).norm();
-          limit = sh.radius + 0.5 * r;
-          break;
-        case ShapeKind::kArc:
-          d = segment_arc(a.p, b.p, sh);
-          limit = 0.5 * (r + sh.half_thickness);
-          break;
-      }
-      if (d < limit) {
-        return "the ball's path from " +
-               fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
-               " went through " + describe(w, sh);
-      }
-    }
-  }
-  if (moved) {
-    for (int i = 0; i < w.drop_target_count(); ++i) {
-      if (!w.drop_target_up(i)) continue;
-      const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
-      if (segment_segment(a.p, b.p, sh.a, sh.b) < 0.5 * (r + sh.half_thickness)) {
-        return "the ball's path from " +
-               fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
-               " went through " + describe(w, sh);
-      }
-    }
-  }
   for (int s = 0; s < 2; ++s) {
     const FlipperSpec& f = t.flippers[static_cast<std::size_t>(s)];
     const auto si = static_cast<std::size_t>(s);

@@ -48,6 +48,11 @@ class InvariantChecker {
 
  private:
   std::optional<std::string> check_state() const;
+  // The three parts of check_piece: the piece against the static shapes, the standing drop
+  // targets, and the flippers (the ball's path through one, or one turning through the ball).
+  std::optional<std::string> piece_through_statics(const PathPoint& a, const PathPoint& b) const;
+  std::optional<std::string> piece_through_drops(const PathPoint& a, const PathPoint& b) const;
+  std::optional<std::string> piece_through_flippers(const PathPoint& a, const PathPoint& b) const;
   std::optional<std::string> check_flippers();
   // The distance (m) from the ball's surface to the nearest solid other than flipper `side`.
   double clearance_but(int side) const;
