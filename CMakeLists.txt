@@ -147,6 +147,8 @@ add_library(pinball_physics
   src/physics/invariants.cpp
   src/physics/table.cpp
   src/physics/table_check.cpp
+  src/physics/table_check_overlap.cpp
+  src/physics/table_check_reach.cpp
   src/physics/table_loader.cpp
   src/physics/table_paths.cpp
   src/physics/world.cpp)
