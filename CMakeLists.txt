@@ -149,7 +149,11 @@ add_library(pinball_physics
   src/physics/table_check.cpp
   src/physics/table_check_overlap.cpp
   src/physics/table_check_reach.cpp
+  src/physics/table_keys.cpp
   src/physics/table_loader.cpp
+  src/physics/table_reader.cpp
+  src/physics/table_resolve.cpp
+  src/physics/table_sections.cpp
   src/physics/table_paths.cpp
   src/physics/world.cpp)
 # Where an installed binary finds the tables (tables_dir()): the path from CMAKE_INSTALL_BINDIR

@@ -3,7 +3,6 @@
 #include "pinball/game/game.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "pinball/core/check.hpp"
 
@@ -60,104 +59,61 @@ const char* to_string(EventKind k) {
 Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
     : world_(spec, seed), balls_per_game_(balls_per_game) {
   if (balls_per_game < 1) throw UserError("a game needs at least one ball");
-  members_.resize(spec.bonuses.size());
-  auto group_of = [&](const std::string& g) {
-    for (std::size_t i = 0; i < spec.bonuses.size(); ++i) {
-      if (spec.bonuses[i].group == g) return static_cast<int>(i);
-    }
-    return -1;
-  };
-  // Members in file order within each kind: obstacles, drop targets, rollovers (the loader's
-  // order too).
-  const auto& bodies = world_.bodies();
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies[b].kind == Body::Kind::kObstacle && bodies[b].group >= 0) {
-      members_[static_cast<std::size_t>(bodies[b].group)].push_back(
-          Member{static_cast<int>(b), -1, -1});
-    }
-  }
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    if (bodies[b].kind == Body::Kind::kDropTarget && bodies[b].group >= 0) {
-      members_[static_cast<std::size_t>(bodies[b].group)].push_back(
-          Member{static_cast<int>(b), -1, bodies[b].index});
-    }
-  }
-  rollover_group_.assign(spec.rollovers.size(), -1);
-  rollover_bit_.assign(spec.rollovers.size(), -1);
-  for (std::size_t i = 0; i < spec.rollovers.size(); ++i) {
-    const int g = spec.rollovers[i].group.empty() ? -1 : group_of(spec.rollovers[i].group);
-    if (g < 0) continue;
-    auto& m = members_[static_cast<std::size_t>(g)];
-    rollover_group_[i] = g;
-    rollover_bit_[i] = static_cast<int>(m.size());
-    m.push_back(Member{-1, static_cast<int>(i), -1});
-  }
-  if (composite_members(spec) > kMaxCompositeMembers) {
+  const TableSpec& t = world_.table();  // resolved (resolve_spec), if `spec` was not
+  find_members(t);
+  if (composite_members(t) > kMaxCompositeMembers) {
     throw UserError("the bonus groups have more members than the composite state holds");
   }
   for (std::size_t g = 0; g < members_.size(); ++g) {
     // A sequential group's order is each member's bit once (the loader builds it so; a spec
     // made in code is checked here).
-    std::vector<int> order = spec.bonuses[g].order;
+    std::vector<int> order = t.bonuses[g].order;
     if (order.empty()) continue;
     std::sort(order.begin(), order.end());
     for (std::size_t k = 0; k < order.size(); ++k) {
       if (order.size() != members_[g].size() || order[k] != static_cast<int>(k)) {
-        throw UserError("bonus group '" + spec.bonuses[g].group +
+        throw UserError("bonus group '" + t.bonuses[g].group +
                         "': its order must list each of its members exactly once");
       }
     }
   }
   progress_.assign(members_.size(), 0);
   bank_pending_.assign(members_.size(), 0);
-  for (const LampSpec& l : spec.lamps) {
-    LampRule r;
-    const std::string& sh = l.shows;
-    if (sh == "ball_save") {
-      r.kind = LampRule::Kind::kBallSave;
-    } else if (sh == "extra_ball") {
-      r.kind = LampRule::Kind::kExtraBall;
-    } else if (sh == "tilt") {
-      r.kind = LampRule::Kind::kTilt;
-    } else if (sh.rfind("multiplier:", 0) == 0) {
-      r.kind = LampRule::Kind::kMultiplier;
-      r.arg = std::atoi(sh.c_str() + 11);
-    } else if (sh.rfind("skill:", 0) == 0) {
-      r.kind = LampRule::Kind::kSkill;
-      for (std::size_t i = 0; i < spec.rollovers.size(); ++i) {
-        if (spec.rollovers[i].name == sh.substr(6)) r.arg = static_cast<int>(i);
-      }
-    } else if (sh.rfind("member:", 0) == 0) {
-      r.kind = LampRule::Kind::kMember;
-      const std::string name = sh.substr(7);
-      for (std::size_t g = 0; g < members_.size() && r.group < 0; ++g) {
-        for (std::size_t k = 0; k < members_[g].size(); ++k) {
-          const Member& m = members_[g][k];
-          std::string n;
-          if (m.rollover >= 0) {
-            n = spec.rollovers[static_cast<std::size_t>(m.rollover)].name;
-          } else if (m.drop >= 0) {
-            n = spec.drop_targets[static_cast<std::size_t>(m.drop)].name;
-          } else {
-            n = spec.obstacles[static_cast<std::size_t>(
-                                   bodies[static_cast<std::size_t>(m.body)].index)]
-                    .name;
-          }
-          if (n == name) {
-            r.group = static_cast<int>(g);
-            r.bit = static_cast<int>(k);
-            break;
-          }
-        }
-      }
-      if (r.group < 0) throw UserError("lamp '" + l.name + "' shows a member in no group");
-    } else {
-      throw UserError("lamp '" + l.name + "' shows '" + sh + "', which is unknown");
+  for (const LampSpec& l : t.lamps) {
+    if (l.lit_by.kind == LampShows::Kind::kUnknown) {
+      throw UserError("lamp '" + l.name + "' shows '" + l.shows + "', which is unknown");
     }
-    lamp_rules_.push_back(r);
+    if (l.lit_by.kind == LampShows::Kind::kMember && l.lit_by.member.group < 0) {
+      throw UserError("lamp '" + l.name + "' shows a member in no group");
+    }
+    lamp_rules_.push_back(l.lit_by);
   }
   lamps_.assign(lamp_rules_.size(), 0);
   new_game(seed);
+}
+
+// The members of each bonus group, in the order of their bits (GroupRef::bit): obstacles,
+// drop targets, rollovers, each in file order.
+void Game::find_members(const TableSpec& t) {
+  members_.resize(t.bonuses.size());
+  const auto& bodies = world_.bodies();
+  for (const Body::Kind kind : {Body::Kind::kObstacle, Body::Kind::kDropTarget}) {
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (bodies[b].kind != kind || bodies[b].group < 0) continue;
+      const int drop = kind == Body::Kind::kDropTarget ? bodies[b].index : -1;
+      members_[static_cast<std::size_t>(bodies[b].group)].push_back(
+          Member{static_cast<int>(b), -1, drop});
+    }
+  }
+  rollover_group_.assign(t.rollovers.size(), -1);
+  rollover_bit_.assign(t.rollovers.size(), -1);
+  for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
+    const GroupRef& m = t.rollovers[i].member;
+    if (m.group < 0) continue;
+    rollover_group_[i] = m.group;
+    rollover_bit_[i] = m.bit;
+    members_[static_cast<std::size_t>(m.group)].push_back(Member{-1, static_cast<int>(i), -1});
+  }
 }
 
 void Game::new_game(std::uint64_t seed) {
@@ -322,12 +278,14 @@ void Game::launch(double strength) {
   world_.launch(strength);
   const RulesSpec& rules = table().rules;
   skill_open_ = false;
-  if (!rules.skill_shot.empty()) {
+  if (rules.skill_group >= 0) {
     // One lane of the skill-shot group is lit, chosen by the simulation's RNG (a table without
     // a skill shot draws nothing, so the paper's tables are untouched).
     std::vector<int> lanes;
     for (std::size_t i = 0; i < table().rollovers.size(); ++i) {
-      if (table().rollovers[i].group == rules.skill_shot) lanes.push_back(static_cast<int>(i));
+      if (table().rollovers[i].member.group == rules.skill_group) {
+        lanes.push_back(static_cast<int>(i));
+      }
     }
     skill_lane_ = lanes[static_cast<std::size_t>(world_.rng().below(lanes.size()))];
     skill_open_ = true;
@@ -348,15 +306,12 @@ void Game::press(int side, bool up) {
     e.on = up;
     e.at = world_.table().flippers[static_cast<std::size_t>(side)].pivot;
     // Lane change: a flipper button shifts the lit lanes of that group, as on real machines.
-    const std::string& lc = table().rules.lane_change;
-    if (up && !lc.empty()) {
-      for (std::size_t g = 0; g < members_.size(); ++g) {
-        if (table().bonuses[g].group != lc) continue;
-        const auto n = static_cast<std::uint32_t>(members_[g].size());
-        const std::uint32_t all = (1u << n) - 1, p = progress_[g];
-        progress_[g] = side == kLeft ? (((p >> 1) | (p << (n - 1))) & all)
-                                     : (((p << 1) | (p >> (n - 1))) & all);
-      }
+    if (const int lc = table().rules.lane_group; up && lc >= 0) {
+      const auto g = static_cast<std::size_t>(lc);
+      const auto n = static_cast<std::uint32_t>(members_[g].size());
+      const std::uint32_t all = (1u << n) - 1, p = progress_[g];
+      progress_[g] =
+          side == kLeft ? (((p >> 1) | (p << (n - 1))) & all) : (((p << 1) | (p >> (n - 1))) & all);
     }
   }
   world_.set_flipper(side, up);
@@ -584,26 +539,28 @@ void Game::score_rollovers() {
 void Game::update_lamps() {
   if (lamp_rules_.empty()) return;
   for (std::size_t i = 0; i < lamp_rules_.size(); ++i) {
-    const LampRule& r = lamp_rules_[i];
+    const LampShows& r = lamp_rules_[i];
     bool on = false;
     switch (r.kind) {
-      case LampRule::Kind::kBallSave:
+      case LampShows::Kind::kUnknown:  // refused by the constructor
+        break;
+      case LampShows::Kind::kBallSave:
         on = ball_save_on();
         break;
-      case LampRule::Kind::kExtraBall:
+      case LampShows::Kind::kExtraBall:
         on = extra_pending_ > 0;
         break;
-      case LampRule::Kind::kTilt:
+      case LampShows::Kind::kTilt:
         on = tilted_ && !over_;  // GAME OVER does not show a TILT (issue 29, bug 6)
         break;
-      case LampRule::Kind::kMultiplier:
-        on = multiplier_ >= r.arg;
+      case LampShows::Kind::kMultiplier:
+        on = multiplier_ >= r.multiplier;
         break;
-      case LampRule::Kind::kMember:
-        on = (progress_[static_cast<std::size_t>(r.group)] >> r.bit) & 1u;
+      case LampShows::Kind::kMember:
+        on = (progress_[static_cast<std::size_t>(r.member.group)] >> r.member.bit) & 1u;
         break;
-      case LampRule::Kind::kSkill:
-        on = skill_open_ && skill_lane_ == r.arg;
+      case LampShows::Kind::kSkill:
+        on = skill_open_ && skill_lane_ == r.rollover;
         break;
     }
     if (on != (lamps_[i] != 0)) {

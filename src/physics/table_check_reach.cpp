@@ -326,7 +326,7 @@ void Checker::warn_pockets(Grid& g, double thr) {
   std::vector<std::size_t> bank;  // the bank targets, as indices into shapes_
   for (std::size_t k = statics_; k < shapes_.size(); ++k) {
     const auto d = static_cast<std::size_t>(world_.bodies()[shapes_[k].body].index);
-    if (!t_.drop_targets[d].group.empty()) bank.push_back(k);
+    if (t_.drop_targets[d].member.group >= 0) bank.push_back(k);
   }
   // Calls f(cell, its neighbours) for each cell near bank target k (none once over budget).
   auto near = [&](std::size_t k, auto&& f) {

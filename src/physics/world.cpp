@@ -56,6 +56,7 @@ const char* to_string(BallEnd e) {
 World::World(const TableSpec& spec, std::uint64_t seed)
     : spec_(spec), rng_(seed), time_limit_(spec.max_ball_time) {
   PINBALL_CHECK_EQ(spec_.flippers.size(), 2u);
+  resolve_spec(spec_);  // a spec made in code has its names resolved too
   build_static();
   for (int s = 0; s < 2; ++s) {
     Body b;
@@ -75,12 +76,6 @@ World::World(const TableSpec& spec, std::uint64_t seed)
 }
 
 void World::build_static() {
-  auto group_of = [&](const std::string& g) {
-    for (std::size_t i = 0; i < spec_.bonuses.size(); ++i) {
-      if (spec_.bonuses[i].group == g) return static_cast<int>(i);
-    }
-    return -1;
-  };
   for (std::size_t i = 0; i < spec_.walls.size(); ++i) {
     const auto& w = spec_.walls[i];
     const int body = static_cast<int>(bodies_.size());
@@ -102,7 +97,7 @@ void World::build_static() {
     const auto& o = spec_.obstacles[i];
     const int body = static_cast<int>(bodies_.size());
     bodies_.push_back(Body{Body::Kind::kObstacle, static_cast<int>(i), o.restitution, o.kick,
-                           o.points, o.group.empty() ? -1 : group_of(o.group), o.bonus});
+                           o.points, o.member.group, o.bonus});
     Shape s;
     s.kind = ShapeKind::kCircle;
     s.a = o.centre;
@@ -116,7 +111,7 @@ void World::build_static() {
     const auto& d = spec_.drop_targets[i];
     const int body = static_cast<int>(bodies_.size());
     bodies_.push_back(Body{Body::Kind::kDropTarget, static_cast<int>(i), d.restitution, 0, d.points,
-                           d.group.empty() ? -1 : group_of(d.group), d.bonus});
+                           d.member.group, d.bonus});
     const Shape s = make_segment(d.a, d.b, d.thickness / 2, false, body);
     drop_shapes_.push_back(s);
     Vec2 lo, hi;

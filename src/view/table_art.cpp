@@ -70,7 +70,7 @@ void lamp_path(cairo_t* cr, const LampSpec& s) {
     const Vec2 p = c + r * (a * u + b * v);
     return p;
   };
-  if (s.shape == "arrow") {
+  if (s.outline == LampShape::kArrow) {
     const double pts[][2] = {{1.35, 0},     {0.1, 1.15},  {0.1, 0.45}, {-1.2, 0.45},
                              {-1.2, -0.45}, {0.1, -0.45}, {0.1, -1.15}};
     for (std::size_t k = 0; k < std::size(pts); ++k) {
@@ -82,7 +82,7 @@ void lamp_path(cairo_t* cr, const LampSpec& s) {
       }
     }
     cairo_close_path(cr);
-  } else if (s.shape == "triangle") {
+  } else if (s.outline == LampShape::kTriangle) {
     for (int k = 0; k < 3; ++k) {
       const double a = s.angle + 2 * kPi * k / 3;
       const Vec2 p = c + 1.3 * r * Vec2(std::cos(a), std::sin(a));
@@ -93,7 +93,7 @@ void lamp_path(cairo_t* cr, const LampSpec& s) {
       }
     }
     cairo_close_path(cr);
-  } else if (s.shape == "rect") {
+  } else if (s.outline == LampShape::kRect) {
     rounded_rect(cr, c.x() - 1.3 * r, c.y() - 0.6 * r, 2.6 * r, 1.2 * r, 0.25 * r);
   } else {
     cairo_new_sub_path(cr);
@@ -103,7 +103,7 @@ void lamp_path(cairo_t* cr, const LampSpec& s) {
 
 // How far a lamp's shape reaches from its centre.
 double lamp_reach(const LampSpec& s) {
-  return s.radius * (s.shape == "circle" ? 1.0 : 1.4);
+  return s.radius * (s.outline == LampShape::kCircle ? 1.0 : 1.4);
 }
 
 // A stroked path three times: shadow, body, highlight (a chrome rail or a rubber).
@@ -220,7 +220,8 @@ void TableArt::init_drops() {
   for (std::size_t i = 0; i < t.drop_targets.size(); ++i) {
     const DropTargetSpec& d = t.drop_targets[i];
     int n = 1;
-    for (std::size_t j = 0; j < i; ++j) n += t.drop_targets[j].group == d.group ? 1 : 0;
+    for (std::size_t j = 0; j < i; ++j)
+      n += t.drop_targets[j].member.group == d.member.group ? 1 : 0;
     drop_number_[i] = n;
     const Vec2 mid = (d.a + d.b) / 2, along = (d.b - d.a).normalized();
     Vec2 normal = perp(along);
@@ -255,18 +256,16 @@ void TableArt::init_lamps(cairo_t* cr) {
   skill_of_lamp_.assign(t.lamps.size(), -1);
   for (std::size_t i = 0; i < t.lamps.size(); ++i) {
     const LampSpec& lp = t.lamps[i];
-    lamp_colour_.push_back(parse_colour(lp.colour, Rgb{1.0, 0.8, 0.2}));
-    const double size = font_px(l_, lp.radius * (lp.shape == "rect" ? 0.75 : 0.8), 7);
-    const double room = l_.scale * lp.radius * (lp.shape == "rect" ? 2.4 : 1.75);
+    lamp_colour_.push_back(Rgb{lp.rgb.r / 255.0, lp.rgb.g / 255.0, lp.rgb.b / 255.0});
+    const double size = font_px(l_, lp.radius * (lp.outline == LampShape::kRect ? 0.75 : 0.8), 7);
+    const double room = l_.scale * lp.radius * (lp.outline == LampShape::kRect ? 2.4 : 1.75);
     const bool below = !lp.label.empty() && text_width(cr, lp.label, size, true) > room;
     lamp_label_below_.push_back(below);
-    if (lp.shows.rfind("skill:", 0) == 0) {
+    if (lp.lit_by.kind == LampShows::Kind::kSkill) {
       skill_lamps_.push_back(static_cast<int>(i));
-      for (std::size_t k = 0; k < t.rollovers.size(); ++k) {
-        if (t.rollovers[k].name == lp.shows.substr(6)) skill_of_lamp_[i] = static_cast<int>(k);
-      }
+      skill_of_lamp_[i] = lp.lit_by.rollover;
     }
-    if (lp.shows == "ball_save") save_lamp_ = static_cast<int>(i);
+    if (lp.lit_by.kind == LampShows::Kind::kBallSave) save_lamp_ = static_cast<int>(i);
     const double reach = lamp_reach(lp) * 2.4;
     Vec2 lo = lp.centre - Vec2(reach, reach), hi = lp.centre + Vec2(reach, reach);
     if (below) {
@@ -555,7 +554,7 @@ void TableArt::paint_beds(cairo_t* cr) const {
     if (drop_number_[i] != 1) continue;
     Vec2 lo = drop_insert_[i], hi = drop_insert_[i];
     for (std::size_t j = 0; j < t.drop_targets.size(); ++j) {
-      if (t.drop_targets[j].group != t.drop_targets[i].group) continue;
+      if (t.drop_targets[j].member.group != t.drop_targets[i].member.group) continue;
       for (const Vec2& p : {t.drop_targets[j].a, t.drop_targets[j].b, drop_insert_[j]}) {
         lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
       }
@@ -572,8 +571,8 @@ void TableArt::paint_beds(cairo_t* cr) const {
   // A band through the multiplier inserts, in order.
   std::vector<std::pair<int, Vec2>> mult;
   for (const LampSpec& lp : t.lamps) {
-    if (lp.shows.rfind("multiplier:", 0) == 0) {
-      mult.emplace_back(std::atoi(lp.shows.c_str() + 11), lp.centre);
+    if (lp.lit_by.kind == LampShows::Kind::kMultiplier) {
+      mult.emplace_back(lp.lit_by.multiplier, lp.centre);
     }
   }
   std::sort(mult.begin(), mult.end(),
@@ -925,7 +924,7 @@ void TableArt::paint_texts(cairo_t* cr) const {
   double x = 0, y = 1e9, r = 0;
   int n = 0;
   for (const LampSpec& lp : t.lamps) {
-    if (lp.shows.rfind("multiplier:", 0) != 0) continue;
+    if (lp.lit_by.kind != LampShows::Kind::kMultiplier) continue;
     x += lp.centre.x();
     y = std::min(y, lp.centre.y());
     r = std::max(r, lp.radius);
@@ -994,7 +993,7 @@ void TableArt::draw_lamp_label(cairo_t* cr, int i, bool lit) const {
             lit ? 1.0 : 0.85, on_apron && !lit ? "apron" : nullptr);
     return;
   }
-  const double size = font_px(l_, lp.radius * (lp.shape == "rect" ? 0.75 : 0.8), 7);
+  const double size = font_px(l_, lp.radius * (lp.outline == LampShape::kRect ? 0.75 : 0.8), 7);
   const Rgb ink = luminance(shade(c, 1.4)) > 0.55 ? Rgb{0.1, 0.05, 0.02} : Rgb{1, 1, 1};
   label(cr, lp.label, lp.centre, size, lit ? ink : shade(c, 0.7), true, lit ? 0.95 : 0.9);
 }

@@ -491,3 +491,38 @@ TEST(Rules, PaperTablesKeepTheirRulesAndFingerprints) {
 
 }  // namespace
 }  // namespace pinball
+
+namespace pinball {
+namespace {
+
+// A TableSpec made in code, its typed fields never set, plays as the loaded one: World
+// resolves the copy it keeps (resolve_spec), and Game reads only that.
+TEST(ResolvedRules, AGameOfASpecMadeInCodePlaysAsTheLoadedOne) {
+  TableSpec made = arcade();
+  for (auto& d : made.drop_targets) d.member = {};
+  for (auto& r : made.rollovers) r.member = {};
+  for (auto& l : made.lamps) l.lit_by = {};
+  made.rules.skill_group = made.rules.lane_group = -1;
+  Game a(arcade(), 5), b(made, 5);
+  ASSERT_EQ(b.group_count(), a.group_count());
+  for (int g = 0; g < a.group_count(); ++g) EXPECT_EQ(b.group_size(g), a.group_size(g));
+  for (int tick = 0; tick < 40000 && !a.game_over(); ++tick) {
+    if (a.waiting_for_launch()) a.launch(), b.launch();
+    if (tick % 97 == 0) a.press(tick % 2, true), b.press(tick % 2, true);
+    if (tick % 97 == 20) a.press(tick % 2, false), b.press(tick % 2, false);
+    a.step(), b.step();
+  }
+  EXPECT_GT(a.score(), 0);
+  EXPECT_TRUE(a.snapshot() == b.snapshot());
+}
+
+TEST(ResolvedRules, ASpecMadeInCodeWithABadLampIsStillRefused) {
+  TableSpec t = arcade();
+  t.lamps[0].shows = "jackpot";
+  EXPECT_THROW(Game(t, 1), UserError);
+  t.lamps[0].shows = "member:nobody";
+  EXPECT_THROW(Game(t, 1), UserError);
+}
+
+}  // namespace
+}  // namespace pinball

@@ -1371,3 +1371,128 @@ TEST(TableKeys, TheReadersRefuseJustPastEachEndOfTheKeyTablesRanges) {
 
 }  // namespace
 }  // namespace pinball
+
+namespace pinball {
+namespace {
+
+// The typed fields of `t` cleared, as a TableSpec made in code has them.
+TableSpec unresolved(TableSpec t) {
+  for (auto& o : t.obstacles) o.member = {};
+  for (auto& d : t.drop_targets) d.member = {};
+  for (auto& r : t.rollovers) r.member = {};
+  for (auto& l : t.lamps) l.outline = LampShape::kCircle, l.rgb = {}, l.lit_by = {};
+  for (auto& f : t.flippers) f.hand = FlipperSide::kRight;
+  t.rules.skill_group = t.rules.lane_group = 3;
+  return t;
+}
+
+void expect_same_resolution(const TableSpec& a, const TableSpec& b) {
+  ASSERT_EQ(a.rollovers.size(), b.rollovers.size());
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    EXPECT_EQ(a.obstacles[i].member, b.obstacles[i].member) << i;
+  }
+  for (std::size_t i = 0; i < a.drop_targets.size(); ++i) {
+    EXPECT_EQ(a.drop_targets[i].member, b.drop_targets[i].member) << i;
+  }
+  for (std::size_t i = 0; i < a.rollovers.size(); ++i) {
+    EXPECT_EQ(a.rollovers[i].member, b.rollovers[i].member) << i;
+  }
+  for (std::size_t i = 0; i < a.lamps.size(); ++i) {
+    EXPECT_EQ(a.lamps[i].outline, b.lamps[i].outline) << i;
+    EXPECT_EQ(a.lamps[i].rgb, b.lamps[i].rgb) << i;
+    EXPECT_EQ(a.lamps[i].lit_by, b.lamps[i].lit_by) << i;
+  }
+  for (std::size_t i = 0; i < a.flippers.size(); ++i) {
+    EXPECT_EQ(a.flippers[i].hand, b.flippers[i].hand) << i;
+  }
+  EXPECT_EQ(a.rules.skill_group, b.rules.skill_group);
+  EXPECT_EQ(a.rules.lane_group, b.rules.lane_group);
+}
+
+TEST(ResolvedTable, TheLoaderTurnsEveryNameAndShowIntoIndices) {
+  const TableSpec t = load_table(shipped_path("arcade"));
+  auto bonus = [&](const std::string& g) {
+    for (std::size_t i = 0; i < t.bonuses.size(); ++i) {
+      if (t.bonuses[i].group == g) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  const int lanes = bonus("lanes");
+  ASSERT_GE(lanes, 0);
+  EXPECT_EQ(t.rules.skill_group, lanes);
+  EXPECT_EQ(t.rules.lane_group, lanes);
+  int bit = 0;
+  for (const RolloverSpec& r : t.rollovers) {
+    if (r.group != "lanes") continue;
+    EXPECT_EQ(r.member, (GroupRef{lanes, bit})) << r.name;
+    ++bit;
+  }
+  for (const DropTargetSpec& d : t.drop_targets) EXPECT_EQ(d.member.group, bonus(d.group));
+  EXPECT_EQ(t.flippers[0].hand, FlipperSide::kLeft);
+  EXPECT_EQ(t.flippers[1].hand, FlipperSide::kRight);
+  int multipliers = 0, skills = 0;
+  for (const LampSpec& l : t.lamps) {
+    if (l.shows.rfind("multiplier:", 0) == 0) {
+      ++multipliers;
+      EXPECT_EQ(l.lit_by.kind, LampShows::Kind::kMultiplier);
+      EXPECT_EQ(l.lit_by.multiplier, std::stoi(l.shows.substr(11)));
+    }
+    if (l.shows.rfind("skill:", 0) == 0) {
+      ++skills;
+      ASSERT_EQ(l.lit_by.kind, LampShows::Kind::kSkill);
+      ASSERT_GE(l.lit_by.rollover, 0);
+      EXPECT_EQ("skill:" + t.rollovers[static_cast<std::size_t>(l.lit_by.rollover)].name, l.shows);
+    }
+    const unsigned v = static_cast<unsigned>(std::stoul(l.colour.substr(1), nullptr, 16));
+    EXPECT_EQ(l.rgb, (Rgb24{static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
+                            static_cast<std::uint8_t>(v)}))
+        << l.name;
+  }
+  EXPECT_EQ(multipliers, 4);
+  EXPECT_EQ(skills, 3);
+}
+
+TEST(ResolvedTable, ResolvingIsIdempotentAndAlsoResolvesASpecMadeInCode) {
+  for (const char* name : {"single", "composite", "arcade"}) {
+    SCOPED_TRACE(name);
+    const TableSpec t = load_table(shipped_path(name));
+    TableSpec again = t;
+    resolve_spec(again);
+    expect_same_resolution(again, t);
+    TableSpec made = unresolved(t);
+    resolve_spec(made);
+    expect_same_resolution(made, t);
+    EXPECT_EQ(made.fingerprint(), t.fingerprint());
+    EXPECT_EQ(composite_members(made), composite_members(t));
+  }
+}
+
+TEST(ResolvedTable, MemberShapeAndUnknownNamesResolveWithoutErrors) {
+  TableSpec t = load_table(shipped_path("arcade"));
+  t.lamps[0].shows = "member:lane B";
+  t.lamps[0].shape = "rect";
+  t.lamps[0].colour = "#0a0B0c";
+  t.lamps[1].shows = "member:nobody";
+  t.lamps[1].colour = "red";
+  t.lamps[2].shows = "jackpot";
+  t.lamps[3].shows = "multiplier:x";
+  resolve_spec(t);
+  GroupRef lane_b;
+  for (const RolloverSpec& r : t.rollovers) {
+    if (r.name == "lane B") lane_b = r.member;
+  }
+  ASSERT_GE(lane_b.group, 0);
+  EXPECT_EQ(t.lamps[0].lit_by.kind, LampShows::Kind::kMember);
+  EXPECT_EQ(t.lamps[0].lit_by.member, lane_b);
+  EXPECT_EQ(t.lamps[0].outline, LampShape::kRect);
+  EXPECT_EQ(t.lamps[0].rgb, (Rgb24{0x0a, 0x0b, 0x0c}));
+  EXPECT_EQ(t.lamps[1].lit_by.kind, LampShows::Kind::kMember);
+  EXPECT_EQ(t.lamps[1].lit_by.member, GroupRef{});
+  EXPECT_EQ(t.lamps[1].rgb, (Rgb24{0xff, 0xcc, 0x33}));  // the default, as the view had it
+  EXPECT_EQ(t.lamps[2].lit_by.kind, LampShows::Kind::kUnknown);
+  EXPECT_EQ(t.lamps[3].lit_by.kind, LampShows::Kind::kMultiplier);
+  EXPECT_EQ(t.lamps[3].lit_by.multiplier, 0);
+}
+
+}  // namespace
+}  // namespace pinball

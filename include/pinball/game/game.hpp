@@ -185,14 +185,7 @@ class Game {
     int rollover = -1;  // rollovers
     int drop = -1;      // drop targets: index into the spec's drop_targets
   };
-  // What a lamp shows, parsed once.
-  struct LampRule {
-    enum class Kind : std::uint8_t { kBallSave, kExtraBall, kTilt, kMultiplier, kMember, kSkill };
-    Kind kind = Kind::kBallSave;
-    int arg = 0;     // kMultiplier: N; kSkill: rollover index
-    int group = -1;  // kMember: the group and bit
-    int bit = 0;
-  };
+  void find_members(const TableSpec& t);
   void finish_ball(BallEnd why);
   bool rolled_back() const;  // the ball lies still at the launcher again
   void score_contacts();
@@ -218,7 +211,7 @@ class Game {
   std::vector<std::uint8_t> bank_pending_;  // per group: drop targets waiting to stand up
   bool any_bank_pending_ = false;
   std::vector<int> rollover_group_, rollover_bit_;  // per rollover
-  std::vector<LampRule> lamp_rules_;
+  std::vector<LampShows> lamp_rules_;               // per lamp: what lights it
   std::vector<std::uint8_t> lamps_;
   std::vector<Event> events_;
   std::uint64_t ticks_ = 0;

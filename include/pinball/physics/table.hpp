@@ -31,6 +31,25 @@ struct ArcSpec {  // a thin curved wall, counter-clockwise from start to end
   double thickness = 0.0;
 };
 
+// The names and small languages of a table file, resolved once (resolve_spec, below): every
+// reader of a TableSpec uses these typed fields, never the strings they came from. The strings
+// stay, as the file has them: the fingerprint hashes some of them, and messages quote them.
+
+// An element's bonus group: `group` is the index of the [[bonus]] whose group the element
+// names (TableSpec::bonuses), `bit` its bit in that group (Game::group_progress). -1, -1: in no
+// group that has a bonus.
+struct GroupRef {
+  int group = -1;
+  int bit = -1;
+  bool operator==(const GroupRef&) const = default;
+};
+
+// A colour as "#rrggbb" gives it.
+struct Rgb24 {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb24&) const = default;
+};
+
 struct ObstacleSpec {  // a round obstacle: target, bumper, or guard post (points = 0)
   std::string name;
   Vec2 centre{0, 0};
@@ -40,6 +59,7 @@ struct ObstacleSpec {  // a round obstacle: target, bumper, or guard post (point
   double kick = 0.0;  // m/s added along the normal on a hit (a pop bumper); 0 = passive
   std::string group;  // bonus group, or empty
   int bonus = 0;      // added to the end-of-ball bonus per scoring contact
+  GroupRef member;    // resolved from `group` (resolve_spec)
 };
 
 // A drop target: a thick segment, solid while standing; a scoring hit knocks it down (it no
@@ -52,6 +72,7 @@ struct DropTargetSpec {
   int points = 0;
   int bonus = 0;
   std::string group;  // its bank: a [[bonus]] group, or empty (then it stands up each ball)
+  GroupRef member;    // resolved from `group` (resolve_spec)
 };
 
 // A rollover sensor: the ball's centre entering the circle triggers it; it never collides.
@@ -63,6 +84,27 @@ struct RolloverSpec {
   int bonus = 0;
   std::string group;  // bonus group, or empty
   std::string label;  // drawn beside it ("A", "B", ...)
+  GroupRef member;    // resolved from `group` (resolve_spec)
+};
+
+enum class LampShape : std::uint8_t { kCircle, kArrow, kTriangle, kRect };
+
+// What lights a lamp, as `shows` says it (LampSpec::shows), resolved.
+struct LampShows {
+  enum class Kind : std::uint8_t {
+    kUnknown,     // none of the below (a table file cannot have it; Game refuses it)
+    kBallSave,    // "ball_save"
+    kExtraBall,   // "extra_ball"
+    kTilt,        // "tilt"
+    kMultiplier,  // "multiplier:N": the bonus multiplier is at least N
+    kMember,      // "member:NAME": element NAME is marked in its group
+    kSkill,       // "skill:NAME": rollover NAME is the lit skill-shot lane
+  };
+  Kind kind = Kind::kUnknown;
+  int multiplier = 0;  // kMultiplier: N (0 if N is not a number)
+  GroupRef member;     // kMember: the element's group and bit (-1, -1: no such member)
+  int rollover = -1;   // kSkill: index into TableSpec::rollovers (-1: none of the group's)
+  bool operator==(const LampShows&) const = default;
 };
 
 // A lamp (an insert in the playfield art) lit by the game's state; see docs/tables.md.
@@ -78,10 +120,20 @@ struct LampSpec {
   // is at least N), "member:NAME" (element NAME is marked in its group), "skill:NAME" (NAME is
   // the lit skill-shot lane).
   std::string shows;
+  // Resolved from the three strings above (resolve_spec). A shape or colour the loader would
+  // refuse resolves to the defaults, a circle of #ffcc33.
+  LampShape outline = LampShape::kCircle;
+  Rgb24 rgb{0xff, 0xcc, 0x33};
+  LampShows lit_by;
 };
+
+enum class FlipperSide : std::uint8_t { kLeft = 0, kRight = 1 };
 
 struct FlipperSpec {
   std::string side;  // "left" or "right"
+  // Resolved from `side` (resolve_spec); a side neither "left" nor "right" is taken from the
+  // flipper's place in TableSpec::flippers (left first).
+  FlipperSide hand = FlipperSide::kLeft;
   Vec2 pivot{0, 0};
   double length = 0;
   double base_radius = 0, tip_radius = 0;
@@ -121,6 +173,10 @@ struct RulesSpec {
   int skill_points = 0;     // ... and is worth this if it is the first the launch rolls over
   double skill_window = 4;  // s after the launch
   std::string lane_change;  // a group of rollovers whose lit lanes the flipper buttons shift
+  // Resolved (resolve_spec): the index in TableSpec::bonuses of the group each names, or -1
+  // (none named, or a group without a bonus).
+  int skill_group = -1;
+  int lane_group = -1;
 };
 
 struct NudgeSpec {      // a person's nudge: a push of the table, felt as an impulse on the ball
@@ -195,20 +251,22 @@ inline bool launch_rolled_back(const TableSpec& t, const Vec2& position, const V
 // (arcade).
 constexpr int kMaxCompositeMembers = 12;
 
-// How many bits the composite state of `t` has: its members over all bonus groups.
+// How many bits the composite state of `t` (resolved: resolve_spec) has: its members over all
+// bonus groups.
 inline int composite_members(const TableSpec& t) {
-  auto has_bonus = [&](const std::string& g) {
-    if (g.empty()) return false;
-    for (const auto& b : t.bonuses) {
-      if (b.group == g) return true;
-    }
-    return false;
-  };
   int n = 0;
-  for (const auto& o : t.obstacles) n += has_bonus(o.group);
-  for (const auto& d : t.drop_targets) n += has_bonus(d.group);
-  for (const auto& r : t.rollovers) n += has_bonus(r.group);
+  for (const auto& o : t.obstacles) n += o.member.group >= 0;
+  for (const auto& d : t.drop_targets) n += d.member.group >= 0;
+  for (const auto& r : t.rollovers) n += r.member.group >= 0;
   return n;
 }
+
+// Resolves the names and small languages of `t` into its typed fields: each element's bonus
+// group and bit (GroupRef), [rules].skill_shot and lane_change, each lamp's shape, colour and
+// what it shows, each flipper's side. The one place they are read: parse_table calls it, and
+// so does World on the copy it keeps, so a TableSpec made in code is resolved too. It only
+// reads the strings: a name that matches nothing resolves to -1 (or kUnknown), never an
+// error (the loader's messages, with their file positions, say what is wrong). Idempotent.
+void resolve_spec(TableSpec& t);
 
 }  // namespace pinball

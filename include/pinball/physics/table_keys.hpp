@@ -3,12 +3,13 @@
 #pragma once
 // The keys of every table-file section: the one place where each key's name, type, unit,
 // range, default and meaning are written. The loader's section readers take ranges and
-// defaults from here (src/physics/table_loader.cpp) and never restate them, and a test
+// defaults from here (src/physics/table_sections.cpp) and never restate them, and a test
 // (TableKeys.TheReferenceTablesInTheDocsAreTheLoadersKeys) checks docs/tables.md's reference
 // tables against this data, so the three cannot drift apart.
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pinball {
 
@@ -87,5 +88,7 @@ std::string describe_range(const TableKey& k);
 std::string describe_default(const TableKey& k, const TableSection& s);
 // The choices as a message or the docs give them: "\"left\" or \"right\"".
 std::string describe_choices(std::string_view choices);
+// The choices of TableKey::choices one by one: "left|right" gives "left", "right".
+std::vector<std::string_view> split_choices(std::string_view choices);
 
 }  // namespace pinball
