@@ -137,6 +137,12 @@ std::string describe(const World& w, const Shape& sh) {
   return "a shape";
 }
 
+// "the ball's path from (x, y) to (x, y)": the piece of path a message is about.
+std::string path_text(const PathPoint& a, const PathPoint& b) {
+  return "the ball's path from " +
+         fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y());
+}
+
 }  // namespace
 
 InvariantChecker::InvariantChecker(World& world) : world_(world) {
@@ -342,9 +348,7 @@ std::optional<std::string> InvariantChecker::piece_through_statics(const PathPoi
         break;
     }
     if (d < limit) {
-      return "the ball's path from " +
-             fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
-             " went through " + describe(w, sh);
+      return path_text(a, b) + " went through " + describe(w, sh);
     }
   }
   return std::nullopt;
@@ -358,9 +362,7 @@ std::optional<std::string> InvariantChecker::piece_through_drops(const PathPoint
     if (!w.drop_target_up(i)) continue;
     const Shape& sh = w.drop_shapes()[static_cast<std::size_t>(i)];
     if (segment_segment(a.p, b.p, sh.a, sh.b) < 0.5 * (r + sh.half_thickness)) {
-      return "the ball's path from " +
-             fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
-             " went through " + describe(w, sh);
+      return path_text(a, b) + " went through " + describe(w, sh);
     }
   }
   return std::nullopt;
@@ -381,9 +383,7 @@ std::optional<std::string> InvariantChecker::piece_through_flippers(const PathPo
     if (moved) {
       for (double ang : {a.angle[si], b.angle[si]}) {
         if (segment_flipper(a.p, b.p, f, ang) < 0.5 * r) {
-          return "the ball's path from " +
-                 fmt("(%.6f, %.6f) to (%.6f, %.6f)", a.p.x(), a.p.y(), b.p.x(), b.p.y()) +
-                 " went through the " + side_name(s) + " flipper";
+          return path_text(a, b) + " went through the " + side_name(s) + " flipper";
         }
       }
     }

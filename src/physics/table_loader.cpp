@@ -11,7 +11,6 @@
 #include <string>
 
 #include "pinball/core/file.hpp"
-#include "pinball/core/text.hpp"
 #include "table_check.hpp"
 #include "table_reader.hpp"
 
@@ -28,16 +27,11 @@ void check_groups(const toml::table& root, const Reader& rd, const TableSpec& t)
   auto check = [&](std::string_view key, std::size_t i, const std::string& g, const GroupRef& m) {
     if (g.empty() || m.group >= 0) return;
     const toml::node* n = root.get(key)->as_array()->get(i)->as_table()->get("group");
-    std::string near;
-    std::size_t best = 3;  // a near miss: at most two edits, and fewer than the name's length
-    for (const auto& b : t.bonuses) {
-      const std::size_t d = edit_distance(g, b.group);
-      if (d < best && d < std::max(g.size(), b.group.size())) best = d, near = b.group;
-    }
+    std::vector<std::string> groups;
+    for (const auto& b : t.bonuses) groups.push_back(b.group);
     rd.fail(*n, std::string(key) + "[" + std::to_string(i) + "]: group '" + g +
                     "' has no [[bonus]] (a [[bonus]] with group = \"" + g +
-                    "\" says what it pays)" +
-                    (near.empty() ? "" : "; did you mean '" + near + "'?"));
+                    "\" says what it pays)" + did_you_mean(g, groups));
   };
   // Obstacles and posts share t.obstacles (obstacles first); only obstacles have groups.
   for (std::size_t i = 0; i < t.obstacles.size(); ++i) {

@@ -6,7 +6,19 @@
 #include <cstdio>
 #include <cstring>
 
+#include "pinball/core/text.hpp"
+
 namespace pinball::table_file {
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string near;
+  std::size_t best = 3;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d < best && d < std::max(name.size(), c.size())) best = d, near = c;
+  }
+  return near.empty() ? "" : "; did you mean '" + near + "'?";
+}
 
 const TableSection& section_spec(std::string_view name) {
   const TableSection* s = find_section(name);

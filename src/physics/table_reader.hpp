@@ -356,6 +356,10 @@ class Section {
   std::vector<std::pair<std::string_view, double>> read_;  // numbers read so far, for bounds
 };
 
+// "; did you mean 'NAME'?" for the candidate nearest `name`, if it is a near miss (at most two
+// edits, and fewer than the name's length), else "".
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
 // The key table's entry for section `name` (a logic error if there is none).
 const TableSection& section_spec(std::string_view name);
 // A required [section] (missing: an error at 1:1) or an optional one (nullptr if absent).

@@ -4,10 +4,10 @@
 // read by its spec in the key table, every problem a TableError at its file position.
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
-#include "pinball/core/text.hpp"
 #include "table_reader.hpp"
 
 namespace pinball::table_file {
@@ -61,14 +61,8 @@ std::vector<int> read_order(const Section& s, const TableSpec& t, const std::str
     const std::string item = what + "[" + std::to_string(i) + "]";
     const auto it = std::find(members.begin(), members.end(), name);
     if (it == members.end()) {
-      std::string near;
-      std::size_t best = 3;  // a near miss: at most two edits, and fewer than the name's length
-      for (const auto& m : members) {
-        const std::size_t d = edit_distance(name, m);
-        if (d < best && d < std::max(name.size(), m.size())) best = d, near = m;
-      }
       rd.fail(*node, item + ": '" + name + "' is not a member of group '" + g + "' (" + list + ")" +
-                         (near.empty() ? "" : "; did you mean '" + near + "'?"));
+                         did_you_mean(name, members));
     }
     const int bit = static_cast<int>(it - members.begin());
     if (std::find(order.begin(), order.end(), bit) != order.end()) {
@@ -87,6 +81,25 @@ std::vector<int> read_order(const Section& s, const TableSpec& t, const std::str
                     "' exactly once: " + list + ")");
   }
   return order;
+}
+
+// The keys of an element that scores and may be in a bonus group: obstacles, drop targets,
+// rollovers.
+template <typename Element>
+void read_scoring(Section& s, Element& e) {
+  e.points = s.integer("points");
+  e.bonus = s.integer("bonus");
+  e.group = s.string("group");
+}
+
+// The points `radius` from `centre` at both `angles` (an arc's ends, a flipper's tip at rest
+// and up) must lie in the playfield; `at` is blamed.
+void require_ends_inside(const Context& c, const Reader& rd, const toml::node& at,
+                         const Vec2& centre, double radius, std::initializer_list<double> angles,
+                         const std::string& what) {
+  for (double ang : angles) {
+    c.require_inside(rd, at, centre + radius * Vec2(std::cos(ang), std::sin(ang)), what);
+  }
 }
 
 }  // namespace
@@ -162,10 +175,8 @@ void read_walls(const toml::table& root, const Reader& rd, TableSpec& t, const C
     a.end = deg_to_rad(s1);
     a.restitution = s.number("restitution");
     a.thickness = s.number("thickness");
-    for (double ang : {a.start, a.end}) {
-      c.require_inside(rd, s.at("centre"), a.centre + a.radius * Vec2(std::cos(ang), std::sin(ang)),
-                       w + " end point");
-    }
+    require_ends_inside(c, rd, s.at("centre"), a.centre, a.radius, {a.start, a.end},
+                        w + " end point");
     t.arcs.push_back(a);
   });
 }
@@ -180,10 +191,8 @@ void read_obstacles(const toml::table& root, const Reader& rd, TableSpec& t, con
       o.radius = s.number("radius");
       o.restitution = s.number("restitution");
       if (kind == "obstacle") {
-        o.points = s.integer("points");
         o.kick = s.number("kick");
-        o.group = s.string("group");
-        o.bonus = s.integer("bonus");
+        read_scoring(s, o);
       }
       t.obstacles.push_back(std::move(o));
     });
@@ -222,10 +231,8 @@ void read_flippers(const toml::table& root, const Reader& rd, TableSpec& t, cons
     f.up_angle = deg_to_rad(up);
     f.omega = s.number("omega");
     f.restitution = s.number("restitution");
-    for (double ang : {f.rest_angle, f.up_angle}) {
-      c.require_inside(rd, s.at("length"), f.pivot + f.length * Vec2(std::cos(ang), std::sin(ang)),
-                       w + " tip");
-    }
+    require_ends_inside(c, rd, s.at("length"), f.pivot, f.length, {f.rest_angle, f.up_angle},
+                        w + " tip");
     t.flippers.push_back(f);
   });
   if (t.flippers.size() != 2) rd.fail(*n, "the table needs exactly two flippers, left and right");
@@ -286,9 +293,7 @@ void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, const Co
       rd.fail(s.at("b"), s.where() + ": a and b are less than 1 mm apart");
     d.thickness = s.number("thickness");
     d.restitution = s.number("restitution");
-    d.points = s.integer("points");
-    d.bonus = s.integer("bonus");
-    d.group = s.string("group");
+    read_scoring(s, d);
     t.drop_targets.push_back(std::move(d));
   });
   read_each(root, rd, c, "rollover", [&](Section& s) {
@@ -296,9 +301,7 @@ void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, const Co
     r.name = s.string("name");
     r.centre = s.point("centre");
     r.radius = s.number("radius");
-    r.points = s.integer("points");
-    r.bonus = s.integer("bonus");
-    r.group = s.string("group");
+    read_scoring(s, r);
     r.label = s.string("label");
     t.rollovers.push_back(std::move(r));
   });
