@@ -34,17 +34,11 @@ void add_bodies(StaticScene& s) {
     s.shapes.push_back(
         make_arc(a.centre, a.radius, a.thickness / 2, a.start, a.end - a.start, body));
   }
-  auto group_of = [&](const std::string& g) {
-    for (std::size_t i = 0; i < t.bonuses.size(); ++i) {
-      if (t.bonuses[i].group == g) return static_cast<int>(i);
-    }
-    return -1;
-  };
   for (std::size_t i = 0; i < t.obstacles.size(); ++i) {
     const auto& o = t.obstacles[i];
     const int body = static_cast<int>(s.bodies.size());
     s.bodies.push_back(Body{Body::Kind::kObstacle, static_cast<int>(i), o.restitution, o.kick,
-                            o.points, o.group.empty() ? -1 : group_of(o.group), o.bonus});
+                            o.points, o.member.group, o.bonus});
     Shape c;
     c.kind = ShapeKind::kCircle;
     c.a = o.centre;
@@ -56,7 +50,7 @@ void add_bodies(StaticScene& s) {
     const auto& d = t.drop_targets[i];
     const int body = static_cast<int>(s.bodies.size());
     s.bodies.push_back(Body{Body::Kind::kDropTarget, static_cast<int>(i), d.restitution, 0,
-                            d.points, d.group.empty() ? -1 : group_of(d.group), d.bonus});
+                            d.points, d.member.group, d.bonus});
     const Shape seg = make_segment(d.a, d.b, d.thickness / 2, false, body);
     s.drop_shapes.push_back(seg);
     Vec2 lo, hi;
@@ -242,6 +236,7 @@ std::shared_ptr<const StaticScene> StaticScene::make(const TableSpec& spec) {
   PINBALL_CHECK_EQ(spec.flippers.size(), 2u);
   auto s = std::make_shared<StaticScene>();
   s->spec = spec;
+  resolve_spec(s->spec);  // a spec made in code has its names resolved too
   add_bodies(*s);
   build_grid(*s);
   build_clearance(*s);
