@@ -11,26 +11,19 @@
 #include <vector>
 
 #include "paint.hpp"
+#include "pinball/view/palette.hpp"
 
 namespace pinball::view::hud {
 
 namespace {
 
-constexpr const char* kFont = "DejaVu Sans";
-constexpr Rgb kText{0.91, 0.93, 0.99};
-constexpr Rgb kLabel{0.5, 0.56, 0.7};
-constexpr Rgb kAccent{1.0, 0.85, 0.3};
-constexpr Rgb kAlert{1.0, 0.38, 0.33};
-constexpr Rgb kAgent{0.5, 0.84, 1.0};
-constexpr Rgb kWin{0.45, 1.0, 0.55};
+using namespace palette;
+using paint::Align;
+using paint::font_px;
+using paint::upper;
+
 // Type smaller than this is not drawn at full length: items are dropped or cut instead.
 constexpr double kMinText = 6.5;
-
-enum class Align { kLeft, kCentre, kRight };
-
-double font_px(const Layout& l, double metres, double min_px) {
-  return std::max(min_px, metres * l.scale);
-}
 
 std::string speed_text(double s) {
   char buf[32];
@@ -42,20 +35,11 @@ std::string speed_text(double s) {
   return buf;
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // Text drawn with cairo's toy API and logged with its box.
 class Painter {
  public:
   Painter(cairo_t* cr, std::vector<DrawnText>* log) : cr_(cr), log_(log) {}
-  void font(double size, bool bold) {
-    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-  }
+  void font(double size, bool bold) { paint::select_font(cr_, size, bold); }
   double width(const std::string& s, double size, bool bold) {
     font(size, bold);
     cairo_text_extents_t e;
@@ -115,6 +99,16 @@ class Painter {
 };
 
 using paint::rounded_rect;
+
+// The box of a panel over the table (the versus and initials panels, the F1 help).
+void panel_box(cairo_t* cr, double x, double y, double w, double h, double radius) {
+  rounded_rect(cr, x, y, w, h, radius);
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
+  cairo_stroke(cr);
+}
 
 // One HUD row: at most one item per alignment, fitted between x0 and x1. Too wide, the row's
 // type shrinks (not below kMinText); still too wide, the least important item goes; a lone
@@ -204,12 +198,7 @@ void draw_panel(Painter& p, const Layout& l, std::vector<Line> lines, const char
   const double ph = total + 2 * pad;
   const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
   cairo_t* cr = p.cr();
-  rounded_rect(cr, px, py, pw, ph, std::min(pad, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, 1.5);
-  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
-  cairo_stroke(cr);
+  panel_box(cr, px, py, pw, ph, std::min(pad, 10.0));
   const PixelBox inside{px + pad * 0.5, py, pw - pad, ph};
   const double inner = pw - 2 * pad;
   double y = py + pad;
@@ -304,7 +293,7 @@ std::vector<Line> versus_lines(const Session& s, double size) {
   const std::int64_t a = m.person_total(), b = m.agent_total();
   out.push_back({a > b ? "YOU WIN" : (a < b ? upper(agent) + " WINS" : "A DRAW"),
                  size * 1.4,
-                 a >= b ? kWin : kAlert,
+                 a >= b ? kLit : kAlert,
                  true,
                  {}});
   out.push_back({d.excludes_zero()
@@ -709,12 +698,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   const double row = std::max(size * 1.55, p.ascent(size) + p.descent(size) + 0.5);
   const double height = row * (n + 2.6);
   const double py = l.field.y + (l.field.h - height) / 2;
-  rounded_rect(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, 1.5);
-  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
-  cairo_stroke(cr);
+  panel_box(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
   const PixelBox inside{px + 1, py + 1, pw - 2, height - 2};
   double y = py + row * 1.3;
   p.draw("KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true, inside, "help");

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
-#include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
 
 namespace pinball::view::hud {

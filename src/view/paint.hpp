@@ -2,17 +2,21 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Small cairo helpers shared by the renderer's passes (renderer.cpp) and the playfield art
-// (table_art.cpp): colours, text, paths, the model-space transform. Internal to src/view.
+// (table_art*.cpp) and the HUD (hud.cpp): colours, text, paths, the model-space transform.
+// Internal to src/view.
 #include <cairo.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "pinball/physics/table.hpp"
+#include "pinball/view/cairo_ptr.hpp"
+#include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
-#include "pinball/view/renderer.hpp"
+#include "pinball/view/palette.hpp"
 
 namespace pinball::view::paint {
 
@@ -112,6 +116,15 @@ inline double stroke_m(const Layout& l, double metres, double min_px) {
   return std::max(metres, min_px / l.scale);
 }
 
+// The path's first point (`first`), or a line on to `p`.
+inline void path_to(cairo_t* cr, const Vec2& p, bool first) {
+  if (first) {
+    cairo_move_to(cr, p.x(), p.y());
+  } else {
+    cairo_line_to(cr, p.x(), p.y());
+  }
+}
+
 inline void polyline(cairo_t* cr, const std::vector<Vec2>& pts) {
   cairo_move_to(cr, pts[0].x(), pts[0].y());
   for (std::size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, pts[i].x(), pts[i].y());
@@ -127,14 +140,40 @@ inline void arc_path(cairo_t* cr, const ArcSpec& a) {
 // A radial glow: `c` at alpha `a` in the centre fading to nothing at radius r (model units).
 inline void glow(cairo_t* cr, const Vec2& p, double r, const Rgb& c, double a) {
   cairo_new_path(cr);
-  cairo_pattern_t* g = cairo_pattern_create_radial(p.x(), p.y(), 0, p.x(), p.y(), r);
-  cairo_pattern_add_color_stop_rgba(g, 0, c.r, c.g, c.b, a);
-  cairo_pattern_add_color_stop_rgba(g, 0.45, c.r, c.g, c.b, a * 0.45);
-  cairo_pattern_add_color_stop_rgba(g, 1, c.r, c.g, c.b, 0);
+  const PatternPtr g(cairo_pattern_create_radial(p.x(), p.y(), 0, p.x(), p.y(), r));
+  cairo_pattern_add_color_stop_rgba(g.get(), 0, c.r, c.g, c.b, a);
+  cairo_pattern_add_color_stop_rgba(g.get(), 0.45, c.r, c.g, c.b, a * 0.45);
+  cairo_pattern_add_color_stop_rgba(g.get(), 1, c.r, c.g, c.b, 0);
   cairo_arc(cr, p.x(), p.y(), r, 0, 2 * kPi);
-  cairo_set_source(cr, g);
+  cairo_set_source(cr, g.get());
   cairo_fill(cr);
-  cairo_pattern_destroy(g);
+}
+
+// A ball of radius r about c lit from the upper left, `hi` to `lo`, as the path and the source
+// (the caller fills it).
+inline void sphere(cairo_t* cr, const Vec2& c, double r, const Rgb& hi, const Rgb& lo) {
+  const PatternPtr g(
+      cairo_pattern_create_radial(c.x() - 0.3 * r, c.y() + 0.3 * r, 0.1 * r, c.x(), c.y(), r));
+  cairo_pattern_add_color_stop_rgb(g.get(), 0, hi.r, hi.g, hi.b);
+  cairo_pattern_add_color_stop_rgb(g.get(), 1, lo.r, lo.g, lo.b);
+  cairo_arc(cr, c.x(), c.y(), r, 0, 2 * kPi);
+  cairo_set_source(cr, g.get());
+}
+
+// The playfield's paint (model space): the rectangle (0, 0)-(w, h) in a gradient from `top`
+// (at y = h) down to `bottom` (at y = 0).
+inline void fill_field(cairo_t* cr, double w, double h, const Rgb& top, const Rgb& bottom) {
+  const PatternPtr g(cairo_pattern_create_linear(0, h, 0, 0));
+  cairo_pattern_add_color_stop_rgb(g.get(), 0, top.r, top.g, top.b);
+  cairo_pattern_add_color_stop_rgb(g.get(), 1, bottom.r, bottom.g, bottom.b);
+  cairo_rectangle(cr, 0, 0, w, h);
+  cairo_set_source(cr, g.get());
+  cairo_fill(cr);
+}
+
+inline std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
 }
 
 // "12,345"

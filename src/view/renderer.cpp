@@ -17,23 +17,10 @@
 namespace pinball::view {
 
 using namespace paint;
+using namespace palette;
 
 namespace {
 
-constexpr Rgb kLetterbox{0.02, 0.027, 0.047};
-constexpr Rgb kHudBg{0.043, 0.063, 0.125};
-constexpr Rgb kWall{0.66, 0.76, 0.91};
-constexpr Rgb kGuard{0.5, 0.84, 1.0};
-constexpr Rgb kGate{0.39, 0.9, 0.75};
-constexpr Rgb kTarget{1.0, 0.36, 0.66};
-constexpr Rgb kTargetDark{0.64, 0.1, 0.36};
-constexpr Rgb kPost{0.54, 0.58, 0.66};
-constexpr Rgb kText{0.91, 0.93, 0.99};
-constexpr Rgb kLabel{0.5, 0.56, 0.7};
-constexpr Rgb kAccent{1.0, 0.85, 0.3};
-constexpr Rgb kDrain{1.0, 0.3, 0.3};
-constexpr Rgb kLit{0.45, 1.0, 0.55};
-constexpr Rgb kOverlay{1.0, 0.62, 0.2};
 // A ball faster than this (m/s) draws a motion trail: as long as the way it covers in
 // kTrailFrames frames at (speed - kTrailOnset), at most kTrailMax.
 constexpr double kTrailSpeed = 2.0, kTrailOnset = 1.5, kTrailFrames = 1.6, kTrailMax = 0.09;
@@ -95,15 +82,14 @@ void draw_ball(cairo_t* cr, const Vec2& p, double r) {
   cairo_arc(cr, p.x() + 0.25 * r, p.y() - 0.35 * r, r * 1.02, 0, 2 * kPi);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.4);
   cairo_fill(cr);
-  cairo_pattern_t* g =
-      cairo_pattern_create_radial(p.x() - 0.35 * r, p.y() + 0.4 * r, 0.1 * r, p.x(), p.y(), r);
-  cairo_pattern_add_color_stop_rgb(g, 0.0, 1.0, 1.0, 1.0);
-  cairo_pattern_add_color_stop_rgb(g, 0.45, 0.86, 0.88, 0.92);
-  cairo_pattern_add_color_stop_rgb(g, 1.0, 0.47, 0.5, 0.57);
+  const PatternPtr g(
+      cairo_pattern_create_radial(p.x() - 0.35 * r, p.y() + 0.4 * r, 0.1 * r, p.x(), p.y(), r));
+  cairo_pattern_add_color_stop_rgb(g.get(), 0.0, 1.0, 1.0, 1.0);
+  cairo_pattern_add_color_stop_rgb(g.get(), 0.45, 0.86, 0.88, 0.92);
+  cairo_pattern_add_color_stop_rgb(g.get(), 1.0, 0.47, 0.5, 0.57);
   cairo_arc(cr, p.x(), p.y(), r, 0, 2 * kPi);
-  cairo_set_source(cr, g);
+  cairo_set_source(cr, g.get());
   cairo_fill(cr);
-  cairo_pattern_destroy(g);
 }
 
 // Whole-pixel box around a fractional one, clamped to the target.
@@ -172,23 +158,19 @@ void draw_trail(cairo_t* cr, const Vec2& p, const Vec2& tail, double r) {
   cairo_line_to(cr, c.x(), c.y());
   cairo_line_to(cr, b.x(), b.y());
   cairo_close_path(cr);
-  cairo_pattern_t* g = cairo_pattern_create_linear(p.x(), p.y(), tail.x(), tail.y());
-  cairo_pattern_add_color_stop_rgba(g, 0, 0.86, 0.9, 1.0, 0.5);
-  cairo_pattern_add_color_stop_rgba(g, 1, 0.6, 0.7, 1.0, 0);
-  cairo_set_source(cr, g);
-  cairo_fill(cr);
-  cairo_pattern_destroy(g);
+  {
+    const PatternPtr g(cairo_pattern_create_linear(p.x(), p.y(), tail.x(), tail.y()));
+    cairo_pattern_add_color_stop_rgba(g.get(), 0, 0.86, 0.9, 1.0, 0.5);
+    cairo_pattern_add_color_stop_rgba(g.get(), 1, 0.6, 0.7, 1.0, 0);
+    cairo_set_source(cr, g.get());
+    cairo_fill(cr);
+  }
   for (int k = 1; k <= 3; ++k) {
     const Vec2 q = p - d * (k / 4.0);
     cairo_arc(cr, q.x(), q.y(), r * (1 - 0.2 * k), 0, 2 * kPi);
     cairo_set_source_rgba(cr, 0.8, 0.84, 0.92, 0.22 * (1 - 0.25 * k));
     cairo_fill(cr);
   }
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 // ---- Static layer passes ------------------------------------------------------------------
@@ -216,21 +198,16 @@ void paint_frame(cairo_t* cr, const Layout& l, bool table_only) {
 void paint_paper_field(cairo_t* cr, const Layout& l, const TableSpec& t) {
   // Playfield: a dark gradient inside the outline, with a faint vignette.
   model_space(cr, l);
-  cairo_pattern_t* g = cairo_pattern_create_linear(0, t.height, 0, 0);
-  cairo_pattern_add_color_stop_rgb(g, 0, kFieldTop.r, kFieldTop.g, kFieldTop.b);
-  cairo_pattern_add_color_stop_rgb(g, 1, kFieldBottom.r, kFieldBottom.g, kFieldBottom.b);
-  cairo_rectangle(cr, 0, 0, t.width, t.height);
-  cairo_set_source(cr, g);
-  cairo_fill(cr);
-  cairo_pattern_destroy(g);
-  cairo_pattern_t* v = cairo_pattern_create_radial(t.width / 2, t.height * 0.55, t.width * 0.2,
-                                                   t.width / 2, t.height * 0.55, t.height * 0.7);
-  cairo_pattern_add_color_stop_rgba(v, 0, 0, 0, 0, 0);
-  cairo_pattern_add_color_stop_rgba(v, 1, 0, 0, 0, 0.35);
-  cairo_rectangle(cr, 0, 0, t.width, t.height);
-  cairo_set_source(cr, v);
-  cairo_fill(cr);
-  cairo_pattern_destroy(v);
+  fill_field(cr, t.width, t.height, kFieldTop, kFieldBottom);
+  {
+    const PatternPtr v(cairo_pattern_create_radial(t.width / 2, t.height * 0.55, t.width * 0.2,
+                                                   t.width / 2, t.height * 0.55, t.height * 0.7));
+    cairo_pattern_add_color_stop_rgba(v.get(), 0, 0, 0, 0, 0);
+    cairo_pattern_add_color_stop_rgba(v.get(), 1, 0, 0, 0, 0.35);
+    cairo_rectangle(cr, 0, 0, t.width, t.height);
+    cairo_set_source(cr, v.get());
+    cairo_fill(cr);
+  }
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -299,26 +276,18 @@ void paint_paper_obstacles(cairo_t* cr, const Layout& l, const TableSpec& t) {
     const bool scores = o.points > 0;
     const Rgb& c = scores ? kTarget : kPost;
     if (scores) {
-      cairo_pattern_t* halo = cairo_pattern_create_radial(o.centre.x(), o.centre.y(), o.radius,
-                                                          o.centre.x(), o.centre.y(), o.radius * 2);
-      cairo_pattern_add_color_stop_rgba(halo, 0, c.r, c.g, c.b, 0.25);
-      cairo_pattern_add_color_stop_rgba(halo, 1, c.r, c.g, c.b, 0);
+      const PatternPtr halo(cairo_pattern_create_radial(o.centre.x(), o.centre.y(), o.radius,
+                                                        o.centre.x(), o.centre.y(), o.radius * 2));
+      cairo_pattern_add_color_stop_rgba(halo.get(), 0, c.r, c.g, c.b, 0.25);
+      cairo_pattern_add_color_stop_rgba(halo.get(), 1, c.r, c.g, c.b, 0);
       cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius * 2, 0, 2 * kPi);
-      cairo_set_source(cr, halo);
+      cairo_set_source(cr, halo.get());
       cairo_fill(cr);
-      cairo_pattern_destroy(halo);
     }
-    cairo_pattern_t* rg =
-        cairo_pattern_create_radial(o.centre.x() - o.radius * 0.3, o.centre.y() + o.radius * 0.3,
-                                    o.radius * 0.1, o.centre.x(), o.centre.y(), o.radius);
-    const Rgb dark = scores ? kTargetDark : Rgb{0.25, 0.28, 0.34};
-    cairo_pattern_add_color_stop_rgb(rg, 0, std::min(1.0, c.r + 0.2), std::min(1.0, c.g + 0.3),
-                                     std::min(1.0, c.b + 0.25));
-    cairo_pattern_add_color_stop_rgb(rg, 1, dark.r, dark.g, dark.b);
-    cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius, 0, 2 * kPi);
-    cairo_set_source(cr, rg);
+    sphere(cr, o.centre, o.radius,
+           Rgb{std::min(1.0, c.r + 0.2), std::min(1.0, c.g + 0.3), std::min(1.0, c.b + 0.25)},
+           scores ? kTargetDark : Rgb{0.25, 0.28, 0.34});
     cairo_fill_preserve(cr);
-    cairo_pattern_destroy(rg);
     cairo_set_line_width(cr, stroke_m(l, 0.0015, 1.2));
     cairo_set_source_rgba(cr, 1, 1, 1, scores ? 0.7 : 0.4);
     cairo_stroke(cr);
@@ -419,16 +388,15 @@ void draw_obstacle_effects(cairo_t* cr, const Layout& l, const Session& s) {
     }
     const double f = s.flash(static_cast<int>(b));
     if (f > 0) {
-      cairo_pattern_t* glow =
-          cairo_pattern_create_radial(o.centre.x(), o.centre.y(), 0, o.centre.x(), o.centre.y(),
-                                      o.radius * (1.6 + 1.2 * (1 - f)));
-      cairo_pattern_add_color_stop_rgba(glow, 0, 1, 1, 0.85, 0.95 * f);
-      cairo_pattern_add_color_stop_rgba(glow, 0.55, kAccent.r, kAccent.g, kAccent.b, 0.6 * f);
-      cairo_pattern_add_color_stop_rgba(glow, 1, kAccent.r, kAccent.g, kAccent.b, 0);
+      const PatternPtr glow(cairo_pattern_create_radial(o.centre.x(), o.centre.y(), 0, o.centre.x(),
+                                                        o.centre.y(),
+                                                        o.radius * (1.6 + 1.2 * (1 - f))));
+      cairo_pattern_add_color_stop_rgba(glow.get(), 0, 1, 1, 0.85, 0.95 * f);
+      cairo_pattern_add_color_stop_rgba(glow.get(), 0.55, kAccent.r, kAccent.g, kAccent.b, 0.6 * f);
+      cairo_pattern_add_color_stop_rgba(glow.get(), 1, kAccent.r, kAccent.g, kAccent.b, 0);
       cairo_arc(cr, o.centre.x(), o.centre.y(), o.radius * (1.6 + 1.2 * (1 - f)), 0, 2 * kPi);
-      cairo_set_source(cr, glow);
+      cairo_set_source(cr, glow.get());
       cairo_fill(cr);
-      cairo_pattern_destroy(glow);
     }
   }
 }
@@ -595,20 +563,17 @@ void draw_overlay_text(cairo_t* cr, const Layout& l, const Session& s, const Ove
     if (info.cell_x >= 0 && info.cell_y >= 0) {
       line("cell " + std::to_string(info.cell_x) + ", " + std::to_string(info.cell_y));
     }
-    for (std::size_t i = 0; i < info.values.size(); ++i) {
-      char b[96];
-      std::snprintf(b, sizeof b, "%s  %.3f",
-                    i < info.value_labels.size() ? info.value_labels[i].c_str() : "value",
-                    info.values[i]);
-      line(b);
-    }
-    for (std::size_t i = 0; i < info.switch_probs.size(); ++i) {
-      char b[96];
-      std::snprintf(b, sizeof b, "%s  p=%.2f",
-                    i < info.switch_labels.size() ? info.switch_labels[i].c_str() : "map",
-                    info.switch_probs[i]);
-      line(b);
-    }
+    // One line per value: its label (or `unnamed`) and the value in `format`.
+    auto values = [&](const std::vector<double>& v, const std::vector<std::string>& labels,
+                      const char* unnamed, const char* format) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        char b[96];
+        std::snprintf(b, sizeof b, format, i < labels.size() ? labels[i].c_str() : unnamed, v[i]);
+        line(b);
+      }
+    };
+    values(info.values, info.value_labels, "value", "%s  %.3f");
+    values(info.switch_probs, info.switch_labels, "map", "%s  p=%.2f");
   }
 }
 
@@ -618,9 +583,7 @@ void draw_overlay_text(cairo_t* cr, const Layout& l, const Session& s, const Ove
 
 Renderer::Renderer() = default;
 
-Renderer::~Renderer() {
-  if (static_) cairo_surface_destroy(static_);
-}
+Renderer::~Renderer() = default;
 
 // The box a flipper's whole sweep stays in.
 static PixelBox flipper_box(const Layout& l, const FlipperSpec& f) {
@@ -704,15 +667,15 @@ std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
 }
 
 void Renderer::build_static(const Session& s, int w, int h) {
-  if (static_) cairo_surface_destroy(static_);
-  static_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  static_.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
   static_w_ = w;
   static_h_ = h;
   static_gen_ = s.table_generation();
   ++static_builds_;
   const TableSpec& t = s.table();
   const Layout& l = layout_;
-  cairo_t* cr = cairo_create(static_);
+  CairoPtr owned(cairo_create(static_.get()));
+  cairo_t* cr = owned.get();
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_BEST);
   paint_frame(cr, l, table_only_);
   footer_texts_.clear();
@@ -729,8 +692,8 @@ void Renderer::build_static(const Session& s, int w, int h) {
     paint_paper_field(cr, l, t);
     paint_paper_obstacles(cr, l, t);
   }
-  cairo_destroy(cr);
-  cairo_surface_flush(static_);
+  owned.reset();  // done drawing: then the surface is flushed
+  cairo_surface_flush(static_.get());
 }
 
 void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats& stats) {
@@ -791,15 +754,16 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   art_state_ = std::move(art_now);
   for (int side = 0; side < 2; ++side) prev_flipper_[side] = s.flipper_visual_angle(side);
 
-  cairo_t* cr = cairo_create(target);
+  CairoPtr owned(cairo_create(target));
+  cairo_t* cr = owned.get();
   for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);
   cairo_clip(cr);
-  cairo_set_source_surface(cr, static_, 0, 0);
+  cairo_set_source_surface(cr, static_.get(), 0, 0);
   cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
   cairo_paint(cr);
   cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
   draw_frame(cr, s, hud, hud_changed);
-  cairo_destroy(cr);
+  owned.reset();
   cairo_surface_flush(target);
 }
 

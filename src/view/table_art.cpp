@@ -13,25 +13,9 @@
 namespace pinball::view {
 
 using namespace paint;
+using namespace palette;
 
 namespace {
-
-// The art's palette.
-constexpr Rgb kFieldHigh{0.13, 0.10, 0.33};  // playfield paint, top ...
-constexpr Rgb kFieldLow{0.035, 0.05, 0.15};  // ... and bottom
-constexpr Rgb kNebula{0.78, 0.16, 0.58};     // the glow round the bumpers
-constexpr Rgb kLaneTeal{0.10, 0.62, 0.72};   // top-lane strips
-constexpr Rgb kCabinet{0.035, 0.03, 0.055};  // outside the playfield
-constexpr Rgb kRail{0.66, 0.70, 0.78};       // chrome
-constexpr Rgb kRubber{0.07, 0.07, 0.09};
-constexpr Rgb kSlingLow{0.86, 0.12, 0.22}, kSlingHigh{1.0, 0.56, 0.16};
-constexpr Rgb kBumperCap{0.93, 0.16, 0.28}, kBumperSkirt{0.98, 0.78, 0.12};
-constexpr Rgb kDropFace{1.0, 0.80, 0.16};
-constexpr Rgb kAmber{1.0, 0.72, 0.16};  // lane letters, drop numbers
-constexpr Rgb kSkill{0.25, 1.0, 0.45};
-constexpr Rgb kApron{0.11, 0.12, 0.19}, kApronRim{0.55, 0.58, 0.68};
-constexpr Rgb kInk{0.93, 0.94, 1.0};
-constexpr Rgb kLit{0.45, 1.0, 0.55};  // a bonus group member struck (as the plain drawing)
 
 // Blinks: the lit skill lane blinks at 4 Hz; waiting for the launch, the skill lamps chase.
 constexpr double kBlinkHalf = 0.125;  // s on, s off
@@ -124,11 +108,6 @@ void stroke_rail(cairo_t* cr, double w, const Rgb& body, double highlight) {
   cairo_stroke(cr);
   cairo_restore(cr);
   cairo_new_path(cr);
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 bool near(const Vec2& a, const Vec2& b) {

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "paint.hpp"
+#include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
-#include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
 
 namespace pinball::view {

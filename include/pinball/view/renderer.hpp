@@ -14,48 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "pinball/view/cairo_ptr.hpp"
+#include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
+#include "pinball/view/palette.hpp"
 #include "pinball/view/session.hpp"
 
 namespace pinball::view {
-
-struct Rgb {
-  double r = 0, g = 0, b = 0;  // 0..1
-};
-
-// The palette, public so tests can look for things by colour.
-inline constexpr Rgb kFlipperColour{1.0, 0.54, 0.24};    // solid fill of the flippers
-inline constexpr Rgb kFieldTop{0.086, 0.133, 0.239};     // playfield gradient, top ...
-inline constexpr Rgb kFieldBottom{0.047, 0.078, 0.149};  // ... and bottom
-
-// Measured by the window loop and shown in the HUD.
-struct FrameStats {
-  double fps = 0;       // frames drawn per wall second (recent)
-  double sim_rate = 0;  // simulated seconds per wall second (recent), 0 if unknown
-};
-
-// A rectangle of whole pixels.
-struct IntBox {
-  int x = 0, y = 0, w = 0, h = 0;
-};
-
-// The HUD's strings; the HUD is redrawn only when they change. Row 1: score (big), ball,
-// high (the high game, or the versus opponent's total); row 2: who, a note (alert first,
-// then slow, then best ball), right (table, speed, frame rate).
-struct HudText {
-  std::string score, ball, high, who, right, slow, best, alert;
-  bool versus = false;  // high is the opponent's total (drawn as a score, in its colour)
-  bool agent = false;   // an agent plays (who in the agents' colour)
-  bool operator==(const HudText&) const = default;
-};
-
-// A text the last draw() put in the HUD, the footer, a prompt or a panel: what, where it went
-// (its advance width times the font's ascent + descent) and the box it must stay inside.
-struct DrawnText {
-  std::string text;
-  PixelBox box, within;
-  std::string where;  // "hud", "footer", "prompt", "panel", "help"
-};
 
 class TableArt;  // the playfield art of the tables with toys (src/view/table_art.hpp)
 
@@ -101,7 +66,7 @@ class Renderer {
 
   std::vector<PixelBox> dynamic_boxes(const Session& s) const;
 
-  cairo_surface_t* static_ = nullptr;
+  SurfacePtr static_;
   const void* last_target_ = nullptr;
   std::vector<PixelBox> prev_boxes_;
   bool prev_full_ = true, full_redraw_ = false;
