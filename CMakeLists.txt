@@ -216,6 +216,9 @@ add_library(pinball_render
   src/view/session_match.cpp
   src/view/renderer.cpp
   src/view/table_art.cpp
+  src/view/table_art_static.cpp
+  src/view/table_art_parts.cpp
+  src/view/lamp_roles.cpp
   src/view/hud.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp

@@ -11,13 +11,15 @@
 // things that change, each with a fixed pixel box and a small integer state (lit, blink
 // phase, flash level, standing, plunger pull). A part's drawing depends on its state alone, so
 // the renderer redraws a part only when its state changed or something else damaged its box,
-// and incremental drawing stays equal to a full redraw.
+// and incremental drawing stays equal to a full redraw. table_art.cpp holds the parts and their
+// states, table_art_static.cpp the static passes, table_art_parts.cpp the parts' drawing.
 #include <cairo.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "lamp_roles.hpp"
 #include "paint.hpp"
 #include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
@@ -127,9 +129,7 @@ class TableArt {
   // The apron's top (model y) and the drain's gap between the flipper tips (model x), set when
   // the apron is painted: a lamp label below them must fit in the gap (draw_lamp_label).
   mutable double apron_top_ = -1e9, apron_gap0_ = 0, apron_gap1_ = 0;
-  std::vector<int> skill_lamps_;    // lamps that show a skill-shot lane, in file order
-  std::vector<int> skill_of_lamp_;  // per lamp: the rollover it shows, or -1
-  int save_lamp_ = -1;
+  LampRoles lamps_;  // what the lamps show (skill lanes, the ball saver, multipliers)
   bool plunger_ = false;
   double travel_ = 0;                 // plunger pull (m)
   double lane_x0_ = 0, lane_x1_ = 0;  // the shooter lane
