@@ -226,10 +226,12 @@ add_library(pinball_render
   src/view/sound_mixer.cpp)
 target_link_libraries(pinball_render PUBLIC pinball_game pinball_scores pinball_chart
                       PkgConfig::CAIRO)
-# The window and the sound device: X11 in x11_window.cpp only; ALSA (libasound2-dev) in
+# The window and the sound device: X11 in x11_window.cpp and its frame buffer only; ALSA (libasound2-dev) in
 # audio_alsa.cpp only, driven by a mixer thread (sound_output.cpp) and the WAV renderer.
 add_library(pinball_view
   src/view/x11_window.cpp
+  src/view/frame_buffer.cpp
+  src/view/window_icon.cpp
   src/view/sound_output.cpp
   src/view/sound_wav.cpp
   src/view/audio_alsa.cpp)

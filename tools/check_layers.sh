@@ -3,7 +3,7 @@
 # SPDX-FileCopyrightText: 2026 The pinball authors
 # The layers' include rules (docs/architecture.md), checked on the sources: a layer includes
 # only the layers below it (core < physics < game < rl, view; app and python over all), X11
-# only in src/view/x11_window.cpp, ALSA only in src/view/audio_alsa.cpp, cairo only in the
+# only in src/view/x11_window.cpp and src/view/frame_buffer.*, ALSA only in src/view/audio_alsa.cpp, cairo only in the
 # view (and the Python module's frame, which draws through it). Prints each breach as
 # file:line and exits 1 if there is any. Usage: tools/check_layers.sh [ROOT] (default: the
 # repository this script is in). Run by the test suite (ctest: layer_check).
@@ -59,7 +59,8 @@ only_in() {
   done < <(grep -rnE "^[[:space:]]*#[[:space:]]*include[[:space:]]*<$pattern" src include python \
              --include='*.cpp' --include='*.hpp' 2>/dev/null || true)
 }
-only_in 'X11/' "X11 outside src/view/x11_window.cpp" src/view/x11_window.cpp
+only_in 'X11/' "X11 outside src/view/x11_window.cpp and its frame buffer" src/view/x11_window.cpp \
+  'src/view/frame_buffer.*'
 only_in 'alsa/' "ALSA outside src/view/audio_alsa.cpp" src/view/audio_alsa.cpp
 only_in 'cairo' "cairo outside the view" 'src/view/*' 'include/pinball/view/*' python/src/frame.hpp
 if [ "$bad" -ne 0 ]; then

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The pinball authors
-// The X11 window: Xlib for the window and input, cairo for drawing into an image that lives
-// in MIT-SHM shared memory where the server allows it (XShmPutImage), else in our memory
-// (XPutImage). One loop: drain XPending, run the physics for the wall time that passed,
-// render at about 60 Hz, then poll() on the X connection until the next frame is due (or
-// forever when nothing moves).
+// The X11 window: Xlib for the window and input, cairo for drawing into the frame buffer
+// (frame_buffer.cpp: an image in MIT-SHM shared memory where the server allows it, else in our
+// memory). One loop: drain XPending, run the physics for the wall time that passed, render at
+// about 60 Hz, then poll() on the X connection until the next frame is due (or forever when
+// nothing moves).
 // Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
 #include "pinball/core/check.hpp"
 #include "pinball/core/stop_signals.hpp"
@@ -20,12 +20,7 @@
 #include <X11/extensions/XShm.h>
 #include <X11/keysym.h>
 // clang-format on
-#include <cairo.h>
-#include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
-#include <sys/ipc.h>
-#include <sys/shm.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -39,13 +34,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <initializer_list>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "frame_buffer.hpp"
+#include "window_icon.hpp"
 
 namespace pinball::view {
 
@@ -55,13 +51,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// XShmAttach fails with BadAccess on a remote server; catch that instead of dying.
-bool g_x_error = false;
-int trap_errors(Display*, XErrorEvent*) {
-  g_x_error = true;
-  return 0;
 }
 
 // The connection to the X server broke (the server went away, or a client killed ours with
@@ -91,233 +80,6 @@ int on_x_error(Display* d, XErrorEvent* e) {
   }
   return g_prev_error_handler ? g_prev_error_handler(d, e) : 0;
 }
-
-// The window's icon (_NET_WM_ICON), drawn with cairo as data/pinball.svg draws it (the
-// installed icon): a playfield with a bumper, two flippers and a ball, on a 128-unit square.
-void draw_icon(cairo_t* cr, int size) {
-  const double s = size / 128.0;
-  cairo_scale(cr, s, s);
-  auto rgb = [cr](unsigned v) {
-    cairo_set_source_rgb(cr, ((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0,
-                         (v & 0xff) / 255.0);
-  };
-  auto stop = [](cairo_pattern_t* p, double at, unsigned v) {
-    cairo_pattern_add_color_stop_rgb(p, at, ((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0,
-                                     (v & 0xff) / 255.0);
-  };
-  // The playfield: straight sides, a round top (radius 48 about (64, 48)), purple to navy.
-  cairo_move_to(cr, 16, 120);
-  cairo_line_to(cr, 16, 48);
-  cairo_arc(cr, 64, 48, 48, std::numbers::pi, 2 * std::numbers::pi);
-  cairo_line_to(cr, 112, 120);
-  cairo_close_path(cr);
-  cairo_pattern_t* field = cairo_pattern_create_linear(0, 0, 0, 120);
-  stop(field, 0, 0x4b2a86);
-  stop(field, 1, 0x141a3c);
-  cairo_set_source(cr, field);
-  cairo_fill_preserve(cr);
-  cairo_pattern_destroy(field);
-  rgb(0xd8dce6);
-  cairo_set_line_width(cr, 5);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
-  // The bumper.
-  cairo_arc(cr, 64, 50, 13, 0, 2 * std::numbers::pi);
-  rgb(0xe8344a);
-  cairo_fill_preserve(cr);
-  rgb(0xf5c542);
-  cairo_set_line_width(cr, 4);
-  cairo_stroke(cr);
-  // The flippers.
-  rgb(0xff8a2a);
-  cairo_set_line_width(cr, 9);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_move_to(cr, 30, 92);
-  cairo_line_to(cr, 56, 106);
-  cairo_move_to(cr, 98, 92);
-  cairo_line_to(cr, 72, 106);
-  cairo_stroke(cr);
-  // The ball, lit from the upper left.
-  cairo_pattern_t* ball = cairo_pattern_create_radial(79.84, 73.12, 0, 79.84, 73.12, 12.6);
-  stop(ball, 0, 0xffffff);
-  stop(ball, 0.45, 0xc9ced8);
-  stop(ball, 1, 0x596070);
-  cairo_set_source(cr, ball);
-  cairo_arc(cr, 82, 76, 9, 0, 2 * std::numbers::pi);
-  cairo_fill(cr);
-  cairo_pattern_destroy(ball);
-}
-
-// _NET_WM_ICON's value: for each size, width, height, then width x height pixels as ARGB
-// (alpha in the high byte, not premultiplied), one per CARDINAL; Xlib takes format-32 data as
-// longs.
-std::vector<long> icon_property(std::initializer_list<int> sizes) {
-  std::vector<long> out;
-  for (const int size : sizes) {
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size, size);
-    cairo_t* cr = cairo_create(surface);
-    draw_icon(cr, size);
-    cairo_destroy(cr);
-    cairo_surface_flush(surface);
-    const unsigned char* data = cairo_image_surface_get_data(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    out.push_back(size);
-    out.push_back(size);
-    for (int y = 0; y < size; ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
-      for (int x = 0; x < size; ++x) {
-        const std::uint32_t p = row[x];  // cairo: premultiplied ARGB in a native word
-        const std::uint32_t a = p >> 24;
-        auto un = [a](std::uint32_t c) {
-          return a == 0 ? 0u : std::min(255u, (c * 255 + a / 2) / a);
-        };
-        const std::uint32_t argb =
-            (a << 24) | (un((p >> 16) & 0xff) << 16) | (un((p >> 8) & 0xff) << 8) | un(p & 0xff);
-        out.push_back(static_cast<long>(argb));
-      }
-    }
-    cairo_surface_destroy(surface);
-  }
-  return out;
-}
-
-// The frame buffer: an XImage and a cairo surface over the same pixels.
-class FrameBuffer {
- public:
-  FrameBuffer(Display* dpy, Visual* visual, int depth, bool try_shm, int w, int h)
-      : dpy_(dpy), w_(w), h_(h) {
-    if (try_shm) create_shm(visual, depth);
-    if (!image_) create_plain(visual, depth);
-    surface_ =
-        cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image_->data),
-                                            CAIRO_FORMAT_RGB24, w_, h_, image_->bytes_per_line);
-  }
-  ~FrameBuffer() {
-    cairo_surface_destroy(surface_);
-    XSync(dpy_, False);  // the server may still be reading the pixels
-    if (shm_) {
-      XShmDetach(dpy_, &info_);
-      XSync(dpy_, False);
-      image_->data = nullptr;
-      XDestroyImage(image_);
-      shmdt(info_.shmaddr);
-    } else {
-      std::free(image_->data);
-      image_->data = nullptr;
-      XDestroyImage(image_);
-    }
-  }
-  FrameBuffer(const FrameBuffer&) = delete;
-  FrameBuffer& operator=(const FrameBuffer&) = delete;
-
-  cairo_surface_t* surface() const { return surface_; }
-  int width() const { return w_; }
-  int height() const { return h_; }
-  bool shm() const { return shm_; }
-
-  // Sends the boxes of the image to the window. With shared memory the server reads our
-  // pixels later, so the last request asks for a completion event and wait_idle() must be
-  // called before drawing into the image again; XPutImage copies at once.
-  void put(::Window win, GC gc, const std::vector<IntBox>& boxes) {
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const IntBox& b = boxes[i];
-      if (b.w <= 0 || b.h <= 0) continue;
-      if (shm_) {
-        const bool last = i + 1 == boxes.size();
-        XShmPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
-                     static_cast<unsigned>(b.h), last ? True : False);
-        pending_ = pending_ || last;
-      } else {
-        XPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
-                  static_cast<unsigned>(b.h));
-      }
-    }
-    XFlush(dpy_);
-  }
-  // The server reported that it has read the image (an XShmCompletionEvent).
-  void completed() { pending_ = false; }
-  // Waits (up to 0.2 s, then a round trip) until the server is done reading our pixels.
-  void wait_idle(int completion_type) {
-    if (!pending_) return;
-    const auto t0 = Clock::now();
-    XEvent ev;
-    while (pending_ && seconds_since(t0) < 0.2) {
-      if (XCheckTypedEvent(dpy_, completion_type, &ev)) {
-        pending_ = false;
-        break;
-      }
-      pollfd p{ConnectionNumber(dpy_), POLLIN, 0};
-      ::poll(&p, 1, 2);
-      XEventsQueued(dpy_, QueuedAfterReading);
-    }
-    if (pending_) XSync(dpy_, False);  // lost event: a round trip guarantees it is done
-    pending_ = false;
-  }
-
- private:
-  void create_shm(Visual* visual, int depth) {
-    XImage* img = XShmCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, nullptr,
-                                  &info_, static_cast<unsigned>(w_), static_cast<unsigned>(h_));
-    if (!img) return;
-    if (img->bits_per_pixel != 32 ||
-        img->bytes_per_line != cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_)) {
-      XDestroyImage(img);
-      return;
-    }
-    info_.shmid =
-        shmget(IPC_PRIVATE, static_cast<std::size_t>(img->bytes_per_line) * h_, IPC_CREAT | 0600);
-    if (info_.shmid < 0) {
-      XDestroyImage(img);
-      return;
-    }
-    info_.shmaddr = static_cast<char*>(shmat(info_.shmid, nullptr, 0));
-    if (info_.shmaddr == reinterpret_cast<char*>(-1)) {
-      shmctl(info_.shmid, IPC_RMID, nullptr);
-      XDestroyImage(img);
-      return;
-    }
-    img->data = info_.shmaddr;
-    info_.readOnly = False;
-    XSync(dpy_, False);
-    g_x_error = false;
-    auto* old = XSetErrorHandler(trap_errors);
-    const Bool ok = XShmAttach(dpy_, &info_);
-    XSync(dpy_, False);
-    XSetErrorHandler(old);
-    // Marked for removal now: it goes away when both sides detach, even if we crash.
-    shmctl(info_.shmid, IPC_RMID, nullptr);
-    if (!ok || g_x_error) {
-      img->data = nullptr;
-      XDestroyImage(img);
-      shmdt(info_.shmaddr);
-      return;
-    }
-    image_ = img;
-    shm_ = true;
-  }
-
-  void create_plain(Visual* visual, int depth) {
-    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_);
-    char* data = static_cast<char*>(std::calloc(static_cast<std::size_t>(stride) * h_, 1));
-    if (!data) throw std::runtime_error("out of memory for the frame buffer");
-    image_ = XCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, 0, data,
-                          static_cast<unsigned>(w_), static_cast<unsigned>(h_), 32, stride);
-    if (!image_) {
-      std::free(data);
-      throw std::runtime_error("XCreateImage failed");
-    }
-    // cairo's RGB24 is a native-endian 32-bit word; tell Xlib so it converts if needed.
-    const std::uint32_t probe = 1;
-    image_->byte_order = *reinterpret_cast<const unsigned char*>(&probe) == 1 ? LSBFirst : MSBFirst;
-  }
-
-  Display* dpy_;
-  int w_, h_;
-  XImage* image_ = nullptr;
-  XShmSegmentInfo info_{};
-  bool shm_ = false, pending_ = false;
-  cairo_surface_t* surface_ = nullptr;
-};
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
