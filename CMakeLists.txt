@@ -220,6 +220,8 @@ add_library(pinball_render
   src/view/table_art_parts.cpp
   src/view/lamp_roles.cpp
   src/view/hud.cpp
+  src/view/key_bindings.cpp
+  src/view/key_input.cpp
   src/view/screenshot.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "paint.hpp"
+#include "pinball/view/key_bindings.hpp"
 #include "pinball/view/palette.hpp"
 
 namespace pinball::view::hud {
@@ -434,74 +434,42 @@ namespace {
 // nudge is not offered those keys; issue 29, bug 3).
 constexpr int kFooterPlunger = 16, kFooterNudge = 32;
 
-int footer_lines(const Session& s) {
-  if (s.entering_initials()) return 1;
-  if (s.replay()) return 2;
+KeyFooter footer_lines(const Session& s) {
+  if (s.entering_initials()) return KeyFooter::kInitials;
+  if (s.replay()) return KeyFooter::kReplay;
   if (const Match* m = s.match()) {
     switch (m->phase) {
       case Match::Phase::kPerson:
-        return 3;
+        return KeyFooter::kVersusPerson;
       case Match::Phase::kAgent:
-        return 4;
+        return KeyFooter::kVersusAgent;
       case Match::Phase::kResult:
-        return 5;
+        return KeyFooter::kVersusResult;
       case Match::Phase::kFinal:
-        return 6;
+        return KeyFooter::kVersusFinal;
     }
   }
-  return s.person_playing() ? 7 : 8;
-}
-
-// The person's line: flippers, then the launch as this table has it, the nudge if it has one.
-std::vector<std::string> person_footer(int mode, bool plunger, bool nudge) {
-  const std::string launch_long = plunger ? "hold Space plunger" : "Space launch";
-  const std::string launch_short = plunger ? "Space plunger" : "Space launch";
-  const std::string nudge_long = nudge ? "    X . ↑ nudge" : "";
-  const std::string nudge_short = nudge ? "   X . ↑ nudge" : "";
-  const std::string versus = mode == 3 ? "V leave versus" : "V versus    A player";
-  return {"Z and / flippers    " + launch_long + nudge_long + "    P pause    " + versus +
-              "    F1 help    Esc quit",
-          "Z / flippers   " + launch_short + nudge_short + "   F1 help", "F1 help   Esc quit"};
+  return s.person_playing() ? KeyFooter::kPerson : KeyFooter::kWatch;
 }
 }  // namespace
 
 int footer_mode(const Session& s) {
   const TableSpec& t = s.game().table();
-  return footer_lines(s) | (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
+  return static_cast<int>(footer_lines(s)) |
+         (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
          (t.nudge.speed > 0 ? kFooterNudge : 0);
 }
 
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
-  // Longest first: the first that fits in readable type is shown.
-  static const std::vector<std::vector<std::string>> kVariants = {
-      {},
-      {"type your initials    Backspace    Enter done    Esc none", "initials: letters, Enter",
-       "Enter"},
-      {"Space restart    + - speed    P pause    F1 help    Esc quit", "Space restart   Esc quit",
-       "Esc quit"},
-      {},  // 3: person_footer
-      {"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help    Esc "
-       "quit",
-       "Space skip   + - speed   F1 help", "F1 help   Esc quit"},
-      {"Space next ball    V leave versus    F1 help    Esc quit", "Space next ball   Esc quit",
-       "Esc quit"},
-      {"Space new match    V free play    F1 help    Esc quit", "Space new match   Esc quit",
-       "Esc quit"},
-      {},  // 7: person_footer
-      {"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    Esc "
-       "quit",
-       "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"},
-  };
   Painter p(cr, log);
   const PixelBox& b = l.footer;
   const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
   const double per_px = (p.ascent(100) + p.descent(100)) / 100;
   const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
-  const int lines = std::clamp(mode & 15, 1, 8);
+  // Longest first: the first that fits in readable type is shown.
   const std::vector<std::string> variants =
-      lines == 3 || lines == 7
-          ? person_footer(lines, (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0)
-          : kVariants[static_cast<std::size_t>(lines)];
+      footer_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
+                      (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
   std::string keys = variants.back();
   double size = nominal;
   for (const std::string& v : variants) {
@@ -638,37 +606,10 @@ void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<Draw
 }
 
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
-  static const char* const kKeys[][2] = {
-      {"Left Shift / Z", "left flipper (hold)"},
-      {"Right Shift / slash", "right flipper (hold)"},
-      {"Space (hold)", "plunger: pull, release to launch"},
-      {"Enter", "launch, as Space"},
-      {"X / . / Up", "nudge: push the ball right, left, up (too many: tilt)"},
-      {"P", "pause / resume"},
-      {"N", "new game (in versus: a new match)"},
-      {"V", "versus: you and an agent, same balls"},
-      {"T", "next table"},
-      {"A", "next player: you, then each agent (twice in a game)"},
-      {"+ / -", "speed 1/4x .. 64x (not 1x: no high score)"},
-      {"H", "overlay: control region, decisions"},
-      {"M", "sound off / on"},
-      {"F1 / ?", "this help (it pauses the game)"},
-      {"Esc", "quit (closes this help first)"},
-  };
   // Only the keys this table has: no plunger, Space launches; no nudge, no nudge line.
   const TableSpec& t = s.game().table();
-  const bool plunger = t.launcher.min_speed<t.launcher.speed, nudge = t.nudge.speed> 0;
-  std::vector<std::array<const char*, 2>> keys;
-  for (const auto& k : kKeys) {
-    const std::string_view key = k[0];
-    if (key == "X / . / Up" && !nudge) continue;
-    if (key == "Enter" && !plunger) continue;
-    if (key == "Space (hold)" && !plunger) {
-      keys.push_back({"Space / Enter", "launch the ball"});
-      continue;
-    }
-    keys.push_back({k[0], k[1]});
-  }
+  const std::vector<std::array<std::string, 2>> keys =
+      help_lines(t.launcher.min_speed<t.launcher.speed, t.nudge.speed> 0);
   Painter p(cr, log);
   std::string mode;
   if (s.replay()) mode = "a replay: Space restarts it";

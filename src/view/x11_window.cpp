@@ -2,13 +2,14 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 // The X11 window: Xlib for the window and input, cairo for drawing into the frame buffer
 // (frame_buffer.cpp: an image in MIT-SHM shared memory where the server allows it, else in our
-// memory). One loop: drain XPending, run the physics for the wall time that passed, render at
-// about 60 Hz, then poll() on the X connection until the next frame is due (or forever when
-// nothing moves).
+// memory); keys go to the display-free KeyInput (key_input.hpp). One loop: drain XPending, run
+// the physics for the wall time that passed, render at about 60 Hz, then poll() on the X
+// connection until the next frame is due (or forever when nothing moves).
 // Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
 #include "pinball/core/check.hpp"
 #include "pinball/core/stop_signals.hpp"
 #include "pinball/view/front_end.hpp"
+#include "pinball/view/key_input.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/sound_output.hpp"
@@ -25,18 +26,15 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <deque>
 #include <limits>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -46,6 +44,20 @@
 namespace pinball::view {
 
 namespace {
+
+// The key table's keysyms (key_bindings.hpp, written without X11) are X11's.
+static_assert(keysym::kSpace == XK_space && keysym::kPlus == XK_plus &&
+              keysym::kMinus == XK_minus && keysym::kPeriod == XK_period &&
+              keysym::kSlash == XK_slash && keysym::kEqual == XK_equal &&
+              keysym::kQuestion == XK_question && keysym::kUnderscore == XK_underscore &&
+              keysym::kA == XK_a && keysym::kH == XK_h && keysym::kM == XK_m &&
+              keysym::kN == XK_n && keysym::kP == XK_p && keysym::kT == XK_t &&
+              keysym::kV == XK_v && keysym::kX == XK_x && keysym::kZ == XK_z);
+static_assert(keysym::kBackSpace == XK_BackSpace && keysym::kReturn == XK_Return &&
+              keysym::kEscape == XK_Escape && keysym::kUp == XK_Up &&
+              keysym::kKpEnter == XK_KP_Enter && keysym::kKpAdd == XK_KP_Add &&
+              keysym::kKpSubtract == XK_KP_Subtract && keysym::kF1 == XK_F1 &&
+              keysym::kShiftL == XK_Shift_L && keysym::kShiftR == XK_Shift_R);
 
 using Clock = std::chrono::steady_clock;
 
@@ -88,81 +100,6 @@ double percentile(std::vector<double> v, double p) {
   const auto lo = static_cast<std::size_t>(std::floor(idx));
   const auto hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (v[hi] - v[lo]) * (idx - static_cast<double>(lo));
-}
-
-enum class KeyAction {
-  kNone,
-  kLeft,
-  kRight,
-  kLaunch,
-  kNudgeLeft,
-  kNudgeRight,
-  kNudgeUp,
-  kPause,
-  kNewGame,
-  kNextTable,
-  kNextPlayer,
-  kFaster,
-  kSlower,
-  kOverlay,
-  kHelp,
-  kMute,
-  kVersus,
-  kQuit
-};
-
-KeyAction action_for(KeySym base, const char* text) {
-  switch (base) {
-    case XK_Shift_L:
-    case XK_z:
-      return KeyAction::kLeft;
-    case XK_Shift_R:
-    case XK_slash:
-      return KeyAction::kRight;
-    case XK_space:
-    case XK_Return:
-    case XK_KP_Enter:
-      return KeyAction::kLaunch;
-    case XK_x:
-      return KeyAction::kNudgeLeft;
-    case XK_period:
-      return KeyAction::kNudgeRight;
-    case XK_Up:
-      return KeyAction::kNudgeUp;
-    case XK_p:
-      return KeyAction::kPause;
-    case XK_n:
-      return KeyAction::kNewGame;
-    case XK_t:
-      return KeyAction::kNextTable;
-    case XK_a:
-      return KeyAction::kNextPlayer;
-    case XK_plus:
-    case XK_equal:
-    case XK_KP_Add:
-      return KeyAction::kFaster;
-    case XK_minus:
-    case XK_underscore:
-    case XK_KP_Subtract:
-      return KeyAction::kSlower;
-    case XK_h:
-      return KeyAction::kOverlay;
-    case XK_F1:
-    case XK_question:
-      return KeyAction::kHelp;
-    case XK_m:
-      return KeyAction::kMute;
-    case XK_v:
-      return KeyAction::kVersus;
-    case XK_Escape:
-      return KeyAction::kQuit;
-    default:
-      break;
-  }
-  if (text && std::strcmp(text, "+") == 0) return KeyAction::kFaster;
-  if (text && std::strcmp(text, "-") == 0) return KeyAction::kSlower;
-  if (text && std::strcmp(text, "?") == 0) return KeyAction::kHelp;
-  return KeyAction::kNone;
 }
 
 class X11FrontEnd {
@@ -400,8 +337,7 @@ class X11FrontEnd {
       case FocusOut:
         if (ev.xfocus.detail != NotifyInferior && ev.xfocus.mode != NotifyGrab) {
           sync_time();
-          held_.clear();
-          s_.focus_lost();
+          keys_.focus_lost();
           dirty_ = true;
         }
         break;
@@ -423,13 +359,7 @@ class X11FrontEnd {
         break;
     }
   }
-  bool side_held(KeyAction side) const {
-    for (const auto& [code, act] : held_) {
-      if (act == side) return true;
-    }
-    return false;
-  }
-
+  // A key event, translated for the key handler (KeyInput): the keysyms and text Xlib reads.
   void key(XEvent& ev) {
     const bool press = ev.type == KeyPress;
     const unsigned code = ev.xkey.keycode;
@@ -445,128 +375,23 @@ class X11FrontEnd {
     }
     sync_time();
     const auto made = Clock::now();
-    if (press) {
-      if (held_any(code)) return;  // autorepeat (detectable): the key is already down
-      char text[8] = {0};
-      KeySym sym = 0;
-      XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
-      const KeySym base = XLookupKeysym(&ev.xkey, 0);
-      if (s_.entering_initials()) {
-        initials_key(base, text);
-        held_.insert({code, KeyAction::kNone});
-        dirty_ = true;
-        return;
-      }
-      KeyAction a = action_for(base, nullptr);
-      // "?" is Shift+slash on many layouts: a flipper chord during play, help otherwise.
-      if (std::strcmp(text, "?") == 0 && !s_.game().ball_in_play()) a = KeyAction::kHelp;
-      if (a == KeyAction::kNone) a = action_for(sym, text);
-      held_.insert({code, a});
-      dirty_ = true;
-      switch (a) {
-        case KeyAction::kLeft:
-          s_.flipper_key(kLeft, true);
-          break;
-        case KeyAction::kRight:
-          s_.flipper_key(kRight, true);
-          break;
-        case KeyAction::kLaunch:
-          s_.launch_key();
-          break;
-        case KeyAction::kNudgeLeft:
-          s_.nudge_key(0);
-          break;
-        case KeyAction::kNudgeRight:
-          s_.nudge_key(1);
-          break;
-        case KeyAction::kNudgeUp:
-          s_.nudge_key(2);
-          break;
-        case KeyAction::kPause:
-          s_.toggle_pause();
-          break;
-        case KeyAction::kNewGame:
-          s_.new_game();
-          break;
-        case KeyAction::kNextTable:
-          s_.next_table();
-          break;
-        case KeyAction::kNextPlayer:
-          s_.next_player();
-          break;
-        case KeyAction::kFaster:
-          s_.faster();
-          break;
-        case KeyAction::kSlower:
-          s_.slower();
-          break;
-        case KeyAction::kOverlay:
-          s_.toggle_overlay();
-          break;
-        case KeyAction::kHelp:
-          s_.toggle_help();
-          break;
-        case KeyAction::kMute:
-          s_.toggle_mute();
-          break;
-        case KeyAction::kVersus:
-          s_.toggle_versus();
-          break;
-        case KeyAction::kQuit:
-          s_.quit_key();
-          break;
-        case KeyAction::kNone:
-          break;
-      }
-      set_title();
+    if (!press) {
+      if (keys_.release(code)) dirty_ = true;
       push_sound(made);
       return;
     }
-    KeyAction released = KeyAction::kNone;
-    for (auto it = held_.begin(); it != held_.end();) {
-      if (it->first == code) {
-        released = it->second;
-        it = held_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (released == KeyAction::kLaunch && !side_held(KeyAction::kLaunch)) {
-      s_.launch_release();
-      dirty_ = true;
-    }
-    if (released == KeyAction::kLeft && !side_held(KeyAction::kLeft)) {
-      s_.flipper_key(kLeft, false);
-      dirty_ = true;
-    }
-    if (released == KeyAction::kRight && !side_held(KeyAction::kRight)) {
-      s_.flipper_key(kRight, false);
-      dirty_ = true;
-    }
+    if (keys_.held(code)) return;  // autorepeat (detectable): the key is already down
+    char text[8] = {0};
+    KeySym sym = 0;
+    XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
+    const KeySym base = XLookupKeysym(&ev.xkey, 0);
+    const KeyInput::Effect effect = keys_.press(
+        KeyEvent{code, static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(sym), text});
+    if (effect == KeyInput::Effect::kNone) return;
+    dirty_ = true;
+    if (effect != KeyInput::Effect::kActed) return;
+    set_title();
     push_sound(made);
-  }
-
-  // A key while the initials of a new high game are typed: letters, Backspace, Enter; Esc
-  // leaves them out.
-  void initials_key(KeySym base, const char* text) {
-    if (base == XK_BackSpace) {
-      s_.initials_backspace();
-    } else if (base == XK_Return || base == XK_KP_Enter) {
-      s_.initials_done(true);
-    } else if (base == XK_Escape) {
-      s_.initials_done(false);
-    } else if (text[0] && !text[1] && std::isalpha(static_cast<unsigned char>(text[0]))) {
-      s_.initials_key(text[0]);
-    } else if (base >= XK_a && base <= XK_z) {
-      s_.initials_key(static_cast<char>('a' + (base - XK_a)));
-    }
-  }
-
-  bool held_any(unsigned code) const {
-    for (const auto& [c, a] : held_) {
-      if (c == code) return true;
-    }
-    return false;
   }
 
   void render(double now) {
@@ -656,7 +481,7 @@ class X11FrontEnd {
   std::unique_ptr<FrameBuffer> fb_;
   Renderer renderer_;
   std::unique_ptr<SoundOutput> sound_;
-  std::set<std::pair<unsigned, KeyAction>> held_;
+  KeyInput keys_{s_};
   Clock::time_point last_;
   std::uint64_t steps_ = 0, frames_ = 0;
   double physics_seconds_ = 0;
