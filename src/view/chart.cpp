@@ -12,6 +12,7 @@
 #include "pinball/core/check.hpp"
 #include "pinball/core/file.hpp"
 #include "pinball/core/types.hpp"
+#include "pinball/view/cairo_ptr.hpp"
 
 namespace pinball {
 
@@ -115,14 +116,13 @@ void background(cairo_t* cr, double w, double h, const std::string& title) {
   text(cr, title, w / 2, 32, 19, 0.5, true, w - 24);
 }
 
-void write_png(cairo_surface_t* s, const std::string& path) {
-  try {
-    write_surface_png(s, path);
-  } catch (...) {
-    cairo_surface_destroy(s);
-    throw;
-  }
-  cairo_surface_destroy(s);
+// Draws `chart` with `draw` into a new width x height image and writes it to `path` as a PNG.
+template <typename Chart>
+void write_chart_png(const Chart& chart, void (*draw)(cairo_t*, double, double, const Chart&),
+                     const std::string& path, int width, int height) {
+  const view::SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  draw(view::CairoPtr(cairo_create(s.get())).get(), width, height, chart);
+  write_surface_png(s.get(), path);
 }
 
 }  // namespace
@@ -253,19 +253,11 @@ void draw_bar_chart(cairo_t* cr, double w, double h, const BarChart& c) {
 }
 
 void write_line_chart_png(const LineChart& chart, const std::string& path, int width, int height) {
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(s);
-  draw_line_chart(cr, width, height, chart);
-  cairo_destroy(cr);
-  write_png(s, path);
+  write_chart_png(chart, &draw_line_chart, path, width, height);
 }
 
 void write_bar_chart_png(const BarChart& chart, const std::string& path, int width, int height) {
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  cairo_t* cr = cairo_create(s);
-  draw_bar_chart(cr, width, height, chart);
-  cairo_destroy(cr);
-  write_png(s, path);
+  write_chart_png(chart, &draw_bar_chart, path, width, height);
 }
 
 }  // namespace pinball

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "pinball/core/check.hpp"
+#include "pinball/view/cairo_ptr.hpp"
 #include "pinball/view/chart.hpp"
 #include "pinball/view/front_end.hpp"
 #include "pinball/view/layout.hpp"
@@ -19,7 +20,8 @@ int run_screenshot(Session& session, const FrontEndOptions& o) {
   int h = o.height > 0 ? o.height : kScreenshotHeight;
   int w = o.width > 0 ? o.width : natural_width(session.table(), h);
   if (o.frames < 1) throw UserError("--frames must be at least 1");
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  const SurfacePtr owned(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
+  cairo_surface_t* surface = owned.get();
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error("cannot create a " + std::to_string(w) + "x" + std::to_string(h) +
                              " image");
@@ -33,13 +35,7 @@ int run_screenshot(Session& session, const FrontEndOptions& o) {
   }
   std::fflush(stdout);
   session.finish();
-  try {
-    write_surface_png(surface, o.screenshot);
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
+  write_surface_png(surface, o.screenshot);
   return 0;
 }
 

@@ -98,6 +98,27 @@ void contact_cue(const Event& e, const Game& g, double time, CueState& st,
   out.push_back(SoundCue{kind, level, pan, time});
 }
 
+// The events heard as one cue at a fixed level: centred, or from where they happened.
+struct FixedCue {
+  EventKind event;
+  CueKind cue;
+  float level;
+  bool centred;
+};
+constexpr FixedCue kFixedCues[] = {
+    {EventKind::kBankReset, CueKind::kBankReset, 0.7f, true},
+    {EventKind::kRollover, CueKind::kRollover, 0.6f, false},
+    {EventKind::kBallEnd, CueKind::kDrain, 0.8f, false},
+    {EventKind::kGameOver, CueKind::kGameOver, 0.7f, true},
+    {EventKind::kBonus, CueKind::kBonus, 0.8f, true},
+    {EventKind::kExtraBall, CueKind::kExtraBall, 0.9f, true},
+    {EventKind::kSkillShot, CueKind::kSkillShot, 0.85f, true},
+    {EventKind::kBallSaved, CueKind::kBallSaved, 0.8f, true},
+    {EventKind::kMultiplier, CueKind::kMultiplier, 0.75f, true},
+    {EventKind::kTiltWarning, CueKind::kTiltWarning, 0.75f, true},
+    {EventKind::kTilt, CueKind::kTilt, 0.9f, true},
+};
+
 void end_bonus_cues(const Event& e, double time, std::vector<SoundCue>& out) {
   const double base = e.value > 0 ? e.value : static_cast<double>(e.points);
   const int n = bonus_ticks(base, e.index);
@@ -140,48 +161,35 @@ void cues_for(const Event& e, const Game& g, double time, CueState& st,
       at(CueKind::kDropTarget, impact_level(e.speed, kFullTarget, 0.35));
       break;
     case EventKind::kBankReset:
-      centre(CueKind::kBankReset, 0.7f);
-      break;
     case EventKind::kRollover:
-      at(CueKind::kRollover, 0.6f);
+    case EventKind::kBallEnd:
+    case EventKind::kGameOver:
+    case EventKind::kBonus:
+    case EventKind::kExtraBall:
+    case EventKind::kSkillShot:
+    case EventKind::kBallSaved:
+    case EventKind::kMultiplier:
+    case EventKind::kTiltWarning:
+    case EventKind::kTilt:
+      for (const FixedCue& f : kFixedCues) {
+        if (f.event != e.kind) continue;
+        if (f.centred) {
+          centre(f.cue, f.level);
+        } else {
+          at(f.cue, f.level);
+        }
+      }
       break;
     case EventKind::kLaunch:
       at(CueKind::kLaunch, static_cast<float>(0.35 + 0.65 * std::clamp(e.value, 0.0, 1.0)));
       break;
-    case EventKind::kBallEnd:
-      at(CueKind::kDrain, 0.8f);
-      break;
-    case EventKind::kGameOver:
-      centre(CueKind::kGameOver, 0.7f);
-      break;
-    case EventKind::kBonus:
-      centre(CueKind::kBonus, 0.8f);
-      break;
     case EventKind::kEndBonus:
       end_bonus_cues(e, time, out);
-      break;
-    case EventKind::kExtraBall:
-      centre(CueKind::kExtraBall, 0.9f);
-      break;
-    case EventKind::kSkillShot:
-      centre(CueKind::kSkillShot, 0.85f);
-      break;
-    case EventKind::kBallSaved:
-      centre(CueKind::kBallSaved, 0.8f);
-      break;
-    case EventKind::kMultiplier:
-      centre(CueKind::kMultiplier, 0.75f);
       break;
     case EventKind::kNudge:
       // The thud comes from the side the table was pushed towards (0 left, 1 right, 2 up).
       out.push_back(SoundCue{CueKind::kNudge, 0.8f,
                              e.index == 0 ? -0.4f : (e.index == 1 ? 0.4f : 0.0f), time});
-      break;
-    case EventKind::kTiltWarning:
-      centre(CueKind::kTiltWarning, 0.75f);
-      break;
-    case EventKind::kTilt:
-      centre(CueKind::kTilt, 0.9f);
       break;
     case EventKind::kRearm:  // the ball rolled back onto the plunger: the thud of its landing
     case EventKind::kLamp:   // lamps are seen, not heard

@@ -99,6 +99,11 @@ class TableArt {
   void paint_rollover(cairo_t* cr, int i) const;
   void paint_drop_slot(cairo_t* cr, int i) const;
   void paint_texts(cairo_t* cr) const;
+  // A rollover's or drop target's insert, unlit (its label dim) or lit (its label dark on it).
+  void paint_insert(cairo_t* cr, const Vec2& at, double radius, const std::string& text,
+                    double size) const;
+  void draw_lit_insert(cairo_t* cr, const Vec2& at, double radius, double glow_radius,
+                       const std::string& text, double size) const;
   void paint_apron_texts(cairo_t* cr, double top, double left_end, double right_start) const;
   // Lamps and parts.
   void draw_lamp(cairo_t* cr, int i, bool lit) const;

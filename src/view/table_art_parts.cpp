@@ -111,12 +111,17 @@ void TableArt::draw_rollover(cairo_t* cr, int i, std::uint32_t state) const {
   }
   if (lit && !r.label.empty()) {
     const Vec2 at = c + Vec2(0, r.radius + 0.017);
-    glow(cr, at, 0.022, kAmber, 0.6);
-    cairo_arc(cr, at.x(), at.y(), 0.0095, 0, 2 * kPi);
-    set(cr, shade(kAmber, 1.25));
-    cairo_fill(cr);
-    label(cr, r.label, at, font_px(l_, 0.012, 7), Rgb{0.15, 0.07, 0.0});
+    draw_lit_insert(cr, at, 0.0095, 0.022, r.label, font_px(l_, 0.012, 7));
   }
+}
+
+void TableArt::draw_lit_insert(cairo_t* cr, const Vec2& at, double radius, double glow_radius,
+                               const std::string& text, double size) const {
+  glow(cr, at, glow_radius, kAmber, 0.6);
+  cairo_arc(cr, at.x(), at.y(), radius, 0, 2 * kPi);
+  set(cr, shade(kAmber, 1.25));
+  cairo_fill(cr);
+  label(cr, text, at, size, Rgb{0.15, 0.07, 0.0});
 }
 
 void TableArt::draw_drop(cairo_t* cr, int i, std::uint32_t state) const {
@@ -125,11 +130,7 @@ void TableArt::draw_drop(cairo_t* cr, int i, std::uint32_t state) const {
   const std::string number = std::to_string(drop_number_[static_cast<std::size_t>(i)]);
   if ((state & 1u) == 0) {
     // Down: its insert is lit.
-    glow(cr, at, 0.02, kAmber, 0.6);
-    cairo_arc(cr, at.x(), at.y(), 0.0085, 0, 2 * kPi);
-    set(cr, shade(kAmber, 1.25));
-    cairo_fill(cr);
-    label(cr, number, at, font_px(l_, 0.011, 7), Rgb{0.15, 0.07, 0.0});
+    draw_lit_insert(cr, at, 0.0085, 0.02, number, font_px(l_, 0.011, 7));
     return;
   }
   // Standing: a solid target with its face towards the playfield.

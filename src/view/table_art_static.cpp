@@ -424,14 +424,18 @@ void TableArt::paint_rollover(cairo_t* cr, int i) const {
   cairo_stroke(cr);
   rollover_button(cr, c, r.radius);
   if (r.label.empty()) return;
-  const Vec2 at = c + Vec2(0, r.radius + 0.017);
-  cairo_arc(cr, at.x(), at.y(), 0.0095, 0, 2 * kPi);
+  paint_insert(cr, c + Vec2(0, r.radius + 0.017), 0.0095, r.label, font_px(l_, 0.012, 7));
+}
+
+void TableArt::paint_insert(cairo_t* cr, const Vec2& at, double radius, const std::string& text,
+                            double size) const {
+  cairo_arc(cr, at.x(), at.y(), radius, 0, 2 * kPi);
   set(cr, shade(kAmber, 0.22));
   cairo_fill_preserve(cr);
   cairo_set_line_width(cr, stroke_m(l_, 0.001, 1));
   set(cr, shade(kAmber, 0.5));
   cairo_stroke(cr);
-  label(cr, r.label, at, font_px(l_, 0.012, 7), shade(kAmber, 0.65));
+  label(cr, text, at, size, shade(kAmber, 0.65));
 }
 
 void TableArt::paint_drop_slot(cairo_t* cr, int i) const {
@@ -446,15 +450,8 @@ void TableArt::paint_drop_slot(cairo_t* cr, int i) const {
   set(cr, shade(kDropFace, 0.35));
   cairo_stroke(cr);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  const Vec2 at = drop_insert_[static_cast<std::size_t>(i)];
-  cairo_arc(cr, at.x(), at.y(), 0.0085, 0, 2 * kPi);
-  set(cr, shade(kAmber, 0.22));
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, stroke_m(l_, 0.001, 1));
-  set(cr, shade(kAmber, 0.5));
-  cairo_stroke(cr);
-  label(cr, std::to_string(drop_number_[static_cast<std::size_t>(i)]), at, font_px(l_, 0.011, 7),
-        shade(kAmber, 0.65));
+  paint_insert(cr, drop_insert_[static_cast<std::size_t>(i)], 0.0085,
+               std::to_string(drop_number_[static_cast<std::size_t>(i)]), font_px(l_, 0.011, 7));
 }
 
 void TableArt::paint_texts(cairo_t* cr) const {
