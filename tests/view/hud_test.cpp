@@ -23,23 +23,13 @@ namespace {
 
 using testing_support::shipped;
 
-using view_testing::Idle;
-
 std::string fresh_dir(const std::string& name) {
   return view_testing::fresh_dir("hud", name);
 }
 
 SessionOptions options(const std::string& dir) {
-  SessionOptions o;
-  o.tables = {shipped("arcade"), shipped("single")};
-  o.player = "Maximiliana-Longname";
-  o.seed = 18;
-  o.agents = {"idle"};
-  o.make_controller = [](const std::string&, const TableSpec&) -> std::unique_ptr<Controller> {
-    return std::make_unique<Idle>();
-  };
-  o.scores_path = dir + "/scores.csv";
-  return o;
+  return view_testing::idle_options({shipped("arcade"), shipped("single")}, dir,
+                                    "Maximiliana-Longname");
 }
 
 template <typename F>
@@ -318,30 +308,12 @@ TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {
   cairo_surface_destroy(img);
 }
 
-int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
-  cairo_surface_flush(a);
-  cairo_surface_flush(b);
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  int n = 0;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) +
-                                                            y * cairo_image_surface_get_stride(a));
-    const auto* rb = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) +
-                                                            y * cairo_image_surface_get_stride(b));
-    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
-  }
-  return n;
-}
-
 TEST(Hud, IncrementalDrawingMatchesAFullRedrawThroughAVersusMatch) {
   SessionOptions o = options(fresh_dir("incremental"));
   o.versus = "idle";
   o.balls = 2;
   Session s(o);
-  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 360, 720);
-  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 360, 720);
-  Renderer incremental, full;
-  full.set_full_redraw(true);
+  view_testing::TwoWayDrawing two(360, 720);
   int phases = 0;
   Match::Phase last = s.match()->phase;
   for (int frame = 0; frame < 3000 && s.match()->phase != Match::Phase::kFinal; ++frame) {
@@ -352,13 +324,10 @@ TEST(Hud, IncrementalDrawingMatchesAFullRedrawThroughAVersusMatch) {
     if (s.match()->phase == Match::Phase::kPerson && frame % 90 == 40) s.launch_release();
     s.advance(1.0 / 60);
     if (s.match()->phase != last) ++phases, last = s.match()->phase;
-    incremental.draw(inc, s, FrameStats{60, 1});
-    full.draw(ref, s, FrameStats{60, 1});
-    ASSERT_EQ(differing_pixels(inc, ref), 0) << "frame " << frame << ": " << s.status();
+    two.draw(s);
+    ASSERT_EQ(two.differing_pixels(), 0) << "frame " << frame << ": " << s.status();
   }
   EXPECT_GE(phases, 4) << "person, agent, result, person, ...";
-  cairo_surface_destroy(inc);
-  cairo_surface_destroy(ref);
 }
 
 }  // namespace

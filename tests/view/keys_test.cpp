@@ -21,7 +21,6 @@ namespace pinball::view {
 namespace keys_testing {
 
 using testing_support::shipped;
-using view_testing::Idle;
 
 // Every action a key can have: what people do in play (the F1 help lists them all) and the
 // initials' keys.
@@ -100,39 +99,68 @@ TEST(KeyTable, EachKeyLeadsToItsBindingsAction) {
 // The footers word for word as they were written out by hand before the table (a change to a
 // key or its words shows here, and in what people read).
 TEST(KeyTable, TheFootersSayWhatTheyAlwaysSaid) {
-  using V = std::vector<std::string>;
-  EXPECT_EQ(footer_variants(KeyFooter::kPerson, true, true),
-            (V{"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V versus    "
-               "A player    F1 help    Esc quit",
-               "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kPerson, false, false),
-            (V{"Z and / flippers    Space launch    P pause    V versus    A player    F1 help    "
-               "Esc quit",
-               "Z / flippers   Space launch   F1 help", "F1 help   Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kVersusPerson, true, true),
-            (V{"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V leave versus"
-               "    F1 help    Esc quit",
-               "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kInitials, true, true),
-            (V{"type your initials    Backspace    Enter done    Esc none",
-               "initials: letters, Enter", "Enter"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kReplay, true, true),
-            (V{"Space restart    + - speed    P pause    F1 help    Esc quit",
-               "Space restart   Esc quit", "Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kVersusAgent, true, true),
-            (V{"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help"
-               "    Esc quit",
-               "Space skip   + - speed   F1 help", "F1 help   Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kVersusResult, false, false),
-            (V{"Space next ball    V leave versus    F1 help    Esc quit",
-               "Space next ball   Esc quit", "Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kVersusFinal, true, true),
-            (V{"Space new match    V free play    F1 help    Esc quit",
-               "Space new match   Esc quit", "Esc quit"}));
-  EXPECT_EQ(footer_variants(KeyFooter::kWatch, true, true),
-            (V{"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    "
-               "Esc quit",
-               "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"}));
+  struct Expected {
+    KeyFooter mode;
+    bool plunger, nudge;
+    std::vector<std::string> variants;
+  };
+  const Expected kExpected[] = {
+      {KeyFooter::kPerson,
+       true,
+       true,
+       {"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V versus    "
+        "A player    F1 help    Esc quit",
+        "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}},
+      {KeyFooter::kPerson,
+       false,
+       false,
+       {"Z and / flippers    Space launch    P pause    V versus    A player    F1 help    "
+        "Esc quit",
+        "Z / flippers   Space launch   F1 help", "F1 help   Esc quit"}},
+      {KeyFooter::kVersusPerson,
+       true,
+       true,
+       {"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V leave versus"
+        "    F1 help    Esc quit",
+        "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}},
+      {KeyFooter::kInitials,
+       true,
+       true,
+       {"type your initials    Backspace    Enter done    Esc none", "initials: letters, Enter",
+        "Enter"}},
+      {KeyFooter::kReplay,
+       true,
+       true,
+       {"Space restart    + - speed    P pause    F1 help    Esc quit", "Space restart   Esc quit",
+        "Esc quit"}},
+      {KeyFooter::kVersusAgent,
+       true,
+       true,
+       {"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help"
+        "    Esc quit",
+        "Space skip   + - speed   F1 help", "F1 help   Esc quit"}},
+      {KeyFooter::kVersusResult,
+       false,
+       false,
+       {"Space next ball    V leave versus    F1 help    Esc quit", "Space next ball   Esc quit",
+        "Esc quit"}},
+      {KeyFooter::kVersusFinal,
+       true,
+       true,
+       {"Space new match    V free play    F1 help    Esc quit", "Space new match   Esc quit",
+        "Esc quit"}},
+      {KeyFooter::kWatch,
+       true,
+       true,
+       {"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    "
+        "Esc quit",
+        "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"}},
+  };
+  for (const Expected& e : kExpected) {
+    EXPECT_EQ(footer_variants(e.mode, e.plunger, e.nudge), e.variants)
+        << "footer " << static_cast<int>(e.mode) << ", plunger " << e.plunger << ", nudge "
+        << e.nudge;
+  }
   // The help's lines as they were, on the people's table (plunger, nudge) and a paper one.
   const auto full = help_lines(true, true), plain = help_lines(false, false);
   ASSERT_EQ(full.size(), 15u);
@@ -147,16 +175,7 @@ TEST(KeyTable, TheFootersSayWhatTheyAlwaysSaid) {
 }
 
 SessionOptions options(const std::string& dir) {
-  SessionOptions o;
-  o.tables = {shipped("single"), shipped("arcade")};
-  o.player = "tester";
-  o.seed = 18;
-  o.agents = {"idle"};
-  o.make_controller = [](const std::string&, const TableSpec&) -> std::unique_ptr<Controller> {
-    return std::make_unique<Idle>();
-  };
-  o.scores_path = dir + "/scores.csv";
-  return o;
+  return view_testing::idle_options({shipped("single"), shipped("arcade")}, dir);
 }
 
 std::vector<DrawnText> drawn(Session& s, int w = 900, int h = 1000) {

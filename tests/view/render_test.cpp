@@ -20,6 +20,7 @@
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
+#include "view_support.hpp"
 
 namespace pinball::view {
 namespace {
@@ -204,42 +205,6 @@ TEST(Renderer, StaticLayerIsBuiltOncePerSizeAndTable) {
   cairo_surface_destroy(b);
 }
 
-// Counts pixels that differ between two same-sized RGB24 surfaces.
-int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
-  cairo_surface_flush(a);
-  cairo_surface_flush(b);
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  const int stride = cairo_image_surface_get_stride(a);
-  int n = 0;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
-    const auto* rb =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
-    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
-  }
-  return n;
-}
-
-// Where two same-sized surfaces differ: "x0,y0 .. x1,y1" (for failure messages).
-std::string where_they_differ(cairo_surface_t* a, cairo_surface_t* b) {
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  const int stride = cairo_image_surface_get_stride(a);
-  int x0 = w, y0 = h, x1 = -1, y1 = -1;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
-    const auto* rb =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
-    for (int x = 0; x < w; ++x) {
-      if ((ra[x] & 0xffffff) == (rb[x] & 0xffffff)) continue;
-      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    }
-  }
-  return std::to_string(x0) + "," + std::to_string(y0) + " .. " + std::to_string(x1) + "," +
-         std::to_string(y1);
-}
-
 // Flail watched on these tables, seed 4 (the incremental-drawing tests).
 SessionOptions watching_flail(std::vector<std::string> tables) {
   SessionOptions o;
@@ -258,12 +223,7 @@ SessionOptions watching_flail(std::vector<std::string> tables) {
 // hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
 TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("composite"), shipped("single")}));
-  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  Renderer incremental, full;
-  full.set_full_redraw(true);
-  std::size_t partial_frames = 0, worst = 0;
-  const FrameStats stats{60, 1};
+  view_testing::TwoWayDrawing two(400, 800);
   for (int frame = 0; frame < 2400; ++frame) {
     switch (frame) {
       case 700:
@@ -303,20 +263,12 @@ TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
         break;
     }
     s.advance(1.0 / 60);
-    incremental.draw(inc, s, stats);
-    full.draw(ref, s, stats);
-    const auto& d = incremental.damage();
-    std::size_t area = 0;
-    for (const IntBox& b : d) area += static_cast<std::size_t>(b.w) * b.h;
-    if (area < 400u * 800u) ++partial_frames;
-    worst = std::max(worst, area);
+    two.draw(s);
     if (frame % 3 == 0 || frame > 1500) {
-      ASSERT_EQ(differing_pixels(inc, ref), 0) << "frame " << frame << ": " << s.status();
+      ASSERT_EQ(two.differing_pixels(), 0) << "frame " << frame << ": " << s.status();
     }
   }
-  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
-  cairo_surface_destroy(inc);
-  cairo_surface_destroy(ref);
+  EXPECT_GT(two.partial_frames(), 2000u) << "most frames redraw only part of the window";
 }
 
 TEST(Renderer, AHeldFlipperIsDrawnUp) {
@@ -674,13 +626,8 @@ TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
 // bumper and slingshot flashes, targets, lanes, lamps, the plunger, nudges and tilt.
 TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("arcade")}));
-  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  Renderer incremental, full;
-  full.set_full_redraw(true);
-  std::size_t partial_frames = 0;
+  view_testing::TwoWayDrawing two(400, 800);
   bool saw_pull = false, saw_tilt = false, saw_bonus = false;
-  const FrameStats stats{60, 1};
   for (int frame = 0; frame < 2400; ++frame) {
     switch (frame) {
       case 700:
@@ -724,22 +671,16 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
     saw_pull = saw_pull || s.plunger_pull() > 0;
     saw_tilt = saw_tilt || s.game().tilted();
     saw_bonus = saw_bonus || s.bonus_count().until > s.wall_time();
-    incremental.draw(inc, s, stats);
-    full.draw(ref, s, stats);
-    std::size_t area = 0;
-    for (const IntBox& b : incremental.damage()) area += static_cast<std::size_t>(b.w) * b.h;
-    if (area < 400u * 800u) ++partial_frames;
+    two.draw(s);
     if (frame % 3 == 0 || frame > 1390) {
-      ASSERT_EQ(differing_pixels(inc, ref), 0)
-          << "frame " << frame << " at " << where_they_differ(inc, ref) << ": " << s.status();
+      ASSERT_EQ(two.differing_pixels(), 0)
+          << "frame " << frame << " at " << two.where_they_differ() << ": " << s.status();
     }
   }
-  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
+  EXPECT_GT(two.partial_frames(), 2000u) << "most frames redraw only part of the window";
   EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus)
       << "the plunger, a tilt and a bonus count seen: pull " << saw_pull << ", tilt " << saw_tilt
       << ", bonus " << saw_bonus;
-  cairo_surface_destroy(inc);
-  cairo_surface_destroy(ref);
 }
 
 }  // namespace

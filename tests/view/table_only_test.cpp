@@ -17,6 +17,7 @@
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
+#include "view_support.hpp"
 
 namespace table_only_test {
 namespace {
@@ -36,22 +37,6 @@ SessionOptions flail_on(const std::string& table) {
     return std::make_unique<AgentController>(make_agent(name, t), t);
   };
   return o;
-}
-
-int pixels_differing(cairo_surface_t* a, cairo_surface_t* b) {
-  cairo_surface_flush(a);
-  cairo_surface_flush(b);
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  const int stride = cairo_image_surface_get_stride(a);
-  int n = 0;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
-    const auto* rb =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
-    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
-  }
-  return n;
 }
 
 TEST(TableOnly, TheLayoutHasNoHudNorFooterAndTheFieldFillsTheirHeight) {
@@ -109,27 +94,15 @@ TEST(TableOnly, TheRendererDrawsNoTextOfTheHudFooterOrPrompts) {
 TEST(TableOnly, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   for (const char* table : {"composite", "arcade"}) {
     Session s(flail_on(table));
-    cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
-    cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
-    Renderer incremental, full;
-    incremental.set_table_only(true);
-    full.set_table_only(true);
-    full.set_full_redraw(true);
-    std::size_t partial = 0;
+    pinball::view::view_testing::TwoWayDrawing two(300, 600, true);
     for (int frame = 0; frame < 900; ++frame) {
       s.advance(1.0 / 60);
-      incremental.draw(inc, s, FrameStats{60, 1});
-      full.draw(ref, s, FrameStats{60, 1});
-      std::size_t area = 0;
-      for (const IntBox& b : incremental.damage()) area += static_cast<std::size_t>(b.w) * b.h;
-      if (area < 300u * 600u) ++partial;
+      two.draw(s);
       if (frame % 5 == 0) {
-        ASSERT_EQ(pixels_differing(inc, ref), 0) << table << ", frame " << frame;
+        ASSERT_EQ(two.differing_pixels(), 0) << table << ", frame " << frame;
       }
     }
-    EXPECT_GT(partial, 600u) << table << ": most frames redraw only part of the frame";
-    cairo_surface_destroy(inc);
-    cairo_surface_destroy(ref);
+    EXPECT_GT(two.partial_frames(), 600u) << table << ": most frames redraw only part of the frame";
   }
 }
 

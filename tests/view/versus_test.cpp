@@ -26,18 +26,13 @@ std::string fresh_dir(const std::string& name) {
   return view_testing::fresh_dir("versus", name);
 }
 
+// Seed 18: its first free ball, and its versus balls, score without a flip.
 SessionOptions arcade(const std::string& dir) {
-  SessionOptions o;
-  o.tables = {shipped("arcade")};
-  o.player = "tester";
-  o.seed = 18;  // its first free ball, and its versus balls, score without a flip
-  o.balls = 3;
-  o.agents = {"idle"};
+  SessionOptions o = view_testing::idle_options({shipped("arcade")}, dir);
   o.make_controller = [](const std::string& name, const TableSpec&) -> std::unique_ptr<Controller> {
     if (name != "idle") throw UserError("no agent '" + name + "'");
     return std::make_unique<Idle>();
   };
-  o.scores_path = dir + "/scores.csv";
   o.replays_dir = dir + "/replays";
   return o;
 }

@@ -9,6 +9,7 @@
 #include "child.hpp"
 #include <X11/Xatom.h>
 #include <X11/Xlib.h>
+#include "x11_support.hpp"
 // clang-format on
 #include <unistd.h>
 
@@ -24,10 +25,6 @@ namespace {
 
 using testing_support::Child;
 
-double icon_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 // One icon image of the property: its side and its ARGB pixels.
 struct IconImage {
   int size = 0;
@@ -35,22 +32,16 @@ struct IconImage {
   std::uint32_t at(int x, int y) const { return argb[static_cast<std::size_t>(y * size + x)]; }
 };
 
-class WindowIcon : public ::testing::Test {
+class WindowIcon : public x11_testing::X11Test {
  protected:
   void SetUp() override {
-    const char* d = std::getenv("DISPLAY");
-    if (!d || !d[0]) GTEST_SKIP() << "no DISPLAY: the X11 tests need one (CI starts Xvfb)";
-    const double deadline = icon_now() + 3;
-    while (!(dpy_ = XOpenDisplay(nullptr)) && icon_now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ASSERT_NE(dpy_, nullptr) << "DISPLAY=" << d << " is set but cannot be opened";
+    X11Test::SetUp();
+    if (!set_up()) return;
     dir_ = ::testing::TempDir() + "/window_icon_" + std::to_string(getpid());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override {
-    child_.reset();
-    if (dpy_) XCloseDisplay(dpy_);
+    X11Test::TearDown();
     std::filesystem::remove_all(dir_);
   }
 
@@ -103,8 +94,6 @@ class WindowIcon : public ::testing::Test {
     return icons;
   }
 
-  Display* dpy_ = nullptr;
-  std::unique_ptr<Child> child_;
   std::string dir_;
 };
 

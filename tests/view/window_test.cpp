@@ -11,6 +11,7 @@
 #include "pinball/game/scores.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
+#include "x11_support.hpp"
 #include <cairo.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -34,31 +35,20 @@ using testing_support::field;
 using testing_support::shipped;
 
 double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return x11_testing::seconds_now();
 }
 
-class Window : public ::testing::Test {
+class Window : public x11_testing::X11Test {
  protected:
   void SetUp() override {
-    const char* d = std::getenv("DISPLAY");
-    if (!d || !d[0]) GTEST_SKIP() << "no DISPLAY: the X11 tests need one (CI starts Xvfb)";
-    // An X server without -noreset resets when its last client leaves (the previous test's)
-    // and refuses connections meanwhile: retry for a moment.
-    const double deadline = now() + 3;
-    while (!(dpy_ = XOpenDisplay(nullptr)) && now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ASSERT_NE(dpy_, nullptr) << "DISPLAY=" << d << " is set but cannot be opened";
+    X11Test::SetUp();
+    if (!set_up()) return;
     int ev, err, major, minor;
     ASSERT_TRUE(XTestQueryExtension(dpy_, &ev, &err, &major, &minor)) << "no XTest";
     dir_ = ::testing::TempDir() + "/window_" + std::to_string(getpid()) + "_" +
            ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override {
-    child_.reset();
-    if (dpy_) XCloseDisplay(dpy_);
   }
 
   // Starts pinball with `args` (plus --status and a private scores file) and waits for its
@@ -160,8 +150,6 @@ class Window : public ::testing::Test {
     XDestroyImage(img);
   }
 
-  Display* dpy_ = nullptr;
-  std::unique_ptr<Child> child_;
   ::Window win_ = 0;
   int width_ = 0, height_ = 0;
   std::string dir_;
