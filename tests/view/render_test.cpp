@@ -10,13 +10,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <map>
 
 #include "../test_tables.hpp"
 #include "child.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/game.hpp"
-#include "pinball/rl/agent.hpp"
-#include "pinball/rl/agent_controller.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
@@ -207,61 +207,32 @@ TEST(Renderer, StaticLayerIsBuiltOncePerSizeAndTable) {
 
 // Flail watched on these tables, seed 4 (the incremental-drawing tests).
 SessionOptions watching_flail(std::vector<std::string> tables) {
-  SessionOptions o;
-  o.tables = std::move(tables);
-  o.agents = {"flail"};
-  o.first_agent = "flail";
-  o.seed = 4;
-  o.make_controller = [](const std::string& name,
-                         const TableSpec& t) -> std::unique_ptr<Controller> {
-    return std::make_unique<AgentController>(make_agent(name, t), t);
-  };
-  return o;
+  return view_testing::flail_options(std::move(tables), 4);
 }
+
+// What an incremental-drawing test does to the session, by frame.
+using Script = std::map<int, std::function<void(Session&)>>;
 
 // Redrawing only the damaged boxes gives the same picture as redrawing everything, through
 // hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
 TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("composite"), shipped("single")}));
   view_testing::TwoWayDrawing two(400, 800);
+  const Script script = {
+      {700, [](Session& s) { s.toggle_help(); }},
+      {705, [](Session& s) { s.toggle_help(); }},
+      {800, [](Session& s) { s.toggle_overlay(); }},
+      {810, [](Session& s) { s.toggle_overlay(); }},
+      {900, [](Session& s) { s.toggle_pause(); }},
+      {903, [](Session& s) { s.toggle_pause(); }},
+      {1200, [](Session& s) { s.next_table(); }},
+      {1500, [](Session& s) { s.next_player(); }},  // the person: the ball waits for Space
+      {1540, [](Session& s) { s.launch_key(); }},
+      {1560, [](Session& s) { s.flipper_key(kLeft, true); }},
+      {1600, [](Session& s) { s.flipper_key(kLeft, false); }},
+  };
   for (int frame = 0; frame < 2400; ++frame) {
-    switch (frame) {
-      case 700:
-        s.toggle_help();
-        break;
-      case 705:
-        s.toggle_help();
-        break;
-      case 800:
-        s.toggle_overlay();
-        break;
-      case 810:
-        s.toggle_overlay();
-        break;
-      case 900:
-        s.toggle_pause();
-        break;
-      case 903:
-        s.toggle_pause();
-        break;
-      case 1200:
-        s.next_table();
-        break;
-      case 1500:
-        s.next_player();
-        break;  // the person: the ball waits for Space
-      case 1540:
-        s.launch_key();
-        break;
-      case 1560:
-        s.flipper_key(kLeft, true);
-        break;
-      case 1600:
-        s.flipper_key(kLeft, false);
-        break;
-      default:
-        break;
-    }
+    if (const auto it = script.find(frame); it != script.end()) it->second(s);
     s.advance(1.0 / 60);
     two.draw(s);
     if (frame % 3 == 0 || frame > 1500) {
@@ -628,45 +599,30 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("arcade")}));
   view_testing::TwoWayDrawing two(400, 800);
   bool saw_pull = false, saw_tilt = false, saw_bonus = false;
+  const auto nudge = [](int side) { return [side](Session& s) { s.nudge_key(side); }; };
+  const Script script = {
+      {700, [](Session& s) { s.toggle_help(); }},
+      {705, [](Session& s) { s.toggle_help(); }},
+      {900, [](Session& s) { s.toggle_pause(); }},
+      {903, [](Session& s) { s.toggle_pause(); }},
+      // The person, in a new game: the ball waits for Space (the skill lamps chase) whether or
+      // not the agent's ball had ended.
+      {1400,
+       [](Session& s) {
+         s.next_player();
+         s.new_game();
+       }},
+      {1500, [](Session& s) { s.launch_key(); }},      // pulling the plunger ...
+      {1540, [](Session& s) { s.launch_release(); }},  // ... and letting go
+      {1600, nudge(0)},                                // warnings, then tilt
+      {1602, nudge(1)},
+      {1604, nudge(0)},
+      {1606, nudge(1)},
+      {1700, [](Session& s) { s.flipper_key(kLeft, true); }},
+      {1720, [](Session& s) { s.flipper_key(kLeft, false); }},
+  };
   for (int frame = 0; frame < 2400; ++frame) {
-    switch (frame) {
-      case 700:
-        s.toggle_help();
-        break;
-      case 705:
-        s.toggle_help();
-        break;
-      case 900:
-        s.toggle_pause();
-        break;
-      case 903:
-        s.toggle_pause();
-        break;
-      case 1400:
-        s.next_player();  // the person, in a new game: the ball waits for Space (the skill
-        s.new_game();     // lamps chase) whether or not the agent's ball had ended
-        break;
-      case 1500:
-        s.launch_key();  // pulling the plunger ...
-        break;
-      case 1540:
-        s.launch_release();  // ... and letting go
-        break;
-      case 1600:
-      case 1602:
-      case 1604:
-      case 1606:
-        s.nudge_key(frame % 4 == 0 ? 0 : 1);  // warnings, then tilt
-        break;
-      case 1700:
-        s.flipper_key(kLeft, true);
-        break;
-      case 1720:
-        s.flipper_key(kLeft, false);
-        break;
-      default:
-        break;
-    }
+    if (const auto it = script.find(frame); it != script.end()) it->second(s);
     s.advance(1.0 / 60);
     saw_pull = saw_pull || s.plunger_pull() > 0;
     saw_tilt = saw_tilt || s.game().tilted();

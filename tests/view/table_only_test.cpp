@@ -12,8 +12,6 @@
 
 #include "../test_tables.hpp"
 #include "pinball/physics/table_loader.hpp"
-#include "pinball/rl/agent.hpp"
-#include "pinball/rl/agent_controller.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
@@ -27,16 +25,7 @@ using namespace pinball::view;
 using testing_support::shipped;
 
 SessionOptions flail_on(const std::string& table) {
-  SessionOptions o;
-  o.tables = {shipped(table)};
-  o.agents = {"flail"};
-  o.first_agent = "flail";
-  o.seed = 7;
-  o.make_controller = [](const std::string& name,
-                         const TableSpec& t) -> std::unique_ptr<Controller> {
-    return std::make_unique<AgentController>(make_agent(name, t), t);
-  };
-  return o;
+  return view_testing::flail_options({shipped(table)}, 7);
 }
 
 TEST(TableOnly, TheLayoutHasNoHudNorFooterAndTheFieldFillsTheirHeight) {

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "pinball/game/controller.hpp"
+#include "pinball/rl/agent.hpp"
+#include "pinball/rl/agent_controller.hpp"
 #include "pinball/view/cairo_ptr.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
@@ -49,6 +51,20 @@ inline SessionOptions idle_options(std::vector<std::string> tables, const std::s
     return std::make_unique<Idle>();
   };
   o.scores_path = dir + "/scores.csv";
+  return o;
+}
+
+// Flail (an agent that flips at random) watched on `tables`, with this seed.
+inline SessionOptions flail_options(std::vector<std::string> tables, std::uint64_t seed) {
+  SessionOptions o;
+  o.tables = std::move(tables);
+  o.agents = {"flail"};
+  o.first_agent = "flail";
+  o.seed = seed;
+  o.make_controller = [](const std::string& name,
+                         const TableSpec& t) -> std::unique_ptr<Controller> {
+    return std::make_unique<AgentController>(make_agent(name, t), t);
+  };
   return o;
 }
 
