@@ -430,10 +430,11 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
 }
 
 namespace {
-// footer_mode's bits above the line set: the keys the table has (a table without a plunger or a
-// nudge is not offered those keys; issue 29, bug 3).
+// footer_mode's bits above its KeyFooter (1..8): the keys the table has (a table without a
+// plunger or a nudge is not offered those keys; issue 29, bug 3).
 constexpr int kFooterPlunger = 16, kFooterNudge = 32;
 
+// The footer of the session's mode (key_bindings.cpp has what each one says).
 KeyFooter footer_lines(const Session& s) {
   if (s.entering_initials()) return KeyFooter::kInitials;
   if (s.replay()) return KeyFooter::kReplay;
