@@ -7,30 +7,23 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "paint.hpp"
+#include "pinball/view/key_bindings.hpp"
+#include "pinball/view/palette.hpp"
 
 namespace pinball::view::hud {
 
 namespace {
 
-constexpr const char* kFont = "DejaVu Sans";
-constexpr Rgb kText{0.91, 0.93, 0.99};
-constexpr Rgb kLabel{0.5, 0.56, 0.7};
-constexpr Rgb kAccent{1.0, 0.85, 0.3};
-constexpr Rgb kAlert{1.0, 0.38, 0.33};
-constexpr Rgb kAgent{0.5, 0.84, 1.0};
-constexpr Rgb kWin{0.45, 1.0, 0.55};
+using namespace palette;
+using paint::Align;
+using paint::font_px;
+using paint::upper;
+
 // Type smaller than this is not drawn at full length: items are dropped or cut instead.
 constexpr double kMinText = 6.5;
-
-enum class Align { kLeft, kCentre, kRight };
-
-double font_px(const Layout& l, double metres, double min_px) {
-  return std::max(min_px, metres * l.scale);
-}
 
 std::string speed_text(double s) {
   char buf[32];
@@ -42,20 +35,11 @@ std::string speed_text(double s) {
   return buf;
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // Text drawn with cairo's toy API and logged with its box.
 class Painter {
  public:
   Painter(cairo_t* cr, std::vector<DrawnText>* log) : cr_(cr), log_(log) {}
-  void font(double size, bool bold) {
-    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-  }
+  void font(double size, bool bold) { paint::select_font(cr_, size, bold); }
   double width(const std::string& s, double size, bool bold) {
     font(size, bold);
     cairo_text_extents_t e;
@@ -115,6 +99,16 @@ class Painter {
 };
 
 using paint::rounded_rect;
+
+// The box of a panel over the table (the versus and initials panels, the F1 help).
+void panel_box(cairo_t* cr, double x, double y, double w, double h, double radius) {
+  rounded_rect(cr, x, y, w, h, radius);
+  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, 1.5);
+  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
+  cairo_stroke(cr);
+}
 
 // One HUD row: at most one item per alignment, fitted between x0 and x1. Too wide, the row's
 // type shrinks (not below kMinText); still too wide, the least important item goes; a lone
@@ -204,12 +198,7 @@ void draw_panel(Painter& p, const Layout& l, std::vector<Line> lines, const char
   const double ph = total + 2 * pad;
   const double px = l.field.x + (l.field.w - pw) / 2, py = l.field.y + (l.field.h - ph) / 2;
   cairo_t* cr = p.cr();
-  rounded_rect(cr, px, py, pw, ph, std::min(pad, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, 1.5);
-  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
-  cairo_stroke(cr);
+  panel_box(cr, px, py, pw, ph, std::min(pad, 10.0));
   const PixelBox inside{px + pad * 0.5, py, pw - pad, ph};
   const double inner = pw - 2 * pad;
   double y = py + pad;
@@ -304,7 +293,7 @@ std::vector<Line> versus_lines(const Session& s, double size) {
   const std::int64_t a = m.person_total(), b = m.agent_total();
   out.push_back({a > b ? "YOU WIN" : (a < b ? upper(agent) + " WINS" : "A DRAW"),
                  size * 1.4,
-                 a >= b ? kWin : kAlert,
+                 a >= b ? kLit : kAlert,
                  true,
                  {}});
   out.push_back({d.excludes_zero()
@@ -441,78 +430,47 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
 }
 
 namespace {
-// footer_mode's bits above the line set: the keys the table has (a table without a plunger or a
-// nudge is not offered those keys; issue 29, bug 3).
+// footer_mode's bits above its KeyFooter (1..8): the keys the table has (a table without a
+// plunger or a nudge is not offered those keys; issue 29, bug 3).
 constexpr int kFooterPlunger = 16, kFooterNudge = 32;
 
-int footer_lines(const Session& s) {
-  if (s.entering_initials()) return 1;
-  if (s.replay()) return 2;
+// The footer of the session's mode (key_bindings.cpp has what each one says).
+KeyFooter footer_lines(const Session& s) {
+  if (s.entering_initials()) return KeyFooter::kInitials;
+  if (s.replay()) return KeyFooter::kReplay;
   if (const Match* m = s.match()) {
     switch (m->phase) {
       case Match::Phase::kPerson:
-        return 3;
+        return KeyFooter::kVersusPerson;
       case Match::Phase::kAgent:
-        return 4;
+        return KeyFooter::kVersusAgent;
       case Match::Phase::kResult:
-        return 5;
+        return KeyFooter::kVersusResult;
       case Match::Phase::kFinal:
-        return 6;
+        return KeyFooter::kVersusFinal;
     }
   }
-  return s.person_playing() ? 7 : 8;
-}
-
-// The person's line: flippers, then the launch as this table has it, the nudge if it has one.
-std::vector<std::string> person_footer(int mode, bool plunger, bool nudge) {
-  const std::string launch_long = plunger ? "hold Space plunger" : "Space launch";
-  const std::string launch_short = plunger ? "Space plunger" : "Space launch";
-  const std::string nudge_long = nudge ? "    X . ↑ nudge" : "";
-  const std::string nudge_short = nudge ? "   X . ↑ nudge" : "";
-  const std::string versus = mode == 3 ? "V leave versus" : "V versus    A player";
-  return {"Z and / flippers    " + launch_long + nudge_long + "    P pause    " + versus +
-              "    F1 help    Esc quit",
-          "Z / flippers   " + launch_short + nudge_short + "   F1 help", "F1 help   Esc quit"};
+  return s.person_playing() ? KeyFooter::kPerson : KeyFooter::kWatch;
 }
 }  // namespace
 
 int footer_mode(const Session& s) {
   const TableSpec& t = s.game().table();
-  return footer_lines(s) | (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
+  return static_cast<int>(footer_lines(s)) |
+         (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
          (t.nudge.speed > 0 ? kFooterNudge : 0);
 }
 
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
-  // Longest first: the first that fits in readable type is shown.
-  static const std::vector<std::vector<std::string>> kVariants = {
-      {},
-      {"type your initials    Backspace    Enter done    Esc none", "initials: letters, Enter",
-       "Enter"},
-      {"Space restart    + - speed    P pause    F1 help    Esc quit", "Space restart   Esc quit",
-       "Esc quit"},
-      {},  // 3: person_footer
-      {"Space skip the agent's ball    + - speed    P pause    V leave versus    F1 help    Esc "
-       "quit",
-       "Space skip   + - speed   F1 help", "F1 help   Esc quit"},
-      {"Space next ball    V leave versus    F1 help    Esc quit", "Space next ball   Esc quit",
-       "Esc quit"},
-      {"Space new match    V free play    F1 help    Esc quit", "Space new match   Esc quit",
-       "Esc quit"},
-      {},  // 7: person_footer
-      {"A player    + - speed    H overlay    P pause    V versus    M sound    F1 help    Esc "
-       "quit",
-       "A player   + - speed   F1 help   Esc quit", "F1 help   Esc quit"},
-  };
   Painter p(cr, log);
   const PixelBox& b = l.footer;
   const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
   const double per_px = (p.ascent(100) + p.descent(100)) / 100;
   const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
-  const int lines = std::clamp(mode & 15, 1, 8);
+  // Longest first: the first that fits in readable type is shown.
   const std::vector<std::string> variants =
-      lines == 3 || lines == 7
-          ? person_footer(lines, (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0)
-          : kVariants[static_cast<std::size_t>(lines)];
+      footer_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
+                      (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
   std::string keys = variants.back();
   double size = nominal;
   for (const std::string& v : variants) {
@@ -649,37 +607,10 @@ void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<Draw
 }
 
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {
-  static const char* const kKeys[][2] = {
-      {"Left Shift / Z", "left flipper (hold)"},
-      {"Right Shift / slash", "right flipper (hold)"},
-      {"Space (hold)", "plunger: pull, release to launch"},
-      {"Enter", "launch, as Space"},
-      {"X / . / Up", "nudge: push the ball right, left, up (too many: tilt)"},
-      {"P", "pause / resume"},
-      {"N", "new game (in versus: a new match)"},
-      {"V", "versus: you and an agent, same balls"},
-      {"T", "next table"},
-      {"A", "next player: you, then each agent (twice in a game)"},
-      {"+ / -", "speed 1/4x .. 64x (not 1x: no high score)"},
-      {"H", "overlay: control region, decisions"},
-      {"M", "sound off / on"},
-      {"F1 / ?", "this help (it pauses the game)"},
-      {"Esc", "quit (closes this help first)"},
-  };
   // Only the keys this table has: no plunger, Space launches; no nudge, no nudge line.
   const TableSpec& t = s.game().table();
-  const bool plunger = t.launcher.min_speed<t.launcher.speed, nudge = t.nudge.speed> 0;
-  std::vector<std::array<const char*, 2>> keys;
-  for (const auto& k : kKeys) {
-    const std::string_view key = k[0];
-    if (key == "X / . / Up" && !nudge) continue;
-    if (key == "Enter" && !plunger) continue;
-    if (key == "Space (hold)" && !plunger) {
-      keys.push_back({"Space / Enter", "launch the ball"});
-      continue;
-    }
-    keys.push_back({k[0], k[1]});
-  }
+  const std::vector<std::array<std::string, 2>> keys =
+      help_lines(t.launcher.min_speed<t.launcher.speed, t.nudge.speed> 0);
   Painter p(cr, log);
   std::string mode;
   if (s.replay()) mode = "a replay: Space restarts it";
@@ -709,12 +640,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   const double row = std::max(size * 1.55, p.ascent(size) + p.descent(size) + 0.5);
   const double height = row * (n + 2.6);
   const double py = l.field.y + (l.field.h - height) / 2;
-  rounded_rect(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
-  cairo_set_source_rgba(cr, 0.03, 0.05, 0.1, 0.97);
-  cairo_fill_preserve(cr);
-  cairo_set_line_width(cr, 1.5);
-  cairo_set_source_rgba(cr, kAgent.r, kAgent.g, kAgent.b, 0.6);
-  cairo_stroke(cr);
+  panel_box(cr, px, py, pw, height, std::min(size * 0.8, 10.0));
   const PixelBox inside{px + 1, py + 1, pw - 2, height - 2};
   double y = py + row * 1.3;
   p.draw("KEYS", px + pw / 2, y, size * 1.1, kAccent, Align::kCentre, true, inside, "help");

@@ -11,16 +11,18 @@
 // things that change, each with a fixed pixel box and a small integer state (lit, blink
 // phase, flash level, standing, plunger pull). A part's drawing depends on its state alone, so
 // the renderer redraws a part only when its state changed or something else damaged its box,
-// and incremental drawing stays equal to a full redraw.
+// and incremental drawing stays equal to a full redraw. table_art.cpp holds the parts and their
+// states, table_art_static.cpp the static passes, table_art_parts.cpp the parts' drawing.
 #include <cairo.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "lamp_roles.hpp"
 #include "paint.hpp"
+#include "pinball/view/draw_types.hpp"
 #include "pinball/view/layout.hpp"
-#include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
 
 namespace pinball::view {
@@ -97,6 +99,11 @@ class TableArt {
   void paint_rollover(cairo_t* cr, int i) const;
   void paint_drop_slot(cairo_t* cr, int i) const;
   void paint_texts(cairo_t* cr) const;
+  // A rollover's or drop target's insert, unlit (its label dim) or lit (its label dark on it).
+  void paint_insert(cairo_t* cr, const Vec2& at, double radius, const std::string& text,
+                    double size) const;
+  void draw_lit_insert(cairo_t* cr, const Vec2& at, double radius, double glow_radius,
+                       const std::string& text, double size) const;
   void paint_apron_texts(cairo_t* cr, double top, double left_end, double right_start) const;
   // Lamps and parts.
   void draw_lamp(cairo_t* cr, int i, bool lit) const;
@@ -127,9 +134,7 @@ class TableArt {
   // The apron's top (model y) and the drain's gap between the flipper tips (model x), set when
   // the apron is painted: a lamp label below them must fit in the gap (draw_lamp_label).
   mutable double apron_top_ = -1e9, apron_gap0_ = 0, apron_gap1_ = 0;
-  std::vector<int> skill_lamps_;    // lamps that show a skill-shot lane, in file order
-  std::vector<int> skill_of_lamp_;  // per lamp: the rollover it shows, or -1
-  int save_lamp_ = -1;
+  LampRoles lamps_;  // what the lamps show (skill lanes, the ball saver, multipliers)
   bool plunger_ = false;
   double travel_ = 0;                 // plunger pull (m)
   double lane_x0_ = 0, lane_x1_ = 0;  // the shooter lane

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The pinball authors
-// The X11 window: Xlib for the window and input, cairo for drawing into an image that lives
-// in MIT-SHM shared memory where the server allows it (XShmPutImage), else in our memory
-// (XPutImage). One loop: drain XPending, run the physics for the wall time that passed,
-// render at about 60 Hz, then poll() on the X connection until the next frame is due (or
-// forever when nothing moves).
+// The X11 window: Xlib for the window and input, cairo for drawing into the frame buffer
+// (frame_buffer.cpp: an image in MIT-SHM shared memory where the server allows it, else in our
+// memory); keys go to the display-free KeyInput (key_input.hpp). One loop: drain XPending, run
+// the physics for the wall time that passed, render at about 60 Hz, then poll() on the X
+// connection until the next frame is due (or forever when nothing moves).
 // Our headers (Eigen) first: X.h defines macros such as Success that Eigen uses as names.
 #include "pinball/core/check.hpp"
 #include "pinball/core/stop_signals.hpp"
 #include "pinball/view/front_end.hpp"
+#include "pinball/view/key_input.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/sound_output.hpp"
@@ -20,48 +21,48 @@
 #include <X11/extensions/XShm.h>
 #include <X11/keysym.h>
 // clang-format on
-#include <cairo.h>
-#include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
-#include <sys/ipc.h>
-#include <sys/shm.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <deque>
-#include <initializer_list>
 #include <limits>
 #include <memory>
-#include <numbers>
-#include <set>
 #include <string>
 #include <vector>
+
+#include "frame_buffer.hpp"
+#include "window_icon.hpp"
 
 namespace pinball::view {
 
 namespace {
 
+// The key table's keysyms (key_bindings.hpp, written without X11) are X11's.
+static_assert(keysym::kSpace == XK_space && keysym::kPlus == XK_plus &&
+              keysym::kMinus == XK_minus && keysym::kPeriod == XK_period &&
+              keysym::kSlash == XK_slash && keysym::kEqual == XK_equal &&
+              keysym::kQuestion == XK_question && keysym::kUnderscore == XK_underscore &&
+              keysym::kA == XK_a && keysym::kH == XK_h && keysym::kM == XK_m &&
+              keysym::kN == XK_n && keysym::kP == XK_p && keysym::kT == XK_t &&
+              keysym::kV == XK_v && keysym::kX == XK_x && keysym::kZ == XK_z);
+static_assert(keysym::kBackSpace == XK_BackSpace && keysym::kReturn == XK_Return &&
+              keysym::kEscape == XK_Escape && keysym::kUp == XK_Up &&
+              keysym::kKpEnter == XK_KP_Enter && keysym::kKpAdd == XK_KP_Add &&
+              keysym::kKpSubtract == XK_KP_Subtract && keysym::kF1 == XK_F1 &&
+              keysym::kShiftL == XK_Shift_L && keysym::kShiftR == XK_Shift_R);
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// XShmAttach fails with BadAccess on a remote server; catch that instead of dying.
-bool g_x_error = false;
-int trap_errors(Display*, XErrorEvent*) {
-  g_x_error = true;
-  return 0;
 }
 
 // The connection to the X server broke (the server went away, or a client killed ours with
@@ -92,233 +93,6 @@ int on_x_error(Display* d, XErrorEvent* e) {
   return g_prev_error_handler ? g_prev_error_handler(d, e) : 0;
 }
 
-// The window's icon (_NET_WM_ICON), drawn with cairo as data/pinball.svg draws it (the
-// installed icon): a playfield with a bumper, two flippers and a ball, on a 128-unit square.
-void draw_icon(cairo_t* cr, int size) {
-  const double s = size / 128.0;
-  cairo_scale(cr, s, s);
-  auto rgb = [cr](unsigned v) {
-    cairo_set_source_rgb(cr, ((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0,
-                         (v & 0xff) / 255.0);
-  };
-  auto stop = [](cairo_pattern_t* p, double at, unsigned v) {
-    cairo_pattern_add_color_stop_rgb(p, at, ((v >> 16) & 0xff) / 255.0, ((v >> 8) & 0xff) / 255.0,
-                                     (v & 0xff) / 255.0);
-  };
-  // The playfield: straight sides, a round top (radius 48 about (64, 48)), purple to navy.
-  cairo_move_to(cr, 16, 120);
-  cairo_line_to(cr, 16, 48);
-  cairo_arc(cr, 64, 48, 48, std::numbers::pi, 2 * std::numbers::pi);
-  cairo_line_to(cr, 112, 120);
-  cairo_close_path(cr);
-  cairo_pattern_t* field = cairo_pattern_create_linear(0, 0, 0, 120);
-  stop(field, 0, 0x4b2a86);
-  stop(field, 1, 0x141a3c);
-  cairo_set_source(cr, field);
-  cairo_fill_preserve(cr);
-  cairo_pattern_destroy(field);
-  rgb(0xd8dce6);
-  cairo_set_line_width(cr, 5);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
-  // The bumper.
-  cairo_arc(cr, 64, 50, 13, 0, 2 * std::numbers::pi);
-  rgb(0xe8344a);
-  cairo_fill_preserve(cr);
-  rgb(0xf5c542);
-  cairo_set_line_width(cr, 4);
-  cairo_stroke(cr);
-  // The flippers.
-  rgb(0xff8a2a);
-  cairo_set_line_width(cr, 9);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_move_to(cr, 30, 92);
-  cairo_line_to(cr, 56, 106);
-  cairo_move_to(cr, 98, 92);
-  cairo_line_to(cr, 72, 106);
-  cairo_stroke(cr);
-  // The ball, lit from the upper left.
-  cairo_pattern_t* ball = cairo_pattern_create_radial(79.84, 73.12, 0, 79.84, 73.12, 12.6);
-  stop(ball, 0, 0xffffff);
-  stop(ball, 0.45, 0xc9ced8);
-  stop(ball, 1, 0x596070);
-  cairo_set_source(cr, ball);
-  cairo_arc(cr, 82, 76, 9, 0, 2 * std::numbers::pi);
-  cairo_fill(cr);
-  cairo_pattern_destroy(ball);
-}
-
-// _NET_WM_ICON's value: for each size, width, height, then width x height pixels as ARGB
-// (alpha in the high byte, not premultiplied), one per CARDINAL; Xlib takes format-32 data as
-// longs.
-std::vector<long> icon_property(std::initializer_list<int> sizes) {
-  std::vector<long> out;
-  for (const int size : sizes) {
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size, size);
-    cairo_t* cr = cairo_create(surface);
-    draw_icon(cr, size);
-    cairo_destroy(cr);
-    cairo_surface_flush(surface);
-    const unsigned char* data = cairo_image_surface_get_data(surface);
-    const int stride = cairo_image_surface_get_stride(surface);
-    out.push_back(size);
-    out.push_back(size);
-    for (int y = 0; y < size; ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
-      for (int x = 0; x < size; ++x) {
-        const std::uint32_t p = row[x];  // cairo: premultiplied ARGB in a native word
-        const std::uint32_t a = p >> 24;
-        auto un = [a](std::uint32_t c) {
-          return a == 0 ? 0u : std::min(255u, (c * 255 + a / 2) / a);
-        };
-        const std::uint32_t argb =
-            (a << 24) | (un((p >> 16) & 0xff) << 16) | (un((p >> 8) & 0xff) << 8) | un(p & 0xff);
-        out.push_back(static_cast<long>(argb));
-      }
-    }
-    cairo_surface_destroy(surface);
-  }
-  return out;
-}
-
-// The frame buffer: an XImage and a cairo surface over the same pixels.
-class FrameBuffer {
- public:
-  FrameBuffer(Display* dpy, Visual* visual, int depth, bool try_shm, int w, int h)
-      : dpy_(dpy), w_(w), h_(h) {
-    if (try_shm) create_shm(visual, depth);
-    if (!image_) create_plain(visual, depth);
-    surface_ =
-        cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(image_->data),
-                                            CAIRO_FORMAT_RGB24, w_, h_, image_->bytes_per_line);
-  }
-  ~FrameBuffer() {
-    cairo_surface_destroy(surface_);
-    XSync(dpy_, False);  // the server may still be reading the pixels
-    if (shm_) {
-      XShmDetach(dpy_, &info_);
-      XSync(dpy_, False);
-      image_->data = nullptr;
-      XDestroyImage(image_);
-      shmdt(info_.shmaddr);
-    } else {
-      std::free(image_->data);
-      image_->data = nullptr;
-      XDestroyImage(image_);
-    }
-  }
-  FrameBuffer(const FrameBuffer&) = delete;
-  FrameBuffer& operator=(const FrameBuffer&) = delete;
-
-  cairo_surface_t* surface() const { return surface_; }
-  int width() const { return w_; }
-  int height() const { return h_; }
-  bool shm() const { return shm_; }
-
-  // Sends the boxes of the image to the window. With shared memory the server reads our
-  // pixels later, so the last request asks for a completion event and wait_idle() must be
-  // called before drawing into the image again; XPutImage copies at once.
-  void put(::Window win, GC gc, const std::vector<IntBox>& boxes) {
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const IntBox& b = boxes[i];
-      if (b.w <= 0 || b.h <= 0) continue;
-      if (shm_) {
-        const bool last = i + 1 == boxes.size();
-        XShmPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
-                     static_cast<unsigned>(b.h), last ? True : False);
-        pending_ = pending_ || last;
-      } else {
-        XPutImage(dpy_, win, gc, image_, b.x, b.y, b.x, b.y, static_cast<unsigned>(b.w),
-                  static_cast<unsigned>(b.h));
-      }
-    }
-    XFlush(dpy_);
-  }
-  // The server reported that it has read the image (an XShmCompletionEvent).
-  void completed() { pending_ = false; }
-  // Waits (up to 0.2 s, then a round trip) until the server is done reading our pixels.
-  void wait_idle(int completion_type) {
-    if (!pending_) return;
-    const auto t0 = Clock::now();
-    XEvent ev;
-    while (pending_ && seconds_since(t0) < 0.2) {
-      if (XCheckTypedEvent(dpy_, completion_type, &ev)) {
-        pending_ = false;
-        break;
-      }
-      pollfd p{ConnectionNumber(dpy_), POLLIN, 0};
-      ::poll(&p, 1, 2);
-      XEventsQueued(dpy_, QueuedAfterReading);
-    }
-    if (pending_) XSync(dpy_, False);  // lost event: a round trip guarantees it is done
-    pending_ = false;
-  }
-
- private:
-  void create_shm(Visual* visual, int depth) {
-    XImage* img = XShmCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, nullptr,
-                                  &info_, static_cast<unsigned>(w_), static_cast<unsigned>(h_));
-    if (!img) return;
-    if (img->bits_per_pixel != 32 ||
-        img->bytes_per_line != cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_)) {
-      XDestroyImage(img);
-      return;
-    }
-    info_.shmid =
-        shmget(IPC_PRIVATE, static_cast<std::size_t>(img->bytes_per_line) * h_, IPC_CREAT | 0600);
-    if (info_.shmid < 0) {
-      XDestroyImage(img);
-      return;
-    }
-    info_.shmaddr = static_cast<char*>(shmat(info_.shmid, nullptr, 0));
-    if (info_.shmaddr == reinterpret_cast<char*>(-1)) {
-      shmctl(info_.shmid, IPC_RMID, nullptr);
-      XDestroyImage(img);
-      return;
-    }
-    img->data = info_.shmaddr;
-    info_.readOnly = False;
-    XSync(dpy_, False);
-    g_x_error = false;
-    auto* old = XSetErrorHandler(trap_errors);
-    const Bool ok = XShmAttach(dpy_, &info_);
-    XSync(dpy_, False);
-    XSetErrorHandler(old);
-    // Marked for removal now: it goes away when both sides detach, even if we crash.
-    shmctl(info_.shmid, IPC_RMID, nullptr);
-    if (!ok || g_x_error) {
-      img->data = nullptr;
-      XDestroyImage(img);
-      shmdt(info_.shmaddr);
-      return;
-    }
-    image_ = img;
-    shm_ = true;
-  }
-
-  void create_plain(Visual* visual, int depth) {
-    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, w_);
-    char* data = static_cast<char*>(std::calloc(static_cast<std::size_t>(stride) * h_, 1));
-    if (!data) throw std::runtime_error("out of memory for the frame buffer");
-    image_ = XCreateImage(dpy_, visual, static_cast<unsigned>(depth), ZPixmap, 0, data,
-                          static_cast<unsigned>(w_), static_cast<unsigned>(h_), 32, stride);
-    if (!image_) {
-      std::free(data);
-      throw std::runtime_error("XCreateImage failed");
-    }
-    // cairo's RGB24 is a native-endian 32-bit word; tell Xlib so it converts if needed.
-    const std::uint32_t probe = 1;
-    image_->byte_order = *reinterpret_cast<const unsigned char*>(&probe) == 1 ? LSBFirst : MSBFirst;
-  }
-
-  Display* dpy_;
-  int w_, h_;
-  XImage* image_ = nullptr;
-  XShmSegmentInfo info_{};
-  bool shm_ = false, pending_ = false;
-  cairo_surface_t* surface_ = nullptr;
-};
-
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -326,81 +100,6 @@ double percentile(std::vector<double> v, double p) {
   const auto lo = static_cast<std::size_t>(std::floor(idx));
   const auto hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (v[hi] - v[lo]) * (idx - static_cast<double>(lo));
-}
-
-enum class KeyAction {
-  kNone,
-  kLeft,
-  kRight,
-  kLaunch,
-  kNudgeLeft,
-  kNudgeRight,
-  kNudgeUp,
-  kPause,
-  kNewGame,
-  kNextTable,
-  kNextPlayer,
-  kFaster,
-  kSlower,
-  kOverlay,
-  kHelp,
-  kMute,
-  kVersus,
-  kQuit
-};
-
-KeyAction action_for(KeySym base, const char* text) {
-  switch (base) {
-    case XK_Shift_L:
-    case XK_z:
-      return KeyAction::kLeft;
-    case XK_Shift_R:
-    case XK_slash:
-      return KeyAction::kRight;
-    case XK_space:
-    case XK_Return:
-    case XK_KP_Enter:
-      return KeyAction::kLaunch;
-    case XK_x:
-      return KeyAction::kNudgeLeft;
-    case XK_period:
-      return KeyAction::kNudgeRight;
-    case XK_Up:
-      return KeyAction::kNudgeUp;
-    case XK_p:
-      return KeyAction::kPause;
-    case XK_n:
-      return KeyAction::kNewGame;
-    case XK_t:
-      return KeyAction::kNextTable;
-    case XK_a:
-      return KeyAction::kNextPlayer;
-    case XK_plus:
-    case XK_equal:
-    case XK_KP_Add:
-      return KeyAction::kFaster;
-    case XK_minus:
-    case XK_underscore:
-    case XK_KP_Subtract:
-      return KeyAction::kSlower;
-    case XK_h:
-      return KeyAction::kOverlay;
-    case XK_F1:
-    case XK_question:
-      return KeyAction::kHelp;
-    case XK_m:
-      return KeyAction::kMute;
-    case XK_v:
-      return KeyAction::kVersus;
-    case XK_Escape:
-      return KeyAction::kQuit;
-    default:
-      break;
-  }
-  if (text && std::strcmp(text, "+") == 0) return KeyAction::kFaster;
-  if (text && std::strcmp(text, "-") == 0) return KeyAction::kSlower;
-  if (text && std::strcmp(text, "?") == 0) return KeyAction::kHelp;
-  return KeyAction::kNone;
 }
 
 class X11FrontEnd {
@@ -638,8 +337,7 @@ class X11FrontEnd {
       case FocusOut:
         if (ev.xfocus.detail != NotifyInferior && ev.xfocus.mode != NotifyGrab) {
           sync_time();
-          held_.clear();
-          s_.focus_lost();
+          keys_.focus_lost();
           dirty_ = true;
         }
         break;
@@ -661,13 +359,7 @@ class X11FrontEnd {
         break;
     }
   }
-  bool side_held(KeyAction side) const {
-    for (const auto& [code, act] : held_) {
-      if (act == side) return true;
-    }
-    return false;
-  }
-
+  // A key event, translated for the key handler (KeyInput): the keysyms and text Xlib reads.
   void key(XEvent& ev) {
     const bool press = ev.type == KeyPress;
     const unsigned code = ev.xkey.keycode;
@@ -683,128 +375,23 @@ class X11FrontEnd {
     }
     sync_time();
     const auto made = Clock::now();
-    if (press) {
-      if (held_any(code)) return;  // autorepeat (detectable): the key is already down
-      char text[8] = {0};
-      KeySym sym = 0;
-      XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
-      const KeySym base = XLookupKeysym(&ev.xkey, 0);
-      if (s_.entering_initials()) {
-        initials_key(base, text);
-        held_.insert({code, KeyAction::kNone});
-        dirty_ = true;
-        return;
-      }
-      KeyAction a = action_for(base, nullptr);
-      // "?" is Shift+slash on many layouts: a flipper chord during play, help otherwise.
-      if (std::strcmp(text, "?") == 0 && !s_.game().ball_in_play()) a = KeyAction::kHelp;
-      if (a == KeyAction::kNone) a = action_for(sym, text);
-      held_.insert({code, a});
-      dirty_ = true;
-      switch (a) {
-        case KeyAction::kLeft:
-          s_.flipper_key(kLeft, true);
-          break;
-        case KeyAction::kRight:
-          s_.flipper_key(kRight, true);
-          break;
-        case KeyAction::kLaunch:
-          s_.launch_key();
-          break;
-        case KeyAction::kNudgeLeft:
-          s_.nudge_key(0);
-          break;
-        case KeyAction::kNudgeRight:
-          s_.nudge_key(1);
-          break;
-        case KeyAction::kNudgeUp:
-          s_.nudge_key(2);
-          break;
-        case KeyAction::kPause:
-          s_.toggle_pause();
-          break;
-        case KeyAction::kNewGame:
-          s_.new_game();
-          break;
-        case KeyAction::kNextTable:
-          s_.next_table();
-          break;
-        case KeyAction::kNextPlayer:
-          s_.next_player();
-          break;
-        case KeyAction::kFaster:
-          s_.faster();
-          break;
-        case KeyAction::kSlower:
-          s_.slower();
-          break;
-        case KeyAction::kOverlay:
-          s_.toggle_overlay();
-          break;
-        case KeyAction::kHelp:
-          s_.toggle_help();
-          break;
-        case KeyAction::kMute:
-          s_.toggle_mute();
-          break;
-        case KeyAction::kVersus:
-          s_.toggle_versus();
-          break;
-        case KeyAction::kQuit:
-          s_.quit_key();
-          break;
-        case KeyAction::kNone:
-          break;
-      }
-      set_title();
+    if (!press) {
+      if (keys_.release(code)) dirty_ = true;
       push_sound(made);
       return;
     }
-    KeyAction released = KeyAction::kNone;
-    for (auto it = held_.begin(); it != held_.end();) {
-      if (it->first == code) {
-        released = it->second;
-        it = held_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (released == KeyAction::kLaunch && !side_held(KeyAction::kLaunch)) {
-      s_.launch_release();
-      dirty_ = true;
-    }
-    if (released == KeyAction::kLeft && !side_held(KeyAction::kLeft)) {
-      s_.flipper_key(kLeft, false);
-      dirty_ = true;
-    }
-    if (released == KeyAction::kRight && !side_held(KeyAction::kRight)) {
-      s_.flipper_key(kRight, false);
-      dirty_ = true;
-    }
+    if (keys_.held(code)) return;  // autorepeat (detectable): the key is already down
+    char text[8] = {0};
+    KeySym sym = 0;
+    XLookupString(&ev.xkey, text, sizeof text - 1, &sym, nullptr);
+    const KeySym base = XLookupKeysym(&ev.xkey, 0);
+    const KeyInput::Effect effect = keys_.press(
+        KeyEvent{code, static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(sym), text});
+    if (effect == KeyInput::Effect::kNone) return;
+    dirty_ = true;
+    if (effect != KeyInput::Effect::kActed) return;
+    set_title();
     push_sound(made);
-  }
-
-  // A key while the initials of a new high game are typed: letters, Backspace, Enter; Esc
-  // leaves them out.
-  void initials_key(KeySym base, const char* text) {
-    if (base == XK_BackSpace) {
-      s_.initials_backspace();
-    } else if (base == XK_Return || base == XK_KP_Enter) {
-      s_.initials_done(true);
-    } else if (base == XK_Escape) {
-      s_.initials_done(false);
-    } else if (text[0] && !text[1] && std::isalpha(static_cast<unsigned char>(text[0]))) {
-      s_.initials_key(text[0]);
-    } else if (base >= XK_a && base <= XK_z) {
-      s_.initials_key(static_cast<char>('a' + (base - XK_a)));
-    }
-  }
-
-  bool held_any(unsigned code) const {
-    for (const auto& [c, a] : held_) {
-      if (c == code) return true;
-    }
-    return false;
   }
 
   void render(double now) {
@@ -894,7 +481,7 @@ class X11FrontEnd {
   std::unique_ptr<FrameBuffer> fb_;
   Renderer renderer_;
   std::unique_ptr<SoundOutput> sound_;
-  std::set<std::pair<unsigned, KeyAction>> held_;
+  KeyInput keys_{s_};
   Clock::time_point last_;
   std::uint64_t steps_ = 0, frames_ = 0;
   double physics_seconds_ = 0;

@@ -10,16 +10,17 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <map>
 
 #include "../test_tables.hpp"
 #include "child.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/game.hpp"
-#include "pinball/rl/agent.hpp"
-#include "pinball/rl/agent_controller.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
+#include "view_support.hpp"
 
 namespace pinball::view {
 namespace {
@@ -204,119 +205,41 @@ TEST(Renderer, StaticLayerIsBuiltOncePerSizeAndTable) {
   cairo_surface_destroy(b);
 }
 
-// Counts pixels that differ between two same-sized RGB24 surfaces.
-int differing_pixels(cairo_surface_t* a, cairo_surface_t* b) {
-  cairo_surface_flush(a);
-  cairo_surface_flush(b);
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  const int stride = cairo_image_surface_get_stride(a);
-  int n = 0;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
-    const auto* rb =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
-    for (int x = 0; x < w; ++x) n += (ra[x] & 0xffffff) != (rb[x] & 0xffffff);
-  }
-  return n;
-}
-
-// Where two same-sized surfaces differ: "x0,y0 .. x1,y1" (for failure messages).
-std::string where_they_differ(cairo_surface_t* a, cairo_surface_t* b) {
-  const int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
-  const int stride = cairo_image_surface_get_stride(a);
-  int x0 = w, y0 = h, x1 = -1, y1 = -1;
-  for (int y = 0; y < h; ++y) {
-    const auto* ra =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride);
-    const auto* rb =
-        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride);
-    for (int x = 0; x < w; ++x) {
-      if ((ra[x] & 0xffffff) == (rb[x] & 0xffffff)) continue;
-      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    }
-  }
-  return std::to_string(x0) + "," + std::to_string(y0) + " .. " + std::to_string(x1) + "," +
-         std::to_string(y1);
-}
-
 // Flail watched on these tables, seed 4 (the incremental-drawing tests).
 SessionOptions watching_flail(std::vector<std::string> tables) {
-  SessionOptions o;
-  o.tables = std::move(tables);
-  o.agents = {"flail"};
-  o.first_agent = "flail";
-  o.seed = 4;
-  o.make_controller = [](const std::string& name,
-                         const TableSpec& t) -> std::unique_ptr<Controller> {
-    return std::make_unique<AgentController>(make_agent(name, t), t);
-  };
-  return o;
+  return view_testing::flail_options(std::move(tables), 4);
 }
+
+// What an incremental-drawing test does to the session, by frame.
+using Script = std::map<int, std::function<void(Session&)>>;
 
 // Redrawing only the damaged boxes gives the same picture as redrawing everything, through
 // hits, popups, messages, ball ends, a person's flippers, pause, help and overlay.
 TEST(Renderer, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("composite"), shipped("single")}));
-  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  Renderer incremental, full;
-  full.set_full_redraw(true);
-  std::size_t partial_frames = 0, worst = 0;
-  const FrameStats stats{60, 1};
+  view_testing::TwoWayDrawing two(400, 800);
+  const Script script = {
+      {700, [](Session& s) { s.toggle_help(); }},
+      {705, [](Session& s) { s.toggle_help(); }},
+      {800, [](Session& s) { s.toggle_overlay(); }},
+      {810, [](Session& s) { s.toggle_overlay(); }},
+      {900, [](Session& s) { s.toggle_pause(); }},
+      {903, [](Session& s) { s.toggle_pause(); }},
+      {1200, [](Session& s) { s.next_table(); }},
+      {1500, [](Session& s) { s.next_player(); }},  // the person: the ball waits for Space
+      {1540, [](Session& s) { s.launch_key(); }},
+      {1560, [](Session& s) { s.flipper_key(kLeft, true); }},
+      {1600, [](Session& s) { s.flipper_key(kLeft, false); }},
+  };
   for (int frame = 0; frame < 2400; ++frame) {
-    switch (frame) {
-      case 700:
-        s.toggle_help();
-        break;
-      case 705:
-        s.toggle_help();
-        break;
-      case 800:
-        s.toggle_overlay();
-        break;
-      case 810:
-        s.toggle_overlay();
-        break;
-      case 900:
-        s.toggle_pause();
-        break;
-      case 903:
-        s.toggle_pause();
-        break;
-      case 1200:
-        s.next_table();
-        break;
-      case 1500:
-        s.next_player();
-        break;  // the person: the ball waits for Space
-      case 1540:
-        s.launch_key();
-        break;
-      case 1560:
-        s.flipper_key(kLeft, true);
-        break;
-      case 1600:
-        s.flipper_key(kLeft, false);
-        break;
-      default:
-        break;
-    }
+    if (const auto it = script.find(frame); it != script.end()) it->second(s);
     s.advance(1.0 / 60);
-    incremental.draw(inc, s, stats);
-    full.draw(ref, s, stats);
-    const auto& d = incremental.damage();
-    std::size_t area = 0;
-    for (const IntBox& b : d) area += static_cast<std::size_t>(b.w) * b.h;
-    if (area < 400u * 800u) ++partial_frames;
-    worst = std::max(worst, area);
+    two.draw(s);
     if (frame % 3 == 0 || frame > 1500) {
-      ASSERT_EQ(differing_pixels(inc, ref), 0) << "frame " << frame << ": " << s.status();
+      ASSERT_EQ(two.differing_pixels(), 0) << "frame " << frame << ": " << s.status();
     }
   }
-  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
-  cairo_surface_destroy(inc);
-  cairo_surface_destroy(ref);
+  EXPECT_GT(two.partial_frames(), 2000u) << "most frames redraw only part of the window";
 }
 
 TEST(Renderer, AHeldFlipperIsDrawnUp) {
@@ -674,72 +597,46 @@ TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
 // bumper and slingshot flashes, targets, lanes, lamps, the plunger, nudges and tilt.
 TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
   Session s(watching_flail({shipped("arcade")}));
-  cairo_surface_t* inc = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* ref = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  Renderer incremental, full;
-  full.set_full_redraw(true);
-  std::size_t partial_frames = 0;
+  view_testing::TwoWayDrawing two(400, 800);
   bool saw_pull = false, saw_tilt = false, saw_bonus = false;
-  const FrameStats stats{60, 1};
+  const auto nudge = [](int side) { return [side](Session& s) { s.nudge_key(side); }; };
+  const Script script = {
+      {700, [](Session& s) { s.toggle_help(); }},
+      {705, [](Session& s) { s.toggle_help(); }},
+      {900, [](Session& s) { s.toggle_pause(); }},
+      {903, [](Session& s) { s.toggle_pause(); }},
+      // The person, in a new game: the ball waits for Space (the skill lamps chase) whether or
+      // not the agent's ball had ended.
+      {1400,
+       [](Session& s) {
+         s.next_player();
+         s.new_game();
+       }},
+      {1500, [](Session& s) { s.launch_key(); }},      // pulling the plunger ...
+      {1540, [](Session& s) { s.launch_release(); }},  // ... and letting go
+      {1600, nudge(0)},                                // warnings, then tilt
+      {1602, nudge(1)},
+      {1604, nudge(0)},
+      {1606, nudge(1)},
+      {1700, [](Session& s) { s.flipper_key(kLeft, true); }},
+      {1720, [](Session& s) { s.flipper_key(kLeft, false); }},
+  };
   for (int frame = 0; frame < 2400; ++frame) {
-    switch (frame) {
-      case 700:
-        s.toggle_help();
-        break;
-      case 705:
-        s.toggle_help();
-        break;
-      case 900:
-        s.toggle_pause();
-        break;
-      case 903:
-        s.toggle_pause();
-        break;
-      case 1400:
-        s.next_player();  // the person, in a new game: the ball waits for Space (the skill
-        s.new_game();     // lamps chase) whether or not the agent's ball had ended
-        break;
-      case 1500:
-        s.launch_key();  // pulling the plunger ...
-        break;
-      case 1540:
-        s.launch_release();  // ... and letting go
-        break;
-      case 1600:
-      case 1602:
-      case 1604:
-      case 1606:
-        s.nudge_key(frame % 4 == 0 ? 0 : 1);  // warnings, then tilt
-        break;
-      case 1700:
-        s.flipper_key(kLeft, true);
-        break;
-      case 1720:
-        s.flipper_key(kLeft, false);
-        break;
-      default:
-        break;
-    }
+    if (const auto it = script.find(frame); it != script.end()) it->second(s);
     s.advance(1.0 / 60);
     saw_pull = saw_pull || s.plunger_pull() > 0;
     saw_tilt = saw_tilt || s.game().tilted();
     saw_bonus = saw_bonus || s.bonus_count().until > s.wall_time();
-    incremental.draw(inc, s, stats);
-    full.draw(ref, s, stats);
-    std::size_t area = 0;
-    for (const IntBox& b : incremental.damage()) area += static_cast<std::size_t>(b.w) * b.h;
-    if (area < 400u * 800u) ++partial_frames;
+    two.draw(s);
     if (frame % 3 == 0 || frame > 1390) {
-      ASSERT_EQ(differing_pixels(inc, ref), 0)
-          << "frame " << frame << " at " << where_they_differ(inc, ref) << ": " << s.status();
+      ASSERT_EQ(two.differing_pixels(), 0)
+          << "frame " << frame << " at " << two.where_they_differ() << ": " << s.status();
     }
   }
-  EXPECT_GT(partial_frames, 2000u) << "most frames redraw only part of the window";
+  EXPECT_GT(two.partial_frames(), 2000u) << "most frames redraw only part of the window";
   EXPECT_TRUE(saw_pull && saw_tilt && saw_bonus)
       << "the plunger, a tilt and a bonus count seen: pull " << saw_pull << ", tilt " << saw_tilt
       << ", bonus " << saw_bonus;
-  cairo_surface_destroy(inc);
-  cairo_surface_destroy(ref);
 }
 
 }  // namespace
