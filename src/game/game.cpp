@@ -77,8 +77,8 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
       }
     }
   }
-  progress_.assign(members_.size(), 0);
-  bank_pending_.assign(members_.size(), 0);
+  r_.progress.assign(members_.size(), 0);
+  r_.bank_pending.assign(members_.size(), 0);
   for (const LampSpec& l : t.lamps) {
     if (l.lit_by.kind == LampShows::Kind::kUnknown) {
       throw UserError("lamp '" + l.name + "' shows '" + l.shows + "', which is unknown");
@@ -88,7 +88,7 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
     }
     lamp_rules_.push_back(l.lit_by);
   }
-  lamps_.assign(lamp_rules_.size(), 0);
+  r_.lamps.assign(lamp_rules_.size(), 0);
   new_game(seed);
 }
 
@@ -118,78 +118,31 @@ void Game::find_members(const TableSpec& t) {
 
 void Game::new_game(std::uint64_t seed) {
   world_.reset(seed);
-  ball_ = 1;
-  over_ = false;
-  score_ = ball_score_ = 0;
-  ball_scores_.clear();
+  r_.ball = 1;
+  r_.over = false;
+  r_.score = r_.ball_score = 0;
+  r_.ball_scores.clear();
   events_.clear();
-  ticks_ = 0;
-  extra_earned_ = extra_pending_ = 0;
-  std::fill(progress_.begin(), progress_.end(), 0);
-  std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
-  any_bank_pending_ = false;
-  bonus_ = 0;
-  multiplier_ = 1;
-  saved_ = tilted_ = skill_open_ = false;
-  warnings_ = 0;
-  rolled_time_ = 0;
+  r_.ticks = 0;
+  r_.extra_earned = r_.extra_pending = 0;
+  std::fill(r_.progress.begin(), r_.progress.end(), 0);
+  std::fill(r_.bank_pending.begin(), r_.bank_pending.end(), 0);
+  r_.any_bank_pending = false;
+  r_.bonus = 0;
+  r_.multiplier = 1;
+  r_.saved = r_.tilted = r_.skill_open = false;
+  r_.warnings = 0;
+  r_.rolled_time = 0;
   update_lamps();
 }
 
-void Game::save(State& out) const {
-  world_.save(out.world);
-  out.ball = ball_;
-  out.over = over_;
-  out.last_end = last_end_;
-  out.score = score_;
-  out.ball_score = ball_score_;
-  out.ball_scores = ball_scores_;
-  out.progress = progress_;
-  out.bank_pending = bank_pending_;
-  out.any_bank_pending = any_bank_pending_;
-  out.lamps = lamps_;
-  out.ticks = ticks_;
-  out.bonus = bonus_;
-  out.multiplier = multiplier_;
-  out.saved = saved_;
-  out.skill_lane = skill_lane_;
-  out.skill_open = skill_open_;
-  out.warnings = warnings_;
-  out.tilted = tilted_;
-  out.last_nudge = last_nudge_;
-  out.rolled_time = rolled_time_;
-  out.extra_earned = extra_earned_;
-  out.extra_pending = extra_pending_;
-}
-
 void Game::restore(const State& s) {
-  if (s.progress.size() != progress_.size() || s.lamps.size() != lamps_.size() ||
-      s.bank_pending.size() != bank_pending_.size()) {
+  if (s.progress.size() != r_.progress.size() || s.lamps.size() != r_.lamps.size() ||
+      s.bank_pending.size() != r_.bank_pending.size()) {
     throw UserError("a snapshot of another table cannot be restored here");
   }
   world_.restore(s.world);
-  ball_ = s.ball;
-  over_ = s.over;
-  last_end_ = s.last_end;
-  score_ = s.score;
-  ball_score_ = s.ball_score;
-  ball_scores_ = s.ball_scores;
-  progress_ = s.progress;
-  bank_pending_ = s.bank_pending;
-  any_bank_pending_ = s.any_bank_pending;
-  lamps_ = s.lamps;
-  ticks_ = s.ticks;
-  bonus_ = s.bonus;
-  multiplier_ = s.multiplier;
-  saved_ = s.saved;
-  skill_lane_ = s.skill_lane;
-  skill_open_ = s.skill_open;
-  warnings_ = s.warnings;
-  tilted_ = s.tilted;
-  last_nudge_ = s.last_nudge;
-  rolled_time_ = s.rolled_time;
-  extra_earned_ = s.extra_earned;
-  extra_pending_ = s.extra_pending;
+  r_ = s;
   events_.clear();
 }
 
@@ -197,7 +150,7 @@ std::uint32_t Game::composite_state() const {
   std::uint32_t s = 0;
   int shift = 0;
   for (std::size_t g = 0; g < members_.size(); ++g) {
-    s |= progress_[g] << shift;
+    s |= r_.progress[g] << shift;
     shift += static_cast<int>(members_[g].size());
   }
   return s;
@@ -244,40 +197,40 @@ bool Game::advances_bonus(int body, std::uint32_t composite) const {
 bool Game::rollover_lit(int i) const {
   const int g = rollover_group_[static_cast<std::size_t>(i)];
   return g >= 0 &&
-         ((progress_[static_cast<std::size_t>(g)] >> rollover_bit_[static_cast<std::size_t>(i)]) &
+         ((r_.progress[static_cast<std::size_t>(g)] >> rollover_bit_[static_cast<std::size_t>(i)]) &
           1u);
 }
 
 bool Game::ball_save_on() const {
-  return world_.ball_in_play() && !saved_ && !tilted_ &&
+  return world_.ball_in_play() && !r_.saved && !r_.tilted &&
          world_.ball_time() < table().rules.ball_save;
 }
 
 void Game::log_input(Input::Kind kind, int arg, bool on, double strength) {
-  if (input_log_) input_log_->push_back(Input{ticks_, kind, arg, on, strength});
+  if (input_log_) input_log_->push_back(Input{r_.ticks, kind, arg, on, strength});
 }
 
 void Game::start_ball() {
   // The composite task is per ball: every group starts again, every drop target stands.
-  std::fill(progress_.begin(), progress_.end(), 0);
-  std::fill(bank_pending_.begin(), bank_pending_.end(), 0);
-  any_bank_pending_ = false;
+  std::fill(r_.progress.begin(), r_.progress.end(), 0);
+  std::fill(r_.bank_pending.begin(), r_.bank_pending.end(), 0);
+  r_.any_bank_pending = false;
   for (int i = 0; i < world_.drop_target_count(); ++i) world_.set_drop_target(i, true);
-  bonus_ = 0;
-  multiplier_ = 1;
-  saved_ = tilted_ = false;
-  warnings_ = 0;
-  last_nudge_ = -1e9;
+  r_.bonus = 0;
+  r_.multiplier = 1;
+  r_.saved = r_.tilted = false;
+  r_.warnings = 0;
+  r_.last_nudge = -1e9;
 }
 
 void Game::launch(double strength) {
   if (!waiting_for_launch()) return;
   log_input(Input::Kind::kLaunch, 0, false, strength);
-  ball_score_ = 0;
+  r_.ball_score = 0;
   start_ball();
   world_.launch(strength);
   const RulesSpec& rules = table().rules;
-  skill_open_ = false;
+  r_.skill_open = false;
   if (rules.skill_group >= 0) {
     // One lane of the skill-shot group is lit, chosen by the simulation's RNG (a table without
     // a skill shot draws nothing, so the paper's tables are untouched).
@@ -287,8 +240,8 @@ void Game::launch(double strength) {
         lanes.push_back(static_cast<int>(i));
       }
     }
-    skill_lane_ = lanes[static_cast<std::size_t>(world_.rng().below(lanes.size()))];
-    skill_open_ = true;
+    r_.skill_lane = lanes[static_cast<std::size_t>(world_.rng().below(lanes.size()))];
+    r_.skill_open = true;
   }
   Event& e = emit(EventKind::kLaunch);
   e.value = std::clamp(strength, 0.0, 1.0);
@@ -299,7 +252,7 @@ void Game::launch(double strength) {
 void Game::press(int side, bool up) {
   log_input(Input::Kind::kFlipper, side, up, 1);
   world_.clear_contacts();
-  if (up && tilted_) return;  // tilt: the flippers are dead for the rest of the ball
+  if (up && r_.tilted) return;  // tilt: the flippers are dead for the rest of the ball
   if (world_.flipper_up(side) != up) {
     Event& e = emit(EventKind::kFlipper);
     e.index = side;
@@ -309,8 +262,8 @@ void Game::press(int side, bool up) {
     if (const int lc = table().rules.lane_group; up && lc >= 0) {
       const auto g = static_cast<std::size_t>(lc);
       const auto n = static_cast<std::uint32_t>(members_[g].size());
-      const std::uint32_t all = (1u << n) - 1, p = progress_[g];
-      progress_[g] =
+      const std::uint32_t all = (1u << n) - 1, p = r_.progress[g];
+      r_.progress[g] =
           side == kLeft ? (((p >> 1) | (p << (n - 1))) & all) : (((p << 1) | (p >> (n - 1))) & all);
     }
   }
@@ -324,7 +277,7 @@ void Game::press(int side, bool up) {
 
 void Game::nudge(int direction) {
   const NudgeSpec& n = table().nudge;
-  if (n.speed <= 0 || !world_.ball_in_play() || tilted_ || direction < 0 || direction > 2) return;
+  if (n.speed <= 0 || !world_.ball_in_play() || r_.tilted || direction < 0 || direction > 2) return;
   log_input(Input::Kind::kNudge, direction, false, 1);
   const Vec2 dv =
       direction == 0 ? Vec2(n.speed, 0) : (direction == 1 ? Vec2(-n.speed, 0) : Vec2(0, n.speed));
@@ -335,18 +288,18 @@ void Game::nudge(int direction) {
     e.at = world_.ball_position();
   }
   const double now = world_.ball_time();
-  if (now - last_nudge_ < n.window) {
-    ++warnings_;
-    if (warnings_ > n.warnings) {
-      tilted_ = true;
-      skill_open_ = false;  // no lane scores now: no skill shot to make either
+  if (now - r_.last_nudge < n.window) {
+    ++r_.warnings;
+    if (r_.warnings > n.warnings) {
+      r_.tilted = true;
+      r_.skill_open = false;  // no lane scores now: no skill shot to make either
       for (int s = 0; s < 2; ++s) world_.set_flipper(s, false);
       emit(EventKind::kTilt);
     } else {
-      emit(EventKind::kTiltWarning).index = warnings_;
+      emit(EventKind::kTiltWarning).index = r_.warnings;
     }
   }
-  last_nudge_ = now;
+  r_.last_nudge = now;
   update_lamps();
 }
 
@@ -354,26 +307,26 @@ void Game::step() {
   if (!world_.ball_in_play()) return;
   if (!world_.contacts().empty() || !world_.rollovers_entered().empty()) world_.clear_contacts();
   world_.step();
-  ++ticks_;
+  ++r_.ticks;
   if (!world_.contacts().empty()) score_contacts();
   if (!world_.rollovers_entered().empty() || !world_.contacts().empty()) score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
   if (world_.ball_in_play() && rolled_back()) {
-    rolled_time_ += world_.ball_time();
-    if (rolled_time_ >= world_.time_limit()) {
+    r_.rolled_time += world_.ball_time();
+    if (r_.rolled_time >= world_.time_limit()) {
       // Plunge after plunge rolled back until the ball's time ran out: it ends as a timeout.
       finish_ball(BallEnd::kTimeout);
     } else {
       // The plunge did not get the ball out of the shooter lane: it waits to be launched
       // again, as on a real machine (not a lost ball).
       world_.remove_ball();
-      skill_open_ = false;
+      r_.skill_open = false;
       emit(EventKind::kRearm).at = table().launcher.position;
     }
   }
   if (world_.ball_in_play()) {
-    if (skill_open_ && world_.ball_time() > table().rules.skill_window) skill_open_ = false;
-    if (any_bank_pending_) stand_up_banks();
+    if (r_.skill_open && world_.ball_time() > table().rules.skill_window) r_.skill_open = false;
+    if (r_.any_bank_pending) stand_up_banks();
   }
   if (!lamp_rules_.empty()) update_lamps();
 }
@@ -384,54 +337,55 @@ bool Game::rolled_back() const {
 }
 
 void Game::award(int points, int bonus) {
-  score_ += points;
-  ball_score_ += points;
-  bonus_ += bonus;
+  r_.score += points;
+  r_.ball_score += points;
+  r_.bonus += bonus;
 }
 
 void Game::mark(int group, int bit, const Vec2& at) {
   const auto g = static_cast<std::size_t>(group);
-  progress_[g] |= 1u << bit;
+  r_.progress[g] |= 1u << bit;
   const std::size_t n = members_[g].size();
   const std::uint32_t all = n == 32 ? ~0u : (1u << n) - 1;
-  if (progress_[g] == all) pay(group, at);
+  if (r_.progress[g] == all) pay(group, at);
 }
 
 void Game::pay(int group, const Vec2& at) {
   const auto g = static_cast<std::size_t>(group);
   const BonusSpec& b = table().bonuses[g];
   const RulesSpec& rules = table().rules;
-  score_ += b.points;
-  ball_score_ += b.points;
-  progress_[g] = 0;
+  r_.score += b.points;
+  r_.ball_score += b.points;
+  r_.progress[g] = 0;
   {
     Event& e = emit(EventKind::kBonus);
     e.points = b.points;
     e.group = group;
     e.at = at;
   }
-  if (b.multiplier > 0 && multiplier_ < rules.max_multiplier) {
-    multiplier_ = std::min(rules.max_multiplier, multiplier_ + b.multiplier);
+  if (b.multiplier > 0 && r_.multiplier < rules.max_multiplier) {
+    r_.multiplier = std::min(rules.max_multiplier, r_.multiplier + b.multiplier);
     Event& e = emit(EventKind::kMultiplier);
-    e.index = multiplier_;
+    e.index = r_.multiplier;
     e.at = at;
   }
-  if (b.extra_ball && extra_earned_ < rules.max_extra_balls) {
-    ++extra_earned_;
-    ++extra_pending_;
+  if (b.extra_ball && r_.extra_earned < rules.max_extra_balls) {
+    ++r_.extra_earned;
+    ++r_.extra_pending;
     emit(EventKind::kExtraBall).at = at;
   }
   for (const Member& m : members_[g]) {
-    if (m.drop >= 0) bank_pending_[g] = any_bank_pending_ = true;  // stand_up_banks() raises them
+    if (m.drop >= 0)
+      r_.bank_pending[g] = r_.any_bank_pending = true;  // stand_up_banks() raises them
   }
 }
 
 // A completed bank stands up again, target by target, as soon as the ball is clear of each.
 void Game::stand_up_banks() {
-  if (!any_bank_pending_) return;
-  any_bank_pending_ = false;
+  if (!r_.any_bank_pending) return;
+  r_.any_bank_pending = false;
   for (std::size_t g = 0; g < members_.size(); ++g) {
-    if (!bank_pending_[g]) continue;
+    if (!r_.bank_pending[g]) continue;
     bool all = true;
     for (const Member& m : members_[g]) {
       if (m.drop < 0 || world_.drop_target_up(m.drop)) continue;
@@ -445,10 +399,10 @@ void Game::stand_up_banks() {
       }
     }
     if (all) {
-      bank_pending_[g] = 0;
+      r_.bank_pending[g] = 0;
       emit(EventKind::kBankReset).index = static_cast<int>(g);
     } else {
-      any_bank_pending_ = true;
+      r_.any_bank_pending = true;
     }
   }
 }
@@ -469,7 +423,7 @@ void Game::score_contacts() {
     const bool drop = b.kind == Body::Kind::kDropTarget;
     // Tilted: the playfield is dead for the rest of the ball (no points, no targets down, no
     // progress), as on a real machine; the ball still bounces, and is heard.
-    if (tilted_ || c.normal_speed < hit_speed || (b.points <= 0 && !drop) ||
+    if (r_.tilted || c.normal_speed < hit_speed || (b.points <= 0 && !drop) ||
         (drop && !world_.drop_target_up(b.index))) {
       Event& e = emit(EventKind::kContact);
       e.body = c.body;
@@ -492,7 +446,7 @@ void Game::score_contacts() {
     const auto g = static_cast<std::size_t>(b.group);
     const auto& m = members_[g];
     for (std::size_t i = 0; i < m.size(); ++i) {
-      if (m[i].body == c.body && advances_group(b.group, static_cast<int>(i), progress_[g])) {
+      if (m[i].body == c.body && advances_group(b.group, static_cast<int>(i), r_.progress[g])) {
         mark(b.group, static_cast<int>(i), c.point);
       }
     }
@@ -500,8 +454,8 @@ void Game::score_contacts() {
 }
 
 void Game::score_rollovers() {
-  if (world_.rollovers_entered().empty() || tilted_) {  // tilted: no lane scores either
-    if (!world_.contacts().empty() || tilted_) world_.clear_contacts();
+  if (world_.rollovers_entered().empty() || r_.tilted) {  // tilted: no lane scores either
+    if (!world_.contacts().empty() || r_.tilted) world_.clear_contacts();
     return;
   }
   for (int i : world_.rollovers_entered()) {
@@ -514,13 +468,13 @@ void Game::score_rollovers() {
       e.group = rollover_group_[static_cast<std::size_t>(i)];
       e.at = r.centre;
     }
-    if (skill_open_) {
+    if (r_.skill_open) {
       // Only the launch's first rollover can make the skill shot.
-      skill_open_ = false;
-      if (i == skill_lane_) {
+      r_.skill_open = false;
+      if (i == r_.skill_lane) {
         const int pts = table().rules.skill_points;
-        score_ += pts;
-        ball_score_ += pts;
+        r_.score += pts;
+        r_.ball_score += pts;
         Event& e = emit(EventKind::kSkillShot);
         e.points = pts;
         e.index = i;
@@ -529,7 +483,7 @@ void Game::score_rollovers() {
     }
     const int g = rollover_group_[static_cast<std::size_t>(i)];
     const int bit = g >= 0 ? rollover_bit_[static_cast<std::size_t>(i)] : -1;
-    if (g >= 0 && advances_group(g, bit, progress_[static_cast<std::size_t>(g)])) {
+    if (g >= 0 && advances_group(g, bit, r_.progress[static_cast<std::size_t>(g)])) {
       mark(g, bit, r.centre);
     }
   }
@@ -548,23 +502,23 @@ void Game::update_lamps() {
         on = ball_save_on();
         break;
       case LampShows::Kind::kExtraBall:
-        on = extra_pending_ > 0;
+        on = r_.extra_pending > 0;
         break;
       case LampShows::Kind::kTilt:
-        on = tilted_ && !over_;  // GAME OVER does not show a TILT (issue 29, bug 6)
+        on = r_.tilted && !r_.over;  // GAME OVER does not show a TILT (issue 29, bug 6)
         break;
       case LampShows::Kind::kMultiplier:
-        on = multiplier_ >= r.multiplier;
+        on = r_.multiplier >= r.multiplier;
         break;
       case LampShows::Kind::kMember:
-        on = (progress_[static_cast<std::size_t>(r.member.group)] >> r.member.bit) & 1u;
+        on = (r_.progress[static_cast<std::size_t>(r.member.group)] >> r.member.bit) & 1u;
         break;
       case LampShows::Kind::kSkill:
-        on = skill_open_ && skill_lane_ == r.rollover;
+        on = r_.skill_open && r_.skill_lane == r.rollover;
         break;
     }
-    if (on != (lamps_[i] != 0)) {
-      lamps_[i] = on ? 1 : 0;
+    if (on != (r_.lamps[i] != 0)) {
+      r_.lamps[i] = on ? 1 : 0;
       Event& e = emit(EventKind::kLamp);
       e.index = static_cast<int>(i);
       e.on = on;
@@ -582,10 +536,10 @@ Event& Game::emit(EventKind kind) {
 
 void Game::finish_ball(BallEnd why) {
   const RulesSpec& rules = table().rules;
-  if (why == BallEnd::kDrained && !saved_ && !tilted_ && world_.ball_time() < rules.ball_save) {
+  if (why == BallEnd::kDrained && !r_.saved && !r_.tilted && world_.ball_time() < rules.ball_save) {
     // The ball saver: the drained ball is put back into play at once (an automatic plunge);
     // the ball, its score and its progress go on.
-    saved_ = true;
+    r_.saved = true;
     emit(EventKind::kBallSaved).at = world_.ball_position();
     // The player's buttons are still held: their flippers stay up (issue 29, bug 1).
     const bool held[2] = {world_.flipper_up(kLeft), world_.flipper_up(kRight)};
@@ -599,36 +553,36 @@ void Game::finish_ball(BallEnd why) {
     e.at = world_.ball_position();
     return;
   }
-  if (!tilted_ && bonus_ > 0) {
+  if (!r_.tilted && r_.bonus > 0) {
     // The end-of-ball bonus, times its multiplier (lost to a tilt, as on real machines).
-    const std::int64_t total = bonus_ * multiplier_;
-    score_ += total;
-    ball_score_ += total;
+    const std::int64_t total = r_.bonus * r_.multiplier;
+    r_.score += total;
+    r_.ball_score += total;
     Event& e = emit(EventKind::kEndBonus);
     e.points = static_cast<int>(total);
-    e.index = multiplier_;
-    e.value = static_cast<double>(bonus_);
+    e.index = r_.multiplier;
+    e.value = static_cast<double>(r_.bonus);
   }
-  last_end_ = why;
-  ball_scores_.push_back(ball_score_);
+  r_.last_end = why;
+  r_.ball_scores.push_back(r_.ball_score);
   {
     Event& e = emit(EventKind::kBallEnd);
-    e.points = static_cast<int>(ball_score_);
+    e.points = static_cast<int>(r_.ball_score);
     e.end = why;
     e.at = world_.ball_position();
   }
   world_.remove_ball();  // the RNG stream runs on, so later balls differ
-  skill_open_ = false;
-  rolled_time_ = 0;
-  if (extra_pending_ > 0) {
-    --extra_pending_;  // shoot again: the same ball number once more
-  } else if (ball_ >= balls_per_game_) {
-    over_ = true;
+  r_.skill_open = false;
+  r_.rolled_time = 0;
+  if (r_.extra_pending > 0) {
+    --r_.extra_pending;  // shoot again: the same ball number once more
+  } else if (r_.ball >= balls_per_game_) {
+    r_.over = true;
     Event& e = emit(EventKind::kGameOver);
-    e.points = static_cast<int>(score_);
+    e.points = static_cast<int>(r_.score);
     e.end = why;
   } else {
-    ++ball_;
+    ++r_.ball;
   }
 }
 

@@ -84,21 +84,21 @@ class Game {
   // (or gives it back, while the ball saver is on).
   void step();
 
-  bool waiting_for_launch() const { return !over_ && !world_.has_ball(); }
+  bool waiting_for_launch() const { return !r_.over && !world_.has_ball(); }
   bool ball_in_play() const { return world_.ball_in_play(); }
-  bool game_over() const { return over_; }
-  std::int64_t score() const { return score_; }
-  std::int64_t ball_score() const { return ball_score_; }
-  BallEnd last_ball_end() const { return last_end_; }  // why the latest ball ended
-  int ball_number() const { return ball_; }            // 1-based, current or last ball
+  bool game_over() const { return r_.over; }
+  std::int64_t score() const { return r_.score; }
+  std::int64_t ball_score() const { return r_.ball_score; }
+  BallEnd last_ball_end() const { return r_.last_end; }  // why the latest ball ended
+  int ball_number() const { return r_.ball; }            // 1-based, current or last ball
   int balls_per_game() const { return balls_per_game_; }
-  const std::vector<std::int64_t>& ball_scores() const { return ball_scores_; }
+  const std::vector<std::int64_t>& ball_scores() const { return r_.ball_scores; }
   // Physics steps of this game so far (the clock of replays).
-  std::uint64_t ticks() const { return ticks_; }
+  std::uint64_t ticks() const { return r_.ticks; }
 
   // Members of bonus group g struck (obstacles), down (drop targets) or lit (rollovers) since
   // the group last paid (bit i = i-th member: obstacles, drop targets, rollovers, file order).
-  std::uint32_t group_progress(int g) const { return progress_[static_cast<std::size_t>(g)]; }
+  std::uint32_t group_progress(int g) const { return r_.progress[static_cast<std::size_t>(g)]; }
   // All groups' progress packed (group 0 in the low bits), for agents' composite state.
   std::uint32_t composite_state() const;
   // The bit of composite_state() that body `body` sets when struck, or -1 if none.
@@ -121,43 +121,52 @@ class Game {
 
   // The rules' state (docs/tables.md): the end-of-ball bonus so far and its multiplier, the
   // ball saver, the skill shot, extra balls, tilt.
-  std::int64_t end_bonus() const { return bonus_; }
-  int multiplier() const { return multiplier_; }
+  std::int64_t end_bonus() const { return r_.bonus; }
+  int multiplier() const { return r_.multiplier; }
   bool ball_save_on() const;
-  int skill_lane() const { return skill_open_ ? skill_lane_ : -1; }  // rollover index or -1
-  int extra_balls_pending() const { return extra_pending_; }
-  int tilt_warnings() const { return warnings_; }
-  bool tilted() const { return tilted_; }
+  int skill_lane() const { return r_.skill_open ? r_.skill_lane : -1; }  // rollover index or -1
+  int extra_balls_pending() const { return r_.extra_pending; }
+  int tilt_warnings() const { return r_.warnings; }
+  bool tilted() const { return r_.tilted; }
   // Lamp i (TableSpec::lamps) is lit.
-  bool lamp_lit(int i) const { return lamps_[static_cast<std::size_t>(i)] != 0; }
+  bool lamp_lit(int i) const { return r_.lamps[static_cast<std::size_t>(i)] != 0; }
 
   // A snapshot of the whole game: the World's (World::State) and the rules' state (score,
   // balls, bonus groups, lamps, ball saver, skill shot, tilt, extra balls, the tick clock).
   // Restoring it into a Game of the same table (jitter may differ) continues exactly as this
   // one would. Events are a report, not state: restore() clears them. The input log is not
   // part of it either.
-  struct State {
-    World::State world;
+  // The rules' state, one value: what the game adds to the World's.
+  struct Rules {
     int ball = 1;
     bool over = false;
     BallEnd last_end = BallEnd::kInPlay;
     std::int64_t score = 0, ball_score = 0;
     std::vector<std::int64_t> ball_scores;
     std::vector<std::uint32_t> progress;
-    std::vector<std::uint8_t> bank_pending;
+    std::vector<std::uint8_t> bank_pending;  // per group: drop targets waiting to stand up
     bool any_bank_pending = false;
     std::vector<std::uint8_t> lamps;
     std::uint64_t ticks = 0;
+    // Per ball.
     std::int64_t bonus = 0;
     int multiplier = 1;
-    bool saved = false;
+    bool saved = false;  // the ball saver was used on this ball
     int skill_lane = -1;
     bool skill_open = false;
     int warnings = 0;
     bool tilted = false;
     double last_nudge = -1e9;
+    // The ball clock of this ball's plunges that rolled back: they count against its time
+    // limit, so a plunger that can never get the ball out ends it (a timeout), never
+    // relaunches forever.
     double rolled_time = 0;
+    // Per game.
     int extra_earned = 0, extra_pending = 0;
+    bool operator==(const Rules&) const = default;
+  };
+  struct State : Rules {
+    World::State world;
     bool operator==(const State&) const = default;
   };
   State snapshot() const {
@@ -165,7 +174,11 @@ class Game {
     save(s);
     return s;
   }
-  void save(State& out) const;  // snapshot() into an existing State, reusing its buffers
+  // snapshot() into an existing State, reusing its buffers: two assignments.
+  void save(State& out) const {
+    static_cast<Rules&>(out) = r_;
+    world_.save(out.world);
+  }
   // Throws UserError for a snapshot of a table with other groups or lamps.
   void restore(const State& s);
 
@@ -201,35 +214,14 @@ class Game {
 
   World world_;
   int balls_per_game_;
-  int ball_ = 1;
-  bool over_ = false;
-  BallEnd last_end_ = BallEnd::kInPlay;
-  std::int64_t score_ = 0, ball_score_ = 0;
-  std::vector<std::int64_t> ball_scores_;
-  std::vector<std::vector<Member>> members_;  // per group
-  std::vector<std::uint32_t> progress_;
-  std::vector<std::uint8_t> bank_pending_;  // per group: drop targets waiting to stand up
-  bool any_bank_pending_ = false;
+  Rules r_;
+  // Made once from the table (the resolved TableSpec): not state.
+  std::vector<std::vector<Member>> members_;        // per group
   std::vector<int> rollover_group_, rollover_bit_;  // per rollover
   std::vector<LampShows> lamp_rules_;               // per lamp: what lights it
-  std::vector<std::uint8_t> lamps_;
+  // Reports, not state.
   std::vector<Event> events_;
-  std::uint64_t ticks_ = 0;
   std::vector<Input>* input_log_ = nullptr;
-  // Per ball.
-  std::int64_t bonus_ = 0;
-  int multiplier_ = 1;
-  bool saved_ = false;  // the ball saver was used on this ball
-  int skill_lane_ = -1;
-  bool skill_open_ = false;
-  int warnings_ = 0;
-  bool tilted_ = false;
-  double last_nudge_ = -1e9;
-  // The ball clock of this ball's plunges that rolled back: they count against its time limit,
-  // so a plunger that can never get the ball out ends it (a timeout), never relaunches forever.
-  double rolled_time_ = 0;
-  // Per game.
-  int extra_earned_ = 0, extra_pending_ = 0;
 };
 
 }  // namespace pinball
