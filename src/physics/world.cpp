@@ -362,6 +362,46 @@ World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
   return f;
 }
 
+namespace {
+
+// Gravity projected onto what the holding contacts (normals hold[0..holds-1]) allow: all of
+// it, its part along one of them, or none (a ball wedged in a corner).
+[[gnu::always_inline]] inline Vec2 held_gravity(const Vec2& g, const Vec2 (&hold)[2], int holds) {
+  if (holds == 0) return g;
+  const double a0 = g.dot(hold[0]);
+  if (holds == 1) return a0 < 0 ? Vec2(g - hold[0] * a0) : g;
+  const double a1 = g.dot(hold[1]);
+  const Vec2 p0 = g - hold[0] * a0, p1 = g - hold[1] * a1;
+  if (a0 >= 0 && a1 >= 0) return g;
+  if (a0 < 0 && p0.dot(hold[1]) >= 0) return p0;
+  if (a1 < 0 && p1.dot(hold[0]) >= 0) return p1;
+  return Vec2(0, 0);
+}
+
+// A new holding contact of normal `n` for a ball of velocity `v` (already without speed into
+// it): the same surface again replaces the last; one the ball leaves the previous contact for
+// holds alone; else both hold, and a ball pressed into both (a wedge) stops.
+[[gnu::always_inline]] inline void add_hold(const Vec2& n, Vec2& v, Vec2 (&hold)[2], int& holds) {
+  if (holds > 0 && std::abs(n.dot(hold[holds - 1])) > 1 - 1e-9) {
+    hold[holds - 1] = n;  // the same surface again
+    return;
+  }
+  const Vec2 prev = holds > 0 ? hold[holds - 1] : Vec2(0, 0);
+  const double along_prev = v.dot(prev);
+  if (holds > 0 && along_prev > 1e-12) {
+    hold[0] = n;  // it leaves the previous contact: only this one holds
+    holds = 1;
+    return;
+  }
+  if (holds > 0) v = Vec2(0, 0);  // pressed into both: a wedge stops it
+  hold[0] = prev;
+  hold[1] = n;
+  if (holds == 0) hold[0] = n;
+  holds = holds == 0 ? 1 : 2;
+}
+
+}  // namespace
+
 // The ball's flight within a step is the exact parabola of constant acceleration, followed
 // piece by piece: over the time T left, the ball moves on the chord p + w t with w = v + a T/2
 // (which ends exactly where the parabola does), its velocity being v + a t. Each contact is
@@ -432,42 +472,9 @@ void World::advance(double duration, bool gravity) {
       // Held: no speed into the contact, nor away from it (a ball that would be back within
       // the step keeps none of a small separation, so holding never adds energy).
       s_.v -= n * s_.v.dot(n);
-      if (holds > 0 && std::abs(n.dot(hold[holds - 1])) > 1 - 1e-9) {
-        hold[holds - 1] = n;  // the same surface again
-      } else {
-        const Vec2 prev = holds > 0 ? hold[holds - 1] : Vec2(0, 0);
-        const double along_prev = s_.v.dot(prev);
-        if (holds > 0 && along_prev > 1e-12) {
-          hold[0] = n;  // it leaves the previous contact: only this one holds
-          holds = 1;
-        } else {
-          if (holds > 0) s_.v = Vec2(0, 0);  // pressed into both: a wedge stops it
-          hold[0] = prev;
-          hold[1] = n;
-          if (holds == 0) hold[0] = n;
-          holds = holds == 0 ? 1 : 2;
-        }
-      }
+      add_hold(n, s_.v, hold, holds);
     }
-    if (holds == 0) {
-      acc = g;
-    } else {
-      const double a0 = g.dot(hold[0]);
-      if (holds == 1) {
-        acc = a0 < 0 ? Vec2(g - hold[0] * a0) : g;
-      } else {
-        const double a1 = g.dot(hold[1]);
-        const Vec2 p0 = g - hold[0] * a0, p1 = g - hold[1] * a1;
-        if (a0 >= 0 && a1 >= 0)
-          acc = g;
-        else if (a0 < 0 && p0.dot(hold[1]) >= 0)
-          acc = p0;
-        else if (a1 < 0 && p1.dot(hold[0]) >= 0)
-          acc = p1;
-        else
-          acc = Vec2(0, 0);
-      }
-    }
+    acc = held_gravity(g, hold, holds);
   }
 }
 
