@@ -697,34 +697,30 @@ void World::push_out_of_everything() {
   // The flipper at its new pose must not contain the ball; nor may anything else.
   const double r = scene_->spec.ball_radius;
   double pushed = 0;
+  bool moved = false;
+  // Out along `n` by the overlap -d (and a nanometre), with no speed left into the surface.
+  auto push = [&](const Vec2& n, double d) {
+    s_.p += n * (-d + 1e-9);
+    const double vn = s_.v.dot(n);
+    if (vn < 0) s_.v -= n * vn;
+    moved = true;
+    pushed += -d;
+  };
   for (int round = 0; round < 4; ++round) {
-    bool moved = false;
+    moved = false;
     for (int s = 0; s < 2; ++s) {
       const FlipperSpec& f = scene_->spec.flippers[s];
       Vec2 n;
       const double d = flipper_distance(s_.p, f.pivot, f.length, f.base_radius, f.tip_radius,
                                         pose_[s].axis, &n) -
                        r;
-      if (d < 0) {
-        s_.p += n * (-d + 1e-9);
-        const double vn = s_.v.dot(n);
-        if (vn < 0) s_.v -= n * vn;
-        moved = true;
-        pushed += -d;
-      }
+      if (d < 0) push(n, d);
     }
     for (std::size_t i = 0; i < scene_->drop_shapes.size(); ++i) {
       if (!s_.drop_up[i]) continue;
       const Shape& sh = scene_->drop_shapes[i];
       const double d = signed_distance(s_.p, sh) - r;
-      if (d < 0) {
-        const Vec2 n = surface_normal(s_.p, sh);
-        s_.p += n * (-d + 1e-9);
-        const double vn = s_.v.dot(n);
-        if (vn < 0) s_.v -= n * vn;
-        moved = true;
-        pushed += -d;
-      }
+      if (d < 0) push(surface_normal(s_.p, sh), d);
     }
     // A ball whose clearance cell has a positive bound overlaps no static shape (a path of
     // length 0 is then clear of them all): nothing to test.
@@ -736,14 +732,7 @@ void World::push_out_of_everything() {
       const Box& b = scene_->boxes[i];
       if (s_.p.x() > b.x1 || s_.p.x() < b.x0 || s_.p.y() > b.y1 || s_.p.y() < b.y0) continue;
       const double d = signed_distance(s_.p, sh) - r;
-      if (d < 0) {
-        const Vec2 n = surface_normal(s_.p, sh);
-        s_.p += n * (-d + 1e-9);
-        const double vn = s_.v.dot(n);
-        if (vn < 0) s_.v -= n * vn;
-        moved = true;
-        pushed += -d;
-      }
+      if (d < 0) push(surface_normal(s_.p, sh), d);
     }
     if (moved) note();
     if (!moved) break;
