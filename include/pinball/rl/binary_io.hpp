@@ -48,31 +48,11 @@ class BinaryReader {
   BinaryReader(const char* data, std::size_t size, std::string what)
       : data_(data), size_(size), what_(std::move(what)) {}
 
-  std::uint8_t u8() {
-    std::uint8_t v;
-    raw(&v, 1);
-    return v;
-  }
-  std::uint32_t u32() {
-    std::uint32_t v;
-    raw(&v, 4);
-    return v;
-  }
-  std::uint64_t u64() {
-    std::uint64_t v;
-    raw(&v, 8);
-    return v;
-  }
-  std::int64_t i64() {
-    std::int64_t v;
-    raw(&v, 8);
-    return v;
-  }
-  double f64() {
-    double v;
-    raw(&v, 8);
-    return v;
-  }
+  std::uint8_t u8() { return number<std::uint8_t>(); }
+  std::uint32_t u32() { return number<std::uint32_t>(); }
+  std::uint64_t u64() { return number<std::uint64_t>(); }
+  std::int64_t i64() { return number<std::int64_t>(); }
+  double f64() { return number<double>(); }
   std::string str(std::size_t max = 1 << 20) {
     const std::uint64_t n = u64();
     if (n > max || n > remaining()) fail("string length " + std::to_string(n));
@@ -100,6 +80,14 @@ class BinaryReader {
   }
 
  private:
+  // A number of type T, in the file's (little-endian) byte order.
+  template <class T>
+  T number() {
+    T v;
+    raw(&v, sizeof v);
+    return v;
+  }
+
   const char* data_;
   std::size_t size_;
   std::size_t pos_ = 0;
