@@ -250,6 +250,9 @@ add_executable(pinball
   src/app/cmd_plot.cpp
   src/app/cmd_compare.cpp
   src/app/cmd_experiment.cpp
+  src/app/cmd_paired.cpp
+  src/app/experiment_aggregate.cpp
+  src/app/process_pool.cpp
   src/app/cmd_play.cpp
   src/app/cmd_replay.cpp
   src/app/cmd_soak.cpp

@@ -30,7 +30,7 @@ void add_agents_command(CLI::App& app, Registry& registry);
 void add_plot_command(CLI::App& app, Registry& registry);
 void add_compare_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
-// Paired comparisons across experiment folders (cmd_experiment.cpp).
+// Paired comparisons across experiment folders (cmd_paired.cpp).
 void add_paired_command(CLI::App& app, Registry& registry);
 // The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
 void add_play_command(CLI::App& app, Registry& registry);

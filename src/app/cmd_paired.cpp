@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: 2026 The pinball authors
+// `pinball paired`: the comparisons of runs made in different experiment folders (an
+// experiment runs each agent name once, so "q with the composite state" against "q" are two
+// folders). Pairs are valid when seed S trained and was evaluated on the same balls in both:
+// the same table, the same seeds, the same eval balls (and held-out balls), which it checks.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.hpp"
+#include "experiment.hpp"
+#include "pinball/core/check.hpp"
+
+namespace pinball::app::experiment {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PairedOptions {
+  std::vector<std::string> folders;  // A1 B1 A2 B2 ...: agent folders, DIR/AGENT
+  std::vector<std::string> names;    // a label per folder (default: its last two components)
+  std::string csv, md;
+  int bootstrap = 10000;
+  std::uint64_t stats_seed = 1;
+};
+
+// One run's run.txt, the fields a pairing must agree on.
+struct Recorded {
+  std::string agent, table, seed, eval_balls;
+  std::string balls, greedy;  // "" for a non-learner; "" without greedy curves
+  std::string fingerprint;    // the table's, from the second line ("" in older folders)
+};
+
+std::string field_of(const std::string& line, const std::string& key, const fs::path& file) {
+  const std::string k = key + " ";
+  std::size_t at = line.rfind(k, 0) == 0 ? 0 : line.find(", " + k);
+  if (at == std::string::npos) throw UserError(file.string() + ": no '" + key + "' in it");
+  at += (at == 0 ? 0 : 2) + k.size();
+  return line.substr(at, line.find(',', at) - at);
+}
+
+Recorded read_recorded(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line))
+    throw UserError(file.string() + ": missing or empty (not a run of pinball experiment)");
+  Recorded r{field_of(line, "agent", file),
+             field_of(line, "table", file),
+             field_of(line, "seed", file),
+             field_of(line, "eval balls", file),
+             "",
+             "",
+             ""};
+  if (line.find(", balls ") != std::string::npos) r.balls = field_of(line, "balls", file);
+  // The greedy curves' field is the line's last (run_description): "greedy every N balls over
+  // M held-out balls".
+  const auto g = line.rfind(", greedy every ");
+  if (g != std::string::npos) r.greedy = line.substr(g + 2);
+  std::string second;
+  if (std::getline(in, second) && second.rfind("table fingerprint ", 0) == 0)
+    r.fingerprint = field_of(second, "table fingerprint", file);
+  return r;
+}
+
+// The finished runs in an agent folder (DIR/AGENT/seed-N/eval.csv), in seed order.
+std::pair<AgentRuns, std::vector<Recorded>> read_agent_folder(const fs::path& dir) {
+  if (!fs::is_directory(dir))
+    throw UserError(dir.string() + ": not a folder (give an experiment's agent folder, DIR/AGENT)");
+  std::vector<Run> runs;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (!e.is_directory() || n.rfind("seed-", 0) != 0) continue;
+    // Only experiment's own names, seed-S with S as it writes it: a copy such as seed-1.old
+    // or seed-01 is not a run of this folder.
+    const std::string digits = n.substr(5);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+        (digits.size() > 1 && digits[0] == '0') || digits.size() > 20) {
+      std::printf("  (skipped %s: not a run folder's name)\n", e.path().string().c_str());
+      continue;
+    }
+    Run r;
+    r.agent = dir.filename().string();
+    r.seed = parse_seed(digits);
+    r.dir = e.path();
+    r.learner = fs::exists(e.path() / "curve.csv");
+    if (!fs::exists(r.dir / "eval.csv"))
+      throw UserError(r.dir.string() + ": this run is not finished (no eval.csv)");
+    runs.push_back(r);
+  }
+  if (runs.empty()) throw UserError(dir.string() + ": no seed-N runs in it");
+  std::sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) { return x.seed < y.seed; });
+  std::vector<Recorded> rec;
+  bool greedy = true;
+  for (const Run& r : runs) {
+    rec.push_back(read_recorded(r.dir / "run.txt"));
+    if (rec.back().seed != std::to_string(r.seed) || rec.back().agent != r.agent) {
+      throw UserError((r.dir / "run.txt").string() + ": it records agent " + rec.back().agent +
+                      ", seed " + rec.back().seed + ", not the folder's " + r.agent + ", seed " +
+                      std::to_string(r.seed) + " (a moved or copied run?)");
+    }
+    greedy = greedy && !rec.back().greedy.empty() && fs::exists(r.dir / "greedy.csv");
+  }
+  auto agents = read_runs(runs, greedy);
+  return {agents.front(), rec};
+}
+
+std::string seeds_text(const std::vector<std::uint64_t>& s) {
+  std::string out;
+  for (auto x : s) out += (out.empty() ? "" : ",") + std::to_string(x);
+  return out;
+}
+
+std::string default_label(const fs::path& dir) {
+  const fs::path d = dir.filename().empty() ? dir.parent_path() : dir;
+  const std::string parent = d.parent_path().filename().string();
+  return parent.empty() ? d.filename().string() : parent + "/" + d.filename().string();
+}
+
+int run_paired(const PairedOptions& o) {
+  if (o.folders.size() % 2 != 0)
+    throw UserError("give the agent folders in pairs: A1 B1 [A2 B2 ...] (each pair is A - B)");
+  if (!o.names.empty() && o.names.size() != o.folders.size())
+    throw UserError("--names: give one label per folder (" + std::to_string(o.folders.size()) +
+                    "), comma-separated");
+  BootstrapOptions b;
+  b.resamples = o.bootstrap;
+  b.seed = o.stats_seed;
+  std::printf(
+      "pinball paired: paired by seed (a - b), and P(a > b); stratified bootstrap, %d "
+      "resamples, seed %llu\n",
+      b.resamples, static_cast<unsigned long long>(b.seed));
+  ComparisonRows rows;
+  for (std::size_t i = 0; i < o.folders.size(); i += 2) {
+    const fs::path pa = fs::path(o.folders[i]).lexically_normal(),
+                   pb = fs::path(o.folders[i + 1]).lexically_normal();
+    auto [a, ra] = read_agent_folder(pa);
+    auto [c, rc] = read_agent_folder(pb);
+    if (a.seeds != c.seeds) {
+      throw UserError("cannot pair " + pa.string() + " (seeds " + seeds_text(a.seeds) + ") with " +
+                      pb.string() + " (seeds " + seeds_text(c.seeds) + "): the seeds differ");
+    }
+    for (std::size_t k = 0; k < ra.size(); ++k) {
+      const std::string where =
+          "seed " + std::to_string(a.seeds[k]) + " of " + pa.string() + " and of " + pb.string();
+      if (ra[k].table != rc[k].table)
+        throw UserError("cannot pair " + where + ": tables '" + ra[k].table + "' and '" +
+                        rc[k].table + "'");
+      if (!ra[k].fingerprint.empty() && !rc[k].fingerprint.empty() &&
+          ra[k].fingerprint != rc[k].fingerprint)
+        throw UserError("cannot pair " + where + ": two tables named '" + ra[k].table +
+                        "' that differ (fingerprints " + ra[k].fingerprint + " and " +
+                        rc[k].fingerprint + ")");
+      if (ra[k].eval_balls != rc[k].eval_balls)
+        throw UserError("cannot pair " + where + ": " + ra[k].eval_balls + " and " +
+                        rc[k].eval_balls + " eval balls");
+    }
+    // The held-out row pairs the greedy curves' last points: only when every seed's were made
+    // alike. Different training budgets pair validly (the same eval balls) but are said.
+    bool held_out_alike = !a.greedy.empty() && !c.greedy.empty();
+    for (std::size_t k = 0; k < ra.size(); ++k) {
+      held_out_alike = held_out_alike && ra[k].greedy == rc[k].greedy;
+      if (ra[k].balls != rc[k].balls && (k == 0 || ra[k - 1].balls == rc[k - 1].balls)) {
+        std::printf("  (note: seed %llu was trained on %s balls in %s, %s in %s)\n",
+                    static_cast<unsigned long long>(a.seeds[k]),
+                    ra[k].balls.empty() ? "no" : ra[k].balls.c_str(), pa.string().c_str(),
+                    rc[k].balls.empty() ? "no" : rc[k].balls.c_str(), pb.string().c_str());
+      }
+    }
+    if (!a.greedy.empty() && !c.greedy.empty() && !held_out_alike) {
+      std::printf("  (no held-out row for %s - %s: their greedy curves were made differently)\n",
+                  pa.string().c_str(), pb.string().c_str());
+    }
+    if (!held_out_alike) a.greedy.clear();
+    const std::string na = o.names.empty() ? default_label(pa) : o.names[i],
+                      nb = o.names.empty() ? default_label(pb) : o.names[i + 1];
+    compare_pair(na, a, nb, c, b, rows);
+  }
+  if (!o.csv.empty()) write_file_atomic(o.csv, rows.csv);
+  if (!o.md.empty()) write_file_atomic(o.md, rows.md);
+  return 0;
+}
+
+}  // namespace
+
+}  // namespace pinball::app::experiment
+
+namespace pinball::app {
+
+void add_paired_command(CLI::App& app, Registry& registry) {
+  using namespace experiment;
+  auto o = std::make_shared<PairedOptions>();
+  auto* c = app.add_subcommand(
+      "paired",
+      "Paired comparisons (bootstrap CI of the per-seed difference, probability of "
+      "improvement) of agents run in different experiment folders, as experiment's own");
+  c->add_option("folders", o->folders,
+                "Agent folders in pairs, A1 B1 [A2 B2 ...]: each is an experiment's DIR/AGENT; "
+                "each pair gives A - B")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--names", o->names,
+                "A label per folder, comma-separated (default: DIR/AGENT's "
+                "last two parts)")
+      ->delimiter(',');
+  c->add_option("--csv", o->csv, "Write the rows as CSV (experiment's comparisons.csv columns)");
+  c->add_option("--md", o->md, "Write the rows as a Markdown table (as comparisons.md)");
+  add_bootstrap_options(c, o->bootstrap, o->stats_seed);
+  registry.push_back(Command{c, [o] { return run_paired(*o); }});
+}
+
+}  // namespace pinball::app
