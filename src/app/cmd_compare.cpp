@@ -232,6 +232,79 @@ std::optional<std::string> last_person_table(const std::vector<ScoreRecord>& rec
   return std::nullopt;
 }
 
+// --load NAME=FILE, by name.
+std::map<std::string, std::string> load_files(const CompareOptions& o) {
+  std::map<std::string, std::string> files;
+  for (const auto& kv : o.loads) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size()) {
+      throw UserError("--load '" + kv + "': expected NAME=FILE (e.g. q=q.agent)");
+    }
+    files[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return files;
+}
+
+// The people's rows (one named after --player, or "human", when none played the table).
+std::vector<Row> person_rows(const HumanFigures& human, const std::string& path,
+                             const CompareOptions& o) {
+  std::vector<Row> rows;
+  for (Row r : human.rows) {
+    r.source = path;
+    rows.push_back(r);
+  }
+  if (human.rows.empty()) {
+    Row none;
+    none.name = o.players.size() == 1 ? o.players[0] : "human";
+    none.kind = "person";
+    none.source = path;
+    rows.push_back(none);
+  }
+  return rows;
+}
+
+// An agent's row: its --load file, else the agent by name (a learner only as shipped trained).
+Row agent_row(const std::string& name, const std::map<std::string, std::string>& files,
+              const TableSpec& table, const CompareOptions& o, std::uint64_t seed) {
+  std::unique_ptr<Agent> agent;
+  Row row;
+  row.name = name;
+  if (auto it = files.find(name); it != files.end()) {
+    // NAME may be an agent kind (q) or any label (q-30k) for a file of any learner.
+    const bool is_kind =
+        std::find(agent_names().begin(), agent_names().end(), name) != agent_names().end();
+    agent = load_agent(it->second, table, is_kind ? name : "").agent;
+    row.source = it->second;
+  } else {
+    std::string shipped;
+    agent = agent_by_name(name, table, {}, false, &shipped);
+    if (shipped.empty() && dynamic_cast<LearningAgent*>(agent.get())) {
+      throw UserError("agent '" + name + "' learns and none ships trained for '" + table.name +
+                      "': give its trained file with --load " + name + "=FILE");
+    }
+    row.source = shipped.empty() ? "built in" : shipped;
+  }
+  const EvalResult r = evaluate(*agent, table, o.balls, seed);
+  row.stats = r.stats;
+  return row;
+}
+
+// --plot: the rows as a bar chart.
+void write_compare_chart(const std::vector<Row>& rows, const TableSpec& table, std::uint64_t seed,
+                         const CompareOptions& o) {
+  BarChart c;
+  c.title = "Mean score per ball on table '" + table.name + "'";
+  c.y_label = "mean score per ball (95% CI)";
+  for (const Row& r : rows) {
+    const double m = r.stats.mean(), h = r.stats.ci95_half_width();
+    c.bars.push_back(Bar{r.name, m, m - h, m + h, static_cast<long long>(r.stats.count())});
+  }
+  c.note = "agents: " + std::to_string(o.balls) + " balls each, seed " + std::to_string(seed) +
+           (o.no_human ? "" : "; human: balls recorded in the scores file");
+  write_bar_chart_png(c, o.plot);
+  if (!o.json) std::printf("  chart: %s\n", o.plot.c_str());
+}
+
 int run_compare(const CompareOptions& o) {
   const std::uint64_t seed = parse_seed(o.seed);
   std::vector<ScoreRecord> records;
@@ -259,14 +332,7 @@ int run_compare(const CompareOptions& o) {
                 last ? "the table of the last person's ball recorded"
                      : "the paper's table (no person's ball is recorded)");
   }
-  std::map<std::string, std::string> files;
-  for (const auto& kv : o.loads) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size()) {
-      throw UserError("--load '" + kv + "': expected NAME=FILE (e.g. q=q.agent)");
-    }
-    files[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
+  const std::map<std::string, std::string> files = load_files(o);
   std::vector<std::string> names = o.agents;
   for (const auto& [name, file] : files) {
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -275,60 +341,16 @@ int run_compare(const CompareOptions& o) {
   HumanFigures human;
   if (!o.no_human) {
     human = human_figures(records, table, o);
-    for (Row& r : human.rows) {
-      r.source = path;
-      rows.push_back(r);
-    }
-    if (human.rows.empty()) {
-      Row none;
-      none.name = o.players.size() == 1 ? o.players[0] : "human";
-      none.kind = "person";
-      none.source = path;
-      rows.push_back(none);
-    }
+    rows = person_rows(human, path, o);
   }
-  for (const std::string& name : names) {
-    std::unique_ptr<Agent> agent;
-    Row row;
-    row.name = name;
-    if (auto it = files.find(name); it != files.end()) {
-      // NAME may be an agent kind (q) or any label (q-30k) for a file of any learner.
-      const bool is_kind =
-          std::find(agent_names().begin(), agent_names().end(), name) != agent_names().end();
-      agent = load_agent(it->second, table, is_kind ? name : "").agent;
-      row.source = it->second;
-    } else {
-      std::string shipped;
-      agent = agent_by_name(name, table, {}, false, &shipped);
-      if (shipped.empty() && dynamic_cast<LearningAgent*>(agent.get())) {
-        throw UserError("agent '" + name + "' learns and none ships trained for '" + table.name +
-                        "': give its trained file with --load " + name + "=FILE");
-      }
-      row.source = shipped.empty() ? "built in" : shipped;
-    }
-    const EvalResult r = evaluate(*agent, table, o.balls, seed);
-    row.stats = r.stats;
-    rows.push_back(row);
-  }
+  for (const std::string& name : names) rows.push_back(agent_row(name, files, table, o, seed));
 
   if (o.json) {
     print_json(rows, human, table, seed, o);
   } else {
     print_text(rows, human, table, seed, o);
   }
-  if (!o.plot.empty()) {
-    BarChart c;
-    c.title = "Mean score per ball on table '" + table.name + "'";
-    c.y_label = "mean score per ball (95% CI)";
-    for (const Row& r : rows) {
-      const double m = r.stats.mean(), h = r.stats.ci95_half_width();
-      c.bars.push_back(Bar{r.name, m, m - h, m + h, static_cast<long long>(r.stats.count())});
-    }
-    c.note = "agents: " + std::to_string(o.balls) + " balls each, seed " + std::to_string(seed) +
-             (o.no_human ? "" : "; human: balls recorded in the scores file");
-    write_bar_chart_png(c, o.plot);
-    if (!o.json) std::printf("  chart: %s\n", o.plot.c_str());
-  }
+  if (!o.plot.empty()) write_compare_chart(rows, table, seed, o);
   return 0;
 }
 

@@ -80,59 +80,63 @@ int run_feel(const EvalOptions& o, const TableSpec& table, std::unique_ptr<Agent
   return 0;
 }
 
-int run_eval(const EvalOptions& o) {
-  const std::uint64_t seed = parse_seed(o.seed);
-  const TableSpec table = load_table(resolve_table(o.table));
-  std::unique_ptr<Agent> agent;
+// The agent to evaluate: --load's file, else the agent by name (a learner as shipped trained
+// unless --untrained or --set), saying on stderr which it is.
+std::unique_ptr<Agent> eval_agent(const EvalOptions& o, const TableSpec& table) {
   if (!o.load.empty()) {
     if (!o.settings.empty()) throw UserError("--set cannot change a loaded agent's parameters");
-    agent = load_agent(o.load, table, o.agent_given ? o.agent : "").agent;
-  } else {
-    std::string shipped;
-    agent = agent_by_name(o.agent, table, o.settings, o.untrained, &shipped);
-    if (!shipped.empty()) {
-      std::fprintf(
-          stderr,
-          "pinball eval: %s is the shipped trained agent for '%s' (%s; --untrained: a fresh one)\n",
-          o.agent.c_str(), table.name.c_str(), shipped.c_str());
-    } else if (dynamic_cast<LearningAgent*>(agent.get()) && !o.settings.empty() && !o.untrained &&
-               !shipped_agent_path(o.agent, table).empty()) {
-      std::fprintf(stderr,
-                   "pinball eval: %s is untrained (--set makes a fresh agent; the shipped one "
-                   "keeps its own parameters)\n",
-                   o.agent.c_str());
-    } else if (dynamic_cast<LearningAgent*>(agent.get()) && o.untrained) {
-      std::fprintf(stderr, "pinball eval: %s is untrained (--untrained)\n", o.agent.c_str());
-    } else if (dynamic_cast<LearningAgent*>(agent.get())) {
-      std::fprintf(stderr, "pinball eval: %s is untrained (no --load, and none ships for '%s')\n",
-                   o.agent.c_str(), table.name.c_str());
-    }
+    return load_agent(o.load, table, o.agent_given ? o.agent : "").agent;
   }
-  if (o.feel && !o.ball_time.empty()) {
-    throw UserError("--feel measures the table as it is: it takes no --ball-time");
+  std::string shipped;
+  std::unique_ptr<Agent> agent = agent_by_name(o.agent, table, o.settings, o.untrained, &shipped);
+  if (!shipped.empty()) {
+    std::fprintf(
+        stderr,
+        "pinball eval: %s is the shipped trained agent for '%s' (%s; --untrained: a fresh one)\n",
+        o.agent.c_str(), table.name.c_str(), shipped.c_str());
+  } else if (dynamic_cast<LearningAgent*>(agent.get()) && !o.settings.empty() && !o.untrained &&
+             !shipped_agent_path(o.agent, table).empty()) {
+    std::fprintf(stderr,
+                 "pinball eval: %s is untrained (--set makes a fresh agent; the shipped one "
+                 "keeps its own parameters)\n",
+                 o.agent.c_str());
+  } else if (dynamic_cast<LearningAgent*>(agent.get()) && o.untrained) {
+    std::fprintf(stderr, "pinball eval: %s is untrained (--untrained)\n", o.agent.c_str());
+  } else if (dynamic_cast<LearningAgent*>(agent.get())) {
+    std::fprintf(stderr, "pinball eval: %s is untrained (no --load, and none ships for '%s')\n",
+                 o.agent.c_str(), table.name.c_str());
   }
-  if (o.feel) return run_feel(o, table, std::move(agent), seed);
-  // The ball-time limit the balls are played under: the table's (an agent's, 90 s on the
-  // shipped tables) unless --ball-time says otherwise ("person": the 30 minutes a person's
-  // ball has in the window), so agents and people can be compared on the same ball.
+  return agent;
+}
+
+// The ball-time limit the balls are played under: the table's (an agent's, 90 s on the
+// shipped tables) unless --ball-time says otherwise ("person": the 30 minutes a person's
+// ball has in the window), so agents and people can be compared on the same ball.
+TableSpec played_table(const EvalOptions& o, const TableSpec& table) {
   TableSpec played = table;
-  if (!o.ball_time.empty()) {
-    if (o.ball_time == "person") {
-      played.max_ball_time = view::kPersonBallTime;
-    } else {
-      char* end = nullptr;
-      const double s = std::strtod(o.ball_time.c_str(), &end);
-      if (end == o.ball_time.c_str() || *end != 0 || !(s >= 0.1 && s <= 86400)) {
-        throw UserError("--ball-time must be seconds in [0.1, 86400] or 'person', not '" +
-                        o.ball_time + "'");
-      }
-      played.max_ball_time = s;
+  if (o.ball_time.empty()) return played;
+  if (o.ball_time == "person") {
+    played.max_ball_time = view::kPersonBallTime;
+  } else {
+    char* end = nullptr;
+    const double s = std::strtod(o.ball_time.c_str(), &end);
+    if (end == o.ball_time.c_str() || *end != 0 || !(s >= 0.1 && s <= 86400)) {
+      throw UserError("--ball-time must be seconds in [0.1, 86400] or 'person', not '" +
+                      o.ball_time + "'");
     }
+    played.max_ball_time = s;
   }
+  return played;
+}
+
+// The balls played, with a progress line on a terminal for long runs; `wall` is set to the
+// seconds they took.
+EvalResult evaluate_shown(Agent& agent, const TableSpec& played, const EvalOptions& o,
+                          std::uint64_t seed, double& wall) {
   const bool show_progress = !o.json && isatty(STDERR_FILENO) && o.balls >= 2000;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  EvalResult r = evaluate(*agent, played, o.balls, seed, [&](std::int64_t done) {
+  EvalResult r = evaluate(agent, played, o.balls, seed, [&](std::int64_t done) {
     if (!show_progress) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::milliseconds(200) && done != o.balls) return;
@@ -142,12 +146,21 @@ int run_eval(const EvalOptions& o) {
                  static_cast<long long>(o.balls), el > 0 ? static_cast<double>(done) / el : 0.0);
     if (done == o.balls) std::fprintf(stderr, "\n");
   });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+double score_per_minute(const EvalResult& r, const EvalOptions& o) {
+  return r.sim_seconds > 0 ? r.stats.mean() * static_cast<double>(o.balls) / (r.sim_seconds / 60)
+                           : 0.0;
+}
+
+// Everything but the wall clock: the same seed gives the same summary, byte for byte.
+JsonObject eval_summary(const EvalResult& r, const std::string& agent, const TableSpec& table,
+                        const TableSpec& played, const EvalOptions& o, std::uint64_t seed) {
   const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
-  const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
-  // Everything but the wall clock: the same seed gives the same summary, byte for byte.
   JsonObject j;
-  j.add("agent", agent->name())
+  j.add("agent", agent)
       .add("table", table.name)
       .add("table_file", table.source_path)
       .add("seed", seed)
@@ -173,9 +186,14 @@ int run_eval(const EvalOptions& o) {
       .add("drop_targets", r.events[static_cast<int>(EventKind::kDropTarget)])
       .add("extra_balls", r.events[static_cast<int>(EventKind::kExtraBall)])
       .add("balls_saved", r.events[static_cast<int>(EventKind::kBallSaved)])
-      .add("score_per_minute",
-           r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0);
-  if (!o.summary.empty()) write_file_atomic(o.summary, j.str() + "\n");
+      .add("score_per_minute", score_per_minute(r, o));
+  return j;
+}
+
+// --balls-csv, --replay-best and --summary-csv.
+void write_eval_files(const EvalResult& r, Agent& agent, const TableSpec& table,
+                      const TableSpec& played, const EvalOptions& o, std::uint64_t seed) {
+  const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
   if (!o.balls_csv.empty()) {
     // One row per ball, for paired comparisons across agents (ball i: seed derive_seed(S, i)).
     std::string out = "ball,score,seconds\n";
@@ -189,7 +207,7 @@ int run_eval(const EvalOptions& o) {
   if (!o.replay_best.empty() && !r.ball_scores.empty()) {
     const auto best = static_cast<std::int64_t>(
         std::max_element(r.ball_scores.begin(), r.ball_scores.end()) - r.ball_scores.begin());
-    Replay rep = record_ball(*agent, played, seed, best, agent->name());
+    Replay rep = record_ball(agent, played, seed, best, agent.name());
     rep.time = iso8601_utc_now();
     // The replay is of the table as shipped (its fingerprint) under this ball-time limit
     // (time_limit, which the replay player applies): --ball-time does not make another table.
@@ -208,38 +226,61 @@ int run_eval(const EvalOptions& o) {
                   mean + half);
     write_file_atomic(o.summary_csv, std::string(kEvalCsvHeader) + "\n" + row);
   }
+}
+
+// The text report.
+void print_eval(const EvalResult& r, const std::string& agent, const TableSpec& table,
+                const TableSpec& played, const EvalOptions& o, std::uint64_t seed, double wall) {
+  const double mean = r.stats.mean(), half = r.stats.ci95_half_width();
+  const double rtf = wall > 0 ? r.sim_seconds / wall : 0.0;
+  std::printf("pinball eval: agent %s on table '%s' (%s), seed %llu, %lld balls\n", agent.c_str(),
+              table.name.c_str(), table.source_path.c_str(), static_cast<unsigned long long>(seed),
+              static_cast<long long>(o.balls));
+  std::printf("  mean score per ball  %.3f (95%% CI %.3f .. %.3f), std %.3f\n", mean, mean - half,
+              mean + half, r.stats.stddev());
+  std::printf("  ball ends            drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
+              static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kDrained)]),
+              static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kTimeout)]),
+              static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kStuck)]),
+              static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kEscaped)]));
+  std::printf("  per minute of play   %.1f points; balls limited to %.0f s%s\n",
+              score_per_minute(r, o), played.max_ball_time,
+              o.ball_time == "person" ? " (a person's limit)" : "");
+  const auto ev = [&](EventKind k) {
+    return static_cast<unsigned long long>(r.events[static_cast<int>(k)]);
+  };
+  std::printf(
+      "  what it did          %llu skill shots, %llu bonuses, %llu drop targets, %llu nudges, "
+      "%llu tilts, %llu balls saved, %llu of %llu decisions cradling\n",
+      ev(EventKind::kSkillShot), ev(EventKind::kBonus), ev(EventKind::kDropTarget),
+      ev(EventKind::kNudge), ev(EventKind::kTilt), ev(EventKind::kBallSaved),
+      static_cast<unsigned long long>(r.cradled), static_cast<unsigned long long>(r.decisions));
+  std::printf(
+      "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
+      "decisions)\n",
+      r.sim_seconds, wall, rtf, static_cast<unsigned long long>(r.steps),
+      static_cast<unsigned long long>(r.decisions));
+}
+
+int run_eval(const EvalOptions& o) {
+  const std::uint64_t seed = parse_seed(o.seed);
+  const TableSpec table = load_table(resolve_table(o.table));
+  std::unique_ptr<Agent> agent = eval_agent(o, table);
+  if (o.feel && !o.ball_time.empty()) {
+    throw UserError("--feel measures the table as it is: it takes no --ball-time");
+  }
+  if (o.feel) return run_feel(o, table, std::move(agent), seed);
+  const TableSpec played = played_table(o, table);
+  double wall = 0;
+  const EvalResult r = evaluate_shown(*agent, played, o, seed, wall);
+  JsonObject j = eval_summary(r, agent->name(), table, played, o, seed);
+  if (!o.summary.empty()) write_file_atomic(o.summary, j.str() + "\n");
+  write_eval_files(r, *agent, table, played, o, seed);
   if (o.json) {
-    j.add("wall_seconds", wall).add("realtime_factor", rtf);
+    j.add("wall_seconds", wall).add("realtime_factor", wall > 0 ? r.sim_seconds / wall : 0.0);
     std::cout << j.str() << std::endl;
   } else {
-    std::printf("pinball eval: agent %s on table '%s' (%s), seed %llu, %lld balls\n",
-                agent->name().c_str(), table.name.c_str(), table.source_path.c_str(),
-                static_cast<unsigned long long>(seed), static_cast<long long>(o.balls));
-    std::printf("  mean score per ball  %.3f (95%% CI %.3f .. %.3f), std %.3f\n", mean, mean - half,
-                mean + half, r.stats.stddev());
-    std::printf("  ball ends            drain %llu, timeout %llu, stuck %llu, escaped %llu\n",
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kDrained)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kTimeout)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kStuck)]),
-                static_cast<unsigned long long>(r.ends[static_cast<int>(BallEnd::kEscaped)]));
-    std::printf(
-        "  per minute of play   %.1f points; balls limited to %.0f s%s\n",
-        r.sim_seconds > 0 ? mean * static_cast<double>(o.balls) / (r.sim_seconds / 60) : 0.0,
-        played.max_ball_time, o.ball_time == "person" ? " (a person's limit)" : "");
-    const auto ev = [&](EventKind k) {
-      return static_cast<unsigned long long>(r.events[static_cast<int>(k)]);
-    };
-    std::printf(
-        "  what it did          %llu skill shots, %llu bonuses, %llu drop targets, %llu nudges, "
-        "%llu tilts, %llu balls saved, %llu of %llu decisions cradling\n",
-        ev(EventKind::kSkillShot), ev(EventKind::kBonus), ev(EventKind::kDropTarget),
-        ev(EventKind::kNudge), ev(EventKind::kTilt), ev(EventKind::kBallSaved),
-        static_cast<unsigned long long>(r.cradled), static_cast<unsigned long long>(r.decisions));
-    std::printf(
-        "  simulated %.1f s in %.3f s of wall time: %.0fx real time (%llu steps, %llu "
-        "decisions)\n",
-        r.sim_seconds, wall, rtf, static_cast<unsigned long long>(r.steps),
-        static_cast<unsigned long long>(r.decisions));
+    print_eval(r, agent->name(), table, played, o, seed, wall);
   }
   return 0;
 }

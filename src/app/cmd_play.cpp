@@ -115,14 +115,20 @@ view::ControllerFactory agent_factory(const FrontOptions& o) {
 
 }  // namespace
 
-int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
-                  const std::string& table_path) {
-  const bool watch = mode == FrontMode::kWatch;
-  const char* command = mode == FrontMode::kPlay     ? "play"
-                        : mode == FrontMode::kWatch  ? "watch"
-                        : mode == FrontMode::kVersus ? "versus"
-                                                     : "replay";
+namespace {
 
+const char* front_command_name(FrontMode mode) {
+  return mode == FrontMode::kPlay     ? "play"
+         : mode == FrontMode::kWatch  ? "watch"
+         : mode == FrontMode::kVersus ? "versus"
+                                      : "replay";
+}
+
+// The session's and the front end's options for `mode` from the command line's.
+view::FrontEndOptions front_end_options(const FrontOptions& o, FrontMode mode,
+                                        const std::optional<Replay>& replay,
+                                        const std::string& table_path) {
+  const bool watch = mode == FrontMode::kWatch;
   view::FrontEndOptions fe;
   view::SessionOptions& so = fe.session;
   if (replay) {
@@ -162,7 +168,41 @@ int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Rep
         "--wav and --screenshot are two runs: give one at a time (the same seed "
         "gives the same game)");
   }
+  return fe;
+}
 
+// The banner once the window is open: what is played, and F1 for the keys.
+void print_banner(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
+                  const view::Session& session, const view::SessionOptions& so) {
+  if (replay) {
+    std::printf(
+        "pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
+        "F1 for the keys.\n",
+        replay->player.c_str(), replay->ball, replay->table.c_str(),
+        static_cast<long long>(replay->score), replay->time.c_str());
+  } else if (mode == FrontMode::kVersus) {
+    std::printf(
+        "pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
+        "F1 for the keys.\n",
+        session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
+        session.table().name.c_str(), so.balls, static_cast<unsigned long long>(so.seed),
+        so.scores_path.c_str());
+  } else {
+    std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n",
+                front_command_name(mode), session.table().name.c_str(),
+                static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
+                  const std::string& table_path) {
+  const bool watch = mode == FrontMode::kWatch;
+  const char* command = front_command_name(mode);
+  view::FrontEndOptions fe = front_end_options(o, mode, replay, table_path);
+  const view::SessionOptions& so = fe.session;
   view::Session session(so);
   if (!fe.screenshot.empty()) {
     const int rc = view::run_screenshot(session, fe);
@@ -179,26 +219,7 @@ int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Rep
   }
   // The banner once the window is open: without a display, only the error is printed.
   fe.on_open = [&] {
-    if (fe.status) return;
-    if (replay) {
-      std::printf(
-          "pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
-          "F1 for the keys.\n",
-          replay->player.c_str(), replay->ball, replay->table.c_str(),
-          static_cast<long long>(replay->score), replay->time.c_str());
-    } else if (mode == FrontMode::kVersus) {
-      std::printf(
-          "pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
-          "F1 for the keys.\n",
-          session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
-          session.table().name.c_str(), so.balls, static_cast<unsigned long long>(so.seed),
-          so.scores_path.c_str());
-    } else {
-      std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n", command,
-                  session.table().name.c_str(), static_cast<unsigned long long>(so.seed),
-                  so.scores_path.c_str());
-    }
-    std::fflush(stdout);
+    if (!fe.status) print_banner(o, mode, replay, session, so);
   };
   try {
     const int rc = view::run_window(session, fe);

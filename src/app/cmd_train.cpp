@@ -192,6 +192,80 @@ void print_summary(const TrainOptions& o, const LearningAgent& agent, const Tabl
   }
 }
 
+// What the run starts with, on stdout.
+void print_start(const TrainOptions& o, const LearningAgent& agent, const TableSpec& table,
+                 const TrainState& state) {
+  std::printf("pinball train: agent %s on table '%s', seed %llu, balls %lld..%lld, saving to %s\n",
+              agent.name().c_str(), table.name.c_str(), static_cast<unsigned long long>(state.seed),
+              static_cast<long long>(state.balls_done), static_cast<long long>(o.balls),
+              o.save.c_str());
+  if (o.greedy.every > 0) {
+    std::printf("  greedy evaluation every %lld balls: %lld held-out balls (seed %llu), into %s\n",
+                static_cast<long long>(o.greedy.every), static_cast<long long>(o.greedy.balls),
+                static_cast<unsigned long long>(kHeldOutSeed), o.greedy_curve.c_str());
+  }
+  std::fflush(stdout);
+}
+
+// A run's best greedy point so far (--best): balls trained (-1: none yet) and its mean.
+using BestPoint = std::pair<std::int64_t, double>;
+
+// What train() calls: checkpoints into --save and --curve, progress, and the greedy points
+// into --greedy-curve (and --best).
+TrainHooks train_hooks(const TrainOptions& o, LearningAgent& agent, const TableSpec& table,
+                       Progress& progress, GreedyCurve& greedy, BestPoint& best,
+                       std::uint64_t& decisions, const StopSignals& signals) {
+  TrainHooks hooks;
+  hooks.decisions = &decisions;
+  hooks.checkpoint_every = o.checkpoint_every;
+  hooks.stop = &signals.stop();
+  hooks.on_checkpoint = [&o, &agent, &table](const TrainState& st) {
+    save_agent(o.save, agent, table, st);
+    if (!o.curve.empty()) write_curve(o.curve, st);
+  };
+  hooks.on_ball = [&progress](const TrainState& st, double score) { progress.on_ball(st, score); };
+  if (o.greedy.every > 0) {
+    hooks.greedy = o.greedy;
+    hooks.greedy_last = greedy.points.empty() ? -1 : greedy.points.back().first;
+    hooks.on_greedy = [&o, &agent, &table, &greedy, &best](const TrainState& st,
+                                                           const EvalResult& r) {
+      // --best: a point better than every earlier one (those of a resumed run included).
+      bool better = true;
+      for (const auto& p : greedy.points) better = better && r.stats.mean() > p.second;
+      greedy.points.emplace_back(st.balls_done, r.stats.mean());
+      greedy.write();
+      if (!o.best.empty() && better) {
+        agent.set_compact(true);
+        save_agent(o.best, agent, table, st);
+        agent.set_compact(false);
+        best = {st.balls_done, r.stats.mean()};
+      }
+    };
+  }
+  return hooks;
+}
+
+// After a finished run: --small's file, and what --best kept.
+void finish_extras(const TrainOptions& o, LearningAgent& agent, const TableSpec& table,
+                   const TrainState& state, const BestPoint& best) {
+  if (!o.small.empty()) {
+    agent.compact();
+    save_agent(o.small, agent, table, state);
+    if (!o.json)
+      std::printf("  and the agent without its training-only state: %s\n", o.small.c_str());
+  }
+  if (!o.best.empty() && !o.json) {
+    if (best.first >= 0) {
+      std::printf(
+          "  best greedy point of this run: %lld balls, %.3f on the held-out balls; saved %s\n",
+          static_cast<long long>(best.first), best.second, o.best.c_str());
+    } else {
+      std::printf("  no greedy point of this run beat the earlier ones; %s is unchanged\n",
+                  o.best.c_str());
+    }
+  }
+}
+
 int run_train(const TrainOptions& o) {
   const TableSpec table = load_table(resolve_table(o.table));
   if (o.greedy.every > 0 && o.greedy_curve.empty())
@@ -212,17 +286,7 @@ int run_train(const TrainOptions& o) {
   save_agent(o.save, *agent, table, state);
   if (!o.curve.empty()) write_curve(o.curve, state);
   if (o.greedy.every > 0) greedy.write();
-
-  std::printf("pinball train: agent %s on table '%s', seed %llu, balls %lld..%lld, saving to %s\n",
-              agent->name().c_str(), table.name.c_str(),
-              static_cast<unsigned long long>(state.seed), static_cast<long long>(state.balls_done),
-              static_cast<long long>(o.balls), o.save.c_str());
-  if (o.greedy.every > 0) {
-    std::printf("  greedy evaluation every %lld balls: %lld held-out balls (seed %llu), into %s\n",
-                static_cast<long long>(o.greedy.every), static_cast<long long>(o.greedy.balls),
-                static_cast<unsigned long long>(kHeldOutSeed), o.greedy_curve.c_str());
-  }
-  std::fflush(stdout);
+  print_start(o, *agent, table, state);
 
   Progress progress;
   progress.tty = isatty(STDERR_FILENO);
@@ -230,34 +294,10 @@ int run_train(const TrainOptions& o) {
   progress.first = state.balls_done;
   progress.t0 = progress.last_print = std::chrono::steady_clock::now();
   const std::uint64_t updates0 = agent->updates();
-  TrainHooks hooks;
-  std::pair<std::int64_t, double> best{-1, 0};  // --best: this run's best greedy point
+  BestPoint best{-1, 0};
   std::uint64_t decisions = 0;
-  hooks.decisions = &decisions;
-  hooks.checkpoint_every = o.checkpoint_every;
-  hooks.stop = &signals.stop();
-  hooks.on_checkpoint = [&](const TrainState& st) {
-    save_agent(o.save, *agent, table, st);
-    if (!o.curve.empty()) write_curve(o.curve, st);
-  };
-  hooks.on_ball = [&](const TrainState& st, double score) { progress.on_ball(st, score); };
-  if (o.greedy.every > 0) {
-    hooks.greedy = o.greedy;
-    hooks.greedy_last = greedy.points.empty() ? -1 : greedy.points.back().first;
-    hooks.on_greedy = [&](const TrainState& st, const EvalResult& r) {
-      // --best: a point better than every earlier one (those of a resumed run included).
-      bool better = true;
-      for (const auto& p : greedy.points) better = better && r.stats.mean() > p.second;
-      greedy.points.emplace_back(st.balls_done, r.stats.mean());
-      greedy.write();
-      if (!o.best.empty() && better) {
-        agent->set_compact(true);
-        save_agent(o.best, *agent, table, st);
-        agent->set_compact(false);
-        best = {st.balls_done, r.stats.mean()};
-      }
-    };
-  }
+  const TrainHooks hooks =
+      train_hooks(o, *agent, table, progress, greedy, best, decisions, signals);
   const bool finished = train(*agent, table, state, o.balls, hooks);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - progress.t0).count();
@@ -272,22 +312,7 @@ int run_train(const TrainOptions& o) {
   const double final_mean = state.curve.empty() ? progress.last_mean : state.curve.back();
   print_summary(o, *agent, table, state, wall, state.balls_done - progress.first,
                 agent->updates() - updates0, decisions, final_mean);
-  if (!o.small.empty()) {
-    agent->compact();
-    save_agent(o.small, *agent, table, state);
-    if (!o.json)
-      std::printf("  and the agent without its training-only state: %s\n", o.small.c_str());
-  }
-  if (!o.best.empty() && !o.json) {
-    if (best.first >= 0) {
-      std::printf(
-          "  best greedy point of this run: %lld balls, %.3f on the held-out balls; saved %s\n",
-          static_cast<long long>(best.first), best.second, o.best.c_str());
-    } else {
-      std::printf("  no greedy point of this run beat the earlier ones; %s is unchanged\n",
-                  o.best.c_str());
-    }
-  }
+  finish_extras(o, *agent, table, state, best);
   return 0;
 }
 
