@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -232,8 +233,11 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
     const auto bad = c.check();
     ASSERT_FALSE(bad) << "step " << k << ": " << *bad;
   }
-  std::cout << "[ info ] g 100, 10 ms steps, elastic: energy " << e0 << " -> " << energy()
-            << " J/kg after " << w.ball_time() << " s\n";
+  // Elastic, g 100, 10 ms steps: 104.5 J/kg at the start (0.5 * (3^2 + 10^2) + 100 * 0.5);
+  // after 600 s the ball lies on the floor, 1.35 J/kg (g times its radius, 13.5 mm): energy
+  // was lost at contacts and never made.
+  EXPECT_DOUBLE_EQ(e0, 104.5);
+  EXPECT_DOUBLE_EQ(energy(), 1.3500000000000001);
   EXPECT_NEAR(w.ball_time(), 600, 1e-6);
   EXPECT_LE(energy(), e0 * (1 + 1e-9));
 }
@@ -292,6 +296,27 @@ std::optional<std::string> first_difference_with_and_without_open_flight(
   return diff;
 }
 
+// Steps played and open-flight moves made by expect_same_with_and_without_open_flight on each
+// table, in the optimised build (the sanitized suite plays a third of the balls): the shares
+// are exact, and on the paper tables they are the "open flight (71% of the steps on the paper's
+// tables)" of docs/performance.md (single 72.3%, composite 69.5%).
+struct OpenFlightCount {
+  std::int64_t steps;
+  std::uint64_t moves;
+};
+const std::map<std::string, OpenFlightCount> kOpenFlightCounts = {
+    {"single", {315250, 228076}},          {"composite", {301735, 209636}},
+    {"arcade", {612391, 479158}},          {"bumper-cluster", {309297, 255980}},
+    {"plunger-50-thin", {346460, 277223}}, {"fast-flippers", {131186, 90185}},
+    {"kick-20-thin", {95688, 52565}},      {"coarse-step", {20265, 11685}},
+    {"huge-ball", {326580, 270506}},       {"dome", {180470, 152877}},
+    {"heavy-elastic", {6555, 4}},          {"tiny-ball-fast", {67052, 50497}},
+    {"drop-inlanes", {329509, 259698}},    {"nudge-flippers", {171580, 126079}},
+    {"long-flipper", {121351, 117404}},    {"full-ring", {23220, 22710}},
+    {"fine-step", {341739, 189313}},       {"tiny-ball-coarse-step", {9359, 5857}},
+    {"wedges", {319508, 287588}},          {"thin-walls-50", {325662, 304917}},
+};
+
 void expect_same_with_and_without_open_flight(const TableSpec& t, const std::string& name,
                                               int balls, int at_most = 0) {
   std::uint64_t moves = 0;
@@ -306,9 +331,12 @@ void expect_same_with_and_without_open_flight(const TableSpec& t, const std::str
     ASSERT_FALSE(diff) << "open flight changed the game at " << *diff;
   }
   EXPECT_GT(moves, 0u) << name;
-  std::cout << "[ info ] " << name << ": " << steps << " steps, "
-            << 100.0 * static_cast<double>(moves) / static_cast<double>(steps)
-            << "% of them in open flight\n";
+  if (pinball_test::kSanitized) return;
+  const auto want = kOpenFlightCounts.find(name);
+  ASSERT_NE(want, kOpenFlightCounts.end())
+      << name << ": " << steps << " steps, " << moves << " in open flight";
+  EXPECT_EQ(steps, want->second.steps) << name;
+  EXPECT_EQ(moves, want->second.moves) << name;
 }
 
 TEST(OpenFlight, ChangesNothingOnTheShippedTables) {

@@ -201,8 +201,10 @@ TEST_F(FlipperFixture, InstantFlipOfRestingBallSendsItUpTheTable) {
   EXPECT_GE(flipper_distance(w.ball_position(), f.pivot, f.length, f.base_radius, f.tip_radius,
                              f.up_angle, nullptr),
             t.ball_radius - 1e-9);
-  std::cout << "[ info ] flip of a resting ball at mid-flipper: speed " << v.norm()
-            << " m/s, direction " << rad_to_deg(std::atan2(v.y(), v.x())) << " deg\n";
+  // The figure docs/architecture.md gives ("a ball resting at mid-flipper now flies off at
+  // 6.2 m/s, 74 degrees above horizontal"), to the last bit: the physics is deterministic.
+  EXPECT_DOUBLE_EQ(v.norm(), 6.2452096182627832);
+  EXPECT_DOUBLE_EQ(rad_to_deg(std::atan2(v.y(), v.x())), 73.831278503622229);
 }
 
 TEST_F(FlipperFixture, BallNeverEndsInsideFlipperWhateverTheTiming) {

@@ -272,8 +272,10 @@ TEST(Agents, DoNothingBelowFlailBelowCheatOnTheSingleTable) {
   const EvalResult c = evaluate(*cheat, single(), 400, 11);
   EXPECT_LT(n.stats.mean() + n.stats.ci95_half_width(), f.stats.mean() - f.stats.ci95_half_width());
   EXPECT_LT(f.stats.mean() + f.stats.ci95_half_width(), c.stats.mean() - c.stats.ci95_half_width());
-  std::cout << "[ info ] 400 balls, seed 11: do-nothing " << n.stats.mean() << ", flail "
-            << f.stats.mean() << ", cheat " << c.stats.mean() << "\n";
+  // docs/agents.md: "single table 19.4 against 6.3" (400 balls, seed 11), to the last bit.
+  EXPECT_DOUBLE_EQ(n.stats.mean(), 0.0);
+  EXPECT_DOUBLE_EQ(f.stats.mean(), 6.2849999999999966);
+  EXPECT_DOUBLE_EQ(c.stats.mean(), 19.409999999999989);
 }
 
 TEST(Agents, CheatBeatsFlailOnTheCompositeTable) {
@@ -282,8 +284,9 @@ TEST(Agents, CheatBeatsFlailOnTheCompositeTable) {
   const EvalResult f = evaluate(*flail, composite(), 400, 11);
   const EvalResult c = evaluate(*cheat, composite(), 400, 11);
   EXPECT_GT(c.stats.mean(), f.stats.mean());
-  std::cout << "[ info ] composite, 400 balls: flail " << f.stats.mean() << ", cheat "
-            << c.stats.mean() << "\n";
+  // docs/agents.md: "composite 64.8 against 28.7" (400 balls, seed 11), to the last bit.
+  EXPECT_DOUBLE_EQ(f.stats.mean(), 28.71999999999997);
+  EXPECT_DOUBLE_EQ(c.stats.mean(), 64.830000000000055);
 }
 
 TEST(Agents, CheatAimsAtUnstruckTargetsOnlyWhenItUsesTheCompositeState) {
@@ -308,9 +311,10 @@ TEST(Agents, CheatAimsAtUnstruckTargetsOnlyWhenItUsesTheCompositeState) {
       }
     }
   }
-  EXPECT_GT(depends, 0) << "of " << decisions;
-  std::cout << "[ info ] cheat's action depends on the struck targets in " << depends << " of "
-            << decisions << " decisions\n";
+  // docs/agents.md: "Over a grid of 1,620 ball states and struck-target combinations the aware
+  // Cheat acts differently from the blind one in 20".
+  EXPECT_EQ(decisions, 1620);
+  EXPECT_EQ(depends, 20);
 }
 
 TEST(SwitchedQ, SwitchMovesTowardTheMapThatEarnsTheBonus) {
