@@ -264,6 +264,9 @@ int run_soak(const SoakOptions& o) {
   build_lanes(soak, o, paths, seed, table_names);
   for (const auto& a : o.agents) agent_list += (agent_list.empty() ? "" : ", ") + a;
 
+  // SIGINT / SIGTERM: stop after the ball in play, report. Handled from before the first
+  // line, so that a signal sent once the line is out is always a clean stop.
+  const StopSignals signals;
   const Memory m0 = read_memory();
   std::printf(
       "pinball soak: %lld balls over tables %s, agents %s (%zu lanes, ball i plays lane i mod "
@@ -273,7 +276,6 @@ int run_soak(const SoakOptions& o) {
       fmt_mb(m0.rss_kb).c_str());
   std::fflush(stdout);
 
-  const StopSignals signals;  // SIGINT / SIGTERM: stop after the ball in play, report
   long rss_max_kb = m0.rss_kb;
   const double wall = play_balls(soak, o, seed, signals, rss_max_kb);
   const Memory m1 = read_memory();

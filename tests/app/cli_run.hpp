@@ -2,13 +2,18 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Runs the real `pinball` binary as a user would, for the CLI tests.
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
+
+#include "pinball/rl/agent_file.hpp"
 
 namespace pinball_test {
 
@@ -39,6 +44,42 @@ inline Result run(const std::string& args) {
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Polls `reached` (every millisecond) until it is true or `seconds` have passed; returns
+// whether it became true. For waiting on what a child process writes, not on time.
+template <class Pred>
+bool wait_until(Pred reached, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!reached()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+// Whether the agent file at `path` holds a checkpoint at ball `balls` or later (false while
+// it is missing or being replaced).
+inline bool checkpoint_at(const std::string& path, const pinball::TableSpec& table,
+                          std::int64_t balls) {
+  try {
+    return pinball::load_agent(path, table).train.balls_done >= balls;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Sends `sig` to the child `pid` where the test has seen it get to, with no timing guess: the
+// child is stopped (SIGSTOP), known to be stopped (waitpid with WUNTRACED), sent the signal,
+// then continued (SIGCONT), so it handles the signal as it runs on from that point. False if
+// it could not be stopped (it had ended: `status` then holds its exit status, reaped).
+inline bool signal_at_stop(pid_t pid, int sig, int* status) {
+  *status = 0;
+  if (kill(pid, SIGSTOP) != 0) return false;
+  if (waitpid(pid, status, WUNTRACED) != pid || !WIFSTOPPED(*status)) return false;
+  kill(pid, sig);
+  kill(pid, SIGCONT);
+  return true;
 }
 
 }  // namespace pinball_test

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "../sanitized.hpp"
+#include "cli_run.hpp"
 #include "pinball/game/scores.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
@@ -32,10 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using pinball_test::slurp;
 
 // A fresh folder, removed when the test binary exits.
 std::string temp_dir(const std::string& name) {
@@ -98,12 +96,7 @@ int wait_for(pid_t pid, double seconds, bool* hung = nullptr) {
 }
 
 bool wait_until_exists(const std::string& path, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!fs::exists(path)) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
+  return pinball_test::wait_until([&] { return fs::exists(path); }, seconds);
 }
 
 pinball::ScoreRecord rec(const std::string& player, std::int64_t score) {
@@ -189,17 +182,23 @@ TEST(TrainFault, SigkillAtRandomMomentsLeavesTheLastCheckpointAndResumeEqualsThe
                           dir + "/final.log");
   const int status = wait_for(pid, 600);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir + "/final.log");
-  std::cout << "[ info ] " << story.str() << " " << kills << " kills\n";
+  // The kill moments are random (the seed is in the story): at least the first kill lands
+  // mid-run, or the test would prove nothing.
+  EXPECT_GE(kills, 1) << story.str();
   EXPECT_EQ(slurp(agent), whole) << "resumed run differs from the uninterrupted one; "
                                  << story.str();
   EXPECT_EQ(slurp(curve), whole_curve) << story.str();
-  // SIGKILL can leave a temporary file of the save in progress; never a damaged agent file.
+  // SIGKILL can leave the temporary file of a save in progress (FILE.tmp.PID, docs/
+  // reliability.md), at most one a kill; never a damaged agent file, nor anything else.
+  int left = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name.find(".tmp.") != std::string::npos) {
-      std::cout << "[ info ] left behind: " << name << "\n";
-    }
+    if (name.find(".tmp.") == std::string::npos) continue;
+    ++left;
+    EXPECT_TRUE(name.rfind("part.agent.tmp.", 0) == 0 || name.rfind("part.csv.tmp.", 0) == 0)
+        << name;
   }
+  EXPECT_LE(left, kills) << story.str();
 }
 
 void stop_with(int sig) {
@@ -214,19 +213,11 @@ void stop_with(int sig) {
   // first checkpoint (ball 100 of 3,000, or 1,000 under the sanitizers; the file first appears at
   // ball 0) is on disk, sent the signal, and continued, so it handles the signal long before it
   // could have finished.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  for (bool past = false; !past;) {
-    try {
-      past = pinball::load_agent(agent, table).train.balls_done >= 100;
-    } catch (const std::exception&) {
-      // being replaced: read it again
-    }
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << slurp(log);
-    if (!past) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  kill(pid, SIGSTOP);
-  kill(pid, sig);
-  kill(pid, SIGCONT);
+  ASSERT_TRUE(
+      pinball_test::wait_until([&] { return pinball_test::checkpoint_at(agent, table, 100); }, 60))
+      << slurp(log);
+  int ended = 0;
+  ASSERT_TRUE(pinball_test::signal_at_stop(pid, sig, &ended)) << slurp(log);
   bool hung = false;
   const int status = wait_for(pid, 30, &hung);
   ASSERT_FALSE(hung) << "no exit within 30 s of the signal";
@@ -263,13 +254,11 @@ TEST(SoakFault, SigintAndSigtermStopWithTheReportSoFarAndExit128PlusTheSignal) {
     const std::string dir = temp_dir("soak");
     const std::string log = dir + "/s.log";
     const pid_t pid = spawn("soak --balls 100000000 --seed 1", log);
-    // Wait until it is simulating (its first line is printed before the balls start).
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (slurp(log).empty() && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    kill(pid, sig);
+    // The known point: its first line is out (the signals are handled from before it, and
+    // the balls start after it). There it is stopped, sent the signal and continued.
+    ASSERT_TRUE(pinball_test::wait_until([&] { return !slurp(log).empty(); }, 30)) << sig;
+    int ended = 0;
+    ASSERT_TRUE(pinball_test::signal_at_stop(pid, sig, &ended)) << slurp(log);
     bool hung = false;
     const int status = wait_for(pid, 30, &hung);
     ASSERT_FALSE(hung) << "no exit within 30 s of signal " << sig;
@@ -285,13 +274,21 @@ TEST(ExperimentFault, SigtermStopsEveryRunWithItsCheckpointAndSaysHowToResume) {
   const std::string out = dir + "/exp", log = dir + "/e.log";
   const pid_t pid = spawn(
       "experiment --table single --agents q --seeds 1-2 --balls 1000000 "
-      "--eval-balls 10 --jobs 2 --set q:nvx=3 --set q:nvy=3 --out " +
+      "--eval-balls 10 --jobs 2 --set q:nvx=3 --set q:nvy=3 --greedy-every 1 --greedy-balls 1 "
+      "--out " +
           out,
       log);
   const std::string a1 = out + "/q/seed-1/agent.agent", a2 = out + "/q/seed-2/agent.agent";
-  ASSERT_TRUE(wait_until_exists(a1, 60) && wait_until_exists(a2, 60)) << slurp(log);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, SIGTERM);
+  // The known point: both runs have trained a ball (a greedy point after ball 1 is in each
+  // greedy.csv). There the experiment is stopped, sent SIGTERM and continued.
+  const auto trained_a_ball = [&](int seed) {
+    return slurp(out + "/q/seed-" + std::to_string(seed) + "/greedy.csv").find("\n1,") !=
+           std::string::npos;
+  };
+  ASSERT_TRUE(pinball_test::wait_until([&] { return trained_a_ball(1) && trained_a_ball(2); }, 60))
+      << slurp(log);
+  int ended = 0;
+  ASSERT_TRUE(pinball_test::signal_at_stop(pid, SIGTERM, &ended)) << slurp(log);
   bool hung = false;
   const int status = wait_for(pid, 30, &hung);
   ASSERT_FALSE(hung) << "no exit within 30 s of SIGTERM";
@@ -319,18 +316,21 @@ bool have_display() {
   return d && d[0];
 }
 
-// Starts the window, waits for its first status lines, sends `sig`; returns the exit status.
-int signal_front_end(const std::string& args, int sig, const std::string& dir, bool* hung) {
+// Starts the window, waits until its status lines show `reached` (by default its first frame:
+// mapped and running, its signals handled), sends `sig` there (stopped, signalled,
+// continued); returns the exit status.
+int signal_front_end(const std::string& args, int sig, const std::string& dir, bool* hung,
+                     const std::string& reached = "frame 1 ") {
   const std::string log = dir + "/fe.log";
   const pid_t pid = spawn(args + " --status", log);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  // Mapped and running (an idle `play` draws its first frame only).
-  while (slurp(log).find("frame 1 ") == std::string::npos &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const bool there =
+      pinball_test::wait_until([&] { return slurp(log).find(reached) != std::string::npos; }, 30);
+  int status = 0;
+  if (!pinball_test::signal_at_stop(pid, sig, &status)) {
+    *hung = false;
+    return status;  // it ended first
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, sig);
+  if (!there) ADD_FAILURE() << "no '" << reached << "' in 30 s: " << slurp(log);
   return wait_for(pid, 30, hung);
 }
 
@@ -364,7 +364,7 @@ TEST(FrontEndFault, SigtermDuringWatchLearnSavesTheAgentAndSaysSo) {
   bool hung = false;
   const int status = signal_front_end("watch --table single --agent q --learn --load " + agent +
                                           " --speed 64 --scores " + dir + "/s.csv",
-                                      SIGTERM, dir, &hung);
+                                      SIGTERM, dir, &hung, "ball_n=2/");  // a ball learned
   ASSERT_FALSE(hung);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: nothing saved since the last 50 balls";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);

@@ -8,12 +8,10 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 
 #include "cli_run.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -175,7 +173,7 @@ TEST(TrainCli, SigintSavesACheckpointThatResumes) {
   const std::string agent = dir() + "/int.agent";
   const std::string cmd = std::string(PINBALL_BINARY) +
                           " train --agent q --table single --balls 100000000 --seed 1 --save " +
-                          agent + kSmall;
+                          agent + " --checkpoint-every 20" + kSmall;
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -184,12 +182,24 @@ TEST(TrainCli, SigintSavesACheckpointThatResumes) {
     execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  kill(pid, SIGINT);
+  // The known point: its checkpoint at ball 20 is on disk (SIGINT is handled from before the
+  // first save, at ball 0). There it is stopped, sent SIGINT and continued.
+  const pinball::TableSpec table =
+      pinball::load_table(std::string(PINBALL_TABLES_DIR) + "/single.toml");
+  const bool reached =
+      pinball_test::wait_until([&] { return pinball_test::checkpoint_at(agent, table, 20); }, 120);
   int status = 0;
+  if (!reached || !pinball_test::signal_at_stop(pid, SIGINT, &status)) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << (reached ? "the run ended before the signal" : "no checkpoint at ball 20 in 120 s");
+  }
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status)) << "killed instead of exiting cleanly";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  pinball::LoadedAgent stopped;
+  ASSERT_NO_THROW(stopped = pinball::load_agent(agent, table));
+  EXPECT_GE(stopped.train.balls_done, 20);  // saved at the ball it stopped after
   const Result e = run("eval --load " + agent + " --table single --balls 5 --json");
   ASSERT_EQ(e.code, 0) << e.out;
   const Result r = run("train --balls 10 --resume --table single --save " + agent);
