@@ -20,6 +20,7 @@ option(PINBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PINBALL_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/fuzz.sh)" OFF)
 option(PINBALL_PCH "With clang++: precompile the Eigen, GoogleTest and CLI11 headers (shorter builds)" ON)
 option(PINBALL_PYTHON "Build the Python module in python/ (skipped if pybind11 or Python's headers are missing)" ON)
+option(PINBALL_WERROR "Warnings are errors (-Werror; CI builds with it, .ci/run)" OFF)
 option(PINBALL_UNITY "Compile the command-line front end and the test binaries as unity builds (shorter full builds; OFF: one file at a time, quicker rebuilds of one file)" ON)
 
 # --- installed layout and the Debian package (docs/install.md) ------------------------------
@@ -111,6 +112,9 @@ endif()
 
 # Determinism: no fused multiply-add contraction, never fast-math (DESIGN.md).
 add_compile_options(-Wall -Wextra -pedantic -ffp-contract=off)
+if(PINBALL_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(PINBALL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
