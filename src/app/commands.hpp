@@ -90,7 +90,6 @@ class ProgressReport {
   void clear();
   // The last report, whatever the clock says; the bar ends its line.
   void finish(double done, const std::string& note = "");
-  bool tty() const { return tty_; }
 
  private:
   std::string what_, unit_;
