@@ -38,6 +38,11 @@ from ._core import (  # noqa: F401  (the public API)
 #: module; pyproject.toml reads this line.
 __version__ = "0.1.0"
 
+
+def _env_property(attr, doc=None):
+    """A read-only property that reads ``self._env.<attr>`` (the C++ object's field)."""
+    return property(lambda self: getattr(self._env, attr), doc=doc)
+
 __all__ = [
     "make",
     "make_vec",
@@ -280,59 +285,43 @@ class PinballEnv(_EnvBase):
     def unwrapped(self):
         return self
 
-    @property
-    def table(self):
-        return self._env.table_name
+    table = _env_property("table_name")
 
-    @property
-    def table_path(self):
-        return self._env.table_path
+    table_path = _env_property("table_path")
 
-    @property
-    def hud(self):
-        """Whether render() draws the HUD and key hints (``make(..., hud=False)``: the table
-        alone)."""
-        return self._env.hud
+    hud = _env_property(
+        "hud",
+        'Whether render() draws the HUD and key hints (``make(..., hud=False)``: the table '
+        'alone).')
 
-    @property
-    def base_seed(self):
-        """S: ball j of this env is played with derive_seed(S, j)."""
-        return self._env.base_seed
+    base_seed = _env_property(
+        "base_seed",
+        'S: ball j of this env is played with derive_seed(S, j).')
 
-    @property
-    def episode(self):
-        """j, the index of the current (or last) ball since the last seed."""
-        return self._env.episode
+    episode = _env_property(
+        "episode",
+        'j, the index of the current (or last) ball since the last seed.')
 
-    @property
-    def needs_reset(self):
-        return self._env.needs_reset
+    needs_reset = _env_property("needs_reset")
 
-    @property
-    def action_set(self):
-        """"paper" (0 wait, 1 flip) or "player" (action_names)."""
-        return self._env.action_set
+    action_set = _env_property(
+        "action_set",
+        '"paper" (0 wait, 1 flip) or "player" (action_names).')
 
-    @property
-    def observation_layout(self):
-        """"paper" (the flat observation) or "state" (the game's state vector)."""
-        return self._env.observation_layout
+    observation_layout = _env_property(
+        "observation_layout",
+        '"paper" (the flat observation) or "state" (the game\'s state vector).')
 
-    @property
-    def launch_decisions(self):
-        """Whether this env makes launch decisions: the player's actions on a table with a
-        plunger (arcade). Otherwise every ball is launched at full strength."""
-        return self._env.launch_decisions
+    launch_decisions = _env_property(
+        "launch_decisions",
+        "Whether this env makes launch decisions: the player's actions on a table with a "
+        'plunger (arcade). Otherwise every ball is launched at full strength.')
 
-    @property
-    def launch(self):
-        """Whether the current decision is a launch decision (as info["launch"])."""
-        return self._env.launch
+    launch = _env_property(
+        "launch",
+        'Whether the current decision is a launch decision (as info["launch"]).')
 
-    @property
-    def time_step(self):
-        """Seconds per physics tick (info['ticks'] counts them)."""
-        return self._env.time_step
+    time_step = _env_property("time_step", "Seconds per physics tick (info['ticks'] counts them).")
 
     def __repr__(self):
         extra = ""
@@ -442,11 +431,10 @@ class VectorEnv(_VectorBase):
         self._sent = []
         self._pending = np.zeros(self.num_envs, dtype=np.bool_)
 
-    @property
-    def autoreset_mode(self):
-        """"same-step", "next-step" or "disabled" (metadata["autoreset_mode"] as Gymnasium's
-        enum when it is installed)."""
-        return self._env.autoreset
+    autoreset_mode = _env_property(
+        "autoreset",
+        '"same-step", "next-step" or "disabled" (metadata["autoreset_mode"] as Gymnasium\'s enum'
+        ' when it is installed).')
 
     def reset(self, *, seed=None, options=None):
         """Every env (or those of ``options["reset_mask"]``) starts its next ball: ``(obs[n, d],
@@ -572,26 +560,15 @@ class VectorEnv(_VectorBase):
     def close(self, **kwargs):
         self.closed = True
 
-    @property
-    def num_threads(self):
-        return self._env.num_threads
+    num_threads = _env_property("num_threads")
 
-    @property
-    def seeds(self):
-        """The base seed of each env."""
-        return self._env.seeds
+    seeds = _env_property("seeds", 'The base seed of each env.')
 
-    @property
-    def table(self):
-        return self._env.table_name
+    table = _env_property("table_name")
 
-    @property
-    def action_set(self):
-        return self._env.action_set
+    action_set = _env_property("action_set")
 
-    @property
-    def observation_layout(self):
-        return self._env.observation_layout
+    observation_layout = _env_property("observation_layout")
 
     def __repr__(self):
         return (f"<pinball.VectorEnv n={self.num_envs} table={self.table!r} "
