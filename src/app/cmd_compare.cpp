@@ -357,10 +357,11 @@ int run_compare(const CompareOptions& o) {
 }  // namespace
 
 void add_compare_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<CompareOptions>();
-  auto* c = app.add_subcommand("compare",
-                               "Mean score per ball of agents and of people (the "
-                               "scores file), with 95% CIs and a bar chart");
+  const auto [c, o] =
+      add_command<CompareOptions>(app, registry, "compare",
+                                  "Mean score per ball of agents and of people (the "
+                                  "scores file), with 95% CIs and a bar chart",
+                                  run_compare);
   c->add_option("--table", o->table,
                 "Table file or shipped table name (default: the table of the last person's ball "
                 "in the scores file, else single)");
@@ -381,7 +382,6 @@ void add_compare_command(CLI::App& app, Registry& registry) {
               "Count old-format lines of the scores file, whose speed was not recorded");
   c->add_option("--plot", o->plot, "Write a bar chart PNG here");
   c->add_flag("--json", o->json, "Print one JSON object on the last line");
-  registry.push_back(Command{c, [o] { return run_compare(*o); }});
 }
 
 }  // namespace pinball::app

@@ -288,10 +288,12 @@ int run_eval(const EvalOptions& o) {
 }  // namespace
 
 void add_eval_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<EvalOptions>();
-  auto* eval = app.add_subcommand("eval",
-                                  "Play N balls headless with an agent and report the "
-                                  "mean score per ball");
+  const auto cmd = add_command<EvalOptions>(app, registry, "eval",
+                                            "Play N balls headless with an agent and report the "
+                                            "mean score per ball",
+                                            run_eval);
+  CLI::App* eval = cmd.sub;
+  EvalOptions* o = cmd.options;
   eval->add_option(
           "--agent", o->agent,
           "Agent: " +
@@ -300,7 +302,8 @@ void add_eval_command(CLI::App& app, Registry& registry) {
                 for (const auto& n : agent_names()) s += (s.empty() ? "" : ", ") + n;
                 return s;
               }())
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->agent_given = true; });
   eval->add_option("--table", o->table,
                    "Table file, or the name of a shipped table (arcade, single, composite)")
       ->capture_default_str();
@@ -332,11 +335,6 @@ void add_eval_command(CLI::App& app, Registry& registry) {
                  "A learner given by name starts fresh instead of from its shipped trained file");
   eval->add_option("--set", o->settings,
                    "Hyper-parameter key=value (repeatable; see pinball agents)");
-  auto* agent_opt = eval->get_option("--agent");
-  registry.push_back(Command{eval, [o, agent_opt] {
-                               o->agent_given = agent_opt->count() > 0;
-                               return run_eval(*o);
-                             }});
 }
 
 int run_demo() {

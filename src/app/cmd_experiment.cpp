@@ -408,12 +408,12 @@ namespace pinball::app {
 
 void add_experiment_command(CLI::App& app, Registry& registry) {
   using namespace experiment;
-  auto o = std::make_shared<ExperimentOptions>();
-  auto* c = app.add_subcommand(
-      "experiment",
+  const auto [c, o] = add_command<ExperimentOptions>(
+      app, registry, "experiment",
       "Run a whole figure: agents x seeds x balls in parallel processes, then the "
       "aggregate across seeds (behaviour and greedy curves with bootstrap bands, final scores "
-      "with mean and IQM, paired comparisons)");
+      "with mean and IQM, paired comparisons)",
+      run_experiment);
   c->add_option("--figure", o->figure,
                 "Preset for the paper's figure 4, 5 or 6 (flags override it)");
   c->add_option("--table", o->table, "Table file or shipped table name");
@@ -448,7 +448,6 @@ void add_experiment_command(CLI::App& app, Registry& registry) {
       ->check(CLI::Range(0.1, 86400.0))
       ->capture_default_str();
   add_bootstrap_options(c, o->bootstrap, o->stats_seed);
-  registry.push_back(Command{c, [o] { return run_experiment(*o); }});
 }
 
 }  // namespace pinball::app

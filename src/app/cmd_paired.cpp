@@ -190,12 +190,11 @@ int run_paired(const PairedOptions& o) {
 namespace pinball::app {
 
 void add_paired_command(CLI::App& app, Registry& registry) {
-  using namespace experiment;
-  auto o = std::make_shared<PairedOptions>();
-  auto* c = app.add_subcommand(
-      "paired",
+  const auto [c, o] = add_command<experiment::PairedOptions>(
+      app, registry, "paired",
       "Paired comparisons (bootstrap CI of the per-seed difference, probability of "
-      "improvement) of agents run in different experiment folders, as experiment's own");
+      "improvement) of agents run in different experiment folders, as experiment's own",
+      experiment::run_paired);
   c->add_option("folders", o->folders,
                 "Agent folders in pairs, A1 B1 [A2 B2 ...]: each is an experiment's DIR/AGENT; "
                 "each pair gives A - B")
@@ -207,8 +206,7 @@ void add_paired_command(CLI::App& app, Registry& registry) {
       ->delimiter(',');
   c->add_option("--csv", o->csv, "Write the rows as CSV (experiment's comparisons.csv columns)");
   c->add_option("--md", o->md, "Write the rows as a Markdown table (as comparisons.md)");
-  add_bootstrap_options(c, o->bootstrap, o->stats_seed);
-  registry.push_back(Command{c, [o] { return run_paired(*o); }});
+  experiment::add_bootstrap_options(c, o->bootstrap, o->stats_seed);
 }
 
 }  // namespace pinball::app

@@ -291,22 +291,45 @@ void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
                 "(tests, tools)");
 }
 
+namespace {
+
+// versus: a learner needs a trained file (--load, or one shipped for the table).
+int run_versus(const FrontOptions& o) {
+  if (o.load.empty()) {
+    const auto a = agent_by_name(o.agent, load_table(resolve_table(o.table)), {}, o.untrained);
+    if (dynamic_cast<LearningAgent*>(a.get()) &&
+        shipped_agent_path(o.agent, load_table(resolve_table(o.table))).empty()) {
+      throw UserError("agent '" + o.agent +
+                      "' learns: give its trained file with --load "
+                      "FILE (an untrained one only waits)");
+    }
+  }
+  return run_front_end(o, FrontMode::kVersus);
+}
+
+int run_watch(const FrontOptions& o) {
+  if (o.learn && o.load.empty())
+    throw UserError("--learn needs --load FILE (the file to learn into)");
+  return run_front_end(o, FrontMode::kWatch);
+}
+
+}  // namespace
+
 void add_play_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  auto* play = app.add_subcommand("play",
-                                  "Play at the keyboard in an X11 window (the default command); "
-                                  "F1 shows the keys");
+  const auto [play, o] = add_command<FrontOptions>(
+      app, registry, "play",
+      "Play at the keyboard in an X11 window (the default command); F1 shows the keys",
+      [](const FrontOptions& p) { return run_front_end(p, FrontMode::kPlay); });
   add_front_options(play, *o, FrontMode::kPlay);
-  registry.push_back(Command{play, [o] { return run_front_end(*o, FrontMode::kPlay); }});
 }
 
 void add_versus_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  o->balls = 5;
-  auto* vs = app.add_subcommand(
-      "versus",
+  const auto [vs, o] = add_command<FrontOptions>(
+      app, registry, "versus",
       "You against an agent on the same balls, in turns, in the window: each ball's two "
-      "scores, then the means, the paired difference with its 95% CI and who won");
+      "scores, then the means, the paired difference with its 95% CI and who won",
+      run_versus);
+  o->balls = 5;
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   vs->add_option("--agent", o->agent, "The opponent: " + names)->required();
@@ -315,27 +338,13 @@ void add_versus_command(CLI::App& app, Registry& registry) {
                  "trained for the table)");
   vs->add_flag("--untrained", o->untrained, "A learner given by name starts fresh, not shipped");
   add_front_options(vs, *o, FrontMode::kVersus);
-  registry.push_back(Command{
-      vs, [o] {
-        if (o->load.empty()) {
-          const auto a =
-              agent_by_name(o->agent, load_table(resolve_table(o->table)), {}, o->untrained);
-          if (dynamic_cast<LearningAgent*>(a.get()) &&
-              shipped_agent_path(o->agent, load_table(resolve_table(o->table))).empty()) {
-            throw UserError("agent '" + o->agent +
-                            "' learns: give its trained file with --load "
-                            "FILE (an untrained one only waits)");
-          }
-        }
-        return run_front_end(*o, FrontMode::kVersus);
-      }});
 }
 
 void add_watch_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  auto* watch = app.add_subcommand("watch",
-                                   "Watch an agent play in an X11 window (A cycles "
-                                   "players, + and - change the speed)");
+  const auto [watch, o] = add_command<FrontOptions>(
+      app, registry, "watch",
+      "Watch an agent play in an X11 window (A cycles players, + and - change the speed)",
+      run_watch);
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   watch->add_option("--agent", o->agent, "Agent: " + names)->required();
@@ -346,13 +355,6 @@ void add_watch_command(CLI::App& app, Registry& registry) {
   watch->add_flag("--learn", o->learn,
                   "Learn while playing; the --load file is saved every 50 balls and on exit");
   add_front_options(watch, *o, FrontMode::kWatch);
-  registry.push_back(Command{watch, [o] {
-                               if (o->learn && o->load.empty()) {
-                                 throw UserError(
-                                     "--learn needs --load FILE (the file to learn into)");
-                               }
-                               return run_front_end(*o, FrontMode::kWatch);
-                             }});
 }
 
 void add_demo_command(CLI::App& app, Registry& registry) {

@@ -67,17 +67,16 @@ int run_plot(const PlotOptions& o) {
 }  // namespace
 
 void add_plot_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<PlotOptions>();
-  auto* c = app.add_subcommand("plot",
-                               "Draw learning curves (CSV files from pinball train "
-                               "--curve or pinball experiment) into one PNG chart");
+  const auto [c, o] = add_command<PlotOptions>(app, registry, "plot",
+                                               "Draw learning curves (CSV files from pinball train "
+                                               "--curve or pinball experiment) into one PNG chart",
+                                               run_plot);
   c->add_option("CSV", o->csvs, "Curve files")->required();
   c->add_option("--out", o->out, "PNG file to write")->required();
   c->add_option("--title", o->title, "Chart title")->capture_default_str();
   c->add_option("--labels", o->labels, "Legend labels, one per CSV (default: file names)")
       ->delimiter(',');
   c->add_option("--y-max", o->y_max, "Top of the y axis (default: automatic)");
-  registry.push_back(Command{c, [o] { return run_plot(*o); }});
 }
 
 }  // namespace pinball::app

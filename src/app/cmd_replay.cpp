@@ -104,11 +104,11 @@ int run_replay_command(ReplayOptions o) {
 }  // namespace
 
 void add_replay_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<ReplayOptions>();
-  auto* r = app.add_subcommand(
-      "replay",
+  const auto [r, o] = add_command<ReplayOptions>(
+      app, registry, "replay",
       "Watch a recorded ball again, exactly: a replay file, or a player's best (or latest) "
-      "ball; --check replays it headless, --list shows the replays kept");
+      "ball; --check replays it headless, --list shows the replays kept",
+      run_replay_command);
   r->add_option("file", o->file, "A replay file (default: the player's best ball)");
   r->add_flag("--latest", o->latest, "The player's latest ball instead of the best");
   r->add_flag("--list", o->list, "List the replays kept (of --player, on --table) and exit");
@@ -116,7 +116,6 @@ void add_replay_command(CLI::App& app, Registry& registry) {
               "Replay headless and say whether it gives the same score and final state (exit 1 "
               "if not)");
   add_front_options(r, o->front, FrontMode::kReplay);
-  registry.push_back(Command{r, [o] { return run_replay_command(*o); }});
 }
 
 }  // namespace pinball::app

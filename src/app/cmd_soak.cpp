@@ -304,10 +304,12 @@ int run_soak(const SoakOptions& o) {
 }  // namespace
 
 void add_soak_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<SoakOptions>();
-  auto* c = app.add_subcommand("soak",
-                               "Long reliability run: every shipped table, a mix of agents, "
-                               "physics invariants checked every step, memory reported");
+  const auto [c, o] =
+      add_command<SoakOptions>(app, registry, "soak",
+                               "Long reliability run: every shipped table, a mix of "
+                               "agents, physics invariants checked every step, "
+                               "memory reported",
+                               run_soak);
   c->add_option("--balls", o->balls, "Balls in all (spread over tables x agents)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000000}))
       ->capture_default_str();
@@ -321,7 +323,6 @@ void add_soak_command(CLI::App& app, Registry& registry) {
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   c->add_flag("--json", o->json, "Also print one JSON object on the last line");
-  registry.push_back(Command{c, [o] { return run_soak(*o); }});
 }
 
 }  // namespace pinball::app

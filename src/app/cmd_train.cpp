@@ -319,8 +319,10 @@ int run_train(const TrainOptions& o) {
 }  // namespace
 
 void add_train_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<TrainOptions>();
-  auto* c = app.add_subcommand("train", "Train a learning agent headless at full speed");
+  const auto cmd = add_command<TrainOptions>(
+      app, registry, "train", "Train a learning agent headless at full speed", run_train);
+  CLI::App* c = cmd.sub;
+  TrainOptions* o = cmd.options;
   c->add_option("--agent", o->agent, "Learning agent: " + learning_agent_list());
   c->add_option("--table", o->table, "Table file or shipped table name")->capture_default_str();
   c->add_option("--balls", o->balls, "Train until this many balls in all")
@@ -329,9 +331,10 @@ void add_train_command(CLI::App& app, Registry& registry) {
   c->add_option("--seed", o->seed, "Random seed (default 1; a resumed run keeps its own)");
   c->add_option("--save", o->save, "Agent file to write (checkpoints too)")->required();
   c->add_option("--curve", o->curve, "Learning-curve CSV: mean score per block of balls");
-  auto* block = c->add_option("--block", o->block, "Balls per learning-curve point")
-                    ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
-                    ->capture_default_str();
+  c->add_option("--block", o->block, "Balls per learning-curve point")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->block_given = true; });
   c->add_option("--checkpoint-every", o->checkpoint_every, "Balls between checkpoints")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))
       ->capture_default_str();
@@ -353,10 +356,6 @@ void add_train_command(CLI::App& app, Registry& registry) {
   c->add_option("--small", o->small,
                 "At the end, also write the agent without what only training needs (dqn: the "
                 "replay, target network and optimiser) to this file: for eval, watch, shipping");
-  registry.push_back(Command{c, [o, block] {
-                               o->block_given = block->count() > 0;
-                               return run_train(*o);
-                             }});
 }
 
 }  // namespace pinball::app

@@ -23,6 +23,24 @@ struct Command {
 };
 using Registry = std::vector<Command>;
 
+// A command's subcommand and its options, as add_command makes them.
+template <class Options>
+struct NewCommand {
+  CLI::App* sub;
+  Options* options;  // owned by the registered command
+};
+
+// Registers the subcommand `name` with `help`: a fresh Options, kept alive by the command, for
+// the subcommand's options to fill (the caller adds them), and `run(options)` as what it does.
+template <class Options, class Run>
+NewCommand<Options> add_command(CLI::App& app, Registry& registry, const std::string& name,
+                                const std::string& help, Run run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(name, help);
+  registry.push_back(Command{sub, [o, run] { return run(*o); }});
+  return {sub, o.get()};
+}
+
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_check_table_command(CLI::App& app, Registry& registry);
 void add_train_command(CLI::App& app, Registry& registry);
