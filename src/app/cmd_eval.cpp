@@ -316,21 +316,22 @@ void add_eval_command(CLI::App& app, Registry& registry) {
   eval->add_flag("--feel", o->feel,
                  "Measure the table's feel instead: per ball, how long it lives and how long it is "
                  "within a flipper's reach (medians)");
-  eval->add_option("--summary", o->summary,
-                   "Also write the JSON summary, without wall-clock fields, to this file");
-  eval->add_option("--replay-best", o->replay_best,
-                   "Also play the best ball again and save it as a replay to this file (pinball "
-                   "replay FILE plays it)");
-  eval->add_option("--balls-csv", o->balls_csv,
-                   "Also write ball,score,seconds for every ball to this CSV file (for paired "
-                   "comparisons: ball i is the same ball for every agent)");
-  eval->add_option("--summary-csv", o->summary_csv,
-                   "Also write balls,mean_score,std_score,ci95_low,ci95_high to this CSV file");
-  eval->add_option("--load", o->load,
-                   "Agent file from pinball train (plays greedily, no learning)");
-  eval->add_option("--ball-time", o->ball_time,
-                   "Ball-time limit in seconds, or 'person' for a person's (1800 s; default: the "
-                   "table's max_ball_time, an agent's limit)");
+  add_text_options(
+      eval,
+      {{"--summary", &o->summary,
+        "Also write the JSON summary, without wall-clock fields, to this file"},
+       {"--replay-best", &o->replay_best,
+        "Also play the best ball again and save it as a replay to this file (pinball replay "
+        "FILE plays it)"},
+       {"--balls-csv", &o->balls_csv,
+        "Also write ball,score,seconds for every ball to this CSV file (for paired "
+        "comparisons: ball i is the same ball for every agent)"},
+       {"--summary-csv", &o->summary_csv,
+        "Also write balls,mean_score,std_score,ci95_low,ci95_high to this CSV file"},
+       {"--load", &o->load, "Agent file from pinball train (plays greedily, no learning)"},
+       {"--ball-time", &o->ball_time,
+        "Ball-time limit in seconds, or 'person' for a person's (1800 s; default: the table's "
+        "max_ball_time, an agent's limit)"}});
   eval->add_flag("--untrained", o->untrained,
                  "A learner given by name starts fresh instead of from its shipped trained file");
   eval->add_option("--set", o->settings,

@@ -348,14 +348,15 @@ void add_train_command(CLI::App& app, Registry& registry) {
   c->add_option("--greedy-balls", o->greedy.balls, "Held-out balls per greedy point")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
-  c->add_option("--greedy-curve", o->greedy_curve,
-                "Greedy-curve CSV: balls trained, greedy mean score on the held-out balls");
-  c->add_option("--best", o->best,
-                "Write the agent, small as with --small, at its best greedy point so far to this "
-                "file (model selection on the held-out balls; needs --greedy-every)");
-  c->add_option("--small", o->small,
-                "At the end, also write the agent without what only training needs (dqn: the "
-                "replay, target network and optimiser) to this file: for eval, watch, shipping");
+  add_text_options(
+      c, {{"--greedy-curve", &o->greedy_curve,
+           "Greedy-curve CSV: balls trained, greedy mean score on the held-out balls"},
+          {"--best", &o->best,
+           "Write the agent, small as with --small, at its best greedy point so far to this "
+           "file (model selection on the held-out balls; needs --greedy-every)"},
+          {"--small", &o->small,
+           "At the end, also write the agent without what only training needs (dqn: the "
+           "replay, target network and optimiser) to this file: for eval, watch, shipping"}});
 }
 
 }  // namespace pinball::app

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,17 @@ struct Command {
   std::function<int()> run;
 };
 using Registry = std::vector<Command>;
+
+// Options that each take one text (a file name, mostly): name, field, help.
+struct TextOption {
+  const char* name;
+  std::string* field;
+  const char* help;
+};
+// Adds them to `sub` in the order given.
+inline void add_text_options(CLI::App* sub, std::initializer_list<TextOption> options) {
+  for (const TextOption& t : options) sub->add_option(t.name, *t.field, t.help);
+}
 
 // A command's subcommand and its options, as add_command makes them.
 template <class Options>
