@@ -15,6 +15,18 @@ namespace pinball::testing_support {
 inline std::string shipped(const std::string& name) {
   return std::string(PINBALL_TABLES_DIR) + "/" + name + ".toml";
 }
+// A file's text; throws (a test's setup failing) if it cannot be read.
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("test setup: cannot read " + path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+// A shipped table's TOML text, by name.
+inline std::string shipped_text(const std::string& name) {
+  return read_text(shipped(name));
+}
 inline const char* kShippedTables[] = {"single", "composite"};
 // The two paper tables, loaded once per test binary.
 inline const TableSpec& single() {

@@ -30,9 +30,11 @@ def run(args, timeout=120):
                           timeout=timeout)
 
 
-def test_dqn_without_torch_fails_with_a_clear_message():
-    code = ("import sys, runpy; sys.modules['torch'] = None; sys.argv = ['dqn.py']; "
-            f"runpy.run_path({str(EXAMPLES / 'dqn.py')!r}, run_name='__main__')")
+@pytest.mark.parametrize("script", ["dqn.py", "dqn_torch.py"])
+def test_dqn_example_without_torch_fails_with_a_clear_message(script):
+    code = ("import sys, runpy; sys.modules['torch'] = None; "
+            f"sys.argv = [{script!r}]; "
+            f"runpy.run_path({str(EXAMPLES / script)!r}, run_name='__main__')")
     out = run(["-c", code])
     assert out.returncode == 1
     assert "needs PyTorch" in out.stderr and "apt-get install python3-torch" in out.stderr
@@ -52,14 +54,6 @@ def test_dqn_trains_briefly_and_reports_against_flail_and_cheat(run_pinball):
     # Flail's line is pinball eval's mean for the same balls.
     cli = run_pinball("eval", "--agent", "flail", "--balls", "5", "--seed", "3")
     assert means["flail"] == pytest.approx(cli["mean_score"], abs=0.005)
-
-
-def test_dqn_torch_without_torch_fails_with_a_clear_message():
-    code = ("import sys, runpy; sys.modules['torch'] = None; sys.argv = ['dqn_torch.py']; "
-            f"runpy.run_path({str(EXAMPLES / 'dqn_torch.py')!r}, run_name='__main__')")
-    out = run(["-c", code])
-    assert out.returncode == 1
-    assert "needs PyTorch" in out.stderr and "apt-get install python3-torch" in out.stderr
 
 
 @needs_torch

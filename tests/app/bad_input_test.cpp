@@ -55,8 +55,7 @@ Result run_unprivileged(const std::string& args) {
 class BadInput : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    std::string t = "/tmp/pinball_bad_input_XXXXXX";
-    dir_ = mkdtemp(t.data());
+    dir_ = pinball_test::make_temp_dir("pinball_bad_input", "/tmp");
     ::chmod(dir_.c_str(), 0755);  // `nobody` must reach the files it is refused
     const std::string single = slurp(kTables + "/single.toml");
     fs::create_directory(dir_ + "/dir");
@@ -119,6 +118,12 @@ std::string BadInput::dir_;
 
 // --- table files, through every command that takes one --------------------------------------
 
+// A bad file, and what the error about it says.
+struct FileCase {
+  std::string file;
+  std::string says;
+};
+
 const char* const kTableCommands[] = {
     "check-table ",
     "eval --balls 1 --table ",
@@ -131,11 +136,7 @@ const char* const kTableCommands[] = {
 };
 
 TEST_F(BadInput, TableFilesThatAreNotTablesAreNamedByEveryCommand) {
-  struct Case {
-    std::string file;
-    std::string says;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<FileCase> cases = {
       {d("missing.toml"), "no such file"},
       {d("empty"), "empty table file"},
       {d("dir"), "is a directory"},
@@ -145,7 +146,7 @@ TEST_F(BadInput, TableFilesThatAreNotTablesAreNamedByEveryCommand) {
       {d("huge"), "too large"},
   };
   for (const char* cmd : kTableCommands) {
-    for (const Case& c : cases) expect_error(cmd + c.file, {c.file, c.says});
+    for (const FileCase& c : cases) expect_error(cmd + c.file, {c.file, c.says});
   }
 }
 
@@ -161,11 +162,7 @@ TEST_F(BadInput, UnreadableTableIsPermissionDenied) {
 // --- agent files ------------------------------------------------------------------------------
 
 TEST_F(BadInput, AgentFilesThatAreNotAgentsAreNamedByEveryCommand) {
-  struct Case {
-    std::string file;
-    std::string says;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<FileCase> cases = {
       {d("missing.agent"), "no such file"},
       {d("empty"), "not a pinball agent file (the file is empty)"},
       {d("dir"), "is not a regular file"},
@@ -174,7 +171,7 @@ TEST_F(BadInput, AgentFilesThatAreNotAgentsAreNamedByEveryCommand) {
       {d("huge"), "not a pinball agent file"},
       {kTables + "/single.toml", "not a pinball agent file"},
   };
-  for (const Case& c : cases) {
+  for (const FileCase& c : cases) {
     expect_error("eval --balls 1 --table single --load " + c.file, {c.file, c.says});
     expect_error("compare --balls 1 --agents do-nothing --no-human --load q=" + c.file,
                  {c.file, c.says});

@@ -2,12 +2,14 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
 // Runs the real `pinball` binary as a user would, for the CLI tests.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -44,6 +46,12 @@ inline Result run(const std::string& args) {
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// A fresh folder `base`_XXXXXX under `parent` (the test's temporary folder by default).
+inline std::string make_temp_dir(const std::string& base, const std::string& parent = "") {
+  std::string t = (parent.empty() ? ::testing::TempDir() : parent) + "/" + base + "_XXXXXX";
+  return std::string(mkdtemp(t.data()));
 }
 
 // Polls `reached` (every millisecond) until it is true or `seconds` have passed; returns

@@ -38,6 +38,13 @@ std::string without_wall_time(std::string json) {
 
 const std::string kTables = PINBALL_TABLES_DIR;
 
+// The single table with `extra` TOML after it, written to `file` in the temporary folder.
+std::string single_table_with(const std::string& file, const std::string& extra) {
+  const std::string path = ::testing::TempDir() + "/" + file;
+  std::ofstream(path) << slurp(kTables + "/single.toml") << extra;
+  return path;
+}
+
 TEST(Cli, EvalJsonHasEveryFieldOnTheLastLine) {
   const Result r =
       run("eval --agent flail --table " + kTables + "/single.toml --balls 50 --seed 3 --json");
@@ -121,9 +128,8 @@ TEST(Cli, CheckTableSummarisesGoodFilesAndLocatesErrors) {
 
 TEST(Cli, CheckTableWarnsOnStderrAndStrictMakesWarningsAnError) {
   // The single table with a post 10 mm into the left wall: suspicious, but it loads.
-  const std::string path = ::testing::TempDir() + "/warning_table.toml";
-  std::ofstream(path) << slurp(kTables + "/single.toml")
-                      << "\n[[post]]\ncentre = [0.02, 0.6]\nradius = 0.03\n";
+  const std::string path =
+      single_table_with("warning_table.toml", "\n[[post]]\ncentre = [0.02, 0.6]\nradius = 0.03\n");
   const Result both = run("check-table " + path);
   EXPECT_EQ(both.code, 0) << both.out;
   EXPECT_NE(both.out.find("pinball: warning: " + path + ":"), std::string::npos) << both.out;
@@ -149,9 +155,8 @@ TEST(Cli, CheckTableWarnsOnStderrAndStrictMakesWarningsAnError) {
 
 TEST(Cli, CheckTableRefusesATableOnWhichNoBallCanDrain) {
   // A post across the shooter lane: the launched ball can never leave it.
-  const std::string path = ::testing::TempDir() + "/blocked_lane.toml";
-  std::ofstream(path) << slurp(kTables + "/single.toml")
-                      << "\n[[post]]\ncentre = [0.495, 0.4]\nradius = 0.005\n";
+  const std::string path =
+      single_table_with("blocked_lane.toml", "\n[[post]]\ncentre = [0.495, 0.4]\nradius = 0.005\n");
   const Result r = run("check-table " + path);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("pinball: error: " + path + ":"), std::string::npos) << r.out;

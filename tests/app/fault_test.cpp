@@ -45,8 +45,7 @@ std::string temp_dir(const std::string& name) {
     }
   };
   static Cleanup cleanup;
-  std::string t = "/tmp/pinball_fault_" + name + "_XXXXXX";
-  cleanup.dirs.push_back(mkdtemp(t.data()));
+  cleanup.dirs.push_back(pinball_test::make_temp_dir("pinball_fault_" + name, "/tmp"));
   return cleanup.dirs.back();
 }
 

@@ -24,10 +24,7 @@ using pinball_test::run;
 using pinball_test::slurp;
 
 std::string dir() {
-  static const std::string d = [] {
-    std::string t = ::testing::TempDir() + "/pinball_cli_XXXXXX";
-    return std::string(mkdtemp(t.data()));
-  }();
+  static const std::string d = pinball_test::make_temp_dir("pinball_cli");
   return d;
 }
 

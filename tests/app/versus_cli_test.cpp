@@ -20,10 +20,7 @@ using pinball_test::run_cmd;
 using pinball_test::slurp;
 
 std::string versus_dir() {
-  static const std::string d = [] {
-    std::string t = ::testing::TempDir() + "/pinball_vs_cli_XXXXXX";
-    return std::string(mkdtemp(t.data()));
-  }();
+  static const std::string d = pinball_test::make_temp_dir("pinball_vs_cli");
   return d;
 }
 

@@ -94,22 +94,26 @@ TEST(FuzzRegress, NonAsciiIsRefusedWhereItIsAndEscapesAreRead) {
       return testing::AssertionSuccess();
     return testing::AssertionFailure() << text << " -> " << e;
   };
-  // What the shadow lexer refused before, and still refused (each case a past finding).
-  EXPECT_TRUE(refused_at("caf\xc3\xa9 = 1\n", "1:4"));
-  EXPECT_TRUE(refused_at("x = 1 \xc2\xa7\n", "1:7"));
-  EXPECT_TRUE(refused_at("s = \"\"\"\\\n  \xc2\xa7\"\"\"\n", "2:3"));
-  EXPECT_TRUE(refused_at("x = 1'\xc3\xa9'\n", "1:7"));
-  EXPECT_TRUE(refused_at("x = 1.'\xc3\xa9'\n", "1:8"));
-  EXPECT_TRUE(refused_at("a=+\'\'\'x=\'\'\'\xef\xbb\xbf\'\'\'\n", "1:12"));
-  EXPECT_TRUE(refused_at("x = 1979-05-27 0=\"\xc3\xa9\"\n", "1:19"));
-  EXPECT_TRUE(refused_at("x = 1979-05-27 0\n\"\xc3\xa9\" = 1\n", "2:2"));
-  EXPECT_TRUE(refused_at("s = \"\"\"\\\xc3\xa9\"\"\"\n", "1:9"));
-  EXPECT_TRUE(refused_at("s = \"\"\"\\ \t\xc3\xa9\"\"\"\n", "1:11"));
-  // What the shadow lexer let through to toml++ (inside strings and comments, where toml++
-  // 3.3.0 does not test it) is refused too now: one rule, with no lexer to get wrong.
-  EXPECT_TRUE(refused_at("\"\xc3\xa9\" = 1\n", "1:2"));
-  EXPECT_TRUE(refused_at("x = [ # \xc3\xa9\n]\n", "1:9"));
-  EXPECT_TRUE(refused_at("x = 1979-05-27 07:32:00 # \xc3\xa9\n", "1:27"));
+  // Each a past finding: what the shadow lexer refused before, and still refused; then what
+  // it let through to toml++ (inside strings and comments, where toml++ 3.3.0 does not test
+  // it), refused too now: one rule, with no lexer to get wrong. The text, and where it is
+  // refused (line:column).
+  const std::pair<const char*, const char*> findings[] = {
+      {"caf\xc3\xa9 = 1\n", "1:4"},
+      {"x = 1 \xc2\xa7\n", "1:7"},
+      {"s = \"\"\"\\\n  \xc2\xa7\"\"\"\n", "2:3"},
+      {"x = 1'\xc3\xa9'\n", "1:7"},
+      {"x = 1.'\xc3\xa9'\n", "1:8"},
+      {"a=+\'\'\'x=\'\'\'\xef\xbb\xbf\'\'\'\n", "1:12"},
+      {"x = 1979-05-27 0=\"\xc3\xa9\"\n", "1:19"},
+      {"x = 1979-05-27 0\n\"\xc3\xa9\" = 1\n", "2:2"},
+      {"s = \"\"\"\\\xc3\xa9\"\"\"\n", "1:9"},
+      {"s = \"\"\"\\ \t\xc3\xa9\"\"\"\n", "1:11"},
+      {"\"\xc3\xa9\" = 1\n", "1:2"},
+      {"x = [ # \xc3\xa9\n]\n", "1:9"},
+      {"x = 1979-05-27 07:32:00 # \xc3\xa9\n", "1:27"},
+  };
+  for (const auto& [text, at] : findings) EXPECT_TRUE(refused_at(text, at));
   // A code point beyond U+FFFF is named with its \U escape; a byte that is not UTF-8 by its
   // value.
   const std::string emoji = error_of("# \xf0\x9f\x98\x80\n");

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../test_tables.hpp"
 #include "pinball/game/game.hpp"
 #include "pinball/physics/table_loader.hpp"
 
@@ -25,19 +26,13 @@ namespace {
 
 const std::string kName = "bad.toml";
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("test setup: cannot read " + path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using testing_support::read_text;
 
 std::string single_text() {
-  return read_text(std::string(PINBALL_TABLES_DIR) + "/single.toml");
+  return testing_support::shipped_text("single");
 }
 std::string arcade_text() {
-  return read_text(std::string(PINBALL_TABLES_DIR) + "/arcade.toml");
+  return testing_support::shipped_text("arcade");
 }
 
 // The offset of the `nth` (from 0) occurrence of `needle`; throws if there is none, so a

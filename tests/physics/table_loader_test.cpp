@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../test_tables.hpp"
 #include "pinball/physics/table_keys.hpp"
 
 namespace pinball {
@@ -30,23 +31,16 @@ namespace {
 
 const std::string kName = "bad.toml";  // the file name parse_table is told, for messages
 
+using testing_support::read_text;
+
 std::string shipped_path(const std::string& table) {
-  return std::string(PINBALL_TABLES_DIR) + "/" + table + ".toml";
+  return testing_support::shipped(table);
 }
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("test setup: cannot read " + path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 std::string single_text() {
-  return read_text(shipped_path("single"));
+  return testing_support::shipped_text("single");
 }
 std::string composite_text() {
-  return read_text(shipped_path("composite"));
+  return testing_support::shipped_text("composite");
 }
 
 // The offset of `needle` at or after `from`. Throws if absent, so a table change that breaks
@@ -150,7 +144,7 @@ std::string remove_block(std::string text, std::string_view header) {
 // `prefix` and contains each of `words`.
 template <typename F>
 testing::AssertionResult throws_table_error(F&& f, const std::string& prefix,
-                                            std::initializer_list<std::string_view> words) {
+                                            const std::vector<std::string_view>& words) {
   std::string msg;
   try {
     f();
@@ -174,7 +168,7 @@ testing::AssertionResult throws_table_error(F&& f, const std::string& prefix,
 }
 
 testing::AssertionResult rejects(const std::string& text, const std::string& prefix,
-                                 std::initializer_list<std::string_view> words) {
+                                 const std::vector<std::string_view>& words) {
   return throws_table_error([&] { parse_table(text, kName); }, prefix, words);
 }
 
@@ -398,41 +392,35 @@ TEST(TableLoader, CommentOnlyFileIsMissingTheTableSection) {
 
 // ---- wrong types ----------------------------------------------------------------------------
 
-TEST(TableLoader, StringForANumberNamesBothTypes) {
-  const Edit e = set_value(single_text(), "[table]", "width", "\"wide\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[table].width", "must be a number", "not a string"}));
-}
-
-TEST(TableLoader, BooleanForANumberNamesBothTypes) {
-  const Edit e = set_value(single_text(), "[[obstacle]]", "radius", "true");
-  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].radius", "must be a number", "not a boolean"}));
-}
-
-TEST(TableLoader, DateForANumberIsRejected) {
-  const Edit e = set_value(single_text(), "[table]", "height", "1979-05-27");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[table].height", "must be a number", "date"}));
-}
-
-TEST(TableLoader, NumberForAStringIsRejected) {
-  const Edit e = set_value(single_text(), "[[flipper]]", "side", "1");
-  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0].side", "must be a string", "not an integer"}));
-}
-
-TEST(TableLoader, IntegerForABooleanIsRejected) {
-  const Edit e = set_value(single_text(), "[[wall]]", "one_way", "1");
-  EXPECT_TRUE(rejects(e.text, e.at, {"one_way", "must be true or false", "not an integer"}));
-}
-
-TEST(TableLoader, FractionalPointsAreRejected) {
-  const Edit e = set_value(single_text(), "[[obstacle]]", "points", "6.5");
-  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].points", "must be an integer", "not a float"}));
-}
-
-TEST(TableLoader, NumberForAPointIsRejected) {
-  const Edit e = set_value(single_text(), "[[obstacle]]", "centre", "0.25");
-  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].centre", "must be a point [x, y]"}));
-  const Edit three = set_value(single_text(), "[launcher]", "position", "[0.1, 0.2, 0.3]");
-  EXPECT_TRUE(rejects(three.text, three.at, {"[launcher].position", "must be a point"}));
+// A value of the wrong type for its key: refused at the value, naming the key, the type it
+// must be and, where TOML says, the type it is.
+TEST(TableLoader, WrongTypesAreRejectedNamingBothTypes) {
+  struct Case {
+    const char* anchor;
+    const char* key;
+    const char* value;
+    std::vector<std::string_view> says;
+  };
+  const Case cases[] = {
+      {"[table]", "width", "\"wide\"", {"[table].width", "must be a number", "not a string"}},
+      {"[[obstacle]]",
+       "radius",
+       "true",
+       {"obstacle[0].radius", "must be a number", "not a boolean"}},
+      {"[table]", "height", "1979-05-27", {"[table].height", "must be a number", "date"}},
+      {"[[flipper]]", "side", "1", {"flipper[0].side", "must be a string", "not an integer"}},
+      {"[[wall]]", "one_way", "1", {"one_way", "must be true or false", "not an integer"}},
+      {"[[obstacle]]",
+       "points",
+       "6.5",
+       {"obstacle[0].points", "must be an integer", "not a float"}},
+      {"[[obstacle]]", "centre", "0.25", {"obstacle[0].centre", "must be a point [x, y]"}},
+      {"[launcher]", "position", "[0.1, 0.2, 0.3]", {"[launcher].position", "must be a point"}},
+  };
+  for (const Case& c : cases) {
+    const Edit e = set_value(single_text(), c.anchor, c.key, c.value);
+    EXPECT_TRUE(rejects(e.text, e.at, c.says)) << c.anchor << " " << c.key << " = " << c.value;
+  }
 }
 
 TEST(TableLoader, ControlRegionNeedsFourNumbers) {
