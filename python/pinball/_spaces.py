@@ -16,7 +16,15 @@ except ImportError:  # the usual case on Debian 12
     _gym = None
 
 
-class Box:
+class _Seeded:
+    """What the spaces share: the generator sample() draws from, and seed() to restart it."""
+
+    def seed(self, seed=None):
+        self._rng = np.random.default_rng(seed)
+        return [seed]
+
+
+class Box(_Seeded):
     """A box in R^n: every component between ``low`` and ``high`` (inclusive)."""
 
     def __init__(self, low, high, dtype=np.float64, seed=None):
@@ -26,11 +34,7 @@ class Box:
         if self.low.shape != self.high.shape:
             raise ValueError("low and high must have the same shape")
         self.shape = self.low.shape
-        self._rng = np.random.default_rng(seed)
-
-    def seed(self, seed=None):
-        self._rng = np.random.default_rng(seed)
-        return [seed]
+        self.seed(seed)
 
     def sample(self):
         """Uniform where bounded, normal where a side is infinite (as Gymnasium)."""
@@ -61,7 +65,7 @@ class Box:
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
-class Discrete:
+class Discrete(_Seeded):
     """The integers ``start`` .. ``start + n - 1``."""
 
     def __init__(self, n, start=0, seed=None):
@@ -69,11 +73,7 @@ class Discrete:
         self.start = int(start)
         self.shape = ()
         self.dtype = np.dtype(np.int64)
-        self._rng = np.random.default_rng(seed)
-
-    def seed(self, seed=None):
-        self._rng = np.random.default_rng(seed)
-        return [seed]
+        self.seed(seed)
 
     def sample(self):
         return np.int64(self.start + self._rng.integers(self.n))
@@ -92,18 +92,14 @@ class Discrete:
         return f"Discrete({self.n})" if self.start == 0 else f"Discrete({self.n}, start={self.start})"
 
 
-class MultiDiscrete:
+class MultiDiscrete(_Seeded):
     """A vector of integers, component i in ``0 .. nvec[i] - 1``."""
 
     def __init__(self, nvec, seed=None):
         self.nvec = np.asarray(nvec, dtype=np.int64)
         self.shape = self.nvec.shape
         self.dtype = np.dtype(np.int64)
-        self._rng = np.random.default_rng(seed)
-
-    def seed(self, seed=None):
-        self._rng = np.random.default_rng(seed)
-        return [seed]
+        self.seed(seed)
 
     def sample(self):
         return self._rng.integers(self.nvec).astype(np.int64)
