@@ -76,9 +76,10 @@ TEST(Replay, APersonLikeBallReplaysToTheSameScoreAndFinalState) {
   EXPECT_GT(nudges, 0) << "and nudged";
   EXPECT_GT(r.ticks, 1000u);
   EXPECT_GT(r.score, 0) << "a ball that scored: the replay must hit the same targets";
-  std::printf("replayed ball: %lld points, %llu ticks, %zu inputs\n",
-              static_cast<long long>(r.score), static_cast<unsigned long long>(r.ticks),
-              r.inputs.size());
+  // The scripted person's ball, exactly (it is seeded).
+  EXPECT_EQ(r.score, 9860);
+  EXPECT_EQ(r.ticks, 26783u);
+  EXPECT_EQ(r.inputs.size(), 128u);
 
   const ReplayResult again = run_replay(r, table);
   EXPECT_EQ(again.score, score);

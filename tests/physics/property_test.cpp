@@ -5,8 +5,6 @@
 // playfield, and every ball ends.
 #include <gtest/gtest.h>
 
-#include <iostream>
-
 #include <cmath>
 
 #include "../sanitized.hpp"
@@ -54,8 +52,11 @@ TEST_P(EveryShippedTable, RandomLaunchesStayInsideAndEnd) {
   }
   EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
   EXPECT_GE(ends[static_cast<int>(BallEnd::kDrained)], kBalls * 95 / 100);
-  std::cout << "[ info ] " << GetParam() << ": drained " << ends[1] << ", timeout " << ends[2]
-            << ", stuck " << ends[3] << ", escaped " << ends[4] << "\n";
+  // Seeded: in the optimised build's 2,000 balls every one drains (the sanitized suite plays
+  // a third of them).
+  if (!pinball_test::kSanitized) {
+    EXPECT_EQ(ends[static_cast<int>(BallEnd::kDrained)], kBalls);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, EveryShippedTable,
@@ -108,9 +109,9 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
     guarded += met_guard;
   }
   // Not a vacuous pass: many of the balls were turned away by a guard (an arc) on the way.
-  std::cout << "[ info ] " << GetParam() << ": " << guarded
-            << " of 2000 balls bounced off an arc\n";
   EXPECT_GT(guarded, 200);
+  // Seeded balls: exactly this many of the 2,000 met a guard.
+  EXPECT_EQ(guarded, std::string(GetParam()) == "single" ? 479 : 781) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Guards, ::testing::ValuesIn(testing_support::kShippedTables));

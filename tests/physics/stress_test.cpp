@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <string>
 
 #include "../test_tables.hpp"
 #include "pinball/physics/invariants.hpp"
@@ -76,8 +78,11 @@ TEST_P(Stress, FastShotsFromRandomFreePointsNeverTunnel) {
                         << *bad;
     }
   }
-  std::cout << "[ info ] " << GetParam() << ": " << kShots << " shots, " << steps
-            << " steps, fastest " << fastest << " m/s, no crossing\n";
+  // The shots are seeded: their steps and top speed are exact.
+  const std::map<std::string, std::pair<std::int64_t, double>> want = {
+      {"single", {689264, 24.961231059922486}}, {"composite", {650110, 24.961231059922486}}};
+  EXPECT_EQ(steps, want.at(GetParam()).first);
+  EXPECT_DOUBLE_EQ(fastest, want.at(GetParam()).second);
 }
 
 TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
@@ -106,8 +111,8 @@ TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
       e = e1;
     }
   }
-  std::cout << "[ info ] " << GetParam() << ": " << kShots << " shots, " << bounces
-            << " bounces, energy never grew\n";
+  const std::map<std::string, int> want = {{"single", 2641}, {"composite", 2906}};
+  EXPECT_EQ(bounces, want.at(GetParam()));  // seeded shots: exact
   // Not a vacuous pass: the balls did bounce, several times each before they drained (about
   // 9 a shot on the paper's tables).
   EXPECT_GT(bounces, 3 * kShots);
@@ -148,8 +153,8 @@ TEST_P(Stress, FlippersNeverCrossOrHoldTheBallWhateverThePressTiming) {
       ASSERT_FALSE(bad) << GetParam() << " ball " << ball << " step " << k << ": " << *bad;
     }
   }
-  std::cout << "[ info ] " << GetParam() << ": " << kBalls << " balls, " << moves
-            << " flipper moves, no crossing\n";
+  const std::map<std::string, std::int64_t> want = {{"single", 201150}, {"composite", 201777}};
+  EXPECT_EQ(moves, want.at(GetParam()));  // seeded balls and presses: exact
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Stress, ::testing::ValuesIn(testing_support::kShippedTables));

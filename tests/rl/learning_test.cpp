@@ -366,9 +366,9 @@ TEST(QLearning, TrainingBeatsItsUntrainedSelfOnTheSingleTable) {
   train(*q, t, st, 10000, TrainHooks{});
   const EvalResult before = evaluate(*untrained, t, 2000, 5);
   const EvalResult after = evaluate(*q, t, 2000, 5);
-  std::cout << "[ info ] greedy Q untrained " << before.stats.mean() << " +- "
-            << before.stats.ci95_half_width() << ", after 10,000 balls " << after.stats.mean()
-            << " +- " << after.stats.ci95_half_width() << "\n";
+  // Seeded training and evaluation: both means exactly.
+  EXPECT_DOUBLE_EQ(before.stats.mean(), 6.5729999999999986);
+  EXPECT_DOUBLE_EQ(after.stats.mean(), 10.055999999999996);
   EXPECT_GT(after.stats.mean() - after.stats.ci95_half_width(),
             before.stats.mean() + before.stats.ci95_half_width());
 }
