@@ -366,7 +366,10 @@ TEST(OpenFlight, TheComparisonSeesClearanceBoundsMadeTooGenerous) {
     const auto diff = first_difference_with_and_without_open_flight(load_table(shipped(name)), name,
                                                                     20, 0.004, moves, steps);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
-    if (diff) std::cout << "[ info ] loosened by 4 mm, " << name << " differs at " << *diff << "\n";
+    // Seeded balls: the first difference is always here.
+    if (diff) {
+      EXPECT_EQ(*diff, std::string(name) + " ball 0 step 416");
+    }
   }
 }
 
@@ -387,8 +390,9 @@ TEST(OpenFlight, TheComparisonSeesAFlipperReachMadeTooShort) {
     const auto diff = first_difference_with_and_without_open_flight(load_table(shipped(name)), name,
                                                                     40, 0, moves, steps, 0.004);
     EXPECT_TRUE(diff.has_value()) << name << ": " << steps << " steps, no difference";
-    if (diff)
-      std::cout << "[ info ] flipper reach 4 mm short, " << name << " differs at " << *diff << "\n";
+    if (diff) {
+      EXPECT_EQ(*diff, std::string(name) + " ball 1 step 1288");  // seeded: always here
+    }
   }
 }
 
