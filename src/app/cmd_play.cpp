@@ -115,14 +115,20 @@ view::ControllerFactory agent_factory(const FrontOptions& o) {
 
 }  // namespace
 
-int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
-                  const std::string& table_path) {
-  const bool watch = mode == FrontMode::kWatch;
-  const char* command = mode == FrontMode::kPlay     ? "play"
-                        : mode == FrontMode::kWatch  ? "watch"
-                        : mode == FrontMode::kVersus ? "versus"
-                                                     : "replay";
+namespace {
 
+const char* front_command_name(FrontMode mode) {
+  return mode == FrontMode::kPlay     ? "play"
+         : mode == FrontMode::kWatch  ? "watch"
+         : mode == FrontMode::kVersus ? "versus"
+                                      : "replay";
+}
+
+// The session's and the front end's options for `mode` from the command line's.
+view::FrontEndOptions front_end_options(const FrontOptions& o, FrontMode mode,
+                                        const std::optional<Replay>& replay,
+                                        const std::string& table_path) {
+  const bool watch = mode == FrontMode::kWatch;
   view::FrontEndOptions fe;
   view::SessionOptions& so = fe.session;
   if (replay) {
@@ -162,7 +168,41 @@ int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Rep
         "--wav and --screenshot are two runs: give one at a time (the same seed "
         "gives the same game)");
   }
+  return fe;
+}
 
+// The banner once the window is open: what is played, and F1 for the keys.
+void print_banner(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
+                  const view::Session& session, const view::SessionOptions& so) {
+  if (replay) {
+    std::printf(
+        "pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
+        "F1 for the keys.\n",
+        replay->player.c_str(), replay->ball, replay->table.c_str(),
+        static_cast<long long>(replay->score), replay->time.c_str());
+  } else if (mode == FrontMode::kVersus) {
+    std::printf(
+        "pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
+        "F1 for the keys.\n",
+        session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
+        session.table().name.c_str(), so.balls, static_cast<unsigned long long>(so.seed),
+        so.scores_path.c_str());
+  } else {
+    std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n",
+                front_command_name(mode), session.table().name.c_str(),
+                static_cast<unsigned long long>(so.seed), so.scores_path.c_str());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Replay>& replay,
+                  const std::string& table_path) {
+  const bool watch = mode == FrontMode::kWatch;
+  const char* command = front_command_name(mode);
+  view::FrontEndOptions fe = front_end_options(o, mode, replay, table_path);
+  const view::SessionOptions& so = fe.session;
   view::Session session(so);
   if (!fe.screenshot.empty()) {
     const int rc = view::run_screenshot(session, fe);
@@ -179,26 +219,7 @@ int run_front_end(const FrontOptions& o, FrontMode mode, const std::optional<Rep
   }
   // The banner once the window is open: without a display, only the error is printed.
   fe.on_open = [&] {
-    if (fe.status) return;
-    if (replay) {
-      std::printf(
-          "pinball replay: %s's ball %d on '%s' (%lld points, %s). Space replays it, "
-          "F1 for the keys.\n",
-          replay->player.c_str(), replay->ball, replay->table.c_str(),
-          static_cast<long long>(replay->score), replay->time.c_str());
-    } else if (mode == FrontMode::kVersus) {
-      std::printf(
-          "pinball versus: you against %s on '%s', %d balls, seed %llu, scores %s. "
-          "F1 for the keys.\n",
-          session.match() ? session.match()->agent.c_str() : o.agent.c_str(),
-          session.table().name.c_str(), so.balls, static_cast<unsigned long long>(so.seed),
-          so.scores_path.c_str());
-    } else {
-      std::printf("pinball %s: table '%s', seed %llu, scores %s. F1 for the keys.\n", command,
-                  session.table().name.c_str(), static_cast<unsigned long long>(so.seed),
-                  so.scores_path.c_str());
-    }
-    std::fflush(stdout);
+    if (!fe.status) print_banner(o, mode, replay, session, so);
   };
   try {
     const int rc = view::run_window(session, fe);
@@ -270,22 +291,45 @@ void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
                 "(tests, tools)");
 }
 
+namespace {
+
+// versus: a learner needs a trained file (--load, or one shipped for the table).
+int run_versus(const FrontOptions& o) {
+  if (o.load.empty()) {
+    const auto a = agent_by_name(o.agent, load_table(resolve_table(o.table)), {}, o.untrained);
+    if (dynamic_cast<LearningAgent*>(a.get()) &&
+        shipped_agent_path(o.agent, load_table(resolve_table(o.table))).empty()) {
+      throw UserError("agent '" + o.agent +
+                      "' learns: give its trained file with --load "
+                      "FILE (an untrained one only waits)");
+    }
+  }
+  return run_front_end(o, FrontMode::kVersus);
+}
+
+int run_watch(const FrontOptions& o) {
+  if (o.learn && o.load.empty())
+    throw UserError("--learn needs --load FILE (the file to learn into)");
+  return run_front_end(o, FrontMode::kWatch);
+}
+
+}  // namespace
+
 void add_play_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  auto* play = app.add_subcommand("play",
-                                  "Play at the keyboard in an X11 window (the default command); "
-                                  "F1 shows the keys");
+  const auto [play, o] = add_command<FrontOptions>(
+      app, registry, "play",
+      "Play at the keyboard in an X11 window (the default command); F1 shows the keys",
+      [](const FrontOptions& p) { return run_front_end(p, FrontMode::kPlay); });
   add_front_options(play, *o, FrontMode::kPlay);
-  registry.push_back(Command{play, [o] { return run_front_end(*o, FrontMode::kPlay); }});
 }
 
 void add_versus_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  o->balls = 5;
-  auto* vs = app.add_subcommand(
-      "versus",
+  const auto [vs, o] = add_command<FrontOptions>(
+      app, registry, "versus",
       "You against an agent on the same balls, in turns, in the window: each ball's two "
-      "scores, then the means, the paired difference with its 95% CI and who won");
+      "scores, then the means, the paired difference with its 95% CI and who won",
+      run_versus);
+  o->balls = 5;
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   vs->add_option("--agent", o->agent, "The opponent: " + names)->required();
@@ -294,27 +338,13 @@ void add_versus_command(CLI::App& app, Registry& registry) {
                  "trained for the table)");
   vs->add_flag("--untrained", o->untrained, "A learner given by name starts fresh, not shipped");
   add_front_options(vs, *o, FrontMode::kVersus);
-  registry.push_back(Command{
-      vs, [o] {
-        if (o->load.empty()) {
-          const auto a =
-              agent_by_name(o->agent, load_table(resolve_table(o->table)), {}, o->untrained);
-          if (dynamic_cast<LearningAgent*>(a.get()) &&
-              shipped_agent_path(o->agent, load_table(resolve_table(o->table))).empty()) {
-            throw UserError("agent '" + o->agent +
-                            "' learns: give its trained file with --load "
-                            "FILE (an untrained one only waits)");
-          }
-        }
-        return run_front_end(*o, FrontMode::kVersus);
-      }});
 }
 
 void add_watch_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<FrontOptions>();
-  auto* watch = app.add_subcommand("watch",
-                                   "Watch an agent play in an X11 window (A cycles "
-                                   "players, + and - change the speed)");
+  const auto [watch, o] = add_command<FrontOptions>(
+      app, registry, "watch",
+      "Watch an agent play in an X11 window (A cycles players, + and - change the speed)",
+      run_watch);
   std::string names;
   for (const auto& n : agent_names()) names += (names.empty() ? "" : ", ") + n;
   watch->add_option("--agent", o->agent, "Agent: " + names)->required();
@@ -325,13 +355,6 @@ void add_watch_command(CLI::App& app, Registry& registry) {
   watch->add_flag("--learn", o->learn,
                   "Learn while playing; the --load file is saved every 50 balls and on exit");
   add_front_options(watch, *o, FrontMode::kWatch);
-  registry.push_back(Command{watch, [o] {
-                               if (o->learn && o->load.empty()) {
-                                 throw UserError(
-                                     "--learn needs --load FILE (the file to learn into)");
-                               }
-                               return run_front_end(*o, FrontMode::kWatch);
-                             }});
 }
 
 void add_demo_command(CLI::App& app, Registry& registry) {

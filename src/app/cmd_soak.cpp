@@ -264,6 +264,9 @@ int run_soak(const SoakOptions& o) {
   build_lanes(soak, o, paths, seed, table_names);
   for (const auto& a : o.agents) agent_list += (agent_list.empty() ? "" : ", ") + a;
 
+  // SIGINT / SIGTERM: stop after the ball in play, report. Handled from before the first
+  // line, so that a signal sent once the line is out is always a clean stop.
+  const StopSignals signals;
   const Memory m0 = read_memory();
   std::printf(
       "pinball soak: %lld balls over tables %s, agents %s (%zu lanes, ball i plays lane i mod "
@@ -273,7 +276,6 @@ int run_soak(const SoakOptions& o) {
       fmt_mb(m0.rss_kb).c_str());
   std::fflush(stdout);
 
-  const StopSignals signals;  // SIGINT / SIGTERM: stop after the ball in play, report
   long rss_max_kb = m0.rss_kb;
   const double wall = play_balls(soak, o, seed, signals, rss_max_kb);
   const Memory m1 = read_memory();
@@ -302,10 +304,12 @@ int run_soak(const SoakOptions& o) {
 }  // namespace
 
 void add_soak_command(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<SoakOptions>();
-  auto* c = app.add_subcommand("soak",
-                               "Long reliability run: every shipped table, a mix of agents, "
-                               "physics invariants checked every step, memory reported");
+  const auto [c, o] =
+      add_command<SoakOptions>(app, registry, "soak",
+                               "Long reliability run: every shipped table, a mix of "
+                               "agents, physics invariants checked every step, "
+                               "memory reported",
+                               run_soak);
   c->add_option("--balls", o->balls, "Balls in all (spread over tables x agents)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000000}))
       ->capture_default_str();
@@ -319,7 +323,6 @@ void add_soak_command(CLI::App& app, Registry& registry) {
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   c->add_flag("--json", o->json, "Also print one JSON object on the last line");
-  registry.push_back(Command{c, [o] { return run_soak(*o); }});
 }
 
 }  // namespace pinball::app

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,35 @@ struct Command {
 };
 using Registry = std::vector<Command>;
 
+// Options that each take one text (a file name, mostly): name, field, help.
+struct TextOption {
+  const char* name;
+  std::string* field;
+  const char* help;
+};
+// Adds them to `sub` in the order given.
+inline void add_text_options(CLI::App* sub, std::initializer_list<TextOption> options) {
+  for (const TextOption& t : options) sub->add_option(t.name, *t.field, t.help);
+}
+
+// A command's subcommand and its options, as add_command makes them.
+template <class Options>
+struct NewCommand {
+  CLI::App* sub;
+  Options* options;  // owned by the registered command
+};
+
+// Registers the subcommand `name` with `help`: a fresh Options, kept alive by the command, for
+// the subcommand's options to fill (the caller adds them), and `run(options)` as what it does.
+template <class Options, class Run>
+NewCommand<Options> add_command(CLI::App& app, Registry& registry, const std::string& name,
+                                const std::string& help, Run run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(name, help);
+  registry.push_back(Command{sub, [o, run] { return run(*o); }});
+  return {sub, o.get()};
+}
+
 void add_eval_command(CLI::App& app, Registry& registry);
 void add_check_table_command(CLI::App& app, Registry& registry);
 void add_train_command(CLI::App& app, Registry& registry);
@@ -30,7 +60,7 @@ void add_agents_command(CLI::App& app, Registry& registry);
 void add_plot_command(CLI::App& app, Registry& registry);
 void add_compare_command(CLI::App& app, Registry& registry);
 void add_experiment_command(CLI::App& app, Registry& registry);
-// Paired comparisons across experiment folders (cmd_experiment.cpp).
+// Paired comparisons across experiment folders (cmd_paired.cpp).
 void add_paired_command(CLI::App& app, Registry& registry);
 // The X11 front end (cmd_play.cpp): play at the keyboard, watch an agent, headless demo.
 void add_play_command(CLI::App& app, Registry& registry);
@@ -90,7 +120,6 @@ class ProgressReport {
   void clear();
   // The last report, whatever the clock says; the bar ends its line.
   void finish(double done, const std::string& note = "");
-  bool tty() const { return tty_; }
 
  private:
   std::string what_, unit_;
