@@ -99,25 +99,6 @@ class Reader {
                 double hi) const {
     return to_number(*need(t, key, where), where + "." + std::string(key), lo, hi);
   }
-  double number_or(const toml::table& t, std::string_view key, const std::string& where, double def,
-                   double lo, double hi) const {
-    const toml::node* n = t.get(key);
-    return n ? to_number(*n, where + "." + std::string(key), lo, hi) : def;
-  }
-
-  int integer_or(const toml::table& t, std::string_view key, const std::string& where, int def,
-                 int lo, int hi) const {
-    const toml::node* n = t.get(key);
-    if (!n) return def;
-    const std::string what = where + "." + std::string(key);
-    if (!n->is_integer()) fail(*n, what + " must be an integer, not " + type_name(*n));
-    const auto x = n->as_integer()->get();
-    if (x < lo || x > hi) {
-      fail(*n, what + " = " + std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " +
-                   std::to_string(hi) + "]");
-    }
-    return static_cast<int>(x);
-  }
 
   std::string string_or(const toml::table& t, std::string_view key, const std::string& where,
                         const std::string& def) const {

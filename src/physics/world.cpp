@@ -79,9 +79,6 @@ const std::vector<Shape>& World::static_shapes() const {
 const std::vector<Shape>& World::drop_shapes() const {
   return scene_->drop_shapes;
 }
-std::span<const Shape> World::flipper_shapes(int side) const {
-  return pose_[side].shapes;
-}
 
 double World::energy() const {
   return 0.5 * s_.v.squaredNorm() + scene_->spec.gravity * s_.p.y();

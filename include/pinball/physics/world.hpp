@@ -90,7 +90,6 @@ class World {
   const TableSpec& table() const { return *spec_; }
   const std::vector<Body>& bodies() const;
   const std::vector<Shape>& static_shapes() const;
-  std::span<const Shape> flipper_shapes(int side) const;
 
   // Restarts the RNG stream from `seed` and removes the ball; flippers go to rest.
   void reset(std::uint64_t seed);

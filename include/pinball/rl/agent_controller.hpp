@@ -26,7 +26,6 @@ class AgentController : public Controller {
   void on_exit() override;
   OverlayInfo overlay(const Game& game) const override;
   Agent& agent() { return *agent_; }
-  int last_action() const { return last_action_; }
 
   // Learn while playing, saving to `save_path` on exit (and every `save_every` balls).
   // Throws UserError if the agent does not learn.

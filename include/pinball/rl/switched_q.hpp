@@ -95,7 +95,6 @@ class CompositionalQAgent : public TabularAgent {
   void fill_overlay(const Observation& obs, OverlayInfo& info) const override;
 
   int modules() const { return static_cast<int>(modules_.size()); }
-  int current_module() const { return module_; }
   // The gate's probabilities g(c).
   std::vector<double> gate_probabilities(std::uint32_t c) const;
   // The responsibilities h for a target D of the transition from (s, a) (no learning).
