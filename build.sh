@@ -29,7 +29,8 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake --preset default >/dev/null
+# PINBALL_WERROR=1 (CI) builds with warnings as errors; the setting stays in the build's cache.
+cmake --preset default ${PINBALL_WERROR:+-DPINBALL_WERROR=ON} >/dev/null
 cmake --build --preset default -j "$jobs"
 
 mode="${1:-run}"
