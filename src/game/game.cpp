@@ -492,6 +492,14 @@ void Game::score_rollovers() {
 
 void Game::update_lamps() {
   if (lamp_rules_.empty()) return;
+  // What the kinds read, once a tick (not once a lamp), and the lamps through a pointer: a
+  // store to a byte may alias anything, so the members would be read again at every lamp.
+  const bool save = ball_save_on(), extra = r_.extra_pending > 0;
+  const bool tilt = r_.tilted && !r_.over;  // GAME OVER does not show a TILT (issue 29, bug 6)
+  const int multiplier = r_.multiplier;
+  const int skill = r_.skill_open ? r_.skill_lane : -2;  // -2: no lane (a rollover is >= -1)
+  const std::uint32_t* progress = r_.progress.data();
+  std::uint8_t* lamps = r_.lamps.data();
   for (std::size_t i = 0; i < lamp_rules_.size(); ++i) {
     const LampShows& r = lamp_rules_[i];
     bool on = false;
@@ -499,26 +507,26 @@ void Game::update_lamps() {
       case LampShows::Kind::kUnknown:  // refused by the constructor
         break;
       case LampShows::Kind::kBallSave:
-        on = ball_save_on();
+        on = save;
         break;
       case LampShows::Kind::kExtraBall:
-        on = r_.extra_pending > 0;
+        on = extra;
         break;
       case LampShows::Kind::kTilt:
-        on = r_.tilted && !r_.over;  // GAME OVER does not show a TILT (issue 29, bug 6)
+        on = tilt;
         break;
       case LampShows::Kind::kMultiplier:
-        on = r_.multiplier >= r.multiplier;
+        on = multiplier >= r.multiplier;
         break;
       case LampShows::Kind::kMember:
-        on = (r_.progress[static_cast<std::size_t>(r.member.group)] >> r.member.bit) & 1u;
+        on = (progress[static_cast<std::size_t>(r.member.group)] >> r.member.bit) & 1u;
         break;
       case LampShows::Kind::kSkill:
-        on = r_.skill_open && r_.skill_lane == r.rollover;
+        on = skill == r.rollover;
         break;
     }
-    if (on != (r_.lamps[i] != 0)) {
-      r_.lamps[i] = on ? 1 : 0;
+    if (on != (lamps[i] != 0)) {
+      lamps[i] = on ? 1 : 0;
       Event& e = emit(EventKind::kLamp);
       e.index = static_cast<int>(i);
       e.on = on;

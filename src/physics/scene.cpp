@@ -57,7 +57,12 @@ void add_bodies(StaticScene& s) {
     shape_bounds(seg, t.ball_radius, lo, hi);
     s.drop_boxes.push_back(Box{lo.x(), lo.y(), hi.x(), hi.y()});
   }
-  for (const auto& r : t.rollovers) s.sensors.push_back(StaticScene::Sensor{r.centre, r.radius});
+  for (const auto& r : t.rollovers) {
+    const double h = r.radius + kBoxSlack;
+    s.sensors.push_back(StaticScene::Sensor{
+        r.centre, r.radius,
+        Box{r.centre.x() - h, r.centre.y() - h, r.centre.x() + h, r.centre.y() + h}});
+  }
 }
 
 // The broad-phase grid over the playfield plus a margin, so a ball slightly outside still finds

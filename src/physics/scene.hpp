@@ -81,6 +81,7 @@ struct StaticScene {
   struct Sensor {
     Vec2 centre{0, 0};
     double radius = 0;
+    Box box{};  // the circle's box grown by kBoxSlack: a path whose box misses it misses it
   };
   std::vector<Sensor> sensors;
 

@@ -196,8 +196,13 @@ void World::sense(bool start) {
   const Vec2 p = s_.p, last = s_.last_noted;
   const Vec2 d = p - last;
   const double len2 = d.squaredNorm();
+  // A sensor the ball is outside of, whose box the piece's box misses, stays as it is: neither
+  // entered nor inside (kBoxSlack is far above the rounding of the closest point below).
+  const Box piece{std::min(p.x(), last.x()), std::min(p.y(), last.y()), std::max(p.x(), last.x()),
+                  std::max(p.y(), last.y())};
   for (std::size_t k = 0; k < n; ++k) {
     const StaticScene::Sensor& sn = sensors[k];
+    if (!inside[k] && !piece.meets(sn.box)) continue;
     const double r2 = sn.radius * sn.radius;
     const bool now_inside = (p - sn.centre).squaredNorm() < r2;
     // Entered when the piece from the last noted point comes within the radius while the
