@@ -111,7 +111,11 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
   // Not a vacuous pass: many of the balls were turned away by a guard (an arc) on the way.
   EXPECT_GT(guarded, 200);
   // Seeded balls: exactly this many of the 2,000 met a guard.
-  EXPECT_EQ(guarded, std::string(GetParam()) == "single" ? 479 : 781) << GetParam();
+  // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
+  // rounds some last bits differently, so its seeded balls go other ways.
+  if (!pinball_test::kSanitized) {
+    EXPECT_EQ(guarded, std::string(GetParam()) == "single" ? 479 : 781) << GetParam();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Guards, ::testing::ValuesIn(testing_support::kShippedTables));

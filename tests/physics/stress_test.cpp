@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "../sanitized.hpp"
 #include "../test_tables.hpp"
 #include "pinball/physics/invariants.hpp"
 #include "pinball/physics/world.hpp"
@@ -81,8 +82,12 @@ TEST_P(Stress, FastShotsFromRandomFreePointsNeverTunnel) {
   // The shots are seeded: their steps and top speed are exact.
   const std::map<std::string, std::pair<std::int64_t, double>> want = {
       {"single", {689264, 24.961231059922486}}, {"composite", {650110, 24.961231059922486}}};
-  EXPECT_EQ(steps, want.at(GetParam()).first);
-  EXPECT_DOUBLE_EQ(fastest, want.at(GetParam()).second);
+  // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
+  // rounds some last bits differently, so its seeded balls go other ways.
+  if (!pinball_test::kSanitized) {
+    EXPECT_EQ(steps, want.at(GetParam()).first);
+    EXPECT_DOUBLE_EQ(fastest, want.at(GetParam()).second);
+  }
 }
 
 TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
@@ -112,7 +117,9 @@ TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
     }
   }
   const std::map<std::string, int> want = {{"single", 2641}, {"composite", 2906}};
-  EXPECT_EQ(bounces, want.at(GetParam()));  // seeded shots: exact
+  // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
+  // rounds some last bits differently, so its seeded balls go other ways.
+  if (!pinball_test::kSanitized) EXPECT_EQ(bounces, want.at(GetParam()));  // seeded: exact
   // Not a vacuous pass: the balls did bounce, several times each before they drained (about
   // 9 a shot on the paper's tables).
   EXPECT_GT(bounces, 3 * kShots);
@@ -154,7 +161,9 @@ TEST_P(Stress, FlippersNeverCrossOrHoldTheBallWhateverThePressTiming) {
     }
   }
   const std::map<std::string, std::int64_t> want = {{"single", 201150}, {"composite", 201777}};
-  EXPECT_EQ(moves, want.at(GetParam()));  // seeded balls and presses: exact
+  // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
+  // rounds some last bits differently, so its seeded balls go other ways.
+  if (!pinball_test::kSanitized) EXPECT_EQ(moves, want.at(GetParam()));  // seeded: exact
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Stress, ::testing::ValuesIn(testing_support::kShippedTables));
