@@ -119,7 +119,9 @@ TEST_P(Stress, EnergyNeverGrowsWithoutGravityOrKickers) {
   const std::map<std::string, int> want = {{"single", 2641}, {"composite", 2906}};
   // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
   // rounds some last bits differently, so its seeded balls go other ways.
-  if (!pinball_test::kSanitized) EXPECT_EQ(bounces, want.at(GetParam()));  // seeded: exact
+  if (!pinball_test::kSanitized) {
+    EXPECT_EQ(bounces, want.at(GetParam()));  // seeded: exact
+  }
   // Not a vacuous pass: the balls did bounce, several times each before they drained (about
   // 9 a shot on the paper's tables).
   EXPECT_GT(bounces, 3 * kShots);
@@ -163,7 +165,9 @@ TEST_P(Stress, FlippersNeverCrossOrHoldTheBallWhateverThePressTiming) {
   const std::map<std::string, std::int64_t> want = {{"single", 201150}, {"composite", 201777}};
   // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
   // rounds some last bits differently, so its seeded balls go other ways.
-  if (!pinball_test::kSanitized) EXPECT_EQ(moves, want.at(GetParam()));  // seeded: exact
+  if (!pinball_test::kSanitized) {
+    EXPECT_EQ(moves, want.at(GetParam()));  // seeded: exact
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Tables, Stress, ::testing::ValuesIn(testing_support::kShippedTables));
