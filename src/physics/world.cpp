@@ -3,6 +3,7 @@
 #include "pinball/physics/world.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>

@@ -5,12 +5,9 @@
 // launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.
 // Deterministic: the same table, seed and inputs give bit-identical states.
 #include <array>
-#include <bit>
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "pinball/core/rng.hpp"
