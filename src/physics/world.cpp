@@ -59,6 +59,19 @@ World::World(const TableSpec& spec, std::uint64_t seed)
     : scene_(StaticScene::make(spec)), spec_(&scene_->spec) {
   s_.rng.reseed(seed);
   const StaticScene& sc = *scene_;
+  const TableSpec& t = sc.spec;
+  k_ = StepConstants{t.time_step,
+                     t.gravity,
+                     t.ball_radius,
+                     t.rest_speed,
+                     t.jitter,
+                     t.drain_y,
+                     t.width,
+                     t.height,
+                     t.stuck_distance,
+                     t.stuck_time,
+                     !sc.sensors.empty(),
+                     !sc.drop_shapes.empty()};
   s_.time_limit = sc.spec.max_ball_time;
   s_.drop_up.assign(sc.drop_shapes.size(), 1);
   s_.sensor_inside.assign(sc.sensors.size(), 0);
@@ -82,11 +95,11 @@ const std::vector<Shape>& World::drop_shapes() const {
 }
 
 double World::energy() const {
-  return 0.5 * s_.v.squaredNorm() + scene_->spec.gravity * s_.p.y();
+  return 0.5 * s_.v.squaredNorm() + k_.gravity * s_.p.y();
 }
 
 [[gnu::always_inline]] inline void World::note(bool start) {
-  if (!scene_->sensors.empty()) sense(start);
+  if (k_.sensors) sense(start);
   if (path_) path_->push_back(PathPoint{s_.p, s_.angle, start});
 }
 
@@ -220,7 +233,8 @@ void World::sense(bool start) {
 }
 
 bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
-  const Body& b = scene_->bodies[body];
+  const StaticScene& sc = *scene_;
+  const Body& b = sc.bodies[body];
   const Vec2& n = hit.normal;
   if (hit.depth > 0) {
     s_.p += n * hit.depth;
@@ -229,7 +243,7 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   if (surface_velocity.squaredNorm() > 0) ++s_.energy_inputs;  // a moving surface can give energy
   Vec2 rel = s_.v - surface_velocity;
   const double vn = rel.dot(n);
-  if (vn >= -scene_->spec.rest_speed) {
+  if (vn >= -k_.rest_speed) {
     // Separating, or resting contact: slide, no bounce, no jitter.
     if (vn < 0) rel -= n * vn;
     s_.v = rel + surface_velocity;
@@ -237,13 +251,13 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   }
   Vec2 out = rel - n * ((1 + b.restitution) * vn);
   if (b.kick > 0) out += n * b.kick;
-  if (scene_->spec.jitter > 0) {
+  if (k_.jitter > 0) {
     // The paper's uncertainty cone: turn the outgoing direction by a small random angle,
     // keeping its speed; never turn it back into the surface.
-    const Vec2 turned = rotate(out, s_.rng.uniform(-scene_->spec.jitter, scene_->spec.jitter));
+    const Vec2 turned = rotate(out, s_.rng.uniform(-k_.jitter, k_.jitter));
     if (turned.dot(n) > 0) out = turned;
   }
-  s_.contacts.push_back(Contact{body, -vn, s_.p - n * scene_->spec.ball_radius});
+  s_.contacts.push_back(Contact{body, -vn, s_.p - n * k_.ball_radius});
   const Vec2 v_in = s_.v;
   s_.v = out + surface_velocity;
   if (b.kick > 0) {
@@ -263,22 +277,25 @@ static Box path_box(const Vec2& p, const Sweep& sw) {
 // Inlined into advance(), its one caller, which asks it once a step: as a call it cost about 4%
 // of a Flail eval's instructions (registers saved and restored around a few comparisons).
 [[gnu::always_inline]] inline bool World::path_clear(const Sweep& sw, int& reach) const {
+  const StaticScene& sc = *scene_;
   reach = static_reach(sw);
   if (reach != kNone) return false;
   const Box path = path_box(s_.p, sw);
   for (int s = 0; s < 2; ++s) {
     if (path.meets(pose_[s].box) && !flipper_beyond(s, sw)) return false;
   }
-  for (std::size_t i = 0; i < scene_->drop_shapes.size(); ++i) {
-    if (s_.drop_up[i] && path.meets(scene_->drop_boxes[i])) return false;
+  if (!k_.drops) return true;
+  for (std::size_t i = 0; i < sc.drop_shapes.size(); ++i) {
+    if (s_.drop_up[i] && path.meets(sc.drop_boxes[i])) return false;
   }
   return true;
 }
 
 World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
+  const StaticScene& sc = *scene_;
   const Vec2& u = sw.u;
   const double t_max = sw.t_max;
-  const double r = scene_->spec.ball_radius;
+  const double r = k_.ball_radius;
   Found f;
   const Box path = path_box(s_.p, sw);
   // A ball in open flight, clear of every static shape by more than the path: no search. One
@@ -287,27 +304,23 @@ World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
   if (reach == kUnknown) reach = static_reach(sw);
   if (reach >= 0) {
     if (reach != skip_shape) {
-      auto h = time_of_impact(s_.p, u, r, scene_->shapes[static_cast<std::size_t>(reach)], t_max);
+      auto h = time_of_impact(s_.p, u, r, sc.shapes[static_cast<std::size_t>(reach)], t_max);
       if (h) {
         f.hit = h;
-        f.body = scene_->shapes[static_cast<std::size_t>(reach)].body;
+        f.body = sc.shapes[static_cast<std::size_t>(reach)].body;
         f.shape = reach;
       }
     }
   } else if (reach == kAny) {
-    // Truncation instead of floor: the two differ only below 0, where the clamp gives 0 anyway.
-    const int x0 =
-        std::clamp(static_cast<int>((path.x0 - scene_->grid_origin.x()) * scene_->inv_cell), 0,
-                   scene_->grid_w - 1);
-    const int x1 =
-        std::clamp(static_cast<int>((path.x1 - scene_->grid_origin.x()) * scene_->inv_cell), 0,
-                   scene_->grid_w - 1);
-    const int y0 =
-        std::clamp(static_cast<int>((path.y0 - scene_->grid_origin.y()) * scene_->inv_cell), 0,
-                   scene_->grid_h - 1);
-    const int y1 =
-        std::clamp(static_cast<int>((path.y1 - scene_->grid_origin.y()) * scene_->inv_cell), 0,
-                   scene_->grid_h - 1);
+    // The grid cell of a coordinate along one axis. Truncation instead of floor: the two differ
+    // only below 0, where the clamp gives 0 anyway.
+    auto cell = [&sc](double v, double origin, int cells) {
+      return std::clamp(static_cast<int>((v - origin) * sc.inv_cell), 0, cells - 1);
+    };
+    const int x0 = cell(path.x0, sc.grid_origin.x(), sc.grid_w);
+    const int x1 = cell(path.x1, sc.grid_origin.x(), sc.grid_w);
+    const int y0 = cell(path.y0, sc.grid_origin.y(), sc.grid_h);
+    const int y1 = cell(path.y1, sc.grid_origin.y(), sc.grid_h);
     // One cell lists each shape once; over several, a shape is tested only the first time.
     const bool one_cell = x0 == x1 && y0 == y1;
     if (!one_cell && ++stamp_now_ == 0) {  // wrapped: clear the marks
@@ -316,32 +329,32 @@ World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
     }
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const auto c = static_cast<std::size_t>(y * scene_->grid_w + x);
-        for (std::uint32_t k = scene_->cell_start[c]; k < scene_->cell_start[c + 1]; ++k) {
-          const std::uint32_t i = scene_->cell_items[k];
+        const auto c = static_cast<std::size_t>(y * sc.grid_w + x);
+        for (std::uint32_t k = sc.cell_start[c]; k < sc.cell_start[c + 1]; ++k) {
+          const std::uint32_t i = sc.cell_items[k];
           if (!one_cell) {
             if (stamp_[i] == stamp_now_) continue;
             stamp_[i] = stamp_now_;
           }
           // The path's box must meet the shape's box grown by the ball's radius for any contact.
-          if (!path.meets(scene_->boxes[i])) continue;
+          if (!path.meets(sc.boxes[i])) continue;
           if (static_cast<int>(i) == skip_shape) continue;
-          auto h = time_of_impact(s_.p, u, r, scene_->shapes[i], f.hit ? f.hit->t : t_max);
+          auto h = time_of_impact(s_.p, u, r, sc.shapes[i], f.hit ? f.hit->t : t_max);
           if (h && (!f.hit || h->t < f.hit->t)) {
             f.hit = h;
-            f.body = scene_->shapes[i].body;
+            f.body = sc.shapes[i].body;
             f.shape = static_cast<int>(i);
           }
         }
       }
     }
   }
-  for (std::size_t i = 0; i < scene_->drop_shapes.size(); ++i) {
-    if (!s_.drop_up[i] || !path.meets(scene_->drop_boxes[i])) continue;
-    auto h = time_of_impact(s_.p, u, r, scene_->drop_shapes[i], f.hit ? f.hit->t : t_max);
+  for (std::size_t i = 0; k_.drops && i < sc.drop_shapes.size(); ++i) {
+    if (!s_.drop_up[i] || !path.meets(sc.drop_boxes[i])) continue;
+    auto h = time_of_impact(s_.p, u, r, sc.drop_shapes[i], f.hit ? f.hit->t : t_max);
     if (h && (!f.hit || h->t < f.hit->t)) {
       f.hit = h;
-      f.body = scene_->drop_shapes[i].body;
+      f.body = sc.drop_shapes[i].body;
       f.shape = -1;
     }
   }
@@ -416,7 +429,7 @@ namespace {
 // (slide_along). Free flight conserves v^2/2 - a.p exactly.
 void World::advance(double duration, bool gravity) {
   double remaining = duration;
-  const Vec2 g = vec2(0.0, gravity ? -scene_->spec.gravity : 0.0);
+  const Vec2 g = vec2(0.0, gravity ? -k_.gravity : 0.0);
   Vec2 acc = g;
   // The holding contacts' normals (at most two: in the plane a third adds nothing). `acc` is
   // gravity projected onto what they allow: all of it, its part along one of them, or none
@@ -554,8 +567,7 @@ void World::step() {
     }
     if (!ball_in_play()) return;
   }
-  const TableSpec& t = *spec_;
-  const double dt = t.time_step;
+  const double dt = k_.time_step;
   advance(dt, true);
   s_.ball_time += dt;
   ++s_.steps;
@@ -565,25 +577,24 @@ void World::step() {
   } else if (s_.ball_time >= s_.time_limit) {
     end_ball(BallEnd::kTimeout);
   } else {
-    if ((s_.p - s_.stuck_anchor).squaredNorm() > t.stuck_distance * t.stuck_distance || s_.up[0] ||
-        s_.up[1]) {
+    if ((s_.p - s_.stuck_anchor).squaredNorm() > k_.stuck_distance * k_.stuck_distance ||
+        s_.up[0] || s_.up[1]) {
       s_.stuck_anchor = s_.p;
       s_.stuck_since = s_.ball_time;
-    } else if (s_.ball_time - s_.stuck_since >= t.stuck_time) {
+    } else if (s_.ball_time - s_.stuck_since >= k_.stuck_time) {
       end_ball(BallEnd::kStuck);
     }
   }
 }
 
 bool World::ended_off_table() {
-  const double r = scene_->spec.ball_radius;
+  const double r = k_.ball_radius;
   // Below the drain line first: a fast ball may cross it and end the step beyond a side wall's
   // end, and that ball drained. Then off the table, or not a number (every comparison with NaN
   // is false; -inf is below the drain).
-  if (s_.p.y() < scene_->spec.drain_y) {
+  if (s_.p.y() < k_.drain_y) {
     end_ball(BallEnd::kDrained);
-  } else if (!(s_.p.x() >= -r && s_.p.x() <= scene_->spec.width + r &&
-               s_.p.y() <= scene_->spec.height + r)) {
+  } else if (!(s_.p.x() >= -r && s_.p.x() <= k_.width + r && s_.p.y() <= k_.height + r)) {
     end_ball(BallEnd::kEscaped);
   } else {
     return false;
@@ -601,7 +612,7 @@ void World::strike(int side, double omega) {
   const FlipperSpec& f = scene_->spec.flippers[side];
   Vec2 n;
   flipper_distance(s_.p, f.pivot, f.length, f.base_radius, f.tip_radius, pose_[side].axis, &n);
-  const Vec2 cp = s_.p - n * scene_->spec.ball_radius;
+  const Vec2 cp = s_.p - n * k_.ball_radius;
   resolve(Hit{0, n, 0}, scene_->flipper_body[side], perp(cp - f.pivot) * omega);
 }
 
@@ -610,7 +621,7 @@ void World::carry(int side, double at, double next) {
   const double t = std::abs(next - at) / f.omega;
   if (!(t > 0)) return;
   const Vec2 axis = flipper_axis(side, next);
-  const double r = scene_->spec.ball_radius;
+  const double r = k_.ball_radius;
   // The gap is kCarryGap over a whole slice, its share of it over a shorter one (the last slice
   // before `to` may be as short as rounding makes it: a fixed gap over it asked 1e8 m/s).
   const double gap = kCarryGap * std::min(1.0, std::abs(next - at) / kSweepSlice);
@@ -645,7 +656,7 @@ void World::carry(int side, double at, double next) {
 // stops the flipper (the strikes then make no headway).
 double World::sweep_flipper(int side, double from, double to) {
   const FlipperSpec& f = scene_->spec.flippers[side];
-  const double r = scene_->spec.ball_radius;
+  const double r = k_.ball_radius;
   const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
   const double sgn = to > from ? 1.0 : -1.0;
   const double omega = sgn * f.omega;
@@ -698,7 +709,7 @@ double World::sweep_flipper(int side, double from, double to) {
 
 void World::push_out_of_everything() {
   // The flipper at its new pose must not contain the ball; nor may anything else.
-  const double r = scene_->spec.ball_radius;
+  const double r = k_.ball_radius;
   double pushed = 0;
   bool moved = false;
   // Out along `n` by the overlap -d (and a nanometre), with no speed left into the surface.

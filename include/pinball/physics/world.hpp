@@ -262,6 +262,15 @@ class World {
 
   std::shared_ptr<const StaticScene> scene_;
   const TableSpec* spec_;  // scene_'s table (copies of a World share the scene)
+  // The table's few numbers that every step reads, copied here once from the scene: read
+  // through scene_ each costs a load more than a member does (about 1.5% of a step's
+  // instructions, BM_PhysicsStep). Never written after construction.
+  struct StepConstants {
+    double time_step, gravity, ball_radius, rest_speed, jitter;
+    double drain_y, width, height, stuck_distance, stuck_time;
+    bool sensors, drops;  // whether the table has any rollover sensors, any drop targets
+  };
+  StepConstants k_;
   State s_;
   // Derived from the state (restore() recomputes them). Each flipper's pose as it stands (at
   // s_.angle), and whether either stands short (flipper_short: set where an angle changes,
