@@ -163,7 +163,7 @@ void Checker::fail_plunge(double speed, double farthest, double when, const char
   std::ostringstream os;
   os << std::setprecision(4);
   os << "[launcher].speed = " << l.speed << ": even the strongest "
-     << (l.min_speed < l.speed ? "plunge" : "launch")
+     << (l.has_plunger() ? "plunge" : "launch")
      << " cannot get the ball out of the shooter lane: launched at " << speed << " m/s";
   if (l.random > 0) os << " ([launcher].speed x (1 - random), random = " << l.random << ")";
   os << ", it gets " << mm(farthest) << " from the launcher and ";
@@ -174,7 +174,7 @@ void Checker::fail_plunge(double speed, double farthest, double when, const char
        << " s, where the game rolls it back to be launched again";
   }
   os << ", so no ball is ever played; raise [launcher].speed";
-  if (l.min_speed < l.speed)
+  if (l.has_plunger())
     os << " (the plunger launches at min_speed = " << l.min_speed << " to speed)";
   os << ", lower the slope (g = " << t_.gravity
      << " m/s^2 along the table, from [table].slope_deg or gravity) or clear the lane";

@@ -40,7 +40,7 @@ Environment::Environment(const TableSpec& spec, ActionSet actions, bool state_ve
       clock_(spec) {}
 
 bool Environment::has_plunger(const TableSpec& table) {
-  return table.launcher.min_speed < table.launcher.speed;
+  return table.launcher.has_plunger();
 }
 
 bool Environment::in_control_region(const Game& game) {

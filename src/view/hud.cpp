@@ -456,9 +456,8 @@ KeyFooter footer_lines(const Session& s) {
 
 int footer_mode(const Session& s) {
   const TableSpec& t = s.game().table();
-  return static_cast<int>(footer_lines(s)) |
-         (t.launcher.min_speed < t.launcher.speed ? kFooterPlunger : 0) |
-         (t.nudge.speed > 0 ? kFooterNudge : 0);
+  return static_cast<int>(footer_lines(s)) | (t.launcher.has_plunger() ? kFooterPlunger : 0) |
+         (t.nudge.enabled() ? kFooterNudge : 0);
 }
 
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
@@ -551,7 +550,7 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
     draw_all();
     return;
   }
-  const bool plunger = t.launcher.min_speed < t.launcher.speed;
+  const bool plunger = t.launcher.has_plunger();
   if (const Match* m = s.match()) {
     line("ball " + std::to_string(m->ball + 1) + " of " + std::to_string(m->balls) +
              ": your turn, then " + m->agent + "'s on the same ball",
@@ -610,7 +609,7 @@ void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<Drawn
   // Only the keys this table has: no plunger, Space launches; no nudge, no nudge line.
   const TableSpec& t = s.game().table();
   const std::vector<std::array<std::string, 2>> keys =
-      help_lines(t.launcher.min_speed<t.launcher.speed, t.nudge.speed> 0);
+      help_lines(t.launcher.has_plunger(), t.nudge.enabled());
   Painter p(cr, log);
   std::string mode;
   if (s.replay()) mode = "a replay: Space restarts it";

@@ -31,7 +31,8 @@ constexpr KeyBinding kBindings[] = {
      .help = "plunger: pull, release to launch",
      .footer_key = "Space",
      .footer = "plunger",
-     .footer_long = "hold Space plunger"},
+     .footer_long = "hold Space plunger",
+     .apron = "HOLD SPACE: PLUNGE"},
     {.action = A::kLaunch,
      .keys = {k::kReturn, k::kKpEnter},
      .offer = O::kPlunger,
@@ -50,7 +51,8 @@ constexpr KeyBinding kBindings[] = {
      .help_keys = "X / . / Up",
      .help = "nudge: push the ball right, left, up (too many: tilt)",
      .footer_key = "X . ↑",
-     .footer = "nudge"},
+     .footer = "nudge",
+     .apron = "NUDGE  X  .  \u2191"},
     {.action = A::kNudgeRight, .keys = {k::kPeriod}, .offer = O::kNudge},
     {.action = A::kNudgeUp, .keys = {k::kUp}, .offer = O::kNudge},
     {.action = A::kPause,
@@ -259,6 +261,14 @@ std::vector<std::array<std::string, 2>> help_lines(bool plunger, bool nudge) {
     if (b.help_keys && b.offer != O::kInitials && offered(b.offer, plunger, nudge)) {
       out.push_back({b.help_keys, b.help});
     }
+  }
+  return out;
+}
+
+std::vector<std::string> apron_lines(bool plunger, bool nudge) {
+  std::vector<std::string> out;
+  for (const KeyBinding& b : kBindings) {
+    if (b.apron && offered(b.offer, plunger, nudge)) out.emplace_back(b.apron);
   }
   return out;
 }

@@ -227,7 +227,7 @@ void Session::launch_key() {
     return;
   }
   if (!game_->waiting_for_launch() || pulling_) return;
-  if (table_.launcher.min_speed < table_.launcher.speed) {
+  if (table_.launcher.has_plunger()) {
     pulling_ = true;  // the plunger: the strength comes from how long Space is held
     pull_start_ = wall_;
   } else {

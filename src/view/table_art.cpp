@@ -171,7 +171,7 @@ void TableArt::init_lamps(cairo_t* cr) {
 // The shooter lane: between the nearest wall points either side of the launcher.
 void TableArt::init_lane() {
   const TableSpec& t = t_;
-  plunger_ = t.launcher.min_speed < t.launcher.speed;
+  plunger_ = t.launcher.has_plunger();
   const Vec2 lp = t.launcher.position;
   lane_x0_ = 0;
   lane_x1_ = t.width;

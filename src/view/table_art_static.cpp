@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "paint.hpp"
+#include "pinball/view/key_bindings.hpp"
 #include "table_art.hpp"
 #include "table_art_shapes.hpp"
 
@@ -269,9 +270,7 @@ void TableArt::paint_apron_texts(cairo_t* cr, double top, double left_end,
     rules.push_back(line);
   }
   if (!t.rules.skill_shot.empty()) rules.push_back("SKILL SHOT  " + grouped(t.rules.skill_points));
-  std::vector<std::string> keys;
-  if (plunger_) keys.push_back("HOLD SPACE: PLUNGE");
-  if (t.nudge.speed > 0) keys.push_back("NUDGE  X  .  \u2191");
+  std::vector<std::string> keys = apron_lines(plunger_, t.nudge.enabled());
   if (t.rules.ball_save > 0) {
     keys.push_back("BALL SAVE " + std::to_string(std::lround(t.rules.ball_save)) + " S");
   }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,31 @@ TEST(KeyTable, EachKeyLeadsToItsBindingsAction) {
   EXPECT_EQ(action_for(keysym::kReturn, "", true), KeyAction::kInitialsDone);
   EXPECT_EQ(action_for(0x71 /* q */, "q"), KeyAction::kNone) << "an unbound key does nothing";
   EXPECT_EQ(action_for(0, "+"), KeyAction::kFaster) << "+ typed on any layout";
+}
+
+// The apron card's key lines come from the table: each names its binding's keys (as the footer
+// names them, in capitals), only on a table that has what they work.
+TEST(KeyTable, TheApronCardNamesTheKeysOfItsBindings) {
+  EXPECT_EQ(apron_lines(true, true),
+            (std::vector<std::string>{"HOLD SPACE: PLUNGE", "NUDGE  X  .  \u2191"}));
+  EXPECT_EQ(apron_lines(true, false), std::vector<std::string>{"HOLD SPACE: PLUNGE"});
+  EXPECT_EQ(apron_lines(false, true), std::vector<std::string>{"NUDGE  X  .  \u2191"});
+  EXPECT_TRUE(apron_lines(false, false).empty());
+  auto squeezed_upper = [](std::string s) {
+    std::erase(s, ' ');
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    return s;
+  };
+  int named = 0;
+  for (const KeyBinding& b : key_bindings()) {
+    if (!b.apron) continue;
+    ASSERT_NE(b.footer_key, nullptr) << b.apron;
+    EXPECT_NE(squeezed_upper(b.apron).find(squeezed_upper(b.footer_key)), std::string::npos)
+        << b.apron << " does not name " << b.footer_key;
+    ++named;
+  }
+  EXPECT_EQ(named, 2);
 }
 
 // The footers word for word as they were written out by hand before the table (a change to a

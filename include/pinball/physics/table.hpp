@@ -151,6 +151,7 @@ struct LauncherSpec {
   // min_speed + (speed - min_speed) s (times the same random factor). min_speed = speed: no
   // plunger skill (agents always launch at strength 1).
   double min_speed = 0;
+  bool has_plunger() const { return min_speed < speed; }
 };
 
 struct BonusSpec {  // what completing a group pays
@@ -183,6 +184,7 @@ struct NudgeSpec {      // a person's nudge: a push of the table, felt as an imp
   double speed = 0;     // m/s given to the ball; 0: no nudging on this table
   double window = 1.5;  // s: a nudge this soon after the previous one is a warning ...
   int warnings = 2;     // ... and the one after this many warnings in a ball tilts
+  bool enabled() const { return speed > 0; }
 };
 
 struct Rect {

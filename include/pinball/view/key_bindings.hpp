@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
-// The keys, in one table: what each key does, the F1 help's line for it and how the key footer
-// names it. The window looks actions up here (action_for), the HUD draws its footers
-// (footer_variants) and the help panel (help_lines) from here; nothing else names a key. No
+// The keys, in one table: what each key does, the F1 help's line for it, how the key footer
+// names it and what the apron card says of it. The window looks actions up here (action_for),
+// the HUD draws its footers (footer_variants) and the help panel (help_lines) from here, and
+// the table art its apron card's keys (apron_lines); nothing else names a key. No
 // X11: keys are X11 keysym numbers written as plain constants (x11_window.cpp checks them
 // against <X11/keysym.h>).
 #include <array>
@@ -76,6 +77,8 @@ struct KeyBinding {
   const char* footer_key = nullptr;
   const char* footer = nullptr;
   const char* footer_long = nullptr;
+  // The line the table's apron card prints for it, in capitals ("HOLD SPACE: PLUNGE"), or null.
+  const char* apron = nullptr;
 };
 
 // Every binding, in the F1 help's order.
@@ -104,5 +107,8 @@ std::vector<std::string> footer_variants(KeyFooter mode, bool plunger, bool nudg
 
 // The F1 help's lines (keys, what they do) on a table with (or without) a plunger and a nudge.
 std::vector<std::array<std::string, 2>> help_lines(bool plunger, bool nudge);
+
+// The apron card's lines on a table with (or without) a plunger and a nudge, in the table's order.
+std::vector<std::string> apron_lines(bool plunger, bool nudge);
 
 }  // namespace pinball::view
