@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "json.hpp"
+#include "pinball/core/enum_names.hpp"
 #include "pinball/core/file.hpp"
 #include "pinball/core/stats.hpp"
 #include "pinball/game/scores.hpp"
@@ -117,16 +118,13 @@ HumanFigures human_figures(const std::vector<ScoreRecord>& records, const TableS
 }
 
 const char* reason(HumanUse u) {
-  switch (u) {
-    case HumanUse::kOtherSpeed:
-      return "played at a speed other than 1x";
-    case HumanUse::kSpeedUnknown:
-      return "from old-format lines, whose speed was not recorded (--old-lines counts them)";
-    case HumanUse::kOtherVersion:
-      return "played on another version of the table (its fingerprint differs)";
-    default:
-      return "other";
-  }
+  // (A line of another table or an agent's is not "left out": it is not the people's here.)
+  static constexpr auto kReasons = enum_names<HumanUse::kSpeedUnknown>(
+      {"other", "other", "other",
+       "played on another version of the table (its fingerprint differs)",
+       "played at a speed other than 1x",
+       "from old-format lines, whose speed was not recorded (--old-lines counts them)"});
+  return kReasons[u];
 }
 
 // One JSON object: the rows, the people's balls left out by reason, the versus pairs.

@@ -5,55 +5,17 @@
 #include <algorithm>
 
 #include "pinball/core/check.hpp"
+#include "pinball/core/enum_names.hpp"
 
 namespace pinball {
 
 const char* to_string(EventKind k) {
-  switch (k) {
-    case EventKind::kLaunch:
-      return "launch";
-    case EventKind::kHit:
-      return "hit";
-    case EventKind::kBonus:
-      return "bonus";
-    case EventKind::kFlipperStrike:
-      return "flipper-strike";
-    case EventKind::kBallEnd:
-      return "ball-end";
-    case EventKind::kGameOver:
-      return "game-over";
-    case EventKind::kFlipper:
-      return "flipper";
-    case EventKind::kContact:
-      return "contact";
-    case EventKind::kDropTarget:
-      return "drop-target";
-    case EventKind::kBankReset:
-      return "bank-reset";
-    case EventKind::kRollover:
-      return "rollover";
-    case EventKind::kLamp:
-      return "lamp";
-    case EventKind::kSkillShot:
-      return "skill-shot";
-    case EventKind::kBallSaved:
-      return "ball-saved";
-    case EventKind::kExtraBall:
-      return "extra-ball";
-    case EventKind::kEndBonus:
-      return "end-bonus";
-    case EventKind::kMultiplier:
-      return "multiplier";
-    case EventKind::kNudge:
-      return "nudge";
-    case EventKind::kTiltWarning:
-      return "tilt-warning";
-    case EventKind::kTilt:
-      return "tilt";
-    case EventKind::kRearm:
-      return "rearm";
-  }
-  return "?";
+  static constexpr auto kNames = enum_names<EventKind::kRearm>(
+      {"launch",       "hit",        "bonus",       "flipper-strike", "ball-end",   "game-over",
+       "flipper",      "contact",    "drop-target", "bank-reset",     "rollover",   "lamp",
+       "skill-shot",   "ball-saved", "extra-ball",  "end-bonus",      "multiplier", "nudge",
+       "tilt-warning", "tilt",       "rearm"});
+  return kNames[k];
 }
 
 Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "pinball/core/enum_names.hpp"
+
 namespace pinball {
 
 namespace {
@@ -321,25 +323,10 @@ const TableKey* find_key(const TableSection& s, std::string_view name) {
 }
 
 std::string describe_type(KeyType t) {
-  switch (t) {
-    case KeyType::kString:
-      return "string";
-    case KeyType::kNumber:
-      return "number";
-    case KeyType::kInteger:
-      return "integer";
-    case KeyType::kBoolean:
-      return "boolean";
-    case KeyType::kPoint:
-      return "point";
-    case KeyType::kPoints:
-      return "array of points";
-    case KeyType::kNumbers4:
-      return "array of 4 numbers";
-    case KeyType::kStrings:
-      return "array of strings";
-  }
-  return "?";
+  static constexpr auto kNames =
+      enum_names<KeyType::kStrings>({"string", "number", "integer", "boolean", "point",
+                                     "array of points", "array of 4 numbers", "array of strings"});
+  return kNames[t];
 }
 
 std::string describe_choices(std::string_view choices) {

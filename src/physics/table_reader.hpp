@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "pinball/core/enum_names.hpp"
 #include "pinball/physics/table.hpp"
 #include "pinball/physics/table_keys.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -132,22 +133,11 @@ class Reader {
   }
 
   static std::string type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::table:
-        return "a table";
-      case toml::node_type::array:
-        return "an array";
-      case toml::node_type::string:
-        return "a string";
-      case toml::node_type::integer:
-        return "an integer";
-      case toml::node_type::floating_point:
-        return "a float";
-      case toml::node_type::boolean:
-        return "a boolean";
-      default:
-        return "a date or time";
-    }
+    // (none is a node_view's, never a node's.)
+    static constexpr auto kNames = enum_names<toml::node_type::date_time>(
+        {"nothing", "a table", "an array", "a string", "an integer", "a float", "a boolean",
+         "a date or time", "a date or time", "a date or time"});
+    return kNames[n.type()];
   }
 
   // Calls f(table, where) for each entry of an array of tables [[key]].

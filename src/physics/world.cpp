@@ -40,19 +40,9 @@ constexpr double kCarryGap = 4 * kContactSlop;
 }  // namespace
 
 const char* to_string(BallEnd e) {
-  switch (e) {
-    case BallEnd::kInPlay:
-      return "in-play";
-    case BallEnd::kDrained:
-      return "drain";
-    case BallEnd::kTimeout:
-      return "timeout";
-    case BallEnd::kStuck:
-      return "stuck";
-    case BallEnd::kEscaped:
-      return "escaped";
-  }
-  return "?";
+  static constexpr auto kNames =
+      enum_names<BallEnd::kEscaped>({"in-play", "drain", "timeout", "stuck", "escaped"});
+  return kNames[e];
 }
 
 World::World(const TableSpec& spec, std::uint64_t seed)

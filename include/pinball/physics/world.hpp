@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "pinball/core/enum_names.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/physics/geometry.hpp"
 #include "pinball/physics/table.hpp"
