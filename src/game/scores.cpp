@@ -23,6 +23,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "pinball/core/check.hpp"
 #include "pinball/core/file.hpp"
@@ -97,28 +98,12 @@ std::optional<std::vector<std::string>> split_csv(const std::string& line) {
 }
 
 bool is_iso8601_utc(const std::string& t) {
-  // YYYY-MM-DDTHH:MM:SSZ
-  if (t.size() != 20) return false;
+  // YYYY-MM-DDTHH:MM:SSZ: a 0 in the pattern stands for any digit, the rest for itself.
+  constexpr std::string_view kPattern = "0000-00-00T00:00:00Z";
+  if (t.size() != kPattern.size()) return false;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const char c = t[i];
-    switch (i) {
-      case 4:
-      case 7:
-        if (c != '-') return false;
-        break;
-      case 10:
-        if (c != 'T') return false;
-        break;
-      case 13:
-      case 16:
-        if (c != ':') return false;
-        break;
-      case 19:
-        if (c != 'Z') return false;
-        break;
-      default:
-        if (c < '0' || c > '9') return false;
-    }
+    if (kPattern[i] == '0' ? (c < '0' || c > '9') : c != kPattern[i]) return false;
   }
   return true;
 }
