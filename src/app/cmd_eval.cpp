@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <utility>
 
 #include "commands.hpp"
 #include "json.hpp"
@@ -155,6 +156,18 @@ double score_per_minute(const EvalResult& r, const EvalOptions& o) {
                            : 0.0;
 }
 
+// The summary's counts of ball ends and of game events, in its order: key, what it counts.
+constexpr std::pair<const char*, BallEnd> kEndCounts[] = {{"drained", BallEnd::kDrained},
+                                                          {"timeouts", BallEnd::kTimeout},
+                                                          {"stuck", BallEnd::kStuck},
+                                                          {"escaped", BallEnd::kEscaped}};
+constexpr std::pair<const char*, EventKind> kEventCounts[] = {
+    {"flipper_moves", EventKind::kFlipper},     {"nudges", EventKind::kNudge},
+    {"tilt_warnings", EventKind::kTiltWarning}, {"tilts", EventKind::kTilt},
+    {"skill_shots", EventKind::kSkillShot},     {"bonuses", EventKind::kBonus},
+    {"drop_targets", EventKind::kDropTarget},   {"extra_balls", EventKind::kExtraBall},
+    {"balls_saved", EventKind::kBallSaved}};
+
 // Everything but the wall clock: the same seed gives the same summary, byte for byte.
 JsonObject eval_summary(const EvalResult& r, const std::string& agent, const TableSpec& table,
                         const TableSpec& played, const EvalOptions& o, std::uint64_t seed) {
@@ -170,23 +183,11 @@ JsonObject eval_summary(const EvalResult& r, const std::string& agent, const Tab
       .add_raw("ci95", "[" + json_number(mean - half) + ", " + json_number(mean + half) + "]")
       .add("sim_seconds", r.sim_seconds)
       .add("steps", r.steps)
-      .add("decisions", r.decisions)
-      .add("drained", r.ends[static_cast<int>(BallEnd::kDrained)])
-      .add("timeouts", r.ends[static_cast<int>(BallEnd::kTimeout)])
-      .add("stuck", r.ends[static_cast<int>(BallEnd::kStuck)])
-      .add("escaped", r.ends[static_cast<int>(BallEnd::kEscaped)])
-      .add("ball_time_limit", played.max_ball_time)
-      .add("cradled_decisions", r.cradled)
-      .add("flipper_moves", r.events[static_cast<int>(EventKind::kFlipper)])
-      .add("nudges", r.events[static_cast<int>(EventKind::kNudge)])
-      .add("tilt_warnings", r.events[static_cast<int>(EventKind::kTiltWarning)])
-      .add("tilts", r.events[static_cast<int>(EventKind::kTilt)])
-      .add("skill_shots", r.events[static_cast<int>(EventKind::kSkillShot)])
-      .add("bonuses", r.events[static_cast<int>(EventKind::kBonus)])
-      .add("drop_targets", r.events[static_cast<int>(EventKind::kDropTarget)])
-      .add("extra_balls", r.events[static_cast<int>(EventKind::kExtraBall)])
-      .add("balls_saved", r.events[static_cast<int>(EventKind::kBallSaved)])
-      .add("score_per_minute", score_per_minute(r, o));
+      .add("decisions", r.decisions);
+  for (const auto& [key, end] : kEndCounts) j.add(key, r.ends[static_cast<int>(end)]);
+  j.add("ball_time_limit", played.max_ball_time).add("cradled_decisions", r.cradled);
+  for (const auto& [key, kind] : kEventCounts) j.add(key, r.events[static_cast<int>(kind)]);
+  j.add("score_per_minute", score_per_minute(r, o));
   return j;
 }
 
