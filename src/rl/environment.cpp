@@ -144,14 +144,23 @@ void Environment::write_state(const Game& game, bool launch, float* out) {
   }
 }
 
+namespace {
+// What a State keeps of the observation (the rest is the game's or made from it), copied
+// from an Observation into a State or back.
+template <class From, class To>
+void copy_observed(const From& from, To& to) {
+  to.position = from.position;
+  to.velocity = from.velocity;
+  to.composite = from.composite;
+  to.in_region = from.in_region;
+  to.launch = from.launch;
+}
+}  // namespace
+
 Environment::State Environment::snapshot() const {
   State s;
   game_.save(s.game);
-  s.position = obs_.position;
-  s.velocity = obs_.velocity;
-  s.composite = obs_.composite;
-  s.in_region = obs_.in_region;
-  s.launch = obs_.launch;
+  copy_observed(obs_, s);
   s.done = done_;
   s.total_ticks = total_ticks_;
   return s;
@@ -159,11 +168,7 @@ Environment::State Environment::snapshot() const {
 
 void Environment::restore(const State& s) {
   game_.restore(s.game);
-  obs_.position = s.position;
-  obs_.velocity = s.velocity;
-  obs_.composite = s.composite;
-  obs_.in_region = s.in_region;
-  obs_.launch = s.launch;
+  copy_observed(s, obs_);
   obs_.game = &game_;
   if (state_vector_) {
     obs_.state.resize(static_cast<std::size_t>(state_size(game_.table())));
