@@ -28,9 +28,7 @@ DqnAgent::DqnAgent(const TableSpec& table) : table_(table), dim_(Environment::st
   params_.declare("learn_start", 5000, 0, 1e9, "transitions before the first update", true);
   params_.declare("train_every", 4, 1, 1000, "decisions per update", true);
   params_.declare("target_every", 2000, 1, 1e9, "updates between target-network copies", true);
-  params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
-  params_.declare("epsilon_final", 0.02, 0, 1, "exploration after epsilon_balls balls (linear)");
-  params_.declare("epsilon_balls", 5000, 0, 1e9, "balls over which epsilon decays", true);
+  declare_epsilon(params_, 1.0, 0.02, 5000);
   params_.declare("explore_nudge", 0.05, 0, 1,
                   "player's set: the share of random actions that nudge");
   params_.declare("save_replay", 1, 0, 1,
@@ -50,12 +48,8 @@ void DqnAgent::configure() {
   target_every_ = params_.get_int("target_every");
   capacity_ = static_cast<std::size_t>(params_.get_int("replay"));
   learn_start_ = static_cast<std::size_t>(params_.get_int("learn_start"));
-  lr_[0] = params_.get("lr");
-  lr_[1] = params_.get("lr_final");
-  lr_[2] = params_.get("lr_balls");
-  eps_[0] = params_.get("epsilon");
-  eps_[1] = params_.get("epsilon_final");
-  eps_[2] = params_.get("epsilon_balls");
+  lr_ = read_schedule(params_, "lr");
+  eps_ = read_schedule(params_, "epsilon");
   explore_nudge_ = params_.get("explore_nudge");
   save_replay_ = configured_save_replay_ = params_.get_int("save_replay") != 0;
   std::vector<int> sizes{dim_};
@@ -86,7 +80,7 @@ void DqnAgent::configure() {
 }
 
 double DqnAgent::epsilon() const {
-  return linear_schedule(eps_[0], eps_[1], eps_[2], balls_trained_);
+  return eps_.at(balls_trained_);
 }
 
 const float* DqnAgent::state_of(const Observation& o) const {
@@ -240,7 +234,7 @@ void DqnAgent::update() {
   }
   grads_.set_zero();
   net_.backward(dout_, ws_train_, grads_);
-  if (lr_[2] > 0) adam_.set_lr(linear_schedule(lr_[0], lr_[1], lr_[2], balls_trained_));
+  if (lr_.balls > 0) adam_.set_lr(lr_.at(balls_trained_));
   adam_.step(net_, grads_);
   ++updates_;
   if (updates_ % static_cast<std::uint64_t>(target_every_) == 0) target_ = net_;

@@ -62,10 +62,8 @@ void QTable::load(BinaryReader& r, double init) {
   }
 }
 
-TabularAgent::TabularAgent(const TableSpec& table) : region_(table.control) {
-  const int members = composite_members(table);  // the loader keeps it within the rule
-  if (members > kMaxCompositeMembers) throw UserError("too many bonus-group members for agents");
-  composite_values_ = 1 << members;
+TabularAgent::TabularAgent(const TableSpec& table)
+    : region_(table.control), composite_values_(composite_state_count(table)) {
   params_.declare("alpha", 0.1, 0, 1, "learning rate at the start (alpha_count = 0)");
   params_.declare("alpha_final", 0.01, 0, 1,
                   "learning rate after alpha_balls balls (linear); the floor of 1/n");
@@ -73,9 +71,7 @@ TabularAgent::TabularAgent(const TableSpec& table) : region_(table.control) {
   params_.declare("gamma", 0.99995, 0, 1,
                   "discount per physics tick (1 ms): gamma^k per step; half-life ln 2 / (1 - "
                   "gamma) ticks (0.99995: 14 s)");
-  params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
-  params_.declare("epsilon_final", 0.05, 0, 1, "exploration after epsilon_balls balls (linear)");
-  params_.declare("epsilon_balls", 30000, 0, 1e9, "balls over which epsilon decays", true);
+  declare_epsilon(params_, 1.0, 0.05, 30000);
   params_.declare("nx", 50, 1, 1000, "cells across the control region (x)", true);
   params_.declare("ny", 25, 1, 1000, "cells up the control region (y)", true);
   params_.declare("nvx", 50, 1, 1000, "cells of vx over [-vmax, vmax]", true);
@@ -101,8 +97,8 @@ void TabularAgent::configure() {
   use_composite_ = params_.get_int("composite_state") != 0;
   alpha_count_ = params_.get_int("alpha_count") != 0;
   disc_ = std::make_unique<Discretiser>(region_, c);
-  eps_ = {params_.get("epsilon"), params_.get("epsilon_final"), params_.get("epsilon_balls")};
-  alpha_ = {params_.get("alpha"), params_.get("alpha_final"), params_.get("alpha_balls")};
+  eps_ = read_schedule(params_, "epsilon");
+  alpha_ = read_schedule(params_, "alpha");
   if (states() > (std::size_t{1} << 28)) {
     throw UserError("discretisation too fine: " + std::to_string(states()) +
                     " states (at most 2^28)");
@@ -124,18 +120,18 @@ std::size_t TabularAgent::state(const Observation& o) const {
 }
 
 double TabularAgent::epsilon() const {
-  return linear_schedule(eps_[0], eps_[1], eps_[2], balls_trained_);
+  return eps_.at(balls_trained_);
 }
 
 double TabularAgent::alpha() const {
-  return linear_schedule(alpha_[0], alpha_[1], alpha_[2], balls_trained_);
+  return alpha_.at(balls_trained_);
 }
 
 double TabularAgent::step_size(QTable& t, std::size_t s, int a) const {
   if (!alpha_count_) return alpha();
   std::uint32_t& n = t.count(s, a);
   if (n < 0xffffffffu) ++n;
-  return std::max(alpha_[1], 1.0 / static_cast<double>(n));
+  return std::max(alpha_.end, 1.0 / static_cast<double>(n));
 }
 
 void TabularAgent::fill_grid(const Observation& o, OverlayInfo& info) const {

@@ -346,7 +346,7 @@ void CompositionalQAgent::learn(const Observation& s, int a, double reward, int 
       // Responsibility-weighted sample average, the initial value counting as one sample.
       double& w = weight_[i][si * kNumActions + static_cast<std::size_t>(a)];
       w += h[i];
-      step = std::max(alpha_[1], 1.0 / (1.0 + w));
+      step = std::max(alpha_.end, 1.0 / (1.0 + w));
     }
     q += step * h[i] * err;
   }

@@ -8,15 +8,11 @@
 
 namespace pinball {
 
-TileQAgent::TileQAgent(const TableSpec& table) : region_(table.control) {
-  const int members = composite_members(table);  // the loader keeps it within the rule
-  if (members > kMaxCompositeMembers) throw UserError("too many bonus-group members for agents");
-  composite_values_ = 1 << members;
+TileQAgent::TileQAgent(const TableSpec& table)
+    : region_(table.control), composite_values_(composite_state_count(table)) {
   params_.declare("alpha", 0.1, 0, 1, "step size (divided by the number of tilings)");
   params_.declare("gamma", 0.99995, 0, 1, "discount per physics tick (1 ms)");
-  params_.declare("epsilon", 1.0, 0, 1, "exploration probability at the start");
-  params_.declare("epsilon_final", 0.05, 0, 1, "exploration after epsilon_balls balls (linear)");
-  params_.declare("epsilon_balls", 30000, 0, 1e9, "balls over which epsilon decays", true);
+  declare_epsilon(params_, 1.0, 0.05, 30000);
   params_.declare("tilings", 16, 1, 64, "number of offset tilings", true);
   params_.declare("nx", 12, 1, 200, "tiles across the control region per tiling", true);
   params_.declare("ny", 8, 1, 200, "tiles up the control region per tiling", true);
@@ -29,7 +25,7 @@ TileQAgent::TileQAgent(const TableSpec& table) : region_(table.control) {
 void TileQAgent::configure() {
   alpha_ = params_.get("alpha");
   gamma_ = params_.get("gamma");
-  eps_ = {params_.get("epsilon"), params_.get("epsilon_final"), params_.get("epsilon_balls")};
+  eps_ = read_schedule(params_, "epsilon");
   tilings_ = params_.get_int("tilings");
   // One extra tile per dimension so that offset tilings still cover the whole range.
   n_ = {params_.get_int("nx"), params_.get_int("ny"), params_.get_int("nvx"),
@@ -46,7 +42,7 @@ void TileQAgent::configure() {
 }
 
 double TileQAgent::epsilon() const {
-  return linear_schedule(eps_[0], eps_[1], eps_[2], balls_trained_);
+  return eps_.at(balls_trained_);
 }
 
 void TileQAgent::tiles(const Observation& o, std::vector<std::size_t>& out) const {

@@ -86,10 +86,10 @@ class DqnAgent : public LearningAgent {
   double gamma_ = 1, reward_scale_ = 100, huber_ = 1;
   int n_step_ = 3, batch_ = 64, train_every_ = 4, target_every_ = 2000;
   std::size_t capacity_ = 0, learn_start_ = 0;
-  double eps_[3] = {1, 0.05, 1000};
+  Schedule eps_{1, 0.05, 1000};
   bool configured_save_replay_ =
-      true;                        // save_replay as configured (set_compact(false) returns to it)
-  double lr_[3] = {2.5e-4, 0, 0};  // start, final, balls (0: constant)
+      true;                    // save_replay as configured (set_compact(false) returns to it)
+  Schedule lr_{2.5e-4, 0, 0};  // balls 0: constant
   double explore_nudge_ = 0.05;
   bool save_replay_ = true;
 

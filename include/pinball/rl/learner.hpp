@@ -3,11 +3,15 @@
 #pragma once
 // Agents with hyper-parameters and, for learners, a behaviour policy and an update rule.
 // The training loop (train.hpp) drives them through the Environment only.
+#include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "pinball/core/check.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/controller.hpp"
+#include "pinball/physics/table.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/binary_io.hpp"
 #include "pinball/rl/params.hpp"
@@ -68,6 +72,31 @@ inline double linear_schedule(double start, double end, double balls, std::int64
   if (balls <= 0) return start;
   const double f = std::min(1.0, static_cast<double>(done) / balls);
   return start + (end - start) * f;
+}
+
+// A hyper-parameter that follows linear_schedule over the balls trained.
+struct Schedule {
+  double start = 0, end = 0, balls = 0;
+  double at(std::int64_t done) const { return linear_schedule(start, end, balls, done); }
+};
+// The schedule of the parameters `name`, `name`_final and `name`_balls (epsilon, alpha, lr).
+inline Schedule read_schedule(const Params& p, const std::string& name) {
+  return {p.get(name), p.get(name + "_final"), p.get(name + "_balls")};
+}
+// Declares the epsilon-greedy behaviour's schedule, epsilon, epsilon_final and epsilon_balls,
+// with these defaults.
+inline void declare_epsilon(Params& p, double start, double end, double balls) {
+  p.declare("epsilon", start, 0, 1, "exploration probability at the start");
+  p.declare("epsilon_final", end, 0, 1, "exploration after epsilon_balls balls (linear)");
+  p.declare("epsilon_balls", balls, 0, 1e9, "balls over which epsilon decays", true);
+}
+
+// How many composite-task states a learner's tables span for `table`: 2^(bonus-group
+// members). Throws UserError past kMaxCompositeMembers (the loader keeps a table within it).
+inline int composite_state_count(const TableSpec& table) {
+  const int members = composite_members(table);
+  if (members > kMaxCompositeMembers) throw UserError("too many bonus-group members for agents");
+  return 1 << members;
 }
 
 }  // namespace pinball

@@ -7,7 +7,6 @@
 //   Q(s,a) <- Q(s,a) + alpha [ R + gamma^k max_b Q(s',b) - Q(s,a) ]   (terminal: target R)
 // where R is the score gained between the decisions and k the physics ticks between them.
 // Behaviour: epsilon-greedy; greedy ties go to "flip". docs/agents.md has the details.
-#include <array>
 #include <memory>
 
 #include "pinball/rl/cheat.hpp"
@@ -59,8 +58,8 @@ class TabularAgent : public LearningAgent {
  protected:
   void fill_grid(const Observation& o, OverlayInfo& info) const;
   Rect region_;
-  std::array<double, 3> eps_{}, alpha_{};  // start, final, balls (cached from params)
-  int composite_values_ = 1;               // 2^(bonus-group members)
+  Schedule eps_, alpha_;      // cached from params
+  int composite_values_ = 1;  // 2^(bonus-group members)
   std::unique_ptr<Discretiser> disc_;
   double gamma_ = 0, q_init_ = 0;
   bool use_composite_ = false;

@@ -41,7 +41,7 @@ class TileQAgent : public LearningAgent {
   int tilings_ = 0;
   std::array<int, 4> n_{};
   double vmax_ = 4, alpha_ = 0.1, gamma_ = 1;
-  std::array<double, 3> eps_{};
+  Schedule eps_;
   bool use_composite_ = false;
   std::size_t tiles_per_tiling_ = 0;
   std::vector<double> w_;  // [action][tiling * tiles_per_tiling + tile]
