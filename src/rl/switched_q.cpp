@@ -8,28 +8,12 @@
 
 namespace pinball {
 
-SwitchedQAgent::SwitchedQAgent(const TableSpec& table) : TabularAgent(table) {
-  params_.declare("maps", 3, 1, 16, "number of Q-maps", true);
-  params_.declare("switch_lr", 0.05, 0, 10, "beta: learning rate of the switch preferences");
-  params_.declare("baseline_lr", 0.05, 0, 1, "beta_b: learning rate of the switch baseline");
-  params_.declare("temperature", 10.0, 1e-3, 1e6, "tau: softmax temperature of the switch");
-}
-
-void SwitchedQAgent::configure() {
-  TabularAgent::configure();
-  const int m = params_.get_int("maps");
-  maps_.assign(static_cast<std::size_t>(m), QTable(states(), q_init_));
-  if (alpha_count_) {
-    for (QTable& t : maps_) t.enable_counts();
-  }
+void MultiQAgent::make_tables(int m) {
+  tables_.assign(static_cast<std::size_t>(m), QTable(states(), q_init_));
   prefs_.assign(static_cast<std::size_t>(composite_values_ * m), 0.0);
-  baseline_.assign(static_cast<std::size_t>(composite_values_), 0.0);
-  beta_ = params_.get("switch_lr");
-  beta_b_ = params_.get("baseline_lr");
-  tau_ = params_.get("temperature");
 }
 
-std::size_t SwitchedQAgent::comp(std::uint32_t c) const {
+std::size_t MultiQAgent::comp(std::uint32_t c) const {
   // Checked in every build: an index past the table would read outside prefs_ (kept cheap: the
   // message is made only on failure). The game's composite state is always in range.
   if (c >= static_cast<std::uint32_t>(composite_values_)) {
@@ -38,25 +22,62 @@ std::size_t SwitchedQAgent::comp(std::uint32_t c) const {
   return static_cast<std::size_t>(c);
 }
 
-std::vector<double> SwitchedQAgent::switch_probabilities(std::uint32_t c) const {
-  const std::size_t m = maps_.size();
+std::vector<double> MultiQAgent::choice_probabilities(std::uint32_t c, double tau) const {
+  const std::size_t m = tables_.size();
   std::vector<double> p(m);
-  const double* h = &prefs_[comp(c) * m];
+  const double* h = prefs(c);
   const double hmax = *std::max_element(h, h + m);
   double sum = 0;
-  for (std::size_t j = 0; j < m; ++j) sum += p[j] = std::exp((h[j] - hmax) / tau_);
+  for (std::size_t j = 0; j < m; ++j) sum += p[j] = std::exp((h[j] - hmax) / tau);
   for (double& x : p) x /= sum;
   return p;
 }
 
-int SwitchedQAgent::sample_map(std::uint32_t c) {
-  const std::vector<double> p = switch_probabilities(c);
+int MultiQAgent::most_preferred(std::uint32_t c) const {
+  const double* h = prefs(c);
+  return static_cast<int>(std::max_element(h, h + tables_.size()) - h);
+}
+
+int MultiQAgent::draw(std::uint32_t c, double tau) {
+  const std::vector<double> p = choice_probabilities(c, tau);
   double u = rng_.uniform();
   for (std::size_t j = 0; j + 1 < p.size(); ++j) {
     if (u < p[j]) return static_cast<int>(j);
     u -= p[j];
   }
   return static_cast<int>(p.size()) - 1;
+}
+
+int MultiQAgent::act(const Observation& obs) {
+  // Greedy: the most preferred table for this composite state, and its greedy action.
+  return tables_[static_cast<std::size_t>(most_preferred(obs.composite))].greedy(state(obs));
+}
+
+int MultiQAgent::explore_with(int m, const Observation& obs) {
+  if (rng_.uniform() < epsilon()) return static_cast<int>(rng_.below(kNumActions));
+  return tables_[static_cast<std::size_t>(m)].greedy(state(obs));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Switched Q-learning
+
+SwitchedQAgent::SwitchedQAgent(const TableSpec& table) : MultiQAgent(table) {
+  params_.declare("maps", 3, 1, 16, "number of Q-maps", true);
+  params_.declare("switch_lr", 0.05, 0, 10, "beta: learning rate of the switch preferences");
+  params_.declare("baseline_lr", 0.05, 0, 1, "beta_b: learning rate of the switch baseline");
+  params_.declare("temperature", 10.0, 1e-3, 1e6, "tau: softmax temperature of the switch");
+}
+
+void SwitchedQAgent::configure() {
+  TabularAgent::configure();
+  make_tables(params_.get_int("maps"));
+  if (alpha_count_) {
+    for (QTable& t : tables_) t.enable_counts();
+  }
+  baseline_.assign(static_cast<std::size_t>(composite_values_), 0.0);
+  beta_ = params_.get("switch_lr");
+  beta_b_ = params_.get("baseline_lr");
+  tau_ = params_.get("temperature");
 }
 
 void SwitchedQAgent::begin_ball() {
@@ -66,40 +87,31 @@ void SwitchedQAgent::begin_ball() {
 
 void SwitchedQAgent::end_segment() {
   if (!in_segment_) return;
-  const std::size_t m = maps_.size();
   const std::size_t c = comp(seg_c_);
   const std::vector<double> p = switch_probabilities(seg_c_);
   const double adv = seg_return_ - baseline_[c];
-  for (std::size_t j = 0; j < m; ++j) {
-    prefs_[c * m + j] += beta_ * adv * ((static_cast<int>(j) == map_ ? 1.0 : 0.0) - p[j]);
+  double* h = prefs(seg_c_);
+  for (std::size_t j = 0; j < tables_.size(); ++j) {
+    h[j] += beta_ * adv * ((static_cast<int>(j) == map_ ? 1.0 : 0.0) - p[j]);
   }
   baseline_[c] += beta_b_ * (seg_return_ - baseline_[c]);
   in_segment_ = false;
   seg_return_ = 0;
 }
 
-int SwitchedQAgent::act(const Observation& obs) {
-  // Greedy: the switch's most probable map for this composite state, and its greedy action.
-  const std::size_t m = maps_.size();
-  const double* h = &prefs_[comp(obs.composite) * m];
-  const auto best = static_cast<std::size_t>(std::max_element(h, h + m) - h);
-  return maps_[best].greedy(state(obs));
-}
-
 int SwitchedQAgent::explore(const Observation& obs) {
   if (!in_segment_ || obs.composite != seg_c_) {
     end_segment();
     seg_c_ = obs.composite;
-    map_ = sample_map(seg_c_);
+    map_ = draw(seg_c_, tau_);
     in_segment_ = true;
   }
-  if (rng_.uniform() < epsilon()) return static_cast<int>(rng_.below(kNumActions));
-  return maps_[static_cast<std::size_t>(map_)].greedy(state(obs));
+  return explore_with(map_, obs);
 }
 
 void SwitchedQAgent::learn(const Observation& s, int a, double reward, int ticks,
                            const Observation& next, bool terminal) {
-  QTable& q_m = maps_[static_cast<std::size_t>(map_)];
+  QTable& q_m = tables_[static_cast<std::size_t>(map_)];
   double target = reward;
   seg_return_ += reward;
   if (!terminal) {
@@ -108,11 +120,12 @@ void SwitchedQAgent::learn(const Observation& s, int a, double reward, int ticks
       // The segment ends here: the switch learns, then draws the map for the new state.
       end_segment();
       seg_c_ = next.composite;
-      map_ = sample_map(seg_c_);
+      map_ = draw(seg_c_, tau_);
       in_segment_ = true;
       next_map = map_;
     }
-    target += std::pow(gamma_, ticks) * maps_[static_cast<std::size_t>(next_map)].max(state(next));
+    target +=
+        std::pow(gamma_, ticks) * tables_[static_cast<std::size_t>(next_map)].max(state(next));
   }
   const std::size_t si = state(s);
   double& q = q_m.q(si, a);
@@ -122,16 +135,16 @@ void SwitchedQAgent::learn(const Observation& s, int a, double reward, int ticks
 }
 
 void SwitchedQAgent::save_state(BinaryWriter& w) const {
-  w.u32(static_cast<std::uint32_t>(maps_.size()));
-  for (const QTable& t : maps_) t.save(w, q_init_);
+  w.u32(static_cast<std::uint32_t>(tables_.size()));
+  for (const QTable& t : tables_) t.save(w, q_init_);
   w.f64s(prefs_);
   w.f64s(baseline_);
 }
 
 void SwitchedQAgent::load_state(BinaryReader& r) {
   const std::uint32_t m = r.u32();
-  if (m != maps_.size()) r.fail("map count " + std::to_string(m));
-  for (QTable& t : maps_) t.load(r, q_init_);
+  if (m != tables_.size()) r.fail("map count " + std::to_string(m));
+  for (QTable& t : tables_) t.load(r, q_init_);
   auto prefs = r.f64s(prefs_.size());
   auto base = r.f64s(baseline_.size());
   if (prefs.size() != prefs_.size() || base.size() != baseline_.size()) r.fail("switch size");
@@ -144,14 +157,12 @@ void SwitchedQAgent::load_state(BinaryReader& r) {
 
 void SwitchedQAgent::fill_overlay(const Observation& obs, OverlayInfo& info) const {
   fill_grid(obs, info);
-  const std::size_t m = maps_.size();
-  const double* h = &prefs_[comp(obs.composite) * m];
-  const auto best = static_cast<std::size_t>(std::max_element(h, h + m) - h);
+  const QTable& best = tables_[static_cast<std::size_t>(most_preferred(obs.composite))];
   const std::size_t s = state(obs);
   info.value_labels = {"Q(wait)", "Q(flip)"};
-  info.values = {maps_[best].q(s, kNoop), maps_[best].q(s, kFlip)};
+  info.values = {best.q(s, kNoop), best.q(s, kFlip)};
   info.switch_probs = switch_probabilities(obs.composite);
-  for (std::size_t j = 0; j < m; ++j) info.switch_labels.push_back("map " + std::to_string(j));
+  for (int j = 0; j < maps(); ++j) info.switch_labels.push_back("map " + std::to_string(j));
   const auto& c = disc_->config();
   const int ivx = disc_->cell_vx(obs.velocity.x()), ivy = disc_->cell_vy(obs.velocity.y());
   info.heat.assign(static_cast<std::size_t>(c.nx * c.ny), 0.0);
@@ -160,7 +171,7 @@ void SwitchedQAgent::fill_overlay(const Observation& obs, OverlayInfo& info) con
       std::size_t si = disc_->index_of(ix, iy, ivx, ivy);
       if (use_composite_)
         si = si * static_cast<std::size_t>(composite_values_) + comp(obs.composite);
-      info.heat[static_cast<std::size_t>(iy * c.nx + ix)] = maps_[best].max(si);
+      info.heat[static_cast<std::size_t>(iy * c.nx + ix)] = best.max(si);
     }
   }
 }
@@ -205,7 +216,7 @@ void load_sparse(BinaryReader& r, Vec& v, const char* what) {
 
 }  // namespace
 
-CompositionalQAgent::CompositionalQAgent(const TableSpec& table) : TabularAgent(table) {
+CompositionalQAgent::CompositionalQAgent(const TableSpec& table) : MultiQAgent(table) {
   params_.declare("modules", 3, 1, 16, "number of Q-modules", true);
   params_.declare("gate_lr", 0.05, 0, 10, "beta: learning rate of the gating preferences");
   params_.declare("sigma", 10, 1e-3, 1e6,
@@ -228,12 +239,11 @@ CompositionalQAgent::CompositionalQAgent(const TableSpec& table) : TabularAgent(
 void CompositionalQAgent::configure() {
   TabularAgent::configure();
   const int m = params_.get_int("modules");
-  modules_.assign(static_cast<std::size_t>(m), QTable(states(), q_init_));
+  make_tables(m);
   // Made anew, zero without being written (ZeroedVector): only the entries used cost memory.
   weight_.clear();
   for (int i = 0; i < m; ++i)
     weight_.emplace_back(alpha_count_ ? states() * kNumActions : std::size_t{0});
-  prefs_.assign(static_cast<std::size_t>(composite_values_ * m), 0.0);
   use_bias_ = params_.get_int("bias") != 0;
   bias_ = ZeroedVector(use_bias_ ? disc_->size() * static_cast<std::size_t>(composite_values_) : 1);
   beta_ = params_.get("gate_lr");
@@ -248,55 +258,20 @@ double CompositionalQAgent::init_offset(int m, std::size_t s) const {
   return init_spread_ * (2.0 * static_cast<double>(h >> 11) * 0x1.0p-53 - 1.0);
 }
 
-std::size_t CompositionalQAgent::comp(std::uint32_t c) const {
-  // As SwitchedQAgent::comp: checked in every build, never folded.
-  if (c >= static_cast<std::uint32_t>(composite_values_)) {
-    check_failed(__FILE__, __LINE__, "composite state out of range: " + std::to_string(c));
-  }
-  return static_cast<std::size_t>(c);
-}
-
 std::size_t CompositionalQAgent::bias_index(const Observation& o) const {
   if (!use_bias_) return 0;  // bias_[0] stays 0
   return disc_->index(o) * static_cast<std::size_t>(composite_values_) + comp(o.composite);
 }
 
-std::vector<double> CompositionalQAgent::gate_probabilities(std::uint32_t c) const {
-  const std::size_t m = modules_.size();
-  std::vector<double> p(m);
-  const double* h = &prefs_[comp(c) * m];
-  const double hmax = *std::max_element(h, h + m);
-  double sum = 0;
-  for (std::size_t j = 0; j < m; ++j) sum += p[j] = std::exp(h[j] - hmax);
-  for (double& x : p) x /= sum;
-  return p;
-}
-
-int CompositionalQAgent::gate_best(std::uint32_t c) const {
-  const std::size_t m = modules_.size();
-  const double* h = &prefs_[comp(c) * m];
-  return static_cast<int>(std::max_element(h, h + m) - h);
-}
-
-int CompositionalQAgent::draw_module(std::uint32_t c) {
-  const std::vector<double> p = gate_probabilities(c);
-  double u = rng_.uniform();
-  for (std::size_t j = 0; j + 1 < p.size(); ++j) {
-    if (u < p[j]) return static_cast<int>(j);
-    u -= p[j];
-  }
-  return static_cast<int>(p.size()) - 1;
-}
-
 double CompositionalQAgent::composite_q(int m, const Observation& s, int a) const {
   const std::size_t si = state(s);
-  return modules_[static_cast<std::size_t>(m)].q(si, a) + init_offset(m, si) + bias_[bias_index(s)];
+  return tables_[static_cast<std::size_t>(m)].q(si, a) + init_offset(m, si) + bias_[bias_index(s)];
 }
 
 std::vector<double> CompositionalQAgent::responsibilities(const Observation& s, int a,
                                                           double target) const {
-  const std::size_t m = modules_.size();
-  const double* h = &prefs_[comp(s.composite) * m];
+  const std::size_t m = tables_.size();
+  const double* h = prefs(s.composite);
   std::vector<double> lw(m);
   for (std::size_t i = 0; i < m; ++i) {
     const double e = (target - composite_q(static_cast<int>(i), s, a)) / sigma_;
@@ -309,17 +284,10 @@ std::vector<double> CompositionalQAgent::responsibilities(const Observation& s, 
   return lw;
 }
 
-int CompositionalQAgent::act(const Observation& obs) {
-  // Greedy: the gate's most probable module for this composite state (K is the same for
-  // both actions, so it does not change the choice).
-  return modules_[static_cast<std::size_t>(gate_best(obs.composite))].greedy(state(obs));
-}
-
 int CompositionalQAgent::explore(const Observation& obs) {
-  if (!drawn_) module_ = draw_module(obs.composite);
+  if (!drawn_) module_ = draw(obs.composite, 1.0);
   drawn_ = false;
-  if (rng_.uniform() < epsilon()) return static_cast<int>(rng_.below(kNumActions));
-  return modules_[static_cast<std::size_t>(module_)].greedy(state(obs));
+  return explore_with(module_, obs);
 }
 
 void CompositionalQAgent::learn(const Observation& s, int a, double reward, int ticks,
@@ -327,19 +295,19 @@ void CompositionalQAgent::learn(const Observation& s, int a, double reward, int 
   const int j = module_;
   double target = reward;
   if (!terminal) {
-    module_ = draw_module(next.composite);  // the module that acts at s'
+    module_ = draw(next.composite, 1.0);  // the module that acts at s'
     drawn_ = true;
     target +=
-        std::pow(gamma_, ticks) * (modules_[static_cast<std::size_t>(module_)].max(state(next)) +
+        std::pow(gamma_, ticks) * (tables_[static_cast<std::size_t>(module_)].max(state(next)) +
                                    init_offset(module_, state(next)) + bias_[bias_index(next)]);
   }
   const std::vector<double> h = responsibilities(s, a, target);
   const std::vector<double> g = gate_probabilities(s.composite);
   const double err_j = target - composite_q(j, s, a);
   const std::size_t si = state(s);
-  for (std::size_t i = 0; i < modules_.size(); ++i) {
+  for (std::size_t i = 0; i < tables_.size(); ++i) {
     if (!(h[i] > 0)) continue;
-    double& q = modules_[i].q(si, a);
+    double& q = tables_[i].q(si, a);
     const double err = target - (q + init_offset(static_cast<int>(i), si) + bias_[bias_index(s)]);
     double step = alpha();
     if (alpha_count_) {
@@ -350,17 +318,16 @@ void CompositionalQAgent::learn(const Observation& s, int a, double reward, int 
     }
     q += step * h[i] * err;
   }
-  const std::size_t m = modules_.size();
-  double* pref = &prefs_[comp(s.composite) * m];
-  for (std::size_t i = 0; i < m; ++i) pref[i] += beta_ * (h[i] - g[i]);
+  double* pref = prefs(s.composite);
+  for (std::size_t i = 0; i < tables_.size(); ++i) pref[i] += beta_ * (h[i] - g[i]);
   if (use_bias_) bias_[bias_index(s)] += alpha_k_ * err_j;
   ++updates_;
 }
 
 void CompositionalQAgent::save_state(BinaryWriter& w) const {
-  w.u32(static_cast<std::uint32_t>(modules_.size()));
-  for (std::size_t i = 0; i < modules_.size(); ++i) {
-    modules_[i].save(w, q_init_);
+  w.u32(static_cast<std::uint32_t>(tables_.size()));
+  for (std::size_t i = 0; i < tables_.size(); ++i) {
+    tables_[i].save(w, q_init_);
     save_sparse(w, weight_[i]);
   }
   w.f64s(prefs_);
@@ -369,9 +336,9 @@ void CompositionalQAgent::save_state(BinaryWriter& w) const {
 
 void CompositionalQAgent::load_state(BinaryReader& r) {
   const std::uint32_t m = r.u32();
-  if (m != modules_.size()) r.fail("module count " + std::to_string(m));
-  for (std::size_t i = 0; i < modules_.size(); ++i) {
-    modules_[i].load(r, q_init_);
+  if (m != tables_.size()) r.fail("module count " + std::to_string(m));
+  for (std::size_t i = 0; i < tables_.size(); ++i) {
+    tables_[i].load(r, q_init_);
     load_sparse(r, weight_[i], "responsibility table");
   }
   auto prefs = r.f64s(prefs_.size());
@@ -385,7 +352,7 @@ void CompositionalQAgent::load_state(BinaryReader& r) {
 
 void CompositionalQAgent::fill_overlay(const Observation& obs, OverlayInfo& info) const {
   fill_grid(obs, info);
-  const int best = gate_best(obs.composite);
+  const int best = most_preferred(obs.composite);
   info.value_labels = {"Q(wait)", "Q(flip)"};
   info.values = {composite_q(best, obs, kNoop), composite_q(best, obs, kFlip)};
   info.switch_probs = gate_probabilities(obs.composite);

@@ -23,12 +23,39 @@
 
 namespace pinball {
 
-class SwitchedQAgent : public TabularAgent {
+// What switched-q and cq-l share: M Q-tables over the ball state and, per composite-task
+// state c, preferences H[c][m] among them, with the softmax choice
+//   p(m | c) = exp(H[c][m] / tau) / sum_j exp(H[c][j] / tau);
+// greedy play follows the most preferred table.
+class MultiQAgent : public TabularAgent {
+ public:
+  int act(const Observation& obs) override;
+
+ protected:
+  using TabularAgent::TabularAgent;
+  // M tables of states() entries at q_init, and every preference 0.
+  void make_tables(int m);
+  // c as an index, checked in every build.
+  std::size_t comp(std::uint32_t c) const;
+  // H[c][0 .. M).
+  const double* prefs(std::uint32_t c) const { return &prefs_[comp(c) * tables_.size()]; }
+  double* prefs(std::uint32_t c) { return &prefs_[comp(c) * tables_.size()]; }
+  std::vector<double> choice_probabilities(std::uint32_t c, double tau) const;
+  int most_preferred(std::uint32_t c) const;
+  // A table drawn from choice_probabilities(c, tau) with the agent's RNG.
+  int draw(std::uint32_t c, double tau);
+  // Epsilon-greedy in table m: a random action with probability epsilon(), else m's greedy one.
+  int explore_with(int m, const Observation& obs);
+
+  std::vector<QTable> tables_;
+  std::vector<double> prefs_;  // composite_values_ x M
+};
+
+class SwitchedQAgent : public MultiQAgent {
  public:
   explicit SwitchedQAgent(const TableSpec& table);
   std::string name() const override { return "switched-q"; }
   void configure() override;
-  int act(const Observation& obs) override;
   int explore(const Observation& obs) override;
   void learn(const Observation& s, int a, double reward, int ticks, const Observation& next,
              bool terminal) override;
@@ -37,20 +64,18 @@ class SwitchedQAgent : public TabularAgent {
   void load_state(BinaryReader& r) override;
   void fill_overlay(const Observation& obs, OverlayInfo& info) const override;
 
-  int maps() const { return static_cast<int>(maps_.size()); }
+  int maps() const { return static_cast<int>(tables_.size()); }
   int current_map() const { return map_; }
   // The switch's probabilities for composite state c.
-  std::vector<double> switch_probabilities(std::uint32_t c) const;
-  const QTable& map(int m) const { return maps_[static_cast<std::size_t>(m)]; }
-  QTable& map(int m) { return maps_[static_cast<std::size_t>(m)]; }
+  std::vector<double> switch_probabilities(std::uint32_t c) const {
+    return choice_probabilities(c, tau_);
+  }
+  const QTable& map(int m) const { return tables_[static_cast<std::size_t>(m)]; }
+  QTable& map(int m) { return tables_[static_cast<std::size_t>(m)]; }
 
  private:
-  std::size_t comp(std::uint32_t c) const;
-  int sample_map(std::uint32_t c);
   void end_segment();
 
-  std::vector<QTable> maps_;
-  std::vector<double> prefs_;     // composite_values_ x M
   std::vector<double> baseline_;  // composite_values_
   double beta_ = 0, beta_b_ = 0, tau_ = 1;
   int map_ = 0;
@@ -80,12 +105,11 @@ class SwitchedQAgent : public TabularAgent {
 // average in which the initial value counts as one sample (alpha_count = 0: the scheduled
 // alpha). alpha_K is constant (bias_lr). docs/agents.md says
 // where this departs from Singh.
-class CompositionalQAgent : public TabularAgent {
+class CompositionalQAgent : public MultiQAgent {
  public:
   explicit CompositionalQAgent(const TableSpec& table);
   std::string name() const override { return "cq-l"; }
   void configure() override;
-  int act(const Observation& obs) override;
   int explore(const Observation& obs) override;
   void learn(const Observation& s, int a, double reward, int ticks, const Observation& next,
              bool terminal) override;
@@ -94,29 +118,26 @@ class CompositionalQAgent : public TabularAgent {
   void load_state(BinaryReader& r) override;
   void fill_overlay(const Observation& obs, OverlayInfo& info) const override;
 
-  int modules() const { return static_cast<int>(modules_.size()); }
+  int modules() const { return static_cast<int>(tables_.size()); }
   // The gate's probabilities g(c).
-  std::vector<double> gate_probabilities(std::uint32_t c) const;
+  std::vector<double> gate_probabilities(std::uint32_t c) const {
+    return choice_probabilities(c, 1.0);
+  }
   // The responsibilities h for a target D of the transition from (s, a) (no learning).
   std::vector<double> responsibilities(const Observation& s, int a, double target) const;
   // The composite Q-value with module m: Q_m(s, a) + K(s, c).
   double composite_q(int m, const Observation& s, int a) const;
   double bias(const Observation& s) const { return bias_[bias_index(s)]; }
-  const QTable& module(int m) const { return modules_[static_cast<std::size_t>(m)]; }
-  QTable& module(int m) { return modules_[static_cast<std::size_t>(m)]; }
+  const QTable& module(int m) const { return tables_[static_cast<std::size_t>(m)]; }
+  QTable& module(int m) { return tables_[static_cast<std::size_t>(m)]; }
 
  private:
-  std::size_t comp(std::uint32_t c) const;
   std::size_t bias_index(const Observation& o) const;
-  int draw_module(std::uint32_t c);
-  int gate_best(std::uint32_t c) const;
   // Module m's initial offset in state s (the same for both actions, so unvisited states
   // still break ties toward "flip"); a fixed hash, nothing stored, no RNG drawn.
   double init_offset(int m, std::size_t s) const;
 
-  std::vector<QTable> modules_;
   std::vector<ZeroedVector> weight_;  // per module: W_i(s, a), alpha_count = 1 only
-  std::vector<double> prefs_;         // gate preferences, composite_values_ x M
   ZeroedVector bias_;                 // K(s, c), ball cells x composite_values_
   double beta_ = 0, sigma_ = 1, alpha_k_ = 0, init_spread_ = 0;
   bool use_bias_ = true;
