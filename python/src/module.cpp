@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "enum_names.hpp"
 #include "frame.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -397,24 +398,9 @@ std::vector<std::uint64_t> batch_seeds(const py::handle& seed, int n) {
   return s;
 }
 
-Autoreset parse_autoreset(const std::string& name) {
-  if (name == "same-step") return Autoreset::kSameStep;
-  if (name == "next-step") return Autoreset::kNextStep;
-  if (name == "disabled") return Autoreset::kDisabled;
-  throw UserError("unknown autoreset_mode '" + name + "' (known: same-step, next-step, disabled)");
-}
-
-const char* autoreset_name(Autoreset a) {
-  switch (a) {
-    case Autoreset::kNextStep:
-      return "next-step";
-    case Autoreset::kDisabled:
-      return "disabled";
-    case Autoreset::kSameStep:
-      break;
-  }
-  return "same-step";
-}
+constexpr EnumNames<Autoreset, 3> kAutoresets{"autoreset_mode",
+                                              {"same-step", "next-step", "disabled"}};
+static_assert(kAutoresets.names.size() == static_cast<std::size_t>(Autoreset::kDisabled) + 1);
 
 // n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
 class PyVectorEnv {
@@ -427,7 +413,7 @@ class PyVectorEnv {
         table_(load_shared_table(check_n(n, table))),
         batch_(table_, batch_seeds(seed, n),
                num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_, obs_kind_,
-               parse_autoreset(autoreset)) {
+               kAutoresets.parse(autoreset)) {
     if (num_threads < 0) throw py::value_error("num_threads must be >= 0 (0: automatic)");
   }
 
@@ -978,7 +964,7 @@ void bind_vector_env(py::module_& m) {
       .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none(),
            py::arg("reset_mask") = py::none())
       .def_property_readonly(
-          "autoreset", [](const PyVectorEnv& v) { return autoreset_name(v.batch().autoreset()); })
+          "autoreset", [](const PyVectorEnv& v) { return kAutoresets.name(v.batch().autoreset()); })
       .def("step", &PyVectorEnv::step, py::arg("actions"))
       .def("step_envs", &PyVectorEnv::step_envs, py::arg("actions"), py::arg("env_ids"))
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 
+#include "enum_names.hpp"
 #include "pinball/core/check.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/physics/table_paths.hpp"
@@ -23,14 +24,17 @@ std::shared_ptr<const TableSpec> load_shared_table(const std::string& table) {
   return std::make_shared<const TableSpec>(load_table(resolve_table_path(table)));
 }
 
+namespace {
+constexpr EnumNames<ObsKind, 2> kObsKinds{"observation", {"paper", "state"}};
+static_assert(kObsKinds.names.size() == static_cast<std::size_t>(ObsKind::kState) + 1);
+}  // namespace
+
 const char* obs_kind_name(ObsKind kind) {
-  return kind == ObsKind::kState ? "state" : "paper";
+  return kObsKinds.name(kind);
 }
 
 ObsKind parse_obs_kind(const std::string& name) {
-  if (name == "paper") return ObsKind::kPaper;
-  if (name == "state") return ObsKind::kState;
-  throw UserError("unknown observation '" + name + "' (known: paper, state)");
+  return kObsKinds.parse(name);
 }
 
 // One bit per composite-state member (the rule in table.hpp, which the loader and Game
