@@ -189,8 +189,24 @@ std::uint64_t to_index(const py::handle& h, const char* what) {
   return to_u64(h, what, "an int >= 0");
 }
 
+// What an Env and a VectorEnv are made with, and show alike (their Python base class
+// _EnvSpaces, bind_env_spaces): the table, the action set and the observation layout.
+class EnvSpaces {
+ public:
+  EnvSpaces(ActionSet actions, ObsKind obs, std::shared_ptr<const TableSpec> table)
+      : actions_(actions), obs_kind_(obs), table_(std::move(table)) {}
+  const TableSpec& table() const { return *table_; }
+  ActionSet action_set() const { return actions_; }
+  ObsKind obs_kind() const { return obs_kind_; }
+
+ protected:
+  ActionSet actions_;
+  ObsKind obs_kind_;
+  std::shared_ptr<const TableSpec> table_;
+};
+
 // One environment (pinball.make wraps it).
-class PyEnv {
+class PyEnv : public EnvSpaces {
  public:
   PyEnv(const std::string& table, const py::object& seed, int render_width, int render_height,
         const std::string& actions, const std::string& observation, bool hud)
@@ -200,9 +216,7 @@ class PyEnv {
   // `hud` false: render() draws the table alone (no HUD, key hints or prompts).
   PyEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed, int render_width,
         int render_height, ActionSet actions, ObsKind obs, bool hud)
-      : actions_(actions),
-        obs_kind_(obs),
-        table_(std::move(table)),
+      : EnvSpaces(actions, obs, std::move(table)),
         env_(table_, seed, actions_, obs_kind_),
         render_w_(render_width),
         render_h_(render_height),
@@ -249,10 +263,7 @@ class PyEnv {
   }
 
   void close() { frame_.reset(); }
-  const TableSpec& table() const { return *table_; }
   const SeededEnv& env() const { return env_; }
-  ActionSet action_set() const { return actions_; }
-  ObsKind obs_kind() const { return obs_kind_; }
   bool hud() const { return hud_; }
 
   // deepcopy: the same table (shared: a TableSpec never changes), this env's ball replayed and
@@ -371,9 +382,6 @@ class PyEnv {
     return d;
   }
 
-  ActionSet actions_;
-  ObsKind obs_kind_;
-  std::shared_ptr<const TableSpec> table_;
   SeededEnv env_;
   int render_w_, render_h_;
   bool hud_ = true;
@@ -403,14 +411,14 @@ constexpr EnumNames<Autoreset, 3> kAutoresets{"autoreset_mode",
 static_assert(kAutoresets.names.size() == static_cast<std::size_t>(Autoreset::kDisabled) + 1);
 
 // n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
-class PyVectorEnv {
+class PyVectorEnv : public EnvSpaces {
  public:
   PyVectorEnv(int n, const std::string& table, const py::object& seed, int num_threads,
               const std::string& actions, const std::string& observation,
               const std::string& autoreset)
-      : actions_(parse_action_set(actions)),
-        obs_kind_(parse_obs_kind(observation)),
-        table_(load_shared_table(check_n(n, table))),
+      // In braces: made in this order, so a bad action set is reported before a bad table.
+      : EnvSpaces{parse_action_set(actions), parse_obs_kind(observation),
+                  load_shared_table(check_n(n, table))},
         batch_(table_, batch_seeds(seed, n),
                num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_, obs_kind_,
                kAutoresets.parse(autoreset)) {
@@ -564,10 +572,7 @@ class PyVectorEnv {
     for (int i = 0; i < batch_.size(); ++i) s.push_back(batch_.env(i).base_seed());
     return s;
   }
-  const TableSpec& table() const { return *table_; }
   const BatchEnv& batch() const { return batch_; }
-  ActionSet action_set() const { return actions_; }
-  ObsKind obs_kind() const { return obs_kind_; }
   bool gil_held_while_stepping() const { return gil_held_while_stepping_; }
 
  private:
@@ -576,9 +581,6 @@ class PyVectorEnv {
     return table;
   }
 
-  ActionSet actions_;
-  ObsKind obs_kind_;
-  std::shared_ptr<const TableSpec> table_;
   BatchEnv batch_;
   bool gil_held_while_stepping_ = true;
   bool busy_ = false;
@@ -895,12 +897,38 @@ std::unique_ptr<PyAgent> load_py_agent(const std::string& path, const std::strin
 
 }  // namespace
 
+void bind_env_spaces(py::module_& m);
 void bind_env(py::module_& m);
 void bind_vector_env(py::module_& m);
 void bind_agents(py::module_& m);
 
+// The members Env and VectorEnv share; before them (pybind11 needs a base class first).
+void bind_env_spaces(py::module_& m) {
+  py::class_<EnvSpaces>(m, "_EnvSpaces",
+                        "The table, actions and observations of an Env or a VectorEnv")
+      .def_property_readonly("table_name", [](const EnvSpaces& e) { return e.table().name; })
+      .def_property_readonly("table_path", [](const EnvSpaces& e) { return e.table().source_path; })
+      .def_property_readonly("observation_names",
+                             [](const EnvSpaces& e) { return obs_names(e.table(), e.obs_kind()); })
+      .def_property_readonly(
+          "observation_low",
+          [](const EnvSpaces& e) { return bounds_array(e.table(), e.obs_kind(), false); })
+      .def_property_readonly(
+          "observation_high",
+          [](const EnvSpaces& e) { return bounds_array(e.table(), e.obs_kind(), true); })
+      .def_property_readonly("observation_layout",
+                             [](const EnvSpaces& e) { return obs_kind_name(e.obs_kind()); })
+      .def_property_readonly("action_set",
+                             [](const EnvSpaces& e) { return action_set_name(e.action_set()); })
+      .def_property_readonly("action_count",
+                             [](const EnvSpaces& e) { return action_count(e.action_set()); })
+      .def_property_readonly("action_names", [](const EnvSpaces& e) {
+        return action_names_of(e.action_set(), false);
+      });
+}
+
 void bind_env(py::module_& m) {
-  py::class_<PyEnv>(m, "Env", "One pinball environment (use pinball.make)")
+  py::class_<PyEnv, EnvSpaces>(m, "Env", "One pinball environment (use pinball.make)")
       .def(py::init<const std::string&, const py::object&, int, int, const std::string&,
                     const std::string&, bool>(),
            py::arg("table"), py::arg("seed") = py::none(), py::arg("render_width") = 0,
@@ -921,24 +949,6 @@ void bind_env(py::module_& m) {
       .def_property_readonly("hud", &PyEnv::hud)
       .def_property_readonly("base_seed", [](const PyEnv& e) { return e.env().base_seed(); })
       .def_property_readonly("episode", [](const PyEnv& e) { return e.env().ball_index(); })
-      .def_property_readonly("table_name", [](const PyEnv& e) { return e.table().name; })
-      .def_property_readonly("table_path", [](const PyEnv& e) { return e.table().source_path; })
-      .def_property_readonly("observation_names",
-                             [](const PyEnv& e) { return obs_names(e.table(), e.obs_kind()); })
-      .def_property_readonly(
-          "observation_low",
-          [](const PyEnv& e) { return bounds_array(e.table(), e.obs_kind(), false); })
-      .def_property_readonly(
-          "observation_high",
-          [](const PyEnv& e) { return bounds_array(e.table(), e.obs_kind(), true); })
-      .def_property_readonly("observation_layout",
-                             [](const PyEnv& e) { return obs_kind_name(e.obs_kind()); })
-      .def_property_readonly("action_set",
-                             [](const PyEnv& e) { return action_set_name(e.action_set()); })
-      .def_property_readonly("action_count",
-                             [](const PyEnv& e) { return action_count(e.action_set()); })
-      .def_property_readonly("action_names",
-                             [](const PyEnv& e) { return action_names_of(e.action_set(), false); })
       .def_property_readonly("launch_action_names",
                              [](const PyEnv& e) {
                                return e.env().env().launch_decisions()
@@ -955,7 +965,8 @@ void bind_env(py::module_& m) {
 }
 
 void bind_vector_env(py::module_& m) {
-  py::class_<PyVectorEnv>(m, "VectorEnv", "n environments stepped in C++ (use pinball.VectorEnv)")
+  py::class_<PyVectorEnv, EnvSpaces>(m, "VectorEnv",
+                                     "n environments stepped in C++ (use pinball.VectorEnv)")
       .def(py::init<int, const std::string&, const py::object&, int, const std::string&,
                     const std::string&, const std::string&>(),
            py::arg("n"), py::arg("table"), py::arg("seed") = py::none(), py::arg("num_threads") = 0,
@@ -971,28 +982,7 @@ void bind_vector_env(py::module_& m) {
       .def_property_readonly("num_threads",
                              [](const PyVectorEnv& v) { return v.batch().threads(); })
       .def_property_readonly("seeds", &PyVectorEnv::seeds)
-      .def_property_readonly("_gil_held_while_stepping", &PyVectorEnv::gil_held_while_stepping)
-      .def_property_readonly("table_name", [](const PyVectorEnv& v) { return v.table().name; })
-      .def_property_readonly("table_path",
-                             [](const PyVectorEnv& v) { return v.table().source_path; })
-      .def_property_readonly(
-          "observation_names",
-          [](const PyVectorEnv& v) { return obs_names(v.table(), v.obs_kind()); })
-      .def_property_readonly(
-          "observation_low",
-          [](const PyVectorEnv& v) { return bounds_array(v.table(), v.obs_kind(), false); })
-      .def_property_readonly(
-          "observation_high",
-          [](const PyVectorEnv& v) { return bounds_array(v.table(), v.obs_kind(), true); })
-      .def_property_readonly("observation_layout",
-                             [](const PyVectorEnv& v) { return obs_kind_name(v.obs_kind()); })
-      .def_property_readonly("action_set",
-                             [](const PyVectorEnv& v) { return action_set_name(v.action_set()); })
-      .def_property_readonly("action_count",
-                             [](const PyVectorEnv& v) { return action_count(v.action_set()); })
-      .def_property_readonly("action_names", [](const PyVectorEnv& v) {
-        return action_names_of(v.action_set(), false);
-      });
+      .def_property_readonly("_gil_held_while_stepping", &PyVectorEnv::gil_held_while_stepping);
 }
 
 void bind_agents(py::module_& m) {
@@ -1055,6 +1045,7 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetString(user_error.ptr(), e.what());
     }
   });
+  bind_env_spaces(m);
   bind_env(m);
   bind_vector_env(m);
   bind_agents(m);

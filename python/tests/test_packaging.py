@@ -31,7 +31,7 @@ def test_version_is_the_projects():
 
 def _stub():
     tree = ast.parse((ROOT / "python" / "pinball" / "_core.pyi").read_text())
-    names, members = set(), {}
+    names, members, bases = set(), {}, {}
     for node in tree.body:
         if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
             names.add(node.name)
@@ -39,18 +39,23 @@ def _stub():
             names.add(node.target.id)
         if isinstance(node, ast.ClassDef):
             members[node.name] = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
-    return names, members
+            bases[node.name] = [ast.unparse(b) for b in node.bases]
+    return names, members, bases
 
 
 def test_the_stubs_name_everything_the_module_has_and_nothing_else():
-    names, members = _stub()
+    names, members, bases = _stub()
     public = {n for n in dir(_core) if not n.startswith("__")} | {"__version__"}
     assert names - {"_Seed", "_Array"} == public
     special = {"__copy__", "__deepcopy__", "__getstate__", "__setstate__"}
-    for cls in ("Env", "VectorEnv", "Agent"):
+    for cls in ("_EnvSpaces", "Env", "VectorEnv", "Agent"):
         have = {n for n in vars(getattr(_core, cls))
                 if (not n.startswith("__") or n in special) and not n.startswith("_pybind11")}
         assert members[cls] - {"__init__"} == have, cls
+        # A base class in the stubs is one in the module (the members it holds are its own).
+        runtime_bases = [b.__name__ for b in getattr(_core, cls).__bases__
+                         if b.__module__ == _core.__name__]
+        assert bases[cls] == runtime_bases, cls
     # The package marks itself typed, and the stubs are installed beside the module.
     here = pathlib.Path(_core.__file__).parent
     assert (here / "_core.pyi").exists() and (here / "py.typed").exists()
