@@ -182,31 +182,32 @@ SeededEnv::SeededEnv(std::shared_ptr<const TableSpec> table, std::uint64_t seed,
                      ObsKind obs)
     : table_(std::move(table)),
       env_(*table_, actions, obs == ObsKind::kState),
-      layout_(obs_layout(*table_, obs)),
-      base_(seed) {}
+      layout_(obs_layout(*table_, obs)) {
+  rec_.base = seed;
+}
 
 void SeededEnv::seed(std::uint64_t base) {
-  base_ = base;
-  next_ball_ = 0;
+  rec_.base = base;
+  rec_.next_ball = 0;
 }
 
 const TimeStep& SeededEnv::reset() {
-  ball_ = next_ball_++;
-  actions_.clear();
-  last_ = env_.reset(derive_seed(base_, ball_));
-  started_ = true;
+  rec_.ball = rec_.next_ball++;
+  rec_.actions.clear();
+  last_ = env_.reset(derive_seed(rec_.base, rec_.ball));
+  rec_.started = true;
   pending_end_ = env_.done();
   return last_;
 }
 
 const TimeStep& SeededEnv::step(int action) {
-  if (!started_) throw ResetNeededError("step() before reset(): call reset() first");
+  if (!rec_.started) throw ResetNeededError("step() before reset(): call reset() first");
   if (pending_end_) {
     // The ball ended before any decision: its one transition, the action ignored.
     pending_end_ = false;
     last_.reward = 0;
     last_.ticks = 0;
-    actions_.push_back(static_cast<std::uint8_t>(action));
+    rec_.actions.push_back(static_cast<std::uint8_t>(action));
     return last_;
   }
   try {
@@ -214,33 +215,23 @@ const TimeStep& SeededEnv::step(int action) {
   } catch (const StepAfterEnd&) {
     throw ResetNeededError("step() after the ball ended (terminated or truncated): call reset()");
   }
-  actions_.push_back(static_cast<std::uint8_t>(action));
+  rec_.actions.push_back(static_cast<std::uint8_t>(action));
   return last_;
 }
 
-SeededEnv::Record SeededEnv::record() const {
-  Record r;
-  r.base = base_;
-  r.ball = ball_;
-  r.next_ball = next_ball_;
-  r.started = started_;
-  r.actions = actions_;
-  return r;
-}
-
 void SeededEnv::replay(const Record& rec) {
-  base_ = rec.base;
+  rec_.base = rec.base;
   if (rec.started) {
-    next_ball_ = rec.ball;
+    rec_.next_ball = rec.ball;
     reset();
     for (std::uint8_t a : rec.actions) step(a);
   } else {
-    started_ = false;
+    rec_.started = false;
     pending_end_ = false;
-    ball_ = rec.ball;
-    actions_.clear();
+    rec_.ball = rec.ball;
+    rec_.actions.clear();
   }
-  next_ball_ = rec.next_ball;
+  rec_.next_ball = rec.next_ball;
 }
 
 void SeededEnv::restore(const Environment::State& s) {

@@ -73,8 +73,8 @@ class SeededEnv {
             ActionSet actions = ActionSet::kPaper, ObsKind obs = ObsKind::kPaper);
 
   void seed(std::uint64_t base);  // the next reset() plays ball 0 of `base`
-  void set_next_ball(std::uint64_t j) { next_ball_ = j; }  // the next reset() plays ball j
-  const TimeStep& reset();                                 // plays the next ball of the sequence
+  void set_next_ball(std::uint64_t j) { rec_.next_ball = j; }  // the next reset() plays ball j
+  const TimeStep& reset();           // plays the next ball of the sequence
   const TimeStep& step(int action);  // throws ResetNeededError when needs_reset()
 
   // The ball in play as a replay (pickle, deepcopy): ball `ball` of `base`, played from its
@@ -88,7 +88,7 @@ class SeededEnv {
     bool started = false;
     std::vector<std::uint8_t> actions;  // every step() of the current ball, in order
   };
-  Record record() const;
+  Record record() const { return rec_; }
   // Makes this env (of the same table, action set and layout; fresh or not) the recorded one
   // as far as a replay goes.
   void replay(const Record& rec);
@@ -96,10 +96,10 @@ class SeededEnv {
   // Environment::restore, and the observation step() and write_obs() give from it.
   void restore(const Environment::State& s);
 
-  bool needs_reset() const { return !started_ || (env_.done() && !pending_end_); }
-  std::uint64_t base_seed() const { return base_; }
-  std::uint64_t ball_index() const { return ball_; }  // j of the current (or last) ball
-  std::uint64_t ball_seed() const { return derive_seed(base_, ball_); }
+  bool needs_reset() const { return !rec_.started || (env_.done() && !pending_end_); }
+  std::uint64_t base_seed() const { return rec_.base; }
+  std::uint64_t ball_index() const { return rec_.ball; }  // j of the current (or last) ball
+  std::uint64_t ball_seed() const { return derive_seed(rec_.base, rec_.ball); }
   double score() const { return static_cast<double>(env_.game().score()); }  // this ball's
   BallEnd ball_end() const;  // kInPlay until the ball ended
   // Whether the current (or last) observation is at a launch decision.
@@ -112,11 +112,9 @@ class SeededEnv {
   std::shared_ptr<const TableSpec> table_;
   Environment env_;
   ObsLayout layout_;
-  std::uint64_t base_ = 0, ball_ = 0, next_ball_ = 0;
-  bool started_ = false;
+  Record rec_;                // the seeds, the ball and its actions since its reset
   bool pending_end_ = false;  // the last reset ended the ball: one 0-tick transition owed
   TimeStep last_;
-  std::vector<std::uint8_t> actions_;  // this ball's actions since its reset (Record)
 };
 
 // What VectorEnv does with an env whose ball ended (Gymnasium's AutoresetMode):
