@@ -2,7 +2,12 @@
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #include "thread_pool.hpp"
 
+#include <type_traits>
+
 namespace pinball::python {
+
+static_assert(!std::is_copy_constructible_v<ThreadPool> && !std::is_copy_assignable_v<ThreadPool> &&
+              !std::is_move_constructible_v<ThreadPool> && !std::is_move_assignable_v<ThreadPool>);
 
 ThreadPool::ThreadPool(int threads) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });

@@ -16,13 +16,13 @@
 
 namespace pinball::python {
 
+// Neither copied nor moved (its workers hold `this`): its mutex makes it so, checked in
+// thread_pool.cpp.
 class ThreadPool {
  public:
   // `threads` in total, the caller's included: threads - 1 workers are started.
   explicit ThreadPool(int threads);
   ~ThreadPool();
-  ThreadPool(const ThreadPool&) = delete;
-  ThreadPool& operator=(const ThreadPool&) = delete;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
   // Runs fn(0) .. fn(n - 1) and waits for all of them; rethrows the first exception one threw.
