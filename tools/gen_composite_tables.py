@@ -105,33 +105,30 @@ points = [[0.353, 0.175], [0.476, 0.30]]
 restitution = 0.2
 """
 
+# The two flippers are one shape, the right one the left one's mirror image about x = 0.238:
+# side, pivot x, rest and up angles (degrees) of each.
+FLIPPER = """\
+[[flipper]]
+side = "{side}"
+pivot = [{x}, 0.16]
+length = 0.072
+base_radius = 0.012
+tip_radius = 0.007
+rest_deg = {rest}
+up_deg = {up}
+omega = 75.0
+restitution = 0.5
+
+"""
+FLIPPERS = [("left", "0.135", "-28.0", "28.0"), ("right", "0.341", "208.0", "152.0")]
+
 FRAME_BOTTOM = """\
 [[bonus]]
 group = "abc"
 points = 100
 
-[[flipper]]
-side = "left"
-pivot = [0.135, 0.16]
-length = 0.072
-base_radius = 0.012
-tip_radius = 0.007
-rest_deg = -28.0
-up_deg = 28.0
-omega = 75.0
-restitution = 0.5
-
-[[flipper]]
-side = "right"
-pivot = [0.341, 0.16]
-length = 0.072
-base_radius = 0.012
-tip_radius = 0.007
-rest_deg = 208.0
-up_deg = 152.0
-omega = 75.0
-restitution = 0.5
-
+""" + "".join(FLIPPER.format(side=side, x=x, rest=rest, up=up)
+              for side, x, rest, up in FLIPPERS) + """\
 [launcher]
 position = [0.495, 0.05]
 direction_deg = 90.0
