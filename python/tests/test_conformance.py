@@ -312,9 +312,14 @@ def test_an_id_for_every_shipped_table_and_its_player_variant():
 # --- the vector API ------------------------------------------------------------------------
 
 
-def _singles(table, n, seed):
-    envs = [pinball.make(table, seed=pinball.derive_seed(seed, i)) for i in range(n)]
-    return envs, np.stack([e.reset()[0] for e in envs])
+def _vector_and_singles(table, n, seed, **vec_kwargs):
+    """A VectorEnv of n and, beside it, the n single envs it must match (env i: seed
+    derive_seed(seed, i)), all reset: (vec, singles, obs, info), obs the same in both."""
+    vec = pinball.VectorEnv(n, table, seed=seed, **vec_kwargs)
+    singles = [pinball.make(table, seed=pinball.derive_seed(seed, i)) for i in range(n)]
+    obs, info = vec.reset()
+    assert np.array_equal(obs, np.stack([e.reset()[0] for e in singles]))
+    return vec, singles, obs, info
 
 
 def test_autoreset_modes_are_declared():
@@ -330,10 +335,7 @@ def test_autoreset_modes_are_declared():
 
 def test_same_step_gives_final_obs_and_final_info_with_masks():
     n, seed = 3, 4
-    vec = pinball.VectorEnv(n, "single", seed=seed)
-    singles, obs0 = _singles("single", n, seed)
-    obs, _ = vec.reset()
-    assert np.array_equal(obs, obs0)
+    vec, singles, obs, _ = _vector_and_singles("single", n, seed)
     ended_total = 0
     for _ in range(600):
         acts = (obs[:, 4] > 0).astype(np.int64)  # Flail
@@ -361,10 +363,7 @@ def test_same_step_gives_final_obs_and_final_info_with_masks():
 
 def test_next_step_resets_on_the_step_after_the_end():
     n, seed = 3, 5
-    vec = pinball.VectorEnv(n, "composite", seed=seed, autoreset_mode="next-step")
-    singles, obs0 = _singles("composite", n, seed)
-    obs, _ = vec.reset()
-    assert np.array_equal(obs, obs0)
+    vec, singles, obs, _ = _vector_and_singles("composite", n, seed, autoreset_mode="next-step")
     done_before = np.zeros(n, dtype=bool)
     resets = 0
     for _ in range(600):
@@ -388,9 +387,7 @@ def test_next_step_resets_on_the_step_after_the_end():
 
 def test_disabled_autoreset_and_the_reset_mask():
     n, seed = 3, 6
-    vec = pinball.VectorEnv(n, "single", seed=seed, autoreset_mode="disabled")
-    singles, obs0 = _singles("single", n, seed)
-    obs, info = vec.reset()
+    vec, singles, obs, info = _vector_and_singles("single", n, seed, autoreset_mode="disabled")
     with pytest.raises(pinball.ResetNeeded, match="autoreset is disabled.*reset_mask"):
         while True:  # do-nothing until a ball ends, then one more step
             obs, r, te, tr, info = vec.step(np.zeros(n, dtype=np.int64))
