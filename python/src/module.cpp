@@ -406,9 +406,8 @@ std::vector<std::uint64_t> batch_seeds(const py::handle& seed, int n) {
   return s;
 }
 
-constexpr EnumNames<Autoreset, 3> kAutoresets{"autoreset_mode",
-                                              {"same-step", "next-step", "disabled"}};
-static_assert(kAutoresets.names.size() == static_cast<std::size_t>(Autoreset::kDisabled) + 1);
+constexpr auto kAutoresets =
+    enum_names<Autoreset::kDisabled>({"same-step", "next-step", "disabled"});
 
 // n environments stepped in C++ over a thread pool (pinball.VectorEnv wraps it).
 class PyVectorEnv : public EnvSpaces {
@@ -421,7 +420,7 @@ class PyVectorEnv : public EnvSpaces {
                   load_shared_table(check_n(n, table))},
         batch_(table_, batch_seeds(seed, n),
                num_threads > 0 ? num_threads : std::min(n, hardware_threads()), actions_, obs_kind_,
-               kAutoresets.parse(autoreset)) {
+               parse_name(kAutoresets, "autoreset_mode", autoreset)) {
     if (num_threads < 0) throw py::value_error("num_threads must be >= 0 (0: automatic)");
   }
 
@@ -975,7 +974,7 @@ void bind_vector_env(py::module_& m) {
       .def("reset", &PyVectorEnv::reset, py::arg("seed") = py::none(),
            py::arg("reset_mask") = py::none())
       .def_property_readonly(
-          "autoreset", [](const PyVectorEnv& v) { return kAutoresets.name(v.batch().autoreset()); })
+          "autoreset", [](const PyVectorEnv& v) { return kAutoresets[v.batch().autoreset()]; })
       .def("step", &PyVectorEnv::step, py::arg("actions"))
       .def("step_envs", &PyVectorEnv::step_envs, py::arg("actions"), py::arg("env_ids"))
       .def_property_readonly("num_envs", [](const PyVectorEnv& v) { return v.batch().size(); })

@@ -25,16 +25,15 @@ std::shared_ptr<const TableSpec> load_shared_table(const std::string& table) {
 }
 
 namespace {
-constexpr EnumNames<ObsKind, 2> kObsKinds{"observation", {"paper", "state"}};
-static_assert(kObsKinds.names.size() == static_cast<std::size_t>(ObsKind::kState) + 1);
+constexpr auto kObsKinds = enum_names<ObsKind::kState>({"paper", "state"});
 }  // namespace
 
 const char* obs_kind_name(ObsKind kind) {
-  return kObsKinds.name(kind);
+  return kObsKinds[kind];
 }
 
 ObsKind parse_obs_kind(const std::string& name) {
-  return kObsKinds.parse(name);
+  return parse_name(kObsKinds, "observation", name);
 }
 
 // One bit per composite-state member (the rule in table.hpp, which the loader and Game

@@ -7,8 +7,12 @@
 // compiler checks against the last one:
 //   constexpr auto kNames = enum_names<Colour::kBlue>({"red", "green", "blue"});
 //   const char* to_string(Colour c) { return kNames[c]; }  // "?" for a value out of range
+//   kNames.parse("green")  // Colour::kGreen; std::nullopt for a name not in the table
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <type_traits>
 
 namespace pinball {
@@ -23,6 +27,19 @@ class EnumNames {
   constexpr const char* operator[](E e) const {
     const auto i = static_cast<std::size_t>(e);
     return i < N ? names_[i] : "?";
+  }
+  // The value named `name`, or nullopt.
+  constexpr std::optional<E> parse(std::string_view name) const {
+    for (std::size_t i = 0; i < N; ++i) {
+      if (name == names_[i]) return static_cast<E>(i);
+    }
+    return std::nullopt;
+  }
+  // The names, joined by ", " (for a message that lists the known ones).
+  std::string joined() const {
+    std::string out;
+    for (std::size_t i = 0; i < N; ++i) out += (i ? ", " : "") + std::string(names_[i]);
+    return out;
   }
 
  private:
