@@ -105,6 +105,7 @@ void Game::restore(const State& s) {
   }
   world_.restore(s.world);
   r_ = s;
+  lamp_inputs_.valid = false;
   events_.clear();
 }
 
@@ -460,6 +461,13 @@ void Game::update_lamps() {
   const bool tilt = r_.tilted && !r_.over;  // GAME OVER does not show a TILT (issue 29, bug 6)
   const int multiplier = r_.multiplier;
   const int skill = r_.skill_open ? r_.skill_lane : -2;  // -2: no lane (a rollover is >= -1)
+  LampInputs& last = lamp_inputs_;
+  if (last.valid && last.save == save && last.extra == extra && last.tilt == tilt &&
+      last.multiplier == multiplier && last.skill == skill &&
+      std::equal(r_.progress.begin(), r_.progress.end(), last.progress.begin(),
+                 last.progress.end())) {
+    return;
+  }
   const std::uint32_t* progress = r_.progress.data();
   std::uint8_t* lamps = r_.lamps.data();
   for (std::size_t i = 0; i < lamp_rules_.size(); ++i) {
@@ -495,6 +503,13 @@ void Game::update_lamps() {
       e.at = table().lamps[i].centre;
     }
   }
+  last.valid = true;
+  last.save = save;
+  last.extra = extra;
+  last.tilt = tilt;
+  last.multiplier = multiplier;
+  last.skill = skill;
+  last.progress.assign(r_.progress.begin(), r_.progress.end());
 }
 
 Event& Game::emit(EventKind kind) {

@@ -208,6 +208,15 @@ class Game {
   void pay(int group, const Vec2& at);
   void stand_up_banks();
   void update_lamps();
+  // What the lamps were last worked out from (update_lamps): while it stays the same, so do the
+  // lamps, and update_lamps returns at once (most ticks: it ran 430,000 times in 20 arcade balls,
+  // a fifth of an eval's instructions). Not state: restore() forgets it.
+  struct LampInputs {
+    bool valid = false, save = false, extra = false, tilt = false;
+    int multiplier = 0, skill = 0;
+    std::vector<std::uint32_t> progress;
+  };
+  LampInputs lamp_inputs_;
   void start_ball();
   void log_input(Input::Kind kind, int arg, bool on, double strength);
   Event& emit(EventKind kind);  // appends an event stamped with the ball clock
