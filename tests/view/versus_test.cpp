@@ -50,6 +50,24 @@ void full_plunge(Session& s) {
   s.launch_release();
 }
 
+// A game of one ball, its files in fresh_dir(name).
+SessionOptions one_ball(const std::string& name) {
+  SessionOptions o = arcade(fresh_dir(name));
+  o.balls = 1;
+  return o;
+}
+
+// Plays on (for up to 600 s) until the game is over, or until its first ball has ended;
+// whether it got there.
+bool until_game_over(Session& s) {
+  return run_until(
+      s, [&] { return s.game().game_over(); }, 600);
+}
+bool until_the_first_ball_ends(Session& s) {
+  return run_until(
+      s, [&] { return !s.game().ball_scores().empty(); }, 600);
+}
+
 TEST(Versus, ThePersonAndTheAgentPlayTheSameBallsAndBothAreRecorded) {
   const std::string dir = fresh_dir("same");
   SessionOptions o = arcade(dir);
@@ -103,9 +121,7 @@ TEST(Versus, ThePersonAndTheAgentPlayTheSameBallsAndBothAreRecorded) {
 }
 
 TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
-  const std::string dir = fresh_dir("skip");
-  SessionOptions o = arcade(dir);
-  o.balls = 1;
+  SessionOptions o = one_ball("skip");
   o.versus = "idle";
   Session s(o);
   full_plunge(s);
@@ -232,16 +248,13 @@ TEST(Session, AReplayOnAChangedTableIsRefused) {
 }
 
 TEST(Session, ABallPlayedInSlowMotionIsMarkedAndMakesNoHighGame) {
-  const std::string dir = fresh_dir("slow");
-  SessionOptions o = arcade(dir);
-  o.balls = 1;
+  SessionOptions o = one_ball("slow");
   Session s(o);
   full_plunge(s);
   s.slower();  // 1/2x for a moment during the ball
   s.advance(0.2);
   s.faster();
-  ASSERT_TRUE(run_until(
-      s, [&] { return s.game().game_over(); }, 600));
+  ASSERT_TRUE(until_game_over(s));
   EXPECT_FALSE(s.entering_initials()) << "slow motion makes no high score";
   const auto recs = read_scores(o.scores_path);
   ASSERT_EQ(recs.size(), 1u);
@@ -251,13 +264,10 @@ TEST(Session, ABallPlayedInSlowMotionIsMarkedAndMakesNoHighGame) {
 }
 
 TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
-  const std::string dir = fresh_dir("initials");
-  SessionOptions o = arcade(dir);
-  o.balls = 1;
+  SessionOptions o = one_ball("initials");
   Session s(o);
   full_plunge(s);
-  ASSERT_TRUE(run_until(
-      s, [&] { return s.game().game_over(); }, 600));
+  ASSERT_TRUE(until_game_over(s));
   ASSERT_GT(s.game().score(), 0) << "this seed's ball scores without flipping";
   ASSERT_TRUE(s.entering_initials());
   EXPECT_EQ(s.balls_recorded(), 0) << "the line waits for the initials";
@@ -304,8 +314,7 @@ TEST(Session, TheGameInProgressIsNoHighGameYetItsBallsAreBestBalls) {
   const std::string dir = fresh_dir("progress");
   Session s(arcade(dir));  // 3 balls
   full_plunge(s);
-  ASSERT_TRUE(run_until(
-      s, [&] { return !s.game().ball_scores().empty(); }, 600));
+  ASSERT_TRUE(until_the_first_ball_ends(s));
   ASSERT_GT(s.game().score(), 0);
   EXPECT_FALSE(s.bests().game.has_value()) << "one ball of three is not a game";
   ASSERT_TRUE(s.bests().ball.has_value());
@@ -313,14 +322,11 @@ TEST(Session, TheGameInProgressIsNoHighGameYetItsBallsAreBestBalls) {
 }
 
 TEST(Session, QuittingDuringTheInitialsStillSavesTheGame) {
-  const std::string dir = fresh_dir("quit");
-  SessionOptions o = arcade(dir);
-  o.balls = 1;
+  SessionOptions o = one_ball("quit");
   {
     Session s(o);
     full_plunge(s);
-    ASSERT_TRUE(run_until(
-        s, [&] { return s.game().game_over(); }, 600));
+    ASSERT_TRUE(until_game_over(s));
     ASSERT_TRUE(s.entering_initials());
     s.advance(kInitialsGraceSeconds);
     s.initials_key('z');
@@ -379,8 +385,7 @@ TEST(Session, AScoresFileThatCannotBeWrittenIsSaidInTheSession) {
   o.warn = [&](const std::string& w) { warnings.push_back(w); };
   Session s(o);
   full_plunge(s);
-  ASSERT_TRUE(run_until(
-      s, [&] { return !s.game().ball_scores().empty(); }, 600));
+  ASSERT_TRUE(until_the_first_ball_ends(s));
   EXPECT_NE(s.save_error().find("scores not saved"), std::string::npos) << s.save_error();
   EXPECT_NE(s.save_error().find("file"), std::string::npos) << s.save_error();
   EXPECT_NE(s.status().find("save_error=1"), std::string::npos);
