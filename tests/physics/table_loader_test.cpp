@@ -17,6 +17,7 @@
 #include <initializer_list>
 #include <regex>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -133,6 +134,18 @@ Edit insert_before(std::string text, std::string_view anchor, std::string_view l
 std::string block_at(const std::string& text, std::size_t from) {
   const std::size_t next = text.find("\n[", from + 1);
   return text.substr(from, next == std::string::npos ? std::string::npos : next + 1 - from);
+}
+
+// `text` with its first `header` block written again at its end.
+std::string with_block_again(const std::string& text, std::string_view header) {
+  return text + "\n" + block_at(text, offset_of(text, header));
+}
+
+// The place of the value of `key` in the last `header` block of `text`.
+std::string last_value_at(const std::string& text, std::string_view header, std::string_view key) {
+  std::string key_eq(key);  // built in steps: GCC 12 warns falsely on "lit" + string
+  key_eq.append(" = ");
+  return position(text, offset_of(text, key_eq, text.rfind(header)) + key_eq.size());
 }
 
 std::string remove_block(std::string text, std::string_view header) {
@@ -390,43 +403,99 @@ TEST(TableLoader, CommentOnlyFileIsMissingTheTableSection) {
       rejects("# just a comment\n", kName + ":1:1: ", {"missing required section [table]"}));
 }
 
-// ---- wrong types ----------------------------------------------------------------------------
+// ---- a value set wrong: refused where it is, saying why -------------------------------------
 
-// A value of the wrong type for its key: refused at the value, naming the key, the type it
-// must be and, where TOML says, the type it is.
-TEST(TableLoader, WrongTypesAreRejectedNamingBothTypes) {
-  struct Case {
-    const char* anchor;
-    const char* key;
-    const char* value;
-    std::vector<std::string_view> says;
-  };
-  const Case cases[] = {
-      {"[table]", "width", "\"wide\"", {"[table].width", "must be a number", "not a string"}},
-      {"[[obstacle]]",
-       "radius",
-       "true",
-       {"obstacle[0].radius", "must be a number", "not a boolean"}},
-      {"[table]", "height", "1979-05-27", {"[table].height", "must be a number", "date"}},
-      {"[[flipper]]", "side", "1", {"flipper[0].side", "must be a string", "not an integer"}},
-      {"[[wall]]", "one_way", "1", {"one_way", "must be true or false", "not an integer"}},
-      {"[[obstacle]]",
-       "points",
-       "6.5",
-       {"obstacle[0].points", "must be an integer", "not a float"}},
-      {"[[obstacle]]", "centre", "0.25", {"obstacle[0].centre", "must be a point [x, y]"}},
-      {"[launcher]", "position", "[0.1, 0.2, 0.3]", {"[launcher].position", "must be a point"}},
-  };
-  for (const Case& c : cases) {
-    const Edit e = set_value(single_text(), c.anchor, c.key, c.value);
-    EXPECT_TRUE(rejects(e.text, e.at, c.says)) << c.anchor << " " << c.key << " = " << c.value;
+// A value set wrong in a table ({anchor, key, value}, as set_value takes them), and the words
+// of the loader's message refusing it, " | " between them.
+struct BadValue {
+  const char* anchor;
+  const char* key;
+  const char* value;
+  std::string_view says;
+};
+
+// "a | b | c": {"a", "b", "c"}.
+std::vector<std::string_view> words_of(std::string_view says) {
+  std::vector<std::string_view> words;
+  for (std::size_t bar; (bar = says.find(" | ")) != std::string_view::npos;) {
+    words.push_back(says.substr(0, bar));
+    says.remove_prefix(bar + 3);
+  }
+  words.push_back(says);
+  return words;
+}
+
+// Each of `bad` set alone in the table `text`: refused at the value, with a message holding
+// each of its words.
+void expect_each_refused(const std::string& text, std::span<const BadValue> bad) {
+  for (const BadValue& b : bad) {
+    SCOPED_TRACE(std::string(b.anchor) + " " + b.key + " = " + b.value);
+    const Edit e = set_value(text, b.anchor, b.key, b.value);
+    EXPECT_TRUE(rejects(e.text, e.at, words_of(b.says)));
   }
 }
-
-TEST(TableLoader, ControlRegionNeedsFourNumbers) {
-  const Edit e = set_value(single_text(), "[control]", "region", "[0.05, 0.06, 0.43]");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[control].region", "[x0, y0, x1, y1]"}));
+void expect_each_refused(const std::string& text, std::initializer_list<BadValue> bad) {
+  expect_each_refused(text, std::span<const BadValue>(bad.begin(), bad.size()));
 }
+
+TEST(TableLoader, AValueSetWrongIsRefusedWhereItIsSayingWhy) {
+  const BadValue in_single[] = {
+      // The wrong type for its key: the key, the type it must be and, where TOML says, the
+      // type it is.
+      {"[table]", "width", "\"wide\"", "[table].width | must be a number | not a string"},
+      {"[[obstacle]]", "radius", "true", "obstacle[0].radius | must be a number | not a boolean"},
+      {"[table]", "height", "1979-05-27", "[table].height | must be a number | date"},
+      {"[[flipper]]", "side", "1", "flipper[0].side | must be a string | not an integer"},
+      {"[[wall]]", "one_way", "1", "one_way | must be true or false | not an integer"},
+      {"[[obstacle]]", "points", "6.5", "obstacle[0].points | must be an integer | not a float"},
+      {"[[obstacle]]", "centre", "0.25", "obstacle[0].centre | must be a point [x, y]"},
+      {"[launcher]", "position", "[0.1, 0.2, 0.3]", "[launcher].position | must be a point"},
+      {"[control]", "region", "[0.05, 0.06, 0.43]", "[control].region | [x0, y0, x1, y1]"},
+      // A string the loader does not take.
+      {"[[flipper]]", "side", "\"middle\"", "flipper[0].side | \"left\" or \"right\""},
+      {"[table]", "name", "\"\"", "[table].name is empty"},
+      // Not finite.
+      {"[table]", "width", "nan", "[table].width | must be finite | nan"},
+      {"[launcher]", "speed", "inf", "[launcher].speed | must be finite | inf"},
+      {"[[flipper]]", "rest_deg", "-inf", "flipper[0].rest_deg | must be finite | -inf"},
+      {"[drain]", "y", "+inf", "[drain].y | must be finite"},
+      // Out of range: huge, negative or zero, over one.
+      {"[table]", "height", "1e300", "[table].height | 1e+300 | out of range"},
+      {"[launcher]", "speed", "1e300", "[launcher].speed | out of range"},
+      {"[[obstacle]]", "points", "99999999999", "obstacle[0].points | out of range"},
+      {"[[obstacle]]", "points", "1e300", "obstacle[0].points | must be an integer"},
+      {"[table]", "width", "0", "[table].width | out of range"},
+      {"[table]", "height", "-1.0", "[table].height | out of range"},
+      {"[ball]", "radius", "-0.0135", "[ball].radius | out of range"},
+      {"[ball]", "radius", "0.0", "[ball].radius | out of range"},
+      {"[[obstacle]]", "radius", "-0.02", "obstacle[0].radius | out of range"},
+      {"[[obstacle]]", "radius", "0.0", "obstacle[0].radius | out of range"},
+      {"[[obstacle]]", "radius", "0", "obstacle[0].radius | out of range"},
+      {"[[arc]]", "radius", "0.0", "arc[0].radius | out of range"},
+      {"[[arc]]", "radius", "-0.2", "arc[0].radius | out of range"},
+      {"[[flipper]]", "length", "-0.072", "flipper[0].length | out of range"},
+      {"[[flipper]]", "length", "0", "flipper[0].length | out of range"},
+      {"[[flipper]]", "base_radius", "0", "flipper[0].base_radius | out of range"},
+      {"[[flipper]]", "tip_radius", "-0.007", "flipper[0].tip_radius | out of range"},
+      {"[launcher]", "speed", "0", "[launcher].speed | out of range"},
+      {"[launcher]", "speed", "-2.0", "[launcher].speed | out of range"},
+      {"[table]", "time_step", "0", "[table].time_step | out of range"},
+      {"[stuck]", "time", "-1", "[stuck].time | out of range"},
+      {"[[obstacle]]", "restitution", "1.5", "obstacle[0].restitution | out of range [0, 1]"},
+      // Geometry that cannot be built.
+      {"[[wall]]", "points", "[[0.1, 0.2]]", "wall[0].points | at least two points"},
+      {"[control]", "region", "[0.4, 0.06, 0.1, 0.3]", "[control].region | x0 < x1"},
+      {"[launcher]", "position", "[5.0, 0.05]", "[launcher].position | outside the playfield"},
+      {"[launcher]", "position", "[-0.2, 0.05]", "[launcher].position | outside the playfield"},
+      {"[launcher]", "position", "[0.2, 5.0]", "[launcher].position | outside the playfield"},
+      {"[launcher]", "position", "[0.2, -0.05]", "[launcher].position | outside the playfield"},
+      // Its centre inside the playfield, but the ball (radius 0.0135 or so) would cross x = 0.
+      {"[launcher]", "position", "[0.001, 0.5]", "[launcher].position | outside the playfield"},
+  };
+  expect_each_refused(single_text(), in_single);
+}
+
+// ---- wrong types ----------------------------------------------------------------------------
 
 TEST(TableLoader, SectionThatIsNotATableIsRejected) {
   std::string text = remove_block(single_text(), "[ball]");
@@ -441,86 +510,21 @@ TEST(TableLoader, ScalarWhereAnArrayOfTablesBelongsIsRejected) {
 
 // ---- non-finite, huge, negative and zero values ---------------------------------------------
 
-TEST(TableLoader, NanIsNotFinite) {
-  const Edit e = set_value(single_text(), "[table]", "width", "nan");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[table].width", "must be finite", "nan"}));
-}
-
 TEST(TableLoader, NanInsideAPointIsNotFinite) {
   const Edit e = set_value(single_text(), "[[obstacle]]", "centre", "[0.2, nan]");
   const std::string at = position(e.text, offset_of(e.text, "[0.2, nan]") + 6);
   EXPECT_TRUE(rejects(e.text, at, {"obstacle[0].centre[1]", "must be finite"}));
 }
 
-TEST(TableLoader, InfinityIsNotFinite) {
-  const Edit pos = set_value(single_text(), "[launcher]", "speed", "inf");
-  EXPECT_TRUE(rejects(pos.text, pos.at, {"[launcher].speed", "must be finite", "inf"}));
-  const Edit neg = set_value(single_text(), "[[flipper]]", "rest_deg", "-inf");
-  EXPECT_TRUE(rejects(neg.text, neg.at, {"flipper[0].rest_deg", "must be finite", "-inf"}));
-  const Edit plus = set_value(single_text(), "[drain]", "y", "+inf");
-  EXPECT_TRUE(rejects(plus.text, plus.at, {"[drain].y", "must be finite"}));
-}
-
-TEST(TableLoader, HugeValuesAreOutOfRange) {
-  const Edit h = set_value(single_text(), "[table]", "height", "1e300");
-  EXPECT_TRUE(rejects(h.text, h.at, {"[table].height", "1e+300", "out of range"}));
-  const Edit s = set_value(single_text(), "[launcher]", "speed", "1e300");
-  EXPECT_TRUE(rejects(s.text, s.at, {"[launcher].speed", "out of range"}));
+TEST(TableLoader, AHugeValueInsideAPointIsOutOfRange) {
   const Edit c = set_value(single_text(), "[[obstacle]]", "centre", "[1e300, 0.5]");
   EXPECT_TRUE(rejects(c.text, position(c.text, offset_of(c.text, "[1e300") + 1),
                       {"obstacle[0].centre[0]", "out of range"}));
-  const Edit p = set_value(single_text(), "[[obstacle]]", "points", "99999999999");
-  EXPECT_TRUE(rejects(p.text, p.at, {"obstacle[0].points", "out of range"}));
-  const Edit f = set_value(single_text(), "[[obstacle]]", "points", "1e300");
-  EXPECT_TRUE(rejects(f.text, f.at, {"obstacle[0].points", "must be an integer"}));
-}
-
-TEST(TableLoader, NegativeOrZeroObstacleRadiusIsOutOfRange) {
-  for (const char* r : {"-0.02", "0.0", "0"}) {
-    SCOPED_TRACE(r);
-    const Edit e = set_value(single_text(), "[[obstacle]]", "radius", r);
-    EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].radius", "out of range"}));
-  }
-}
-
-TEST(TableLoader, NegativeOrZeroSizesAreOutOfRange) {
-  struct Case {
-    const char* anchor;
-    const char* key;
-    const char* value;
-    const char* what;
-  };
-  const Case cases[] = {
-      {"[table]", "width", "0", "[table].width"},
-      {"[table]", "height", "-1.0", "[table].height"},
-      {"[ball]", "radius", "-0.0135", "[ball].radius"},
-      {"[ball]", "radius", "0.0", "[ball].radius"},
-      {"[[arc]]", "radius", "0.0", "arc[0].radius"},
-      {"[[arc]]", "radius", "-0.2", "arc[0].radius"},
-      {"[[flipper]]", "length", "-0.072", "flipper[0].length"},
-      {"[[flipper]]", "length", "0", "flipper[0].length"},
-      {"[[flipper]]", "base_radius", "0", "flipper[0].base_radius"},
-      {"[[flipper]]", "tip_radius", "-0.007", "flipper[0].tip_radius"},
-      {"[launcher]", "speed", "0", "[launcher].speed"},
-      {"[launcher]", "speed", "-2.0", "[launcher].speed"},
-      {"[table]", "time_step", "0", "[table].time_step"},
-      {"[stuck]", "time", "-1", "[stuck].time"},
-  };
-  for (const auto& c : cases) {
-    SCOPED_TRACE(std::string(c.anchor) + " " + c.key + " = " + c.value);
-    const Edit e = set_value(single_text(), c.anchor, c.key, c.value);
-    EXPECT_TRUE(rejects(e.text, e.at, {c.what, "out of range"}));
-  }
 }
 
 TEST(TableLoader, NegativeWallThicknessIsOutOfRange) {
   const Edit e = insert_after(single_text(), "[[wall]]", "thickness = -0.01", 12);
   EXPECT_TRUE(rejects(e.text, e.at, {"wall[0].thickness", "out of range"}));
-}
-
-TEST(TableLoader, RestitutionAboveOneIsOutOfRange) {
-  const Edit e = set_value(single_text(), "[[obstacle]]", "restitution", "1.5");
-  EXPECT_TRUE(rejects(e.text, e.at, {"obstacle[0].restitution", "out of range [0, 1]"}));
 }
 
 // ---- geometry that cannot be built ----------------------------------------------------------
@@ -535,11 +539,6 @@ TEST(TableLoader, RepeatedWallPointIsAZeroLengthSegment) {
   EXPECT_TRUE(rejects(mid.text, third, {"wall[0].points[2]", "zero-length segment"}));
 }
 
-TEST(TableLoader, WallWithOnePointIsRejected) {
-  const Edit e = set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2]]");
-  EXPECT_TRUE(rejects(e.text, e.at, {"wall[0].points", "at least two points"}));
-}
-
 TEST(TableLoader, WallPointOutsideThePlayfieldIsRejected) {
   const Edit e = set_value(single_text(), "[[wall]]", "points", "[[0.1, 0.2], [0.1, 5.0]]");
   EXPECT_TRUE(rejects(e.text, position(e.text, offset_of(e.text, "[0.1, 5.0]")),
@@ -552,33 +551,27 @@ TEST(TableLoader, ArcRunningClockwiseIsRejected) {
   EXPECT_TRUE(rejects(e.text, e.at, {"arc[0]", "end_deg must be greater than start_deg"}));
 }
 
-TEST(TableLoader, FlipperWithoutASweepIsRejected) {
-  Edit e = set_value(single_text(), "[[flipper]]", "rest_deg", "10.0");
-  e = set_value(e.text, "[[flipper]]", "up_deg", "10.0");
-  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0]", "no sweep"}));
-  Edit tiny = set_value(single_text(), "side = \"right\"", "rest_deg", "200.0");
-  tiny = set_value(tiny.text, "side = \"right\"", "up_deg", "199.5");
-  EXPECT_TRUE(rejects(tiny.text, tiny.at, {"flipper[1]", "no sweep"}));
-}
-
-TEST(TableLoader, FlipperSweepOverHalfATurnIsRejected) {
-  Edit e = set_value(single_text(), "[[flipper]]", "rest_deg", "-100.0");
-  e = set_value(e.text, "[[flipper]]", "up_deg", "100.0");
-  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0]", "sweep over 180 degrees"}));
-}
-
-TEST(TableLoader, LauncherOutsideThePlayfieldIsRejected) {
-  for (const char* p : {"[5.0, 0.05]", "[-0.2, 0.05]", "[0.2, 5.0]", "[0.2, -0.05]"}) {
-    SCOPED_TRACE(p);
-    const Edit e = set_value(single_text(), "[launcher]", "position", p);
-    EXPECT_TRUE(rejects(e.text, e.at, {"[launcher].position", "outside the playfield"}));
+// A flipper's rest_deg set (the left's, or the one after `anchor`), then its up_deg: a sweep
+// of under a degree, or over half a turn, is refused at up_deg.
+TEST(TableLoader, FlipperWithoutASweepOrSweepingOverHalfATurnIsRejected) {
+  struct Sweep {
+    const char* anchor;
+    const char* rest_deg;
+    BadValue up_deg;
+  };
+  const Sweep sweeps[] = {
+      {"[[flipper]]", "10.0", {"[[flipper]]", "up_deg", "10.0", "flipper[0] | no sweep"}},
+      {"side = \"right\"",
+       "200.0",
+       {"side = \"right\"", "up_deg", "199.5", "flipper[1] | no sweep"}},
+      {"[[flipper]]",
+       "-100.0",
+       {"[[flipper]]", "up_deg", "100.0", "flipper[0] | sweep over 180 degrees"}},
+  };
+  for (const Sweep& w : sweeps) {
+    expect_each_refused(set_value(single_text(), w.anchor, "rest_deg", w.rest_deg).text,
+                        {w.up_deg});
   }
-}
-
-TEST(TableLoader, LauncherTooCloseToTheEdgeForTheBallIsRejected) {
-  // Centre inside the playfield, but the ball (radius 0.0135 or so) would cross x = 0.
-  const Edit e = set_value(single_text(), "[launcher]", "position", "[0.001, 0.5]");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[launcher].position", "outside the playfield"}));
 }
 
 TEST(TableLoader, DrainAboveTheLauncherIsRejected) {
@@ -587,30 +580,16 @@ TEST(TableLoader, DrainAboveTheLauncherIsRejected) {
   EXPECT_TRUE(rejects(e.text, e.at, {"[drain].y", "above the launcher"}));
 }
 
-TEST(TableLoader, InvertedControlRegionIsRejected) {
-  const Edit e = set_value(single_text(), "[control]", "region", "[0.4, 0.06, 0.1, 0.3]");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[control].region", "x0 < x1"}));
-}
-
 TEST(TableLoader, SlopeAndGravityTogetherAreRejected) {
   const Edit e = insert_after(single_text(), "[table]", "gravity = 1.1", 10);
   EXPECT_TRUE(rejects(e.text, e.at, {"slope_deg or gravity, not both"}));
 }
 
-TEST(TableLoader, EmptyTableNameIsRejected) {
-  const Edit e = set_value(single_text(), "[table]", "name", "\"\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[table].name is empty"}));
-}
-
 // ---- flippers: exactly one left and one right -----------------------------------------------
 
 TEST(TableLoader, ThirdFlipperIsRejected) {
-  const std::string text = single_text();
-  const std::string left = block_at(text, offset_of(text, "[[flipper]]"));
-  const std::string three = text + "\n" + left;
-  const std::size_t third = three.rfind("[[flipper]]");
-  EXPECT_TRUE(rejects(three, position(three, offset_of(three, "side = ", third) + 7),
-                      {"second left flipper"}));
+  const std::string three = with_block_again(single_text(), "[[flipper]]");
+  EXPECT_TRUE(rejects(three, last_value_at(three, "[[flipper]]", "side"), {"second left flipper"}));
 }
 
 TEST(TableLoader, TwoLeftFlippersAreRejected) {
@@ -626,11 +605,6 @@ TEST(TableLoader, SingleFlipperIsRejected) {
   EXPECT_TRUE(rejects(one, position(one, offset_of(one, "[[flipper]]")), {"exactly two flippers"}));
 }
 
-TEST(TableLoader, FlipperOnAnUnknownSideIsRejected) {
-  const Edit e = set_value(single_text(), "[[flipper]]", "side", "\"middle\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"flipper[0].side", "\"left\" or \"right\""}));
-}
-
 // ---- bonus groups ---------------------------------------------------------------------------
 
 TEST(TableLoader, BonusForAGroupWithNoMembersIsRejected) {
@@ -642,12 +616,9 @@ TEST(TableLoader, BonusForAGroupWithNoMembersIsRejected) {
 }
 
 TEST(TableLoader, SecondBonusForTheSameGroupIsRejected) {
-  const std::string text = composite_text();
-  const std::string bonus = block_at(text, offset_of(text, "[[bonus]]"));
-  const std::string twice = text + "\n" + bonus;
-  const std::size_t second = twice.rfind("[[bonus]]");
-  EXPECT_TRUE(rejects(twice, position(twice, offset_of(twice, "group = ", second) + 8),
-                      {"bonus[1]", "second bonus"}));
+  const std::string twice = with_block_again(composite_text(), "[[bonus]]");
+  EXPECT_TRUE(
+      rejects(twice, last_value_at(twice, "[[bonus]]", "group"), {"bonus[1]", "second bonus"}));
 }
 
 TEST(TableLoader, BonusWithoutPointsIsRejected) {
@@ -677,12 +648,10 @@ TEST(TableLoader, BonusGroupsOverTheCompositeStatesMembersAreRejected) {
   // check-table must refuse more, counting every group's obstacles, drop targets and
   // rollovers together.
   const std::string one = with_group(single_text(), "big", 13);
-  const std::size_t bonus = one.rfind("[[bonus]]");
-  EXPECT_TRUE(rejects(one, position(one, offset_of(one, "group = ", bonus) + 8),
+  EXPECT_TRUE(rejects(one, last_value_at(one, "[[bonus]]", "group"),
                       {"bonus[0]", "too many", "12", "hold 13"}));
   const std::string two = with_group(with_group(single_text(), "a", 8), "b", 5);
-  const std::size_t second = two.rfind("[[bonus]]");
-  EXPECT_TRUE(rejects(two, position(two, offset_of(two, "group = ", second) + 8),
+  EXPECT_TRUE(rejects(two, last_value_at(two, "[[bonus]]", "group"),
                       {"bonus[1]", "too many", "'b'", "hold 13"}));
   // The arcade's 3 drop targets and 3 rollovers in groups, and 6 more obstacles: 12 load;
   // 7 more obstacles are 13, refused at the last group's [[bonus]].
@@ -690,8 +659,7 @@ TEST(TableLoader, BonusGroupsOverTheCompositeStatesMembersAreRejected) {
   EXPECT_EQ(composite_members(parse_table(arcade, kName)), 6);
   EXPECT_EQ(composite_members(parse_table(with_group(arcade, "more", 6), kName)), 12);
   const std::string over = with_group(arcade, "more", 7);
-  const std::size_t last = over.rfind("[[bonus]]");
-  EXPECT_TRUE(rejects(over, position(over, offset_of(over, "group = ", last) + 8),
+  EXPECT_TRUE(rejects(over, last_value_at(over, "[[bonus]]", "group"),
                       {"bonus[2]", "too many", "'more'", "hold 13"}));
 }
 
@@ -1022,22 +990,23 @@ TEST(TableLoader, AnOrderIsRefusedForDropTargetsLaneChangesAndTwinNames) {
   EXPECT_TRUE(rejects(t.text, t.at, {"bonus[0].order", "two members named 'left'"}));
 }
 
-TEST(TableLoader, LampsMustShowSomethingTheGameKnows) {
-  const Edit e = set_value(arcade_text(), "[[lamp]]", "shows", "\"multiplier:9\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"lamp[0].shows", "max_multiplier"}));
-  const Edit f = set_value(arcade_text(), "[[lamp]]", "shows", "\"jackpot\"");
-  EXPECT_TRUE(rejects(f.text, f.at, {"lamp[0].shows", "'jackpot'"}));
-  const Edit g = set_value(arcade_text(), "[[lamp]]", "shows", "\"member:nobody\"");
-  EXPECT_TRUE(rejects(g.text, g.at, {"lamp[0].shows", "'nobody'"}));
-  const Edit h = set_value(arcade_text(), "[[lamp]]", "colour", "\"orange\"");
-  EXPECT_TRUE(rejects(h.text, h.at, {"lamp[0].colour", "#rrggbb"}));
-}
-
-TEST(TableLoader, TheSkillShotAndLaneChangeNeedAGroupOfRollovers) {
-  const Edit e = set_value(arcade_text(), "[rules]", "skill_shot", "\"drops\"");
-  EXPECT_TRUE(rejects(e.text, e.at, {"[rules].skill_shot", "rollovers"}));
-  const Edit f = set_value(arcade_text(), "[rules]", "lane_change", "\"nowhere\"");
-  EXPECT_TRUE(rejects(f.text, f.at, {"[rules].lane_change", "'nowhere'"}));
+TEST(TableLoader, AValueSetWrongInTheArcadeIsRefusedWhereItIsSayingWhy) {
+  expect_each_refused(
+      arcade_text(),
+      {
+          // The arcade's new keys' ranges and types.
+          {"[rules]", "ball_save", "\"long\"", "[rules].ball_save"},
+          {"[nudge]", "speed", "5.0", "[nudge].speed | out of range"},
+          {"[[drop_target]]", "b", "[0.052, 0.4785]", "drop_target[0] | less than 1 mm apart"},
+          // Lamps must show something the game knows; the skill shot and the lane change need a
+          // group of rollovers.
+          {"[[lamp]]", "shows", "\"multiplier:9\"", "lamp[0].shows | max_multiplier"},
+          {"[[lamp]]", "shows", "\"jackpot\"", "lamp[0].shows | 'jackpot'"},
+          {"[[lamp]]", "shows", "\"member:nobody\"", "lamp[0].shows | 'nobody'"},
+          {"[[lamp]]", "colour", "\"orange\"", "lamp[0].colour | #rrggbb"},
+          {"[rules]", "skill_shot", "\"drops\"", "[rules].skill_shot | rollovers"},
+          {"[rules]", "lane_change", "\"nowhere\"", "[rules].lane_change | 'nowhere'"},
+      });
 }
 
 TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
@@ -1047,13 +1016,7 @@ TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
   EXPECT_TRUE(rejects(f.text, f.at, {"[launcher].min_speed", "out of range"}));
 }
 
-TEST(TableLoader, NewKeysHaveRangesAndTypes) {
-  const Edit a = set_value(arcade_text(), "[nudge]", "speed", "5.0");
-  EXPECT_TRUE(rejects(a.text, a.at, {"[nudge].speed", "out of range"}));
-  const Edit b = set_value(arcade_text(), "[rules]", "ball_save", "\"long\"");
-  EXPECT_TRUE(rejects(b.text, b.at, {"[rules].ball_save"}));
-  const Edit c = set_value(arcade_text(), "[[drop_target]]", "b", "[0.052, 0.4785]");
-  EXPECT_TRUE(rejects(c.text, c.at, {"drop_target[0]", "less than 1 mm apart"}));
+TEST(TableLoader, TheRulesHaveNoJackpotKey) {
   const Edit d = insert_after(arcade_text(), "[rules]", "jackpot = 1");
   EXPECT_TRUE(rejects(d.text, d.at, {"jackpot"}));
 }
