@@ -3,7 +3,6 @@
 // The HUD, footer, prompts, help and versus panels as drawn: every text inside its box and
 // clear of the others at every window size, the footer naming only keys that work, the
 // scores file's failure said in the window, incremental drawing still exact in a match.
-#include <cairo.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -57,10 +56,7 @@ bool overlap(const PixelBox& a, const PixelBox& b) {
 // Draws `s` at w x h and checks every logged text: inside its box, apart from the others of
 // its kind (table cells of one row and key/description pairs share a line, never a box).
 void check_texts(Session& s, int w, int h, const std::string& what) {
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  Renderer r;
-  r.draw(img, s, FrameStats{60, 1});
-  const std::vector<DrawnText> texts = r.texts();
+  const std::vector<DrawnText> texts = view_testing::texts_drawn(s, w, h, FrameStats{60, 1});
   ASSERT_FALSE(texts.empty());
   for (std::size_t i = 0; i < texts.size(); ++i) {
     const DrawnText& a = texts[i];
@@ -75,7 +71,6 @@ void check_texts(Session& s, int w, int h, const std::string& what) {
           << what << " " << w << "x" << h << ": '" << a.text << "' runs into '" << b.text << "'";
     }
   }
-  cairo_surface_destroy(img);
 }
 
 const std::vector<std::pair<int, int>> kSizes = {
@@ -110,14 +105,10 @@ TEST(Hud, TextsStayInTheirBoxesAndApartAtEverySize) {
 }
 
 std::vector<std::string> texts_of(Session& s, const std::string& where) {
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 442, 1000);
-  Renderer r;
-  r.draw(img, s, FrameStats{60, 1});
   std::vector<std::string> out;
-  for (const DrawnText& t : r.texts()) {
+  for (const DrawnText& t : view_testing::texts_drawn(s, 442, 1000, FrameStats{60, 1})) {
     if (t.where == where) out.push_back(t.text);
   }
-  cairo_surface_destroy(img);
   return out;
 }
 
@@ -158,17 +149,13 @@ TEST(Hud, VersusPanelsFitAtEverySize) {
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus, ball 1");
   // At the window's and the screenshot's usual sizes the first ball's prompts are whole.
   for (const auto& [w, h] : {std::pair{442, 1000}, std::pair{424, 960}}) {
-    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-    Renderer r;
-    r.draw(img, s, FrameStats{60, 1});
     int prompts = 0;
-    for (const DrawnText& t : r.texts()) {
+    for (const DrawnText& t : view_testing::texts_drawn(s, w, h, FrameStats{60, 1})) {
       if (t.where != "prompt") continue;
       ++prompts;
       EXPECT_EQ(t.text.find("…"), std::string::npos) << w << "x" << h << ": cut: " << t.text;
     }
     EXPECT_GE(prompts, 4) << w << "x" << h;
-    cairo_surface_destroy(img);
   }
   for (int ball = 0; ball < 2; ++ball) {
     full_plunge(s);
@@ -189,28 +176,20 @@ TEST(Hud, VersusPanelsFitAtEverySize) {
   s.initials_done(false);
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "versus final");
   // The final panel says who won, with the paired difference's CI and the warning about it.
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
-  Renderer r;
-  r.draw(img, s, FrameStats{});
   std::string all;
-  for (const DrawnText& t : r.texts()) all += t.text + "\n";
+  for (const DrawnText& t : view_testing::texts_drawn(s, 540, 1080)) all += t.text + "\n";
   EXPECT_NE(all.find("MATCH OVER"), std::string::npos) << all;
   EXPECT_NE(all.find("A DRAW"), std::string::npos) << "idle and a person who does nothing: " << all;
   EXPECT_NE(all.find("95% CI 0.0 to 0.0"), std::string::npos) << all;
   EXPECT_NE(all.find("a handful of balls gives a wide CI"), std::string::npos) << all;
   EXPECT_NE(all.find("never nudge"), std::string::npos) << "the asymmetry is said: " << all;
-  cairo_surface_destroy(img);
 }
 
 std::string footer_of(Session& s) {
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 900, 1000);
-  Renderer r;
-  r.draw(img, s, FrameStats{});
   std::string f;
-  for (const DrawnText& t : r.texts()) {
+  for (const DrawnText& t : view_testing::texts_drawn(s, 900, 1000)) {
     if (t.where == "footer") f += t.text;
   }
-  cairo_surface_destroy(img);
   return f;
 }
 
@@ -266,13 +245,10 @@ TEST(Hud, TheKeysOfferedAreTheTablesOwn) {
 TEST(Hud, AWideWindowsFooterShowsEveryKey) {
   SessionOptions o = options(fresh_dir("wide"));
   Session play(o);
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1280, 720);
-  Renderer r;
-  r.draw(img, play, FrameStats{});
   const Layout l = compute_layout(play.table(), 1280, 720);
   ASSERT_LT(l.content.w, 400) << "the table is letterboxed";
   std::string f;
-  for (const DrawnText& t : r.texts()) {
+  for (const DrawnText& t : view_testing::texts_drawn(play, 1280, 720)) {
     if (t.where != "footer") continue;
     f += t.text;
     EXPECT_GE(t.box.h, 8.0) << "readable type: " << t.text;
@@ -281,7 +257,6 @@ TEST(Hud, AWideWindowsFooterShowsEveryKey) {
   for (const char* key : {"P pause", "V versus", "A player", "Esc quit", "nudge", "plunger"}) {
     EXPECT_NE(f.find(key), std::string::npos) << key << " missing from: " << f;
   }
-  cairo_surface_destroy(img);
   check_texts(play, 1280, 720, "wide window");
 }
 
@@ -297,15 +272,11 @@ TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {
       s, [&] { return !s.game().ball_scores().empty(); }, 600);
   ASSERT_FALSE(s.save_error().empty());
   for (const auto& [w, h] : kSizes) check_texts(s, w, h, "alert");
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
-  Renderer r;
-  r.draw(img, s, FrameStats{});
   bool shown = false;
-  for (const DrawnText& t : r.texts()) {
+  for (const DrawnText& t : view_testing::texts_drawn(s, 540, 1080)) {
     shown = shown || (t.where == "hud" && t.text.find("scores not saved") == 0);
   }
   EXPECT_TRUE(shown) << s.save_error();
-  cairo_surface_destroy(img);
 }
 
 TEST(Hud, IncrementalDrawingMatchesAFullRedrawThroughAVersusMatch) {

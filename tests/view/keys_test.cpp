@@ -178,12 +178,8 @@ SessionOptions options(const std::string& dir) {
   return view_testing::idle_options({shipped("single"), shipped("arcade")}, dir);
 }
 
-std::vector<DrawnText> drawn(Session& s, int w = 900, int h = 1000) {
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  Renderer r;
-  r.draw(img, s, FrameStats{});
-  cairo_surface_destroy(img);
-  return r.texts();
+std::vector<DrawnText> drawn(const Session& s) {
+  return view_testing::texts_drawn(s, 900, 1000);
 }
 
 // The footer drawn is one of the table's variants for the mode, and the help panel's lines are

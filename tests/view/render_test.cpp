@@ -28,12 +28,14 @@ namespace {
 using testing_support::Child;
 using testing_support::field;
 using testing_support::shipped;
+using view_testing::rgb_image;
 
 struct Pixel {
   int r = 0, g = 0, b = 0;
 };
 
-Pixel pixel_at(cairo_surface_t* s, const Vec2& p) {
+Pixel pixel_at(const SurfacePtr& img, const Vec2& p) {
+  cairo_surface_t* s = img.get();
   const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
   const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
   if (x < 0 || y < 0 || x >= w || y >= h) return {-1, -1, -1};
@@ -106,9 +108,9 @@ TEST(Screenshot, BallIsWhereTheSimulationSaysAndFlippersRest) {
   while (g.world().steps() < steps) g.step();
   EXPECT_NEAR((g.world().ball_position() - ball).norm(), 0, 1e-7);
 
-  cairo_surface_t* img = cairo_image_surface_create_from_png(png.c_str());
-  ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
-  ASSERT_EQ(cairo_image_surface_get_width(img), 540);
+  const SurfacePtr img(cairo_image_surface_create_from_png(png.c_str()));
+  ASSERT_EQ(cairo_surface_status(img.get()), CAIRO_STATUS_SUCCESS);
+  ASSERT_EQ(cairo_image_surface_get_width(img.get()), 540);
   const Layout l = compute_layout(t, 540, 1080);
   const double r = t.ball_radius;
   for (const Vec2& d : {Vec2(0, 0), Vec2(0.4 * r, 0), Vec2(-0.4 * r, 0), Vec2(0, 0.4 * r)}) {
@@ -126,7 +128,6 @@ TEST(Screenshot, BallIsWhereTheSimulationSaysAndFlippersRest) {
     const Pixel up = pixel_at(img, l.to_px(along(f, f.up_angle, 0.8)));
     EXPECT_TRUE(is_dark(up)) << f.side << " not up: " << up.r << "," << up.g << "," << up.b;
   }
-  cairo_surface_destroy(img);
   std::filesystem::remove(png);
 }
 
@@ -166,16 +167,16 @@ TEST(Renderer, OverlayShowsTheControllersGridAndTheBallsCell) {
     return std::make_unique<GridController>();
   };
   Session s(o);
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  const SurfacePtr img = rgb_image(540, 1080);
   Renderer r;
-  r.draw(img, s, FrameStats{});
+  r.draw(img.get(), s, FrameStats{});
   const Rect reg = s.table().control;
   const double cw = (reg.x1 - reg.x0) / 10, ch = (reg.y1 - reg.y0) / 5;
   // Pick cells away from the flippers and walls: cell (3,2) lit, its neighbour (3,3) not.
   const Vec2 lit(reg.x0 + 3.5 * cw, reg.y0 + 2.5 * ch), unlit(reg.x0 + 3.5 * cw, reg.y0 + 3.5 * ch);
   const Pixel before_lit = pixel_at(img, r.layout().to_px(lit));
   s.toggle_overlay();
-  r.draw(img, s, FrameStats{});
+  r.draw(img.get(), s, FrameStats{});
   const Pixel a = pixel_at(img, r.layout().to_px(lit)), b = pixel_at(img, r.layout().to_px(unlit));
   EXPECT_GT(a.r, before_lit.r + 60) << "the ball's cell is highlighted";
   EXPECT_GT(a.r, b.r + 60) << "only that cell";
@@ -183,26 +184,23 @@ TEST(Renderer, OverlayShowsTheControllersGridAndTheBallsCell) {
   const Pixel hot = pixel_at(img, r.layout().to_px(Vec2(reg.x0 + 9.5 * cw, reg.y0 + 4.5 * ch)));
   const Pixel cold = pixel_at(img, r.layout().to_px(Vec2(reg.x0 + 0.5 * cw, reg.y0 + 4.5 * ch)));
   EXPECT_GT(hot.g, cold.g + 60) << hot.g << " vs " << cold.g;
-  cairo_surface_destroy(img);
 }
 
 TEST(Renderer, StaticLayerIsBuiltOncePerSizeAndTable) {
   SessionOptions o;
   o.tables = {shipped("single"), shipped("composite")};
   Session s(o);
-  cairo_surface_t* a = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* b = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 500, 700);
+  const SurfacePtr a = rgb_image(400, 800);
+  const SurfacePtr b = rgb_image(500, 700);
   Renderer r;
-  for (int i = 0; i < 5; ++i) r.draw(a, s, FrameStats{});
+  for (int i = 0; i < 5; ++i) r.draw(a.get(), s, FrameStats{});
   EXPECT_EQ(r.static_builds(), 1);
-  r.draw(b, s, FrameStats{});
+  r.draw(b.get(), s, FrameStats{});
   EXPECT_EQ(r.static_builds(), 2) << "resized";
   s.next_table();
-  r.draw(b, s, FrameStats{});
-  r.draw(b, s, FrameStats{});
+  r.draw(b.get(), s, FrameStats{});
+  r.draw(b.get(), s, FrameStats{});
   EXPECT_EQ(r.static_builds(), 3) << "new table";
-  cairo_surface_destroy(a);
-  cairo_surface_destroy(b);
 }
 
 // Flail watched on these tables, seed 4 (the incremental-drawing tests).
@@ -248,13 +246,12 @@ TEST(Renderer, AHeldFlipperIsDrawnUp) {
   Session s(o);
   s.flipper_key(kLeft, true);
   s.advance(0.1);  // the drawn flipper swings up over a few frames
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+  const SurfacePtr img = rgb_image(540, 1080);
   Renderer r;
-  r.draw(img, s, FrameStats{});
+  r.draw(img.get(), s, FrameStats{});
   const FlipperSpec& f = s.table().flippers[0];
   EXPECT_TRUE(is_flipper(pixel_at(img, r.layout().to_px(along(f, f.up_angle, 0.7)))));
   EXPECT_FALSE(is_flipper(pixel_at(img, r.layout().to_px(along(f, f.rest_angle, 0.8)))));
-  cairo_surface_destroy(img);
 }
 
 TEST(NoDisplay, PlayExitsTwoWithOneLineNamingTheHeadlessCommands) {
@@ -286,20 +283,20 @@ TEST(Renderer, PausedTheMessagesWaitUndrawnAndAreSeenAfter) {
   s.advance(3.0);  // the opening messages gone
   ASSERT_TRUE(s.messages().empty());
   s.toggle_pause();
-  cairo_surface_t* a = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
-  cairo_surface_t* b = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 800);
+  const SurfacePtr a = rgb_image(400, 800);
+  const SurfacePtr b = rgb_image(400, 800);
   Renderer r;
   r.set_full_redraw(true);
-  r.draw(a, s, FrameStats{60, 1});
+  r.draw(a.get(), s, FrameStats{60, 1});
   s.toggle_mute();
   s.toggle_mute();  // "sound on": a message, and the sound as it was
   ASSERT_FALSE(s.messages().empty());
-  r.draw(b, s, FrameStats{60, 1});
-  cairo_surface_flush(a);
-  cairo_surface_flush(b);
-  const int n = cairo_image_surface_get_stride(a) * 800;
-  EXPECT_EQ(std::memcmp(cairo_image_surface_get_data(a), cairo_image_surface_get_data(b),
-                        static_cast<std::size_t>(n)),
+  r.draw(b.get(), s, FrameStats{60, 1});
+  cairo_surface_flush(a.get());
+  cairo_surface_flush(b.get());
+  const int n = cairo_image_surface_get_stride(a.get()) * 800;
+  EXPECT_EQ(std::memcmp(cairo_image_surface_get_data(a.get()),
+                        cairo_image_surface_get_data(b.get()), static_cast<std::size_t>(n)),
             0)
       << "a message drawn under PAUSED";
   s.advance(3.0);
@@ -309,8 +306,6 @@ TEST(Renderer, PausedTheMessagesWaitUndrawnAndAreSeenAfter) {
   EXPECT_FALSE(s.messages().empty());
   s.advance(1.0);
   EXPECT_TRUE(s.messages().empty()) << "resumed, its time runs again";
-  cairo_surface_destroy(a);
-  cairo_surface_destroy(b);
 }
 
 // Watched at 8x, hits on one thing while its popup is young add up in it: never two popups
@@ -353,7 +348,7 @@ bool same(const Pixel& a, const Pixel& b) {
 
 // The mean brightness of the pixels within `radius` px of `c` (a lamp's middle, lettering
 // and all).
-double mean_brightness(cairo_surface_t* img, const Vec2& c, double radius) {
+double mean_brightness(const SurfacePtr& img, const Vec2& c, double radius) {
   double sum = 0;
   int n = 0;
   for (double dy = -radius; dy <= radius; dy += 1) {
@@ -374,23 +369,29 @@ int lamp_index(const TableSpec& t, const std::string& shows) {
 }
 
 // Draws `g` (a game on the session's table) in a fresh renderer and returns the image.
-cairo_surface_t* render_game(Session& s, const Game& g, int w = 540, int h = 1080) {
+SurfacePtr render_game(Session& s, const Game& g, int w = 540, int h = 1080) {
   s.show_game(g);
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  SurfacePtr img = rgb_image(w, h);
   Renderer r;
-  r.draw(img, s, FrameStats{});
+  r.draw(img.get(), s, FrameStats{});
   return img;
 }
 
-TEST(ArcadeArt, ADropTargetStandingLooksUnlikeItsSlotWhenDown) {
-  Session s(arcade_options());
+// A person's session on the arcade table, its layout at render_game's size, and a game on its
+// table for a test to set up and draw (render_game).
+class ArcadeArt : public ::testing::Test {
+ protected:
+  Session s{arcade_options()};
   const TableSpec& t = s.table();
-  ASSERT_FALSE(t.drop_targets.empty());
   const Layout l = compute_layout(t, 540, 1080);
-  Game g(t, 1, 3);
-  cairo_surface_t* up = render_game(s, g);
+  Game g{t, 1, 3};
+};
+
+TEST_F(ArcadeArt, ADropTargetStandingLooksUnlikeItsSlotWhenDown) {
+  ASSERT_FALSE(t.drop_targets.empty());
+  const SurfacePtr up = render_game(s, g);
   for (int i = 0; i < g.world().drop_target_count(); ++i) g.world().set_drop_target(i, false);
-  cairo_surface_t* down = render_game(s, g);
+  const SurfacePtr down = render_game(s, g);
   for (const DropTargetSpec& d : t.drop_targets) {
     const Vec2 face = d.a + 0.2 * (d.b - d.a);  // on the target, clear of its number
     const Pixel a = pixel_at(up, l.to_px(face)), b = pixel_at(down, l.to_px(face));
@@ -398,55 +399,42 @@ TEST(ArcadeArt, ADropTargetStandingLooksUnlikeItsSlotWhenDown) {
         << d.name << ": standing " << a.r << "," << a.g << "," << a.b << " down " << b.r << ","
         << b.g << "," << b.b;
   }
-  cairo_surface_destroy(up);
-  cairo_surface_destroy(down);
 }
 
-TEST(ArcadeArt, ALitLampIsBrighterThanTheSameLampOff) {
-  Session s(arcade_options());
-  const TableSpec& t = s.table();
-  const Layout l = compute_layout(t, 540, 1080);
-  Game g(t, 1, 3);
+TEST_F(ArcadeArt, ALitLampIsBrighterThanTheSameLampOff) {
   const int save = lamp_index(t, "ball_save"), tilt = lamp_index(t, "tilt");
   ASSERT_GE(save, 0);
   ASSERT_GE(tilt, 0);
   const double middle = 0.5 * t.lamps[static_cast<std::size_t>(save)].radius * l.scale;
-  cairo_surface_t* off = render_game(s, g);
+  const SurfacePtr off = render_game(s, g);
   g.launch();                              // the ball saver is on for the first seconds of a ball
   for (int k = 0; k < 4; ++k) g.nudge(0);  // nudges in a row: warnings, then tilt
   ASSERT_TRUE(g.tilted());
   ASSERT_TRUE(g.lamp_lit(tilt));
-  cairo_surface_t* on = render_game(s, g);
+  const SurfacePtr on = render_game(s, g);
   {
     const Vec2 c = l.to_px(t.lamps[static_cast<std::size_t>(tilt)].centre);
     EXPECT_GT(mean_brightness(on, c, middle), mean_brightness(off, c, middle) + 150) << "TILT";
   }
-  cairo_surface_destroy(on);
   // The ball saver's lamp (no tilt this time: a tilt switches the saver off).
   Game h(t, 1, 3);
   h.launch();
   ASSERT_TRUE(h.lamp_lit(save));
-  cairo_surface_t* saved = render_game(s, h);
+  const SurfacePtr saved = render_game(s, h);
   const Vec2 c = l.to_px(t.lamps[static_cast<std::size_t>(save)].centre);
   EXPECT_GT(mean_brightness(saved, c, middle), mean_brightness(off, c, middle) + 150) << "SAVE";
-  cairo_surface_destroy(saved);
-  cairo_surface_destroy(off);
 }
 
-TEST(ArcadeArt, ALitRolloverLooksUnlikeAnUnlitOne) {
-  Session s(arcade_options());
-  const TableSpec& t = s.table();
-  const Layout l = compute_layout(t, 540, 1080);
-  Game g(t, 1, 3);
+TEST_F(ArcadeArt, ALitRolloverLooksUnlikeAnUnlitOne) {
   g.launch();
-  cairo_surface_t* unlit = render_game(s, g);
+  const SurfacePtr unlit = render_game(s, g);
   // Roll the ball down through lane A.
   const RolloverSpec& a = t.rollovers[0];
   ASSERT_EQ(a.label, "A");
   g.world().place_ball(a.centre + Vec2(0, 0.03), Vec2(0, -0.6));
   for (int k = 0; k < 80 && !g.rollover_lit(0); ++k) g.step();
   ASSERT_TRUE(g.rollover_lit(0));
-  cairo_surface_t* lit = render_game(s, g);
+  const SurfacePtr lit = render_game(s, g);
   const Vec2 ring = l.to_px(a.centre + Vec2(a.radius * 0.92, 0));         // its ring
   const Vec2 insert = l.to_px(a.centre + Vec2(0.006, a.radius + 0.017));  // its letter's lamp
   EXPECT_GT(brightness(pixel_at(lit, insert)), brightness(pixel_at(unlit, insert)) + 150);
@@ -454,12 +442,10 @@ TEST(ArcadeArt, ALitRolloverLooksUnlikeAnUnlitOne) {
   // The other lanes stay unlit.
   const Vec2 other = l.to_px(t.rollovers[2].centre + Vec2(0.006, t.rollovers[2].radius + 0.017));
   EXPECT_TRUE(same(pixel_at(lit, other), pixel_at(unlit, other)));
-  cairo_surface_destroy(unlit);
-  cairo_surface_destroy(lit);
 }
 
 // The topmost pixel row (from the ball down) of the plunger's red tip in the lane's middle.
-int plunger_tip_row(cairo_surface_t* img, const Layout& l, const TableSpec& t) {
+int plunger_tip_row(const SurfacePtr& img, const Layout& l, const TableSpec& t) {
   const Vec2 top = l.to_px(t.launcher.position), bottom = l.to_px(Vec2(t.launcher.position.x(), 0));
   for (int y = static_cast<int>(top.y()); y <= static_cast<int>(bottom.y()); ++y) {
     const Pixel p = pixel_at(img, Vec2(top.x(), y + 0.5));
@@ -468,30 +454,28 @@ int plunger_tip_row(cairo_surface_t* img, const Layout& l, const TableSpec& t) {
   return -1;
 }
 
-TEST(ArcadeArt, ThePlungerIsDrawnFurtherBackTheLongerSpaceIsHeld) {
-  Session s(arcade_options());
-  const TableSpec& t = s.table();
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+TEST_F(ArcadeArt, ThePlungerIsDrawnFurtherBackTheLongerSpaceIsHeld) {
+  const SurfacePtr img = rgb_image(540, 1080);
   Renderer r;
-  r.draw(img, s, FrameStats{});
-  const Layout l = r.layout();
-  const int rest = plunger_tip_row(img, l, t);
+  r.draw(img.get(), s, FrameStats{});
+  const Layout drawn = r.layout();  // the renderer's own
+  const int rest = plunger_tip_row(img, drawn, t);
   ASSERT_GE(rest, 0) << "the plunger's tip under the ball";
-  EXPECT_TRUE(is_ball(pixel_at(img, l.to_px(t.launcher.position))));
+  EXPECT_TRUE(is_ball(pixel_at(img, drawn.to_px(t.launcher.position))));
   s.launch_key();  // Space held: the pull grows for a second
   s.advance(0.5);
-  r.draw(img, s, FrameStats{});
-  const int half = plunger_tip_row(img, l, t);
+  r.draw(img.get(), s, FrameStats{});
+  const int half = plunger_tip_row(img, drawn, t);
   s.advance(1.0);
   ASSERT_DOUBLE_EQ(s.plunger_pull(), 1.0);
-  r.draw(img, s, FrameStats{});
-  const int full = plunger_tip_row(img, l, t);
+  r.draw(img.get(), s, FrameStats{});
+  const int full = plunger_tip_row(img, drawn, t);
   EXPECT_GT(half, rest + 3);
   EXPECT_GT(full, half + 3);
   // The ball rests on the tip: it went back with it.
-  EXPECT_FALSE(is_ball(pixel_at(img, l.to_px(t.launcher.position + Vec2(0, 0.8 * t.ball_radius)))));
-  EXPECT_TRUE(is_ball(pixel_at(img, l.to_px(t.launcher.position - Vec2(0, 0.015)))));
-  cairo_surface_destroy(img);
+  EXPECT_FALSE(
+      is_ball(pixel_at(img, drawn.to_px(t.launcher.position + Vec2(0, 0.8 * t.ball_radius)))));
+  EXPECT_TRUE(is_ball(pixel_at(img, drawn.to_px(t.launcher.position - Vec2(0, 0.015)))));
   // The paper's tables have no plunger to pull: Space launches at once.
   SessionOptions o;
   o.tables = {shipped("single")};
@@ -512,11 +496,11 @@ TEST(Renderer, AFastBallHasATrailBehindItAndASlowOneNone) {
     Game g(t, 1, 3);
     g.launch();
     g.world().place_ball(away, Vec2(0, -0.5));
-    cairo_surface_t* empty = render_game(s, g);
+    const SurfacePtr empty = render_game(s, g);
     g.world().place_ball(at, Vec2(0, -0.8));
-    cairo_surface_t* slow = render_game(s, g);
+    const SurfacePtr slow = render_game(s, g);
     g.world().place_ball(at, Vec2(0, -3.5));
-    cairo_surface_t* fast = render_game(s, g);
+    const SurfacePtr fast = render_game(s, g);
     // Behind the ball (it moves down the table, so above it), clear of its shadow.
     int trail = 0, ghost = 0;
     for (double k : {1.6, 2.2, 2.8}) {
@@ -529,7 +513,6 @@ TEST(Renderer, AFastBallHasATrailBehindItAndASlowOneNone) {
     // Ahead of it nothing either way.
     const Vec2 ahead = l.to_px(at - Vec2(0, 2.2 * r));
     EXPECT_TRUE(same(pixel_at(fast, ahead), pixel_at(empty, ahead))) << table;
-    for (auto* img : {empty, slow, fast}) cairo_surface_destroy(img);
   }
 }
 
@@ -546,29 +529,26 @@ TEST(Renderer, AFlipperIsDrawnMidSwingBetweenRestAndUp) {
     const double lo = std::min(f.rest_angle, f.up_angle), hi = std::max(f.rest_angle, f.up_angle);
     ASSERT_GT(a, lo + 0.1) << table;
     ASSERT_LT(a, hi - 0.1) << table;
-    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+    const SurfacePtr img = rgb_image(540, 1080);
     Renderer r;
-    r.draw(img, s, FrameStats{});
+    r.draw(img.get(), s, FrameStats{});
     const Layout& l = r.layout();
     EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, a, 0.75))))) << table << " mid-swing";
     EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.rest_angle, 0.85))))) << table;
     EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.85))))) << table;
     // A few frames on it is up.
     for (int k = 0; k < 6; ++k) s.advance(1.0 / 60);
-    r.draw(img, s, FrameStats{});
+    r.draw(img.get(), s, FrameStats{});
     EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.75))))) << table;
-    cairo_surface_destroy(img);
   }
 }
 
 // While a person's ball waits the skill lamps chase: the picture changes by itself a few
 // times a second (Renderer::next_change tells the window when), and not at all when paused.
-TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
-  Session s(arcade_options());
-  const TableSpec& t = s.table();
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 540, 1080);
+TEST_F(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
+  const SurfacePtr img = rgb_image(540, 1080);
   Renderer r;
-  r.draw(img, s, FrameStats{});
+  r.draw(img.get(), s, FrameStats{});
   EXPECT_FALSE(s.animating());
   const double next = r.next_change(s);
   EXPECT_GT(next, s.wall_time());
@@ -576,7 +556,7 @@ TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
   std::vector<int> lit_at;
   for (int step = 0; step < 6; ++step) {
     s.advance(r.next_change(s) - s.wall_time() + 1e-6);
-    r.draw(img, s, FrameStats{});
+    r.draw(img.get(), s, FrameStats{});
     int lit = -1, n = 0;
     for (std::size_t i = 0; i < t.lamps.size(); ++i) {
       if (t.lamps[i].shows.rfind("skill:", 0) != 0) continue;
@@ -590,13 +570,12 @@ TEST(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
   EXPECT_NE(lit_at[1], lit_at[2]);
   s.toggle_pause();
   EXPECT_GT(r.next_change(s), s.wall_time() + 1e6) << "paused: nothing to draw";
-  cairo_surface_destroy(img);
 }
 
 // The arcade table's art redraws only what changed, and gives a full redraw's pixels: through
 // bumper and slingshot flashes, targets, lanes, lamps, the plunger, nudges and tilt.
-TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
-  Session s(watching_flail({shipped("arcade")}));
+TEST_F(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
+  Session watched(watching_flail({shipped("arcade")}));
   view_testing::TwoWayDrawing two(400, 800);
   bool saw_pull = false, saw_tilt = false, saw_bonus = false;
   const auto nudge = [](int side) { return [side](Session& s) { s.nudge_key(side); }; };
@@ -622,15 +601,15 @@ TEST(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
       {1720, [](Session& s) { s.flipper_key(kLeft, false); }},
   };
   for (int frame = 0; frame < 2400; ++frame) {
-    if (const auto it = script.find(frame); it != script.end()) it->second(s);
-    s.advance(1.0 / 60);
-    saw_pull = saw_pull || s.plunger_pull() > 0;
-    saw_tilt = saw_tilt || s.game().tilted();
-    saw_bonus = saw_bonus || s.bonus_count().until > s.wall_time();
-    two.draw(s);
+    if (const auto it = script.find(frame); it != script.end()) it->second(watched);
+    watched.advance(1.0 / 60);
+    saw_pull = saw_pull || watched.plunger_pull() > 0;
+    saw_tilt = saw_tilt || watched.game().tilted();
+    saw_bonus = saw_bonus || watched.bonus_count().until > watched.wall_time();
+    two.draw(watched);
     if (frame % 3 == 0 || frame > 1390) {
       ASSERT_EQ(two.differing_pixels(), 0)
-          << "frame " << frame << " at " << two.where_they_differ() << ": " << s.status();
+          << "frame " << frame << " at " << two.where_they_differ() << ": " << watched.status();
     }
   }
   EXPECT_GT(two.partial_frames(), 2000u) << "most frames redraw only part of the window";

@@ -53,18 +53,18 @@ TEST(TableOnly, TheLayoutHasNoHudNorFooterAndTheFieldFillsTheirHeight) {
 TEST(TableOnly, TheRendererDrawsNoTextOfTheHudFooterOrPrompts) {
   for (const char* table : {"single", "arcade"}) {
     Session s(flail_on(table));
-    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 300, 600);
+    const SurfacePtr img = view_testing::rgb_image(300, 600);
     Renderer window, alone;
     alone.set_table_only(true);
     s.advance(1.0 / 60);
-    window.draw(img, s, FrameStats{60, 1});
+    window.draw(img.get(), s, FrameStats{60, 1});
     bool hud = false, footer = false;
     for (const DrawnText& d : window.texts()) {
       hud = hud || d.where == "hud";
       footer = footer || d.where == "footer";
     }
     EXPECT_TRUE(hud && footer) << table << ": the window's frame has both";
-    alone.draw(img, s, FrameStats{60, 1});
+    alone.draw(img.get(), s, FrameStats{60, 1});
     for (const DrawnText& d : alone.texts()) {
       EXPECT_NE(d.where, "hud") << table << ": " << d.text;
       EXPECT_NE(d.where, "footer") << table << ": " << d.text;
@@ -74,9 +74,8 @@ TEST(TableOnly, TheRendererDrawsNoTextOfTheHudFooterOrPrompts) {
     EXPECT_EQ(alone.layout().hud.h, 0);
     // Switching back gives the window's frame again (the static layer is rebuilt).
     alone.set_table_only(false);
-    alone.draw(img, s, FrameStats{60, 1});
+    alone.draw(img.get(), s, FrameStats{60, 1});
     EXPECT_GT(alone.layout().hud.h, 0);
-    cairo_surface_destroy(img);
   }
 }
 

@@ -54,6 +54,20 @@ inline SessionOptions idle_options(std::vector<std::string> tables, const std::s
   return o;
 }
 
+// A fresh w x h image (RGB24), released when it goes out of scope.
+inline SurfacePtr rgb_image(int w, int h) {
+  return SurfacePtr(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
+}
+
+// The texts a fresh renderer draws of `s` at w x h (Renderer::texts).
+inline std::vector<DrawnText> texts_drawn(const Session& s, int w, int h,
+                                          const FrameStats& stats = FrameStats{}) {
+  const SurfacePtr img = rgb_image(w, h);
+  Renderer r;
+  r.draw(img.get(), s, stats);
+  return r.texts();
+}
+
 // Flail (an agent that flips at random) watched on `tables`, with this seed.
 inline SessionOptions flail_options(std::vector<std::string> tables, std::uint64_t seed) {
   SessionOptions o;
@@ -73,10 +87,7 @@ inline SessionOptions flail_options(std::vector<std::string> tables, std::uint64
 class TwoWayDrawing {
  public:
   TwoWayDrawing(int w, int h, bool table_only = false)
-      : w_(w),
-        h_(h),
-        inc_(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)),
-        ref_(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)) {
+      : w_(w), h_(h), inc_(rgb_image(w, h)), ref_(rgb_image(w, h)) {
     incremental_.set_table_only(table_only);
     full_.set_table_only(table_only);
     full_.set_full_redraw(true);

@@ -9,6 +9,7 @@
 #include "child.hpp"
 #include "pinball/game/replay.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/view/cairo_ptr.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "x11_support.hpp"
@@ -137,16 +138,15 @@ class Window : public x11_testing::X11Test {
     XImage* img = XGetImage(dpy_, win_, 0, 0, static_cast<unsigned>(width_),
                             static_cast<unsigned>(height_), AllPlanes, ZPixmap);
     ASSERT_NE(img, nullptr);
-    cairo_surface_t* out = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
-    auto* data = cairo_image_surface_get_data(out);
-    const int stride = cairo_image_surface_get_stride(out);
+    const SurfacePtr out(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_));
+    auto* data = cairo_image_surface_get_data(out.get());
+    const int stride = cairo_image_surface_get_stride(out.get());
     for (int y = 0; y < height_; ++y) {
       auto* row = reinterpret_cast<std::uint32_t*>(data + y * stride);
       for (int x = 0; x < width_; ++x) row[x] = static_cast<std::uint32_t>(XGetPixel(img, x, y));
     }
-    cairo_surface_mark_dirty(out);
-    EXPECT_EQ(cairo_surface_write_to_png(out, path.c_str()), CAIRO_STATUS_SUCCESS) << path;
-    cairo_surface_destroy(out);
+    cairo_surface_mark_dirty(out.get());
+    EXPECT_EQ(cairo_surface_write_to_png(out.get(), path.c_str()), CAIRO_STATUS_SUCCESS) << path;
     XDestroyImage(img);
   }
 
