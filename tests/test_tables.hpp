@@ -84,6 +84,21 @@ inline TableSpec open_box(double gravity = 0.0) {
   return t;
 }
 
+// A round obstacle at `centre`: a post (no points, no kick) unless the test gives it more.
+inline ObstacleSpec make_obstacle(const Vec2& centre, double radius, double restitution = 0.5) {
+  ObstacleSpec o;
+  o.centre = centre;
+  o.radius = radius;
+  o.restitution = restitution;
+  return o;
+}
+
+// A thin arc round `centre`, counter-clockwise from `start` to `end` (radians); restitution
+// and thickness as ArcSpec has them unless the test sets them.
+inline ArcSpec make_arc(const Vec2& centre, double radius, double start, double end) {
+  return ArcSpec{centre, radius, start, end};
+}
+
 // The box with its four walls (restitution e, thickness `thick`).
 inline TableSpec walled_box(double e = 1.0, double thick = 0.0, double gravity = 0.0) {
   TableSpec t = open_box(gravity);

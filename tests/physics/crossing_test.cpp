@@ -36,17 +36,10 @@ TEST(InvariantChecker, SeesAPathThroughAWallAnArcAnObstacleAGateAndAFlipper) {
   gate.one_way = true;  // stops a ball on its left (above it), lets one from below through
   t.walls.push_back(inner);
   t.walls.push_back(gate);
-  ArcSpec arc;
-  arc.centre = Vec2(0.5, 0.75);
-  arc.radius = 0.1;
-  arc.start = 0;
-  arc.end = kPi;  // the upper half circle
+  ArcSpec arc = testing_support::make_arc(Vec2(0.5, 0.75), 0.1, 0, kPi);  // the upper half
   arc.thickness = 0.006;
   t.arcs.push_back(arc);
-  ObstacleSpec post;
-  post.centre = Vec2(0.15, 0.8);
-  post.radius = 0.01;
-  t.obstacles.push_back(post);
+  t.obstacles.push_back(testing_support::make_obstacle(Vec2(0.15, 0.8), 0.01));
   World w(t, 1);
   InvariantChecker c(w);
   // Through each of them.
@@ -184,11 +177,7 @@ TEST(ArcSlide, FastBallsOnTheInsideOfTheTopArcNeverLeave) {
 // the curved wall further on, is stopped by it (it used to get no hit at all).
 TEST(ArcSlide, BallLeavingTheNearestPointIntoTheCurvedWallIsStopped) {
   TableSpec t = testing_support::open_box();
-  ArcSpec arc;
-  arc.centre = Vec2(0.5, 0.5);
-  arc.radius = 0.2;
-  arc.start = 0;
-  arc.end = kPi;
+  ArcSpec arc = testing_support::make_arc(Vec2(0.5, 0.5), 0.2, 0, kPi);
   arc.thickness = 0.004;
   t.arcs.push_back(arc);
   World w(t, 1);
@@ -217,11 +206,8 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
   TableSpec t = testing_support::walled_box(1.0, 0.0, 100.0);  // elastic walls, g = 100
   t.time_step = 0.01;
   t.jitter = deg_to_rad(1.0);
-  ObstacleSpec post;  // something round to bounce off at odd angles
-  post.centre = Vec2(0.4, 0.3);
-  post.radius = 0.05;
-  post.restitution = 1.0;
-  t.obstacles.push_back(post);
+  // Something round to bounce off at odd angles.
+  t.obstacles.push_back(testing_support::make_obstacle(Vec2(0.4, 0.3), 0.05, 1.0));
   World w(t, 3);
   InvariantChecker c(w);
   w.place_ball(Vec2(0.25, 0.5), Vec2(3, 10));
@@ -420,12 +406,8 @@ TEST(FullRing, IsSolidInEveryDirection) {
 
 TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
   TableSpec t = testing_support::walled_box(0.5, 0.0, 1.11);
-  ArcSpec ring;
-  ring.centre = Vec2(0.5, 0.5);
-  ring.radius = 0.1;
-  ring.start = deg_to_rad(225.0);
-  ring.end = ring.start + 2 * kPi;
-  t.arcs.push_back(ring);
+  const double start = deg_to_rad(225.0);
+  t.arcs.push_back(testing_support::make_arc(Vec2(0.5, 0.5), 0.1, start, start + 2 * kPi));
   for (bool open : {false, true}) {
     World w(t, 1);
     WorldTesting::set_open_flight(w, open);

@@ -79,17 +79,11 @@ TEST(SweptCollision, BouncesNeverAddEnergyWithoutKick) {
   t.rest_speed = 0;
   Rng rng(7);
   for (int k = 0; k < 12; ++k) {
-    ObstacleSpec o;
-    o.centre = Vec2(rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85));
-    o.radius = rng.uniform(0.01, 0.05);
-    o.restitution = rng.uniform(0.3, 1.0);
-    t.obstacles.push_back(o);
+    const Vec2 centre = Vec2(rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85));
+    const double radius = rng.uniform(0.01, 0.05);
+    t.obstacles.push_back(testing_support::make_obstacle(centre, radius, rng.uniform(0.3, 1.0)));
   }
-  ArcSpec a;
-  a.centre = Vec2(0.5, 0.5);
-  a.radius = 0.45;
-  a.start = 0.3;
-  a.end = 2.5;
+  ArcSpec a = testing_support::make_arc(Vec2(0.5, 0.5), 0.45, 0.3, 2.5);
   a.restitution = 0.95;
   t.arcs.push_back(a);
   World w(t, 11);

@@ -175,11 +175,8 @@ TEST(SoundCues, ContactsSoundByTheBodyTheyTouch) {
 // events make bumper cues, panned by where it is.
 TEST(SoundCues, APopBumperHitInTheGameSoundsAsABumper) {
   TableSpec t = testing_support::open_box();
-  ObstacleSpec bumper;
+  ObstacleSpec bumper = testing_support::make_obstacle(Vec2(0.8, 0.5), 0.04, 0.6);
   bumper.name = "bumper";
-  bumper.centre = Vec2(0.8, 0.5);
-  bumper.radius = 0.04;
-  bumper.restitution = 0.6;
   bumper.kick = 1.5;
   bumper.points = 10;
   t.obstacles.push_back(bumper);
