@@ -22,6 +22,12 @@ inline constexpr bool kSanitized = false;
 inline constexpr bool kSanitized = false;
 #endif
 
+// The figures of a seeded run (steps played, bounces, balls that drained...) are exact in the
+// optimised build (g++); the sanitized build (clang++, other code generation) rounds some last
+// bits differently, so its seeded balls go other ways. Tests check such figures exactly only
+// where kExactFigures, and what they stand for (an invariant, a bound) in every build.
+inline constexpr bool kExactFigures = !kSanitized;
+
 // n cases, or a third of them (rounded up) under the sanitizers.
 constexpr int cases(int n) {
   return kSanitized ? (n + 2) / 3 : n;

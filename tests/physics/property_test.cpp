@@ -14,11 +14,14 @@
 namespace pinball {
 namespace {
 
-class EveryShippedTable : public ::testing::TestWithParam<const char*> {};
+// A shipped table and a game of one ball on it.
+class EveryShippedTable : public ::testing::TestWithParam<const char*> {
+ protected:
+  const TableSpec t = load_table(testing_support::shipped(GetParam()));
+  Game g{t, 1, 1};
+};
 
 TEST_P(EveryShippedTable, RandomLaunchesStayInsideAndEnd) {
-  const TableSpec t = load_table(testing_support::shipped(GetParam()));
-  Game g(t, 1, 1);
   Rng input(99);
   // Sliding along a concave wall of radius R, a step's straight chord overlaps it by
   // v^2 dt^2 / 2R (70 um at 6 m/s on the top arc) until the next step pushes the ball back;
@@ -54,29 +57,16 @@ TEST_P(EveryShippedTable, RandomLaunchesStayInsideAndEnd) {
   EXPECT_GE(ends[static_cast<int>(BallEnd::kDrained)], kBalls * 95 / 100);
   // Seeded: in the optimised build's 2,000 balls every one drains (the sanitized suite plays
   // a third of them).
-  if (!pinball_test::kSanitized) {
+  if (pinball_test::kExactFigures) {
     EXPECT_EQ(ends[static_cast<int>(BallEnd::kDrained)], kBalls);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Tables, EveryShippedTable,
-                         ::testing::ValuesIn(testing_support::kShippedTables));
-
-}  // namespace
-}  // namespace pinball
-
-namespace pinball {
-namespace {
-
-class Guards : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(Guards, NoBallScoresWithoutAFlip) {
+TEST_P(EveryShippedTable, NoBallScoresWithoutAFlip) {
   // Balls dropped at rest anywhere in the upper table (as a ball arrives there from the
   // launch lane, or falls after a bounce), flippers never pressed: the guards must keep
   // every one of them off the scoring obstacles, however they bounce on the way down. (A ball
   // given an upward speed below an opening is a struck ball, not an accident.)
-  const TableSpec t = load_table(testing_support::shipped(GetParam()));
-  Game g(t, 1, 1);
   Rng rng(2024);
   int guarded = 0;  // balls that bounced off an arc (a guard or the top arc) on the way down
   for (int ball = 0; ball < 2000; ++ball) {
@@ -111,14 +101,13 @@ TEST_P(Guards, NoBallScoresWithoutAFlip) {
   // Not a vacuous pass: many of the balls were turned away by a guard (an arc) on the way.
   EXPECT_GT(guarded, 200);
   // Seeded balls: exactly this many of the 2,000 met a guard.
-  // Exact in the optimised build (g++): the sanitized build (clang++, other code generation)
-  // rounds some last bits differently, so its seeded balls go other ways.
-  if (!pinball_test::kSanitized) {
+  if (pinball_test::kExactFigures) {
     EXPECT_EQ(guarded, std::string(GetParam()) == "single" ? 479 : 781) << GetParam();
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Tables, Guards, ::testing::ValuesIn(testing_support::kShippedTables));
+INSTANTIATE_TEST_SUITE_P(Tables, EveryShippedTable,
+                         ::testing::ValuesIn(testing_support::kShippedTables));
 
 }  // namespace
 }  // namespace pinball
