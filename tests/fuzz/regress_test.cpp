@@ -47,7 +47,15 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-void replay(const std::string& target, int (*one)(const std::uint8_t*, std::size_t)) {
+// How many of a target's inputs came from each place: its seed corpus, the fuzzers' findings
+// (kept after each fix, never removed) and elsewhere (the shipped tables, for the table
+// harness).
+struct Replayed {
+  int corpus = 0, regress = 0, other = 0;
+};
+
+void replay(const std::string& target, int (*one)(const std::uint8_t*, std::size_t),
+            Replayed& replayed) {
   const auto files = inputs(target);
   ASSERT_FALSE(files.empty()) << "no inputs for " << target << " under " << PINBALL_FUZZ_DIR;
   for (const auto& f : files) {
@@ -57,20 +65,38 @@ void replay(const std::string& target, int (*one)(const std::uint8_t*, std::size
     } catch (const std::exception& e) {
       ADD_FAILURE() << f << ": " << e.what();
     }
+    const fs::path kind = f.parent_path().parent_path();
+    if (kind == fs::path(PINBALL_FUZZ_DIR) / "corpus") {
+      ++replayed.corpus;
+    } else if (kind == fs::path(PINBALL_FUZZ_DIR) / "regress") {
+      ++replayed.regress;
+    } else {
+      ++replayed.other;
+    }
   }
-  std::cout << "[ info ] " << target << ": " << files.size() << " inputs replayed\n";
 }
 
+// Each test replays at least the inputs committed for its target (the findings are never
+// removed), so a folder that went missing, or was not found, fails instead of replaying less.
 TEST(FuzzRegress, TableInputsAreRejectedCleanlyOrSimulate) {
-  replay("table", table_one);
+  Replayed r;
+  ASSERT_NO_FATAL_FAILURE(replay("table", table_one, r));
+  EXPECT_GE(r.regress, 11) << "the toml-unreachable-* findings (docs/reliability.md)";
+  EXPECT_GE(r.corpus, 1);
+  EXPECT_GE(r.other, 3) << "the shipped tables";
 }
 
 TEST(FuzzRegress, AgentFileInputsAreRejectedCleanlyOrRoundTrip) {
-  replay("agent", agent_one);
+  Replayed r;
+  ASSERT_NO_FATAL_FAILURE(replay("agent", agent_one, r));
+  EXPECT_GE(r.regress, 1) << "param-error-without-file-name (docs/reliability.md)";
+  EXPECT_GE(r.corpus, 1);
 }
 
 TEST(FuzzRegress, ScoresInputsGiveOnlyWellFormedRecords) {
-  replay("scores", scores_one);
+  Replayed r;
+  ASSERT_NO_FATAL_FAILURE(replay("scores", scores_one, r));
+  EXPECT_GE(r.corpus, 1);
 }
 
 // The fix for the toml++ 3.3.0 finding (docs/reliability.md): a table file is ASCII, so no

@@ -82,6 +82,11 @@ def main():
         fail(f"too few commands read from {a.bin} --help: {commands}")
     if "flail" not in agents:
         fail(f"no agents read from {a.bin} agents: {agents}")
+    for c in commands:
+        if not per[c]:
+            fail(f"no options read from {a.bin} {c} --help")
+    if not {"single", "composite", "arcade"} <= set(tables):
+        fail(f"the shipped tables are not all in {a.tables}: {tables}")
     bash = pathlib.Path(a.bash).read_text()
     zsh = pathlib.Path(a.zsh).read_text()
     man = gzip.decompress(pathlib.Path(a.man).read_bytes()).decode() if a.man else None

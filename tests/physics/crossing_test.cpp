@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <string>
@@ -435,6 +434,34 @@ TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
 // applies a nudge as the Game does, with no tilt.
 class Hostile : public ::testing::TestWithParam<std::string> {};
 
+// What EveryStepAndPressIsClean's seeded balls did on each hostile table in the optimised build
+// (120 balls a table, 4 at the 10 us step): the steps they played, the nudges given, and how
+// many drained, timed out and were stuck. A new table in tests/physics/hostile/ needs its line
+// here (the test prints the figures when it has none).
+struct HostileFigures {
+  std::int64_t steps, nudges;
+  int drained, timed_out, stuck;
+};
+const std::map<std::string, HostileFigures> kHostileFigures = {
+    {"bumper-cluster", {867769, 0, 119, 1, 0}},
+    {"coarse-step", {71367, 0, 120, 0, 0}},
+    {"dome", {1033127, 0, 91, 29, 0}},
+    {"drop-inlanes", {1682898, 0, 104, 16, 0}},
+    {"fast-flippers", {317645, 0, 120, 0, 0}},
+    {"fine-step", {952698, 0, 3, 1, 0}},
+    {"full-ring", {92880, 0, 120, 0, 0}},
+    {"heavy-elastic", {19311, 0, 120, 0, 0}},
+    {"huge-ball", {1305624, 0, 61, 59, 0}},
+    {"kick-20-thin", {394730, 0, 120, 0, 0}},
+    {"long-flipper", {287349, 0, 120, 0, 0}},
+    {"nudge-flippers", {1095328, 2787, 102, 18, 0}},
+    {"plunger-50-thin", {1083489, 0, 87, 33, 0}},
+    {"thin-walls-50", {1362233, 0, 80, 40, 0}},
+    {"tiny-ball-coarse-step", {126782, 0, 119, 1, 0}},
+    {"tiny-ball-fast", {26342, 0, 120, 0, 0}},
+    {"wedges", {1451939, 0, 86, 34, 0}},
+};
+
 TEST_P(Hostile, EveryStepAndPressIsClean) {
   const std::string path = std::string(PINBALL_HOSTILE_DIR) + "/" + GetParam() + ".toml";
   const TableSpec t = load_table(path);
@@ -495,14 +522,25 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
     }
     ends[static_cast<int>(w.ball_end())]++;
   }
+  // Every ball ended in the table's own ways: drained, timed out or stuck, never escaped.
+  const int drained = ends[static_cast<int>(BallEnd::kDrained)];
+  const int timed_out = ends[static_cast<int>(BallEnd::kTimeout)];
+  const int stuck = ends[static_cast<int>(BallEnd::kStuck)];
   EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
+  EXPECT_EQ(drained + timed_out + stuck, balls) << GetParam();
   if (n > 0) {
     EXPECT_GT(nudged, 0) << GetParam() << ": no ball was nudged";
   }
-  std::cout << "[ info ] " << GetParam() << ": " << balls << " balls, " << steps << " steps";
-  if (n > 0) std::cout << ", " << nudged << " nudges";
-  std::cout << ": drain " << ends[1] << ", timeout " << ends[2] << ", stuck " << ends[3]
-            << ", escaped 0\n";
+  if (!pinball_test::kExactFigures) return;
+  const auto want = kHostileFigures.find(GetParam());
+  ASSERT_NE(want, kHostileFigures.end())
+      << GetParam() << ": no figures in kHostileFigures; these balls gave {" << steps << ", "
+      << nudged << ", " << drained << ", " << timed_out << ", " << stuck << "}";
+  EXPECT_EQ(steps, want->second.steps) << GetParam();
+  EXPECT_EQ(nudged, want->second.nudges) << GetParam();
+  EXPECT_EQ(drained, want->second.drained) << GetParam();
+  EXPECT_EQ(timed_out, want->second.timed_out) << GetParam();
+  EXPECT_EQ(stuck, want->second.stuck) << GetParam();
 }
 
 // Found by `pinball soak` over the hostile tables (issue 28) and fixed in the World: a struck
