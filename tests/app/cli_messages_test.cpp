@@ -23,10 +23,7 @@ using pinball_test::run_cmd;
 using pinball_test::slurp;
 
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "cli_messages_" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return pinball_test::fresh_dir("cli_messages_" + name);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

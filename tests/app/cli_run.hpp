@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "../test_files.hpp"
 #include "pinball/rl/agent_file.hpp"
 
 namespace pinball_test {
@@ -41,11 +42,6 @@ inline Result run_cmd(const std::string& cmd, bool merge_stderr = true) {
 // `pinball ARGS` through the shell (so ARGS may hold redirections and env).
 inline Result run(const std::string& args) {
   return run_cmd(std::string(PINBALL_BINARY) + " " + args);
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // A fresh folder `base`_XXXXXX under `parent` (the test's temporary folder by default).

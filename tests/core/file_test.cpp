@@ -12,9 +12,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "../test_files.hpp"
 #include "pinball/core/check.hpp"
 
 namespace pinball {
@@ -22,18 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using pinball_test::slurp;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return pinball_test::fresh_dir(name);
 }
 
 TEST(AtomicFile, WritesTheWholeContentAndReplacesTheOldFile) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_files.hpp"
 #include "harness.hpp"
 #include "pinball/physics/table_loader.hpp"
 #include "pinball/rl/agent_file.hpp"
@@ -40,12 +41,7 @@ std::vector<fs::path> inputs(const std::string& target) {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using pinball_test::slurp;
 
 // How many of a target's inputs came from each place: its seed corpus, the fuzzers' findings
 // (kept after each fix, never removed) and elsewhere (the shipped tables, for the table

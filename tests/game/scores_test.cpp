@@ -9,22 +9,23 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "../test_files.hpp"
 
 namespace pinball {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using pinball_test::slurp;
 
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/scores_" + name + "_" + std::to_string(getpid());
-  std::filesystem::remove_all(d);
-  return d;
+  return pinball_test::fresh_dir("scores_" + name);
+}
+
+// A scores file holding `text`, in a fresh folder of its own.
+std::string scores_file(const std::string& name, const std::string& text) {
+  const std::string path = fresh_dir(name) + "/s.csv";
+  std::ofstream(path) << text;
+  return path;
 }
 
 ScoreRecord rec(const std::string& player, const std::string& table, std::int64_t s) {
@@ -92,12 +93,10 @@ TEST(Scores, EveryFieldOfTheNewFormatRoundTrips) {
 }
 
 TEST(Scores, AnOldFileIsReadAndNewLinesAreAppendedUnderItsHeader) {
-  const std::string dir = fresh_dir("old");
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/s.csv";
-  std::ofstream(path) << "time,player,table,ball_score\n"
-                         "2026-12-12T10:00:00Z,ann,single,12\n"
-                         "2026-12-12T10:01:00Z,bob,arcade,30\n";
+  const std::string path = scores_file("old",
+                                       "time,player,table,ball_score\n"
+                                       "2026-12-12T10:00:00Z,ann,single,12\n"
+                                       "2026-12-12T10:01:00Z,bob,arcade,30\n");
   append_score(path, full("cat", 40, 40, "g", 1));
   const std::string text = slurp(path);
   EXPECT_EQ(text.rfind("time,player,table,ball_score\n2026-12-12T10:00:00Z,ann,single,12\n", 0), 0u)
@@ -136,11 +135,9 @@ TEST(Scores, DamagedNewFormatLinesAreSkipped) {
 TEST(Scores, ANewFormatLineTornAfterEightFieldsStillCannotParseOnceEnded) {
   // The one cut that the four closing fields bring back to twelve: "torn" lands in the
   // speed field, which must be a number.
-  const std::string dir = fresh_dir("torn8");
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/s.csv";
-  std::ofstream(path) << kScoresHeader << "\n"
-                      << "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3";
+  const std::string path =
+      scores_file("torn8", std::string(kScoresHeader) + "\n" +
+                               "2026-12-12T10:00:00Z,ann,person,arcade,00c0ffee12345678,g,1,3");
   append_score(path, full("eve", 9, 9, "h", 1));
   int warnings = 0;
   const auto rs = read_scores(path, [&](const std::string&) { ++warnings; });
@@ -163,17 +160,15 @@ TEST(Scores, RoundTripsAwkwardNames) {
 }
 
 TEST(Scores, DamagedLinesAreSkippedWithAWarningNamingTheLine) {
-  const std::string dir = fresh_dir("damaged");
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/s.csv";
-  std::ofstream(path) << "time,player,table,ball_score\n"
-                         "2026-12-12T10:00:00Z,ann,single,12\n"
-                         "garbage\n"
-                         "2026-12-12T10:00:00Z,bob,single,notanumber\n"
-                         "yesterday,bob,single,5\n"
-                         "2026-12-12T10:00:00Z,\"open quote,single,5\n"
-                         "2026-12-12T10:00:00Z,cat,single,30\n"
-                         "2026-12-12T10:00:00Z,dan,sing";  // torn last write
+  const std::string path = scores_file("damaged",
+                                       "time,player,table,ball_score\n"
+                                       "2026-12-12T10:00:00Z,ann,single,12\n"
+                                       "garbage\n"
+                                       "2026-12-12T10:00:00Z,bob,single,notanumber\n"
+                                       "yesterday,bob,single,5\n"
+                                       "2026-12-12T10:00:00Z,\"open quote,single,5\n"
+                                       "2026-12-12T10:00:00Z,cat,single,30\n"
+                                       "2026-12-12T10:00:00Z,dan,sing");  // torn last write
   std::vector<std::string> warnings;
   auto rs = read_scores(path, [&](const std::string& w) { warnings.push_back(w); });
   ASSERT_EQ(rs.size(), 2u);
@@ -287,7 +282,6 @@ TEST(Scores, TimeIsIso8601Utc) {
 
 TEST(Scores, AppendToAnUnwritablePlaceThrowsNamingThePath) {
   const std::string dir = fresh_dir("ro");
-  std::filesystem::create_directories(dir);
   const std::string path = dir + "/file_not_dir/s.csv";
   std::ofstream(dir + "/file_not_dir") << "x";
   try {

@@ -17,6 +17,7 @@
 #include <set>
 #include <thread>
 
+#include "../test_files.hpp"
 #include "../test_tables.hpp"
 #include "child.hpp"
 #include "pinball/rl/agent.hpp"
@@ -62,10 +63,7 @@ std::string tmp(const std::string& name) {
   return ::testing::TempDir() + "/sound_" + std::to_string(getpid()) + "_" + name;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using pinball_test::slurp;
 
 // A WAV file's format and samples (the canonical 44-byte PCM layout ALSA writes).
 struct Wav {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_files.hpp"
 #include "pinball/game/controller.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
@@ -31,11 +32,7 @@ class Idle : public Controller {
 
 // An empty directory of its own under the test's temporary folder.
 inline std::string fresh_dir(const std::string& prefix, const std::string& name) {
-  const std::string d =
-      ::testing::TempDir() + "/" + prefix + "_" + std::to_string(getpid()) + "_" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return pinball_test::fresh_dir(prefix + "_" + name);
 }
 
 // A session whose agents ("idle", or any name) never flip, on `tables` (shipped files), seed 18,
