@@ -17,12 +17,31 @@ extern "C" void custom_handler(int sig) {
   g_custom = sig;
 }
 
+// `handler` for `sig` while it lives (the handler there before it, back after).
+class HandlerWhile {
+ public:
+  HandlerWhile(int sig, void (*handler)(int)) : sig_(sig) {
+    struct sigaction sa {};
+    sa.sa_handler = handler;
+    sigemptyset(&sa.sa_mask);
+    installed_ = sigaction(sig_, &sa, &old_) == 0;
+  }
+  ~HandlerWhile() {
+    if (installed_) sigaction(sig_, &old_, nullptr);
+  }
+  HandlerWhile(const HandlerWhile&) = delete;
+  HandlerWhile& operator=(const HandlerWhile&) = delete;
+  bool installed() const { return installed_; }
+
+ private:
+  int sig_;
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
 TEST(StopSignals, RecordsTheSignalWakesAPollAndRestoresTheHandlerBefore) {
-  struct sigaction sa {
-  }, old{};
-  sa.sa_handler = custom_handler;
-  sigemptyset(&sa.sa_mask);
-  ASSERT_EQ(sigaction(SIGTERM, &sa, &old), 0);
+  const HandlerWhile custom(SIGTERM, custom_handler);
+  ASSERT_TRUE(custom.installed());
   g_custom = 0;
   {
     const StopSignals guard;
@@ -38,15 +57,11 @@ TEST(StopSignals, RecordsTheSignalWakesAPollAndRestoresTheHandlerBefore) {
   }
   std::raise(SIGTERM);
   EXPECT_EQ(g_custom, SIGTERM) << "the handler from before the guard is back";
-  sigaction(SIGTERM, &old, nullptr);
 }
 
 TEST(StopSignals, AnIgnoredSignalStaysIgnoredAndANewGuardStartsClean) {
-  struct sigaction ign {
-  }, old{};
-  ign.sa_handler = SIG_IGN;
-  sigemptyset(&ign.sa_mask);
-  ASSERT_EQ(sigaction(SIGINT, &ign, &old), 0);
+  const HandlerWhile ignored(SIGINT, SIG_IGN);
+  ASSERT_TRUE(ignored.installed());
   {
     const StopSignals guard;
     std::raise(SIGINT);  // ignored: no stop
@@ -62,7 +77,6 @@ TEST(StopSignals, AnIgnoredSignalStaysIgnoredAndANewGuardStartsClean) {
   struct sigaction now {};
   sigaction(SIGINT, nullptr, &now);
   EXPECT_EQ(now.sa_handler, SIG_IGN);
-  sigaction(SIGINT, &old, nullptr);
 }
 
 }  // namespace
