@@ -23,15 +23,26 @@ using testing_support::shipped;
 const std::vector<std::string> kSmall = {"hidden=16", "replay=3000",     "learn_start=300",
                                          "batch=16",  "target_every=50", "epsilon_balls=40"};
 
+// A dqn with `sets`, trained `balls` balls from `seed` (in blocks of 10), and its training
+// state: as a file loaded back would give them.
+LoadedAgent trained(const TableSpec& t, std::uint64_t seed, std::int64_t balls,
+                    const std::vector<std::string>& sets = kSmall) {
+  LoadedAgent d{learner("dqn", t, sets), TrainState{}};
+  start_training(*d.agent, d.train, seed, 10);
+  train(*d.agent, t, d.train, balls, TrainHooks{});
+  return d;
+}
+
+// An agent's state as bytes (save_state).
+std::string state_bytes(const LearningAgent& a) {
+  BinaryWriter w;
+  a.save_state(w);
+  return w.bytes();
+}
+
 std::string trained_bytes(const TableSpec& t, std::uint64_t seed, std::int64_t balls,
                           const std::vector<std::string>& sets = kSmall) {
-  auto a = learner("dqn", t, sets);
-  TrainState st;
-  start_training(*a, st, seed, 10);
-  train(*a, t, st, balls, TrainHooks{});
-  BinaryWriter w;
-  a->save_state(w);
-  return w.bytes();
+  return state_bytes(*trained(t, seed, balls, sets).agent);
 }
 
 TEST(Dqn, UsesThePlayersSetAndTheStateVector) {
@@ -55,11 +66,8 @@ TEST(Dqn, SameSeedSameAgentBitForBit) {
 
 TEST(Dqn, LearnsAndUpdates) {
   const TableSpec t = load_table(shipped("arcade"));
-  auto a = learner("dqn", t, kSmall);
-  TrainState st;
-  start_training(*a, st, 1, 10);
-  train(*a, t, st, 60, TrainHooks{});
-  const auto& d = static_cast<const DqnAgent&>(*a);
+  const LoadedAgent a = trained(t, 1, 60);
+  const auto& d = static_cast<const DqnAgent&>(*a.agent);
   EXPECT_GT(d.updates(), 100u);
   EXPECT_EQ(d.replay_size(), std::min<std::size_t>(3000, d.transitions()));
   // n-step returns never lose a transition: one per decision.
@@ -73,12 +81,9 @@ TEST(Dqn, TheStepSizeFallsAsScheduled) {
   auto network_after = [&](std::int64_t balls, std::vector<std::string> sets) {
     sets.insert(sets.end(), kSmall.begin(), kSmall.end());
     sets.push_back("learn_start=16");
-    auto a = learner("dqn", t, sets);
-    TrainState st;
-    start_training(*a, st, 5, 10);
-    train(*a, t, st, balls, TrainHooks{});
+    const LoadedAgent a = trained(t, 5, balls, sets);
     BinaryWriter w;
-    static_cast<DqnAgent&>(*a).network().save(w);
+    static_cast<const DqnAgent&>(*a.agent).network().save(w);
     return w.bytes();
   };
   const std::vector<std::string> frozen = {"lr_final=0", "lr_balls=1"};
@@ -91,30 +96,22 @@ TEST(Dqn, ResumeContinuesExactly) {
   const TableSpec t = load_table(shipped("arcade"));
   const std::string path = ::testing::TempDir() + "/dqn_resume.agent";
   {
-    auto a = learner("dqn", t, kSmall);
-    TrainState st;
-    start_training(*a, st, 7, 10);
-    train(*a, t, st, 30, TrainHooks{});
-    save_agent(path, *a, t, st);
+    const LoadedAgent a = trained(t, 7, 30);
+    save_agent(path, *a.agent, t, a.train);
   }
   LoadedAgent l = load_agent(path, t, "dqn");
   train(*l.agent, t, l.train, 60, TrainHooks{});
-  BinaryWriter w;
-  l.agent->save_state(w);
-  EXPECT_EQ(w.bytes(), trained_bytes(t, 7, 60));
+  EXPECT_EQ(state_bytes(*l.agent), trained_bytes(t, 7, 60));
 }
 
 TEST(Dqn, ASmallFileWithoutTheReplayPlaysTheSame) {
   const TableSpec t = load_table(shipped("arcade"));
   const std::string full = ::testing::TempDir() + "/dqn_full.agent";
   const std::string small = ::testing::TempDir() + "/dqn_small.agent";
-  auto a = learner("dqn", t, kSmall);
-  TrainState st;
-  start_training(*a, st, 2, 10);
-  train(*a, t, st, 40, TrainHooks{});
-  save_agent(full, *a, t, st);
-  a->compact();  // what `pinball train --small` writes
-  save_agent(small, *a, t, st);
+  LoadedAgent a = trained(t, 2, 40);
+  save_agent(full, *a.agent, t, a.train);
+  a.agent->compact();  // what `pinball train --small` writes
+  save_agent(small, *a.agent, t, a.train);
   EXPECT_LT(read_bytes(small).size() * 5, read_bytes(full).size());
   LoadedAgent f = load_agent(full, t, "dqn"), sm = load_agent(small, t, "dqn");
   EXPECT_EQ(sm.agent->params().get("save_replay"), 0);
@@ -125,9 +122,7 @@ TEST(Dqn, ASmallFileWithoutTheReplayPlaysTheSame) {
 TEST(Dqn, DamagedPayloadIsRefused) {
   const TableSpec t = load_table(shipped("arcade"));
   auto a = learner("dqn", t, kSmall);
-  BinaryWriter w;
-  a->save_state(w);
-  std::string bytes = w.bytes();
+  std::string bytes = state_bytes(*a);
   bytes.resize(bytes.size() / 2);
   BinaryReader r(bytes, "test");
   EXPECT_THROW(a->load_state(r), UserError);
@@ -198,18 +193,13 @@ TEST(Dqn, TheReplayRingWrapsAndResumesExactly) {
                                          "batch=16",  "target_every=50", "epsilon_balls=40"};
   const std::string path = ::testing::TempDir() + "/dqn_ring.agent";
   {
-    auto a = testing_support::learner("dqn", t, sets);
-    TrainState st;
-    start_training(*a, st, 9, 10);
-    train(*a, t, st, 20, TrainHooks{});
-    ASSERT_GT(static_cast<DqnAgent&>(*a).transitions(), 500u);  // wrapped
-    save_agent(path, *a, t, st);
+    const LoadedAgent a = trained(t, 9, 20, sets);
+    ASSERT_GT(static_cast<const DqnAgent&>(*a.agent).transitions(), 500u);  // wrapped
+    save_agent(path, *a.agent, t, a.train);
   }
   LoadedAgent l = load_agent(path, t, "dqn");
   train(*l.agent, t, l.train, 40, TrainHooks{});
-  BinaryWriter w;
-  l.agent->save_state(w);
-  EXPECT_EQ(w.bytes(), trained_bytes(t, 9, 40, sets));
+  EXPECT_EQ(state_bytes(*l.agent), trained_bytes(t, 9, 40, sets));
 }
 
 }  // namespace
