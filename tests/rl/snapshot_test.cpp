@@ -152,6 +152,24 @@ std::string reason(const CheatAgent& c, const Observation& o) {
   return info.value_labels.at(0);
 }
 
+// The shot Cheat called, played out on a copy of the live game: the flip, then the game's
+// steps while the ball is in play, `horizon_ticks` at most. Whether it came true: a hit whose
+// body `wanted` (given the game) within the horizon.
+template <typename Wanted>
+bool shot_comes_true(const Environment& env, int horizon_ticks, Wanted wanted) {
+  Game g = env.game();
+  Environment::apply_action(g, kFlip);
+  for (int s = 0; s <= horizon_ticks; ++s) {
+    for (const Event& e : g.events()) {
+      if (e.kind == EventKind::kHit && wanted(g, e.body)) return true;
+    }
+    g.clear_events();
+    if (!g.ball_in_play()) break;
+    g.step();
+  }
+  return false;
+}
+
 // On a jitter-free table Cheat's model is the game itself, so from an exact snapshot every
 // shot it calls ("aim: target") must come true in play; planning from the ball alone (the
 // old way: a fresh game, every drop target standing, the ball clock at zero) is wrong some
@@ -176,20 +194,11 @@ TEST(Snapshot, CheatPlansFromTheLiveGameAndItsShotsComeTrueWithoutJitter) {
       if (blind.act(bare) != a) ++disagreements;
       if (reason(exact, o) == "reason: aim: target") {
         ++called;
-        Game g = env.game();  // play the called shot out on a copy of the live game
-        Environment::apply_action(g, kFlip);
-        bool hit = false;
-        for (int s = 0; s <= horizon_ticks && !hit; ++s) {
-          for (const Event& e : g.events()) {
-            if (e.kind != EventKind::kHit) continue;
-            const int bit = g.composite_bit(e.body);
-            if (bit < 0 || !(o.composite & (1u << bit))) hit = true;
-          }
-          g.clear_events();
-          if (!g.ball_in_play()) break;
-          g.step();
-        }
-        if (hit) ++came_true;
+        // A target that is no member, or a member not marked yet.
+        came_true += shot_comes_true(env, horizon_ticks, [&](const Game& g, int body) {
+          const int bit = g.composite_bit(body);
+          return bit < 0 || !(o.composite & (1u << bit));
+        });
       }
       ts = env.step(a);
     }
@@ -229,18 +238,9 @@ TEST(Snapshot, AwareCheatOnASequentialTableCallsShotsOnlyAtTheNextMember) {
         ++called;
         if (o.composite != 0) ++called_later;
         const int next = order[static_cast<std::size_t>(marked)];
-        Game g = env.game();  // play the called shot out on a copy of the live game
-        Environment::apply_action(g, kFlip);
-        bool hit_next = false;
-        for (int s = 0; s <= horizon_ticks && !hit_next; ++s) {
-          for (const Event& e : g.events()) {
-            if (e.kind == EventKind::kHit && g.composite_bit(e.body) == next) hit_next = true;
-          }
-          g.clear_events();
-          if (!g.ball_in_play()) break;
-          g.step();
-        }
-        if (hit_next) ++came_true;
+        came_true += shot_comes_true(env, horizon_ticks, [&](const Game& g, int body) {
+          return g.composite_bit(body) == next;
+        });
       }
       ts = env.step(a);
     }
