@@ -74,6 +74,16 @@ std::string replace_line(std::string text, const std::string& start, const std::
   return text;
 }
 
+// The single table with drop targets added, each from a to b ({"x, y", "x, y"}).
+std::string single_with_targets(
+    std::initializer_list<std::pair<std::string_view, std::string_view>> targets) {
+  std::string text = single_text();
+  for (const auto& [a, b] : targets) {
+    text.append("\n[[drop_target]]\na = [").append(a).append("]\nb = [").append(b).append("]\n");
+  }
+  return text;
+}
+
 std::string with_launcher_at(const std::string& text, const std::string& point) {
   return replace_line(text, "position = ", "position = " + point);
 }
@@ -218,8 +228,7 @@ TEST(TableCheck, LauncherInsideADropTargetIsRefused) {
   // Issue 28: a launch 18.5 mm inside a target was accepted (the soak saw the overlap at step
   // 0). A target across the foot of the shooter lane, its face through the launcher: the ball
   // (13.5 mm) starts 13.5 + 5 mm (half the target's 10 mm) inside it.
-  const std::string text =
-      single_text() + "\n[[drop_target]]\na = [0.482, 0.05]\nb = [0.508, 0.05]\n";
+  const std::string text = single_with_targets({{"0.482, 0.05", "0.508, 0.05"}});
   EXPECT_TRUE(refuses(
       text, launcher_at(text),
       {"[launcher].position (0.495, 0.05)", "18.5 mm inside",
@@ -283,9 +292,8 @@ TEST(TableCheck, DropTargetClosingTheShooterLaneIsRefused) {
        "drop_target[0] 'lid' (" + header(text, "drop_target") + ") closes the way while it stands",
        "every drop target stands at each launch"}));
   // Two targets side by side: both are named.
-  const std::string two = single_text() +
-                          "\n[[drop_target]]\na = [0.480, 0.4]\nb = [0.492, 0.4]\n"
-                          "\n[[drop_target]]\na = [0.498, 0.4]\nb = [0.510, 0.4]\n";
+  const std::string two =
+      single_with_targets({{"0.480, 0.4", "0.492, 0.4"}, {"0.498, 0.4", "0.510, 0.4"}});
   EXPECT_TRUE(refuses(two, launcher_at(two),
                       {"drop_target[0] (" + header(two, "drop_target") + "), drop_target[1] (" +
                        header(two, "drop_target", 1) + ") close the way while they stand"}));
@@ -363,8 +371,7 @@ TEST(TableCheck, WallEndingOnAFlippersBaseDoesNotWarn) {
 
 TEST(TableCheck, DropTargetThroughABumperWarns) {
   // Across the middle of the scoring obstacle (radius 20 mm), inside its guard.
-  const std::string text =
-      single_text() + "\n[[drop_target]]\na = [0.20, 0.62]\nb = [0.28, 0.62]\n";
+  const std::string text = single_with_targets({{"0.20, 0.62", "0.28, 0.62"}});
   EXPECT_TRUE(warns_once(text, header(text, "drop_target"),
                          {"drop_target[0] overlaps obstacle[0] 'target' (" +
                           header(text, "obstacle") + ") by 25.0 mm"}));
@@ -372,8 +379,7 @@ TEST(TableCheck, DropTargetThroughABumperWarns) {
 
 TEST(TableCheck, DropTargetThroughAWallWarns) {
   // Square across the middle of the left inlane guide, wall[3] (0, 0.30) to (0.123, 0.175).
-  const std::string text =
-      single_text() + "\n[[drop_target]]\na = [0.0472, 0.2235]\nb = [0.0758, 0.2515]\n";
+  const std::string text = single_with_targets({{"0.0472, 0.2235", "0.0758, 0.2515"}});
   EXPECT_TRUE(
       warns_once(text, header(text, "drop_target"),
                  {"drop_target[0] overlaps wall[3] (" + header(text, "wall", 3) + ") by 5.0 mm"}));
@@ -382,8 +388,7 @@ TEST(TableCheck, DropTargetThroughAWallWarns) {
 TEST(TableCheck, DropTargetThroughAFlipperAtRestWarnsOnce) {
   // Square across the left flipper at rest (-28 degrees), 36 mm from its pivot: one warning,
   // the overlap; the flipper's sweep through it is the same fault and is not said twice.
-  const std::string text =
-      single_text() + "\n[[drop_target]]\na = [0.1574, 0.1254]\nb = [0.1762, 0.1608]\n";
+  const std::string text = single_with_targets({{"0.1574, 0.1254", "0.1762, 0.1608"}});
   EXPECT_TRUE(warns_once(text, header(text, "drop_target"),
                          {"drop_target[0] overlaps flipper[0] (left) (" + header(text, "flipper") +
                           ") at rest by 14.5 mm"}));
@@ -392,28 +397,25 @@ TEST(TableCheck, DropTargetThroughAFlipperAtRestWarnsOnce) {
 TEST(TableCheck, DropTargetInAFlippersSweepWarns) {
   // As the post of FlipperSweepingThroughAPostWarns: 36 to 46 mm left of the right flipper's
   // pivot, clear of it at rest and up, inside its sweep from 208 to 152 degrees.
-  const std::string text =
-      single_text() + "\n[[drop_target]]\na = [0.295, 0.16]\nb = [0.305, 0.16]\n";
+  const std::string text = single_with_targets({{"0.295, 0.16", "0.305, 0.16"}});
   EXPECT_TRUE(warns_once(
       text, header(text, "flipper", 1),
       {"flipper[1] (right) sweeps through drop_target[0] (" + header(text, "drop_target") + ")"}));
 }
 
-TEST(TableCheck, DropTargetsCrossingEachOtherWarnAtTheLaterOne) {
-  std::string text = single_text() + "\n[[drop_target]]\na = [0.10, 0.45]\nb = [0.16, 0.45]\n";
-  text += "\n[[drop_target]]\na = [0.13, 0.42]\nb = [0.13, 0.48]\n";
-  EXPECT_TRUE(warns_once(
-      text, header(text, "drop_target", 1),
-      {"drop_target[1] overlaps drop_target[0] (" + header(text, "drop_target") + ") by 10.0 mm"}));
-}
-
-TEST(TableCheck, DropTargetsMeetingEndToEndOrOnAWallDoNotWarn) {
-  // A bank butting into the left wall, end to end, and a guide that ends on its face: how
-  // tables are built (arcade's bank has a backstop behind it; ShippedAndHostile... covers it).
-  std::string text = single_text() + "\n[[drop_target]]\na = [0.0, 0.45]\nb = [0.04, 0.45]\n";
-  text += "\n[[drop_target]]\na = [0.04, 0.45]\nb = [0.08, 0.45]\n";
-  text += "\n[[wall]]\npoints = [[0.06, 0.40], [0.06, 0.45]]\n";
-  const TableSpec t = parse_table(text, kName);
+// Two drop targets crossing each other warn at the later one; meeting end to end, or a guide
+// ending on a target's face, they do not: a bank butting into the left wall is how tables are
+// built (arcade's bank has a backstop behind it; ShippedAndHostile... covers it).
+TEST(TableCheck, DropTargetsCrossingWarnAtTheLaterOneAndMeetingEndToEndDoNot) {
+  const std::string crossing =
+      single_with_targets({{"0.10, 0.45", "0.16, 0.45"}, {"0.13, 0.42", "0.13, 0.48"}});
+  EXPECT_TRUE(warns_once(crossing, header(crossing, "drop_target", 1),
+                         {"drop_target[1] overlaps drop_target[0] (" +
+                          header(crossing, "drop_target") + ") by 10.0 mm"}));
+  const std::string bank =
+      single_with_targets({{"0.0, 0.45", "0.04, 0.45"}, {"0.04, 0.45", "0.08, 0.45"}}) +
+      "\n[[wall]]\npoints = [[0.06, 0.40], [0.06, 0.45]]\n";
+  const TableSpec t = parse_table(bank, kName);
   EXPECT_TRUE(t.warnings.empty()) << t.warnings.front();
 }
 
