@@ -118,6 +118,18 @@ class Window : public x11_testing::X11Test {
     XSendEvent(dpy_, win_, False, NoEventMask, &e);
     XFlush(dpy_);
   }
+  // Closes the window so (close_via_wm): whether the game then exited 0 within 5 s.
+  testing::AssertionResult closed() {
+    close_via_wm();
+    const int code = child_->wait_exit(5);
+    if (code == 0) return testing::AssertionSuccess();
+    return testing::AssertionFailure() << "exit " << code << ": " << child_->stderr_text();
+  }
+  // The status line that says a ball was recorded, waited for up to `seconds`.
+  std::optional<std::string> wait_recorded(double seconds) {
+    return child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; },
+                             seconds);
+  }
 
   // Holds Space past the plunger's full pull (1 s of wall time): strength 1, as agents launch.
   void full_plunge() {
@@ -164,8 +176,7 @@ TEST_F(Window, MapsAndTheWindowManagersCloseEndsItWithExitZero) {
   ASSERT_TRUE(XGetWMName(dpy_, win_, &name));
   EXPECT_NE(std::string(reinterpret_cast<char*>(name.value)).find("pinball"), std::string::npos);
   XFree(name.value);
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  EXPECT_TRUE(closed());
 }
 
 TEST_F(Window, EscapeQuitsWithExitZero) {
@@ -225,8 +236,7 @@ TEST_F(Window, AHeldKeyRaisesTheFlipperAndItsReleaseLowersIt) {
   key(XK_slash, false);
   EXPECT_TRUE(
       child_->wait_line([](const std::string& l) { return field(l, "flippers") == "0,0"; }, 2));
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
@@ -236,11 +246,9 @@ TEST_F(Window, AFinishedBallAddsOneLineToTheScoresFile) {
   key(XK_space, true);
   key(XK_space, false);
   // Nobody flips: the ball drains after about 1.4 s of game time.
-  const auto l =
-      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8);
+  const auto l = wait_recorded(8);
   ASSERT_TRUE(l.has_value()) << child_->stderr_text();
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
   std::ifstream in(path);
   std::vector<std::string> lines;
   for (std::string s; std::getline(in, s);) lines.push_back(s);
@@ -264,8 +272,7 @@ TEST_F(Window, FocusLossPausesAndReleasesTheFlippers) {
       },
       2));
   key(XK_z, false);
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
@@ -293,8 +300,7 @@ TEST_F(Window, AResizedWindowKeepsTheTablesAspect) {
                  flipper_colour, 2));
   const Layout l = compute_layout(table_, 900, 600);
   EXPECT_GT(l.content.x, 100) << "letterboxed left and right";
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 // Without MIT-SHM (a remote display) the frames go by XPutImage and look the same.
@@ -310,8 +316,7 @@ TEST_F(Window, WithoutSharedMemoryPlainXPutImageDrawsTheSameTable) {
       wait_pixel(f.pivot + 0.7 * f.length * Vec2(std::cos(f.up_angle), std::sin(f.up_angle)),
                  flipper_colour, 2));
   key(XK_z, false);
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
   EXPECT_NE(child_->stderr_text().find("(XPutImage)"), std::string::npos) << child_->stderr_text();
 }
 
@@ -341,8 +346,7 @@ TEST_F(Window, AWaitingBallsBlinkingLampsDrawAFewFramesASecondAndPausedNone) {
   key(XK_p, false);
   frames_within(*child_, 0.5);
   EXPECT_LE(frames_within(*child_, 1.5), 1) << "paused: nothing drawn";
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
@@ -356,8 +360,7 @@ TEST_F(Window, WatchingAnAgentPlaysOnItsOwn) {
   key(XK_a, false);
   EXPECT_TRUE(
       child_->wait_line([](const std::string& s) { return field(s, "player") != "flail"; }, 2));
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 // Sound. With no audio device (none here in CI; forced by a device name that does not exist,
@@ -403,8 +406,7 @@ TEST_F(Window, MTogglesTheSoundAndMuteStartsWithItOff) {
   key(XK_m, true);
   key(XK_m, false);
   EXPECT_TRUE(child_->wait_line([](const std::string& l) { return field(l, "muted") == "1"; }, 2));
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  EXPECT_TRUE(closed());
 }
 
 // The live path through the real binary, on ALSA's null device (no sound card needed; its
@@ -449,9 +451,7 @@ TEST_F(Window, AWindowDestroyedByAnotherClientEndsCleanlyWithTheBallsSaved) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
          "--player", "xtest"});
   tap(XK_space);
-  ASSERT_TRUE(
-      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8))
-      << child_->stderr_text();
+  ASSERT_TRUE(wait_recorded(8)) << child_->stderr_text();
   XDestroyWindow(dpy_, win_);
   XSync(dpy_, False);
   EXPECT_EQ(child_->wait_exit(5), 0) << "it hung, or failed: " << child_->stderr_text();
@@ -468,8 +468,7 @@ TEST_F(Window, ALostXConnectionEndsCleanlyWithTheBallsSaved) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720", "--speed", "4",
          "--player", "xtest"});
   tap(XK_space);
-  ASSERT_TRUE(
-      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 8));
+  ASSERT_TRUE(wait_recorded(8));
   XKillClient(dpy_, win_);
   XSync(dpy_, False);
   EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
@@ -532,8 +531,7 @@ TEST_F(Window, F1PausesAPersonsBallAndF1AgainResumesIt) {
   EXPECT_EQ(field(*resumed, "x"), field(*paused, "x"));
   EXPECT_EQ(field(*resumed, "y"), field(*paused, "y")) << "the ball waited behind the panel";
   EXPECT_EQ(field(*resumed, "recorded"), "0");
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 // --- versus and replays, with real keys ------------------------------------------------------
@@ -610,8 +608,7 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   EXPECT_TRUE(panel(window_pixel(probe)));
   if (const char* shots = std::getenv("PINBALL_SHOT_DIR"))
     save_png(std::string(shots) + "/versus.png");
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0) << child_->stderr_text();
+  EXPECT_TRUE(closed());
   // Both sides in the scores file, the agent's lines marked; the initials on the last line.
   const auto recs =
       read_scores(dir_ + "/scores.csv", [](const std::string& w) { ADD_FAILURE() << w; });
@@ -640,8 +637,7 @@ TEST_F(Window, VInThePlayWindowStartsAVersusMatchAndVLeavesIt) {
   tap(XK_v);
   EXPECT_TRUE(
       child_->wait_line([](const std::string& s) { return field(s, "versus").empty(); }, 3));
-  close_via_wm();
-  EXPECT_EQ(child_->wait_exit(5), 0);
+  EXPECT_TRUE(closed());
 }
 
 // A ball played in the window is watched again with `pinball replay`: the same score; Space
@@ -654,11 +650,9 @@ TEST_F(Window, AReplayOfABallPlayedInTheWindowShowsTheSameBall) {
   key(XK_z, true);  // a flip on the way: an input the replay must repeat
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   key(XK_z, false);
-  const auto ended =
-      child_->wait_line([](const std::string& s) { return field(s, "recorded") == "1"; }, 60);
+  const auto ended = wait_recorded(60);
   ASSERT_TRUE(ended.has_value()) << child_->stderr_text();
-  close_via_wm();
-  ASSERT_EQ(child_->wait_exit(5), 0);
+  ASSERT_TRUE(closed());
   const auto recs = read_scores(dir_ + "/scores.csv");
   ASSERT_EQ(recs.size(), 1u);
   const std::int64_t score = recs[0].ball_score;
