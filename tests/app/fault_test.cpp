@@ -200,6 +200,23 @@ TEST(TrainFault, SigkillAtRandomMomentsLeavesTheLastCheckpointAndResumeEqualsThe
   EXPECT_LE(left, kills) << story.str();
 }
 
+// Sends `sig` to the run `pid` where the test has seen it get to (signal_at_stop), and checks
+// that it stops as a run must stop at a signal: within 30 s, exiting 128 + the signal (not
+// finished, nor killed by it), saying so in `log`. Call it in ASSERT_NO_FATAL_FAILURE.
+void expect_stopped_by(int sig, pid_t pid, const std::string& log) {
+  int ended = 0;
+  ASSERT_TRUE(pinball_test::signal_at_stop(pid, sig, &ended)) << slurp(log);
+  bool hung = false;
+  const int status = wait_for(pid, 30, &hung);
+  ASSERT_FALSE(hung) << "no exit within 30 s of signal " << sig;
+  const std::string said = slurp(log);
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "the run finished instead of stopping at the signal: " << said;
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping: " << said;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+  EXPECT_NE(said.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << said;
+}
+
 void stop_with(int sig) {
   const std::string& whole = whole_run();
   const pinball::TableSpec table = single();
@@ -215,17 +232,8 @@ void stop_with(int sig) {
   ASSERT_TRUE(
       pinball_test::wait_until([&] { return pinball_test::checkpoint_at(agent, table, 100); }, 60))
       << slurp(log);
-  int ended = 0;
-  ASSERT_TRUE(pinball_test::signal_at_stop(pid, sig, &ended)) << slurp(log);
-  bool hung = false;
-  const int status = wait_for(pid, 30, &hung);
-  ASSERT_FALSE(hung) << "no exit within 30 s of the signal";
+  ASSERT_NO_FATAL_FAILURE(expect_stopped_by(sig, pid, log));
   const std::string out = slurp(log);
-  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      << "the run finished instead of stopping at the signal: " << out;
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping: " << out;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
-  EXPECT_NE(out.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << out;
   EXPECT_NE(out.find("checkpoint saved to " + agent), std::string::npos) << out;
   // The stop saved the state at the ball it stopped after (not only at a checkpoint)...
   pinball::LoadedAgent loaded;
@@ -256,15 +264,7 @@ TEST(SoakFault, SigintAndSigtermStopWithTheReportSoFarAndExit128PlusTheSignal) {
     // The known point: its first line is out (the signals are handled from before it, and
     // the balls start after it). There it is stopped, sent the signal and continued.
     ASSERT_TRUE(pinball_test::wait_until([&] { return !slurp(log).empty(); }, 30)) << sig;
-    int ended = 0;
-    ASSERT_TRUE(pinball_test::signal_at_stop(pid, sig, &ended)) << slurp(log);
-    bool hung = false;
-    const int status = wait_for(pid, 30, &hung);
-    ASSERT_FALSE(hung) << "no exit within 30 s of signal " << sig;
-    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
-    const std::string said = slurp(log);
-    EXPECT_NE(said.find("interrupted by signal " + std::to_string(sig)), std::string::npos) << said;
+    ASSERT_NO_FATAL_FAILURE(expect_stopped_by(sig, pid, log));
   }
 }
 
@@ -286,15 +286,8 @@ TEST(ExperimentFault, SigtermStopsEveryRunWithItsCheckpointAndSaysHowToResume) {
   };
   ASSERT_TRUE(pinball_test::wait_until([&] { return trained_a_ball(1) && trained_a_ball(2); }, 60))
       << slurp(log);
-  int ended = 0;
-  ASSERT_TRUE(pinball_test::signal_at_stop(pid, SIGTERM, &ended)) << slurp(log);
-  bool hung = false;
-  const int status = wait_for(pid, 30, &hung);
-  ASSERT_FALSE(hung) << "no exit within 30 s of SIGTERM";
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal: " << slurp(log);
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  ASSERT_NO_FATAL_FAILURE(expect_stopped_by(SIGTERM, pid, log));
   const std::string said = slurp(log);
-  EXPECT_NE(said.find("interrupted by signal 15"), std::string::npos) << said;
   EXPECT_NE(said.find("Run the same command again to resume"), std::string::npos) << said;
   // Each run stopped like `train` on SIGINT: a checkpoint at the ball it stopped after.
   for (const std::string& a : {a1, a2}) {
