@@ -50,6 +50,13 @@ inline std::string make_temp_dir(const std::string& base, const std::string& par
   return std::string(mkdtemp(t.data()));
 }
 
+// A folder of this test process's own for the files of the CLI tests, made at its first use
+// (a test that writes there names its files apart from the others').
+inline const std::string& scratch_dir() {
+  static const std::string d = make_temp_dir("pinball_cli");
+  return d;
+}
+
 // Polls `reached` (every millisecond) until it is true or `seconds` have passed; returns
 // whether it became true. For waiting on what a child process writes, not on time.
 template <class Pred>

@@ -21,17 +21,13 @@ namespace {
 
 using pinball_test::Result;
 using pinball_test::run;
+using pinball_test::scratch_dir;
 using pinball_test::slurp;
-
-std::string dir() {
-  static const std::string d = pinball_test::make_temp_dir("pinball_cli");
-  return d;
-}
 
 const std::string kSmall = " --set nvx=5 --set nvy=5";
 
 TEST(TrainCli, TrainsSavesCurveAndEvalLoadsIt) {
-  const std::string agent = dir() + "/q.agent", curve = dir() + "/q.csv";
+  const std::string agent = scratch_dir() + "/q.agent", curve = scratch_dir() + "/q.csv";
   const Result t = run("train --agent q --table single --balls 300 --seed 4 --block 100 --save " +
                        agent + " --curve " + curve + kSmall);
   ASSERT_EQ(t.code, 0) << t.out;
@@ -52,14 +48,14 @@ TEST(TrainCli, TrainsSavesCurveAndEvalLoadsIt) {
   EXPECT_NE(wk.out.find("holds a 'q' agent"), std::string::npos) << wk.out;
   std::string bytes = slurp(agent);
   bytes.resize(bytes.size() - 100);
-  std::ofstream(dir() + "/cut.agent", std::ios::binary) << bytes;
-  const Result cut = run("eval --load " + dir() + "/cut.agent --table single --balls 5");
+  std::ofstream(scratch_dir() + "/cut.agent", std::ios::binary) << bytes;
+  const Result cut = run("eval --load " + scratch_dir() + "/cut.agent --table single --balls 5");
   EXPECT_EQ(cut.code, 2);
   EXPECT_NE(cut.out.find("checksum"), std::string::npos) << cut.out;
 }
 
 TEST(TrainCli, ResumedRunEqualsTheUninterruptedRunByteForByte) {
-  const std::string whole = dir() + "/whole.agent", part = dir() + "/part.agent";
+  const std::string whole = scratch_dir() + "/whole.agent", part = scratch_dir() + "/part.agent";
   const std::string base = " --agent switched-q --table composite --seed 9 --block 50" + kSmall;
   ASSERT_EQ(run("train --balls 200 --save " + whole + base).code, 0);
   ASSERT_EQ(run("train --balls 120 --save " + part + base).code, 0);
@@ -78,9 +74,10 @@ TEST(TrainCli, ResumedRunEqualsTheUninterruptedRunByteForByte) {
 
 TEST(TrainCli, GreedyCurveLeavesTheAgentUnchangedAndResumesToTheSameFile) {
   const std::string base = " --agent q --table single --seed 2 --block 20" + kSmall;
-  const std::string plain = dir() + "/g_plain.agent", whole = dir() + "/g_whole.agent",
-                    part = dir() + "/g_part.agent";
-  const std::string gw = dir() + "/g_whole.csv", gp = dir() + "/g_part.csv";
+  const std::string plain = scratch_dir() + "/g_plain.agent",
+                    whole = scratch_dir() + "/g_whole.agent",
+                    part = scratch_dir() + "/g_part.agent";
+  const std::string gw = scratch_dir() + "/g_whole.csv", gp = scratch_dir() + "/g_part.csv";
   ASSERT_EQ(run("train --balls 100 --save " + plain + base).code, 0);
   const std::string greedy = " --greedy-every 40 --greedy-balls 10 --greedy-curve ";
   const Result w = run("train --balls 100 --save " + whole + base + greedy + gw);
@@ -103,8 +100,8 @@ TEST(TrainCli, GreedyCurveLeavesTheAgentUnchangedAndResumesToTheSameFile) {
                            " --greedy-every 40 --greedy-balls 11 --greedy-curve " + gp);
   EXPECT_EQ(other.code, 2) << other.out;
   EXPECT_NE(other.out.find("10 held-out balls"), std::string::npos) << other.out;
-  const Result none =
-      run("train --balls 10 --save " + dir() + "/g_none.agent" + base + " --greedy-every 5");
+  const Result none = run("train --balls 10 --save " + scratch_dir() + "/g_none.agent" + base +
+                          " --greedy-every 5");
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.out.find("--greedy-curve"), std::string::npos) << none.out;
 }
@@ -112,8 +109,9 @@ TEST(TrainCli, GreedyCurveLeavesTheAgentUnchangedAndResumesToTheSameFile) {
 // --best keeps the agent of the best greedy point: a small file (dqn: no replay) whose balls
 // trained are those of the curve's best row, and the run's own --save is not changed by it.
 TEST(TrainCli, BestKeepsTheAgentOfTheBestGreedyPoint) {
-  const std::string save = dir() + "/b_run.agent", best = dir() + "/b_best.agent",
-                    curve = dir() + "/b_greedy.csv", plain = dir() + "/b_plain.agent";
+  const std::string save = scratch_dir() + "/b_run.agent", best = scratch_dir() + "/b_best.agent",
+                    curve = scratch_dir() + "/b_greedy.csv",
+                    plain = scratch_dir() + "/b_plain.agent";
   const std::string base =
       " --agent dqn --table single --seed 3 --set learn_start=64 --set batch=16"
       " --set hidden=16 --set replay=2000";
@@ -154,20 +152,20 @@ TEST(TrainCli, BestKeepsTheAgentOfTheBestGreedyPoint) {
   EXPECT_NE(e.out.find(want), std::string::npos) << want << "\n" << e.out;
   // Without greedy points there is nothing to choose among.
   const Result none =
-      run("train --balls 10 --save " + dir() + "/b_none.agent" + base + " --best " + best);
+      run("train --balls 10 --save " + scratch_dir() + "/b_none.agent" + base + " --best " + best);
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.out.find("--best needs --greedy-every"), std::string::npos) << none.out;
 }
 
 TEST(TrainCli, NamesEveryLearningAgentWhenGivenOneThatDoesNotLearn) {
-  const Result r = run("train --agent cheat --balls 10 --save " + dir() + "/c.agent");
+  const Result r = run("train --agent cheat --balls 10 --save " + scratch_dir() + "/c.agent");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("q, directed-q, switched-q, cq-l, tile-q or dqn"), std::string::npos)
       << r.out;
 }
 
 TEST(TrainCli, SigintSavesACheckpointThatResumes) {
-  const std::string agent = dir() + "/int.agent";
+  const std::string agent = scratch_dir() + "/int.agent";
   const std::string cmd = std::string(PINBALL_BINARY) +
                           " train --agent q --table single --balls 100000000 --seed 1 --save " +
                           agent + " --checkpoint-every 20" + kSmall;
@@ -205,12 +203,13 @@ TEST(TrainCli, SigintSavesACheckpointThatResumes) {
 }
 
 TEST(TrainCli, BadArgumentsExitTwo) {
-  EXPECT_EQ(run("train --agent flail --balls 10 --save " + dir() + "/f.agent").code, 2);
+  EXPECT_EQ(run("train --agent flail --balls 10 --save " + scratch_dir() + "/f.agent").code, 2);
   EXPECT_EQ(run("train --agent q --balls 10 --save /nonexistent-dir/x.agent").code, 2);
-  EXPECT_EQ(run("train --agent q --balls 10 --save " + dir() + "/x.agent --set bogus=1").code, 2);
-  EXPECT_EQ(run("train --agent q --balls -1 --save " + dir() + "/x.agent").code, 2);
+  EXPECT_EQ(
+      run("train --agent q --balls 10 --save " + scratch_dir() + "/x.agent --set bogus=1").code, 2);
+  EXPECT_EQ(run("train --agent q --balls -1 --save " + scratch_dir() + "/x.agent").code, 2);
   EXPECT_EQ(run("train --agent q --balls 10").code, 2);  // --save is required
-  EXPECT_EQ(run("train --balls 10 --resume --save " + dir() + "/missing.agent").code, 2);
+  EXPECT_EQ(run("train --balls 10 --resume --save " + scratch_dir() + "/missing.agent").code, 2);
 }
 
 TEST(AgentsCli, ListsEveryAgentAndItsParameters) {
@@ -223,7 +222,8 @@ TEST(AgentsCli, ListsEveryAgentAndItsParameters) {
 }
 
 TEST(PlotCli, WritesAPngOfTheCurves) {
-  const std::string a = dir() + "/a.csv", b = dir() + "/b.csv", png = dir() + "/curves.png";
+  const std::string a = scratch_dir() + "/a.csv", b = scratch_dir() + "/b.csv",
+                    png = scratch_dir() + "/curves.png";
   std::ofstream(a) << "balls,mean_score\n100,1.5\n200,2.5\n300,3\n";
   std::ofstream(b) << "balls,mean_score\n100,0.5\n200,4\n";
   const Result r = run("plot " + a + " " + b + " --out " + png + " --labels one,two");
@@ -239,7 +239,7 @@ TEST(PlotCli, WritesAPngOfTheCurves) {
 }
 
 TEST(CompareCli, AgentsAndHumansWithConfidenceIntervals) {
-  const std::string scores = dir() + "/scores.csv", png = dir() + "/fig4.png";
+  const std::string scores = scratch_dir() + "/scores.csv", png = scratch_dir() + "/fig4.png";
   std::ofstream(scores) << "time,player,table,ball_score\n"
                         << "2026-12-12T10:00:00Z,ann,single,6\n"
                         << "2026-12-12T10:01:00Z,ann,single,0\n"
@@ -276,13 +276,20 @@ std::string fingerprint_of(const std::string& table) {
   return fp;
 }
 
+// A scores file `name` in scratch_dir(): the header, then `lines`.
+std::string scores_file(const std::string& name, const std::string& lines) {
+  const std::string path = scratch_dir() + "/" + name;
+  std::ofstream(path)
+      << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n"
+      << lines;
+  return path;
+}
+
 TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
-  const std::string scores = dir() + "/scores_new.csv";
   // The shipped single table's fingerprint, as the front end records it.
   const std::string fp = fingerprint_of("single");
   ASSERT_FALSE(fp.empty());
-  std::ofstream f(scores);
-  f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
+  std::ostringstream f;
   auto line = [&](const std::string& who, const std::string& kind, const std::string& game,
                   int ball, const std::string& speed, int score) {
     f << "2026-12-12T10:00:00Z," << who << "," << kind << ",single," << fp << "," << game << ","
@@ -296,7 +303,7 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
   line("flail", "agent", "v1", 3, "1", 2);
   line("ann", "person", "g2", 1, "0.25", 90);  // slow motion: left out
   line("bob", "person", "g3", 1, "1", 3);
-  f.close();
+  const std::string scores = scores_file("scores_new.csv", f.str());
   const Result r =
       run("compare --table single --balls 20 --agents do-nothing --player ann "
           "--scores " +
@@ -328,15 +335,13 @@ TEST(CompareCli, APersonsLineLeavesOutSlowBallsAndPairsVersusBalls) {
 }
 
 TEST(CompareCli, WithNoTableItUsesTheTableThePersonLastPlayed) {
-  const std::string scores = dir() + "/scores_arcade.csv";
   const std::string fp = fingerprint_of("arcade");
   ASSERT_FALSE(fp.empty());
-  std::ofstream f(scores);
-  f << "time,player,kind,table,fingerprint,game,ball,balls,speed,ball_score,game_score,initials\n";
-  f << "2026-12-12T10:00:00Z,cy,person,single,0000000000000001,g1,1,3,1,7,7,\n";
-  f << "2026-12-12T11:00:00Z,cy,person,arcade," << fp << ",g2,1,3,1,4200,4200,\n";
-  f << "2026-12-12T11:01:00Z,flail,agent,single,0000000000000001,g3,1,3,1,5,5,\n";
-  f.close();
+  std::ostringstream lines;
+  lines << "2026-12-12T10:00:00Z,cy,person,single,0000000000000001,g1,1,3,1,7,7,\n";
+  lines << "2026-12-12T11:00:00Z,cy,person,arcade," << fp << ",g2,1,3,1,4200,4200,\n";
+  lines << "2026-12-12T11:01:00Z,flail,agent,single,0000000000000001,g3,1,3,1,5,5,\n";
+  const std::string scores = scores_file("scores_arcade.csv", lines.str());
   const Result r = run("compare --balls 5 --agents do-nothing --player cy --scores " + scores);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("no --table given: 'arcade'"), std::string::npos) << r.out;
@@ -354,11 +359,11 @@ namespace {
 
 TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
   // Offscreen (--screenshot), so no display is needed: 600 frames at 16x is 160 s of play.
-  const std::string agent = dir() + "/live.agent";
+  const std::string agent = scratch_dir() + "/live.agent";
   const Result w = run("watch --table single --agent q --learn --load " + agent +
                        " --speed 16 --frames 600 "
                        "--screenshot " +
-                       dir() + "/live.png");
+                       scratch_dir() + "/live.png");
   ASSERT_EQ(w.code, 0) << w.out;
   const Result e = run("eval --load " + agent + " --table single --balls 5 --json");
   ASSERT_EQ(e.code, 0) << e.out;
@@ -366,13 +371,14 @@ TEST(WatchCli, LearnsLiveIntoItsFileAndLoadsItBack) {
   // Watching a trained file without --learn leaves it untouched.
   const std::string before = slurp(agent);
   ASSERT_EQ(run("watch --table single --agent q --load " + agent + " --frames 60 --screenshot " +
-                dir() + "/w.png")
+                scratch_dir() + "/w.png")
                 .code,
             0);
   EXPECT_EQ(slurp(agent), before);
-  EXPECT_EQ(run("watch --agent q --learn --frames 1 --screenshot " + dir() + "/w.png").code, 2);
-  EXPECT_EQ(run("watch --agent flail --learn --load " + dir() +
-                "/f.agent --frames 1 --screenshot " + dir() + "/w.png")
+  EXPECT_EQ(run("watch --agent q --learn --frames 1 --screenshot " + scratch_dir() + "/w.png").code,
+            2);
+  EXPECT_EQ(run("watch --agent flail --learn --load " + scratch_dir() +
+                "/f.agent --frames 1 --screenshot " + scratch_dir() + "/w.png")
                 .code,
             2);
 }

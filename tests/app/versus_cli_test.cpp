@@ -17,12 +17,8 @@ namespace {
 
 using pinball_test::run;
 using pinball_test::run_cmd;
+using pinball_test::scratch_dir;
 using pinball_test::slurp;
-
-std::string versus_dir() {
-  static const std::string d = pinball_test::make_temp_dir("pinball_vs_cli");
-  return d;
-}
 
 // A person-like ball on the arcade table, recorded as the front end records one.
 pinball::Replay recorded_ball() {
@@ -60,7 +56,7 @@ TEST(TableNames, AMistypedTableNameGetsADidYouMean) {
 TEST(ReplayCli, ARecordedBallReplaysHeadlessToTheSameBall) {
   const pinball::Replay r = recorded_ball();
   ASSERT_GT(r.ticks, 500u);
-  const std::string file = versus_dir() + "/ann.replay";
+  const std::string file = scratch_dir() + "/ann.replay";
   pinball::save_replay(file, r);
   const auto ok = run("replay " + file + " --check");
   EXPECT_EQ(ok.code, 0) << ok.out;
@@ -72,21 +68,21 @@ TEST(ReplayCli, ARecordedBallReplaysHeadlessToTheSameBall) {
   // Offscreen, with no display: the replay drawn to a PNG.
   const auto shot =
       run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) + " replay " + file +
-              " --screenshot " + versus_dir() + "/replay.png --frames 120 --size 300x600");
+              " --screenshot " + scratch_dir() + "/replay.png --frames 120 --size 300x600");
   EXPECT_EQ(shot.code, 0) << shot.out;
-  EXPECT_EQ(slurp(versus_dir() + "/replay.png").substr(1, 3), "PNG");
+  EXPECT_EQ(slurp(scratch_dir() + "/replay.png").substr(1, 3), "PNG");
 }
 
 TEST(ReplayCli, AReplayOnAChangedTableIsRefusedWithAClearMessage) {
   pinball::Replay r = recorded_ball();
   // The arcade table as it was: a copy of its file with one bumper worth more.
-  const std::string table = versus_dir() + "/arcade.toml";
+  const std::string table = scratch_dir() + "/arcade.toml";
   std::string text = slurp(pinball::testing_support::shipped("arcade"));
   const auto at = text.find("points = 50\n");  // lane A's
   ASSERT_NE(at, std::string::npos);
   text.insert(at + 9, "1");  // "points = 50" becomes "points = 150"
   std::ofstream(table) << text;
-  const std::string file = versus_dir() + "/changed.replay";
+  const std::string file = scratch_dir() + "/changed.replay";
   pinball::save_replay(file, r);
   const auto refused = run("replay " + file + " --check --table " + table);
   EXPECT_EQ(refused.code, 2) << refused.out;
@@ -95,17 +91,17 @@ TEST(ReplayCli, AReplayOnAChangedTableIsRefusedWithAClearMessage) {
   const auto other = run("replay " + file + " --check --table single");
   EXPECT_EQ(other.code, 2) << other.out;
   EXPECT_NE(other.out.find("not on 'single'"), std::string::npos) << other.out;
-  std::ofstream(versus_dir() + "/junk.replay") << "hello\n";
-  const auto junk = run("replay " + versus_dir() + "/junk.replay --check");
+  std::ofstream(scratch_dir() + "/junk.replay") << "hello\n";
+  const auto junk = run("replay " + scratch_dir() + "/junk.replay --check");
   EXPECT_EQ(junk.code, 2);
   EXPECT_NE(junk.out.find("junk.replay:1: not a pinball replay"), std::string::npos) << junk.out;
 }
 
 TEST(ReplayCli, BestAndLatestAreFoundBesideTheScoresFile) {
-  const std::string scores = versus_dir() + "/kept/scores.csv";
+  const std::string scores = scratch_dir() + "/kept/scores.csv";
   pinball::Replay r = recorded_ball();
   const std::string replays = pinball::replay_dir_for(scores);
-  EXPECT_EQ(replays, versus_dir() + "/kept/replays");
+  EXPECT_EQ(replays, scratch_dir() + "/kept/replays");
   const std::int64_t best = r.score;
   pinball::store_replay(replays, r);
   pinball::Replay worse = r;  // a later, lower (made-up: --check would refuse it) entry
@@ -130,20 +126,20 @@ TEST(ReplayCli, BestAndLatestAreFoundBesideTheScoresFile) {
 
 TEST(VersusCli, OffscreenNoDisplayAndAnUntrainedLearner) {
   const auto shot = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) +
-                            " versus --agent cheat --seed 2 --scores " + versus_dir() + "/v.csv" +
-                            " --screenshot " + versus_dir() + "/versus.png --size 300x600");
+                            " versus --agent cheat --seed 2 --scores " + scratch_dir() + "/v.csv" +
+                            " --screenshot " + scratch_dir() + "/versus.png --size 300x600");
   EXPECT_EQ(shot.code, 0) << shot.out;
-  EXPECT_EQ(slurp(versus_dir() + "/versus.png").substr(1, 3), "PNG");
+  EXPECT_EQ(slurp(scratch_dir() + "/versus.png").substr(1, 3), "PNG");
   // In a window, without a display: the error alone, no banner first.
   const auto nodisplay = run_cmd("env -u DISPLAY " + std::string(PINBALL_BINARY) +
-                                 " versus --agent cheat --scores " + versus_dir() + "/v.csv");
+                                 " versus --agent cheat --scores " + scratch_dir() + "/v.csv");
   EXPECT_EQ(nodisplay.code, 2) << nodisplay.out;
   EXPECT_EQ(nodisplay.out.find("F1 for the keys"), std::string::npos) << nodisplay.out;
   EXPECT_NE(nodisplay.out.find("DISPLAY is not set"), std::string::npos) << nodisplay.out;
-  const auto learner = run("versus --agent q --scores " + versus_dir() + "/v.csv");
+  const auto learner = run("versus --agent q --scores " + scratch_dir() + "/v.csv");
   EXPECT_EQ(learner.code, 2) << learner.out;
   EXPECT_NE(learner.out.find("--load FILE"), std::string::npos) << learner.out;
-  const auto unknown = run("versus --agent nobody --scores " + versus_dir() + "/v.csv");
+  const auto unknown = run("versus --agent nobody --scores " + scratch_dir() + "/v.csv");
   EXPECT_EQ(unknown.code, 2) << unknown.out;
   EXPECT_NE(unknown.out.find("nobody"), std::string::npos) << unknown.out;
 }
