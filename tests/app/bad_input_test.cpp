@@ -104,11 +104,7 @@ class BadInput : public ::testing::Test {
   static void expect_error(const std::string& args, const std::vector<std::string>& says,
                            int code = 2) {
     const Result r = run(args);
-    EXPECT_EQ(r.code, code) << "pinball " << args << "\n" << r.out;
-    for (const auto& s : says) {
-      EXPECT_NE(r.out.find(s), std::string::npos)
-          << "pinball " << args << "\nshould say: " << s << "\nsaid: " << r.out;
-    }
+    EXPECT_TRUE(pinball_test::exits_saying(r, code, says)) << "pinball " << args;
     EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
   }
 

@@ -118,12 +118,9 @@ TEST(CliMessages, ANonNumberIsSaidPlainlyOnEveryNumericOption) {
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    EXPECT_NE(r.out.find("pinball: error: " + c.says.substr(0, c.says.find(':') + 1)),
-              std::string::npos)
-        << c.args << "\n"
-        << r.out;
-    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.args << "\n" << r.out;
+    EXPECT_TRUE(pinball_test::exits_saying(
+        r, 2, {"pinball: error: " + c.says.substr(0, c.says.find(':') + 1), c.says}))
+        << c.args;
     EXPECT_EQ(r.out.find("not in range"), std::string::npos) << c.args << "\n" << r.out;
   }
   // A number out of range still gets its range.

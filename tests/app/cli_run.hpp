@@ -14,6 +14,7 @@
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "../test_files.hpp"
 #include "pinball/rl/agent_file.hpp"
@@ -37,6 +38,20 @@ inline Result run_cmd(const std::string& cmd, bool merge_stderr = true) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Whether `r` exited with `code` and its output says each of `words`; what was not so, and the
+// output, otherwise.
+inline ::testing::AssertionResult exits_saying(const Result& r, int code,
+                                               const std::vector<std::string>& words) {
+  std::string wrong;
+  if (r.code != code) wrong += "exit " + std::to_string(r.code) + ", not " + std::to_string(code);
+  for (const std::string& w : words) {
+    if (r.out.find(w) == std::string::npos)
+      wrong += (wrong.empty() ? "" : "; ") + ("no '" + w + "'");
+  }
+  if (wrong.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << wrong << " in:\n" << r.out;
 }
 
 // `pinball ARGS` through the shell (so ARGS may hold redirections and env).

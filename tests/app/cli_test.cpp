@@ -14,6 +14,7 @@
 
 namespace {
 
+using pinball_test::exits_saying;
 using pinball_test::Result;
 using pinball_test::run;
 using pinball_test::slurp;
@@ -105,51 +106,37 @@ TEST(Cli, BadArgumentsExitTwoWithAMessage) {
       {"check-table", "FILE"},
       {"check-table /nonexistent.toml", "no such file"},
   };
-  for (const auto& c : cases) {
-    const Result r = run(c.args);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.args << "\n" << r.out;
-  }
+  for (const auto& c : cases) EXPECT_TRUE(exits_saying(run(c.args), 2, {c.expect})) << c.args;
 }
 
 TEST(Cli, CheckTableSummarisesGoodFilesAndLocatesErrors) {
   const Result good = run("check-table " + kTables + "/composite.toml");
-  EXPECT_EQ(good.code, 0) << good.out;
-  EXPECT_NE(good.out.find("ok: table 'composite'"), std::string::npos) << good.out;
+  EXPECT_TRUE(exits_saying(good, 0, {"ok: table 'composite'"}));
   EXPECT_EQ(std::count(good.out.begin(), good.out.end(), '\n'), 1) << "one line";
 
   const std::string path = ::testing::TempDir() + "/bad_table.toml";
   std::ofstream(path) << "[table]\nname = \"x\"\nwidth = \"wide\"\n";
-  const Result bad = run("check-table " + path);
-  EXPECT_EQ(bad.code, 2) << bad.out;
-  EXPECT_NE(bad.out.find(path + ":3:9:"), std::string::npos) << bad.out;
-  EXPECT_NE(bad.out.find("must be a number"), std::string::npos) << bad.out;
+  EXPECT_TRUE(exits_saying(run("check-table " + path), 2, {path + ":3:9:", "must be a number"}));
 }
 
 TEST(Cli, CheckTableWarnsOnStderrAndStrictMakesWarningsAnError) {
   // The single table with a post 10 mm into the left wall: suspicious, but it loads.
   const std::string path =
       single_table_with("warning_table.toml", "\n[[post]]\ncentre = [0.02, 0.6]\nradius = 0.03\n");
-  const Result both = run("check-table " + path);
-  EXPECT_EQ(both.code, 0) << both.out;
-  EXPECT_NE(both.out.find("pinball: warning: " + path + ":"), std::string::npos) << both.out;
-  EXPECT_NE(both.out.find(": post[0] overlaps wall[0]"), std::string::npos) << both.out;
+  EXPECT_TRUE(exits_saying(run("check-table " + path), 0,
+                           {"pinball: warning: " + path + ":", ": post[0] overlaps wall[0]"}));
   const Result out = pinball_test::run_cmd(
       std::string(PINBALL_BINARY) + " check-table " + path + " 2>/dev/null", false);
-  EXPECT_EQ(out.code, 0);
+  EXPECT_TRUE(exits_saying(out, 0, {"ok: table 'single'"}));
   EXPECT_EQ(out.out.find("pinball: warning"), std::string::npos) << "stderr only: " << out.out;
-  EXPECT_NE(out.out.find("ok: table 'single'"), std::string::npos) << out.out;
 
   const Result strict = run("check-table --strict " + path);
-  EXPECT_EQ(strict.code, 2) << strict.out;
-  EXPECT_NE(strict.out.find("pinball: warning: "), std::string::npos) << strict.out;
-  EXPECT_NE(strict.out.find("pinball: error: " + path + ": 1 warning, and --strict"),
-            std::string::npos)
-      << strict.out;
+  EXPECT_TRUE(exits_saying(
+      strict, 2, {"pinball: warning: ", "pinball: error: " + path + ": 1 warning, and --strict"}));
   EXPECT_EQ(strict.out.find("ok: table"), std::string::npos) << strict.out;
 
   const Result clean = run("check-table --strict " + kTables + "/single.toml");
-  EXPECT_EQ(clean.code, 0) << clean.out;
+  EXPECT_TRUE(exits_saying(clean, 0, {}));
   EXPECT_EQ(clean.out.find("warning"), std::string::npos) << clean.out;
 }
 
@@ -157,12 +144,9 @@ TEST(Cli, CheckTableRefusesATableOnWhichNoBallCanDrain) {
   // A post across the shooter lane: the launched ball can never leave it.
   const std::string path =
       single_table_with("blocked_lane.toml", "\n[[post]]\ncentre = [0.495, 0.4]\nradius = 0.005\n");
-  const Result r = run("check-table " + path);
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("pinball: error: " + path + ":"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("no ball can reach the drain from the launcher"), std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("post[0]"), std::string::npos) << r.out;
+  EXPECT_TRUE(exits_saying(run("check-table " + path), 2,
+                           {"pinball: error: " + path + ":",
+                            "no ball can reach the drain from the launcher", "post[0]"}));
 }
 
 TEST(Cli, HelpDescribesEveryCommandAndOption) {
