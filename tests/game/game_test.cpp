@@ -8,10 +8,12 @@
 #include <cmath>
 
 #include "../test_tables.hpp"
+#include "game_support.hpp"
 
 namespace pinball {
 namespace {
 
+using testing_support::launched;
 using testing_support::shipped;
 
 // Fires the ball straight at obstacle `o` from just below it, so it hits once.
@@ -39,8 +41,7 @@ TEST(Game, HittingTheTargetScoresItsPointsAndEmitsAnEvent) {
 
 TEST(Game, AllThreeTargetsPayTheBonusOnceThenTheGroupResets) {
   const TableSpec t = load_table(shipped("composite"));
-  Game g(t, 1, 1);
-  g.launch();
+  Game g = launched(t);
   ASSERT_EQ(g.group_count(), 1);
   ASSERT_EQ(g.group_size(0), 3);
   for (int i = 0; i < 3; ++i) {
@@ -74,8 +75,7 @@ void strike(Game& g, int o) {
 
 TEST(Game, ASequentialGroupPaysForStrikesInItsOrder) {
   const TableSpec t = sequential("[\"right\", \"left\", \"middle\"]");
-  Game g(t, 1, 1);
-  g.launch();
+  Game g = launched(t);
   strike(g, 2);  // right
   EXPECT_EQ(g.group_progress(0), 0b100u);
   strike(g, 0);  // left
@@ -88,8 +88,7 @@ TEST(Game, ASequentialGroupPaysForStrikesInItsOrder) {
 
 TEST(Game, AStrikeOutOfOrderScoresItsPointsButLeavesTheProgressAsItIs) {
   const TableSpec t = sequential();  // left, middle, right
-  Game g(t, 1, 1);
-  g.launch();
+  Game g = launched(t);
   strike(g, 2);  // right first: out of order
   EXPECT_EQ(g.score(), 2) << "it still scores its own points";
   EXPECT_EQ(count(g, EventKind::kHit), 1);
@@ -122,8 +121,7 @@ TEST(Game, AdvancesBonusIsWhatAStrikeDoesToTheProgress) {
                              load_table(shipped("composite"))}) {
     for (std::uint32_t progress = 0; progress < 8; ++progress) {
       for (int o = 0; o < 3; ++o) {
-        Game g(t, 1, 1);
-        g.launch();
+        Game g = launched(t);
         Game::State s = g.snapshot();
         s.progress[0] = progress;
         g.restore(s);
@@ -203,8 +201,7 @@ TEST(Game, ThreeBallsThenGameOverAndBallScoresSumToScore) {
 
 TEST(Game, FlipperStrikeIsAnEvent) {
   const TableSpec t = load_table(shipped("single"));
-  Game g(t, 1, 1);
-  g.launch();
+  Game g = launched(t);
   const FlipperSpec& f = t.flippers[kLeft];
   const Vec2 axis(std::cos(f.rest_angle), std::sin(f.rest_angle));
   g.world().place_ball(

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_tables.hpp"
+#include "game_support.hpp"
 #include "pinball/game/game.hpp"
 
 namespace pinball {
@@ -290,9 +291,7 @@ TEST(Rules, NudgesSpacedOutNeverWarn) {
 }
 
 TEST(Rules, TablesWithoutNudgeIgnoreIt) {
-  const TableSpec t = load_table(shipped("single"));
-  Game g(t, 1, 1);
-  g.launch();
+  Game g = testing_support::launched(testing_support::single());
   const Vec2 v = g.world().ball_velocity();
   g.nudge(0);
   EXPECT_EQ(g.world().ball_velocity(), v);
