@@ -14,7 +14,9 @@
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
+#include "../test_files.hpp"
 #include "pinball/rl/agent_file.hpp"
 
 namespace pinball_test {
@@ -38,20 +40,36 @@ inline Result run_cmd(const std::string& cmd, bool merge_stderr = true) {
   return r;
 }
 
+// Whether `r` exited with `code` and its output says each of `words`; what was not so, and the
+// output, otherwise.
+inline ::testing::AssertionResult exits_saying(const Result& r, int code,
+                                               const std::vector<std::string>& words) {
+  std::string wrong;
+  if (r.code != code) wrong += "exit " + std::to_string(r.code) + ", not " + std::to_string(code);
+  for (const std::string& w : words) {
+    if (r.out.find(w) == std::string::npos)
+      wrong += (wrong.empty() ? "" : "; ") + ("no '" + w + "'");
+  }
+  if (wrong.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << wrong << " in:\n" << r.out;
+}
+
 // `pinball ARGS` through the shell (so ARGS may hold redirections and env).
 inline Result run(const std::string& args) {
   return run_cmd(std::string(PINBALL_BINARY) + " " + args);
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // A fresh folder `base`_XXXXXX under `parent` (the test's temporary folder by default).
 inline std::string make_temp_dir(const std::string& base, const std::string& parent = "") {
   std::string t = (parent.empty() ? ::testing::TempDir() : parent) + "/" + base + "_XXXXXX";
   return std::string(mkdtemp(t.data()));
+}
+
+// A folder of this test process's own for the files of the CLI tests, made at its first use
+// (a test that writes there names its files apart from the others').
+inline const std::string& scratch_dir() {
+  static const std::string d = make_temp_dir("pinball_cli");
+  return d;
 }
 
 // Polls `reached` (every millisecond) until it is true or `seconds` have passed; returns

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <string>
@@ -36,17 +35,10 @@ TEST(InvariantChecker, SeesAPathThroughAWallAnArcAnObstacleAGateAndAFlipper) {
   gate.one_way = true;  // stops a ball on its left (above it), lets one from below through
   t.walls.push_back(inner);
   t.walls.push_back(gate);
-  ArcSpec arc;
-  arc.centre = Vec2(0.5, 0.75);
-  arc.radius = 0.1;
-  arc.start = 0;
-  arc.end = kPi;  // the upper half circle
+  ArcSpec arc = testing_support::make_arc(Vec2(0.5, 0.75), 0.1, 0, kPi);  // the upper half
   arc.thickness = 0.006;
   t.arcs.push_back(arc);
-  ObstacleSpec post;
-  post.centre = Vec2(0.15, 0.8);
-  post.radius = 0.01;
-  t.obstacles.push_back(post);
+  t.obstacles.push_back(testing_support::make_obstacle(Vec2(0.15, 0.8), 0.01));
   World w(t, 1);
   InvariantChecker c(w);
   // Through each of them.
@@ -184,11 +176,7 @@ TEST(ArcSlide, FastBallsOnTheInsideOfTheTopArcNeverLeave) {
 // the curved wall further on, is stopped by it (it used to get no hit at all).
 TEST(ArcSlide, BallLeavingTheNearestPointIntoTheCurvedWallIsStopped) {
   TableSpec t = testing_support::open_box();
-  ArcSpec arc;
-  arc.centre = Vec2(0.5, 0.5);
-  arc.radius = 0.2;
-  arc.start = 0;
-  arc.end = kPi;
+  ArcSpec arc = testing_support::make_arc(Vec2(0.5, 0.5), 0.2, 0, kPi);
   arc.thickness = 0.004;
   t.arcs.push_back(arc);
   World w(t, 1);
@@ -217,11 +205,8 @@ TEST(Energy, NeverGrowsAtTheCoarsestStepAndStrongestGravity) {
   TableSpec t = testing_support::walled_box(1.0, 0.0, 100.0);  // elastic walls, g = 100
   t.time_step = 0.01;
   t.jitter = deg_to_rad(1.0);
-  ObstacleSpec post;  // something round to bounce off at odd angles
-  post.centre = Vec2(0.4, 0.3);
-  post.radius = 0.05;
-  post.restitution = 1.0;
-  t.obstacles.push_back(post);
+  // Something round to bounce off at odd angles.
+  t.obstacles.push_back(testing_support::make_obstacle(Vec2(0.4, 0.3), 0.05, 1.0));
   World w(t, 3);
   InvariantChecker c(w);
   w.place_ball(Vec2(0.25, 0.5), Vec2(3, 10));
@@ -420,12 +405,8 @@ TEST(FullRing, IsSolidInEveryDirection) {
 
 TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
   TableSpec t = testing_support::walled_box(0.5, 0.0, 1.11);
-  ArcSpec ring;
-  ring.centre = Vec2(0.5, 0.5);
-  ring.radius = 0.1;
-  ring.start = deg_to_rad(225.0);
-  ring.end = ring.start + 2 * kPi;
-  t.arcs.push_back(ring);
+  const double start = deg_to_rad(225.0);
+  t.arcs.push_back(testing_support::make_arc(Vec2(0.5, 0.5), 0.1, start, start + 2 * kPi));
   for (bool open : {false, true}) {
     World w(t, 1);
     WorldTesting::set_open_flight(w, open);
@@ -452,6 +433,34 @@ TEST(FullRing, BallsDroppedOntoItNeverSinkIn) {
 // the left or up the table, the direction changing from one burst to the next. The World
 // applies a nudge as the Game does, with no tilt.
 class Hostile : public ::testing::TestWithParam<std::string> {};
+
+// What EveryStepAndPressIsClean's seeded balls did on each hostile table in the optimised build
+// (120 balls a table, 4 at the 10 us step): the steps they played, the nudges given, and how
+// many drained, timed out and were stuck. A new table in tests/physics/hostile/ needs its line
+// here (the test prints the figures when it has none).
+struct HostileFigures {
+  std::int64_t steps, nudges;
+  int drained, timed_out, stuck;
+};
+const std::map<std::string, HostileFigures> kHostileFigures = {
+    {"bumper-cluster", {867769, 0, 119, 1, 0}},
+    {"coarse-step", {71367, 0, 120, 0, 0}},
+    {"dome", {1033127, 0, 91, 29, 0}},
+    {"drop-inlanes", {1682898, 0, 104, 16, 0}},
+    {"fast-flippers", {317645, 0, 120, 0, 0}},
+    {"fine-step", {952698, 0, 3, 1, 0}},
+    {"full-ring", {92880, 0, 120, 0, 0}},
+    {"heavy-elastic", {19311, 0, 120, 0, 0}},
+    {"huge-ball", {1305624, 0, 61, 59, 0}},
+    {"kick-20-thin", {394730, 0, 120, 0, 0}},
+    {"long-flipper", {287349, 0, 120, 0, 0}},
+    {"nudge-flippers", {1095328, 2787, 102, 18, 0}},
+    {"plunger-50-thin", {1083489, 0, 87, 33, 0}},
+    {"thin-walls-50", {1362233, 0, 80, 40, 0}},
+    {"tiny-ball-coarse-step", {126782, 0, 119, 1, 0}},
+    {"tiny-ball-fast", {26342, 0, 120, 0, 0}},
+    {"wedges", {1451939, 0, 86, 34, 0}},
+};
 
 TEST_P(Hostile, EveryStepAndPressIsClean) {
   const std::string path = std::string(PINBALL_HOSTILE_DIR) + "/" + GetParam() + ".toml";
@@ -513,14 +522,25 @@ TEST_P(Hostile, EveryStepAndPressIsClean) {
     }
     ends[static_cast<int>(w.ball_end())]++;
   }
+  // Every ball ended in the table's own ways: drained, timed out or stuck, never escaped.
+  const int drained = ends[static_cast<int>(BallEnd::kDrained)];
+  const int timed_out = ends[static_cast<int>(BallEnd::kTimeout)];
+  const int stuck = ends[static_cast<int>(BallEnd::kStuck)];
   EXPECT_EQ(ends[static_cast<int>(BallEnd::kEscaped)], 0);
+  EXPECT_EQ(drained + timed_out + stuck, balls) << GetParam();
   if (n > 0) {
     EXPECT_GT(nudged, 0) << GetParam() << ": no ball was nudged";
   }
-  std::cout << "[ info ] " << GetParam() << ": " << balls << " balls, " << steps << " steps";
-  if (n > 0) std::cout << ", " << nudged << " nudges";
-  std::cout << ": drain " << ends[1] << ", timeout " << ends[2] << ", stuck " << ends[3]
-            << ", escaped 0\n";
+  if (!pinball_test::kExactFigures) return;
+  const auto want = kHostileFigures.find(GetParam());
+  ASSERT_NE(want, kHostileFigures.end())
+      << GetParam() << ": no figures in kHostileFigures; these balls gave {" << steps << ", "
+      << nudged << ", " << drained << ", " << timed_out << ", " << stuck << "}";
+  EXPECT_EQ(steps, want->second.steps) << GetParam();
+  EXPECT_EQ(nudged, want->second.nudges) << GetParam();
+  EXPECT_EQ(drained, want->second.drained) << GetParam();
+  EXPECT_EQ(timed_out, want->second.timed_out) << GetParam();
+  EXPECT_EQ(stuck, want->second.stuck) << GetParam();
 }
 
 // Found by `pinball soak` over the hostile tables (issue 28) and fixed in the World: a struck
