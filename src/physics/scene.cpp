@@ -267,15 +267,13 @@ void WorldTesting::loosen_clearance(World& w, double metres) {
   for (float& a : grid->all) a += static_cast<float>(metres);
   for (ClearRest& c : grid->rest) c.others += static_cast<float>(metres);
   scene->use_clearance(std::move(grid));
-  w.scene_ = std::move(scene);
-  w.spec_ = &w.scene_->spec;
+  w.use_scene(std::move(scene));
 }
 
 void WorldTesting::loosen_flipper_reach(World& w, double metres) {
   auto scene = std::make_shared<StaticScene>(*w.scene_);
   for (double& g : scene->flipper_grown) g -= metres;
-  w.scene_ = std::move(scene);
-  w.spec_ = &w.scene_->spec;
+  w.use_scene(std::move(scene));
 }
 
 }  // namespace pinball

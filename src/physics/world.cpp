@@ -45,23 +45,10 @@ const char* to_string(BallEnd e) {
   return kNames[e];
 }
 
-World::World(const TableSpec& spec, std::uint64_t seed)
-    : scene_(StaticScene::make(spec)), spec_(&scene_->spec) {
+World::World(const TableSpec& spec, std::uint64_t seed) {
+  use_scene(StaticScene::make(spec));
   s_.rng.reseed(seed);
   const StaticScene& sc = *scene_;
-  const TableSpec& t = sc.spec;
-  k_ = StepConstants{t.time_step,
-                     t.gravity,
-                     t.ball_radius,
-                     t.rest_speed,
-                     t.jitter,
-                     t.drain_y,
-                     t.width,
-                     t.height,
-                     t.stuck_distance,
-                     t.stuck_time,
-                     !sc.sensors.empty(),
-                     !sc.drop_shapes.empty()};
   s_.time_limit = sc.spec.max_ball_time;
   s_.drop_up.assign(sc.drop_shapes.size(), 1);
   s_.sensor_inside.assign(sc.sensors.size(), 0);
@@ -73,6 +60,32 @@ World::World(const TableSpec& spec, std::uint64_t seed)
 }
 
 World::~World() = default;
+
+void World::use_scene(std::shared_ptr<const StaticScene> scene) {
+  scene_ = std::move(scene);
+  const StaticScene& sc = *scene_;
+  const TableSpec& t = sc.spec;
+  spec_ = &t;
+  k_ = StepConstants{t.time_step,
+                     t.gravity,
+                     t.ball_radius,
+                     t.rest_speed,
+                     t.jitter,
+                     t.drain_y,
+                     t.width,
+                     t.height,
+                     t.stuck_distance,
+                     t.stuck_time,
+                     !sc.sensors.empty(),
+                     !sc.drop_shapes.empty(),
+                     sc.clear_origin,
+                     sc.inv_clear_cell,
+                     sc.clear_wd,
+                     sc.clear_rowsd,
+                     sc.clear_w,
+                     sc.clear_all,
+                     sc.clear_rest};
+}
 
 const std::vector<Body>& World::bodies() const {
   return scene_->bodies;
@@ -126,18 +139,17 @@ inline bool World::flipper_beyond(int side, const Sweep& sw) const {
 
 inline int World::static_reach(const Sweep& sw) const {
   if (!open_flight_) return kAny;
-  const StaticScene& sc = *scene_;
-  const double fx = (s_.p.x() - sc.clear_origin.x()) * sc.inv_clear_cell;
-  const double fy = (s_.p.y() - sc.clear_origin.y()) * sc.inv_clear_cell;
+  const double fx = (s_.p.x() - k_.clear_origin.x()) * k_.inv_clear_cell;
+  const double fy = (s_.p.y() - k_.clear_origin.y()) * k_.inv_clear_cell;
   // Outside the grid (or not a number): no bound, search in full.
-  if (!(fx >= 0 && fy >= 0 && fx < sc.clear_wd && fy < sc.clear_rowsd)) return kAny;
+  if (!(fx >= 0 && fy >= 0 && fx < k_.clear_wd && fy < k_.clear_rowsd)) return kAny;
   const std::size_t j =
-      static_cast<std::size_t>(static_cast<int>(fy)) * static_cast<std::size_t>(sc.clear_w) +
+      static_cast<std::size_t>(static_cast<int>(fy)) * static_cast<std::size_t>(k_.clear_w) +
       static_cast<std::size_t>(static_cast<int>(fx));
   const double len2 = sw.u.squaredNorm() * (sw.t_max * sw.t_max);
-  const double all = sc.clear_all[j];
+  const double all = k_.clear_all[j];
   if (len2 < all * all) return kNone;
-  const ClearRest& c = sc.clear_rest[j];
+  const ClearRest& c = k_.clear_rest[j];
   if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
   return kAny;
 }

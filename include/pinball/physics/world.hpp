@@ -52,6 +52,7 @@ struct PathPoint {
 };
 
 struct StaticScene;   // the table as made once (src/physics/scene.hpp)
+struct ClearRest;     // a cell of its clearance grid
 struct WorldTesting;  // the physics tests' hooks (src/physics/scene.hpp)
 
 // An axis-aligned box (touching counts as meeting).
@@ -261,8 +262,11 @@ class World {
   inline bool flipper_beyond(int side, const Sweep& sw) const;
   inline Vec2 flipper_axis(int side, double angle) const;
 
+  // Takes `scene` as this World's, and what it keeps of it by value (spec_, k_): the one place
+  // they are set (the constructor, and the tests' hooks that swap the scene).
+  void use_scene(std::shared_ptr<const StaticScene> scene);
   std::shared_ptr<const StaticScene> scene_;
-  const TableSpec* spec_;  // scene_'s table (copies of a World share the scene)
+  const TableSpec* spec_ = nullptr;  // scene_'s table (copies of a World share the scene)
   // The table's few numbers that every step reads, copied here once from the scene: read
   // through scene_ each costs a load more than a member does (about 1.5% of a step's
   // instructions, BM_PhysicsStep). Never written after construction.
@@ -270,8 +274,14 @@ class World {
     double time_step, gravity, ball_radius, rest_speed, jitter;
     double drain_y, width, height, stuck_distance, stuck_time;
     bool sensors, drops;  // whether the table has any rollover sensors, any drop targets
+    // The clearance grid (static_reach, every step), as the scene has it.
+    Vec2 clear_origin;
+    double inv_clear_cell, clear_wd, clear_rowsd;
+    int clear_w;
+    const float* clear_all;
+    const ClearRest* clear_rest;
   };
-  StepConstants k_;
+  StepConstants k_{};
   State s_;
   // Derived from the state (restore() recomputes them). Each flipper's pose as it stands (at
   // s_.angle), and whether either stands short (flipper_short: set where an angle changes,
