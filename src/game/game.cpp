@@ -169,6 +169,20 @@ bool Game::ball_save_on() const {
          world_.ball_time() < table().rules.ball_save;
 }
 
+void Game::apply(const Input& in) {
+  switch (in.kind) {
+    case Input::Kind::kLaunch:
+      launch(in.strength);
+      break;
+    case Input::Kind::kFlipper:
+      press(in.arg, in.on);
+      break;
+    case Input::Kind::kNudge:
+      nudge(in.arg);
+      break;
+  }
+}
+
 void Game::log_input(Input::Kind kind, int arg, bool on, double strength) {
   if (input_log_) input_log_->push_back(Input{r_.ticks, kind, arg, on, strength});
 }

@@ -320,18 +320,8 @@ void ReplayPlayer::apply_inputs() {
   const std::uint64_t now = game_.ticks();
   while (next_ < r_.inputs.size() && r_.inputs[next_].tick <= now && !done_) {
     const Input& in = r_.inputs[next_++];
-    switch (in.kind) {
-      case Input::Kind::kLaunch:
-        game_.launch(in.strength);
-        launched_ = true;
-        break;
-      case Input::Kind::kFlipper:
-        game_.press(in.arg, in.on);
-        break;
-      case Input::Kind::kNudge:
-        game_.nudge(in.arg);
-        break;
-    }
+    game_.apply(in);
+    if (in.kind == Input::Kind::kLaunch) launched_ = true;
     if (launched_ && !game_.ball_in_play()) done_ = true;  // a strike ended the ball
   }
   // Nothing left to do: a replay with no launch, or inputs that ran out before a launch.

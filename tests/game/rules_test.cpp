@@ -439,23 +439,11 @@ TEST(Rules, ReplayingTheInputsByTickGivesTheSameGameBitForBit) {
     Game g(arcade(), 99, 1);
     g.set_input_log(record);
     std::size_t next = 0;
-    auto apply = [&](const Input& in) {
-      switch (in.kind) {
-        case Input::Kind::kLaunch:
-          g.launch(in.strength);
-          break;
-        case Input::Kind::kFlipper:
-          g.press(in.arg, in.on);
-          break;
-        case Input::Kind::kNudge:
-          g.nudge(in.arg);
-          break;
-      }
-    };
     if (!replay) g.launch(0.31);
     for (int i = 0; i < 20000 && !g.game_over(); ++i) {
       if (replay) {
-        while (next < replay->size() && (*replay)[next].tick == g.ticks()) apply((*replay)[next++]);
+        while (next < replay->size() && (*replay)[next].tick == g.ticks())
+          g.apply((*replay)[next++]);
       } else if (g.ball_in_play()) {
         if (i % 211 == 13) g.press(kLeft, true);
         if (i % 211 == 40) g.press(kLeft, false);

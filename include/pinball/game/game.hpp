@@ -80,6 +80,8 @@ class Game {
   // the ball to the right, 1 (the right key) to the left, 2 (the up key) up the table. Nudges
   // in quick succession give tilt warnings, and too many tilt the ball.
   void nudge(int direction);
+  // An input as logged (input_log): the launch, press or nudge it records (replays).
+  void apply(const Input& in);
   // One fixed physics step; scores contacts and rollovers, ends the ball on drain/timeout/stuck
   // (or gives it back, while the ball saver is on).
   void step();
