@@ -41,24 +41,18 @@ FrameRenderer::FrameRenderer(const TableSpec& table, int width, int height, bool
   renderer_.set_table_only(!hud);
   height_ = height;
   width_ = width > 0 ? width : view::natural_width(table, height, !hud);
-  surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_);
-  if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(surface_);
-    surface_ = nullptr;
+  surface_.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_, height_));
+  if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {
     throw UserError("cannot create a " + std::to_string(width_) + "x" + std::to_string(height_) +
                     " image");
   }
 }
 
-FrameRenderer::~FrameRenderer() {
-  if (surface_) cairo_surface_destroy(surface_);
-}
-
 void FrameRenderer::draw(const Game& game, std::uint8_t* out) {
   session_->show_game(game);
-  renderer_.draw(surface_, *session_, view::FrameStats{});
-  const unsigned char* data = cairo_image_surface_get_data(surface_);
-  const int stride = cairo_image_surface_get_stride(surface_);
+  renderer_.draw(surface_.get(), *session_, view::FrameStats{});
+  const unsigned char* data = cairo_image_surface_get_data(surface_.get());
+  const int stride = cairo_image_surface_get_stride(surface_.get());
   for (int y = 0; y < height_; ++y) {
     const auto* row =
         reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "pinball/game/game.hpp"
+#include "pinball/view/cairo_ptr.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
 
@@ -20,9 +21,6 @@ class FrameRenderer {
   // HUD, or of the table alone). `hud` false: the table alone, no HUD strip, key footer or
   // texts over the playfield (view::Renderer::set_table_only). Throws UserError.
   FrameRenderer(const TableSpec& table, int width, int height, bool hud = true);
-  ~FrameRenderer();
-  FrameRenderer(const FrameRenderer&) = delete;
-  FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -32,7 +30,7 @@ class FrameRenderer {
  private:
   std::unique_ptr<view::Session> session_;
   view::Renderer renderer_;
-  cairo_surface_t* surface_ = nullptr;
+  view::SurfacePtr surface_;
   int width_ = 0, height_ = 0;
 };
 
