@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -105,23 +106,27 @@ pinball::ScoreRecord rec(const std::string& player, std::int64_t score) {
 const std::string kRun =
     " --agent q --table single --seed 7 --block 500 --checkpoint-every 100 --set nvx=3 --set "
     "nvy=3 --set nx=5 --set ny=5";
-// Long enough that a kill lands mid-run (about 1 s of training in the optimised build, 2 to 3
-// under the sanitizers with a third of the balls), short enough for the suite.
+// Short enough for the suite (about 0.4 s of training in the optimised build on the project's
+// machine, 2 to 3 s under the sanitizers with a third of the balls); the kill moments are
+// drawn within the time the whole run took here (whole_run_seconds).
 const std::int64_t kBalls = pinball_test::cases(3000);
 
 pinball::TableSpec single() {
   return pinball::load_table(std::string(PINBALL_TABLES_DIR) + "/single.toml");
 }
 
-// The uninterrupted run, once for the tests below.
+// The uninterrupted run, once for the tests below, and how long it took (wall seconds).
+double whole_seconds = 0;
 const std::string& whole_run(std::string* curve = nullptr) {
   static std::string dir = temp_dir("whole");
   static std::string agent = [] {
     const std::string log = dir + "/whole.log";
+    const auto start = std::chrono::steady_clock::now();
     const pid_t pid = spawn("train --balls " + std::to_string(kBalls) + " --save " + dir +
                                 "/whole.agent --curve " + dir + "/whole.csv" + kRun,
                             log);
     const int status = wait_for(pid, 600);
+    whole_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
     return slurp(dir + "/whole.agent");
   }();
@@ -155,7 +160,11 @@ TEST(TrainFault, SigkillAtRandomMomentsLeavesTheLastCheckpointAndResumeEqualsThe
     if (round == 0) {
       ASSERT_TRUE(wait_until_exists(agent, 60)) << slurp(dir + "/run.log");
     }
-    const int ms = std::uniform_int_distribution<int>(20, 400)(rng);
+    // Within the first 60% of the time the whole run took (the first kill comes after the
+    // first checkpoint, 100 balls of 3,000 in): it lands mid-run on a fast machine or a slow one.
+    const int span = static_cast<int>(whole_seconds * 1000);
+    const int ms =
+        std::uniform_int_distribution<int>(std::max(2, span / 20), std::max(5, span * 3 / 5))(rng);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     kill(pid, SIGKILL);
     int status = 0;
