@@ -160,7 +160,9 @@ add_library(pinball_physics
   src/physics/table_resolve.cpp
   src/physics/table_sections.cpp
   src/physics/table_paths.cpp
-  src/physics/world.cpp)
+  src/physics/world.cpp
+    src/physics/world_balls.cpp
+    src/physics/world_state.cpp)
 # Where an installed binary finds the tables (tables_dir()): the path from CMAKE_INSTALL_BINDIR
 # to CMAKE_INSTALL_DATADIR/PINBALL_DATA_NAME/tables, so -DCMAKE_INSTALL_DATADIR=share/games
 # (or any other) still finds them; a full path when DATADIR is one. One file's definitions,

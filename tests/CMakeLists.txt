@@ -30,7 +30,8 @@ pinball_test(core_test core/rng_test.cpp core/stats_test.cpp core/file_test.cpp
              core/stop_signals_test.cpp core/zeroed_test.cpp core/text_test.cpp)
 set(physics_tests physics/toi_test.cpp physics/world_test.cpp physics/property_test.cpp
                   physics/stress_test.cpp physics/crossing_test.cpp physics/table_check_test.cpp
-                  physics/flipper_push_test.cpp)
+                  physics/flipper_push_test.cpp
+                  physics/multiball_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/table_loader_test.cpp)
   list(APPEND physics_tests physics/table_loader_test.cpp)
 endif()

@@ -162,10 +162,12 @@ InvariantChecker::~InvariantChecker() {
 
 void InvariantChecker::restart() {
   log_.clear();
-  have_last_ = false;
-  if (world_.has_ball()) {
-    last_ = PathPoint{world_.ball_position(), {world_.flipper_angle(0), world_.flipper_angle(1)}};
-    have_last_ = true;
+  lasts_.clear();
+  have_.clear();
+  angles_ = {world_.flipper_angle(0), world_.flipper_angle(1)};
+  for (int i = 0; i < world_.ball_count(); ++i) {
+    lasts_.push_back(PathPoint{world_.ball_position(i), angles_, false, i});
+    have_.push_back(true);
   }
   energy_ = energy();
   supplied_ = world_.energy_supplied();
@@ -173,17 +175,58 @@ void InvariantChecker::restart() {
 }
 
 double InvariantChecker::energy() const {
-  const Vec2& v = world_.ball_velocity();
-  return 0.5 * v.squaredNorm() + world_.table().gravity * world_.ball_position().y();
+  double e = 0;
+  for (int i = 0; i < world_.ball_count(); ++i) {
+    const Vec2& v = world_.ball_velocity(i);
+    e += 0.5 * v.squaredNorm() + world_.table().gravity * world_.ball_position(i).y();
+  }
+  return e;
+}
+
+void InvariantChecker::note_point(const PathPoint& pt, std::optional<std::string>& bad) {
+  const auto i = static_cast<std::size_t>(pt.ball);
+  if (pt.gone) {  // the ball left the table: the ones after it move down
+    if (i < lasts_.size()) {
+      lasts_.erase(lasts_.begin() + pt.ball);
+      have_.erase(have_.begin() + pt.ball);
+    }
+    return;
+  }
+  if (i >= lasts_.size()) {
+    lasts_.resize(i + 1);
+    have_.resize(i + 1, false);
+  }
+  if (!bad && have_[i] && !pt.start) bad = check_piece(lasts_[i], pt);
+  if (!bad && lasts_.size() > 1) bad = piece_through_balls(pt.ball, have_[i] ? lasts_[i] : pt, pt);
+  lasts_[i] = pt;
+  have_[i] = true;
+  angles_ = pt.angle;
+}
+
+std::optional<std::string> InvariantChecker::piece_through_balls(int ball, const PathPoint& a,
+                                                                 const PathPoint& b) const {
+  const double r = world_.table().ball_radius;
+  for (std::size_t j = 0; j < lasts_.size(); ++j) {
+    if (static_cast<int>(j) == ball || !have_[j]) continue;
+    const Vec2& q = lasts_[j].p;
+    // A legal path keeps the centres 2 r apart; one within 1.5 r went into the other ball.
+    if (!b.start && (nearest_on(a.p, b.p, q) - q).norm() < 1.5 * r) {
+      return path_text(a, b) + " of ball " + std::to_string(ball) + " went through ball " +
+             std::to_string(j) + fmt(" at (%.6f, %.6f)", q.x(), q.y());
+    }
+    if (b.angle != angles_) {
+      // A flipper turned (ball `ball` standing at b): not through ball j, standing at q.
+      if (auto e = piece_through_flippers(PathPoint{q, angles_}, PathPoint{q, b.angle})) {
+        return *e + " (ball " + std::to_string(j) + ")";
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> InvariantChecker::check() {
   std::optional<std::string> bad;
-  for (const PathPoint& pt : log_) {
-    if (!bad && have_last_ && !pt.start) bad = check_piece(last_, pt);
-    last_ = pt;
-    have_last_ = true;
-  }
+  for (const PathPoint& pt : log_) note_point(pt, bad);
   log_.clear();
   if (!bad) bad = check_state();
   if (!bad) bad = check_flippers();
@@ -206,11 +249,14 @@ std::optional<std::string> InvariantChecker::check() {
   return bad;
 }
 
-double InvariantChecker::clearance_but(int side) const {
+double InvariantChecker::clearance_but(int side, int ball) const {
   const World& w = world_;
   const TableSpec& t = w.table();
-  const Vec2& p = w.ball_position();
+  const Vec2& p = w.ball_position(ball);
   double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < w.ball_count(); ++j) {
+    if (j != ball) best = std::min(best, (p - w.ball_position(j)).norm() - t.ball_radius);
+  }
   for (const Shape& sh : w.static_shapes()) {
     if (!sh.one_way) best = std::min(best, signed_distance(p, sh));
   }
@@ -237,8 +283,18 @@ std::optional<std::string> InvariantChecker::check_flippers() {
     const double target = w.flipper_up(s) ? f.up_angle : f.rest_angle;
     const double at = w.flipper_angle(s);
     if (at == target) continue;
-    // Stopped short: only a ball it cannot move (held against another solid) may stop it.
-    const double gap = clearance_but(s);
+    // Stopped short: only a ball it cannot move (held against another solid) may stop it. With
+    // several balls, the one nearest the flipper is the one it met.
+    int ball = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < w.ball_count(); ++i) {
+      const double d = flipper_distance(w.ball_position(i), f.pivot, f.length, f.base_radius,
+                                        f.tip_radius, at, nullptr);
+      if (d < nearest) nearest = d, ball = i;
+    }
+    // A ball held in a saucer is held by it: a flipper may stop against it.
+    if (w.ball_held(ball)) continue;
+    const double gap = clearance_but(s, ball);
     if (gap > kPinTolerance) {
       return std::string("the ") + side_name(s) + " flipper stopped at " +
              fmt("%.3f deg, short of %.3f deg, against a free ball (%.3f mm from any other solid)",
@@ -250,8 +306,25 @@ std::optional<std::string> InvariantChecker::check_flippers() {
 
 std::optional<std::string> InvariantChecker::check_state() const {
   const World& w = world_;
-  const Vec2& p = w.ball_position();
-  const Vec2& v = w.ball_velocity();
+  const int n = w.ball_count();
+  const double r2 = 2 * w.table().ball_radius - kOverlapTolerance;
+  for (int i = 0; i < n; ++i) {
+    if (auto e = check_ball(i)) return n > 1 ? "ball " + std::to_string(i) + ": " + *e : *e;
+    for (int j = i + 1; j < n && w.ball_in_play(); ++j) {
+      const double d = (w.ball_position(i) - w.ball_position(j)).norm();
+      if (d < r2) {
+        return "balls " + std::to_string(i) + " and " + std::to_string(j) + " overlap by " +
+               fmt("%.6f mm", (2 * w.table().ball_radius - d) * 1e3);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> InvariantChecker::check_ball(int ball) const {
+  const World& w = world_;
+  const Vec2& p = w.ball_position(ball);
+  const Vec2& v = w.ball_velocity(ball);
   if (!w.has_ball()) return std::nullopt;
   if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(v.x()) ||
       !std::isfinite(v.y())) {

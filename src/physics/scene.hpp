@@ -7,6 +7,8 @@
 // targets' shapes and the rollovers' circles. Immutable once made and shared (shared_ptr to
 // const) by every World of the table and every copy of a World; what changes is World::State.
 #include <array>
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,6 +28,22 @@ inline constexpr double kCellSlack = 1e-9;
 inline constexpr double kClearCap = 0.03;
 // ... and lowered by this margin, far above rounding.
 inline constexpr double kClearMargin = 1e-6;
+
+// A flipper's sweep (World::sweep_flipper, and sweep_balls with several balls).
+// While a struck ball flies ahead of its flipper, the flipper's remaining sweep is followed
+// in turns of this angle (radians): the ball moves, then the flipper catches up.
+const double kSweepSlice = deg_to_rad(1.0);
+// A strike that finds the flipper less than kStallTurn (radians) further on than the one before
+// makes no headway; after kMaxStalls of them in a row the ball is pinned (held against another
+// solid, it cannot be moved) and the flipper stops where it meets it. However a sweep goes, it
+// strikes at most kMaxStrikesPerSlice times per slice of it, and at least kMinStrikes.
+constexpr double kStallTurn = 1e-4;
+constexpr int kMaxStalls = 8;
+constexpr int kMaxStrikesPerSlice = 4;
+constexpr int kMinStrikes = 64;
+// carry() sends a struck ball this far (m) clear of the flipper's next pose: beyond the
+// contact slop, so that the next slice finds the flipper touching it only if it came back.
+constexpr double kCarryGap = 4 * kContactSlop;
 
 // Flipper `f` (body index `body`) at `angle`, for a ball of radius `ball_radius`.
 void make_flipper_pose(const FlipperSpec& f, int body, double ball_radius, double angle,
@@ -90,6 +108,23 @@ struct StaticScene {
   // Points clear_all / clear_rest at `grid`.
   void use_clearance(std::shared_ptr<const ClearGrid> grid);
 };
+
+// The same double bit for bit (== would take -0 for +0, whose sine differs in sign).
+inline bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+[[gnu::always_inline]] inline void World::note(bool start) {
+  if (k_.sensors) sense(start);
+  if (path_) path_->push_back(PathPoint{s_.p, s_.angle, start, cur_});
+}
+
+inline Vec2 World::flipper_axis(int side, double angle) const {
+  const FlipperSpec& f = scene_->spec.flippers[side];
+  if (same_bits(angle, f.rest_angle)) return scene_->rest_pose[side].axis;
+  if (same_bits(angle, f.up_angle)) return scene_->up_pose[side].axis;
+  return vec2(std::cos(angle), std::sin(angle));
+}
 
 // The hooks the physics tests use to reach inside a World (tests/physics): never in the game.
 struct WorldTesting {

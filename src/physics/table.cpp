@@ -82,6 +82,12 @@ std::uint64_t TableSpec::fingerprint() const {
     h.add(static_cast<std::uint64_t>(rules.skill_points)), h.add(rules.skill_window);
     h.add(rules.lane_change);
   }
+  for (const auto& k : saucers) {
+    for (double x :
+         {k.centre.x(), k.centre.y(), k.radius, k.max_speed, k.eject_angle, k.eject_speed})
+      h.add(x);
+  }
+  if (ball_restitution != 0.9) h.add(ball_restitution);
   if (nudge.speed != 0) {
     h.add(nudge.speed), h.add(nudge.window), h.add(static_cast<std::uint64_t>(nudge.warnings));
   }

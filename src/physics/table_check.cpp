@@ -199,6 +199,40 @@ void Checker::check_nudge() const {
            "has 1.5 s)");
 }
 
+// ---- errors: a saucer whose held ball would overlap a solid or meet a flipper ------------------
+
+// World holds a captured ball at the saucer's centre, still and solid; a ball there must be clear
+// of every solid (drop targets standing), and out of both flippers' reach in every pose, since a
+// held ball is neither struck nor pushed (docs/physics.md, "Saucers").
+void Checker::check_saucers() const {
+  const double r = t_.ball_radius;
+  for (std::size_t i = 0; i < t_.saucers.size(); ++i) {
+    const SaucerSpec& k = t_.saucers[i];
+    const toml::node* at = key_in(root_, "saucer", "centre");
+    if (const toml::node* e = nth(root_, "saucer", i)) {
+      if (e->as_table() && e->as_table()->get("centre")) at = e->as_table()->get("centre");
+    }
+    const std::string what =
+        "saucer[" + std::to_string(i) + "] '" + k.name + "' centre " + point_text(k.centre);
+    for (const Shape& s : shapes_) {
+      if (s.one_way) continue;
+      const double depth = r - signed_distance(k.centre, s);
+      if (depth > kLaunchTolerance) {
+        fail(at, what + ": a ball held there would be " + mm(depth) + " inside " +
+                     described(element(s.body)) + "; move the saucer clear of it");
+      }
+    }
+    for (int side = 0; side < 2; ++side) {
+      const FlipperSpec& f = t_.flippers[static_cast<std::size_t>(side)];
+      const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
+      if ((k.centre - f.pivot).norm() <= reach) {
+        fail(at, what + ": within the " + f.side +
+                     " flipper's reach (a held ball is never struck); move it up the table");
+      }
+    }
+  }
+}
+
 }  // namespace table_check
 
 void check_table_geometry(TableSpec& t, const toml::table& root) {

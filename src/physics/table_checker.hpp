@@ -139,6 +139,7 @@ class Checker {
     const bool filled = check_reachability(g);
     check_plunge(filled ? &g : nullptr);
     check_nudge();
+    check_saucers();
     warn_obstacle_overlaps();
     warn_drop_target_overlaps();
     for (int side = 0; side < 2; ++side) warn_flipper_sweep(side);
@@ -259,6 +260,7 @@ class Checker {
   void check_plunge(Grid* g);
   [[noreturn]] void fail_plunge(double speed, double farthest, double when, const char* end) const;
   void check_nudge() const;
+  void check_saucers() const;
   void warn_obstacle_overlaps();
   void warn_drop_target_overlaps();
   void warn_flipper_sweep(int side);

@@ -135,6 +135,7 @@ constexpr TableKey kTableKeys[] = {
 };
 constexpr TableKey kBallKeys[] = {
     number("radius", "m", value(0.0135), num(0.001), min_side(0.25), "ball radius"),
+    number("restitution", "", value(0.9), num(0), num(1), "ball on ball (multiball)"),
 };
 constexpr TableKey kWallKeys[] = {
     ranged(point("points", true, "the polyline's points", KeyType::kPoints), "at least 2 points"),
@@ -229,6 +230,14 @@ constexpr TableKey kRolloverKeys[] = {
     string("group", text(""), "its group"),
     string("label", text(""), "drawn beside it"),
 };
+constexpr TableKey kSaucerKeys[] = {
+    kName,
+    point("centre", true, "where a captured ball is held"),
+    number("radius", "m", value(0.012), num(0.001), min_side(0.25), "reach for the ball's centre"),
+    number("max_speed", "m/s", value(2.5), num(0.01), num(50), "a faster ball rolls over it"),
+    number("eject_deg", "degrees", value(90), num(-360), num(360), "direction of the kick out"),
+    number("eject_speed", "m/s", required(), num(0.01), num(20), "speed of the kick out"),
+};
 constexpr TableKey kLampKeys[] = {
     kName,
     point("centre", true, "centre"),
@@ -272,6 +281,7 @@ constexpr TableSection kSections[] = {
     {"drop_target", true, false, kDropTargetKeys},
     {"rollover", true, false, kRolloverKeys},
     {"lamp", true, false, kLampKeys},
+    {"saucer", true, false, kSaucerKeys},
     {"rules", false, false, kRulesKeys},
     {"nudge", false, false, kNudgeKeys},
 };

@@ -130,7 +130,10 @@ void read_table(const toml::table& root, const Reader& rd, TableSpec& t, Context
 
 // [ball], [[wall]] and [[arc]].
 void read_walls(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c) {
-  read_single(root, rd, c, "ball", [&](Section& s) { t.ball_radius = s.number("radius"); });
+  read_single(root, rd, c, "ball", [&](Section& s) {
+    t.ball_radius = s.number("radius");
+    t.ball_restitution = s.number("restitution");
+  });
   read_each(root, rd, c, "wall", [&](Section& s) {
     const std::string& w = s.where();
     WallSpec wall;
@@ -304,6 +307,16 @@ void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, const Co
     read_scoring(s, r);
     r.label = s.string("label");
     t.rollovers.push_back(std::move(r));
+  });
+  read_each(root, rd, c, "saucer", [&](Section& s) {
+    SaucerSpec k;
+    k.name = s.string("name");
+    k.centre = s.point("centre");
+    k.radius = s.number("radius");
+    k.max_speed = s.number("max_speed");
+    k.eject_angle = deg_to_rad(s.number("eject_deg"));
+    k.eject_speed = s.number("eject_speed");
+    t.saucers.push_back(std::move(k));
   });
   read_each(root, rd, c, "lamp", [&](Section& s) {
     LampSpec l;

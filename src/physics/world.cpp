@@ -23,20 +23,6 @@ constexpr int kMaxIterations = 12;
 // (m) from the circle the centre runs on; at most this many of them per step.
 constexpr double kSlideSagitta = 5e-5;
 constexpr int kMaxSlides = 64;
-// While a struck ball flies ahead of its flipper, the flipper's remaining sweep is followed
-// in turns of this angle (radians): the ball moves, then the flipper catches up.
-const double kSweepSlice = deg_to_rad(1.0);
-// A strike that finds the flipper less than kStallTurn (radians) further on than the one before
-// makes no headway; after kMaxStalls of them in a row the ball is pinned (held against another
-// solid, it cannot be moved) and the flipper stops where it meets it. However a sweep goes, it
-// strikes at most kMaxStrikesPerSlice times per slice of it, and at least kMinStrikes.
-constexpr double kStallTurn = 1e-4;
-constexpr int kMaxStalls = 8;
-constexpr int kMaxStrikesPerSlice = 4;
-constexpr int kMinStrikes = 64;
-// carry() sends a struck ball this far (m) clear of the flipper's next pose: beyond the
-// contact slop, so that the next slice finds the flipper touching it only if it came back.
-constexpr double kCarryGap = 4 * kContactSlop;
 }  // namespace
 
 const char* to_string(BallEnd e) {
@@ -57,6 +43,7 @@ World::World(const TableSpec& spec, std::uint64_t seed) {
     s_.angle[side] = sc.spec.flippers[side].rest_angle;
     build_flipper(side);
   }
+  update_plain();
 }
 
 World::~World() = default;
@@ -101,16 +88,6 @@ double World::energy() const {
   return 0.5 * s_.v.squaredNorm() + k_.gravity * s_.p.y();
 }
 
-[[gnu::always_inline]] inline void World::note(bool start) {
-  if (k_.sensors) sense(start);
-  if (path_) path_->push_back(PathPoint{s_.p, s_.angle, start});
-}
-
-// The same double bit for bit (== would take -0 for +0, whose sine differs in sign).
-static bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
 void World::build_flipper(int side) {
   // At rest or up (almost always) the pose made once; between them, made now.
   const FlipperSpec& f = scene_->spec.flippers[side];
@@ -122,13 +99,6 @@ void World::build_flipper(int side) {
   } else {
     make_flipper_pose(f, scene_->flipper_body[side], scene_->spec.ball_radius, angle, pose_[side]);
   }
-}
-
-inline Vec2 World::flipper_axis(int side, double angle) const {
-  const FlipperSpec& f = scene_->spec.flippers[side];
-  if (same_bits(angle, f.rest_angle)) return scene_->rest_pose[side].axis;
-  if (same_bits(angle, f.up_angle)) return scene_->up_pose[side].axis;
-  return vec2(std::cos(angle), std::sin(angle));
 }
 
 inline bool World::flipper_beyond(int side, const Sweep& sw) const {
@@ -152,55 +122,6 @@ inline int World::static_reach(const Sweep& sw) const {
   const ClearRest& c = k_.clear_rest[j];
   if (len2 < static_cast<double>(c.others) * c.others) return c.nearest;
   return kAny;
-}
-
-void World::reset(std::uint64_t seed) {
-  s_.rng.reseed(seed);
-  clear_contacts();
-  std::fill(s_.drop_up.begin(), s_.drop_up.end(), 1);
-  remove_ball();
-}
-
-void World::remove_ball() {
-  s_.has_ball = false;
-  s_.end = BallEnd::kInPlay;
-  for (int s = 0; s < 2; ++s) {
-    s_.up[s] = false;
-    s_.angle[s] = scene_->spec.flippers[s].rest_angle;
-    build_flipper(s);
-  }
-  any_short_ = false;
-}
-
-void World::place_ball(const Vec2& position, const Vec2& velocity) {
-  const double e0 = energy();
-  s_.has_ball = true;
-  s_.end = BallEnd::kInPlay;
-  s_.p = position;
-  s_.v = velocity;
-  s_.ball_time = 0;
-  s_.stuck_anchor = s_.p;
-  s_.stuck_since = 0;
-  ++s_.energy_inputs;
-  s_.energy_supplied += energy() - e0;
-  note(true);
-}
-
-void World::launch(double strength) {
-  const auto& l = scene_->spec.launcher;
-  const double factor = 1 + s_.rng.uniform(-l.random, l.random);
-  // strength 1 is exactly the fixed launcher's speed (the paper's tables have no plunger).
-  const double s = std::clamp(strength, 0.0, 1.0);
-  const double speed = s >= 1 ? l.speed : l.min_speed + (l.speed - l.min_speed) * s;
-  place_ball(l.position, Vec2(std::cos(l.direction), std::sin(l.direction)) * (speed * factor));
-}
-
-void World::nudge(const Vec2& dv) {
-  if (!ball_in_play()) return;
-  const double e0 = energy();
-  s_.v += dv;
-  ++s_.energy_inputs;
-  s_.energy_supplied += energy() - e0;
 }
 
 void World::sense(bool start) {
@@ -278,6 +199,7 @@ static Box path_box(const Vec2& p, const Sweep& sw) {
 
 // Inlined into advance(), its one caller, which asks it once a step: as a call it cost about 4%
 // of a Flail eval's instructions (registers saved and restored around a few comparisons).
+template <bool kMulti>
 [[gnu::always_inline]] inline bool World::path_clear(const Sweep& sw, int& reach) const {
   const StaticScene& sc = *scene_;
   reach = static_reach(sw);
@@ -286,6 +208,13 @@ static Box path_box(const Vec2& p, const Sweep& sw) {
   for (int s = 0; s < 2; ++s) {
     if (path.meets(pose_[s].box) && !flipper_beyond(s, sw)) return false;
   }
+  if constexpr (kMulti) {
+    const double reach2 = 2 * k_.ball_radius + kBoxSlack;
+    for (const Ball& o : s_.others) {
+      if (path.meets(Box{o.p.x() - reach2, o.p.y() - reach2, o.p.x() + reach2, o.p.y() + reach2}))
+        return false;
+    }
+  }
   if (!k_.drops) return true;
   for (std::size_t i = 0; i < sc.drop_shapes.size(); ++i) {
     if (s_.drop_up[i] && path.meets(sc.drop_boxes[i])) return false;
@@ -293,6 +222,7 @@ static Box path_box(const Vec2& p, const Sweep& sw) {
   return true;
 }
 
+template <bool kMulti>
 World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
   const StaticScene& sc = *scene_;
   const Vec2& u = sw.u;
@@ -377,7 +307,26 @@ World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
       }
     }
   }
+  if constexpr (kMulti) hit_balls(sw, path, f);
   return f;
+}
+template World::Found World::find_hit<true>(const Sweep&, int, int);
+
+void World::hit_balls(const Sweep& sw, const Box& path, Found& f) const {
+  // The other balls, standing where they are: circles of radius r (so 2 r between centres).
+  const double r = k_.ball_radius;
+  const double reach2 = 2 * r + kBoxSlack;
+  for (std::size_t k = 0; k < s_.others.size(); ++k) {
+    const Vec2& q = s_.others[k].p;
+    if (!path.meets(Box{q.x() - reach2, q.y() - reach2, q.x() + reach2, q.y() + reach2})) continue;
+    auto h = toi_circle(s_.p, sw.u, r, q, r, f.hit ? f.hit->t : sw.t_max);
+    if (h && (!f.hit || h->t < f.hit->t)) {
+      f.hit = h;
+      f.body = -1;
+      f.shape = -1;
+      f.ball = static_cast<int>(k);
+    }
+  }
 }
 
 namespace {
@@ -418,6 +367,25 @@ namespace {
   holds = holds == 0 ? 1 : 2;
 }
 
+// Multiball: another ball the moving one rests against (normal n, from it to the moving ball).
+// It stands still while this ball moves, so the move keeps no part into it (the chord's and
+// gravity's) while the velocity keeps it: the two move on together (docs/physics.md).
+struct BallHold {
+  Vec2 n{0, 0};
+  bool on = false;
+  // Free again once moving away from it.
+  void update(const Vec2& v) { on = on && v.dot(n) <= 0; }
+  // The chord w of velocity v, without v's part into the other ball.
+  Vec2 chord(const Vec2& v, const Vec2& w) const {
+    const double d = v.dot(n);
+    return on && d < 0 ? Vec2(w - n * d) : w;
+  }
+  Vec2 gravity(const Vec2& acc) const {
+    const double an = acc.dot(n);
+    return on && an < 0 ? Vec2(acc - n * an) : acc;
+  }
+};
+
 }  // namespace
 
 // The ball's flight within a step is the exact parabola of constant acceleration, followed
@@ -429,7 +397,8 @@ namespace {
 // rest of the step) holds for the rest of the step: no speed into it, and the pull of gravity
 // into it cancelled. A resting contact with the inside of an arc is followed along the arc
 // (slide_along). Free flight conserves v^2/2 - a.p exactly.
-void World::advance(double duration, bool gravity) {
+template <bool kMulti>
+void World::advance_impl(double duration, bool gravity) {
   double remaining = duration;
   const Vec2 g = vec2(0.0, gravity ? -k_.gravity : 0.0);
   Vec2 acc = g;
@@ -440,11 +409,13 @@ void World::advance(double duration, bool gravity) {
   int holds = 0;
   int slide = -1;  // the arc whose inside the ball slides along
   int slides = 0;
+  [[maybe_unused]] BallHold bh;  // multiball: another ball it rests against
   for (int iter = 0; remaining > 0;) {
     Found f;
+    if constexpr (kMulti) bh.update(s_.v);
     if (slide >= 0 && slides < kMaxSlides) {
       ++slides;
-      const Slide r = slide_along(slide, remaining, g.y(), f);
+      const Slide r = slide_along<kMulti>(slide, remaining, g.y(), f);
       if (r == Slide::kMoved) continue;
       slide = -1;
       if (r != Slide::kHit) continue;
@@ -454,14 +425,15 @@ void World::advance(double duration, bool gravity) {
         ++s_.capped_steps;
         return;
       }
-      const Vec2 w = s_.v + acc * (0.5 * remaining);
+      Vec2 w = s_.v + acc * (0.5 * remaining);
+      if constexpr (kMulti) w = bh.chord(s_.v, w);
       // In open flight (most steps) nothing can be met: no search, the same move as below.
       int reach;
-      const bool clear = path_clear(Sweep{w, remaining}, reach);
+      const bool clear = path_clear<kMulti>(Sweep{w, remaining}, reach);
       if (clear)
         ++open_moves_;
       else
-        f = find_hit(Sweep{w, remaining}, -1, reach);
+        f = find_hit<kMulti>(Sweep{w, remaining}, -1, reach);
       if (clear || !f.hit) {
         s_.p += w * remaining;
         s_.v += acc * remaining;
@@ -474,12 +446,16 @@ void World::advance(double duration, bool gravity) {
       note();
     }
     const Hit& hit = *f.hit;
-    const bool bounced = resolve(hit, f.body, Vec2(0, 0));
+    const bool bounced =
+        kMulti && f.ball >= 0 ? resolve_ball(hit, f.ball) : resolve(hit, f.body, Vec2(0, 0));
     const Vec2& n = hit.normal;
     if (bounced && (s_.v + acc * (0.5 * remaining)).dot(n) >= 0) {
       // It bounced away, perhaps off what held it: gravity acts in full again (were it still
       // held, the next search finds that contact again at once).
       holds = 0;
+      if constexpr (kMulti) bh.on = false;
+    } else if (kMulti && f.ball >= 0) {
+      bh = BallHold{n, s_.v.dot(n) <= 0};  // held by it while pressing into it
     } else if (hit.concave && f.shape >= 0 && (s_.v - n * s_.v.dot(n)).squaredNorm() > 1e-12) {
       // Resting on the inside of an arc: it slides along it (slide_along handles gravity);
       // what holds it afterwards is found anew.
@@ -493,8 +469,10 @@ void World::advance(double duration, bool gravity) {
       add_hold(n, s_.v, hold, holds);
     }
     acc = held_gravity(g, hold, holds);
+    if constexpr (kMulti) acc = bh.gravity(acc);
   }
 }
+template void World::advance_impl<true>(double, bool);
 
 // A ball resting against the inside of an arc and moving along it follows the arc on inscribed
 // chords (each within kSlideSagitta of the circle its centre runs on), so however fast it goes
@@ -502,6 +480,7 @@ void World::advance(double duration, bool gravity) {
 // gravity's pull away from it); its speed comes from energy, so sliding never adds any. The
 // chord is checked against every other shape. Returns kNone when the ball is not sliding
 // (separated, stopped, or past the arc's end), kHit with `found` filled when it met something.
+template <bool kMulti>
 World::Slide World::slide_along(int k, double& remaining, double gravity_y, Found& found) {
   const Vec2 gravity = vec2(0.0, gravity_y);
   const Shape& a = scene_->shapes[static_cast<std::size_t>(k)];
@@ -546,7 +525,7 @@ World::Slide World::slide_along(int k, double& remaining, double gravity_y, Foun
   const double climb = gravity.dot(u);
   const double t_stop = climb < 0 ? s * s / (-2 * climb) : t_c;
   const bool stops = t_stop < t_c;
-  found = find_hit(Sweep{u, stops ? t_stop : t_c}, k);
+  found = find_hit<kMulti>(Sweep{u, stops ? t_stop : t_c}, k);
   const double t = found.hit ? found.hit->t : (stops ? t_stop : t_c);
   const Vec2 from = s_.p;
   s_.p = (found.hit || stops) ? Vec2(s_.p + u * t) : target;
@@ -561,6 +540,10 @@ World::Slide World::slide_along(int k, double& remaining, double gravity_y, Foun
 
 void World::step() {
   if (!ball_in_play()) return;
+  if (!plain_) {
+    step_balls();
+    return;
+  }
   // A flipper stopped short by a pinned ball goes on once the ball has moved clear of it (one
   // flag read a step: the hot path).
   if (any_short_) {
@@ -771,7 +754,11 @@ void World::set_flipper(int side, bool up) {
     any_short_ = flipper_short(0) || flipper_short(1);
     return;
   }
-  turn_flipper(side, from, to);
+  if (plain_) {
+    turn_flipper(side, from, to);
+  } else {
+    flip_balls(side, from, to);
+  }
   // The other flipper, held but stopped short by a ball pinned against this one, goes on up
   // once this move has freed it (as its solenoid would).
   const int o = 1 - side;
@@ -806,31 +793,12 @@ bool World::flipper_short(int side) const {
 
 void World::resume_flipper(int side) {
   const FlipperSpec& f = scene_->spec.flippers[side];
-  turn_flipper(side, s_.angle[side], s_.up[side] ? f.up_angle : f.rest_angle);
-}
-
-void World::restore(const State& s) {
-  if (s.drop_up.size() != s_.drop_up.size() || s.sensor_inside.size() != s_.sensor_inside.size()) {
-    throw UserError("a snapshot of another table cannot be restored here");
+  const double to = s_.up[side] ? f.up_angle : f.rest_angle;
+  if (plain_) {
+    turn_flipper(side, s_.angle[side], to);
+  } else {
+    flip_balls(side, s_.angle[side], to);
   }
-  s_ = s;
-  for (int side = 0; side < 2; ++side) build_flipper(side);
-  any_short_ = flipper_short(0) || flipper_short(1);
-}
-
-std::uint64_t World::state_hash() const {
-  Hasher h;
-  h.add(s_.p.x()), h.add(s_.p.y()), h.add(s_.v.x()), h.add(s_.v.y()), h.add(s_.ball_time);
-  h.add(s_.angle[0]), h.add(s_.angle[1]);
-  h.add(static_cast<std::uint64_t>(s_.up[0] | (s_.up[1] << 1) | (s_.has_ball << 2)));
-  h.add(static_cast<std::uint64_t>(s_.end));
-  for (auto w : s_.rng.state()) h.add(w);
-  if (!s_.drop_up.empty()) {
-    std::uint64_t bits = 0;
-    for (std::size_t i = 0; i < s_.drop_up.size(); ++i) bits = bits * 2 + s_.drop_up[i];
-    h.add(bits);
-  }
-  return h.value();
 }
 
 }  // namespace pinball

@@ -6,6 +6,7 @@
 // every straight piece of it, and every turn of a flipper, is tested against every solid shape
 // with geometry of its own (distances, not the World's time-of-impact code), so a ball that
 // crossed anything between two steps is seen even if it ends the step outside.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -27,7 +28,9 @@ class InvariantChecker {
   // Checks everything that happened since the last call (call it after every step(), press or
   // release): the state is finite; the ball is inside the playfield and overlaps no shape (by
   // more than rounding); no piece of its path came through a wall, an arc, an obstacle or a
-  // flipper in the pose it had then; no flipper turned through the ball; a flipper pressed or
+  // flipper in the pose it had then; no flipper turned through the ball; with several balls
+  // (multiball), no two overlap, no ball's path came through another (standing where it last
+  // was) and no flipper turned through any of them; a flipper pressed or
   // released since the last call stands fully up (or down) unless the ball is pinned against
   // another solid (within kPinTolerance of it); and its energy v^2/2 + g y grew by no more than
   // the World says its energy sources (a launch, a flipper strike, a kicker, a nudge) supplied.
@@ -48,6 +51,7 @@ class InvariantChecker {
 
  private:
   std::optional<std::string> check_state() const;
+  std::optional<std::string> check_ball(int ball) const;
   // The three parts of check_piece: the piece against the static shapes, the standing drop
   // targets, and the flippers (the ball's path through one, or one turning through the ball).
   std::optional<std::string> piece_through_statics(const PathPoint& a, const PathPoint& b) const;
@@ -55,14 +59,23 @@ class InvariantChecker {
   std::optional<std::string> piece_through_flippers(const PathPoint& a, const PathPoint& b) const;
   std::optional<std::string> check_flippers();
   // The distance (m) from the ball's surface to the nearest solid other than flipper `side`.
-  double clearance_but(int side) const;
+  // With several balls: of ball `ball`, the others counting as solids.
+  double clearance_but(int side, int ball = 0) const;
+  // The piece from a to b of ball `ball` against the other balls where they last stood, and a
+  // flipper's turn (from angles_ to b.angle) against them.
+  std::optional<std::string> piece_through_balls(int ball, const PathPoint& a,
+                                                 const PathPoint& b) const;
+  void note_point(const PathPoint& pt, std::optional<std::string>& bad);
   double energy() const;
 
   World& world_;
   std::vector<Vec2> bounds_lo_, bounds_hi_;  // per static shape, grown by the ball's radius
   std::vector<PathPoint> log_;
-  PathPoint last_{};
-  bool have_last_ = false;
+  // Per ball, the last point of its path (have_: there is one), and the flippers' angles at the
+  // last point of any ball.
+  std::vector<PathPoint> lasts_;
+  std::vector<bool> have_;
+  std::array<double, 2> angles_{0, 0};
   double energy_ = 0;
   double supplied_ = 0;  // world_.energy_supplied() at the last check
   bool up_[2] = {false, false};

@@ -87,6 +87,17 @@ struct RolloverSpec {
   GroupRef member;    // resolved from `group` (resolve_spec)
 };
 
+// A kickout saucer (scoop): a ball whose centre enters the circle slower than max_speed is held
+// at the centre, at rest, until World::eject sends it out (docs/tables.md, [[saucer]]).
+struct SaucerSpec {
+  std::string name;
+  Vec2 centre{0, 0};
+  double radius = 0.012;   // m: the reach for the ball's centre
+  double max_speed = 2.5;  // m/s: a faster ball rolls over it
+  double eject_angle = 0;  // radians: the direction of the kick out
+  double eject_speed = 0;  // m/s
+};
+
 enum class LampShape : std::uint8_t { kCircle, kArrow, kTriangle, kRect };
 
 // What lights a lamp, as `shows` says it (LampSpec::shows), resolved.
@@ -217,6 +228,8 @@ struct TableSpec {
   std::vector<DropTargetSpec> drop_targets;
   std::vector<RolloverSpec> rollovers;
   std::vector<LampSpec> lamps;
+  std::vector<SaucerSpec> saucers;
+  double ball_restitution = 0.9;      // ball on ball (several balls in play)
   std::vector<FlipperSpec> flippers;  // exactly two: left then right
   LauncherSpec launcher;
   std::vector<BonusSpec> bonuses;

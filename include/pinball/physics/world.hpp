@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: 2026 The pinball authors
 #pragma once
-// The table simulation: one ball, static walls and obstacles, two instant flippers, a fixed
-// launcher and a drain. Fixed time step, swept (continuous) collision, seeded jitter.
-// Deterministic: the same table, seed and inputs give bit-identical states.
+// The table simulation: one ball (or up to kMaxBalls, multiball), static walls and obstacles, two
+// instant flippers, a fixed launcher and a drain. Fixed time step, swept (continuous) collision,
+// seeded jitter. Deterministic: the same table, seed and inputs give bit-identical states.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -42,6 +42,9 @@ const char* to_string(BallEnd e);
 
 enum Side : int { kLeft = 0, kRight = 1 };
 
+// The most balls a World holds on the table at once (held in saucers or moving).
+inline constexpr int kMaxBalls = 4;
+
 // One point of the ball's path: where the ball was and how the flippers stood. With a path
 // log attached (World::set_path_log), every move of the ball or of a flipper appends one, so
 // a checker can test each straight piece of the path against every shape (InvariantChecker).
@@ -49,6 +52,10 @@ struct PathPoint {
   Vec2 p{0, 0};
   std::array<double, 2> angle{0, 0};
   bool start = false;  // a ball was put in play here: no path leads to this point
+  int ball = 0;        // which ball (World::ball_position(i)) moved; the flippers are shared
+  // Ball `ball` was taken off the table here (lost while others play on): the balls after it
+  // are numbered one less from this point on.
+  bool gone = false;
 };
 
 struct StaticScene;   // the table as made once (src/physics/scene.hpp)
@@ -103,8 +110,53 @@ class World {
   // max_ball_time unless set otherwise (a person's game sets a longer one).
   void set_time_limit(double seconds) { s_.time_limit = seconds; }
   double time_limit() const { return s_.time_limit; }
-  // Puts the ball anywhere, in play (tests and tools). Its ball clock restarts.
+  // Puts the ball anywhere, in play (tests and tools). Its ball clock restarts. Removes any
+  // other balls (as launch() does).
   void place_ball(const Vec2& position, const Vec2& velocity);
+  // Sets ball `ball`'s velocity to `v` (m/s) at once: a kickback. Counted as an energy input,
+  // like a nudge. No-op on a held ball (in a saucer) or without a ball in play; throws
+  // UserError for a ball index not on the table.
+  void kick(int ball, const Vec2& v);
+
+  // Multiball. Ball 0 is the ball of the one-ball API above and below (ball_position() and so
+  // on); the others are numbered in the order they came, and a lost ball's successors move
+  // down one. With several balls: each moves in turn within a step, the others standing as
+  // solid circles (docs/physics.md, "Multiball"); the time limit is for the whole time balls
+  // are in play (ball_time() runs from the launch or place_ball, not from add_ball); the
+  // stuck rule is per moving ball; a ball that drains, sticks or escapes while others are in
+  // play is taken off and counted (lost_balls()), and only the last ball's end ends the ball
+  // in play (ball_end()).
+  // Balls on the table, held or moving (0 without a ball in play).
+  int ball_count() const { return s_.has_ball ? 1 + static_cast<int>(s_.others.size()) : 0; }
+  // Ball i's position, velocity (m/s) and whether a saucer holds it; i in [0, ball_count()).
+  const Vec2& ball_position(int i) const { return i == 0 ? s_.p : other(i).p; }
+  const Vec2& ball_velocity(int i) const { return i == 0 ? s_.v : other(i).v; }
+  bool ball_held(int i) const { return (i == 0 ? s_.held : other(i).held) >= 0; }
+  // Another ball from the trough, auto-plunged as launch(strength) does, while a ball is in
+  // play. Returns false and adds nothing when kMaxBalls are on the table already, no ball is
+  // in play, or a ball lies within two radii of the launcher (the caller tries again later,
+  // as a real trough waits for the shooter lane to clear).
+  bool add_ball(double strength = 1.0);
+  // Puts another ball at `position` with `velocity` (tests and tools), as place_ball does for
+  // the first. Throws UserError with no ball in play, beyond kMaxBalls, or where it would
+  // overlap another ball.
+  void add_ball_at(const Vec2& position, const Vec2& velocity);
+  // How balls left the table while others played on, since clear_contacts() (the last ball's
+  // end is ball_end(), not here).
+  const std::vector<BallEnd>& lost_balls() const { return s_.lost; }
+  int balls_lost() const { return static_cast<int>(s_.lost.size()); }
+
+  // Saucers (TableSpec::saucers). A ball whose centre comes within a saucer's radius at under
+  // its max_speed is held at its centre, at rest (no gravity, no stuck rule, no drain), until
+  // eject(); it is still in play, and other balls bounce off it. A saucer holds one ball.
+  // Saucers that captured a ball since clear_contacts() (indices into the spec's saucers).
+  const std::vector<int>& saucers_entered() const { return s_.saucers_hit; }
+  bool saucer_holding(int saucer) const;
+  // Kicks the ball saucer `saucer` holds out at its eject_speed along eject_angle (turned by
+  // U(-jitter, jitter), the table's jitter), counted as an energy input like a kicker. The
+  // ball is not captured again before its centre has left the circle. No-op if the saucer
+  // holds no ball; throws UserError for an index out of range.
+  void eject(int saucer);
 
   // Presses (up = true) or releases a flipper. Instant, as in the paper: on a press, if the
   // ball is in the swept sector the flipper strikes it where they first touch, then stands
@@ -126,13 +178,18 @@ class World {
   const Vec2& ball_velocity() const { return s_.v; }
   double ball_time() const { return s_.ball_time; }  // seconds since this ball was put in play
 
-  // Bouncing contacts since the last clear_contacts().
+  // Bouncing contacts with table bodies, from any ball, since the last clear_contacts().
   const std::vector<Contact>& contacts() const { return s_.contacts; }
+  // Bouncing contacts of two balls (body -1, the point where they touched) since then.
+  const std::vector<Contact>& ball_contacts() const { return s_.ball_hits; }
   // Rollovers (indices into the spec's rollovers) the ball entered since clear_contacts().
   const std::vector<int>& rollovers_entered() const { return s_.rollovers_hit; }
   void clear_contacts() {
     s_.contacts.clear();
     s_.rollovers_hit.clear();
+    s_.saucers_hit.clear();
+    s_.ball_hits.clear();
+    s_.lost.clear();
   }
 
   // Drop targets: standing (solid) or down. All stand when the world is reset.
@@ -169,6 +226,18 @@ class World {
   // would (physics tests). Not in it: the path log and the broad phase's scratch marks,
   // which never change an outcome. Copyable and comparable (==), like OpenSpiel's
   // State::Clone or ALE's cloneState.
+  // One ball other than ball 0 (whose fields are State's own p, v, ...): where it is and what
+  // the World keeps per ball (the stuck rule's anchor, sensors, saucer).
+  struct Ball {
+    Vec2 p{0, 0}, v{0, 0};
+    Vec2 stuck_anchor{0, 0};
+    double stuck_since = 0;
+    std::vector<std::uint8_t> sensor_inside;
+    Vec2 last_noted{0, 0};
+    int held = -1;     // the saucer holding it, or -1
+    int leaving = -1;  // the saucer it was ejected from and has not yet left, or -1
+    bool operator==(const Ball&) const = default;
+  };
   struct State {
     Rng rng{0};
     bool has_ball = false;
@@ -187,6 +256,12 @@ class World {
     std::vector<int> rollovers_hit;
     std::uint64_t steps = 0, capped_steps = 0, energy_inputs = 0;
     double energy_supplied = 0;
+    // Multiball and saucers (empty, -1 on a one-ball table).
+    int held = -1, leaving = -1;  // ball 0's saucer (Ball::held, Ball::leaving)
+    std::vector<Ball> others;     // balls 1, 2, ...
+    std::vector<int> saucers_hit;
+    std::vector<Contact> ball_hits;
+    std::vector<BallEnd> lost;
     bool operator==(const State&) const = default;
   };
   State snapshot() const { return s_; }
@@ -208,16 +283,25 @@ class World {
     std::optional<Hit> hit;
     int body = -1;
     int shape = -1;  // index into the static shapes, or -1 for a flipper or drop target
+    int ball = -1;   // the other ball met (index into s_.others), or -1
   };
   // `reach`: static_reach(sw) when the caller has it already (kUnknown: not yet asked).
+  // kMulti: other balls may be on the table (s_.others), each a solid circle; false is the
+  // one-ball path, exactly as before multiball.
+  template <bool kMulti = false>
   Found find_hit(const Sweep& sw, int skip_shape, int reach = kUnknown);
+  // The other balls (multiball) met along the sweep before f's contact, into f.
+  void hit_balls(const Sweep& sw, const Box& path, Found& f) const;
   // Moves the ball for `duration` seconds, colliding; with gravity (a step) or without (the
   // zero-time flight of a struck ball while the flipper finishes its sweep).
-  void advance(double duration, bool gravity);
+  void advance(double duration, bool gravity) { advance_impl<false>(duration, gravity); }
+  template <bool kMulti>
+  void advance_impl(double duration, bool gravity);
   enum class Slide : std::uint8_t { kNone, kMoved, kHit };
   // One inscribed chord along the inside of arc shape `k`, gravity (0, gravity_y); see
   // world.cpp. (A scalar, not a Vec2 by reference: that kept advance's gravity in memory,
   // written in halves and read whole, a store-forwarding stall in every step.)
+  template <bool kMulti>
   Slide slide_along(int k, double& remaining, double gravity_y, Found& found);
   // Applies a contact to the ball's velocity; true for a bounce, false for a resting contact.
   bool resolve(const Hit& hit, int body, const Vec2& surface_velocity);
@@ -243,6 +327,27 @@ class World {
   void set_angle(int side, double angle);
   void build_flipper(int side);
   void push_out_of_everything();
+  // Multiball (world_balls.cpp). The moving ball is always the one in State's own fields
+  // (p, v, ...): select(i) swaps ball i into them (and the ball there back into s_.others), so
+  // every one-ball routine works on whichever ball is selected, and s_.others holds exactly the
+  // others. Every public entry point leaves ball 0 selected.
+  const Ball& other(int i) const;
+  void select(int i);
+  void swap_ball(Ball& b);
+  int ball_of_other(int k) const { return cur_ > 0 && k == cur_ - 1 ? 0 : k + 1; }
+  void update_plain();
+  void nudge_balls(const Vec2& dv);
+  void add_other(const Vec2& position, const Vec2& velocity);
+  void step_balls();
+  void flip_balls(int side, double from, double to);
+  double sweep_balls(int side, double from, double to);
+  void end_or_lose(int i, BallEnd why);
+  std::optional<BallEnd> off_table() const;
+  bool resolve_ball(const Hit& hit, int other_ball);
+  void capture(const Vec2& from);
+  double total_energy();
+  bool clear_of_balls(const Vec2& p) const;
+  Vec2 launch_velocity(double strength);
   void end_ball(BallEnd why) { s_.end = why; }
   void note(bool start = false);
   // Rollovers entered on the way from the last noted position to the ball's position now.
@@ -257,6 +362,7 @@ class World {
   // apart from both flippers' and every standing drop target's. Then find_hit would find no
   // contact; advance() moves such a ball without asking it. `reach` is set to static_reach(sw),
   // for find_hit when the path is not clear. Defined inline in world.cpp, its only user.
+  template <bool kMulti>
   inline bool path_clear(const Sweep& sw, int& reach) const;
   // True when no sweep can meet flipper `side` as it stands (flipper_out_of_reach).
   inline bool flipper_beyond(int side, const Sweep& sw) const;
@@ -288,6 +394,12 @@ class World {
   // read by step()).
   std::array<FlipperPose, 2> pose_{};
   bool any_short_ = false;
+  // One ball in play, not held, and no saucers: step() and the flippers take the one-ball
+  // path, as before multiball (set where balls come, go, are held or let go).
+  bool plain_ = true;
+  int cur_ = 0;                          // the ball in State's own fields (select)
+  bool in_sweep_ = false;                // a flipper's sweep is running (sweep_balls)
+  std::array<bool, kMaxBalls> swept_{};  // balls set moving by the running sweep
   // Scratch and diagnostics: never change an outcome, not in the state.
   std::vector<std::uint32_t> stamp_;  // the broad phase's marks, per static shape
   std::uint32_t stamp_now_ = 0;
