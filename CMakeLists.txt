@@ -187,6 +187,7 @@ target_link_libraries(pinball_physics PUBLIC pinball_core)
 
 add_library(pinball_game
   src/game/game.cpp
+  src/game/game_progress.cpp
   src/game/replay.cpp)
 target_link_libraries(pinball_game PUBLIC pinball_physics)
 

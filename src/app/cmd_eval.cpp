@@ -168,6 +168,26 @@ constexpr std::pair<const char*, EventKind> kEventCounts[] = {
     {"drop_targets", EventKind::kDropTarget},   {"extra_balls", EventKind::kExtraBall},
     {"balls_saved", EventKind::kBallSaved}};
 
+// The `events` object: the rule events of the run (issue 29), by name; the kinds' own names
+// (to_string(EventKind)) with '_' for '-'.
+constexpr EventKind kRuleEvents[] = {
+    EventKind::kMultiball, EventKind::kModeStarted,  EventKind::kModeCompleted,
+    EventKind::kModeEnded, EventKind::kJackpot,      EventKind::kSkillShot,
+    EventKind::kExtraBall, EventKind::kExtraBallLit, EventKind::kBallSaved,
+    EventKind::kTilt,      EventKind::kTiltWarning,  EventKind::kLock,
+    EventKind::kLockLit,   EventKind::kKickback,     EventKind::kSpinner,
+    EventKind::kReplay,    EventKind::kBonus,        EventKind::kBallAdded};
+
+std::string rule_events_json(const EvalResult& r) {
+  JsonObject ev;
+  for (EventKind k : kRuleEvents) {
+    std::string name = to_string(k);
+    std::replace(name.begin(), name.end(), '-', '_');
+    ev.add(name, r.events[static_cast<int>(k)]);
+  }
+  return ev.str();
+}
+
 // Everything but the wall clock: the same seed gives the same summary, byte for byte.
 JsonObject eval_summary(const EvalResult& r, const std::string& agent, const TableSpec& table,
                         const TableSpec& played, const EvalOptions& o, std::uint64_t seed) {
@@ -187,6 +207,7 @@ JsonObject eval_summary(const EvalResult& r, const std::string& agent, const Tab
   for (const auto& [key, end] : kEndCounts) j.add(key, r.ends[static_cast<int>(end)]);
   j.add("ball_time_limit", played.max_ball_time).add("cradled_decisions", r.cradled);
   for (const auto& [key, kind] : kEventCounts) j.add(key, r.events[static_cast<int>(kind)]);
+  j.add_raw("events", rule_events_json(r));
   j.add("score_per_minute", score_per_minute(r, o));
   return j;
 }

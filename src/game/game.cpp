@@ -10,11 +10,15 @@
 namespace pinball {
 
 const char* to_string(EventKind k) {
-  static constexpr auto kNames = enum_names<EventKind::kRearm>(
-      {"launch",       "hit",        "bonus",       "flipper-strike", "ball-end",   "game-over",
-       "flipper",      "contact",    "drop-target", "bank-reset",     "rollover",   "lamp",
-       "skill-shot",   "ball-saved", "extra-ball",  "end-bonus",      "multiplier", "nudge",
-       "tilt-warning", "tilt",       "rearm"});
+  static constexpr auto kNames = enum_names<EventKind::kBallAdded>(
+      {"launch",    "hit",          "bonus",          "flipper-strike", "ball-end",
+       "game-over", "flipper",      "contact",        "drop-target",    "bank-reset",
+       "rollover",  "lamp",         "skill-shot",     "ball-saved",     "extra-ball",
+       "end-bonus", "multiplier",   "nudge",          "tilt-warning",   "tilt",
+       "rearm",     "mode-started", "mode-completed", "mode-ended",     "lock-lit",
+       "lock",      "multiball",    "multiball-end",  "jackpot",        "extra-ball-lit",
+       "replay",    "match",        "kickback-lit",   "kickback",       "spinner",
+       "ball-added"});
   return kNames[k];
 }
 
@@ -51,6 +55,13 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
     lamp_rules_.push_back(l.lit_by);
   }
   r_.lamps.assign(lamp_rules_.size(), 0);
+  progress_ = t.rules.progress_rules() || !t.modes.empty() || !t.saucers.empty();
+  r_.eject_at.assign(t.saucers.size(), 0);
+  for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
+    if (t.rules.skill_group >= 0 && t.rollovers[i].member.group == t.rules.skill_group) {
+      skill_lanes_.push_back(static_cast<int>(i));
+    }
+  }
   new_game(seed);
 }
 
@@ -95,12 +106,22 @@ void Game::new_game(std::uint64_t seed) {
   r_.saved = r_.tilted = r_.skill_open = false;
   r_.warnings = 0;
   r_.rolled_time = 0;
+  const Rules fresh;
+  r_.mode = fresh.mode;
+  r_.mode_hits = r_.next_mode = r_.modes_completed = r_.locked = r_.feed = r_.jackpots = 0;
+  r_.modes_done = 0;
+  r_.replays = 0;
+  r_.match = -1;
+  r_.extra_lit = r_.lock_lit = r_.multiball = r_.kickback_lit = false;
+  r_.mode_until = r_.multiball_save_until = 0;
+  std::fill(r_.eject_at.begin(), r_.eject_at.end(), 0);
+  arm_skill_shot();
   update_lamps();
 }
 
 void Game::restore(const State& s) {
   if (s.progress.size() != r_.progress.size() || s.lamps.size() != r_.lamps.size() ||
-      s.bank_pending.size() != r_.bank_pending.size()) {
+      s.eject_at.size() != r_.eject_at.size() || s.bank_pending.size() != r_.bank_pending.size()) {
     throw UserError("a snapshot of another table cannot be restored here");
   }
   world_.restore(s.world);
@@ -207,19 +228,9 @@ void Game::launch(double strength) {
   start_ball();
   world_.launch(strength);
   const RulesSpec& rules = table().rules;
-  r_.skill_open = false;
-  if (rules.skill_group >= 0) {
-    // One lane of the skill-shot group is lit, chosen by the simulation's RNG (a table without
-    // a skill shot draws nothing, so the paper's tables are untouched).
-    std::vector<int> lanes;
-    for (std::size_t i = 0; i < table().rollovers.size(); ++i) {
-      if (table().rollovers[i].member.group == rules.skill_group) {
-        lanes.push_back(static_cast<int>(i));
-      }
-    }
-    r_.skill_lane = lanes[static_cast<std::size_t>(world_.rng().below(lanes.size()))];
-    r_.skill_open = true;
-  }
+  // The skill-shot lane lit while the ball waited (arm_skill_shot, aimed with the flipper
+  // buttons) is the one this plunge can make.
+  r_.skill_open = rules.skill_group >= 0 && r_.skill_lane >= 0;
   Event& e = emit(EventKind::kLaunch);
   e.value = std::clamp(strength, 0.0, 1.0);
   e.at = world_.ball_position();
@@ -231,6 +242,7 @@ void Game::press(int side, bool up) {
   world_.clear_contacts();
   if (up && r_.tilted) return;  // tilt: the flippers are dead for the rest of the ball
   if (world_.flipper_up(side) != up) {
+    if (up && waiting_for_launch()) aim_skill_shot(side);
     Event& e = emit(EventKind::kFlipper);
     e.index = side;
     e.on = up;
@@ -282,9 +294,12 @@ void Game::nudge(int direction) {
 
 void Game::step() {
   if (!world_.ball_in_play()) return;
-  if (!world_.contacts().empty() || !world_.rollovers_entered().empty()) world_.clear_contacts();
+  if (progress_ || !world_.contacts().empty() || !world_.rollovers_entered().empty()) {
+    world_.clear_contacts();  // (with progress rules also the saucers and the balls lost)
+  }
   world_.step();
   ++r_.ticks;
+  if (progress_ && !world_.saucers_entered().empty()) score_saucers();
   if (!world_.contacts().empty()) score_contacts();
   if (!world_.rollovers_entered().empty() || !world_.contacts().empty()) score_rollovers();
   if (world_.ball_end() != BallEnd::kInPlay) finish_ball(world_.ball_end());
@@ -304,7 +319,9 @@ void Game::step() {
   if (world_.ball_in_play()) {
     if (r_.skill_open && world_.ball_time() > table().rules.skill_window) r_.skill_open = false;
     if (r_.any_bank_pending) stand_up_banks();
+    if (progress_) step_progress();
   }
+  if (progress_) check_replay();
   if (!lamp_rules_.empty()) update_lamps();
 }
 
@@ -355,6 +372,7 @@ void Game::pay(int group, const Vec2& at) {
     if (m.drop >= 0)
       r_.bank_pending[g] = r_.any_bank_pending = true;  // stand_up_banks() raises them
   }
+  if (progress_) lit_by_group(group);
 }
 
 // A completed bank stands up again, target by target, as soon as the ball is clear of each.
@@ -368,8 +386,11 @@ void Game::stand_up_banks() {
       if (m.drop < 0 || world_.drop_target_up(m.drop)) continue;
       const Shape& sh = world_.drop_shapes()[static_cast<std::size_t>(m.drop)];
       const double clear = table().ball_radius + sh.half_thickness + 1e-4;
-      if (!world_.has_ball() ||
-          signed_distance(world_.ball_position(), sh) + sh.half_thickness > clear) {
+      bool free = true;  // of every ball
+      for (int b = 0; b < world_.ball_count(); ++b) {
+        free = free && signed_distance(world_.ball_position(b), sh) + sh.half_thickness > clear;
+      }
+      if (free) {
         world_.set_drop_target(m.drop, true);
       } else {
         all = false;
@@ -419,6 +440,7 @@ void Game::score_contacts() {
       if (drop) e.index = b.index;
     }
     if (drop) world_.set_drop_target(b.index, false);
+    if (progress_) shot(element_of_body(c.body), c.point);
     if (b.group < 0) continue;
     const auto g = static_cast<std::size_t>(b.group);
     const auto& m = members_[g];
@@ -437,13 +459,19 @@ void Game::score_rollovers() {
   }
   for (int i : world_.rollovers_entered()) {
     const RolloverSpec& r = table().rollovers[static_cast<std::size_t>(i)];
-    award(r.points, r.bonus);
+    const int turns = r.spinner ? spinner_turns(r) : 1;
+    award(r.points * turns, r.bonus);
     {
-      Event& e = emit(EventKind::kRollover);
+      Event& e = emit(r.spinner ? EventKind::kSpinner : EventKind::kRollover);
       e.index = i;
-      e.points = r.points;
+      e.points = r.points * turns;
       e.group = rollover_group_[static_cast<std::size_t>(i)];
       e.at = r.centre;
+      e.value = turns;
+    }
+    if (progress_) {
+      if (i == table().rules.kickback_rollover && r_.kickback_lit) kick_back(r);
+      shot({ShotRef::Kind::kRollover, i}, r.centre);
     }
     if (r_.skill_open) {
       // Only the launch's first rollover can make the skill shot.
@@ -474,10 +502,20 @@ void Game::update_lamps() {
   const bool save = ball_save_on(), extra = r_.extra_pending > 0;
   const bool tilt = r_.tilted && !r_.over;  // GAME OVER does not show a TILT (issue 29, bug 6)
   const int multiplier = r_.multiplier;
-  const int skill = r_.skill_open ? r_.skill_lane : -2;  // -2: no lane (a rollover is >= -1)
+  // The lit lane shows while the ball waits too: the player aims it (aim_skill_shot).
+  const bool aiming = !skill_lanes_.empty() && waiting_for_launch();
+  const int skill =
+      r_.skill_open || aiming ? r_.skill_lane : -2;  // -2: no lane (a rollover is >= -1)
+  // The progress rules' lamps, packed: lock, multiball, kickback, extra ball lit, and from bit
+  // 4 each mode that runs or was completed.
+  const std::uint32_t pl =
+      !progress_ ? 0u
+                 : (r_.lock_lit ? 1u : 0u) | (r_.multiball ? 2u : 0u) |
+                       (r_.kickback_lit ? 4u : 0u) | (r_.extra_lit ? 8u : 0u) |
+                       ((r_.modes_done | (r_.mode >= 0 ? 1u << (r_.mode % 28) : 0u)) << 4);
   LampInputs& last = lamp_inputs_;
   if (last.valid && last.save == save && last.extra == extra && last.tilt == tilt &&
-      last.multiplier == multiplier && last.skill == skill &&
+      last.multiplier == multiplier && last.skill == skill && last.progress_lamps == pl &&
       std::equal(r_.progress.begin(), r_.progress.end(), last.progress.begin(),
                  last.progress.end())) {
     return;
@@ -508,6 +546,21 @@ void Game::update_lamps() {
       case LampShows::Kind::kSkill:
         on = skill == r.rollover;
         break;
+      case LampShows::Kind::kLock:
+        on = pl & 1u;
+        break;
+      case LampShows::Kind::kMultiball:
+        on = pl & 2u;
+        break;
+      case LampShows::Kind::kKickback:
+        on = pl & 4u;
+        break;
+      case LampShows::Kind::kExtraLit:
+        on = pl & 8u;
+        break;
+      case LampShows::Kind::kMode:
+        on = (pl >> (4 + r.mode % 28)) & 1u;
+        break;
     }
     if (on != (lamps[i] != 0)) {
       lamps[i] = on ? 1 : 0;
@@ -523,6 +576,7 @@ void Game::update_lamps() {
   last.tilt = tilt;
   last.multiplier = multiplier;
   last.skill = skill;
+  last.progress_lamps = pl;
   last.progress.assign(r_.progress.begin(), r_.progress.end());
 }
 
@@ -541,17 +595,37 @@ void Game::finish_ball(BallEnd why) {
     r_.saved = true;
     emit(EventKind::kBallSaved).at = world_.ball_position();
     // The player's buttons are still held: their flippers stay up (issue 29, bug 1).
-    const bool held[2] = {world_.flipper_up(kLeft), world_.flipper_up(kRight)};
-    world_.remove_ball();
-    world_.launch(1.0);
-    for (int s = 0; s < 2; ++s) {
-      if (held[s]) world_.set_flipper(s, true);
-    }
-    Event& e = emit(EventKind::kLaunch);
-    e.value = 1.0;
-    e.at = world_.ball_position();
+    relaunch();
     return;
   }
+  if (why == BallEnd::kDrained && r_.multiball && r_.ticks < r_.multiball_save_until &&
+      !r_.tilted) {
+    // Multiball's ball saver: the last ball drained in its first seconds comes back too.
+    emit(EventKind::kBallSaved).at = world_.ball_position();
+    relaunch();
+    return;
+  }
+  if (progress_) end_ball_progress();
+  finish_ball_scoring(why);
+}
+
+// The ball saver's automatic plunge: the drained ball is put back into play at once; the
+// ball, its score and its progress go on. The player's buttons are still held: their
+// flippers stay up (issue 29, bug 1).
+void Game::relaunch() {
+  const bool held[2] = {world_.flipper_up(kLeft), world_.flipper_up(kRight)};
+  world_.remove_ball();
+  world_.launch(1.0);
+  for (int s = 0; s < 2; ++s) {
+    if (held[s]) world_.set_flipper(s, true);
+  }
+  Event& e = emit(EventKind::kLaunch);
+  e.value = 1.0;
+  e.at = world_.ball_position();
+}
+
+// The ball is over: its bonus, its score, and the next ball (or the end of the game).
+void Game::finish_ball_scoring(BallEnd why) {
   if (!r_.tilted && r_.bonus > 0) {
     // The end-of-ball bonus, times its multiplier (lost to a tilt, as on real machines).
     const std::int64_t total = r_.bonus * r_.multiplier;
@@ -577,12 +651,19 @@ void Game::finish_ball(BallEnd why) {
     --r_.extra_pending;  // shoot again: the same ball number once more
   } else if (r_.ball >= balls_per_game_) {
     r_.over = true;
+    if (progress_) check_replay();
     Event& e = emit(EventKind::kGameOver);
     e.points = static_cast<int>(r_.score);
     e.end = why;
+    if (progress_) draw_match();
+    return;
   } else {
     ++r_.ball;
   }
+  // The next ball waits: nothing of this ball's shows any more (its lit lanes, its multiplier,
+  // its dropped targets; issue 29, bug 5), and its skill-shot lane is lit for aiming.
+  start_ball();
+  arm_skill_shot();
 }
 
 }  // namespace pinball

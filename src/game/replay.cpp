@@ -128,6 +128,22 @@ std::string sanitise(const std::string& s) {
   return out.empty() ? "_" : out.substr(0, 40);
 }
 
+// "N v1 ... vN": the carry line's numbers.
+std::vector<std::int64_t> parse_carry(Reader& rd, const std::string& line) {
+  std::istringstream in(line);
+  std::size_t n = 0;
+  std::vector<std::int64_t> out;
+  if (!(in >> n) || n > 64) rd.fail("carry: expected a count (at most 64) and its numbers");
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t v = 0;
+    if (!(in >> v)) rd.fail("carry: " + std::to_string(n) + " numbers expected");
+    out.push_back(v);
+  }
+  std::string rest;
+  if (in >> rest) rd.fail("carry: more than " + std::to_string(n) + " numbers");
+  return out;
+}
+
 }  // namespace
 
 std::string format_replay(const Replay& r) {
@@ -144,6 +160,9 @@ std::string format_replay(const Replay& r) {
     << "time_limit " << exact(r.time_limit) << "\n"
     << "speed " << exact(r.speed) << "\n"
     << "held " << (r.held[0] ? 1 : 0) << " " << (r.held[1] ? 1 : 0) << "\n"
+    << "carry " << r.carry.size();
+  for (std::int64_t v : r.carry) o << " " << v;
+  o << "\n"
     << "score " << r.score << "\n"
     << "ticks " << r.ticks << "\n"
     << "hash " << hex64(r.final_hash) << "\n"
@@ -202,6 +221,7 @@ Replay parse_replay(const std::string& text, const std::string& name, bool heade
   }
   r.held[0] = held[0] == '1';
   r.held[1] = held[2] == '1';
+  if (version >= 3) r.carry = parse_carry(rd, rd.value("carry"));
   r.score = static_cast<std::int64_t>(rd.u64("score"));
   r.ticks = rd.u64("ticks");
   r.final_hash = rd.u64("hash", 16);
@@ -254,6 +274,7 @@ void BallRecorder::begin(std::uint64_t seed) {
   seed_ = seed;
   game_.world().rng().reseed(seed);
   for (int s = 0; s < 2; ++s) held_[s] = game_.world().flipper_up(s);
+  carry_ = game_.carry();
   time_limit_ = game_.world().time_limit();
   speed_ = 1;
   recording_ = true;
@@ -280,6 +301,7 @@ Replay BallRecorder::finish(const std::string& player, const std::string& time,
   r.speed = speed_;
   r.held[0] = held_[0];
   r.held[1] = held_[1];
+  r.carry = carry_;
   for (std::size_t i = start_; i < log_.size(); ++i) {
     Input in = log_[i];
     in.tick -= tick0_;
@@ -309,6 +331,7 @@ void ReplayPlayer::start() {
   for (int s = 0; s < 2; ++s) {
     if (r_.held[s]) game_.press(s, true);
   }
+  game_.set_carry(r_.carry);
   game_.world().rng().reseed(r_.seed);
   game_.clear_events();
   next_ = 0;

@@ -71,6 +71,81 @@ void check_rules(const toml::table& root, const Reader& rd, const TableSpec& t) 
   }
 }
 
+// The elements and groups the progress rules and the modes name must exist, and the rules
+// that go together must be given together.
+void check_progress(const toml::table& root, const Reader& rd, const TableSpec& t) {
+  const RulesSpec& r = t.rules;
+  const toml::table* rules = root.get("rules") ? root.get("rules")->as_table() : nullptr;
+  auto at = [&](std::string_view key) -> const toml::node& {
+    return rules && rules->get(key) ? *rules->get(key) : *rd.need(*rules, key, "[rules]");
+  };
+  auto element = [&](const toml::node& n, const std::string& what, const std::string& name,
+                     const ShotRef& e) {
+    if (!name.empty() && e.kind == ShotRef::Kind::kNone) {
+      rd.fail(n, what +
+                     ": no scoring obstacle, named wall, drop target, rollover or saucer is "
+                     "named '" +
+                     name + "'");
+    }
+  };
+  auto group = [&](std::string_view key, const std::string& name, int g) {
+    if (!name.empty() && g < 0) {
+      rd.fail(at(key), "[rules]." + std::string(key) + ": group '" + name + "' has no [[bonus]]");
+    }
+  };
+  if (!rules) return;
+  if (!r.mode_start.empty()) {
+    element(at("mode_start"), "[rules].mode_start", r.mode_start, r.mode_start_at);
+  }
+  if (!r.mode_start.empty() && t.modes.empty()) {
+    rd.fail(at("mode_start"), "[rules].mode_start: the table has no [[mode]] to start");
+  }
+  if (r.extra_ball_modes > 0 && r.mode_start.empty()) {
+    rd.fail(at("extra_ball_modes"), "[rules].extra_ball_modes needs a mode_start to collect it at");
+  }
+  if (!r.lock.empty()) element(at("lock"), "[rules].lock", r.lock, r.lock_at);
+  group("lock_lit_by", r.lock_lit_by, r.lock_lit_group);
+  if (!r.lock.empty() && (r.locks < 1 || r.lock_lit_by.empty())) {
+    rd.fail(at("lock"), "[rules].lock needs locks (1 or more) and lock_lit_by");
+  }
+  for (std::size_t i = 0; i < r.jackpot.size(); ++i) {
+    element(*at("jackpot").as_array()->get(i), "[rules].jackpot[" + std::to_string(i) + "]",
+            r.jackpot[i], r.jackpot_at[i]);
+  }
+  if (!r.jackpot.empty() && r.lock.empty()) {
+    rd.fail(at("jackpot"), "[rules].jackpot needs a multiball (lock, locks, lock_lit_by)");
+  }
+  if (!r.kickback.empty() && r.kickback_rollover < 0) {
+    rd.fail(at("kickback"), "[rules].kickback: no rollover is named '" + r.kickback + "'");
+  }
+  group("kickback_lit_by", r.kickback_lit_by, r.kickback_lit_group);
+  if (!r.kickback.empty() && r.kickback_lit_by.empty()) {
+    rd.fail(at("kickback"), "[rules].kickback needs kickback_lit_by");
+  }
+}
+
+void check_modes(const toml::table& root, const Reader& rd, const TableSpec& t) {
+  if (!t.modes.empty() && t.rules.mode_start.empty()) {
+    rd.fail(*root.get("mode")->as_array()->get(0)->as_table()->get("name"),
+            "mode[0]: a [[mode]] needs [rules].mode_start, where modes start");
+  }
+  if (t.modes.size() > 16) {
+    rd.fail(*root.get("mode")->as_array()->get(16)->as_table()->get("name"),
+            "mode[16]: a table has at most 16 modes");
+  }
+  for (std::size_t m = 0; m < t.modes.size(); ++m) {
+    const toml::array* shots =
+        root.get("mode")->as_array()->get(m)->as_table()->get("shots")->as_array();
+    for (std::size_t i = 0; i < t.modes[m].shots.size(); ++i) {
+      if (t.modes[m].targets[i].kind != ShotRef::Kind::kNone) continue;
+      rd.fail(*shots->get(i), "mode[" + std::to_string(m) + "].shots[" + std::to_string(i) +
+                                  "]: no scoring obstacle, named wall, drop target, rollover or "
+                                  "saucer is named '" +
+                                  t.modes[m].shots[i] + "'");
+    }
+  }
+}
+
 // What each lamp shows must be something the game knows (after [rules]: multipliers, skill).
 void check_lamps(const toml::table& root, const Reader& rd, const TableSpec& t) {
   using Kind = LampShows::Kind;
@@ -85,6 +160,24 @@ void check_lamps(const toml::table& root, const Reader& rd, const TableSpec& t) 
       case Kind::kBallSave:
       case Kind::kExtraBall:
       case Kind::kTilt:
+        break;
+      case Kind::kLock:
+      case Kind::kMultiball:
+        if (t.rules.lock.empty()) rd.fail(at, w + ": '" + sh + "' needs [rules].lock");
+        break;
+      case Kind::kKickback:
+        if (t.rules.kickback.empty()) rd.fail(at, w + ": 'kickback' needs [rules].kickback");
+        break;
+      case Kind::kExtraLit:
+        if (t.rules.extra_ball_modes == 0) {
+          rd.fail(at, w + ": 'extra_ball_lit' needs [rules].extra_ball_modes");
+        }
+        break;
+      case Kind::kMode:
+        if (shows.mode < 0) {
+          rd.fail(at, w + ": '" + sh + "' needs N from 1 to the number of [[mode]]s (" +
+                          std::to_string(t.modes.size()) + ")");
+        }
         break;
       case Kind::kMultiplier:
         if (shows.multiplier < 2 || shows.multiplier > t.rules.max_multiplier) {
@@ -105,7 +198,8 @@ void check_lamps(const toml::table& root, const Reader& rd, const TableSpec& t) 
       case Kind::kUnknown:
         rd.fail(at, w + ": '" + sh +
                         "' is not something a lamp can show (ball_save, extra_ball, tilt, "
-                        "multiplier:N, member:NAME, skill:NAME)");
+                        "multiplier:N, member:NAME, skill:NAME, lock, multiball, kickback, "
+                        "extra_ball_lit, mode:N)");
     }
   }
 }
@@ -141,6 +235,8 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   check_groups(root, rd, t);
   check_rules(root, rd, t);
   check_lamps(root, rd, t);
+  check_progress(root, rd, t);
+  check_modes(root, rd, t);
   if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
   check_table_geometry(t, root);  // last: every section read (table_check.cpp)
   return t;

@@ -75,6 +75,17 @@ LampShows shows_of(const TableSpec& t, const std::string& sh) {
     s.kind = Kind::kExtraBall;
   } else if (sh == "tilt") {
     s.kind = Kind::kTilt;
+  } else if (sh == "lock") {
+    s.kind = Kind::kLock;
+  } else if (sh == "multiball") {
+    s.kind = Kind::kMultiball;
+  } else if (sh == "kickback") {
+    s.kind = Kind::kKickback;
+  } else if (sh == "extra_ball_lit") {
+    s.kind = Kind::kExtraLit;
+  } else if (named("mode:", Kind::kMode)) {
+    const int n = multiplier_of(std::string_view(sh).substr(5));
+    s.mode = n >= 1 && n <= static_cast<int>(t.modes.size()) ? n - 1 : -1;
   } else if (named("multiplier:", Kind::kMultiplier)) {
     s.multiplier = multiplier_of(std::string_view(sh).substr(11));
   } else if (named("member:", Kind::kMember)) {
@@ -116,10 +127,46 @@ LampShape shape_of(const std::string& s) {
   return LampShape::kCircle;
 }
 
+// The element a rule names: the first of that name among the scoring obstacles, the named
+// walls, the drop targets, the rollovers and the saucers, in that order.
+ShotRef element_named(const TableSpec& t, const std::string& name) {
+  using Kind = ShotRef::Kind;
+  if (name.empty()) return {};
+  auto find = [&](const auto& v, Kind kind) -> ShotRef {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i].name == name) return {kind, static_cast<int>(i)};
+    }
+    return {};
+  };
+  for (const ShotRef& e : {find(t.obstacles, Kind::kObstacle), find(t.walls, Kind::kWall),
+                           find(t.drop_targets, Kind::kDropTarget),
+                           find(t.rollovers, Kind::kRollover), find(t.saucers, Kind::kSaucer)}) {
+    if (e.kind != Kind::kNone) return e;
+  }
+  return {};
+}
+
+void resolve_rules(TableSpec& t) {
+  RulesSpec& r = t.rules;
+  r.mode_start_at = element_named(t, r.mode_start);
+  r.lock_at = element_named(t, r.lock);
+  r.jackpot_at.clear();
+  for (const std::string& n : r.jackpot) r.jackpot_at.push_back(element_named(t, n));
+  const ShotRef kb = element_named(t, r.kickback);
+  r.kickback_rollover = kb.kind == ShotRef::Kind::kRollover ? kb.index : -1;
+  r.lock_lit_group = bonus_of(t, r.lock_lit_by);
+  r.kickback_lit_group = bonus_of(t, r.kickback_lit_by);
+  for (ModeSpec& m : t.modes) {
+    m.targets.clear();
+    for (const std::string& n : m.shots) m.targets.push_back(element_named(t, n));
+  }
+}
+
 }  // namespace
 
 void resolve_spec(TableSpec& t) {
   resolve_groups(t);
+  resolve_rules(t);
   for (LampSpec& l : t.lamps) {
     l.outline = shape_of(l.shape);
     l.rgb = colour_of(l.colour, Rgb24{0xff, 0xcc, 0x33});

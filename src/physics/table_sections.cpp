@@ -306,6 +306,7 @@ void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, const Co
     r.radius = s.number("radius");
     read_scoring(s, r);
     r.label = s.string("label");
+    r.spinner = s.boolean("spinner");
     t.rollovers.push_back(std::move(r));
   });
   read_each(root, rd, c, "saucer", [&](Section& s) {
@@ -368,7 +369,28 @@ void read_bonuses(const toml::table& root, const Reader& rd, TableSpec& t, const
   });
 }
 
-// [rules] and [nudge].
+// [rules]' keys of progress through a game (modes, multiball, awards).
+static void read_progress_rules(Section& s, RulesSpec& r) {
+  r.mode_start = s.string("mode_start");
+  r.extra_ball_modes = s.integer("extra_ball_modes");
+  r.lock = s.string("lock");
+  r.lock_lit_by = s.string("lock_lit_by");
+  r.locks = s.integer("locks");
+  r.multiball_balls = s.integer("multiball_balls");
+  r.multiball_save = s.number("multiball_save");
+  for (const auto& [name, node] : s.strings("jackpot")) r.jackpot.push_back(name);
+  r.jackpot_points = s.integer("jackpot_points");
+  r.jackpot_step = s.integer("jackpot_step");
+  r.replay_score = s.integer("replay_score");
+  r.match = s.boolean("match");
+  r.kickback = s.string("kickback");
+  r.kickback_lit_by = s.string("kickback_lit_by");
+  r.kickback_speed = s.number("kickback_speed");
+  r.saucer_hold = s.number("saucer_hold");
+  r.spin_speed = s.number("spin_speed");
+}
+
+// [rules], [[mode]] and [nudge].
 void read_rules(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c) {
   read_single(root, rd, c, "rules", [&](Section& s) {
     t.rules.ball_save = s.number("ball_save");
@@ -378,6 +400,18 @@ void read_rules(const toml::table& root, const Reader& rd, TableSpec& t, const C
     t.rules.skill_points = s.integer("skill_points");
     t.rules.skill_window = s.number("skill_window");
     t.rules.lane_change = s.string("lane_change");
+    read_progress_rules(s, t.rules);
+  });
+  read_each(root, rd, c, "mode", [&](Section& s) {
+    ModeSpec m;
+    m.name = s.string("name");
+    for (const auto& [name, node] : s.strings("shots")) m.shots.push_back(name);
+    if (m.shots.empty()) rd.fail(s.at("shots"), s.where() + ".shots: name at least one shot");
+    m.count = s.integer("count");
+    m.time = s.number("time");
+    m.points = s.integer("points");
+    m.shot_points = s.integer("shot_points");
+    t.modes.push_back(std::move(m));
   });
   read_single(root, rd, c, "nudge", [&](Section& s) {
     t.nudge.speed = s.number("speed");

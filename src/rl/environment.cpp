@@ -128,7 +128,9 @@ void Environment::write_state(const Game& game, bool launch, float* out) {
   out[k++] = static_cast<float>(game.tilt_warnings()) / static_cast<float>(t.nudge.warnings + 1);
   out[k++] = game.tilted() ? 1.f : 0.f;
   out[k++] = ball ? static_cast<float>(w.ball_time() / t.max_ball_time) : 0.f;
-  const int skill = game.skill_lane();
+  // The lit skill lane once plunged (a waiting ball's aimed lane is not shown: agents do not
+  // aim it, and the shipped agents were trained without it).
+  const int skill = game.waiting_for_launch() ? -1 : game.skill_lane();
   for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
     out[k++] = skill == static_cast<int>(i) ? 1.f : 0.f;
   }

@@ -117,6 +117,19 @@ constexpr FixedCue kFixedCues[] = {
     {EventKind::kMultiplier, CueKind::kMultiplier, 0.75f, true},
     {EventKind::kTiltWarning, CueKind::kTiltWarning, 0.75f, true},
     {EventKind::kTilt, CueKind::kTilt, 0.9f, true},
+    // Progress through a game, heard with the cues of their kin.
+    {EventKind::kModeStarted, CueKind::kBonus, 0.8f, true},
+    {EventKind::kModeCompleted, CueKind::kExtraBall, 0.9f, true},
+    {EventKind::kLockLit, CueKind::kMultiplier, 0.7f, true},
+    {EventKind::kLock, CueKind::kBankReset, 0.85f, true},
+    {EventKind::kMultiball, CueKind::kExtraBall, 1.0f, true},
+    {EventKind::kJackpot, CueKind::kSkillShot, 1.0f, true},
+    {EventKind::kExtraBallLit, CueKind::kMultiplier, 0.75f, true},
+    {EventKind::kReplay, CueKind::kExtraBall, 1.0f, true},
+    {EventKind::kKickbackLit, CueKind::kMultiplier, 0.6f, true},
+    {EventKind::kKickback, CueKind::kLaunch, 0.9f, false},
+    {EventKind::kSpinner, CueKind::kRollover, 0.5f, false},
+    {EventKind::kBallAdded, CueKind::kLaunch, 0.8f, false},
 };
 
 void end_bonus_cues(const Event& e, double time, std::vector<SoundCue>& out) {
@@ -171,6 +184,18 @@ void cues_for(const Event& e, const Game& g, double time, CueState& st,
     case EventKind::kMultiplier:
     case EventKind::kTiltWarning:
     case EventKind::kTilt:
+    case EventKind::kModeStarted:
+    case EventKind::kModeCompleted:
+    case EventKind::kLockLit:
+    case EventKind::kLock:
+    case EventKind::kMultiball:
+    case EventKind::kJackpot:
+    case EventKind::kExtraBallLit:
+    case EventKind::kReplay:
+    case EventKind::kKickbackLit:
+    case EventKind::kKickback:
+    case EventKind::kSpinner:
+    case EventKind::kBallAdded:
       for (const FixedCue& f : kFixedCues) {
         if (f.event != e.kind) continue;
         if (f.centred) {
@@ -191,6 +216,11 @@ void cues_for(const Event& e, const Game& g, double time, CueState& st,
       out.push_back(SoundCue{CueKind::kNudge, 0.8f,
                              e.index == 0 ? -0.4f : (e.index == 1 ? 0.4f : 0.0f), time});
       break;
+    case EventKind::kMatch:  // a won match knocks (a free game), a lost one is silent
+      if (e.on) centre(CueKind::kExtraBall, 1.0f);
+      break;
+    case EventKind::kModeEnded:  // a mode that ran out says nothing (the music changes)
+    case EventKind::kMultiballEnd:
     case EventKind::kRearm:  // the ball rolled back onto the plunger: the thud of its landing
     case EventKind::kLamp:   // lamps are seen, not heard
       break;

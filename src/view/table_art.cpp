@@ -21,7 +21,6 @@ namespace {
 
 // Blinks: the lit skill lane blinks at 4 Hz; waiting for the launch, the skill lamps chase.
 constexpr double kBlinkHalf = 0.125;  // s on, s off
-constexpr double kChaseStep = 0.25;   // s per chase step
 
 int flash_level(double f) {
   return std::clamp(static_cast<int>(std::ceil(f * kFlashLevels)), 0, kFlashLevels);
@@ -207,14 +206,8 @@ std::uint32_t TableArt::lamp_state(const Session& s, int i) const {
   const bool blink_on = static_cast<long long>(std::floor(now / kBlinkHalf)) % 2 == 0;
   const int skill = lamps_.skill_of_lamp[static_cast<std::size_t>(i)];
   if (skill >= 0) {
-    if (g.skill_lane() >= 0) return g.lamp_lit(i) && blink_on ? 1 : 0;
-    if (g.waiting_for_launch() && !lamps_.skill_lamps.empty()) {
-      // Waiting for the plunge: the skill lamps chase, to say there is a skill shot.
-      const long long step = static_cast<long long>(std::floor(now / kChaseStep));
-      const auto n = static_cast<long long>(lamps_.skill_lamps.size());
-      return lamps_.skill_lamps[static_cast<std::size_t>(step % n)] == i ? 1 : 0;
-    }
-    return 0;
+    // The lit lane blinks, while the ball waits (the player aims it) and after the plunge.
+    return g.skill_lane() >= 0 && g.lamp_lit(i) && blink_on ? 1 : 0;
   }
   if (i == lamps_.save_lamp && g.lamp_lit(i)) {
     // The ball saver's last two seconds: the lamp blinks.
@@ -277,7 +270,6 @@ double TableArt::next_change(const Session& s) const {
   const Game& g = s.game();
   const double now = s.wall_time();
   double period = 0;
-  if (!lamps_.skill_lamps.empty() && g.waiting_for_launch()) period = kChaseStep;
   if (g.skill_lane() >= 0 || (lamps_.save_lamp >= 0 && g.lamp_lit(lamps_.save_lamp)))
     period = kBlinkHalf;
   if (period <= 0) return kNever;

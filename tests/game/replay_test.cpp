@@ -77,9 +77,9 @@ TEST(Replay, APersonLikeBallReplaysToTheSameScoreAndFinalState) {
   EXPECT_GT(r.ticks, 1000u);
   EXPECT_GT(r.score, 0) << "a ball that scored: the replay must hit the same targets";
   // The scripted person's ball, exactly (it is seeded).
-  EXPECT_EQ(r.score, 9860);
-  EXPECT_EQ(r.ticks, 26783u);
-  EXPECT_EQ(r.inputs.size(), 128u);
+  EXPECT_EQ(r.score, 1260);
+  EXPECT_EQ(r.ticks, 12077u);
+  EXPECT_EQ(r.inputs.size(), 23u);
 
   const ReplayResult again = run_replay(r, table);
   EXPECT_EQ(again.score, score);
@@ -126,6 +126,7 @@ TEST(Replay, DamagedFilesAreRefusedNamingTheLine) {
   Replay r;
   r.table = "arcade";
   r.time_limit = 1800;
+  r.carry = {2, 0, 1, 1, 0, 1, 0, 0, 0, 0};
   r.inputs = {Input{0, Input::Kind::kLaunch, 0, false, 0.5},
               Input{9, Input::Kind::kFlipper, 1, true, 1}};
   const std::string good = format_replay(r);
@@ -140,11 +141,21 @@ TEST(Replay, DamagedFilesAreRefusedNamingTheLine) {
   };
   fails("hello\n", "x.replay:1: not a pinball replay");
   fails("pinball replay 9\n", "x.replay:1: replay format ' 9'");
-  // A version-1 file (before the tilt rule changed) is still read.
+  // Files of versions 1 (before the tilt rule changed) and 2 (before the carry line) are still
+  // read, with no carry.
   std::string v1 = good;
   v1.replace(0, v1.find('\n'), "pinball replay 1");
+  v1.erase(v1.find("carry "), v1.find('\n', v1.find("carry ")) - v1.find("carry ") + 1);
   EXPECT_EQ(parse_replay(v1, "v1.replay").version, 1);
-  EXPECT_EQ(parse_replay(good, "v2.replay").version, kReplayVersion);
+  std::string v2 = v1;
+  v2.replace(0, v2.find('\n'), "pinball replay 2");
+  EXPECT_EQ(parse_replay(v2, "v2.replay").version, 2);
+  EXPECT_TRUE(parse_replay(v2, "v2.replay").carry.empty());
+  EXPECT_EQ(parse_replay(good, "v3.replay").version, kReplayVersion);
+  EXPECT_EQ(parse_replay(good, "v3.replay").carry, r.carry);
+  std::string carry = good;
+  carry.replace(carry.find("carry "), 8, "carry 99");
+  fails(carry, "carry: expected a count (at most 64)");
   fails(good.substr(0, good.size() - 4), "ends early");
   std::string bad = good;
   bad.replace(bad.find("9 flip 1 1"), 10, "9 flip 3 1");

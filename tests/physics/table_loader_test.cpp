@@ -1016,9 +1016,31 @@ TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
   EXPECT_TRUE(rejects(f.text, f.at, {"[launcher].min_speed", "out of range"}));
 }
 
-TEST(TableLoader, TheRulesHaveNoJackpotKey) {
-  const Edit d = insert_after(arcade_text(), "[rules]", "jackpot = 1");
-  EXPECT_TRUE(rejects(d.text, d.at, {"jackpot"}));
+// The progress rules ([rules] and [[mode]], issue 29): each name must be of an element, each
+// rule must come with what it needs, each blamed where it is written.
+TEST(TableLoader, TheProgressRulesNameRealElementsAndComeWithWhatTheyNeed) {
+  const Edit d = insert_after(arcade_text(), "[rules]", "jackpot = 1", 10);
+  EXPECT_TRUE(rejects(d.text, d.at, {"[rules].jackpot must be an array of strings"}));
+  const Edit j = insert_after(arcade_text(), "[rules]", "jackpot = [\"bumper 1\"]", 10);
+  EXPECT_TRUE(rejects(j.text, j.at, {"[rules].jackpot needs a multiball"}));
+  const Edit m = insert_after(arcade_text(), "[rules]", "mode_start = \"lane A\"", 13);
+  EXPECT_TRUE(rejects(m.text, m.at, {"[rules].mode_start: the table has no [[mode]]"}));
+  const Edit n = insert_after(arcade_text(), "[rules]", "mode_start = \"lane Z\"", 13);
+  EXPECT_TRUE(rejects(n.text, n.at, {"no scoring obstacle", "named 'lane Z'"}));
+  const Edit l = insert_after(arcade_text(), "[rules]", "lock = \"lane A\"", 7);
+  EXPECT_TRUE(rejects(l.text, l.at, {"[rules].lock needs locks"}));
+  const Edit k = insert_after(arcade_text(), "[rules]", "kickback = \"bumper 1\"", 11);
+  EXPECT_TRUE(rejects(k.text, k.at, {"[rules].kickback: no rollover is named 'bumper 1'"}));
+  const Edit g = insert_after(arcade_text(), "[rules]",
+                              "kickback = \"lane A\"\nkickback_lit_by = \"nothing\"", 0);
+  EXPECT_TRUE(rejects(g.text, "", {"[rules].kickback_lit_by: group 'nothing' has no [[bonus]]"}));
+  std::string modes = arcade_text();
+  modes += "\n[[mode]]\nname = \"m\"\nshots = [\"bumper 1\", \"bumper 9\"]\n";
+  EXPECT_TRUE(rejects(modes, "", {"mode[0]: a [[mode]] needs [rules].mode_start"}));
+  const Edit ms = insert_after(modes, "[rules]", "mode_start = \"lane A\"");
+  EXPECT_TRUE(rejects(ms.text, "", {"mode[0].shots[1]: no scoring obstacle", "'bumper 9'"}));
+  const Edit lamp = set_value(arcade_text(), "[[lamp]]", "shows", "\"mode:1\"");
+  EXPECT_TRUE(rejects(lamp.text, lamp.at, {"'mode:1' needs N from 1 to the number of [[mode]]s"}));
 }
 
 TEST(TableLoader, EveryTruncationAndDeletionOfTheArcadeLoadsOrFailsCleanly) {

@@ -543,9 +543,10 @@ TEST(Renderer, AFlipperIsDrawnMidSwingBetweenRestAndUp) {
   }
 }
 
-// While a person's ball waits the skill lamps chase: the picture changes by itself a few
-// times a second (Renderer::next_change tells the window when), and not at all when paused.
-TEST_F(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
+// While a person's ball waits the lit skill lamp blinks, and the flipper buttons move it (the
+// skill shot is aimed): the picture changes by itself a few times a second
+// (Renderer::next_change tells the window when), and not at all when paused.
+TEST_F(ArcadeArt, WaitingForTheLaunchTheAimedSkillLampBlinksAndTheFlippersMoveIt) {
   const SurfacePtr img = rgb_image(540, 1080);
   Renderer r;
   r.draw(img.get(), s, FrameStats{});
@@ -563,11 +564,31 @@ TEST_F(ArcadeArt, WaitingForTheLaunchTheSkillLampsChase) {
       const Pixel p = pixel_at(img, r.layout().to_px(t.lamps[i].centre));
       if (p.g > 200) lit = static_cast<int>(i), ++n;
     }
-    EXPECT_EQ(n, 1) << "one skill lamp at a time";
+    EXPECT_LE(n, 1) << "one skill lamp at a time";
     lit_at.push_back(lit);
+    if (step == 2) {  // the right flipper button moves the lit lane on
+      s.flipper_key(kRight, true);
+      s.flipper_key(kRight, false);
+    }
   }
-  EXPECT_NE(lit_at[0], lit_at[1]);
-  EXPECT_NE(lit_at[1], lit_at[2]);
+  // Blinking (lit and dark in turn, one lamp), then another lamp after the button.
+  const auto lamp_of = [&](int from) {
+    int lamp = -1, dark = 0;
+    for (int k = from; k < from + 3; ++k) {
+      if (lit_at[static_cast<std::size_t>(k)] < 0) {
+        ++dark;
+      } else {
+        EXPECT_TRUE(lamp < 0 || lamp == lit_at[static_cast<std::size_t>(k)]) << k;
+        lamp = lit_at[static_cast<std::size_t>(k)];
+      }
+    }
+    EXPECT_GE(dark, 1) << "it blinks";
+    return lamp;
+  };
+  const int before = lamp_of(0), after = lamp_of(3);
+  EXPECT_GE(before, 0);
+  EXPECT_GE(after, 0);
+  EXPECT_NE(before, after) << "the button moved it";
   s.toggle_pause();
   EXPECT_GT(r.next_change(s), s.wall_time() + 1e6) << "paused: nothing to draw";
 }
@@ -599,8 +620,12 @@ TEST_F(ArcadeArt, IncrementalDrawingMatchesAFullRedrawPixelForPixel) {
       {1606, nudge(1)},
       {1700, [](Session& s) { s.flipper_key(kLeft, true); }},
       {1720, [](Session& s) { s.flipper_key(kLeft, false); }},
+      // A last ball, not tilted, that drains with a bonus to count.
+      {2400, [](Session& s) { s.new_game(); }},
+      {2450, [](Session& s) { s.launch_key(); }},
+      {2500, [](Session& s) { s.launch_release(); }},
   };
-  for (int frame = 0; frame < 2400; ++frame) {
+  for (int frame = 0; frame < 4200 && !(saw_bonus && frame > 2400); ++frame) {
     if (const auto it = script.find(frame); it != script.end()) it->second(watched);
     watched.advance(1.0 / 60);
     saw_pull = saw_pull || watched.plunger_pull() > 0;

@@ -150,9 +150,11 @@ TEST(Versus, SpaceSkipsTheAgentsBallAndTheMatchRestartsWithNewBalls) {
   const std::string id = s.match()->id;
   s.launch_key();  // at once: the final result stays up
   EXPECT_EQ(s.match()->phase, Match::Phase::kFinal);
-  s.advance(kVersusHurrySeconds);
+  // A little more than the hurry time: the wall clock's sums are not exact (15.18 + 1 - 15.18
+  // can be short of 1).
+  s.advance(kVersusHurrySeconds + 1e-6);
   s.launch_key();  // Space: a new match
-  ASSERT_EQ(s.match()->phase, Match::Phase::kPerson);
+  ASSERT_EQ(s.match()->phase, Match::Phase::kPerson) << s.status();
   EXPECT_NE(s.match()->seed, seed);
   EXPECT_NE(s.match()->id, id);
   s.toggle_versus();  // V: back to free play

@@ -36,8 +36,24 @@ enum class EventKind : std::uint8_t {
   kTiltWarning,  // a nudge too many: `index` = warnings so far this ball
   kTilt,         // tilt: the flippers are dead for the rest of the ball
   kRearm,        // a plunge too weak to leave the shooter lane rolled back: launch again
+  // Progress through a game ([rules] and [[mode]]; docs/tables.md).
+  kModeStarted,    // a mode started: `index` = mode
+  kModeCompleted,  // its goal was reached: `index` = mode, `points` = its award
+  kModeEnded,      // it ran out of time, or the ball ended, unfinished: `index` = mode
+  kLockLit,        // the lock is lit
+  kLock,           // a ball was locked: `index` = balls locked
+  kMultiball,      // multiball started: `index` = balls it plays with
+  kMultiballEnd,   // one ball is left: multiball is over
+  kJackpot,        // a jackpot: `points`
+  kExtraBallLit,   // the extra ball is lit at the mode start
+  kReplay,         // the score reached the replay score: a free game
+  kMatch,          // the match draw at game over: `index` = the number drawn, `on` = a match
+  kKickbackLit,    // the kickback is lit
+  kKickback,       // the kickback kicked the ball back into play: `index` = rollover
+  kSpinner,        // a spinner turned: `index` = rollover, `value` = turns, `points`
+  kBallAdded,      // another ball was put into play (multiball, or a saved multiball ball)
 };
-inline constexpr int kEventKinds = static_cast<int>(EventKind::kRearm) + 1;
+inline constexpr int kEventKinds = static_cast<int>(EventKind::kBallAdded) + 1;
 const char* to_string(EventKind k);
 
 struct Event {
@@ -126,10 +142,32 @@ class Game {
   std::int64_t end_bonus() const { return r_.bonus; }
   int multiplier() const { return r_.multiplier; }
   bool ball_save_on() const;
-  int skill_lane() const { return r_.skill_open ? r_.skill_lane : -1; }  // rollover index or -1
+  // The lit skill-shot lane (a rollover index), while the ball waits to be plunged (the player
+  // aims it) and after the plunge until it is made or missed; else -1.
+  int skill_lane() const;
   int extra_balls_pending() const { return r_.extra_pending; }
   int tilt_warnings() const { return r_.warnings; }
   bool tilted() const { return r_.tilted; }
+  // Progress through the game ([rules] and [[mode]]; docs/tables.md).
+  int mode() const { return r_.mode; }  // the mode running, or -1
+  int mode_hits() const { return r_.mode_hits; }
+  double mode_time_left() const;  // s; 0 when no mode runs
+  int modes_completed() const { return r_.modes_completed; }
+  bool extra_ball_lit() const { return r_.extra_lit; }
+  bool lock_lit() const { return r_.lock_lit; }
+  int balls_locked() const { return r_.locked; }
+  bool multiball() const { return r_.multiball; }
+  int jackpots() const { return r_.jackpots; }
+  std::int64_t jackpot_value() const;  // what the next jackpot pays
+  bool kickback_lit() const { return r_.kickback_lit; }
+  int replays() const { return r_.replays; }
+  int match_number() const { return r_.match; }  // -1 until a match draw
+  // What a ball takes over from the balls before it (the lit skill lane, the modes played and
+  // completed, the lock, the kickback, the extra balls earned, the jackpots), as numbers: a
+  // replay of a ball in mid-game records it at the launch and sets it before replaying.
+  std::vector<std::int64_t> carry() const;
+  // Sets what carry() returned (an empty or shorter list sets nothing, or the first values).
+  void set_carry(const std::vector<std::int64_t>& c);
   // Lamp i (TableSpec::lamps) is lit.
   bool lamp_lit(int i) const { return r_.lamps[static_cast<std::size_t>(i)] != 0; }
 
@@ -165,6 +203,24 @@ class Game {
     double rolled_time = 0;
     // Per game.
     int extra_earned = 0, extra_pending = 0;
+    // Progress through the game ([rules] and [[mode]]), kept across balls unless said.
+    int mode = -1;                 // the mode running (this ball only), or -1
+    int mode_hits = 0;             // its counted hits so far
+    std::uint64_t mode_until = 0;  // the tick it runs out at
+    int next_mode = 0;             // the mode the next start at mode_start begins
+    int modes_completed = 0;
+    std::uint32_t modes_done = 0;  // bit m: mode m was completed this game
+    bool extra_lit = false;        // an extra ball waits at mode_start
+    bool lock_lit = false;
+    int locked = 0;                          // balls locked towards multiball
+    bool multiball = false;                  // this ball only
+    std::uint64_t multiball_save_until = 0;  // tick
+    int feed = 0;                            // balls still to serve into play (multiball)
+    int jackpots = 0;
+    bool kickback_lit = false;
+    int replays = 0;                      // free games won by score
+    int match = -1;                       // the number the match drew at game over, or -1
+    std::vector<std::uint64_t> eject_at;  // per saucer: the tick it kicks its ball out (0: none)
     bool operator==(const Rules&) const = default;
   };
   struct State : Rules {
@@ -202,6 +258,10 @@ class Game {
   };
   void find_members(const TableSpec& t);
   void finish_ball(BallEnd why);
+  void finish_ball_scoring(BallEnd why);
+  void relaunch();
+  int spinner_turns(const RolloverSpec& r) const;
+  void kick_back(const RolloverSpec& r);
   bool rolled_back() const;  // the ball lies still at the launcher again
   void score_contacts();
   void score_rollovers();
@@ -216,10 +276,26 @@ class Game {
   struct LampInputs {
     bool valid = false, save = false, extra = false, tilt = false;
     int multiplier = 0, skill = 0;
+    std::uint32_t progress_lamps = 0;  // progress_lamp_bits()
     std::vector<std::uint32_t> progress;
   };
   LampInputs lamp_inputs_;
   void start_ball();
+  // The progress rules (game_progress.cpp).
+  void arm_skill_shot();  // the next ball's lit skill lane, while it waits
+  void aim_skill_shot(int side);
+  void shot(const ShotRef& e, const Vec2& at);  // a scoring hit or pass of element e
+  void mode_shot(const ShotRef& e, const Vec2& at);
+  void start_mode(const Vec2& at);
+  void lock_shot(const Vec2& at);
+  void lit_by_group(int group);  // after group `group` paid its bonus
+  void step_progress();
+  void score_saucers();
+  void lose_extra_balls();
+  void end_ball_progress();
+  void check_replay();
+  void draw_match();
+  ShotRef element_of_body(int body) const;
   void log_input(Input::Kind kind, int arg, bool on, double strength);
   Event& emit(EventKind kind);  // appends an event stamped with the ball clock
 
@@ -230,6 +306,8 @@ class Game {
   std::vector<std::vector<Member>> members_;        // per group
   std::vector<int> rollover_group_, rollover_bit_;  // per rollover
   std::vector<LampShows> lamp_rules_;               // per lamp: what lights it
+  bool progress_ = false;                           // the table has progress rules or modes
+  std::vector<int> skill_lanes_;                    // the skill-shot group's rollovers
   // Reports, not state.
   std::vector<Event> events_;
   std::vector<Input>* input_log_ = nullptr;

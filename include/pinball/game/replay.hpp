@@ -21,7 +21,9 @@ namespace pinball {
 // 2 since 2026-12-20: a tilted ball scores nothing more (Game). Version 1 files are read too;
 // a version-1 ball that tilted and then scored plays differently now, which `replay --check`
 // says.
-inline constexpr int kReplayVersion = 2;
+// 3 since 2026-12-25: the ball's carry-over from the balls before it (Game::carry: the lit
+// skill lane, modes, lock, ...), on a `carry` line.
+inline constexpr int kReplayVersion = 3;
 // A ball with more inputs than this is not saved (a 30-minute ball of 10 presses a second
 // has 36,000); a file is then at most about 1 MB.
 inline constexpr std::size_t kMaxReplayInputs = 50000;
@@ -30,22 +32,23 @@ inline constexpr int kKeepBestReplays = 10;
 inline constexpr int kKeepLatestReplays = 20;
 
 struct Replay {
-  std::string table;              // TableSpec::name
-  std::uint64_t fingerprint = 0;  // TableSpec::fingerprint() of the table it was played on
-  std::string player;             // who played it
-  std::string time;               // when the ball ended, ISO-8601 UTC
-  std::string game;               // the game id, as in the scores file
-  int ball = 1;                   // its launch number in that game
-  int balls_per_game = 3;         // the game's setting
-  std::uint64_t seed = 0;         // the world's seed at the launch
-  double time_limit = 0;          // World::time_limit() during the ball, s
-  double speed = 1;               // the simulation speed it was played at (for the record)
-  bool held[2] = {false, false};  // flippers held when it was launched
-  std::vector<Input> inputs;      // ticks counted from the launch (0: the launch itself)
-  std::int64_t score = 0;         // the ball's score
-  std::uint64_t ticks = 0;        // physics steps from the launch to the end
-  std::uint64_t final_hash = 0;   // World::state_hash() when the ball ended
-  int version = kReplayVersion;   // of the file it was read from
+  std::string table;                // TableSpec::name
+  std::uint64_t fingerprint = 0;    // TableSpec::fingerprint() of the table it was played on
+  std::string player;               // who played it
+  std::string time;                 // when the ball ended, ISO-8601 UTC
+  std::string game;                 // the game id, as in the scores file
+  int ball = 1;                     // its launch number in that game
+  int balls_per_game = 3;           // the game's setting
+  std::uint64_t seed = 0;           // the world's seed at the launch
+  double time_limit = 0;            // World::time_limit() during the ball, s
+  double speed = 1;                 // the simulation speed it was played at (for the record)
+  bool held[2] = {false, false};    // flippers held when it was launched
+  std::vector<std::int64_t> carry;  // Game::carry() at the launch (empty in files before 3)
+  std::vector<Input> inputs;        // ticks counted from the launch (0: the launch itself)
+  std::int64_t score = 0;           // the ball's score
+  std::uint64_t ticks = 0;          // physics steps from the launch to the end
+  std::uint64_t final_hash = 0;     // World::state_hash() when the ball ended
+  int version = kReplayVersion;     // of the file it was read from
 };
 
 // The replay as text, and back. parse_replay throws UserError("NAME:LINE: why") for anything
@@ -92,6 +95,7 @@ class BallRecorder {
   std::size_t start_ = 0;
   std::uint64_t tick0_ = 0, seed_ = 0;
   bool held_[2] = {false, false};
+  std::vector<std::int64_t> carry_;
   double time_limit_ = 0, speed_ = 1;
 };
 

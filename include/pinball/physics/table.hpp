@@ -84,7 +84,32 @@ struct RolloverSpec {
   int bonus = 0;
   std::string group;  // bonus group, or empty
   std::string label;  // drawn beside it ("A", "B", ...)
-  GroupRef member;    // resolved from `group` (resolve_spec)
+  // A spinner: a blade across a lane that a passing ball spins, `points` per turn; the turns
+  // grow with the ball's speed (Game: one per spin_speed m/s, 1 to 20).
+  bool spinner = false;
+  GroupRef member;  // resolved from `group` (resolve_spec)
+};
+
+// A named element of the table that a rule refers to ([rules].mode_start, lock, jackpot,
+// kickback, [[mode]].shots), resolved by name (resolve_spec): a scoring obstacle, a named wall,
+// a drop target, a rollover or a saucer. kNone: no name given, or none that matches.
+struct ShotRef {
+  enum class Kind : std::uint8_t { kNone, kObstacle, kWall, kDropTarget, kRollover, kSaucer };
+  Kind kind = Kind::kNone;
+  int index = -1;  // into the spec's vector of that kind
+  bool operator==(const ShotRef&) const = default;
+};
+
+// A mode (a mission): started at [rules].mode_start, it asks for `count` scoring hits of its
+// shots within `time` seconds, for `points` (docs/tables.md, [[mode]]).
+struct ModeSpec {
+  std::string name;                // shown while it runs
+  std::vector<std::string> shots;  // the elements whose hits count
+  int count = 1;                   // hits to complete it
+  double time = 30;                // s of ball time to do it in
+  int points = 0;                  // the award on completion
+  int shot_points = 0;             // added to each counted hit while it runs
+  std::vector<ShotRef> targets;    // resolved from `shots` (resolve_spec)
 };
 
 // A kickout saucer (scoop): a ball whose centre enters the circle slower than max_speed is held
@@ -110,11 +135,17 @@ struct LampShows {
     kMultiplier,  // "multiplier:N": the bonus multiplier is at least N
     kMember,      // "member:NAME": element NAME is marked in its group
     kSkill,       // "skill:NAME": rollover NAME is the lit skill-shot lane
+    kLock,        // "lock": the lock is lit
+    kMultiball,   // "multiball": multiball is on (its jackpots are lit)
+    kKickback,    // "kickback": the kickback is lit
+    kExtraLit,    // "extra_ball_lit": an extra ball waits at [rules].mode_start
+    kMode,        // "mode:N": mode N (from 1, file order) runs, or was completed this game
   };
   Kind kind = Kind::kUnknown;
   int multiplier = 0;  // kMultiplier: N (0 if N is not a number)
   GroupRef member;     // kMember: the element's group and bit (-1, -1: no such member)
   int rollover = -1;   // kSkill: index into TableSpec::rollovers (-1: none of the group's)
+  int mode = -1;       // kMode: index into TableSpec::modes (-1: no such mode)
   bool operator==(const LampShows&) const = default;
 };
 
@@ -189,6 +220,36 @@ struct RulesSpec {
   // (none named, or a group without a bonus).
   int skill_group = -1;
   int lane_group = -1;
+
+  // Progress through a game (docs/tables.md, "Modes, multiball and awards"); all off unless
+  // given. Elements are named (ShotRef); groups are [[bonus]] groups.
+  std::string mode_start;      // where the next mode starts, when none runs; a lit extra ball
+                               // is collected here too
+  int extra_ball_modes = 0;    // modes completed that light the extra ball (0: never)
+  std::string lock;            // where a ball locks while the lock is lit ...
+  std::string lock_lit_by;     // ... which completing this group does
+  int locks = 0;               // balls locked, then one more shot to the lock starts multiball
+  int multiball_balls = 3;     // balls in play in multiball
+  double multiball_save = 10;  // s after a multiball starts during which a drained ball returns
+  std::vector<std::string> jackpot;  // shots that score the jackpot during multiball
+  int jackpot_points = 0;            // the first jackpot, then jackpot_step more each time
+  int jackpot_step = 0;
+  std::int64_t replay_score = 0;  // a free game when the game's score reaches it (0: none)
+  bool match = false;             // a match draw at game over (the score's last two digits)
+  std::string kickback;           // an outlane rollover that kicks the ball back up while lit ...
+  std::string kickback_lit_by;    // ... which completing this group does
+  double kickback_speed = 3.0;    // m/s, straight up the table
+  double saucer_hold = 1.0;       // s a saucer holds a ball before it kicks it out
+  double spin_speed = 0.25;       // m/s of ball speed per spinner turn
+  // Resolved (resolve_spec).
+  ShotRef mode_start_at, lock_at;
+  std::vector<ShotRef> jackpot_at;
+  int kickback_rollover = -1;  // index into TableSpec::rollovers
+  int lock_lit_group = -1, kickback_lit_group = -1;
+  // Whether any of the above is on (the fingerprint and the game's fast paths).
+  bool progress_rules() const {
+    return !mode_start.empty() || !lock.empty() || replay_score > 0 || match || !kickback.empty();
+  }
 };
 
 struct NudgeSpec {      // a person's nudge: a push of the table, felt as an impulse on the ball
@@ -233,6 +294,7 @@ struct TableSpec {
   std::vector<FlipperSpec> flippers;  // exactly two: left then right
   LauncherSpec launcher;
   std::vector<BonusSpec> bonuses;
+  std::vector<ModeSpec> modes;
   RulesSpec rules;
   NudgeSpec nudge;
   // What the loader found suspicious but loadable, each "file:line:column: warning: ..."
