@@ -32,6 +32,28 @@ void BM_PhysicsStep(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_PhysicsStep, single, "single");
 BENCHMARK_CAPTURE(BM_PhysicsStep, composite, "composite");
 
+// One fixed step with n balls on the table (multiball), flippers at rest: a drained ball is
+// fed again from the launcher as soon as the shooter lane is clear (World::add_ball), so the
+// table holds n balls nearly all the time (the counter `balls` is the mean). n = 1 is the
+// one-ball path, as BM_PhysicsStep.
+void BM_PhysicsStepBalls(benchmark::State& state, const char* name) {
+  const TableSpec t = table(name);
+  const int n = static_cast<int>(state.range(0));
+  World w(t, 1);
+  w.launch();
+  std::int64_t on_table = 0;
+  for (auto _ : state) {
+    w.step();
+    if (!w.ball_in_play()) w.launch();
+    if (w.ball_count() < n) w.add_ball();
+    on_table += w.ball_count();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["balls"] =
+      benchmark::Counter(static_cast<double>(on_table), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK_CAPTURE(BM_PhysicsStepBalls, arcade, "arcade")->Arg(1)->Arg(2)->Arg(3);
+
 // Whole balls played by an agent through the environment (what eval and training do).
 void BM_WholeBall(benchmark::State& state, const char* name, const char* agent_name) {
   const TableSpec t = table(name);

@@ -3,8 +3,9 @@
 // `pinball soak`: a long run over every shipped table and a mix of agents (do-nothing, flail,
 // cheat, and q and dqn learning as they go: dqn plays the player's actions, holds, taps and
 // nudges), checking physics invariants after every step and reporting memory (VmHWM / VmRSS) at the
-// start and the end. Exit 1 on any violation, with its details; a soak is a reliability check, not
-// a benchmark.
+// start and the end; then a multiball part (2 and 3 balls at once on each table with a saucer
+// added, flippers flailing, the saucer kicking out). Exit 1 on any violation, with its details; a
+// soak is a reliability check, not a benchmark.
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -39,6 +41,7 @@ struct SoakOptions {
   std::string seed = "1";
   bool json = false;
   int max_reports = 10;
+  std::int64_t multiball = 200;  // rounds of the multiball part, spread over the tables
 };
 
 struct Memory {
@@ -138,6 +141,110 @@ struct Soak {
   }
 };
 
+// The multiball part: on each table, with a saucer added where a held ball is clear of every
+// shape and flipper, rounds of 2 or 3 balls (fed from the launcher as the lane clears) played
+// by a seeded flail straight on the World (the game's rules are not the point: the physics of
+// several balls is), the checker after every step and every flipper move.
+struct Multiball {
+  std::int64_t rounds = 0, ball_contacts = 0, captures = 0, lost = 0, steps = 0;
+};
+
+// A free spot for a saucer: the first point of a coarse scan of the upper two thirds of the
+// table (from the middle out) clear of every shape by two ball radii and out of the flippers'
+// reach. nullopt if there is none (the table then has no multiball part's saucer).
+std::optional<Vec2> saucer_spot(const TableSpec& t) {
+  const World w(t, 0);
+  const double r = t.ball_radius;
+  for (int row = 0; row < 20; ++row) {
+    for (int col = 0; col < 9; ++col) {
+      const int side = (col + 1) / 2 * (col % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
+      const Vec2 p(t.width * (0.5 + 0.1 * side), t.height * (0.8 - 0.025 * row));
+      bool clear = true;
+      for (const Shape& sh : w.static_shapes()) clear = clear && signed_distance(p, sh) > 3 * r;
+      for (const Shape& sh : w.drop_shapes()) clear = clear && signed_distance(p, sh) > 3 * r;
+      for (const FlipperSpec& f : t.flippers) {
+        clear = clear && (p - f.pivot).norm() > f.length + f.base_radius + f.tip_radius + 3 * r;
+      }
+      if (clear) return p;
+    }
+  }
+  return std::nullopt;
+}
+
+// One round: a launch, then balls added until `balls` are on the table; returns false at the
+// first violation (reported).
+bool multiball_round(World& w, InvariantChecker& c, int balls, std::uint64_t seed, Multiball& m,
+                     std::string& bad) {
+  Rng rng(seed);
+  w.reset(seed);
+  w.set_time_limit(20);
+  w.launch();
+  c.restart();
+  double held_for = 0;
+  for (std::int64_t step = 0; w.ball_in_play(); ++step) {
+    if (step % 20 == 0) {  // a decision every 20 ms: each flipper up or down, now and then a feed
+      for (int side = 0; side < 2; ++side) w.set_flipper(side, rng.uniform() < 0.4);
+      if (w.ball_count() < balls && step > 300) w.add_ball();
+      if (rng.uniform() < 0.02) w.nudge(Vec2(rng.uniform(-0.3, 0.3), rng.uniform(0, 0.3)));
+    }
+    if (auto e = c.check()) {
+      bad = "step " + std::to_string(step) + " (flippers): " + *e;
+      return false;
+    }
+    w.step();
+    ++m.steps;
+    held_for = w.saucer_holding(0) ? held_for + w.table().time_step : 0;
+    if (held_for >= 0.5) w.eject(0);
+    m.ball_contacts += static_cast<std::int64_t>(w.ball_contacts().size());
+    m.captures += static_cast<std::int64_t>(w.saucers_entered().size());
+    m.lost += w.balls_lost();
+    w.clear_contacts();
+    if (auto e = c.check()) {
+      bad = "step " + std::to_string(step) + ": " + *e;
+      return false;
+    }
+  }
+  return true;
+}
+
+Multiball soak_multiball(Soak& soak, const std::vector<TableSpec>& tables, std::int64_t rounds,
+                         std::uint64_t seed, const StopSignals& signals) {
+  Multiball m;
+  std::vector<std::unique_ptr<World>> worlds;
+  for (const TableSpec& t : tables) {
+    TableSpec s = t;
+    if (const auto spot = saucer_spot(t)) {
+      SaucerSpec k;
+      k.name = "soak";
+      k.centre = *spot;
+      k.eject_angle = -kPi / 2;
+      k.eject_speed = 1.0;
+      s.saucers.push_back(k);
+    }
+    worlds.push_back(std::make_unique<World>(s, seed));
+  }
+  for (std::int64_t i = 0; i < rounds && !signals.stop() && !worlds.empty(); ++i) {
+    const std::size_t k = static_cast<std::size_t>(i) % worlds.size();
+    World& w = *worlds[k];
+    InvariantChecker c(w);
+    const int balls = 2 + static_cast<int>((i / static_cast<std::int64_t>(worlds.size())) % 2);
+    const std::uint64_t round_seed = derive_seed(seed, 0x6d62 + static_cast<std::uint64_t>(i));
+    std::string bad;
+    ++m.rounds;
+    if (!multiball_round(w, c, balls, round_seed, m, bad)) {
+      ++soak.failures;
+      if (static_cast<int>(soak.reports.size()) < soak.max_reports) {
+        soak.reports.push_back("multiball round " + std::to_string(i) + " (table '" +
+                               w.table().name + "', " + std::to_string(balls) + " balls, seed " +
+                               std::to_string(round_seed) + ") " + bad);
+        std::fprintf(stderr, "soak: violation: %s\n", soak.reports.back().c_str());
+      }
+      if (w.ball_in_play()) w.remove_ball();
+    }
+  }
+  return m;
+}
+
 std::string fmt_mb(long kb) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(kb) / 1024.0);
@@ -202,7 +309,7 @@ double play_balls(Soak& soak, const SoakOptions& o, std::uint64_t seed, const St
 
 // The summary on stdout (and the JSON line with --json).
 void report(const Soak& soak, const SoakOptions& o, std::uint64_t seed, double wall,
-            const Memory& m0, const Memory& m1, long rss_max_kb) {
+            const Memory& m0, const Memory& m1, long rss_max_kb, const Multiball& mb) {
   const double rate = wall > 0 ? static_cast<double>(soak.balls) / wall : 0;
   std::uint64_t ends[5] = {0, 0, 0, 0, 0};
   for (const Lane& l : soak.lanes) {
@@ -247,6 +354,10 @@ void report(const Soak& soak, const SoakOptions& o, std::uint64_t seed, double w
       .add("rss_kb_start", static_cast<std::int64_t>(m0.rss_kb))
       .add("peak_rss_kb_end", static_cast<std::int64_t>(m1.hwm_kb))
       .add("rss_kb_end", static_cast<std::int64_t>(m1.rss_kb))
+      .add("multiball_rounds", mb.rounds)
+      .add("multiball_ball_contacts", mb.ball_contacts)
+      .add("multiball_captures", mb.captures)
+      .add("multiball_lost", mb.lost)
       .add("failures", soak.failures);
   std::cout << j.str() << std::endl;
 }
@@ -278,9 +389,18 @@ int run_soak(const SoakOptions& o) {
 
   long rss_max_kb = m0.rss_kb;
   const double wall = play_balls(soak, o, seed, signals, rss_max_kb);
+  std::vector<TableSpec> tables;
+  for (const auto& path : paths) tables.push_back(load_table(path));
+  const Multiball mb = soak_multiball(soak, tables, o.multiball, seed, signals);
+  std::printf(
+      "  multiball: %lld rounds of 2 and 3 balls (a saucer added), %lld steps, %lld ball-ball "
+      "contacts, %lld saucer captures, %lld balls lost while others played on\n",
+      static_cast<long long>(mb.rounds), static_cast<long long>(mb.steps),
+      static_cast<long long>(mb.ball_contacts), static_cast<long long>(mb.captures),
+      static_cast<long long>(mb.lost));
   const Memory m1 = read_memory();
   rss_max_kb = std::max(rss_max_kb, m1.rss_kb);
-  report(soak, o, seed, wall, m0, m1, rss_max_kb);
+  report(soak, o, seed, wall, m0, m1, rss_max_kb, mb);
   if (signals.stop()) {
     std::fprintf(stderr, "pinball soak: interrupted by signal %d after %lld of %lld balls\n",
                  signals.signal(), static_cast<long long>(soak.balls),
@@ -296,8 +416,8 @@ int run_soak(const SoakOptions& o) {
   }
   if (signals.stop()) return 128 + signals.signal();
   std::printf(
-      "  ok: no NaN, no escape, no path through a wall, obstacle or flipper, no ball inside one, "
-      "no energy from nothing, every ball ended\n");
+      "  ok: no NaN, no escape, no path through a wall, obstacle, flipper or ball, no ball inside "
+      "one, no energy from nothing, every ball ended\n");
   return 0;
 }
 
@@ -321,6 +441,10 @@ void add_soak_command(CLI::App& app, Registry& registry) {
   c->add_option("--seed", o->seed, "Random seed (unsigned 64-bit)")->capture_default_str();
   c->add_option("--max-reports", o->max_reports, "Violations printed in detail")
       ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  c->add_option("--multiball", o->multiball,
+                "Rounds of the multiball part (2 and 3 balls, a saucer added; 0: none)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}))
       ->capture_default_str();
   c->add_flag("--json", o->json, "Also print one JSON object on the last line");
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -160,6 +161,9 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   const Body& b = sc.bodies[body];
   const Vec2& n = hit.normal;
   if (hit.depth > 0) {
+    if (hit.depth > 1e-4)
+      fprintf(stderr, "DBG resolve depth %g body %d n=(%g,%g) p=(%g,%g)\n", hit.depth, body, n.x(),
+              n.y(), s_.p.x(), s_.p.y());
     s_.p += n * hit.depth;
     note();
   }
@@ -384,6 +388,14 @@ struct BallHold {
     const double an = acc.dot(n);
     return on && an < 0 ? Vec2(acc - n * an) : acc;
   }
+  // Held by a wall too: the other ball then holds it as a wall does (no speed into it), the
+  // holds' rule that never adds energy (alone, the ball hold keeps that too: docs/physics.md).
+  void to_wall(Vec2& v, Vec2 (&hold)[2], int& holds) {
+    if (!on || holds == 0) return;
+    v -= n * v.dot(n);
+    add_hold(n, v, hold, holds);
+    on = false;
+  }
 };
 
 }  // namespace
@@ -445,7 +457,8 @@ void World::advance_impl(double duration, bool gravity) {
       remaining -= f.hit->t;
       note();
     }
-    const Hit& hit = *f.hit;
+    [[maybe_unused]] Hit scratch;
+    const Hit& hit = kMulti ? unpushed(*f.hit, scratch) : *f.hit;
     const bool bounced =
         kMulti && f.ball >= 0 ? resolve_ball(hit, f.ball) : resolve(hit, f.body, Vec2(0, 0));
     const Vec2& n = hit.normal;
@@ -468,6 +481,7 @@ void World::advance_impl(double duration, bool gravity) {
       s_.v -= n * s_.v.dot(n);
       add_hold(n, s_.v, hold, holds);
     }
+    if constexpr (kMulti) bh.to_wall(s_.v, hold, holds);
     acc = held_gravity(g, hold, holds);
     if constexpr (kMulti) acc = bh.gravity(acc);
   }

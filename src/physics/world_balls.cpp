@@ -62,6 +62,26 @@ bool World::clear_of_balls(const Vec2& p) const {
   return true;
 }
 
+// A contact found overlapping pushes the ball out along the normal, unswept: with several balls
+// only by rounding (under a micrometre) and clear of the other balls. A deeper one is a ball part
+// way through a gate from behind that another ball knocked back onto it: pushed out, it would be
+// lifted up the table (energy from nothing) and perhaps into a ball; it keeps its place and
+// bounces off the gate.
+const Hit& World::unpushed(const Hit& h, Hit& scratch) const {
+  if (!(h.depth > 0) || (h.depth <= 1e-6 && others_clear_of(s_.p + h.normal * h.depth))) return h;
+  scratch = h;
+  scratch.depth = 0;
+  return scratch;
+}
+
+bool World::others_clear_of(const Vec2& p) const {
+  const double d = 2 * k_.ball_radius;
+  for (const Ball& b : s_.others) {
+    if ((p - b.p).squaredNorm() < d * d) return false;
+  }
+  return true;
+}
+
 void World::add_other(const Vec2& position, const Vec2& velocity) {
   Ball b;
   b.p = position;

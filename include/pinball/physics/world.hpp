@@ -347,6 +347,10 @@ class World {
   void capture(const Vec2& from);
   double total_energy();
   bool clear_of_balls(const Vec2& p) const;
+  // No ball but the selected one within two radii of p.
+  bool others_clear_of(const Vec2& p) const;
+  // The contact h, or (in scratch) h without its push out of an overlap (world_balls.cpp).
+  const Hit& unpushed(const Hit& h, Hit& scratch) const;
   Vec2 launch_velocity(double strength);
   void end_ball(BallEnd why) { s_.end = why; }
   void note(bool start = false);
