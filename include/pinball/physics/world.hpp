@@ -126,7 +126,8 @@ class World {
   // stuck rule is per moving ball; a ball that drains, sticks or escapes while others are in
   // play is taken off and counted (lost_balls()), and only the last ball's end ends the ball
   // in play (ball_end()).
-  // Balls on the table, held or moving (0 without a ball in play).
+  // Balls on the table, held or moving (0 once remove_ball() or reset() took them off; after
+  // the ball in play ended, the ones still on the table).
   int ball_count() const { return s_.has_ball ? 1 + static_cast<int>(s_.others.size()) : 0; }
   // Ball i's position, velocity (m/s) and whether a saucer holds it; i in [0, ball_count()).
   const Vec2& ball_position(int i) const { return i == 0 ? s_.p : other(i).p; }
@@ -135,7 +136,8 @@ class World {
   // Another ball from the trough, auto-plunged as launch(strength) does, while a ball is in
   // play. Returns false and adds nothing when kMaxBalls are on the table already, no ball is
   // in play, or a ball lies within two radii of the launcher (the caller tries again later,
-  // as a real trough waits for the shooter lane to clear).
+  // as a real trough waits for the shooter lane to clear); a refusal draws nothing from the
+  // RNG.
   bool add_ball(double strength = 1.0);
   // Puts another ball at `position` with `velocity` (tests and tools), as place_ball does for
   // the first. Throws UserError with no ball in play, beyond kMaxBalls, or where it would
