@@ -87,7 +87,7 @@ class Painter {
     cairo_show_text(cr_, s.c_str());
     if (log_) {
       const double asc = ascent(size), desc = descent(size);
-      log_->push_back(DrawnText{s, PixelBox{x0, y0 - asc, w, asc + desc}, within, where});
+      log_->push_back(DrawnText{s, PixelBox{x0, y0 - asc, w, asc + desc}, within, where, size});
     }
     return w;
   }
@@ -433,6 +433,11 @@ namespace {
 // footer_mode's bits above its KeyFooter (1..8): the keys the table has (a table without a
 // plunger or a nudge is not offered those keys; issue 29, bug 3).
 constexpr int kFooterPlunger = 16, kFooterNudge = 32;
+// The footer's type: at least this many pixels where the window allows (issue 29), and this
+// much of the table's scale (metres) in a larger window.
+constexpr double kFooterText = 11.5, kFooterTextM = 0.0152;
+constexpr double kFooterLead = 2;           // pixels between the footer's two lines
+constexpr const char* kFooterGap = "    ";  // between its items
 
 // The footer of the session's mode (key_bindings.cpp has what each one says).
 KeyFooter footer_lines(const Session& s) {
@@ -460,33 +465,76 @@ int footer_mode(const Session& s) {
          (t.nudge.enabled() ? kFooterNudge : 0);
 }
 
+namespace {
+// The items of a footer variant wrapped onto lines no wider than `avail` at `size` (greedy,
+// the items joined by four spaces); empty if one item alone is wider.
+std::vector<std::string> wrap_items(Painter& p, const std::vector<std::string>& items, double size,
+                                    double avail) {
+  std::vector<std::string> lines;
+  for (const std::string& item : items) {
+    if (p.width(item, size, false) > avail) return {};
+    if (!lines.empty() && p.width(lines.back() + kFooterGap + item, size, false) <= avail) {
+      lines.back() += kFooterGap + item;
+    } else {
+      lines.push_back(item);
+    }
+  }
+  return lines;
+}
+}  // namespace
+
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
   Painter p(cr, log);
   const PixelBox& b = l.footer;
-  const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
-  const double per_px = (p.ascent(100) + p.descent(100)) / 100;
-  const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
-  // Longest first: the first that fits in readable type is shown.
-  const std::vector<std::string> variants =
-      footer_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
-                      (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
-  std::string keys = variants.back();
-  double size = nominal;
-  for (const std::string& v : variants) {
-    // The largest size up to nominal at which it fits (hinted widths do not scale exactly).
-    double fit = nominal;
-    const double w = p.width(v, nominal, false);
-    if (w > avail) fit = nominal * avail / w;
-    while (fit >= 4 && p.width(v, fit, false) > avail) fit *= 0.97;
-    if (fit >= 7 || &v == &variants.back()) {
-      keys = v;
-      size = std::max(fit, 4.0);
+  const double avail = b.w - 2 * std::max(4.0, b.h * 0.1);
+  // The type: kFooterText at the default window size and larger, never taller than the
+  // footer's lines allow.
+  const double nominal = std::max(kFooterText, kFooterTextM * l.scale);
+  const auto tall = [&](double size, int lines) {
+    return (p.ascent(size) + p.descent(size)) * lines + kFooterLead * (lines - 1) > b.h - 1;
+  };
+  double one_line = nominal;  // the largest type one line allows
+  while (one_line > 4 && tall(one_line, 1)) one_line *= 0.97;
+  // Readable: kFooterText, or in a window too small for it nearly the largest type there is.
+  const double readable = std::min(kFooterText, 0.9 * one_line);
+  const std::vector<std::vector<std::string>> variants =
+      footer_item_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
+                           (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
+  // Longest first: the first that fits on one or two lines in readable type is shown, at the
+  // largest size up to nominal at which it fits (hinted widths do not scale exactly).
+  std::vector<std::string> shown;
+  double size = 4;
+  for (const std::vector<std::string>& v : variants) {
+    std::vector<std::string> best;
+    double best_size = 0;
+    for (int n = 1; n <= 2; ++n) {
+      for (double fit = nominal; fit >= 4; fit *= 0.97) {
+        if (tall(fit, n)) continue;
+        std::vector<std::string> lines = wrap_items(p, v, fit, avail);
+        if (!lines.empty() && static_cast<int>(lines.size()) <= n) {
+          if (fit > best_size) best = std::move(lines), best_size = fit;
+          break;
+        }
+      }
+    }
+    if (!best.empty() && (best_size >= readable || &v == &variants.back())) {
+      shown = std::move(best);
+      size = best_size;
       break;
     }
+    if (&v == &variants.back()) {  // a window too narrow for any: the last, cut
+      std::string all;
+      for (const std::string& item : v) all += (all.empty() ? "" : kFooterGap) + item;
+      size = std::max(4.0, one_line);
+      shown = {p.cut(all, size, false, avail)};
+    }
   }
-  keys = p.cut(keys, size, false, avail);  // only in a window too narrow for any
-  const double base = b.y + b.h / 2 + (p.ascent(size) - p.descent(size)) / 2;
-  p.draw(keys, b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
+  const double line_h = p.ascent(size) + p.descent(size) + kFooterLead;
+  const double top = b.y + (b.h - line_h * static_cast<double>(shown.size()) + kFooterLead) / 2;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const double base = top + line_h * static_cast<double>(i) + p.ascent(size);
+    p.draw(shown[i], b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
+  }
 }
 
 void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_y,

@@ -17,9 +17,8 @@ constexpr KeyBinding kBindings[] = {
      .keys = {k::kShiftL, k::kZ},
      .help_keys = "Left Shift / Z",
      .help = "left flipper (hold)",
-     .footer_key = "Z /",
-     .footer = "flippers",
-     .footer_long = "Z and / flippers"},
+     .footer_key = "Z and /",
+     .footer = "flippers"},
     {.action = A::kRight,
      .keys = {k::kShiftR, k::kSlash},
      .help_keys = "Right Shift / slash",
@@ -31,7 +30,7 @@ constexpr KeyBinding kBindings[] = {
      .help = "plunger: pull, release to launch",
      .footer_key = "Space",
      .footer = "plunger",
-     .footer_long = "hold Space plunger",
+     .footer_long = "hold Space to launch",
      .apron = "HOLD SPACE: PLUNGE"},
     {.action = A::kLaunch,
      .keys = {k::kReturn, k::kKpEnter},
@@ -50,9 +49,10 @@ constexpr KeyBinding kBindings[] = {
      .offer = O::kNudge,
      .help_keys = "X / . / Up",
      .help = "nudge: push the ball right, left, up (too many: tilt)",
-     .footer_key = "X . ↑",
+     .footer_key = "X . Up",
      .footer = "nudge",
-     .apron = "NUDGE  X  .  \u2191"},
+     .footer_long = "X, period, Up: nudge",
+     .apron = "NUDGE  X  .  UP"},
     {.action = A::kNudgeRight, .keys = {k::kPeriod}, .offer = O::kNudge},
     {.action = A::kNudgeUp, .keys = {k::kUp}, .offer = O::kNudge},
     {.action = A::kPause,
@@ -239,14 +239,27 @@ KeyAction action_for(std::uint32_t sym, const std::string& text, bool initials) 
   return A::kNone;
 }
 
-std::vector<std::string> footer_variants(KeyFooter mode, bool plunger, bool nudge) {
-  std::vector<std::string> out;
+std::vector<std::vector<std::string>> footer_item_variants(KeyFooter mode, bool plunger,
+                                                           bool nudge) {
+  std::vector<std::vector<std::string>> out;
   for (const Variant& v : footer_items(mode)) {
     const bool widest = out.empty();
-    std::string line;
+    std::vector<std::string> items;
     for (const Item& item : v) {
-      const std::string t = item_text(item, widest, plunger, nudge);
-      if (t.empty()) continue;
+      std::string t = item_text(item, widest, plunger, nudge);
+      if (!t.empty()) items.push_back(std::move(t));
+    }
+    out.push_back(std::move(items));
+  }
+  return out;
+}
+
+std::vector<std::string> footer_variants(KeyFooter mode, bool plunger, bool nudge) {
+  std::vector<std::string> out;
+  for (const std::vector<std::string>& items : footer_item_variants(mode, plunger, nudge)) {
+    const bool widest = out.empty();
+    std::string line;
+    for (const std::string& t : items) {
       if (!line.empty()) line += widest ? "    " : "   ";
       line += t;
     }

@@ -198,7 +198,7 @@ TEST(Hud, TheFooterListsOnlyKeysThatWorkNow) {
   Session play(o);
   const std::string p = footer_of(play);
   EXPECT_NE(p.find("flippers"), std::string::npos) << p;
-  EXPECT_NE(p.find("plunger"), std::string::npos) << p;
+  EXPECT_NE(p.find("hold Space to launch"), std::string::npos) << p;
   o.first_agent = "idle";
   Session watch(o);
   const std::string w = footer_of(watch);
@@ -231,7 +231,7 @@ TEST(Hud, TheKeysOfferedAreTheTablesOwn) {
   o.table_index = 0;
   Session arcade(o);
   const std::string a = footer_of(arcade);
-  EXPECT_NE(a.find("plunger"), std::string::npos) << a;
+  EXPECT_NE(a.find("hold Space to launch"), std::string::npos) << a;
   EXPECT_NE(a.find("nudge"), std::string::npos) << a;
   arcade.toggle_help();
   help.clear();
@@ -254,10 +254,50 @@ TEST(Hud, AWideWindowsFooterShowsEveryKey) {
     EXPECT_GE(t.box.h, 8.0) << "readable type: " << t.text;
     EXPECT_GT(t.box.w, l.content.w) << "wider than the table: " << t.text;
   }
-  for (const char* key : {"P pause", "V versus", "A player", "Esc quit", "nudge", "plunger"}) {
+  for (const char* key : {"P pause", "V versus", "A player", "Esc quit", "nudge", "hold Space"}) {
     EXPECT_NE(f.find(key), std::string::npos) << key << " missing from: " << f;
   }
   check_texts(play, 1280, 720, "wide window");
+}
+
+// Issue 29: the footer is readable at the default window size (the screenshot's 960 px high
+// and the window's at most 1000, each at the table's natural width): type of 11 px or more, on
+// every shipped table, in play, watch and versus, with every key of the mode's widest footer.
+TEST(Hud, TheFooterIsElevenPixelsOrMoreAtTheDefaultSize) {
+  const std::string dir = fresh_dir("footer-size");
+  for (const std::string& path : {shipped("single"), shipped("composite"), shipped("arcade")}) {
+    for (const int mode : {0, 1, 2}) {
+      SessionOptions o = view_testing::idle_options({path}, dir);
+      if (mode == 1) o.first_agent = "idle";
+      if (mode == 2) o.versus = "idle";
+      Session s(o);
+      for (const int h : {960, 1000}) {
+        const int w = natural_width(s.table(), h);
+        int lines = 0;
+        std::string shown;
+        for (const DrawnText& t : view_testing::texts_drawn(s, w, h)) {
+          if (t.where != "footer") continue;
+          ++lines;
+          shown += t.text + " | ";
+          EXPECT_GE(t.size, 11.0) << path << " mode " << mode << " " << w << "x" << h << ": "
+                                  << t.text;
+          EXPECT_GE(t.box.h, 11.0) << t.text;
+        }
+        EXPECT_GE(lines, 1) << path;
+        EXPECT_LE(lines, 2) << path << ": " << shown;
+        // Plain words: no arrows or shift signs, and the person's widest footer in full.
+        EXPECT_EQ(shown.find("\u21e7"), std::string::npos) << shown;
+        EXPECT_EQ(shown.find("\u2191"), std::string::npos) << shown;
+        if (mode == 0) {
+          EXPECT_NE(shown.find("Z and / flippers"), std::string::npos) << shown;
+          EXPECT_NE(shown.find("Esc quit"), std::string::npos) << shown;
+          if (s.table().nudge.enabled()) {
+            EXPECT_NE(shown.find("X, period, Up: nudge"), std::string::npos) << shown;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(Hud, AScoresFileThatCannotBeWrittenIsSaidInTheWindow) {

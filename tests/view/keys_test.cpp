@@ -101,9 +101,9 @@ TEST(KeyTable, EachKeyLeadsToItsBindingsAction) {
 // names them, in capitals), only on a table that has what they work.
 TEST(KeyTable, TheApronCardNamesTheKeysOfItsBindings) {
   EXPECT_EQ(apron_lines(true, true),
-            (std::vector<std::string>{"HOLD SPACE: PLUNGE", "NUDGE  X  .  \u2191"}));
+            (std::vector<std::string>{"HOLD SPACE: PLUNGE", "NUDGE  X  .  UP"}));
   EXPECT_EQ(apron_lines(true, false), std::vector<std::string>{"HOLD SPACE: PLUNGE"});
-  EXPECT_EQ(apron_lines(false, true), std::vector<std::string>{"NUDGE  X  .  \u2191"});
+  EXPECT_EQ(apron_lines(false, true), std::vector<std::string>{"NUDGE  X  .  UP"});
   EXPECT_TRUE(apron_lines(false, false).empty());
   auto squeezed_upper = [](std::string s) {
     std::erase(s, ' ');
@@ -122,9 +122,9 @@ TEST(KeyTable, TheApronCardNamesTheKeysOfItsBindings) {
   EXPECT_EQ(named, 2);
 }
 
-// The footers word for word as they were written out by hand before the table (a change to a
+// The footers word for word, in plain words (issue 29: no "Z ⇧ flippers ⇧ /"; a change to a
 // key or its words shows here, and in what people read).
-TEST(KeyTable, TheFootersSayWhatTheyAlwaysSaid) {
+TEST(KeyTable, TheFootersSayWhatTheySay) {
   struct Expected {
     KeyFooter mode;
     bool plunger, nudge;
@@ -134,21 +134,21 @@ TEST(KeyTable, TheFootersSayWhatTheyAlwaysSaid) {
       {KeyFooter::kPerson,
        true,
        true,
-       {"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V versus    "
-        "A player    F1 help    Esc quit",
-        "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}},
+       {"Z and / flippers    hold Space to launch    X, period, Up: nudge    "
+        "P pause    V versus    A player    F1 help    Esc quit",
+        "Z and / flippers   Space plunger   X . Up nudge   F1 help", "F1 help   Esc quit"}},
       {KeyFooter::kPerson,
        false,
        false,
        {"Z and / flippers    Space launch    P pause    V versus    A player    F1 help    "
         "Esc quit",
-        "Z / flippers   Space launch   F1 help", "F1 help   Esc quit"}},
+        "Z and / flippers   Space launch   F1 help", "F1 help   Esc quit"}},
       {KeyFooter::kVersusPerson,
        true,
        true,
-       {"Z and / flippers    hold Space plunger    X . ↑ nudge    P pause    V leave versus"
-        "    F1 help    Esc quit",
-        "Z / flippers   Space plunger   X . ↑ nudge   F1 help", "F1 help   Esc quit"}},
+       {"Z and / flippers    hold Space to launch    X, period, Up: nudge    "
+        "P pause    V leave versus    F1 help    Esc quit",
+        "Z and / flippers   Space plunger   X . Up nudge   F1 help", "F1 help   Esc quit"}},
       {KeyFooter::kInitials,
        true,
        true,
@@ -219,12 +219,22 @@ TEST(KeyTable, TheFooterAndTheHelpDrawnAreTheTables) {
     const TableSpec& t = s.table();
     const bool plunger = t.launcher.min_speed<t.launcher.speed, nudge = t.nudge.speed> 0;
     ASSERT_EQ(plunger, table == 1) << "single has none, arcade has both";
+    // The footer's lines hold its items four spaces apart.
+    std::vector<std::string> items;
     std::string footer;
     for (const DrawnText& d : drawn(s)) {
-      if (d.where == "footer") footer += d.text;
+      if (d.where != "footer") continue;
+      footer += d.text + "\n";
+      for (std::size_t at = 0;;) {
+        const std::size_t gap = d.text.find("    ", at);
+        items.push_back(d.text.substr(at, gap == std::string::npos ? gap : gap - at));
+        if (gap == std::string::npos) break;
+        at = gap + 4;
+      }
     }
-    const std::vector<std::string> variants = footer_variants(KeyFooter::kPerson, plunger, nudge);
-    EXPECT_NE(std::find(variants.begin(), variants.end(), footer), variants.end()) << footer;
+    const auto variants = footer_item_variants(KeyFooter::kPerson, plunger, nudge);
+    EXPECT_NE(std::find(variants.begin(), variants.end(), items), variants.end()) << footer;
+    EXPECT_EQ(items, variants.front()) << "900 px wide: every key fits: " << footer;
     s.toggle_help();
     std::vector<std::string> help;
     for (const DrawnText& d : drawn(s)) {

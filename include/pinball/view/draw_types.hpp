@@ -37,6 +37,7 @@ struct DrawnText {
   std::string text;
   PixelBox box, within;
   std::string where;  // "hud", "footer", "prompt", "panel", "help"
+  double size = 0;    // the type's size, pixels (cairo's font size)
 };
 
 }  // namespace pinball::view

@@ -104,6 +104,10 @@ enum class KeyFooter : std::uint8_t {
 // HUD shows the first that fits): its items joined by four spaces in the first, by three in
 // the shorter ones.
 std::vector<std::string> footer_variants(KeyFooter mode, bool plunger, bool nudge);
+// The same variants as their items, each a key and what it does ("P pause"): the HUD wraps
+// them onto the footer's two lines.
+std::vector<std::vector<std::string>> footer_item_variants(KeyFooter mode, bool plunger,
+                                                           bool nudge);
 
 // The F1 help's lines (keys, what they do) on a table with (or without) a plunger and a nudge.
 std::vector<std::array<std::string, 2>> help_lines(bool plunger, bool nudge);

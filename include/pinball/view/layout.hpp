@@ -40,7 +40,7 @@ struct Layout {
 // and footer; fixed so every window size looks the same, only bigger or smaller.
 inline constexpr double kFieldMargin = 0.012;
 inline constexpr double kHudHeight = 0.092;
-inline constexpr double kFooterHeight = 0.034;
+inline constexpr double kFooterHeight = 0.05;  // two lines of keys
 
 // The layout of `table` in a width x height pixel window (both >= 1). `table_only`: no HUD
 // strip and no footer (their boxes are empty, at the content's top and bottom edges): the
