@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "effects.hpp"
 #include "hud.hpp"
 #include "paint.hpp"
 #include "pinball/view/sound_cues.hpp"
@@ -652,6 +653,7 @@ std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
     const double big = font_px(l, 0.04, 16);
     out.push_back(PixelBox{band_l, prompt.y() - size * 2.5, band_w, size * 3 + big * 2});
   }
+  if (effects::tilt_bob_showing(s)) out.push_back(effects::tilt_bob_box(l, t));
   for (const Message& m : s.messages()) {
     if (m.big) {
       const double big = big_size(l);
@@ -712,7 +714,10 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   frame_texts_.clear();
   // Incremental drawing: restore the static layer and redraw only where something was or is
   // now; overlays, help and the pause veil cover the table, so those frames are drawn whole.
-  const bool full_mode = s.overlay() || s.help() || s.paused() || hud::panel_showing(s);
+  // A shaking table is drawn displaced: whole frames while it shakes, and the one after.
+  const effects::Shift shift = effects::shake_pixels(l, s);
+  const bool full_mode =
+      s.overlay() || s.help() || s.paused() || hud::panel_showing(s) || !shift.none();
   const bool full = full_redraw_ || rebuilt || target != last_target_ || full_mode || prev_full_;
   std::vector<PixelBox> boxes = dynamic_boxes(s);
   std::vector<std::uint32_t> art_now;
@@ -762,7 +767,29 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
   cairo_paint(cr);
   cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
-  draw_frame(cr, s, hud, hud_changed);
+  const OverlayInfo info =
+      s.overlay() && s.controller() ? s.controller()->overlay(s.game()) : OverlayInfo{};
+  if (shift.none()) {
+    draw_table(cr, s, info);
+  } else {
+    // The playfield (its margin and all that moves on it) drawn again, displaced, through a
+    // second context on the target with a device offset: every pass below it, model_space()'s
+    // identity matrix included, lands displaced. The HUD and footer stay where they are.
+    owned.reset();
+    cairo_surface_set_device_offset(target, shift.x, shift.y);
+    CairoPtr moved(cairo_create(target));
+    const double top = l.hud.y + l.hud.h, bottom = table_only_ ? l.height : l.footer.y;
+    cairo_rectangle(moved.get(), l.content.x - shift.x, top - shift.y, l.content.w, bottom - top);
+    cairo_clip(moved.get());
+    cairo_set_source_surface(moved.get(), static_.get(), 0, 0);
+    cairo_paint(moved.get());
+    draw_table(moved.get(), s, info);
+    moved.reset();
+    cairo_surface_set_device_offset(target, 0, 0);
+    owned.reset(cairo_create(target));
+    cr = owned.get();
+  }
+  draw_texts(cr, s, hud, hud_changed, info);
   owned.reset();
   cairo_surface_flush(target);
 }
@@ -791,11 +818,8 @@ void Renderer::grow_to_whole_parts(const TableSpec& t) {
   }
 }
 
-void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed) {
+void Renderer::draw_table(cairo_t* cr, const Session& s, const OverlayInfo& info) {
   const Layout& l = layout_;
-  const TextZones z = zones_of(art_.get());
-  const OverlayInfo info =
-      s.overlay() && s.controller() ? s.controller()->overlay(s.game()) : OverlayInfo{};
   if (s.overlay()) draw_overlay_under(cr, l, s, info);
   if (art_) {
     // The parts in a damaged box (all of them in a whole frame), as their state shows them.
@@ -810,6 +834,12 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, boo
   draw_flippers(cr, l, s, art_ != nullptr);
   draw_ball_pass(cr, l, s, art_.get());
   draw_popups(cr, l, s);
+}
+
+void Renderer::draw_texts(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed,
+                          const OverlayInfo& info) {
+  const Layout& l = layout_;
+  const TextZones z = zones_of(art_.get());
   if (table_only_) return;  // the table alone: none of the texts below
   // The HUD only when its text changed (or the frame is whole).
   if (hud_changed) {
@@ -822,6 +852,7 @@ void Renderer::draw_frame(cairo_t* cr, const Session& s, const HudText& hud, boo
   // Persistent prompts ("Space to launch", game over, whose turn), not while the bonus is
   // being counted where they go.
   if (!bonus_showing(s)) hud::draw_prompts(cr, l, s, z.prompt_y, &frame_texts_);
+  effects::draw_tilt_bob(cr, l, s, &frame_texts_);
   if (s.overlay()) draw_overlay_text(cr, l, s, info);
   // The pause veil, versus results and initials entry, then the help panel, over everything.
   if (s.paused()) hud::draw_pause(cr, l, s, &frame_texts_);

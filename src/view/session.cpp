@@ -617,11 +617,19 @@ void Session::describe_event(const Event& e) {
     case EventKind::kMultiplier:
       say(cat("BONUS ", std::to_string(e.index), "x"), 1.6, true);
       break;
+    case EventKind::kNudge:
+      // The push's direction (Game::nudge: 0 right, 1 left, 2 up): the table jolts that way.
+      shake_dir_ = e.index == 0 ? Vec2(1, 0) : (e.index == 1 ? Vec2(-1, 0) : Vec2(0, 1));
+      shake_born_ = wall_;
+      break;
     case EventKind::kTiltWarning:
-      say(e.index >= table_.nudge.warnings ? "DANGER" : "WARNING", 1.2, true);
+      // The bob swings and touches: WARNING, and DANGER for the last one a tilt allows.
+      bob_ = TiltBob{
+          e.index >= table_.nudge.warnings ? TiltBob::Level::kDanger : TiltBob::Level::kWarning,
+          wall_};
       break;
     case EventKind::kTilt:
-      say("TILT", 3.0, true);
+      bob_ = TiltBob{TiltBob::Level::kTilt, wall_};  // its panel says TILT while the ball rolls
       break;
     case EventKind::kEndBonus:
       bonus_count_ =
@@ -686,7 +694,39 @@ double Session::rollover_flash(int i) const {
   return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
+Vec2 Session::shake() const {
+  const double age = wall_ - shake_born_;
+  if (shake_born_ < 0 || age < 0 || age >= kShakeSeconds) return Vec2(0, 0);
+  // A jolt that rings down: a damped swing of about 8 Hz, gone by kShakeSeconds.
+  const double k = std::exp(-age / 0.06) * std::cos(2 * kPi * age / 0.12);
+  return shake_dir_ * (kShakeMetres * k);
+}
+
+Session::TiltBob::Level Session::tilt_bob() const {
+  if (bob_.level == TiltBob::Level::kTilt) {
+    // TILT stays lit while the tilted ball rolls (and at least kTiltBobSeconds), never on the
+    // GAME OVER screen (issue 29, bug 6).
+    if (game_->game_over()) return TiltBob::Level::kNone;
+    if (game_->tilted() || wall_ - bob_.born < kTiltBobSeconds) return bob_.level;
+    return TiltBob::Level::kNone;
+  }
+  if (bob_.born < 0 || wall_ - bob_.born >= kTiltBobSeconds) return TiltBob::Level::kNone;
+  return bob_.level;
+}
+
+double Session::tilt_bob_angle() const {
+  const TiltBob::Level level = tilt_bob();
+  if (level == TiltBob::Level::kNone) return 0;
+  const double age = std::max(0.0, wall_ - bob_.born);
+  // Knocked out to the ring by the nudge, then swinging back and forth, dying away (a
+  // pendulum of about 2 Hz); after a tilt it rests against the ring.
+  if (level == TiltBob::Level::kTilt) return 0.42;
+  return 0.42 * std::exp(-age / 0.8) * std::cos(2 * kPi * age / 0.5);
+}
+
 bool Session::animating() const {
+  if (shake_born_ >= 0 && wall_ - shake_born_ < kShakeSeconds) return true;
+  if (bob_.born >= 0 && wall_ - bob_.born < kTiltBobSeconds) return true;
   if (paused_) return false;
   if (replay_ && !replay_->done()) return true;
   if (match_ && match_->phase == Match::Phase::kResult) return true;  // the next ball comes

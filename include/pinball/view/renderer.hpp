@@ -61,8 +61,11 @@ class Renderer {
   void build_static(const Session& s, int w, int h);
   // Adds to the damage the whole box of every art part and flipper it reaches.
   void grow_to_whole_parts(const TableSpec& t);
-  // Everything over the restored static layer, clipped to the damage.
-  void draw_frame(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed);
+  // Everything over the restored static layer, clipped to the damage: the moving parts of the
+  // table (drawn displaced while it shakes), then the texts over it.
+  void draw_table(cairo_t* cr, const Session& s, const OverlayInfo& info);
+  void draw_texts(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed,
+                  const OverlayInfo& info);
 
   std::vector<PixelBox> dynamic_boxes(const Session& s) const;
 

@@ -49,6 +49,13 @@ inline constexpr double kPersonBallTime = 1800.0;
 // A flipper is drawn swinging at this angular speed (rad/s) after its button moves, so a press
 // shows over a few frames; the physics flipper moves at once, as in the paper.
 inline constexpr double kSwingSpeed = 22.0;
+// A nudge shakes the table (issue 29): the playfield is drawn displaced in the nudge's
+// direction by up to kShakeMetres (model metres), a jolt that rings down over kShakeSeconds
+// (wall time) and then is gone.
+inline constexpr double kShakeMetres = 0.006;
+inline constexpr double kShakeSeconds = 0.2;
+// The tilt bob's warning (a tilt warning, or the tilt itself) shows this long (wall s).
+inline constexpr double kTiltBobSeconds = 1.2;
 // Sound cues kept for the front end between two take_cues() (older ones are dropped).
 inline constexpr std::size_t kMaxPendingCues = 512;
 // Versus: how long (wall s) a ball's two scores stay up before the next ball (Space: at once).
@@ -230,6 +237,20 @@ class Session {
     double born = 0, until = 0;  // wall time
   };
   const BonusCount& bonus_count() const { return bonus_count_; }
+  // Where the playfield is drawn now, displaced by the latest nudge's shake (model metres;
+  // zero when none is under way): a function of the nudge events and the session's clock.
+  Vec2 shake() const;
+  // The tilt bob: after a tilt warning (kWarning, or kDanger for the last one before a tilt)
+  // it swings and the warning is shown for kTiltBobSeconds; after a tilt it has struck the
+  // ring (kTilt). `born` is the session wall time of the event.
+  struct TiltBob {
+    enum class Level : std::uint8_t { kNone, kWarning, kDanger, kTilt } level = Level::kNone;
+    double born = -1;
+  };
+  // The bob's warning showing now (kNone when it is over; a tilt stays until the ball ends).
+  TiltBob::Level tilt_bob() const;
+  // The bob's swing now, radians from hanging straight down (0 when it shows no warning).
+  double tilt_bob_angle() const;
   const std::vector<Message>& messages() const { return messages_; }
   const std::vector<Popup>& popups() const { return popups_; }
   // True while something moves on screen (ball in play, effects fading, an agent about to
@@ -331,6 +352,9 @@ class Session {
   };
   Swing swing_[2];
   BonusCount bonus_count_;
+  Vec2 shake_dir_{0, 0};    // the latest nudge's direction (unit), model axes
+  double shake_born_ = -1;  // its wall time
+  TiltBob bob_;
   bool muted_ = false;
   CueState cue_state_;
   std::vector<SoundCue> cues_;
