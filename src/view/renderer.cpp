@@ -759,6 +759,12 @@ void Renderer::draw(cairo_surface_t* target, const Session& s, const FrameStats&
   art_state_ = std::move(art_now);
   for (int side = 0; side < 2; ++side) prev_flipper_[side] = s.flipper_visual_angle(side);
 
+  paint_over_static(target, s, hud, hud_changed, shift);
+}
+
+void Renderer::paint_over_static(cairo_surface_t* target, const Session& s, const HudText& hud,
+                                 bool hud_changed, const effects::Shift& shift) {
+  const Layout& l = layout_;
   CairoPtr owned(cairo_create(target));
   cairo_t* cr = owned.get();
   for (const IntBox& b : damage_) cairo_rectangle(cr, b.x, b.y, b.w, b.h);

@@ -22,6 +22,9 @@
 
 namespace pinball::view {
 
+namespace effects {
+struct Shift;  // the shake's displacement in pixels (src/view/effects.hpp)
+}
 class TableArt;  // the playfield art of the tables with toys (src/view/table_art.hpp)
 
 class Renderer {
@@ -63,6 +66,8 @@ class Renderer {
   void grow_to_whole_parts(const TableSpec& t);
   // Everything over the restored static layer, clipped to the damage: the moving parts of the
   // table (drawn displaced while it shakes), then the texts over it.
+  void paint_over_static(cairo_surface_t* target, const Session& s, const HudText& hud,
+                         bool hud_changed, const effects::Shift& shift);
   void draw_table(cairo_t* cr, const Session& s, const OverlayInfo& info);
   void draw_texts(cairo_t* cr, const Session& s, const HudText& hud, bool hud_changed,
                   const OverlayInfo& info);
