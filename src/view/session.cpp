@@ -420,7 +420,7 @@ std::int64_t Session::advance(double wall_dt) {
   const auto alive = [this](const auto& m) { return m.until > wall_; };
   std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
-  update_swings(wall_dt);
+  update_swings();
   if (paused_) return 0;
   if (match_ && match_->phase == Match::Phase::kResult &&
       wall_ - match_->result_since >= kVersusResultSeconds) {
@@ -554,25 +554,21 @@ std::vector<SoundCue> Session::take_cues() {
   return out;
 }
 
-void Session::update_swings(double wall_dt) {
+void Session::update_swings() {
   for (int side = 0; side < 2; ++side) {
     Swing& w = swing_[side];
-    // The game also drops the flippers without a press (a ball's end, a tilt): with nothing
-    // queued, the drawn flipper swings to where the flipper is.
-    if (w.targets.empty() && side < static_cast<int>(table_.flippers.size())) {
-      const double actual = game_->world().flipper_angle(side);
-      if (actual != w.angle) w.targets.push_back(actual);
-    }
-    double budget = kSwingSpeed * std::max(0.0, wall_dt);
-    while (!w.targets.empty()) {
-      const double d = w.targets.front() - w.angle;
-      if (std::abs(d) > budget) {
-        w.angle += d > 0 ? budget : -budget;
-        break;
-      }
+    // A frame shows each position the button gave the flipper, one a frame
+    // (flipper_visual_angle: the first not yet shown). A press is drawn up in the frame after
+    // it, where the physics has it (issue 29: no frames of lag); an agent's press and release
+    // within one tick is still seen, up for one frame. A new frame: the one shown is done.
+    if (!w.targets.empty()) {
       w.angle = w.targets.front();
-      budget -= std::abs(d);
       w.targets.erase(w.targets.begin());
+    }
+    // The game also drops the flippers without a press (a ball's end, a tilt): with nothing
+    // queued, the drawn flipper is where the flipper is.
+    if (w.targets.empty() && side < static_cast<int>(table_.flippers.size())) {
+      w.angle = game_->world().flipper_angle(side);
     }
   }
 }

@@ -17,6 +17,8 @@
 #include "child.hpp"
 #include "pinball/core/rng.hpp"
 #include "pinball/game/game.hpp"
+#include "pinball/view/key_bindings.hpp"
+#include "pinball/view/key_input.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
 #include "pinball/view/session.hpp"
@@ -516,30 +518,51 @@ TEST(Renderer, AFastBallHasATrailBehindItAndASlowOneNone) {
   }
 }
 
-TEST(Renderer, AFlipperIsDrawnMidSwingBetweenRestAndUp) {
+// Issue 29: the flipper is drawn where the physics has it, with no frames of lag: the frame
+// after a key's press shows it up (World::flipper_angle), every frame while it is held too,
+// and the frame after the release shows it down. A press and release within one frame (an
+// agent's one-tick strike) is still seen: up for one frame.
+TEST(Renderer, AFlipperIsDrawnWhereThePhysicsHasItTheFrameAfterItsKey) {
   for (const char* table : {"arcade", "single"}) {
     SessionOptions o;
     o.tables = {shipped(table)};
     Session s(o);
+    KeyInput keys(s);
     const FlipperSpec& f = s.table().flippers[0];
-    s.flipper_key(kLeft, true);
-    EXPECT_TRUE(s.game().world().flipper_up(kLeft)) << "the physics flipper is up at once";
-    s.advance(1.0 / 60);
-    const double a = s.flipper_visual_angle(kLeft);
-    const double lo = std::min(f.rest_angle, f.up_angle), hi = std::max(f.rest_angle, f.up_angle);
-    ASSERT_GT(a, lo + 0.1) << table;
-    ASSERT_LT(a, hi - 0.1) << table;
     const SurfacePtr img = rgb_image(540, 1080);
     Renderer r;
     r.draw(img.get(), s, FrameStats{});
     const Layout& l = r.layout();
-    EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, a, 0.75))))) << table << " mid-swing";
-    EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.rest_angle, 0.85))))) << table;
-    EXPECT_FALSE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.85))))) << table;
-    // A few frames on it is up.
-    for (int k = 0; k < 6; ++k) s.advance(1.0 / 60);
+    auto drawn_up = [&] { return is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.8)))); };
+    auto drawn_down = [&] {
+      return is_flipper(pixel_at(img, l.to_px(along(f, f.rest_angle, 0.8))));
+    };
+    ASSERT_TRUE(drawn_down() && !drawn_up()) << table;
+    const KeyEvent z{52, keysym::kZ, keysym::kZ, "z"};
+    keys.press(z);
+    EXPECT_TRUE(s.game().world().flipper_up(kLeft)) << "the physics flipper is up at once";
+    for (int frame = 0; frame < 8; ++frame) {
+      s.advance(1.0 / 60);
+      r.draw(img.get(), s, FrameStats{});
+      EXPECT_EQ(s.flipper_visual_angle(kLeft), s.game().world().flipper_angle(kLeft))
+          << table << " frame " << frame;
+      EXPECT_TRUE(drawn_up()) << table << " frame " << frame << ": up from the first frame";
+      EXPECT_FALSE(drawn_down()) << table << " frame " << frame;
+    }
+    keys.release(z.code);
+    s.advance(1.0 / 60);
     r.draw(img.get(), s, FrameStats{});
-    EXPECT_TRUE(is_flipper(pixel_at(img, l.to_px(along(f, f.up_angle, 0.75))))) << table;
+    EXPECT_EQ(s.flipper_visual_angle(kLeft), f.rest_angle) << table;
+    EXPECT_TRUE(drawn_down() && !drawn_up()) << table << ": down the frame after the release";
+    // Pressed and released between two frames: that frame shows it up, the next one down.
+    s.flipper_key(kLeft, true);
+    s.flipper_key(kLeft, false);
+    r.draw(img.get(), s, FrameStats{});
+    EXPECT_TRUE(drawn_up()) << table << ": a one-frame strike is seen";
+    s.advance(1.0 / 60);
+    r.draw(img.get(), s, FrameStats{});
+    EXPECT_TRUE(drawn_down() && !drawn_up()) << table;
+    EXPECT_EQ(s.flipper_visual_angle(kLeft), s.game().world().flipper_angle(kLeft)) << table;
   }
 }
 

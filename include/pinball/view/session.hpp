@@ -46,9 +46,6 @@ inline constexpr double kInitialsGraceSeconds = 1.0;
 // A person's ball may stay in play this long (simulated s): cradling is not a timeout. Agents
 // keep the table's max_ball_time.
 inline constexpr double kPersonBallTime = 1800.0;
-// A flipper is drawn swinging at this angular speed (rad/s) after its button moves, so a press
-// shows over a few frames; the physics flipper moves at once, as in the paper.
-inline constexpr double kSwingSpeed = 22.0;
 // A nudge shakes the table (issue 29): the playfield is drawn displaced in the nudge's
 // direction by up to kShakeMetres (model metres), a jolt that rings down over kShakeSeconds
 // (wall time) and then is gone.
@@ -227,9 +224,12 @@ class Session {
   double flash(int body) const;
   // The same for rollover sensor i (TableSpec::rollovers), after the ball rolled over it.
   double rollover_flash(int i) const;
-  // The angle to draw flipper `side` at (radians): it follows the physics flipper at
-  // kSwingSpeed, and shows every press, an agent's one-tick strike included.
-  double flipper_visual_angle(int side) const { return swing_[side].angle; }
+  // The angle to draw flipper `side` at (radians): where the physics flipper is
+  // (World::flipper_angle), from the frame after a press on, with no frames of lag; positions
+  // the button gave it within one frame (an agent's one-tick strike) are shown a frame each.
+  double flipper_visual_angle(int side) const {
+    return swing_[side].targets.empty() ? swing_[side].angle : swing_[side].targets.front();
+  }
   // The end-of-ball bonus being counted on screen (shown while `until` is ahead).
   struct BonusCount {
     std::int64_t base = 0, total = 0;
@@ -294,7 +294,7 @@ class Session {
   void popup(std::int64_t points, const Vec2& at, int key);
   void release_person_flippers();
   void fire_plunger(double strength);
-  void update_swings(double wall_dt);
+  void update_swings();
   void describe_event(const Event& e);
 
   SessionOptions o_;
