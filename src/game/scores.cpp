@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -382,9 +383,16 @@ HumanUse human_use(const ScoreRecord& r, const std::string& table, std::uint64_t
   return HumanUse::kCounts;
 }
 
-BestScores best_scores(const std::vector<ScoreRecord>& records, const std::string& table,
-                       std::uint64_t fingerprint, int balls) {
-  BestScores best;
+namespace {
+// People's games on a table as best_scores counts them, in the order of their (game, player)
+// keys; and the best single ball.
+struct Counted {
+  std::vector<HighScore> games;
+  std::optional<HighScore> ball;
+};
+Counted counted_games(const std::vector<ScoreRecord>& records, const std::string& table,
+                      std::uint64_t fingerprint, int balls) {
+  Counted out;
   struct Game {
     bool counts = true;
     std::int64_t total = 0;
@@ -394,8 +402,8 @@ BestScores best_scores(const std::vector<ScoreRecord>& records, const std::strin
   for (const ScoreRecord& r : records) {
     const bool counts = human_use(r, table, fingerprint) == HumanUse::kCounts;
     // A ball or a game of no points is nobody's best (the HUD said "HIGH GAME 0").
-    if (counts && r.ball_score > 0 && (!best.ball || r.ball_score > best.ball->score)) {
-      best.ball = HighScore{r.ball_score, r.player, "", r.game};
+    if (counts && r.ball_score > 0 && (!out.ball || r.ball_score > out.ball->score)) {
+      out.ball = HighScore{r.ball_score, r.player, "", r.game};
     }
     if (r.game.empty() || r.table != table || r.kind != PlayerKind::kPerson) continue;
     Game& g = games[{r.game, r.player}];
@@ -407,11 +415,39 @@ BestScores best_scores(const std::vector<ScoreRecord>& records, const std::strin
   }
   for (const auto& [key, g] : games) {
     if (!g.counts || !g.last || g.total <= 0) continue;
-    if (!best.game || g.total > best.game->score) {
-      best.game = HighScore{g.total, g.last->player, g.last->initials, key.first};
-    }
+    out.games.push_back(HighScore{g.total, g.last->player, g.last->initials, key.first});
+  }
+  return out;
+}
+}  // namespace
+
+BestScores best_scores(const std::vector<ScoreRecord>& records, const std::string& table,
+                       std::uint64_t fingerprint, int balls) {
+  Counted c = counted_games(records, table, fingerprint, balls);
+  BestScores best;
+  best.ball = c.ball;
+  for (const HighScore& g : c.games) {
+    if (!best.game || g.score > best.game->score) best.game = g;
   }
   return best;
+}
+
+std::vector<HighScore> top_games(const std::vector<ScoreRecord>& records, const std::string& table,
+                                 std::uint64_t fingerprint, int balls, std::size_t n) {
+  std::vector<HighScore> games = counted_games(records, table, fingerprint, balls).games;
+  // Best first; of equal totals the one first in (game, player) order, as the HUD's high game
+  // always was.
+  std::stable_sort(games.begin(), games.end(),
+                   [](const HighScore& a, const HighScore& b) { return a.score > b.score; });
+  if (games.size() > n) games.resize(n);
+  return games;
+}
+
+int rank_among(std::int64_t total, const std::vector<HighScore>& top, std::size_t n) {
+  if (total <= 0) return 0;
+  std::size_t above = 0;
+  for (const HighScore& h : top) above += h.score >= total ? 1 : 0;
+  return above < n ? static_cast<int>(above) + 1 : 0;
 }
 
 }  // namespace pinball

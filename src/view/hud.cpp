@@ -313,14 +313,26 @@ std::vector<Line> versus_lines(const Session& s, double size) {
 }
 
 std::vector<Line> initials_lines(const Session& s, double size) {
+  // The letters taken, then the one the flippers offer (in brackets), then blanks.
   std::string slots;
   for (std::size_t i = 0; i < 3; ++i) {
     if (i) slots += ' ';
-    slots += i < s.initials().size() ? s.initials()[i] : '_';
+    if (i < s.initials().size()) {
+      slots += s.initials()[i];
+    } else if (i == s.initials().size()) {
+      slots += std::string("[") + s.initials_letter() + "]";
+    } else {
+      slots += '_';
+    }
   }
   const std::int64_t total = s.match() ? s.match()->person_total() : s.game().score();
   const int n = s.bests_balls();
-  return {{"NEW HIGH GAME", size * 1.5, kAccent, true, {}},
+  const int rank = s.initials_rank();
+  return {{rank <= 1 ? "NEW HIGH GAME" : "HIGH SCORE #" + std::to_string(rank),
+           size * 1.5,
+           kAccent,
+           true,
+           {}},
           {points(total) + (n == 3 ? "" : "  (" + std::to_string(n) + " balls)"),
            size * 1.8,
            kText,
@@ -328,7 +340,28 @@ std::vector<Line> initials_lines(const Session& s, double size) {
            {}},
           {"your initials", size, kLabel, false, {}},
           {slots, size * 2.0, kAccent, true, {}},
-          {"letters, Backspace, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
+          {"flippers: letter    Space: take it", size * 0.9, kLabel, false, {}},
+          {"or type them, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
+}
+
+// The table's top ten, with initials (or the player's name), best first.
+std::vector<Line> top_lines(const Session& s, double size, const std::string& head) {
+  std::vector<Line> out;
+  if (!head.empty()) out.push_back({head, size * 1.6, kAlert, true, {}});
+  out.push_back({"HIGH SCORES  " + upper(s.table().name), size * 1.3, kAccent, true, {}});
+  const std::vector<HighScore>& top = s.top_scores();
+  for (std::size_t i = 0; i < kTopGames; ++i) {
+    if (i < top.size()) {
+      out.push_back({"",
+                     size,
+                     i == 0 ? kAccent : kText,
+                     i == 0,
+                     {std::to_string(i + 1), top[i].shown_name(), paint::grouped(top[i].score)}});
+    } else {
+      out.push_back({"", size, kLabel, false, {std::to_string(i + 1), "---", "0"}});
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -616,8 +649,14 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
   draw_all();
 }
 
+bool top_showing(const Session& s) {
+  // After a person's game with a scores file, GAME OVER shows the table's top ten.
+  return s.game().game_over() && s.person_playing() && s.keeps_scores() && !s.match() &&
+         !s.entering_initials();
+}
+
 bool panel_showing(const Session& s) {
-  if (s.entering_initials()) return true;
+  if (s.entering_initials() || top_showing(s)) return true;
   const Match* m = s.match();
   return m && (m->phase == Match::Phase::kResult || m->phase == Match::Phase::kFinal);
 }
@@ -626,8 +665,17 @@ void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<Dra
   if (!panel_showing(s)) return;
   Painter p(cr, log);
   const double size = font_px(l, 0.017, 9);
-  draw_panel(p, l, s.entering_initials() ? initials_lines(s, size) : versus_lines(s, size),
-             "panel");
+  if (s.entering_initials()) {
+    draw_panel(p, l, initials_lines(s, size), "panel");
+  } else if (top_showing(s)) {
+    std::vector<Line> lines = top_lines(s, size, "GAME OVER");
+    lines.insert(lines.begin() + 1,
+                 Line{"score " + paint::grouped(s.game().score()), size * 1.2, kText, true, {}});
+    lines.push_back({"Space: play again", size, kLabel, false, {}});
+    draw_panel(p, l, lines, "panel");
+  } else {
+    draw_panel(p, l, versus_lines(s, size), "panel");
+  }
 }
 
 void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {

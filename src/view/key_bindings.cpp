@@ -111,6 +111,20 @@ constexpr KeyBinding kBindings[] = {
      .help = "quit (closes this help first)",
      .footer_key = "Esc",
      .footer = "quit"},
+    {.action = A::kInitialsPrev,
+     .keys = {k::kShiftL, k::kZ},
+     .offer = O::kInitials,
+     .footer_key = "Z and /",
+     .footer = "letter"},
+    {.action = A::kInitialsNext,
+     .keys = {k::kShiftR, k::kSlash},
+     .offer = O::kInitials,
+     .footer_key = "/"},
+    {.action = A::kInitialsTake,
+     .keys = {k::kSpace},
+     .offer = O::kInitials,
+     .footer_key = "Space",
+     .footer = "take it"},
     {.action = A::kInitialsErase,
      .keys = {k::kBackSpace},
      .offer = O::kInitials,
@@ -161,11 +175,13 @@ std::vector<Variant> footer_items(KeyFooter mode) {
   const Item help{A::kHelp}, quit{A::kQuit}, speed{A::kFaster}, pause{A::kPause};
   switch (mode) {
     case KeyFooter::kInitials:
-      return {{words("type your initials"),
+      return {{{A::kInitialsPrev},
+               {A::kInitialsTake},
+               words("or type them"),
                {A::kInitialsErase},
                {A::kInitialsDone},
                {A::kInitialsNone}},
-              {words("initials: letters, Enter")},
+              {{A::kInitialsPrev}, {A::kInitialsTake}, {A::kInitialsDone}},
               {{A::kInitialsDone, ""}}};
     case KeyFooter::kReplay:
       return {{{A::kLaunch, "restart"}, speed, pause, help, quit},

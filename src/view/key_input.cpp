@@ -49,6 +49,15 @@ void KeyInput::initials(const KeyEvent& key) {
     case KeyAction::kInitialsNone:
       s_.initials_done(false);
       return;
+    case KeyAction::kInitialsPrev:
+      s_.initials_cycle(-1);
+      return;
+    case KeyAction::kInitialsNext:
+      s_.initials_cycle(1);
+      return;
+    case KeyAction::kInitialsTake:
+      s_.initials_take();
+      return;
     default:
       break;
   }

@@ -768,6 +768,15 @@ std::string Session::status() const {
                   static_cast<long long>(match_->agent_total()));
     out += buf;
   }
+  // The table's top ten as the game-over and attract screens show them: name:score, best
+  // first (spaces in a name as '_').
+  out += " top=";
+  for (std::size_t i = 0; i < top_.size(); ++i) {
+    std::string name = top_[i].shown_name();
+    std::replace(name.begin(), name.end(), ' ', '_');
+    out += (i ? "," : "") + name + ":" + std::to_string(top_[i].score);
+  }
+  if (top_.empty()) out += "-";
   if (replay_) {
     std::snprintf(buf, sizeof buf, " replay=1 replay_done=%d replay_tick=%llu",
                   replay_->done() ? 1 : 0, static_cast<unsigned long long>(replay_->tick()));

@@ -59,15 +59,18 @@ std::uint64_t Session::ball_seed() const {
 void Session::refresh_bests() {
   const int balls = bests_balls();
   bests_ = best_scores(scores_, table_.name, table_.fingerprint(), balls);
+  top_ = top_games(scores_, table_.name, table_.fingerprint(), balls);
   // The game in progress is no high game yet (its first balls are in scores_): HIGH GAME is
   // of the games played to the end, and this one's once it is over.
   const bool in_progress = match_ ? match_->phase != Match::Phase::kFinal : !game_->game_over();
   const std::string& current = match_ ? match_->id : game_id_;
-  if (!in_progress || !bests_.game || bests_.game->game != current) return;
+  if (!in_progress) return;
   std::vector<ScoreRecord> others;
   for (const ScoreRecord& r : scores_) {
     if (r.game != current) others.push_back(r);
   }
+  top_ = top_games(others, table_.name, table_.fingerprint(), balls);
+  if (!bests_.game || bests_.game->game != current) return;
   bests_.game = best_scores(others, table_.name, table_.fingerprint(), balls).game;
 }
 
@@ -123,8 +126,13 @@ void Session::record_ball(const Event& e) {
     for (const ScoreRecord& x : scores_) {
       if (x.game != r.game) others.push_back(x);
     }
-    const BestScores before = best_scores(others, table_.name, table_.fingerprint(), r.balls);
-    if (!before.game || *r.game_score > before.game->score) {
+    // A game among the table's top ten asks for initials (as a real machine's high-score
+    // table does), not only a new high game.
+    const int rank =
+        rank_among(*r.game_score, top_games(others, table_.name, table_.fingerprint(), r.balls));
+    if (rank > 0) {
+      initials_rank_ = rank;
+      initials_letter_ = 'A';
       pending_ = r;         // written when the initials are in (or the session ends)
       entering_ = !match_;  // a match asks at its end
       initials_from_ = wall_ + kInitialsGraceSeconds;  // not the flipper keys still being hit
@@ -157,6 +165,17 @@ void Session::initials_key(char letter) {
   if (!entering_ || wall_ < initials_from_) return;
   const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(letter)));
   if (c >= 'A' && c <= 'Z' && initials_.size() < 3) initials_ += c;
+}
+
+void Session::initials_cycle(int step) {
+  if (!entering_ || wall_ < initials_from_ || initials_.size() >= 3) return;
+  initials_letter_ = static_cast<char>('A' + ((initials_letter_ - 'A' + step) % 26 + 26) % 26);
+}
+
+void Session::initials_take() {
+  if (!entering_ || wall_ < initials_from_ || initials_.size() >= 3) return;
+  initials_ += initials_letter_;
+  if (initials_.size() == 3) initials_done(true);  // the third letter enters them
 }
 
 void Session::initials_backspace() {
@@ -301,7 +320,8 @@ void Session::match_over() {
   match_->final_since = wall_;
   refresh_bests();
   if (pending_) {
-    entering_ = true;        // the initials panel says it: a new high game
+    entering_ = true;  // the initials panel says it: a new high game
+    initials_letter_ = 'A';
     initials_from_ = wall_;  // asked after the person's Space on the last result
     initials_.clear();
   }

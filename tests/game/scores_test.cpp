@@ -243,6 +243,54 @@ TEST(Scores, AGameOfNoPointsIsNoHighGame) {
   EXPECT_EQ(b.ball->score, 7);
 }
 
+// Issue 29: the high-score table, a table's top ten games with initials, best first.
+TEST(Scores, TheTopTenRanksGamesBestFirstWithTheirInitials) {
+  std::vector<ScoreRecord> rs;
+  // Twelve one-ball games of 10, 20, ... 120 points, in a shuffled order; every third with
+  // initials.
+  const int order[] = {5, 11, 0, 7, 3, 9, 1, 10, 4, 8, 2, 6};
+  for (const int k : order) {
+    const std::string g = "g" + std::to_string(10 + k);
+    rs.push_back(full("p" + std::to_string(k), 10 * (k + 1), 10 * (k + 1), g, 1));
+    rs.back().balls = 1;
+    if (k % 3 == 0) rs.back().initials = "I" + std::string(1, static_cast<char>('A' + k));
+  }
+  // What does not count is not ranked: an agent's, slow motion, another table, the old format.
+  rs.push_back(full("cheat", 5000, 5000, "ga", 1, 1, PlayerKind::kAgent));
+  rs.push_back(full("slow", 4000, 4000, "gb", 1, 0.5));
+  rs.push_back(rec("old", "arcade", 3000));
+  for (ScoreRecord& r : rs) r.balls = 1;
+  const std::vector<HighScore> top = top_games(rs, "arcade", kFp, 1);
+  ASSERT_EQ(top.size(), kTopGames) << "ten of the twelve";
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    const int k = 11 - static_cast<int>(i);
+    EXPECT_EQ(top[i].score, 10 * (k + 1)) << i;
+    EXPECT_EQ(top[i].player, "p" + std::to_string(k)) << i;
+    EXPECT_EQ(top[i].shown_name(),
+              k % 3 == 0 ? "I" + std::string(1, static_cast<char>('A' + k)) : top[i].player)
+        << i;
+  }
+  // The first is the HUD's high game.
+  ASSERT_TRUE(best_scores(rs, "arcade", kFp, 1).game.has_value());
+  EXPECT_EQ(best_scores(rs, "arcade", kFp, 1).game->game, top[0].game);
+  EXPECT_EQ(top_games(rs, "arcade", kFp, 1, 3).size(), 3u);
+  EXPECT_TRUE(top_games(rs, "single", kFp, 1).empty());
+  // A new game's place: above the ones it beats, below those it ties.
+  EXPECT_EQ(rank_among(1000, top), 1);
+  EXPECT_EQ(rank_among(120, top), 2) << "a tie goes below";
+  EXPECT_EQ(rank_among(35, top), 10);
+  EXPECT_EQ(rank_among(30, top), 0) << "below the tenth";
+  EXPECT_EQ(rank_among(0, {}), 0) << "no points, no place";
+  EXPECT_EQ(rank_among(1, {}), 1) << "the first game of a table";
+  // Equal totals: the earlier game (by id) first, as the high game always was.
+  std::vector<ScoreRecord> tie = {full("zed", 50, 50, "g1", 1), full("amy", 50, 50, "g2", 1)};
+  for (ScoreRecord& r : tie) r.balls = 1;
+  const std::vector<HighScore> t = top_games(tie, "arcade", kFp, 1);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].player, "zed");
+  EXPECT_EQ(best_scores(tie, "arcade", kFp, 1).game->player, "zed");
+}
+
 TEST(Scores, HumanUseSaysWhyALineIsLeftOut) {
   EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "arcade", kFp), HumanUse::kCounts);
   EXPECT_EQ(human_use(full("a", 1, 1, "g", 1), "single", kFp), HumanUse::kOtherTable);

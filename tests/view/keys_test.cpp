@@ -32,7 +32,8 @@ const std::vector<KeyAction> kPlayActions = {
     KeyAction::kOverlay,    KeyAction::kHelp,       KeyAction::kMute,   KeyAction::kVersus,
     KeyAction::kQuit};
 const std::vector<KeyAction> kInitialsActions = {
-    KeyAction::kInitialsErase, KeyAction::kInitialsDone, KeyAction::kInitialsNone};
+    KeyAction::kInitialsErase, KeyAction::kInitialsDone, KeyAction::kInitialsNone,
+    KeyAction::kInitialsPrev,  KeyAction::kInitialsNext, KeyAction::kInitialsTake};
 
 bool has_key(const KeyBinding& b) {
   for (const std::uint32_t k : b.keys) {
@@ -152,8 +153,8 @@ TEST(KeyTable, TheFootersSayWhatTheySay) {
       {KeyFooter::kInitials,
        true,
        true,
-       {"type your initials    Backspace    Enter done    Esc none", "initials: letters, Enter",
-        "Enter"}},
+       {"Z and / letter    Space take it    or type them    Backspace    Enter done    Esc none",
+        "Z and / letter   Space take it   Enter done", "Enter"}},
       {KeyFooter::kReplay,
        true,
        true,

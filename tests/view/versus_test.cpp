@@ -293,7 +293,7 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
   ASSERT_TRUE(s.bests().game.has_value());
   EXPECT_EQ(s.bests().game->shown_name(), "ABC");
   EXPECT_EQ(s.bests().game->score, s.game().score());
-  // The same score again is no new high game.
+  // Another game: among the top ten, so it asks too.
   s.launch_key();  // a new game
   s.launch_key();
   s.advance(1.05);
@@ -305,8 +305,10 @@ TEST(Session, ANewHighGameAsksForInitialsAndTheLineCarriesThem) {
     if (s.game().waiting_for_launch()) full_plunge(s);
   }
   ASSERT_TRUE(s.game().game_over());
-  if (s.game().score() <= s.bests().game->score) {
-    EXPECT_FALSE(s.entering_initials());
+  // Any game among the top ten asks (the table has one game before it): first, or second.
+  EXPECT_EQ(s.entering_initials(), s.game().score() > 0);
+  if (s.game().score() > 0) {
+    EXPECT_EQ(s.initials_rank(), s.game().score() > s.bests().game->score ? 1 : 2);
   }
 }
 

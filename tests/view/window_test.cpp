@@ -625,6 +625,64 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   EXPECT_EQ(last_person->game_score, 970);
 }
 
+// Issue 29: a game among the table's top ten asks for initials, entered as on a real machine
+// with the flipper keys (they step the letter) and Space (it takes one; the third enters
+// them), and the GAME OVER screen's top ten shows them.
+TEST_F(Window, InitialsAreEnteredWithTheFlippersAndTheTopTenShowsThem) {
+  table_ = load_table(shipped("arcade"));
+  start({"play", "--table", "arcade", "--balls", "1", "--seed", "18", "--size", "480x960",
+         "--player", "xtest"});
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "ball_n") == "1/1"; }, 3));
+  full_plunge();  // this seed's ball scores without a flip
+  const auto asked =
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:-"; }, 90);
+  ASSERT_TRUE(asked.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*asked, "over"), "1");
+  EXPECT_EQ(field(*asked, "top"), "-") << "the first game of the file";
+  const std::string score = field(*asked, "score");
+  // The flipper keys still being hit as the ball drained take nothing (the grace), then:
+  // right flipper B, Space; left flipper twice back to Z, Space; right Shift on to A, Space.
+  const double until = now() + kInitialsGraceSeconds + 0.2;
+  while (now() < until) {
+    child_->drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  tap(XK_slash);
+  tap(XK_space);
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:B"; }, 3));
+  tap(XK_z);
+  tap(XK_Shift_L);
+  tap(XK_space);
+  ASSERT_TRUE(
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:BZ"; }, 3));
+  tap(XK_Shift_R);
+  tap(XK_space);  // the third letter enters them
+  const auto done =
+      child_->wait_line([](const std::string& s) { return field(s, "initials") == "0:-"; }, 3);
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(field(*done, "top"), "BZA:" + score) << "the top ten shows them";
+  EXPECT_EQ(field(*done, "over"), "1") << "Space taking a letter starts no game";
+  // The top ten's panel covers the middle of the table.
+  const Layout l = compute_layout(table_, width_, height_);
+  const double panel_x = l.field.x + (l.field.w - std::min(l.field.w * 0.94, l.content.w - 4)) / 2;
+  EXPECT_TRUE(wait_pixel(
+      l.to_model(Vec2(panel_x + 3, l.field.y + l.field.h * 0.5)),
+      +[](unsigned long v) {
+        return ((v >> 16) & 0xff) < 14 && ((v >> 8) & 0xff) < 20 && (v & 0xff) < 34;
+      },
+      2))
+      << "the panel's dark fill";
+  if (const char* shots = std::getenv("PINBALL_SHOT_DIR"))
+    save_png(std::string(shots) + "/top-ten.png");
+  EXPECT_TRUE(closed());
+  const auto recs =
+      read_scores(dir_ + "/scores.csv", [](const std::string& w) { ADD_FAILURE() << w; });
+  ASSERT_EQ(recs.size(), 1u);
+  EXPECT_EQ(recs[0].initials, "BZA");
+}
+
 // The way into versus from the play window: V plays the default opponent, V again leaves.
 TEST_F(Window, VInThePlayWindowStartsAVersusMatchAndVLeavesIt) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});

@@ -114,4 +114,15 @@ struct BestScores {
 BestScores best_scores(const std::vector<ScoreRecord>& records, const std::string& table,
                        std::uint64_t fingerprint, int balls);
 
+// How many games a table's high-score table holds.
+inline constexpr std::size_t kTopGames = 10;
+// People's best games on a table (counted as best_scores counts them), best first, at most
+// `n`; of equal totals the one first in (game id, player) order, so the first is
+// best_scores().game.
+std::vector<HighScore> top_games(const std::vector<ScoreRecord>& records, const std::string& table,
+                                 std::uint64_t fingerprint, int balls, std::size_t n = kTopGames);
+// The place (1-based) a game of `total` points takes among `top` (best first), below the
+// games there with as many points; 0 if it is not among the first `n`, or scored nothing.
+int rank_among(std::int64_t total, const std::vector<HighScore>& top, std::size_t n = kTopGames);
+
 }  // namespace pinball

@@ -39,6 +39,10 @@ enum class KeyAction : std::uint8_t {
   kInitialsErase,
   kInitialsDone,
   kInitialsNone,
+  // ... and as on a real machine: the flippers step the letter, the launch key takes it.
+  kInitialsPrev,
+  kInitialsNext,
+  kInitialsTake,
 };
 
 // X11 keysyms (X11/keysymdef.h) of the keys bound: a Latin-1 key's is its character.

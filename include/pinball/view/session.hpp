@@ -181,6 +181,14 @@ class Session {
   bool entering_initials() const { return entering_; }
   const std::string& initials() const { return initials_; }
   void initials_key(char letter);
+  // As on a real machine: the flipper keys step the letter offered (initials_letter) back and
+  // on through A-Z, the launch key takes it; the third letter taken enters the initials.
+  void initials_cycle(int step);
+  void initials_take();
+  char initials_letter() const { return initials_letter_; }
+  // The place among the table's top ten the game asking for initials takes (1: a new high
+  // game).
+  int initials_rank() const { return initials_rank_; }
   void initials_backspace();
   void initials_done(bool keep);
   // M: the sound off or on (the window's mixer follows muted()); says so briefly.
@@ -213,6 +221,10 @@ class Session {
   // People's best game total (of this many balls per game) and best single ball on this table
   // (scores file plus this session's balls; scores.hpp, best_scores).
   const BestScores& bests() const { return bests_; }
+  // The table's top ten people's games (of bests_balls() balls, best first, with initials
+  // where entered; top_games): what the game-over and attract screens show. The game in
+  // progress is not in it until it is over.
+  const std::vector<HighScore>& top_scores() const { return top_; }
   // The game length bests().game is of: the match's balls in versus, else the session's.
   int bests_balls() const { return match_ ? match_->balls : o_.balls; }
   // Whether a person's balls go to a scores file (not in a Python frame or a replay).
@@ -326,6 +338,9 @@ class Session {
   bool entering_ = false;
   double initials_from_ = 0;  // wall time from which initials_key takes letters
   std::string initials_;
+  char initials_letter_ = 'A';
+  int initials_rank_ = 0;
+  std::vector<HighScore> top_;
   bool paused_by_help_ = false;
   // A during a person's game: a second press before this wall time hands it to an agent.
   static constexpr double kConfirmSeconds = 2.5;
