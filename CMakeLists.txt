@@ -237,7 +237,8 @@ add_library(pinball_render
   src/view/screenshot.cpp
   src/view/sound_cues.cpp
   src/view/sound_synth.cpp
-  src/view/sound_mixer.cpp)
+  src/view/sound_mixer.cpp
+  src/view/music.cpp)
 target_link_libraries(pinball_render PUBLIC pinball_game pinball_scores pinball_chart
                       PkgConfig::CAIRO)
 # The window and the sound device: X11 in x11_window.cpp and its frame buffer only; ALSA (libasound2-dev) in

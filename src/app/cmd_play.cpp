@@ -162,6 +162,7 @@ view::FrontEndOptions front_end_options(const FrontOptions& o, FrontMode mode,
   fe.status = o.status;
   so.muted = o.mute;
   fe.volume = o.volume;
+  fe.music_volume = o.music_volume;
   fe.wav = o.wav;
   if (!fe.wav.empty() && !fe.screenshot.empty()) {
     throw UserError(
@@ -280,6 +281,10 @@ void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
                   "(48 kHz stereo) of --frames frames, exit");
   sub->add_flag("--mute", o.mute, "Start with the sound off (M turns it on and off)");
   sub->add_option("--volume", o.volume, "Sound volume, 0 .. 100")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  sub->add_option("--music-volume", o.music_volume,
+                  "Music volume, 0 .. 100 (0: no music; M mutes it with the sound)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   sub->add_option("--size", o.size, "Window or screenshot size WIDTHxHEIGHT in pixels");

@@ -33,6 +33,7 @@ struct FrontOptions {
   bool untrained = false;    // watch, versus: a learner by name starts fresh, not shipped
   bool mute = false;         // start with the sound off
   int volume = 70;           // 0..100
+  int music_volume = 50;     // 0..100 (view::kMusicVolume)
   std::string wav;           // render the sound offscreen to this WAV file
   bool table_given = false;  // --table was on the command line (replay: else the replay's)
 };

@@ -690,6 +690,14 @@ double Session::rollover_flash(int i) const {
   return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
+int Session::music_theme() const {
+  MusicState state = MusicState::kPlay;
+  if (replay_ || paused_ || game_->game_over() || entering_) {
+    state = MusicState::kSilent;
+  }
+  return pinball::view::music_theme(state, music_mode(), music_multiball());
+}
+
 Vec2 Session::shake() const {
   const double age = wall_ - shake_born_;
   if (shake_born_ < 0 || age < 0 || age >= kShakeSeconds) return Vec2(0, 0);

@@ -61,7 +61,39 @@ float Mixer::take_min_limiter_gain() {
   return g;
 }
 
+void Mixer::set_music_gain(float gain, bool at_once) {
+  music_target_ = std::clamp(finite_or(gain, 0), 0.0f, 1.0f);
+  if (at_once) music_gain_ = music_target_;
+}
+
+void Mixer::add_music(std::span<float> out) {
+  if (music_target_ <= 0 && music_gain_ <= 0) return;
+  const std::size_t frames = out.size() / 2;
+  music_mix_.assign(out.size(), 0.0f);
+  music_.render_add(std::span<float>(music_mix_), 1.0f);
+  for (std::size_t i = 0; i < frames; ++i) {
+    music_gain_ += (music_target_ - music_gain_) * kGainRamp;
+    if (std::abs(music_target_ - music_gain_) < 1e-5f) music_gain_ = music_target_;
+    float& l = out[2 * i];
+    float& r = out[2 * i + 1];
+    l += finite_or(music_mix_[2 * i], 0) * music_gain_;
+    r += finite_or(music_mix_[2 * i + 1], 0) * music_gain_;
+    // The sum's own limiter: the effects were limited before their gain.
+    const float peak = std::max(std::abs(l), std::abs(r));
+    const float want = peak > kLimiterCeiling ? kLimiterCeiling / peak : 1.0f;
+    music_limiter_ =
+        want < music_limiter_ ? want : music_limiter_ + (want - music_limiter_) * kLimiterRelease;
+    l *= music_limiter_;
+    r *= music_limiter_;
+  }
+}
+
 void Mixer::render(std::span<float> out) {
+  render_effects(out);
+  add_music(out);
+}
+
+void Mixer::render_effects(std::span<float> out) {
   const std::size_t frames = out.size() / 2;
   std::fill(out.begin(), out.end(), 0.0f);
   if (target_ <= 0 && gain_ <= 0) {

@@ -80,9 +80,10 @@ constexpr auto kSleepWhenQuiet = std::chrono::seconds(2);
 
 }  // namespace
 
-SoundSettings sound_settings_from_env(int volume, bool muted) {
+SoundSettings sound_settings_from_env(int volume, bool muted, int music_volume) {
   SoundSettings s;
   s.volume = volume;
+  s.music_volume = music_volume;
   s.muted = muted;
   const char* env = std::getenv("PINBALL_AUDIO");
   const std::string v = env ? env : "";
@@ -172,7 +173,9 @@ void SoundOutput::play(AudioDevice& dev) {
   const int period = dev.period_frames();
   Mixer mixer(sound_bank());  // the bank is synthesised here, never in the frame loop
   const float volume = volume_gain(settings_.volume);
+  const float music = volume_gain(settings_.music_volume) * kMusicLevel;
   mixer.set_gain(muted_ ? 0.0f : volume, true);
+  mixer.set_music_gain(muted_ ? 0.0f : music, true);
   Pacer pacer(dev.buffer_frames());
   std::vector<std::int16_t> buf(static_cast<std::size_t>(period) * 2);
   std::vector<std::int64_t> started;  // made-times of the cues starting in this period
@@ -182,6 +185,8 @@ void SoundOutput::play(AudioDevice& dev) {
     if (dev.paced() ? !dev.wait(20) : !pacer.wait(period, stop_)) continue;
     const bool muted = muted_.load(std::memory_order_relaxed);
     mixer.set_gain(muted ? 0.0f : volume);
+    mixer.set_music(music_.load(std::memory_order_relaxed));
+    mixer.set_music_gain(muted ? 0.0f : music);
     started.clear();
     const Taken taken = take_cues(mixer, muted, started);
     mixer.render(std::span<std::int16_t>(buf));
@@ -198,7 +203,7 @@ void SoundOutput::play(AudioDevice& dev) {
     const double dac = dev.paced() ? (delay - period) / kSampleRate
                                    : std::max(0.0, (delay - period) / kSampleRate);
     record(taken, started, ticks(now), dac, dev.underruns());
-    if (taken.count > 0 || mixer.voices() > 0) {
+    if (taken.count > 0 || mixer.voices() > 0 || mixer.music_sounding()) {
       quiet_since = now;
     } else if (now - quiet_since > kSleepWhenQuiet) {
       sleep_while_quiet(dev);
@@ -255,13 +260,34 @@ void SoundOutput::sleep_while_quiet(AudioDevice& dev) {
   // idle_, then reads the queue (both sequentially consistent), so one of them sees the
   // other and a cue never waits here unnoticed.
   idle_.store(true);
-  while (!stop_.load() && head_.load() == tail_.load(std::memory_order_relaxed)) {
+  // Music wanted (a theme, not muted, a music volume) wakes it too (set_music, set_muted).
+  const auto music_wanted = [this] {
+    return settings_.music_volume > 0 && music_.load() != kNoTheme && !muted_.load();
+  };
+  while (!stop_.load() && head_.load() == tail_.load(std::memory_order_relaxed) &&
+         !music_wanted()) {
     const std::uint32_t w = wake_.load();
-    if (stop_.load() || head_.load() != tail_.load(std::memory_order_relaxed)) break;
+    if (stop_.load() || head_.load() != tail_.load(std::memory_order_relaxed) || music_wanted())
+      break;
     wake_.wait(w);
   }
   idle_.store(false);
   dev.resume();
+}
+
+void SoundOutput::set_muted(bool muted) {
+  if (muted_.exchange(muted, std::memory_order_relaxed) && !muted && idle_.load()) {
+    wake_.fetch_add(1);  // unmuted while asleep: the music (if any) plays on
+    wake_.notify_all();
+  }
+}
+
+void SoundOutput::set_music(int theme) {
+  if (music_.exchange(theme) == theme) return;
+  if (idle_.load()) {  // asleep in sleep_while_quiet: wake it for the new theme
+    wake_.fetch_add(1);
+    wake_.notify_all();
+  }
 }
 
 SoundReport SoundOutput::report() const {

@@ -26,11 +26,18 @@ std::int64_t sample_at(double t) {
 // Plays cues at their exact times into `out`, which is rendered up to `rendered`.
 class OfflineMixer {
  public:
-  OfflineMixer(std::int64_t frames, int volume)
-      : out_(static_cast<std::size_t>(frames) * 2), volume_(volume_gain(volume)) {
+  OfflineMixer(std::int64_t frames, int volume, int music_volume = 0)
+      : out_(static_cast<std::size_t>(frames) * 2),
+        volume_(volume_gain(volume)),
+        music_(volume_gain(music_volume) * kMusicLevel) {
     mixer_.set_gain(volume_, true);
+    mixer_.set_music_gain(music_, true);
   }
-  void set_muted(bool muted) { mixer_.set_gain(muted ? 0.0f : volume_, rendered_ == 0); }
+  void set_muted(bool muted) {
+    mixer_.set_gain(muted ? 0.0f : volume_, rendered_ == 0);
+    mixer_.set_music_gain(muted ? 0.0f : music_, rendered_ == 0);
+  }
+  void set_music(int theme) { mixer_.set_music(theme); }
   void play(const SoundCue& c) { mixer_.play(c, sample_at(c.time) - rendered_); }
   void render_to(std::int64_t end) {
     end = std::min<std::int64_t>(end, static_cast<std::int64_t>(out_.size() / 2));
@@ -44,7 +51,7 @@ class OfflineMixer {
  private:
   Mixer mixer_;
   std::vector<std::int16_t> out_;
-  float volume_;
+  float volume_, music_;
   std::int64_t rendered_ = 0;
 };
 
@@ -52,12 +59,14 @@ class OfflineMixer {
 
 std::vector<std::int16_t> render_session_sound(Session& session, int frames, int volume,
                                                std::vector<SoundCue>* cues,
-                                               const std::function<void(int)>& on_frame) {
+                                               const std::function<void(int)>& on_frame,
+                                               int music_volume) {
   if (frames < 1) throw UserError("--frames must be at least 1");
-  OfflineMixer mix(frames * kFramesPerVideoFrame, volume);
+  OfflineMixer mix(frames * kFramesPerVideoFrame, volume, music_volume);
   for (int f = 1; f <= frames; ++f) {
     if (f > 1) session.advance(1.0 / 60);
     mix.set_muted(session.muted());
+    mix.set_music(session.music_theme());
     const std::vector<SoundCue> made = session.take_cues();
     for (const SoundCue& c : made) mix.play(c);  // ignored while muted
     if (cues) cues->insert(cues->end(), made.begin(), made.end());
@@ -87,7 +96,7 @@ int run_wav(Session& session, const FrontEndOptions& o) {
     if (o.status) std::printf("frame %d %s\n", f, session.status().c_str());
   };
   const std::vector<std::int16_t> sound =
-      render_session_sound(session, o.frames, o.volume, nullptr, on_frame);
+      render_session_sound(session, o.frames, o.volume, nullptr, on_frame, o.music_volume);
   std::fflush(stdout);
   session.finish();
   write_wav_file(o.wav, sound, kSampleRate);

@@ -155,7 +155,7 @@ class X11FrontEnd {
         StopSignals::Options{.restart_syscalls = false, .second_one_kills = true});
     // Sound: its own thread opens the device and mixes; this loop only hands it cues.
     sound_ = std::make_unique<SoundOutput>(
-        sound_settings_from_env(o_.volume, s_.muted()),
+        sound_settings_from_env(o_.volume, s_.muted(), o_.music_volume),
         [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     if (o_.on_open) o_.on_open();
     while (!s_.quit_requested() && stop.signal() == 0 && !g_x_lost) {
@@ -295,6 +295,7 @@ class X11FrontEnd {
   void push_sound(Clock::time_point made) {
     if (!sound_) return;
     sound_->set_muted(s_.muted());
+    sound_->set_music(s_.music_theme());
     const std::vector<SoundCue> cues = s_.take_cues();
     sound_->push(cues, s_.wall_time(), made);
   }

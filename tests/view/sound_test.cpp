@@ -22,6 +22,8 @@
 #include "child.hpp"
 #include "pinball/rl/agent.hpp"
 #include "pinball/rl/agent_controller.hpp"
+#include "pinball/view/front_end.hpp"
+#include "pinball/view/music.hpp"
 #include "pinball/view/sound_cues.hpp"
 #include "pinball/view/sound_output.hpp"
 #include "pinball/view/sound_render.hpp"
@@ -611,15 +613,18 @@ TEST(WavOption, WatchWritesTheSameWavEveryTimeAndItIsTheSessionsSound) {
   EXPECT_FALSE(all_zero(w.samples));
   // Exactly the sound of the same game rendered here, whose timing the tests above check.
   Session s(agent_session("flail", 3));
-  EXPECT_TRUE(w.samples == render_session_sound(s, 600, 70)) << "default volume 70";
+  EXPECT_TRUE(w.samples == render_session_sound(s, 600, 70, nullptr, {}, kMusicVolume))
+      << "default volume 70, music volume 50";
   std::filesystem::remove(a);
   std::filesystem::remove(b);
 }
 
 TEST(WavOption, MuteAndVolumeZeroGiveSilenceAndBadValuesAClearError) {
+  // (The music has its own volume: --volume 0 silences the effects, --music-volume 0 it.)
   for (const std::string opt : {"--mute", "--volume=0"}) {
     const std::string p = tmp("quiet.wav");
-    Child c({"watch", "--agent", "flail", "--seed", "3", "--frames", "300", "--wav", p, opt},
+    Child c({"watch", "--agent", "flail", "--seed", "3", "--frames", "300", "--wav", p, opt,
+             "--music-volume=0"},
             {"DISPLAY"});
     ASSERT_EQ(c.wait_exit(20), 0) << c.stderr_text();
     const Wav w = parse_wav(slurp(p));
@@ -720,6 +725,125 @@ TEST(SoundOutput, AMissingDeviceSaysSoOnceAndTheRestIsSilentAndQuick) {
     EXPECT_NE(said[0].find(device.empty() ? "PINBALL_AUDIO=none" : device), std::string::npos)
         << said[0];
   }
+}
+
+// --- music (issue 29) ----------------------------------------------------------------------
+
+// The theme for the game's state: attract, play, and multiball's over a mode's over play's.
+TEST(Music, TheSelectorGivesATemeForEachStateAndMode) {
+  EXPECT_EQ(music_theme(MusicState::kSilent, 3, true), kNoTheme);
+  EXPECT_EQ(music_theme(MusicState::kAttract, -1, false), kThemeAttract);
+  EXPECT_EQ(music_theme(MusicState::kPlay, -1, false), kThemePlay);
+  EXPECT_EQ(music_theme(MusicState::kPlay, 0, false), kThemeMode0);
+  EXPECT_EQ(music_theme(MusicState::kPlay, 2, false), kThemeMode0 + 2);
+  EXPECT_EQ(music_theme(MusicState::kPlay, 2, true), kThemeMultiball);
+  EXPECT_EQ(music_theme(MusicState::kPlay, -1, true), kThemeMultiball);
+}
+
+// Four seconds of one theme, alone.
+std::vector<float> theme_samples(int theme) {
+  Music m;
+  m.set_theme(theme);
+  std::vector<float> out(static_cast<std::size_t>(4 * kSampleRate) * 2, 0.0f);
+  m.render_add(std::span<float>(out), 1.0f);
+  return out;
+}
+
+// Each theme is its own music: its samples, and the notes it plays (the spectrum's peaks),
+// differ from every other's; each is deterministic, and none is silent or too loud.
+TEST(Music, EveryThemeSoundsAndDiffersFromTheOthers) {
+  std::vector<int> themes = {kThemeAttract, kThemePlay, kThemeMultiball};
+  for (int m = 0; m < kModeThemes; ++m) themes.push_back(kThemeMode0 + m);
+  std::vector<std::vector<float>> heard;
+  for (const int t : themes) {
+    heard.push_back(theme_samples(t));
+    EXPECT_EQ(heard.back(), theme_samples(t)) << "theme " << t << " twice, the same samples";
+    double e = 0, peak = 0;
+    for (float v : heard.back()) e += v * v, peak = std::max(peak, std::abs(double{v}));
+    const double rms = std::sqrt(e / static_cast<double>(heard.back().size()));
+    EXPECT_GT(rms, 0.02) << "theme " << t << " sounds";
+    EXPECT_LT(peak, 2.0) << "theme " << t;
+  }
+  for (std::size_t a = 0; a < heard.size(); ++a) {
+    for (std::size_t b = a + 1; b < heard.size(); ++b) {
+      double diff = 0, e = 0;
+      for (std::size_t i = 0; i < heard[a].size(); ++i) {
+        diff += (heard[a][i] - heard[b][i]) * (heard[a][i] - heard[b][i]);
+        e += heard[a][i] * heard[a][i];
+      }
+      EXPECT_GT(diff, 0.5 * e) << "themes " << themes[a] << " and " << themes[b];
+    }
+  }
+  Music none;
+  none.set_theme(kNoTheme);
+  std::vector<float> quiet(9600, 0.0f);
+  none.render_add(std::span<float>(quiet), 1.0f);
+  EXPECT_TRUE(std::all_of(quiet.begin(), quiet.end(), [](float v) { return v == 0; }));
+}
+
+// A person's game waiting at the plunger makes no sound cue: what is heard is the music, at
+// the music volume; none at 0 or muted (M mutes everything); and the effects' volume does not
+// silence it.
+TEST(Music, ASessionsMusicFollowsTheMusicVolumeAndMute) {
+  SessionOptions o;
+  o.tables = {shipped("arcade")};
+  const auto heard = [&](int volume, int music, bool mute) {
+    Session s(o);
+    if (mute) s.toggle_mute();
+    return render_session_sound(s, 120, volume, nullptr, {}, music);
+  };
+  {
+    Session s(o);
+    EXPECT_EQ(s.music_theme(), kThemePlay);
+  }
+  const std::vector<std::int16_t> music = heard(70, 50, false);
+  EXPECT_FALSE(all_zero(music));
+  EXPECT_GT(rms(music), 200.0);
+  EXPECT_TRUE(all_zero(heard(70, 0, false))) << "music volume 0";
+  EXPECT_TRUE(all_zero(heard(70, 50, true))) << "muted";
+  EXPECT_EQ(heard(0, 50, false), music) << "the effects' volume is not the music's";
+  EXPECT_GT(rms(heard(70, 100, false)), 1.5 * rms(music)) << "louder at 100";
+}
+
+// A different theme changes what a session's sound renders: the attract theme against the
+// play theme, through the same mixer (a session paused is silent: no theme).
+TEST(Music, ADifferentThemeChangesTheRenderedSound) {
+  const auto render = [](int theme, int frames) {
+    Mixer mix;
+    mix.set_music(theme);
+    mix.set_music_gain(volume_gain(50) * kMusicLevel, true);
+    std::vector<std::int16_t> out(static_cast<std::size_t>(frames) * 800 * 2);
+    mix.render(std::span<std::int16_t>(out));
+    return out;
+  };
+  const auto play = render(kThemePlay, 240), attract = render(kThemeAttract, 240);
+  EXPECT_NE(play, attract);
+  EXPECT_FALSE(all_zero(play));
+  EXPECT_FALSE(all_zero(attract));
+  EXPECT_TRUE(all_zero(render(kNoTheme, 60)));
+  SessionOptions o;
+  o.tables = {shipped("arcade")};
+  Session paused(o);
+  paused.toggle_pause();
+  EXPECT_EQ(paused.music_theme(), kNoTheme);
+  EXPECT_TRUE(all_zero(render_session_sound(paused, 60, 70, nullptr, {}, 50)));
+}
+
+// The binary's --music-volume: the music is in --wav at the default volume, and 0 removes it.
+TEST(WavOption, TheMusicVolumeOptionSetsTheMusic) {
+  for (const std::string vol : {"", "0"}) {
+    const std::string p = tmp("music.wav");
+    std::vector<std::string> args = {"play", "--seed", "3", "--frames", "120", "--wav", p};
+    if (!vol.empty()) args.push_back("--music-volume=" + vol);
+    Child c(args, {"DISPLAY"});
+    ASSERT_EQ(c.wait_exit(20), 0) << c.stderr_text();
+    const Wav w = parse_wav(slurp(p));
+    ASSERT_EQ(w.samples.size(), 120u * 800 * 2);
+    EXPECT_EQ(all_zero(w.samples), vol == "0") << "--music-volume '" << vol << "'";
+    std::filesystem::remove(p);
+  }
+  Child bad({"play", "--music-volume", "101", "--wav", tmp("x.wav")}, {"DISPLAY"});
+  EXPECT_EQ(bad.wait_exit(10), 2);
 }
 
 }  // namespace

@@ -30,10 +30,12 @@ struct FrontEndOptions {
                                   // frame to stdout (tests and tools)
   std::string wav;                // non-empty: render the sound offscreen, write this WAV, exit
   int volume = 70;                // sound volume 0..100 (mute: SessionOptions::muted)
+  int music_volume = 0;           // music volume 0..100 (the CLI's default: kMusicVolume)
   std::function<void()> on_open;  // run_window: called once the window exists (a banner)
 };
 
 inline constexpr int kScreenshotHeight = 960;
+inline constexpr int kMusicVolume = 50;     // --music-volume's default
 inline constexpr double kFrameRate = 60.0;  // frames per second the window aims for
 
 // Opens the window and runs the session until Esc, the window manager's close, the window's

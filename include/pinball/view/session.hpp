@@ -17,6 +17,7 @@
 #include "pinball/game/game.hpp"
 #include "pinball/game/replay.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/view/music.hpp"
 #include "pinball/view/sound_cues.hpp"
 
 namespace pinball::view {
@@ -271,6 +272,15 @@ class Session {
   // One line for tests and tools: time, steps, ball, flippers, score, player, ...
   std::string status() const;
   bool muted() const { return muted_; }  // the sound is off (M, --mute)
+  // The music's theme now (music.hpp, music_theme): the attract mode's, the play theme in a
+  // game (a person's or an agent's), a mode's or multiball's from music_mode() and
+  // music_multiball(); none on GAME OVER, paused, or in a replay.
+  int music_theme() const;
+  // The music selector's inputs from the game: the mode running (-1: none) and whether a
+  // multiball is on. The Game has neither yet (issue 29's rules, the lead's part): -1 and
+  // false until it does; this is where they are wired.
+  int music_mode() const { return -1; }
+  bool music_multiball() const { return false; }
   // The sound cues of the events since the last call (sound_cues.hpp), oldest first; at
   // most kMaxPendingCues are kept for a front end that does not take them.
   std::vector<SoundCue> take_cues();

@@ -26,6 +26,7 @@ struct SoundSettings {
   std::string device = "default";  // ALSA PCM name; empty: no sound at all
   std::string off_reason;          // why `device` is empty, for the one-line message
   int volume = 70;                 // 0..100
+  int music_volume = 0;            // 0..100 (--music-volume)
   bool muted = false;
   int period = 240;  // frames per period asked for (5 ms at 48 kHz)
   int periods = 3;   // periods buffered asked for
@@ -33,7 +34,7 @@ struct SoundSettings {
 
 // The device from the environment: PINBALL_AUDIO unset or empty is "default"; "none",
 // "off" or "0" turns sound off; anything else is an ALSA PCM name ("null", "hw:0", ...).
-SoundSettings sound_settings_from_env(int volume, bool muted);
+SoundSettings sound_settings_from_env(int volume, bool muted, int music_volume = 0);
 
 // What the mixer thread measured: for each cue played at once (not scheduled for later),
 // the time from when it was made (at the latest) until its first sample is due at the DAC:
@@ -70,8 +71,11 @@ class SoundOutput {
   // time lies ahead starts that much later, the others at once. Lock-free, never blocks;
   // a full queue drops cues (counted).
   void push(std::span<const SoundCue> cues, double now, Clock::time_point made);
-  // Mute on or off (fades within about 5 ms; cues pushed while muted are dropped).
-  void set_muted(bool muted) { muted_.store(muted, std::memory_order_relaxed); }
+  // Mute on or off (fades within about 5 ms; cues pushed while muted are dropped). Muting
+  // silences the music too.
+  void set_muted(bool muted);
+  // The music's theme (music.hpp; kNoTheme: none), taken by the mixer thread each period.
+  void set_music(int theme);
   // True once the device is open and playing.
   bool playing() const { return playing_.load(std::memory_order_acquire); }
   // A copy of the measurements so far.
@@ -105,6 +109,7 @@ class SoundOutput {
   std::vector<Item> ring_;
   std::atomic<std::size_t> head_{0}, tail_{0};  // head_: next to write; tail_: next to read
   std::atomic<bool> stop_{false}, muted_{false}, playing_{false};
+  std::atomic<int> music_{-1};  // kNoTheme
   std::atomic<std::int64_t> dropped_{0};
   std::atomic<bool> idle_{false};       // the thread sleeps in sleep_while_quiet()
   std::atomic<std::uint32_t> wake_{0};  // bumped (and notified) to wake it

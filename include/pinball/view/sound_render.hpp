@@ -20,9 +20,12 @@ namespace pinball::view {
 // run: frames * 800 interleaved stereo S16 frames at 48 kHz, sample n sounding at session
 // wall time n / 48000 s. Silent while the session is muted; `volume` 0..100. `cues`, if not
 // null, receives every cue the session made; `on_frame(f)` runs after frame f.
+// `music_volume` 0..100: the music of the session's theme (Session::music_theme) at that
+// volume, as the live output plays it (0: none).
 std::vector<std::int16_t> render_session_sound(Session& session, int frames, int volume,
                                                std::vector<SoundCue>* cues = nullptr,
-                                               const std::function<void(int)>& on_frame = {});
+                                               const std::function<void(int)>& on_frame = {},
+                                               int music_volume = 0);
 
 // Mixes `cues` through the same mixer, each starting at its time (seconds from sample 0),
 // into `frames` interleaved stereo S16 frames at 48 kHz (tests: one cue alone, levels).

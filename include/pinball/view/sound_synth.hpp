@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "pinball/view/music.hpp"
 #include "pinball/view/sound_cues.hpp"
 
 namespace pinball::view {
@@ -60,6 +61,13 @@ class Mixer {
   // `at_once` jumps there (start-up). At 0, voices are dropped and the output is all zero.
   void set_gain(float gain, bool at_once = false);
   float gain() const { return target_; }  // the master gain being reached
+  // The music (music.hpp): its theme, and its own gain 0..1 (the music volume; 0 when muted),
+  // reached within about 5 ms as the master gain is. The music is added after the effects'
+  // master gain, so each volume sets its own; a second peak limiter keeps the sum under
+  // kLimiterCeiling. With the music's gain at 0 the output is the effects' alone, bit for bit.
+  void set_music(int theme) { music_.set_theme(theme); }
+  void set_music_gain(float gain, bool at_once = false);
+  bool music_sounding() const { return music_gain_ > 0 && music_.sounding(); }
   // Stops every voice at once.
   void clear() { voices_.clear(); }
   int voices() const { return static_cast<int>(voices_.size()); }  // playing or due
@@ -82,6 +90,11 @@ class Mixer {
   int variant_[kCueKindCount] = {};
   float limiter_ = 1, min_limiter_ = 1;
   float gain_ = 1, target_ = 1;
+  Music music_;
+  std::vector<float> music_mix_;
+  float music_gain_ = 0, music_target_ = 0, music_limiter_ = 1;
+  void render_effects(std::span<float> out);
+  void add_music(std::span<float> out);
 };
 
 }  // namespace pinball::view
