@@ -154,6 +154,8 @@ view::FrontEndOptions front_end_options(const FrontOptions& o, FrontMode mode,
   if (mode == FrontMode::kVersus) so.versus = o.agent;
   so.make_controller = agent_factory(o);
   so.overlay = o.overlay;
+  // The attract mode in play (watch, versus and replay have none: nobody waits to play).
+  so.attract_after = mode == FrontMode::kPlay && !o.no_attract && !replay ? o.attract_after : 0;
   so.warn = [](const std::string& w) { std::fprintf(stderr, "pinball: warning: %s\n", w.c_str()); };
   parse_size(o.size, fe.width, fe.height);
   fe.screenshot = o.screenshot;
@@ -287,6 +289,14 @@ void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
                   "Music volume, 0 .. 100 (0: no music; M mutes it with the sound)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  if (mode == FrontMode::kPlay) {
+    sub->add_option("--attract-after", o.attract_after,
+                    "Seconds with no key, at the start or after GAME OVER, before the attract "
+                    "mode (a demo game and the high scores; any key plays)")
+        ->check(CLI::Range(1.0, 86400.0))
+        ->capture_default_str();
+    sub->add_flag("--no-attract", o.no_attract, "No attract mode");
+  }
   sub->add_option("--size", o.size, "Window or screenshot size WIDTHxHEIGHT in pixels");
   sub->add_flag("--overlay", o.overlay,
                 "Start with the overlay (H) shown: control region, grid, the agent's decision");

@@ -28,14 +28,16 @@ struct FrontOptions {
   bool stats = false;
   bool status = false;
   bool overlay = false;
-  std::string load;          // watch, versus: the agent's file
-  bool learn = false;        // watch: learn while playing, save to --load on exit
-  bool untrained = false;    // watch, versus: a learner by name starts fresh, not shipped
-  bool mute = false;         // start with the sound off
-  int volume = 70;           // 0..100
-  int music_volume = 50;     // 0..100 (view::kMusicVolume)
-  std::string wav;           // render the sound offscreen to this WAV file
-  bool table_given = false;  // --table was on the command line (replay: else the replay's)
+  std::string load;           // watch, versus: the agent's file
+  bool learn = false;         // watch: learn while playing, save to --load on exit
+  bool untrained = false;     // watch, versus: a learner by name starts fresh, not shipped
+  bool mute = false;          // start with the sound off
+  int volume = 70;            // 0..100
+  int music_volume = 50;      // 0..100 (view::kMusicVolume)
+  double attract_after = 20;  // s without a key before the attract mode (view::kAttractSeconds)
+  bool no_attract = false;    // --no-attract
+  std::string wav;            // render the sound offscreen to this WAV file
+  bool table_given = false;   // --table was on the command line (replay: else the replay's)
 };
 
 // The options every front-end command shares (table, seed, speed, scores, size, screenshot,

@@ -409,6 +409,10 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
     if (const auto& bb = s.bests().ball)
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
+    if (s.attract()) {
+      h.ball = "DEMO";
+      h.who = "demo: " + s.player_name() + " (any key: play)";
+    }
   }
   char right[128];
   std::snprintf(right, sizeof right, "%s  speed %s  %s", s.table().name.c_str(),
@@ -474,6 +478,7 @@ constexpr const char* kFooterGap = "    ";  // between its items
 
 // The footer of the session's mode (key_bindings.cpp has what each one says).
 KeyFooter footer_lines(const Session& s) {
+  if (s.attract()) return KeyFooter::kAttract;
   if (s.entering_initials()) return KeyFooter::kInitials;
   if (s.replay()) return KeyFooter::kReplay;
   if (const Match* m = s.match()) {
@@ -531,7 +536,7 @@ void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>*
   // Readable: kFooterText, or in a window too small for it nearly the largest type there is.
   const double readable = std::min(kFooterText, 0.9 * one_line);
   const std::vector<std::vector<std::string>> variants =
-      footer_item_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
+      footer_item_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 9)),
                            (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
   // Longest first: the first that fits on one or two lines in readable type is shown, at the
   // largest size up to nominal at which it fits (hinted widths do not scale exactly).
@@ -656,7 +661,7 @@ bool top_showing(const Session& s) {
 }
 
 bool panel_showing(const Session& s) {
-  if (s.entering_initials() || top_showing(s)) return true;
+  if (s.entering_initials() || top_showing(s) || s.attract_scores()) return true;
   const Match* m = s.match();
   return m && (m->phase == Match::Phase::kResult || m->phase == Match::Phase::kFinal);
 }
@@ -667,6 +672,10 @@ void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<Dra
   const double size = font_px(l, 0.017, 9);
   if (s.entering_initials()) {
     draw_panel(p, l, initials_lines(s, size), "panel");
+  } else if (s.attract_scores()) {
+    std::vector<Line> lines = top_lines(s, size, "");
+    lines.push_back({"press any key to play", size * 1.1, kText, true, {}});
+    draw_panel(p, l, lines, "panel");
   } else if (top_showing(s)) {
     std::vector<Line> lines = top_lines(s, size, "GAME OVER");
     lines.insert(lines.begin() + 1,

@@ -215,6 +215,8 @@ std::vector<Variant> footer_items(KeyFooter mode) {
       return {{{A::kLaunch, "new match"}, {A::kVersus, "free play"}, help, quit},
               {{A::kLaunch, "new match"}, quit},
               {quit}};
+    case KeyFooter::kAttract:
+      return {{words("DEMO: press any key to play")}, {words("any key: play")}};
     case KeyFooter::kWatch:
       break;
   }

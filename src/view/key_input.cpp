@@ -22,6 +22,11 @@ bool KeyInput::side_held(KeyAction side) const {
 
 KeyInput::Effect KeyInput::press(const KeyEvent& key) {
   if (held(key.code)) return Effect::kNone;  // autorepeat (detectable): the key is already down
+  if (s_.any_key()) {
+    // It left the attract mode for a new game: it does nothing more, nor does its release.
+    held_.insert({key.code, KeyAction::kNone});
+    return Effect::kActed;
+  }
   if (s_.entering_initials()) {
     initials(key);
     held_.insert({key.code, KeyAction::kNone});

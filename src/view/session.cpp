@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "pinball/core/check.hpp"
@@ -421,6 +422,7 @@ std::int64_t Session::advance(double wall_dt) {
   std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
   update_swings();
+  if (wall_ >= attract_due()) enter_attract();
   if (paused_) return 0;
   if (match_ && match_->phase == Match::Phase::kResult &&
       wall_ - match_->result_since >= kVersusResultSeconds) {
@@ -536,6 +538,7 @@ void Session::take_events() {
       }
       case EventKind::kGameOver:
         agent_wait_ = 0;
+        idle_since_ = wall_;  // the attract mode comes after GAME OVER has been up a while
         break;
       default:
         break;
@@ -690,9 +693,64 @@ double Session::rollover_flash(int i) const {
   return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
+bool Session::attract_allowed() const {
+  // A person's game not under way: before its first launch, or over. Not while watching an
+  // agent, in versus or a replay, during initials, the help or a pause.
+  if (!person_playing() || match_ || replay_ || entering_ || help_ || paused_ || pulling_) {
+    return false;
+  }
+  return game_->game_over() || (launches_ == 0 && game_->ball_number() == 1 &&
+                                game_->score() == 0 && game_->waiting_for_launch());
+}
+
+double Session::attract_due() const {
+  if (o_.attract_after <= 0 || attract_ || !attract_allowed()) {
+    return std::numeric_limits<double>::max();
+  }
+  return idle_since_ + o_.attract_after;
+}
+
+void Session::enter_attract() {
+  std::unique_ptr<Controller> demo;
+  try {
+    demo = o_.make_controller(o_.attract_agent, table_);
+  } catch (const std::exception& e) {
+    if (o_.warn) o_.warn(std::string("attract mode: no demo: ") + e.what());
+  }
+  idle_since_ = wall_;  // tried: the next try after another idle spell
+  if (!demo) return;
+  release_person_flippers();
+  controller_ = std::move(demo);
+  attract_ = true;
+  attract_since_ = wall_;
+  start_game();  // the demo's own game; a person's finished game is already recorded
+}
+
+bool Session::attract_scores() const {
+  if (!attract_) return false;
+  const double cycle = kAttractDemoSeconds + kAttractScoresSeconds;
+  return std::fmod(wall_ - attract_since_, cycle) >= kAttractDemoSeconds;
+}
+
+bool Session::any_key() {
+  idle_since_ = wall_;
+  if (!attract_) return false;
+  attract_ = false;
+  if (controller_) controller_->on_exit();
+  controller_.reset();
+  player_index_ = 0;
+  messages_.clear();
+  popups_.clear();
+  start_game();  // a fresh game for the person; the key that left the demo does nothing more
+  say("new game: " + o_.player, 1.5, false);
+  return true;
+}
+
 int Session::music_theme() const {
   MusicState state = MusicState::kPlay;
-  if (replay_ || paused_ || game_->game_over() || entering_) {
+  if (attract_) {
+    state = MusicState::kAttract;
+  } else if (replay_ || paused_ || game_->game_over() || entering_) {
     state = MusicState::kSilent;
   }
   return pinball::view::music_theme(state, music_mode(), music_multiball());
@@ -768,6 +826,7 @@ std::string Session::status() const {
                 static_cast<long long>(bests_.ball ? bests_.ball->score : -1), entering_ ? 1 : 0,
                 initials_.empty() ? "-" : initials_.c_str(), save_error_.empty() ? 0 : 1);
   std::string out = buf;
+  out += attract_ ? (attract_scores() ? " attract=2" : " attract=1") : " attract=0";
   if (match_) {
     static const char* const kPhase[] = {"person", "agent", "result", "final"};
     std::snprintf(buf, sizeof buf, " versus=%s vs_phase=%s vs_ball=%d/%d vs_you=%lld vs_agent=%lld",

@@ -205,6 +205,12 @@ std::uint32_t TableArt::lamp_state(const Session& s, int i) const {
   const Game& g = s.game();
   const double now = s.wall_time();
   const bool blink_on = static_cast<long long>(std::floor(now / kBlinkHalf)) % 2 == 0;
+  if (s.attract()) {
+    // The attract mode: every lamp in a chase, one in three lit, stepping along the table's
+    // lamps kChaseStep apart.
+    const long long step = static_cast<long long>(std::floor(now / kChaseStep));
+    return (step + i) % 3 == 0 ? 1 : 0;
+  }
   const int skill = lamps_.skill_of_lamp[static_cast<std::size_t>(i)];
   if (skill >= 0) {
     if (g.skill_lane() >= 0) return g.lamp_lit(i) && blink_on ? 1 : 0;
@@ -277,7 +283,7 @@ double TableArt::next_change(const Session& s) const {
   const Game& g = s.game();
   const double now = s.wall_time();
   double period = 0;
-  if (!lamps_.skill_lamps.empty() && g.waiting_for_launch()) period = kChaseStep;
+  if ((!lamps_.skill_lamps.empty() && g.waiting_for_launch()) || s.attract()) period = kChaseStep;
   if (g.skill_lane() >= 0 || (lamps_.save_lamp >= 0 && g.lamp_lit(lamps_.save_lamp)))
     period = kBlinkHalf;
   if (period <= 0) return kNever;

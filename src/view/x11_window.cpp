@@ -179,7 +179,7 @@ class X11FrontEnd {
         render(now);
         dirty_ = false;
         next_frame = std::max(next_frame + period, now + period * 0.5);
-        blink_at_ = renderer_.next_change(s_);
+        blink_at_ = std::min(renderer_.next_change(s_), s_.attract_due());
       }
       int timeout = -1;  // nothing moves: sleep until an event arrives
       if (dirty_ && mapped_) {

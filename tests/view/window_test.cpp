@@ -683,6 +683,47 @@ TEST_F(Window, InitialsAreEnteredWithTheFlippersAndTheTopTenShowsThem) {
   EXPECT_EQ(recs[0].initials, "BZA");
 }
 
+// Issue 29: the attract mode in the window. Idle at the start, the demo plays (its ball
+// moves) and the high scores show in turn; a real key leaves it for a fresh game of the
+// person's and does nothing more; the demo recorded nothing.
+TEST_F(Window, IdleTheAttractModeDemoPlaysAndAKeyStartsTheGame) {
+  start({"play", "--table", "arcade", "--seed", "5", "--attract-after", "1", "--size", "480x960"});
+  const auto demo =
+      child_->wait_line([](const std::string& s) { return field(s, "attract") == "1"; }, 5);
+  ASSERT_TRUE(demo.has_value()) << child_->stderr_text();
+  EXPECT_EQ(field(*demo, "person"), "0");
+  // The demo's ball moves.
+  const auto in_play = child_->wait_line(
+      [](const std::string& s) { return field(s, "ball") == "1" && field(s, "launch") != ""; }, 5);
+  ASSERT_TRUE(in_play.has_value());
+  std::string x0;
+  const auto moved = child_->wait_line(
+      [&](const std::string& s) {
+        if (field(s, "attract") != "1") return false;
+        if (x0.empty()) x0 = field(s, "x");
+        return field(s, "x") != x0;
+      },
+      5);
+  EXPECT_TRUE(moved.has_value()) << "the demo ball moves";
+  ASSERT_TRUE(child_->wait_line([](const std::string& s) { return field(s, "attract") == "2"; },
+                                kAttractDemoSeconds + 3))
+      << "the high scores in turn";
+  tap(XK_space);  // any key: a new game of the person's, the key does nothing more
+  const auto fresh =
+      child_->wait_line([](const std::string& s) { return field(s, "attract") == "0"; }, 3);
+  ASSERT_TRUE(fresh.has_value());
+  EXPECT_EQ(field(*fresh, "person"), "1");
+  EXPECT_EQ(field(*fresh, "score"), "0");
+  EXPECT_EQ(field(*fresh, "ball_n"), "1/3");
+  EXPECT_EQ(field(*fresh, "over"), "0");
+  EXPECT_EQ(field(*fresh, "pull"), "0.000") << "the key did not pull the plunger";
+  const auto later = child_->wait_line([](const std::string&) { return true; }, 1);
+  ASSERT_TRUE(later.has_value());
+  EXPECT_EQ(field(*later, "steps"), field(*fresh, "steps")) << "no ball was launched";
+  EXPECT_TRUE(closed());
+  EXPECT_TRUE(read_scores(dir_ + "/scores.csv").empty()) << "the demo records nothing";
+}
+
 // The way into versus from the play window: V plays the default opponent, V again leaves.
 TEST_F(Window, VInThePlayWindowStartsAVersusMatchAndVLeavesIt) {
   start({"play", "--table", "single", "--seed", "1", "--size", "360x720"});

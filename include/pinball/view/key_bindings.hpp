@@ -102,6 +102,7 @@ enum class KeyFooter : std::uint8_t {
   kVersusFinal,   // versus: the match is over
   kPerson,        // a person plays
   kWatch,         // an agent plays
+  kAttract,       // the attract mode's demo
 };
 
 // The footer of `mode` on a table with (or without) a plunger and a nudge, longest first (the

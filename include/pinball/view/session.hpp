@@ -66,6 +66,13 @@ inline constexpr double kVersusHurrySeconds = 1.0;
 // ball i, for the person and the agent alike, derive_seed(that, i).
 inline constexpr std::uint64_t kVersusStream = 1ull << 40;
 
+// The attract mode (issue 29): after this long (wall s) with no key, at the start or after
+// GAME OVER, the CLI's default; in it the demo's game is shown kAttractDemoSeconds, then the
+// high scores kAttractScoresSeconds, in turn.
+inline constexpr double kAttractSeconds = 20.0;
+inline constexpr double kAttractDemoSeconds = 8.0;
+inline constexpr double kAttractScoresSeconds = 5.0;
+
 struct SessionOptions {
   std::vector<std::string> tables;  // table files; T cycles through them (at least one)
   int table_index = 0;              // the one to start on
@@ -84,6 +91,11 @@ struct SessionOptions {
   std::string versus;              // non-empty: start in a versus match against this agent
   std::string opponent = "cheat";  // V in play: against the agent last chosen with A, else this
   std::optional<Replay> replay;    // show this replay (pinball replay); tables[0] is its table
+  // The attract mode: after this many wall seconds with no key while no person's game is under
+  // way (before the first launch, or after GAME OVER); 0: never (--no-attract; the default
+  // here, so tests and the Python module see none). The demo is played by this agent.
+  double attract_after = 0;
+  std::string attract_agent = "cheat";
 };
 
 // A versus match (docs/frontend.md, "Versus"): the person and the agent play the same balls
@@ -192,6 +204,17 @@ class Session {
   int initials_rank() const { return initials_rank_; }
   void initials_backspace();
   void initials_done(bool keep);
+  // The attract mode: the lamps chase, the demo agent plays (nothing it does is recorded),
+  // and the table's high scores show in turn (attract_scores()).
+  bool attract() const { return attract_; }
+  bool attract_scores() const;
+  // A key was pressed (KeyInput, before anything else): in the attract mode it leaves it for a
+  // new game of the person's, and the key does nothing more (true); else it restarts the idle
+  // clock (false).
+  bool any_key();
+  // The wall time at which the attract mode begins if no key comes (a huge number if it
+  // cannot now): the window wakes then.
+  double attract_due() const;
   // M: the sound off or on (the window's mixer follows muted()); says so briefly.
   void toggle_mute();
   void focus_lost();  // releases held flippers; pauses while a person plays
@@ -381,6 +404,11 @@ class Session {
   double shake_born_ = -1;  // its wall time
   TiltBob bob_;
   bool muted_ = false;
+  bool attract_ = false;
+  double idle_since_ = 0;     // wall time of the last key (or of leaving the attract mode)
+  double attract_since_ = 0;  // wall time the attract mode began
+  bool attract_allowed() const;
+  void enter_attract();
   CueState cue_state_;
   std::vector<SoundCue> cues_;
 };
