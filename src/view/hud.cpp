@@ -87,7 +87,7 @@ class Painter {
     cairo_show_text(cr_, s.c_str());
     if (log_) {
       const double asc = ascent(size), desc = descent(size);
-      log_->push_back(DrawnText{s, PixelBox{x0, y0 - asc, w, asc + desc}, within, where});
+      log_->push_back(DrawnText{s, PixelBox{x0, y0 - asc, w, asc + desc}, within, where, size});
     }
     return w;
   }
@@ -313,14 +313,26 @@ std::vector<Line> versus_lines(const Session& s, double size) {
 }
 
 std::vector<Line> initials_lines(const Session& s, double size) {
+  // The letters taken, then the one the flippers offer (in brackets), then blanks.
   std::string slots;
   for (std::size_t i = 0; i < 3; ++i) {
     if (i) slots += ' ';
-    slots += i < s.initials().size() ? s.initials()[i] : '_';
+    if (i < s.initials().size()) {
+      slots += s.initials()[i];
+    } else if (i == s.initials().size()) {
+      slots += std::string("[") + s.initials_letter() + "]";
+    } else {
+      slots += '_';
+    }
   }
   const std::int64_t total = s.match() ? s.match()->person_total() : s.game().score();
   const int n = s.bests_balls();
-  return {{"NEW HIGH GAME", size * 1.5, kAccent, true, {}},
+  const int rank = s.initials_rank();
+  return {{rank <= 1 ? "NEW HIGH GAME" : "HIGH SCORE #" + std::to_string(rank),
+           size * 1.5,
+           kAccent,
+           true,
+           {}},
           {points(total) + (n == 3 ? "" : "  (" + std::to_string(n) + " balls)"),
            size * 1.8,
            kText,
@@ -328,7 +340,28 @@ std::vector<Line> initials_lines(const Session& s, double size) {
            {}},
           {"your initials", size, kLabel, false, {}},
           {slots, size * 2.0, kAccent, true, {}},
-          {"letters, Backspace, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
+          {"flippers: letter    Space: take it", size * 0.9, kLabel, false, {}},
+          {"or type them, Enter    Esc: none", size * 0.9, kLabel, false, {}}};
+}
+
+// The table's top ten, with initials (or the player's name), best first.
+std::vector<Line> top_lines(const Session& s, double size, const std::string& head) {
+  std::vector<Line> out;
+  if (!head.empty()) out.push_back({head, size * 1.6, kAlert, true, {}});
+  out.push_back({"HIGH SCORES  " + upper(s.table().name), size * 1.3, kAccent, true, {}});
+  const std::vector<HighScore>& top = s.top_scores();
+  for (std::size_t i = 0; i < kTopGames; ++i) {
+    if (i < top.size()) {
+      out.push_back({"",
+                     size,
+                     i == 0 ? kAccent : kText,
+                     i == 0,
+                     {std::to_string(i + 1), top[i].shown_name(), paint::grouped(top[i].score)}});
+    } else {
+      out.push_back({"", size, kLabel, false, {std::to_string(i + 1), "---", "0"}});
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -376,6 +409,10 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
     if (const auto& bb = s.bests().ball)
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
+    if (s.attract()) {
+      h.ball = "DEMO";
+      h.who = "demo: " + s.player_name() + " (any key: play)";
+    }
   }
   char right[128];
   std::snprintf(right, sizeof right, "%s  speed %s  %s", s.table().name.c_str(),
@@ -433,9 +470,15 @@ namespace {
 // footer_mode's bits above its KeyFooter (1..8): the keys the table has (a table without a
 // plunger or a nudge is not offered those keys; issue 29, bug 3).
 constexpr int kFooterPlunger = 16, kFooterNudge = 32;
+// The footer's type: at least this many pixels where the window allows (issue 29), and this
+// much of the table's scale (metres) in a larger window.
+constexpr double kFooterText = 11.5, kFooterTextM = 0.0152;
+constexpr double kFooterLead = 2;           // pixels between the footer's two lines
+constexpr const char* kFooterGap = "    ";  // between its items
 
 // The footer of the session's mode (key_bindings.cpp has what each one says).
 KeyFooter footer_lines(const Session& s) {
+  if (s.attract()) return KeyFooter::kAttract;
   if (s.entering_initials()) return KeyFooter::kInitials;
   if (s.replay()) return KeyFooter::kReplay;
   if (const Match* m = s.match()) {
@@ -460,33 +503,76 @@ int footer_mode(const Session& s) {
          (t.nudge.enabled() ? kFooterNudge : 0);
 }
 
+namespace {
+// The items of a footer variant wrapped onto lines no wider than `avail` at `size` (greedy,
+// the items joined by four spaces); empty if one item alone is wider.
+std::vector<std::string> wrap_items(Painter& p, const std::vector<std::string>& items, double size,
+                                    double avail) {
+  std::vector<std::string> lines;
+  for (const std::string& item : items) {
+    if (p.width(item, size, false) > avail) return {};
+    if (!lines.empty() && p.width(lines.back() + kFooterGap + item, size, false) <= avail) {
+      lines.back() += kFooterGap + item;
+    } else {
+      lines.push_back(item);
+    }
+  }
+  return lines;
+}
+}  // namespace
+
 void draw_footer(cairo_t* cr, const Layout& l, int mode, std::vector<DrawnText>* log) {
   Painter p(cr, log);
   const PixelBox& b = l.footer;
-  const double avail = b.w - 2 * std::max(4.0, b.h * 0.3);
-  const double per_px = (p.ascent(100) + p.descent(100)) / 100;
-  const double nominal = std::min(font_px(l, 0.0125, 8), (b.h - 2) / per_px);
-  // Longest first: the first that fits in readable type is shown.
-  const std::vector<std::string> variants =
-      footer_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 8)),
-                      (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
-  std::string keys = variants.back();
-  double size = nominal;
-  for (const std::string& v : variants) {
-    // The largest size up to nominal at which it fits (hinted widths do not scale exactly).
-    double fit = nominal;
-    const double w = p.width(v, nominal, false);
-    if (w > avail) fit = nominal * avail / w;
-    while (fit >= 4 && p.width(v, fit, false) > avail) fit *= 0.97;
-    if (fit >= 7 || &v == &variants.back()) {
-      keys = v;
-      size = std::max(fit, 4.0);
+  const double avail = b.w - 2 * std::max(4.0, b.h * 0.1);
+  // The type: kFooterText at the default window size and larger, never taller than the
+  // footer's lines allow.
+  const double nominal = std::max(kFooterText, kFooterTextM * l.scale);
+  const auto tall = [&](double size, int lines) {
+    return (p.ascent(size) + p.descent(size)) * lines + kFooterLead * (lines - 1) > b.h - 1;
+  };
+  double one_line = nominal;  // the largest type one line allows
+  while (one_line > 4 && tall(one_line, 1)) one_line *= 0.97;
+  // Readable: kFooterText, or in a window too small for it nearly the largest type there is.
+  const double readable = std::min(kFooterText, 0.9 * one_line);
+  const std::vector<std::vector<std::string>> variants =
+      footer_item_variants(static_cast<KeyFooter>(std::clamp(mode & 15, 1, 9)),
+                           (mode & kFooterPlunger) != 0, (mode & kFooterNudge) != 0);
+  // Longest first: the first that fits on one or two lines in readable type is shown, at the
+  // largest size up to nominal at which it fits (hinted widths do not scale exactly).
+  std::vector<std::string> shown;
+  double size = 4;
+  for (const std::vector<std::string>& v : variants) {
+    std::vector<std::string> best;
+    double best_size = 0;
+    for (int n = 1; n <= 2; ++n) {
+      for (double fit = nominal; fit >= 4; fit *= 0.97) {
+        if (tall(fit, n)) continue;
+        std::vector<std::string> lines = wrap_items(p, v, fit, avail);
+        if (!lines.empty() && static_cast<int>(lines.size()) <= n) {
+          if (fit > best_size) best = std::move(lines), best_size = fit;
+          break;
+        }
+      }
+    }
+    if (!best.empty() && (best_size >= readable || &v == &variants.back())) {
+      shown = std::move(best);
+      size = best_size;
       break;
     }
+    if (&v == &variants.back()) {  // a window too narrow for any: the last, cut
+      std::string all;
+      for (const std::string& item : v) all += (all.empty() ? "" : kFooterGap) + item;
+      size = std::max(4.0, one_line);
+      shown = {p.cut(all, size, false, avail)};
+    }
   }
-  keys = p.cut(keys, size, false, avail);  // only in a window too narrow for any
-  const double base = b.y + b.h / 2 + (p.ascent(size) - p.descent(size)) / 2;
-  p.draw(keys, b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
+  const double line_h = p.ascent(size) + p.descent(size) + kFooterLead;
+  const double top = b.y + (b.h - line_h * static_cast<double>(shown.size()) + kFooterLead) / 2;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const double base = top + line_h * static_cast<double>(i) + p.ascent(size);
+    p.draw(shown[i], b.x + b.w / 2, base, size, kLabel, Align::kCentre, false, b, "footer");
+  }
 }
 
 void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_y,
@@ -568,8 +654,14 @@ void draw_prompts(cairo_t* cr, const Layout& l, const Session& s, double prompt_
   draw_all();
 }
 
+bool top_showing(const Session& s) {
+  // After a person's game with a scores file, GAME OVER shows the table's top ten.
+  return s.game().game_over() && s.person_playing() && s.keeps_scores() && !s.match() &&
+         !s.entering_initials();
+}
+
 bool panel_showing(const Session& s) {
-  if (s.entering_initials()) return true;
+  if (s.entering_initials() || top_showing(s) || s.attract_scores()) return true;
   const Match* m = s.match();
   return m && (m->phase == Match::Phase::kResult || m->phase == Match::Phase::kFinal);
 }
@@ -578,8 +670,21 @@ void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<Dra
   if (!panel_showing(s)) return;
   Painter p(cr, log);
   const double size = font_px(l, 0.017, 9);
-  draw_panel(p, l, s.entering_initials() ? initials_lines(s, size) : versus_lines(s, size),
-             "panel");
+  if (s.entering_initials()) {
+    draw_panel(p, l, initials_lines(s, size), "panel");
+  } else if (s.attract_scores()) {
+    std::vector<Line> lines = top_lines(s, size, "");
+    lines.push_back({"press any key to play", size * 1.1, kText, true, {}});
+    draw_panel(p, l, lines, "panel");
+  } else if (top_showing(s)) {
+    std::vector<Line> lines = top_lines(s, size, "GAME OVER");
+    lines.insert(lines.begin() + 1,
+                 Line{"score " + paint::grouped(s.game().score()), size * 1.2, kText, true, {}});
+    lines.push_back({"Space: play again", size, kLabel, false, {}});
+    draw_panel(p, l, lines, "panel");
+  } else {
+    draw_panel(p, l, versus_lines(s, size), "panel");
+  }
 }
 
 void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log) {

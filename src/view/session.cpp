@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "pinball/core/check.hpp"
@@ -420,7 +421,8 @@ std::int64_t Session::advance(double wall_dt) {
   const auto alive = [this](const auto& m) { return m.until > wall_; };
   std::erase_if(messages_, [&](const Message& m) { return !alive(m); });
   std::erase_if(popups_, [&](const Popup& p) { return !alive(p); });
-  update_swings(wall_dt);
+  update_swings();
+  if (wall_ >= attract_due()) enter_attract();
   if (paused_) return 0;
   if (match_ && match_->phase == Match::Phase::kResult &&
       wall_ - match_->result_since >= kVersusResultSeconds) {
@@ -536,6 +538,7 @@ void Session::take_events() {
       }
       case EventKind::kGameOver:
         agent_wait_ = 0;
+        idle_since_ = wall_;  // the attract mode comes after GAME OVER has been up a while
         break;
       default:
         break;
@@ -554,25 +557,21 @@ std::vector<SoundCue> Session::take_cues() {
   return out;
 }
 
-void Session::update_swings(double wall_dt) {
+void Session::update_swings() {
   for (int side = 0; side < 2; ++side) {
     Swing& w = swing_[side];
-    // The game also drops the flippers without a press (a ball's end, a tilt): with nothing
-    // queued, the drawn flipper swings to where the flipper is.
-    if (w.targets.empty() && side < static_cast<int>(table_.flippers.size())) {
-      const double actual = game_->world().flipper_angle(side);
-      if (actual != w.angle) w.targets.push_back(actual);
-    }
-    double budget = kSwingSpeed * std::max(0.0, wall_dt);
-    while (!w.targets.empty()) {
-      const double d = w.targets.front() - w.angle;
-      if (std::abs(d) > budget) {
-        w.angle += d > 0 ? budget : -budget;
-        break;
-      }
+    // A frame shows each position the button gave the flipper, one a frame
+    // (flipper_visual_angle: the first not yet shown). A press is drawn up in the frame after
+    // it, where the physics has it (issue 29: no frames of lag); an agent's press and release
+    // within one tick is still seen, up for one frame. A new frame: the one shown is done.
+    if (!w.targets.empty()) {
       w.angle = w.targets.front();
-      budget -= std::abs(d);
       w.targets.erase(w.targets.begin());
+    }
+    // The game also drops the flippers without a press (a ball's end, a tilt): with nothing
+    // queued, the drawn flipper is where the flipper is.
+    if (w.targets.empty() && side < static_cast<int>(table_.flippers.size())) {
+      w.angle = game_->world().flipper_angle(side);
     }
   }
 }
@@ -617,11 +616,19 @@ void Session::describe_event(const Event& e) {
     case EventKind::kMultiplier:
       say(cat("BONUS ", std::to_string(e.index), "x"), 1.6, true);
       break;
+    case EventKind::kNudge:
+      // The push's direction (Game::nudge: 0 right, 1 left, 2 up): the table jolts that way.
+      shake_dir_ = e.index == 0 ? Vec2(1, 0) : (e.index == 1 ? Vec2(-1, 0) : Vec2(0, 1));
+      shake_born_ = wall_;
+      break;
     case EventKind::kTiltWarning:
-      say(e.index >= table_.nudge.warnings ? "DANGER" : "WARNING", 1.2, true);
+      // The bob swings and touches: WARNING, and DANGER for the last one a tilt allows.
+      bob_ = TiltBob{
+          e.index >= table_.nudge.warnings ? TiltBob::Level::kDanger : TiltBob::Level::kWarning,
+          wall_};
       break;
     case EventKind::kTilt:
-      say("TILT", 3.0, true);
+      bob_ = TiltBob{TiltBob::Level::kTilt, wall_};  // its panel says TILT while the ball rolls
       break;
     case EventKind::kEndBonus:
       bonus_count_ =
@@ -686,7 +693,102 @@ double Session::rollover_flash(int i) const {
   return left > 0 ? std::min(1.0, left / kFlashSeconds) : 0.0;
 }
 
+bool Session::attract_allowed() const {
+  // A person's game not under way: before its first launch, or over. Not while watching an
+  // agent, in versus or a replay, during initials, the help or a pause.
+  if (!person_playing() || match_ || replay_ || entering_ || help_ || paused_ || pulling_) {
+    return false;
+  }
+  return game_->game_over() || (launches_ == 0 && game_->ball_number() == 1 &&
+                                game_->score() == 0 && game_->waiting_for_launch());
+}
+
+double Session::attract_due() const {
+  if (o_.attract_after <= 0 || attract_ || !attract_allowed()) {
+    return std::numeric_limits<double>::max();
+  }
+  return idle_since_ + o_.attract_after;
+}
+
+void Session::enter_attract() {
+  std::unique_ptr<Controller> demo;
+  try {
+    demo = o_.make_controller(o_.attract_agent, table_);
+  } catch (const std::exception& e) {
+    if (o_.warn) o_.warn(std::string("attract mode: no demo: ") + e.what());
+  }
+  idle_since_ = wall_;  // tried: the next try after another idle spell
+  if (!demo) return;
+  release_person_flippers();
+  controller_ = std::move(demo);
+  attract_ = true;
+  attract_since_ = wall_;
+  start_game();  // the demo's own game; a person's finished game is already recorded
+}
+
+bool Session::attract_scores() const {
+  if (!attract_) return false;
+  const double cycle = kAttractDemoSeconds + kAttractScoresSeconds;
+  return std::fmod(wall_ - attract_since_, cycle) >= kAttractDemoSeconds;
+}
+
+bool Session::any_key() {
+  idle_since_ = wall_;
+  if (!attract_) return false;
+  attract_ = false;
+  if (controller_) controller_->on_exit();
+  controller_.reset();
+  player_index_ = 0;
+  messages_.clear();
+  popups_.clear();
+  start_game();  // a fresh game for the person; the key that left the demo does nothing more
+  say("new game: " + o_.player, 1.5, false);
+  return true;
+}
+
+int Session::music_theme() const {
+  MusicState state = MusicState::kPlay;
+  if (attract_) {
+    state = MusicState::kAttract;
+  } else if (replay_ || paused_ || game_->game_over() || entering_) {
+    state = MusicState::kSilent;
+  }
+  return pinball::view::music_theme(state, music_mode(), music_multiball());
+}
+
+Vec2 Session::shake() const {
+  const double age = wall_ - shake_born_;
+  if (shake_born_ < 0 || age < 0 || age >= kShakeSeconds) return Vec2(0, 0);
+  // A jolt that rings down: a damped swing of about 8 Hz, gone by kShakeSeconds.
+  const double k = std::exp(-age / 0.06) * std::cos(2 * kPi * age / 0.12);
+  return shake_dir_ * (kShakeMetres * k);
+}
+
+Session::TiltBob::Level Session::tilt_bob() const {
+  if (bob_.level == TiltBob::Level::kTilt) {
+    // TILT stays lit while the tilted ball rolls (and at least kTiltBobSeconds), never on the
+    // GAME OVER screen (issue 29, bug 6).
+    if (game_->game_over()) return TiltBob::Level::kNone;
+    if (game_->tilted() || wall_ - bob_.born < kTiltBobSeconds) return bob_.level;
+    return TiltBob::Level::kNone;
+  }
+  if (bob_.born < 0 || wall_ - bob_.born >= kTiltBobSeconds) return TiltBob::Level::kNone;
+  return bob_.level;
+}
+
+double Session::tilt_bob_angle() const {
+  const TiltBob::Level level = tilt_bob();
+  if (level == TiltBob::Level::kNone) return 0;
+  const double age = std::max(0.0, wall_ - bob_.born);
+  // Knocked out to the ring by the nudge, then swinging back and forth, dying away (a
+  // pendulum of about 2 Hz); after a tilt it rests against the ring.
+  if (level == TiltBob::Level::kTilt) return 0.42;
+  return 0.42 * std::exp(-age / 0.8) * std::cos(2 * kPi * age / 0.5);
+}
+
 bool Session::animating() const {
+  if (shake_born_ >= 0 && wall_ - shake_born_ < kShakeSeconds) return true;
+  if (bob_.born >= 0 && wall_ - bob_.born < kTiltBobSeconds) return true;
   if (paused_) return false;
   if (replay_ && !replay_->done()) return true;
   if (match_ && match_->phase == Match::Phase::kResult) return true;  // the next ball comes
@@ -724,6 +826,7 @@ std::string Session::status() const {
                 static_cast<long long>(bests_.ball ? bests_.ball->score : -1), entering_ ? 1 : 0,
                 initials_.empty() ? "-" : initials_.c_str(), save_error_.empty() ? 0 : 1);
   std::string out = buf;
+  out += attract_ ? (attract_scores() ? " attract=2" : " attract=1") : " attract=0";
   if (match_) {
     static const char* const kPhase[] = {"person", "agent", "result", "final"};
     std::snprintf(buf, sizeof buf, " versus=%s vs_phase=%s vs_ball=%d/%d vs_you=%lld vs_agent=%lld",
@@ -732,6 +835,15 @@ std::string Session::status() const {
                   static_cast<long long>(match_->agent_total()));
     out += buf;
   }
+  // The table's top ten as the game-over and attract screens show them: name:score, best
+  // first (spaces in a name as '_').
+  out += " top=";
+  for (std::size_t i = 0; i < top_.size(); ++i) {
+    std::string name = top_[i].shown_name();
+    std::replace(name.begin(), name.end(), ' ', '_');
+    out += (i ? "," : "") + name + ":" + std::to_string(top_[i].score);
+  }
+  if (top_.empty()) out += "-";
   if (replay_) {
     std::snprintf(buf, sizeof buf, " replay=1 replay_done=%d replay_tick=%llu",
                   replay_->done() ? 1 : 0, static_cast<unsigned long long>(replay_->tick()));

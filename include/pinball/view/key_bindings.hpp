@@ -39,6 +39,10 @@ enum class KeyAction : std::uint8_t {
   kInitialsErase,
   kInitialsDone,
   kInitialsNone,
+  // ... and as on a real machine: the flippers step the letter, the launch key takes it.
+  kInitialsPrev,
+  kInitialsNext,
+  kInitialsTake,
 };
 
 // X11 keysyms (X11/keysymdef.h) of the keys bound: a Latin-1 key's is its character.
@@ -98,12 +102,17 @@ enum class KeyFooter : std::uint8_t {
   kVersusFinal,   // versus: the match is over
   kPerson,        // a person plays
   kWatch,         // an agent plays
+  kAttract,       // the attract mode's demo
 };
 
 // The footer of `mode` on a table with (or without) a plunger and a nudge, longest first (the
 // HUD shows the first that fits): its items joined by four spaces in the first, by three in
 // the shorter ones.
 std::vector<std::string> footer_variants(KeyFooter mode, bool plunger, bool nudge);
+// The same variants as their items, each a key and what it does ("P pause"): the HUD wraps
+// them onto the footer's two lines.
+std::vector<std::vector<std::string>> footer_item_variants(KeyFooter mode, bool plunger,
+                                                           bool nudge);
 
 // The F1 help's lines (keys, what they do) on a table with (or without) a plunger and a nudge.
 std::vector<std::array<std::string, 2>> help_lines(bool plunger, bool nudge);

@@ -17,6 +17,7 @@
 #include "pinball/game/game.hpp"
 #include "pinball/game/replay.hpp"
 #include "pinball/game/scores.hpp"
+#include "pinball/view/music.hpp"
 #include "pinball/view/sound_cues.hpp"
 
 namespace pinball::view {
@@ -46,9 +47,13 @@ inline constexpr double kInitialsGraceSeconds = 1.0;
 // A person's ball may stay in play this long (simulated s): cradling is not a timeout. Agents
 // keep the table's max_ball_time.
 inline constexpr double kPersonBallTime = 1800.0;
-// A flipper is drawn swinging at this angular speed (rad/s) after its button moves, so a press
-// shows over a few frames; the physics flipper moves at once, as in the paper.
-inline constexpr double kSwingSpeed = 22.0;
+// A nudge shakes the table (issue 29): the playfield is drawn displaced in the nudge's
+// direction by up to kShakeMetres (model metres), a jolt that rings down over kShakeSeconds
+// (wall time) and then is gone.
+inline constexpr double kShakeMetres = 0.006;
+inline constexpr double kShakeSeconds = 0.2;
+// The tilt bob's warning (a tilt warning, or the tilt itself) shows this long (wall s).
+inline constexpr double kTiltBobSeconds = 1.2;
 // Sound cues kept for the front end between two take_cues() (older ones are dropped).
 inline constexpr std::size_t kMaxPendingCues = 512;
 // Versus: how long (wall s) a ball's two scores stay up before the next ball (Space: at once).
@@ -60,6 +65,13 @@ inline constexpr double kVersusHurrySeconds = 1.0;
 // Versus match k of a session with seed S is seeded derive_seed(S, kVersusStream + k); its
 // ball i, for the person and the agent alike, derive_seed(that, i).
 inline constexpr std::uint64_t kVersusStream = 1ull << 40;
+
+// The attract mode (issue 29): after this long (wall s) with no key, at the start or after
+// GAME OVER, the CLI's default; in it the demo's game is shown kAttractDemoSeconds, then the
+// high scores kAttractScoresSeconds, in turn.
+inline constexpr double kAttractSeconds = 20.0;
+inline constexpr double kAttractDemoSeconds = 8.0;
+inline constexpr double kAttractScoresSeconds = 5.0;
 
 struct SessionOptions {
   std::vector<std::string> tables;  // table files; T cycles through them (at least one)
@@ -79,6 +91,11 @@ struct SessionOptions {
   std::string versus;              // non-empty: start in a versus match against this agent
   std::string opponent = "cheat";  // V in play: against the agent last chosen with A, else this
   std::optional<Replay> replay;    // show this replay (pinball replay); tables[0] is its table
+  // The attract mode: after this many wall seconds with no key while no person's game is under
+  // way (before the first launch, or after GAME OVER); 0: never (--no-attract; the default
+  // here, so tests and the Python module see none). The demo is played by this agent.
+  double attract_after = 0;
+  std::string attract_agent = "cheat";
 };
 
 // A versus match (docs/frontend.md, "Versus"): the person and the agent play the same balls
@@ -177,8 +194,27 @@ class Session {
   bool entering_initials() const { return entering_; }
   const std::string& initials() const { return initials_; }
   void initials_key(char letter);
+  // As on a real machine: the flipper keys step the letter offered (initials_letter) back and
+  // on through A-Z, the launch key takes it; the third letter taken enters the initials.
+  void initials_cycle(int step);
+  void initials_take();
+  char initials_letter() const { return initials_letter_; }
+  // The place among the table's top ten the game asking for initials takes (1: a new high
+  // game).
+  int initials_rank() const { return initials_rank_; }
   void initials_backspace();
   void initials_done(bool keep);
+  // The attract mode: the lamps chase, the demo agent plays (nothing it does is recorded),
+  // and the table's high scores show in turn (attract_scores()).
+  bool attract() const { return attract_; }
+  bool attract_scores() const;
+  // A key was pressed (KeyInput, before anything else): in the attract mode it leaves it for a
+  // new game of the person's, and the key does nothing more (true); else it restarts the idle
+  // clock (false).
+  bool any_key();
+  // The wall time at which the attract mode begins if no key comes (a huge number if it
+  // cannot now): the window wakes then.
+  double attract_due() const;
   // M: the sound off or on (the window's mixer follows muted()); says so briefly.
   void toggle_mute();
   void focus_lost();  // releases held flippers; pauses while a person plays
@@ -209,6 +245,10 @@ class Session {
   // People's best game total (of this many balls per game) and best single ball on this table
   // (scores file plus this session's balls; scores.hpp, best_scores).
   const BestScores& bests() const { return bests_; }
+  // The table's top ten people's games (of bests_balls() balls, best first, with initials
+  // where entered; top_games): what the game-over and attract screens show. The game in
+  // progress is not in it until it is over.
+  const std::vector<HighScore>& top_scores() const { return top_; }
   // The game length bests().game is of: the match's balls in versus, else the session's.
   int bests_balls() const { return match_ ? match_->balls : o_.balls; }
   // Whether a person's balls go to a scores file (not in a Python frame or a replay).
@@ -220,9 +260,12 @@ class Session {
   double flash(int body) const;
   // The same for rollover sensor i (TableSpec::rollovers), after the ball rolled over it.
   double rollover_flash(int i) const;
-  // The angle to draw flipper `side` at (radians): it follows the physics flipper at
-  // kSwingSpeed, and shows every press, an agent's one-tick strike included.
-  double flipper_visual_angle(int side) const { return swing_[side].angle; }
+  // The angle to draw flipper `side` at (radians): where the physics flipper is
+  // (World::flipper_angle), from the frame after a press on, with no frames of lag; positions
+  // the button gave it within one frame (an agent's one-tick strike) are shown a frame each.
+  double flipper_visual_angle(int side) const {
+    return swing_[side].targets.empty() ? swing_[side].angle : swing_[side].targets.front();
+  }
   // The end-of-ball bonus being counted on screen (shown while `until` is ahead).
   struct BonusCount {
     std::int64_t base = 0, total = 0;
@@ -230,6 +273,20 @@ class Session {
     double born = 0, until = 0;  // wall time
   };
   const BonusCount& bonus_count() const { return bonus_count_; }
+  // Where the playfield is drawn now, displaced by the latest nudge's shake (model metres;
+  // zero when none is under way): a function of the nudge events and the session's clock.
+  Vec2 shake() const;
+  // The tilt bob: after a tilt warning (kWarning, or kDanger for the last one before a tilt)
+  // it swings and the warning is shown for kTiltBobSeconds; after a tilt it has struck the
+  // ring (kTilt). `born` is the session wall time of the event.
+  struct TiltBob {
+    enum class Level : std::uint8_t { kNone, kWarning, kDanger, kTilt } level = Level::kNone;
+    double born = -1;
+  };
+  // The bob's warning showing now (kNone when it is over; a tilt stays until the ball ends).
+  TiltBob::Level tilt_bob() const;
+  // The bob's swing now, radians from hanging straight down (0 when it shows no warning).
+  double tilt_bob_angle() const;
   const std::vector<Message>& messages() const { return messages_; }
   const std::vector<Popup>& popups() const { return popups_; }
   // True while something moves on screen (ball in play, effects fading, an agent about to
@@ -238,6 +295,15 @@ class Session {
   // One line for tests and tools: time, steps, ball, flippers, score, player, ...
   std::string status() const;
   bool muted() const { return muted_; }  // the sound is off (M, --mute)
+  // The music's theme now (music.hpp, music_theme): the attract mode's, the play theme in a
+  // game (a person's or an agent's), a mode's or multiball's from music_mode() and
+  // music_multiball(); none on GAME OVER, paused, or in a replay.
+  int music_theme() const;
+  // The music selector's inputs from the game: the mode running (-1: none) and whether a
+  // multiball is on. The Game has neither yet (issue 29's rules, the lead's part): -1 and
+  // false until it does; this is where they are wired.
+  int music_mode() const { return -1; }
+  bool music_multiball() const { return false; }
   // The sound cues of the events since the last call (sound_cues.hpp), oldest first; at
   // most kMaxPendingCues are kept for a front end that does not take them.
   std::vector<SoundCue> take_cues();
@@ -273,7 +339,7 @@ class Session {
   void popup(std::int64_t points, const Vec2& at, int key);
   void release_person_flippers();
   void fire_plunger(double strength);
-  void update_swings(double wall_dt);
+  void update_swings();
   void describe_event(const Event& e);
 
   SessionOptions o_;
@@ -305,6 +371,9 @@ class Session {
   bool entering_ = false;
   double initials_from_ = 0;  // wall time from which initials_key takes letters
   std::string initials_;
+  char initials_letter_ = 'A';
+  int initials_rank_ = 0;
+  std::vector<HighScore> top_;
   bool paused_by_help_ = false;
   // A during a person's game: a second press before this wall time hands it to an agent.
   static constexpr double kConfirmSeconds = 2.5;
@@ -331,7 +400,15 @@ class Session {
   };
   Swing swing_[2];
   BonusCount bonus_count_;
+  Vec2 shake_dir_{0, 0};    // the latest nudge's direction (unit), model axes
+  double shake_born_ = -1;  // its wall time
+  TiltBob bob_;
   bool muted_ = false;
+  bool attract_ = false;
+  double idle_since_ = 0;     // wall time of the last key (or of leaving the attract mode)
+  double attract_since_ = 0;  // wall time the attract mode began
+  bool attract_allowed() const;
+  void enter_attract();
   CueState cue_state_;
   std::vector<SoundCue> cues_;
 };
