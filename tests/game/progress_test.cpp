@@ -22,31 +22,25 @@ namespace {
 
 using testing_support::shipped;
 
-// The arcade table with `rules` added to its [rules] and `extra` at the end.
-TableSpec arcade_with(const std::string& rules, const std::string& extra = "") {
+// The shipped arcade table's text with each `from` replaced by its `to`.
+TableSpec arcade_with(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
   std::string text = read_small_file(shipped("arcade"), 1 << 20, "table");
-  const std::size_t at = text.find("[rules]\n") + 8;
-  text.insert(at, rules + "\n");
-  return parse_table(text + "\n" + extra, "progress.toml");
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return parse_table(text, "progress.toml");
 }
 
+// The shipped table's rules: the scoop starts the modes and locks; the bank lights the lock;
+// the lanes light the kickback; two modes light the extra ball. Here the replay is at 3,000.
 const TableSpec& modes_table() {
-  static const TableSpec t = arcade_with(
-      "mode_start = \"lane B\"\nextra_ball_modes = 1\nreplay_score = 3000\nmatch = true\n"
-      "kickback = \"left outlane\"\nkickback_lit_by = \"lanes\"",
-      "[[mode]]\nname = \"Bumpers\"\nshots = [\"bumper 1\", \"bumper 2\", \"bumper 3\"]\n"
-      "count = 2\ntime = 20\npoints = 5000\nshot_points = 100\n"
-      "[[mode]]\nname = \"Lanes\"\nshots = [\"lane A\", \"lane C\"]\ncount = 50\ntime = 2\n"
-      "points = 9000\n");
+  static const TableSpec t = arcade_with({{"replay_score = 60000", "replay_score = 3000"}});
   return t;
 }
 
-const TableSpec& lock_table() {
-  static const TableSpec t = arcade_with(
-      "lock = \"lane C\"\nlock_lit_by = \"drops\"\nlocks = 1\nmultiball_balls = 2\n"
-      "jackpot = [\"lane A\"]\njackpot_points = 10000\njackpot_step = 5000");
-  return t;
-}
+const TableSpec& lock_table() { return modes_table(); }
 
 int rollover(const TableSpec& t, const std::string& name) {
   for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
@@ -75,6 +69,24 @@ std::vector<Event> roll_through(Game& g, const std::string& name) {
   const RolloverSpec& r = g.table().rollovers[static_cast<std::size_t>(rollover(g.table(), name))];
   g.world().place_ball(r.centre + Vec2(0, r.radius + 0.01), Vec2(0, -0.3));
   return steps(g, 120);
+}
+
+// Drops the ball slowly into the scoop (the shipped table's saucer), and waits a moment.
+std::vector<Event> into_scoop(Game& g) {
+  const SaucerSpec& k = g.table().saucers[0];
+  g.world().place_ball(k.centre + Vec2(0, k.radius + 0.004), Vec2(0, -0.3));
+  return steps(g, 60);
+}
+
+// Knocks the whole drop bank down (it pays its bonus).
+std::vector<Event> drop_bank(Game& g) {
+  std::vector<Event> ev;
+  for (const DropTargetSpec& d : g.table().drop_targets) {
+    g.world().place_ball((d.a + d.b) / 2 + Vec2(0.03, 0), Vec2(-1.2, 0));
+    const auto e = steps(g, 80);
+    ev.insert(ev.end(), e.begin(), e.end());
+  }
+  return ev;
 }
 
 // Sends the ball into obstacle `name` from just below it, fast enough to score.
@@ -106,42 +118,68 @@ void drain(Game& g) {
   }
 }
 
-TEST(Progress, AModeStartsAtItsShotCountsItsGoalAndPaysOnCompletion) {
+// Completes the running mode 0 (Bumper Blitz: 10 bumper hits) by striking bumper 3.
+std::vector<Event> complete_bumper_blitz(Game& g) {
+  std::vector<Event> ev;
+  for (int i = 0; i < 40 && g.mode() == 0; ++i) {
+    const auto e = strike(g, "bumper 3");
+    ev.insert(ev.end(), e.begin(), e.end());
+  }
+  return ev;
+}
+
+TEST(Progress, AModeStartsAtTheScoopCountsItsGoalAndPaysOnCompletion) {
   Game g = in_play(modes_table());
   EXPECT_EQ(g.mode(), -1);
-  auto ev = roll_through(g, "lane B");
+  auto ev = into_scoop(g);
   ASSERT_EQ(count(ev, EventKind::kModeStarted), 1);
   EXPECT_EQ(g.mode(), 0);
-  EXPECT_NEAR(g.mode_time_left(), 20, 0.2);
+  EXPECT_NEAR(g.mode_time_left(), 25, 0.2);
   const std::int64_t before = g.score();
   ev = strike(g, "bumper 3");
-  EXPECT_EQ(g.mode_hits(), 1);
+  EXPECT_GE(g.mode_hits(), 1);
   EXPECT_EQ(count(ev, EventKind::kModeCompleted), 0);
-  ev = strike(g, "bumper 3");
+  ev = complete_bumper_blitz(g);
   ASSERT_EQ(count(ev, EventKind::kModeCompleted), 1);
   EXPECT_EQ(g.mode(), -1);
   EXPECT_EQ(g.modes_completed(), 1);
-  // Two bumper hits (10 each) with their shot points (100 each) and the award (5,000).
-  EXPECT_GE(g.score() - before, 5000 + 2 * 110);
-  // One mode completed lights the extra ball at the mode start (extra_ball_modes = 1) ...
+  // Ten bumper hits (10 each) with their shot points (50 each) and the award (5,000).
+  EXPECT_GE(g.score() - before, 5000 + 10 * 60);
+  EXPECT_FALSE(g.extra_ball_lit()) << "two modes light it";
+  // The next mode (Drop Frenzy: the three drop targets) at the scoop; completing it lights the
+  // extra ball (extra_ball_modes = 2) ...
+  ev = into_scoop(g);
+  ASSERT_EQ(g.mode(), 1);
+  ev = drop_bank(g);
+  ASSERT_EQ(count(ev, EventKind::kModeCompleted), 1);
   EXPECT_TRUE(g.extra_ball_lit());
   EXPECT_EQ(count(ev, EventKind::kExtraBallLit), 1);
-  // ... which the next shot there collects, and starts the next mode.
-  ev = roll_through(g, "lane B");
+  // ... which the next shot into the scoop collects, and starts the next mode.
+  ev = into_scoop(g);
   EXPECT_EQ(count(ev, EventKind::kExtraBall), 1);
   EXPECT_FALSE(g.extra_ball_lit());
   EXPECT_EQ(g.extra_balls_pending(), 1);
-  EXPECT_EQ(g.mode(), 1);
+  EXPECT_EQ(g.mode(), 2);
+}
+
+TEST(Progress, TheScoopHoldsTheBallAndKicksItOut) {
+  Game g = in_play(modes_table());
+  into_scoop(g);
+  ASSERT_TRUE(g.world().ball_held(0));
+  steps(g, static_cast<int>(g.table().rules.saucer_hold / g.table().time_step) + 10);
+  EXPECT_FALSE(g.world().ball_held(0)) << "kicked out after saucer_hold";
+  EXPECT_TRUE(g.ball_in_play());
+  EXPECT_LT(g.world().ball_velocity().y(), 0) << "down towards the flippers";
 }
 
 TEST(Progress, AModeThatRunsOutOfTimeEndsUnfinishedAndTheNextStartsWhereItLeftOff) {
   Game g = in_play(modes_table());
-  roll_through(g, "lane B");  // mode 0
+  into_scoop(g);  // mode 0
   ASSERT_EQ(g.mode(), 0);
-  // The ball waits on the flipper for its 20 s: the mode runs out.
+  // The ball stays clear of the bumpers for 25 s: the mode runs out.
   std::vector<Event> ev;
-  for (int i = 0; i < 25 && g.mode() >= 0; ++i) {
-    g.world().place_ball(Vec2(0.3, 0.5), Vec2(0, 0));
+  for (int i = 0; i < 40 && g.mode() >= 0; ++i) {
+    g.world().place_ball(Vec2(0.238, 0.30), Vec2(0, 0.5));
     const auto e = steps(g, 1000);
     ev.insert(ev.end(), e.begin(), e.end());
   }
@@ -154,17 +192,16 @@ TEST(Progress, AModeThatRunsOutOfTimeEndsUnfinishedAndTheNextStartsWhereItLeftOf
   EXPECT_EQ(g.ball_number(), 2);
   g.launch();
   steps(g, 1);
-  roll_through(g, "lane B");
+  into_scoop(g);
   EXPECT_EQ(g.mode(), 1);
 }
 
 TEST(Progress, ABallThatEndsEndsItsModeButKeepsTheGamesProgress) {
   Game g = in_play(modes_table());
-  roll_through(g, "lane B");
-  strike(g, "bumper 3");
-  strike(g, "bumper 3");
+  into_scoop(g);
+  complete_bumper_blitz(g);
   ASSERT_EQ(g.modes_completed(), 1);
-  roll_through(g, "lane B");  // collects the extra ball, starts mode 1
+  into_scoop(g);  // starts mode 1
   ASSERT_EQ(g.mode(), 1);
   g.clear_events();
   drain(g);
@@ -173,36 +210,61 @@ TEST(Progress, ABallThatEndsEndsItsModeButKeepsTheGamesProgress) {
   EXPECT_EQ(g.modes_completed(), 1);  // kept
 }
 
-TEST(Progress, TheLockIsLitByItsGroupAndTheShotAfterTheLocksStartsMultiball) {
+TEST(Progress, TheBankLightsTheLockTheScoopLocksAndTheNextLockStartsAThreeBallMultiball) {
   Game g = in_play(lock_table(), 1);
   EXPECT_FALSE(g.lock_lit());
-  roll_through(g, "lane C");  // not lit: nothing
+  into_scoop(g);  // not lit: a mode, no lock
   EXPECT_EQ(g.balls_locked(), 0);
-  // The drop bank lights the lock.
-  std::vector<Event> ev;
-  for (const DropTargetSpec& d : g.table().drop_targets) {
-    const Vec2 mid = (d.a + d.b) / 2;
-    g.world().place_ball(mid + Vec2(0.03, 0), Vec2(-1.2, 0));
-    const auto e = steps(g, 80);
-    ev.insert(ev.end(), e.begin(), e.end());
-  }
+  auto ev = drop_bank(g);
   ASSERT_EQ(count(ev, EventKind::kLockLit), 1);
   EXPECT_TRUE(g.lock_lit());
-  ev = roll_through(g, "lane C");
+  ev = into_scoop(g);
   EXPECT_EQ(count(ev, EventKind::kLock), 1);
   EXPECT_EQ(g.balls_locked(), 1);
   EXPECT_FALSE(g.lock_lit());
   EXPECT_FALSE(g.multiball());
+  drop_bank(g);
+  ASSERT_TRUE(g.lock_lit());
+  ev = into_scoop(g);
+  ASSERT_EQ(count(ev, EventKind::kMultiball), 1);
+  EXPECT_TRUE(g.multiball());
+  EXPECT_EQ(g.mode(), -1) << "no mode runs on into multiball";
+  // The two other balls come from the launcher, one after the other.
+  int most = 0;
+  for (int i = 0; i < 3000 && g.ball_in_play(); ++i) {
+    g.step();
+    ev.insert(ev.end(), g.events().begin(), g.events().end());
+    g.clear_events();
+    most = std::max(most, g.world().ball_count());
+  }
+  EXPECT_EQ(most, 3);
+  // Two served, and more if a ball drained in multiball's first seconds (its ball saver).
+  EXPECT_EQ(count(ev, EventKind::kBallAdded), 2 + count(ev, EventKind::kBallSaved));
 }
 
-TEST(Progress, TheJackpotScoresOnlyInMultiballAndGrows) {
-  const TableSpec& t = lock_table();
-  Game g = in_play(t, 1);
+TEST(Progress, TheJackpotScoresAtTheScoopOnlyInMultiballAndGrows) {
+  Game g = in_play(lock_table(), 1);
+  EXPECT_EQ(g.jackpot_value(), 5000);
+  auto ev = into_scoop(g);
+  EXPECT_EQ(count(ev, EventKind::kJackpot), 0) << "not in multiball";
+  for (int k = 0; k < 2; ++k) {
+    drop_bank(g);
+    into_scoop(g);
+  }
+  ASSERT_TRUE(g.multiball());
+  // Wait for the scoop to kick its ball out and the next ball to be served.
+  steps(g, 1500);
+  ASSERT_TRUE(g.multiball());
+  ASSERT_GE(g.world().ball_count(), 2);
+  ASSERT_FALSE(g.world().saucer_holding(0));
+  const SaucerSpec& k = g.table().saucers[0];
+  g.world().add_ball_at(k.centre + Vec2(0, k.radius + 0.004), Vec2(0, -0.3));
   const std::int64_t before = g.score();
-  auto ev = roll_through(g, "lane A");
-  EXPECT_EQ(count(ev, EventKind::kJackpot), 0);
-  EXPECT_LT(g.score() - before, 10000);
-  EXPECT_EQ(g.jackpot_value(), 10000);
+  ev = steps(g, 30);
+  ASSERT_EQ(count(ev, EventKind::kJackpot), 1);
+  EXPECT_GE(g.score() - before, 5000);
+  EXPECT_EQ(g.jackpots(), 1);
+  EXPECT_EQ(g.jackpot_value(), 6000) << "jackpot_step more";
 }
 
 TEST(Progress, TheKickbackIsLitByTheLanesAndKicksTheBallBackUpOnce) {
@@ -225,11 +287,9 @@ TEST(Progress, TheKickbackIsLitByTheLanesAndKicksTheBallBackUpOnce) {
 }
 
 TEST(Progress, ASpinnerScoresPerTurnAndTurnsMoreForAFasterBall) {
-  std::string text = read_small_file(shipped("arcade"), 1 << 20, "table");
-  const std::string anchor = "name = \"lane A\"\n";
-  text.insert(text.find(anchor) + anchor.size(), "spinner = true\n");
-  const TableSpec t = parse_table(text, "spinner.toml");
-  const RolloverSpec& r = t.rollovers[static_cast<std::size_t>(rollover(t, "lane A"))];
+  const TableSpec& t = modes_table();
+  const RolloverSpec& r = t.rollovers[static_cast<std::size_t>(rollover(t, "spinner"))];
+  ASSERT_TRUE(r.spinner);
   int turns[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     Game g = in_play(t);
@@ -332,7 +392,11 @@ TEST(Progress, WhileTheNextBallWaitsNothingOfTheLastBallIsLit) {
   for (int i = 0; i < g.group_count(); ++i) EXPECT_EQ(g.group_progress(i), 0u) << i;
   for (int i = 0; i < g.world().drop_target_count(); ++i) EXPECT_TRUE(g.world().drop_target_up(i));
   for (std::size_t i = 0; i < t.lamps.size(); ++i) {
-    if (t.lamps[i].lit_by.kind == LampShows::Kind::kSkill) continue;  // aiming: one is lit
+    using K = LampShows::Kind;
+    const K k = t.lamps[i].lit_by.kind;
+    if (k == K::kSkill) continue;  // aiming: one is lit
+    // The game's progress carries across balls, and so do its lamps (the kickback the lanes lit).
+    if (k == K::kLock || k == K::kKickback || k == K::kExtraLit || k == K::kMode) continue;
     EXPECT_FALSE(g.lamp_lit(static_cast<int>(i))) << t.lamps[i].name;
   }
 }
@@ -343,9 +407,10 @@ TEST(Progress, AMidGameBallReplaysExactlyWithWhatItTookOverFromTheBallsBefore) {
   Game g(modes_table(), 5, 3);
   g.launch();
   steps(g, 1);
-  roll_through(g, "lane B");
-  strike(g, "bumper 3");
-  strike(g, "bumper 3");
+  into_scoop(g);
+  complete_bumper_blitz(g);
+  into_scoop(g);
+  drop_bank(g);
   ASSERT_TRUE(g.extra_ball_lit());
   drain(g);
   ASSERT_TRUE(g.waiting_for_launch());
@@ -358,8 +423,8 @@ TEST(Progress, AMidGameBallReplaysExactlyWithWhatItTookOverFromTheBallsBefore) {
   for (int i = 0; i < 200 && g.ball_in_play(); ++i) steps(g, 500);
   const Replay r = rec.finish("tester", "2026-12-25T08:00:00Z", "g", 2);
   EXPECT_EQ(r.carry, carried);
-  EXPECT_EQ(r.carry[1], 1) << "the next mode";
-  EXPECT_EQ(r.carry[2], 1) << "modes completed";
+  EXPECT_EQ(r.carry[1], 2) << "the next mode";
+  EXPECT_EQ(r.carry[2], 2) << "modes completed";
   EXPECT_EQ(r.carry[4], 1) << "the extra ball lit";
   const ReplayResult back = run_replay(r, modes_table());
   EXPECT_TRUE(back.same) << back.score << " vs " << r.score;
@@ -368,7 +433,7 @@ TEST(Progress, AMidGameBallReplaysExactlyWithWhatItTookOverFromTheBallsBefore) {
   h.set_carry(carried);
   EXPECT_EQ(h.carry(), carried);
   EXPECT_TRUE(h.extra_ball_lit());
-  EXPECT_EQ(h.modes_completed(), 1);
+  EXPECT_EQ(h.modes_completed(), 2);
 }
 
 }  // namespace

@@ -106,13 +106,15 @@ TEST(Saucer, TheLoaderReadsItAndNamesTheLineOfABadValue) {
       "\n[[saucer]]\nname = \"scoop\"\ncentre = [0.25, 0.80]\nradius = 0.015\nmax_speed = 2.0\n"
       "eject_deg = 200\neject_speed = 1.2\n";
   const TableSpec t = parse_table(text + good, "saucer.toml");
-  ASSERT_EQ(t.saucers.size(), 1u);
-  EXPECT_EQ(t.saucers[0].name, "scoop");
-  EXPECT_EQ(t.saucers[0].centre, Vec2(0.25, 0.80));
-  EXPECT_DOUBLE_EQ(t.saucers[0].radius, 0.015);
-  EXPECT_DOUBLE_EQ(t.saucers[0].max_speed, 2.0);
-  EXPECT_DOUBLE_EQ(t.saucers[0].eject_angle, deg_to_rad(200));
-  EXPECT_DOUBLE_EQ(t.saucers[0].eject_speed, 1.2);
+  const std::size_t shipped_saucers = load_table(shipped("arcade")).saucers.size();
+  ASSERT_EQ(t.saucers.size(), shipped_saucers + 1);
+  const SaucerSpec& k = t.saucers.back();
+  EXPECT_EQ(k.name, "scoop");
+  EXPECT_EQ(k.centre, Vec2(0.25, 0.80));
+  EXPECT_DOUBLE_EQ(k.radius, 0.015);
+  EXPECT_DOUBLE_EQ(k.max_speed, 2.0);
+  EXPECT_DOUBLE_EQ(k.eject_angle, deg_to_rad(200));
+  EXPECT_DOUBLE_EQ(k.eject_speed, 1.2);
   EXPECT_NE(t.fingerprint(), load_table(shipped("arcade")).fingerprint());
   // A negative kick-out speed: refused at its line and column.
   const auto lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));

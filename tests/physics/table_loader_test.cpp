@@ -898,8 +898,14 @@ TEST(TableLoader, ShippedArcadeTableHasEveryToy) {
   const TableSpec t = parse_table(arcade_text(), kName);
   EXPECT_EQ(t.name, "arcade");
   EXPECT_EQ(t.drop_targets.size(), 3u);
-  EXPECT_EQ(t.rollovers.size(), 7u);
+  EXPECT_EQ(t.rollovers.size(), 8u);  // lanes, in- and outlanes, the spinner
   EXPECT_GE(t.lamps.size(), 8u);
+  EXPECT_EQ(t.saucers.size(), 1u);
+  EXPECT_EQ(t.modes.size(), 4u);
+  EXPECT_EQ(t.rules.mode_start, "scoop");
+  EXPECT_EQ(t.rules.lock, "scoop");
+  EXPECT_GT(t.rules.replay_score, 0);
+  EXPECT_TRUE(t.rules.match);
   int slings = 0, bumpers = 0;
   for (const auto& w : t.walls) slings += w.kick > 0 && w.score > 0;
   for (const auto& o : t.obstacles) bumpers += o.kick > 0;
@@ -1016,30 +1022,66 @@ TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
   EXPECT_TRUE(rejects(f.text, f.at, {"[launcher].min_speed", "out of range"}));
 }
 
+// The arcade table's text without its progress rules: no [rules] keys of modes, multiball,
+// awards or the kickback, no [[mode]], and no lamp that shows them (blocks end at a blank line).
+std::string arcade_without_progress() {
+  static const std::regex kKey(
+      "^(mode_start|extra_ball_modes|lock|lock_lit_by|locks|multiball_balls|multiball_save|"
+      "jackpot|jackpot_points|jackpot_step|replay_score|match|kickback|kickback_lit_by|"
+      "kickback_speed|saucer_hold) = .*");
+  static const std::regex kShows("^shows = \"(lock|multiball|kickback|extra_ball_lit|mode:.*)\"");
+  std::istringstream in(arcade_text());
+  std::vector<std::string> block;
+  std::string out, line;
+  const auto flush = [&] {
+    bool drop = false;
+    for (const std::string& l : block) {
+      drop = drop || l == "[[mode]]" || std::regex_match(l, kShows);
+    }
+    if (!drop) {
+      for (const std::string& l : block) out += l + "\n";
+    }
+    block.clear();
+  };
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, kKey)) continue;
+    if (line.empty()) {
+      flush();
+      out += "\n";
+    } else {
+      block.push_back(line);
+    }
+  }
+  flush();
+  return out;
+}
+
 // The progress rules ([rules] and [[mode]], issue 29): each name must be of an element, each
 // rule must come with what it needs, each blamed where it is written.
 TEST(TableLoader, TheProgressRulesNameRealElementsAndComeWithWhatTheyNeed) {
-  const Edit d = insert_after(arcade_text(), "[rules]", "jackpot = 1", 10);
+  const std::string base = arcade_without_progress();
+  ASSERT_NO_THROW(parse_table(base, kName));
+  const Edit d = insert_after(base, "[rules]", "jackpot = 1", 10);
   EXPECT_TRUE(rejects(d.text, d.at, {"[rules].jackpot must be an array of strings"}));
-  const Edit j = insert_after(arcade_text(), "[rules]", "jackpot = [\"bumper 1\"]", 10);
+  const Edit j = insert_after(base, "[rules]", "jackpot = [\"bumper 1\"]", 10);
   EXPECT_TRUE(rejects(j.text, j.at, {"[rules].jackpot needs a multiball"}));
-  const Edit m = insert_after(arcade_text(), "[rules]", "mode_start = \"lane A\"", 13);
+  const Edit m = insert_after(base, "[rules]", "mode_start = \"lane A\"", 13);
   EXPECT_TRUE(rejects(m.text, m.at, {"[rules].mode_start: the table has no [[mode]]"}));
-  const Edit n = insert_after(arcade_text(), "[rules]", "mode_start = \"lane Z\"", 13);
+  const Edit n = insert_after(base, "[rules]", "mode_start = \"lane Z\"", 13);
   EXPECT_TRUE(rejects(n.text, n.at, {"no scoring obstacle", "named 'lane Z'"}));
-  const Edit l = insert_after(arcade_text(), "[rules]", "lock = \"lane A\"", 7);
+  const Edit l = insert_after(base, "[rules]", "lock = \"lane A\"", 7);
   EXPECT_TRUE(rejects(l.text, l.at, {"[rules].lock needs locks"}));
-  const Edit k = insert_after(arcade_text(), "[rules]", "kickback = \"bumper 1\"", 11);
+  const Edit k = insert_after(base, "[rules]", "kickback = \"bumper 1\"", 11);
   EXPECT_TRUE(rejects(k.text, k.at, {"[rules].kickback: no rollover is named 'bumper 1'"}));
-  const Edit g = insert_after(arcade_text(), "[rules]",
+  const Edit g = insert_after(base, "[rules]",
                               "kickback = \"lane A\"\nkickback_lit_by = \"nothing\"", 0);
   EXPECT_TRUE(rejects(g.text, "", {"[rules].kickback_lit_by: group 'nothing' has no [[bonus]]"}));
-  std::string modes = arcade_text();
+  std::string modes = base;
   modes += "\n[[mode]]\nname = \"m\"\nshots = [\"bumper 1\", \"bumper 9\"]\n";
   EXPECT_TRUE(rejects(modes, "", {"mode[0]: a [[mode]] needs [rules].mode_start"}));
   const Edit ms = insert_after(modes, "[rules]", "mode_start = \"lane A\"");
   EXPECT_TRUE(rejects(ms.text, "", {"mode[0].shots[1]: no scoring obstacle", "'bumper 9'"}));
-  const Edit lamp = set_value(arcade_text(), "[[lamp]]", "shows", "\"mode:1\"");
+  const Edit lamp = set_value(base, "[[lamp]]", "shows", "\"mode:1\"");
   EXPECT_TRUE(rejects(lamp.text, lamp.at, {"'mode:1' needs N from 1 to the number of [[mode]]s"}));
 }
 

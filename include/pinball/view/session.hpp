@@ -300,10 +300,9 @@ class Session {
   // music_multiball(); none on GAME OVER, paused, or in a replay.
   int music_theme() const;
   // The music selector's inputs from the game: the mode running (-1: none) and whether a
-  // multiball is on. The Game has neither yet (issue 29's rules, the lead's part): -1 and
-  // false until it does; this is where they are wired.
-  int music_mode() const { return -1; }
-  bool music_multiball() const { return false; }
+  // multiball is on (Game::mode, Game::multiball).
+  int music_mode() const { return game_->mode(); }
+  bool music_multiball() const { return game_->multiball(); }
   // The sound cues of the events since the last call (sound_cues.hpp), oldest first; at
   // most kMaxPendingCues are kept for a front end that does not take them.
   std::vector<SoundCue> take_cues();
