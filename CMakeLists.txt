@@ -234,6 +234,7 @@ add_library(pinball_render
   src/view/table_art_parts.cpp
   src/view/lamp_roles.cpp
   src/view/hud.cpp
+  src/view/hud_progress.cpp
   src/view/key_bindings.cpp
   src/view/key_input.cpp
   src/view/screenshot.cpp

@@ -377,6 +377,7 @@ HudText hud_text(const Session& s, const FrameStats& stats) {
       h.best = "BEST BALL " + points(bb->score) + " " + bb->player;
     h.who = (s.person_playing() ? "you: " : "agent: ") + s.player_name();
   }
+  h.progress = progress_line(s);
   char right[128];
   std::snprintf(right, sizeof right, "%s  speed %s  %s", s.table().name.c_str(),
                 speed_text(s.speed()).c_str(),
@@ -420,6 +421,7 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
        {h.high, h.versus ? mid : small, true, h.versus ? kAgent : kLabel, 3, Align::kRight, y1s}},
       x0, x1, b);
   Item note{h.best, small, true, kLabel, 1, Align::kCentre, y2};
+  if (!h.progress.empty()) note = Item{h.progress, mid, true, kAccent, 4, Align::kCentre, y2};
   if (!h.slow.empty()) note = Item{h.slow, small, false, kAlert, 2, Align::kCentre, y2};
   if (!h.alert.empty()) note = Item{h.alert, small, true, kAlert, 6, Align::kCentre, y2};
   place_row(p,

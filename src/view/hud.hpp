@@ -7,6 +7,7 @@
 // with its box, so tests can check that nothing runs into anything at any window size.
 #include <cairo.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,5 +38,15 @@ void draw_panels(cairo_t* cr, const Layout& l, const Session& s, std::vector<Dra
 void draw_pause(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
 // The F1 help panel: every key, fitted inside its border.
 void draw_help(cairo_t* cr, const Layout& l, const Session& s, std::vector<DrawnText>* log);
+
+// The game's progress (hud_progress.cpp): the HUD's progress line (the mode running, its
+// hits / count and seconds left, what is lit; the match number at game over), empty when there
+// is none, and the big callout an event of progress makes (LOCK LIT, MULTIBALL, ...).
+std::string progress_line(const Session& s);
+struct Callout {
+  std::string text;
+  double seconds = 0;  // how long it stays up (wall s)
+};
+std::optional<Callout> progress_callout(const Event& e, const Game& g, const TableSpec& t);
 
 }  // namespace pinball::view::hud

@@ -426,6 +426,9 @@ void draw_ball_pass(cairo_t* cr, const Layout& l, const Session& s, const TableA
     if (const auto tail = trail_tail(s))
       draw_trail(cr, world.ball_position(), *tail, t.ball_radius);
     draw_ball(cr, world.ball_position(), t.ball_radius);
+    // Multiball: the other balls (a held one sits at its saucer's centre).
+    for (int i = 1; i < world.ball_count(); ++i)
+      draw_ball(cr, world.ball_position(i), t.ball_radius);
   } else if (game.waiting_for_launch()) {
     draw_ball(cr, art ? art->waiting_ball(s) : t.launcher.position, t.ball_radius);
   }
@@ -624,6 +627,10 @@ std::vector<PixelBox> Renderer::dynamic_boxes(const Session& s) const {
     Vec2 lo = world.ball_position(), hi = lo;
     if (const auto tail = trail_tail(s)) lo = lo.cwiseMin(*tail), hi = hi.cwiseMax(*tail);
     add(lo - Vec2(r, r), hi + Vec2(r, r), 0.5 * r, 3);
+    for (int i = 1; i < world.ball_count(); ++i) {
+      const Vec2& p = world.ball_position(i);
+      add(p - Vec2(r, r), p + Vec2(r, r), 0.5 * r, 3);
+    }
   } else if (game.waiting_for_launch()) {
     // Waiting in the lane: on a plunger table anywhere the pull may take it.
     const Vec2 p = t.launcher.position;

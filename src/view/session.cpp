@@ -105,6 +105,7 @@ void Session::load_table(int index) {
   refresh_bests();
   flash_until_.assign(game_->world().bodies().size(), 0.0);
   rollover_until_.assign(table_.rollovers.size(), 0.0);
+  spins_.clear();
   popups_.clear();
   for (int side = 0; side < 2; ++side) {
     swing_[side] = Swing{table_.flippers[static_cast<std::size_t>(side)].rest_angle, {}};
@@ -493,6 +494,7 @@ void Session::take_events() {
   for (const Event& e : g.events()) {
     cues_for(e, g, cue_time, cue_state_, cues_);
     describe_event(e);
+    describe_progress(e);
     switch (e.kind) {
       case EventKind::kHit: {
         if (e.body >= 0 && static_cast<std::size_t>(e.body) < flash_until_.size()) {

@@ -34,6 +34,7 @@ bool near(const Vec2& a, const Vec2& b) {
 
 bool TableArt::wanted(const TableSpec& t) {
   if (!t.drop_targets.empty() || !t.rollovers.empty() || !t.lamps.empty()) return true;
+  if (!t.saucers.empty()) return true;
   for (const WallSpec& w : t.walls) {
     if (w.kick > 0) return true;
   }
@@ -235,6 +236,8 @@ void TableArt::states(const Session& s, std::vector<std::uint32_t>& out) const {
         const bool blink_on =
             static_cast<long long>(std::floor(s.wall_time() / kBlinkHalf)) % 2 == 0;
         if (g.skill_lane() == p.index && blink_on) v |= 32;
+        if (t_.rollovers[static_cast<std::size_t>(p.index)].spinner)
+          v |= static_cast<std::uint32_t>(spinner_step(s.spinner_angle(p.index))) << 8;
         break;
       }
       case Kind::kDrop:
@@ -272,6 +275,7 @@ double TableArt::next_change(const Session& s) const {
   double period = 0;
   if (g.skill_lane() >= 0 || (lamps_.save_lamp >= 0 && g.lamp_lit(lamps_.save_lamp)))
     period = kBlinkHalf;
+  if (s.spinning()) return now + 1.0 / 60;  // a spinner blade turning: the next frame
   if (period <= 0) return kNever;
   return (std::floor(now / period) + 1) * period;
 }
@@ -291,6 +295,7 @@ void TableArt::draw_static(cairo_t* cr) const {
   paint_corners(cr);
   for (std::size_t i = 0; i < t_.lamps.size(); ++i) draw_lamp(cr, static_cast<int>(i), false);
   for (std::size_t i = 0; i < t_.rollovers.size(); ++i) paint_rollover(cr, static_cast<int>(i));
+  for (const SaucerSpec& sc : t_.saucers) paint_saucer(cr, sc);
   for (std::size_t i = 0; i < t_.drop_targets.size(); ++i) paint_drop_slot(cr, static_cast<int>(i));
   paint_rails(cr);
   paint_slings(cr);

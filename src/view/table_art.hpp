@@ -98,6 +98,8 @@ class TableArt {
   void paint_post(cairo_t* cr, const ObstacleSpec& o) const;
   void paint_rollover(cairo_t* cr, int i) const;
   void paint_drop_slot(cairo_t* cr, int i) const;
+  void paint_saucer(cairo_t* cr, const SaucerSpec& sc) const;
+  void paint_spinner_frame(cairo_t* cr, const RolloverSpec& r) const;
   void paint_texts(cairo_t* cr) const;
   // A rollover's or drop target's insert, unlit (its label dim) or lit (its label dark on it).
   void paint_insert(cairo_t* cr, const Vec2& at, double radius, const std::string& text,
@@ -109,6 +111,8 @@ class TableArt {
   void draw_lamp(cairo_t* cr, int i, bool lit) const;
   void draw_lamp_label(cairo_t* cr, int i, bool lit) const;
   void draw_rollover(cairo_t* cr, int i, std::uint32_t state) const;
+  // A spinner's blade at drawn step `step` of its half turn (table_art_shapes.hpp).
+  void draw_spinner_blade(cairo_t* cr, const RolloverSpec& r, int step) const;
   void draw_drop(cairo_t* cr, int i, std::uint32_t state) const;
   void draw_sling_face(cairo_t* cr, int i, double level) const;
   void draw_bumper_flash(cairo_t* cr, int i, std::uint32_t state) const;

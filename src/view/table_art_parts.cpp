@@ -89,6 +89,14 @@ void TableArt::draw_lamp_label(cairo_t* cr, int i, bool lit) const {
 
 void TableArt::draw_rollover(cairo_t* cr, int i, std::uint32_t state) const {
   const RolloverSpec& r = t_.rollovers[static_cast<std::size_t>(i)];
+  if (r.spinner) {
+    draw_spinner_blade(cr, r, static_cast<int>(state >> 8));
+    if ((state & 16u) != 0 && !r.label.empty()) {
+      draw_lit_insert(cr, r.centre + Vec2(0, r.radius + 0.017), 0.0095, 0.022, r.label,
+                      font_px(l_, 0.012, 7));
+    }
+    return;
+  }
   const Vec2 c = r.centre;
   const double flash = static_cast<double>(state & 15u) / kFlashLevels;
   const bool lit = (state & 16u) != 0, skill = (state & 32u) != 0;
@@ -113,6 +121,34 @@ void TableArt::draw_rollover(cairo_t* cr, int i, std::uint32_t state) const {
     const Vec2 at = c + Vec2(0, r.radius + 0.017);
     draw_lit_insert(cr, at, 0.0095, 0.022, r.label, font_px(l_, 0.012, 7));
   }
+}
+
+// Seen from above, the blade (a plate hung from the axle across the lane) is as long along the
+// lane as the cosine of its angle shows it; its painted face (amber, with a stripe) faces up
+// for half a turn, its bare back (steel) for the other.
+void TableArt::draw_spinner_blade(cairo_t* cr, const RolloverSpec& r, int step) const {
+  const Vec2 c = r.centre;
+  const double hw = spinner_half_width(r);
+  const double a = kPi * step / kSpinnerSteps;
+  const double len = r.radius * 0.95 * std::cos(a);  // signed: the face up when positive
+  const double h = std::max(std::abs(len), 0.0012);
+  const double y0 = len >= 0 ? c.y() - h : c.y();
+  rounded_rect(cr, c.x() - hw, y0, 2 * hw, h, 0.0008);
+  set(cr, len >= 0 ? Rgb{0.95, 0.62, 0.12} : Rgb{0.72, 0.74, 0.8});
+  cairo_fill_preserve(cr);
+  cairo_set_line_width(cr, stroke_m(l_, 0.0008, 1));
+  set(cr, Rgb{0.2, 0.12, 0.05}, 0.9);
+  cairo_stroke(cr);
+  if (len >= 0 && h > 0.003) {
+    cairo_rectangle(cr, c.x() - hw * 0.7, y0 + h * 0.4, 1.4 * hw, h * 0.2);
+    set(cr, Rgb{0.55, 0.07, 0.09});
+    cairo_fill(cr);
+  }
+  cairo_move_to(cr, c.x() - hw - 0.0015, c.y());  // the axle over the blade
+  cairo_line_to(cr, c.x() + hw + 0.0015, c.y());
+  cairo_set_line_width(cr, stroke_m(l_, 0.0012, 1));
+  set(cr, kRail, 0.95);
+  cairo_stroke(cr);
 }
 
 void TableArt::draw_lit_insert(cairo_t* cr, const Vec2& at, double radius, double glow_radius,

@@ -14,8 +14,22 @@
 
 namespace pinball::view::art {
 
-inline constexpr int kFlashLevels = 8;  // flashes are drawn in this many steps
-inline constexpr int kPullLevels = 48;  // the plunger's pull, in steps
+inline constexpr int kFlashLevels = 8;    // flashes are drawn in this many steps
+inline constexpr int kPullLevels = 48;    // the plunger's pull, in steps
+inline constexpr int kSpinnerSteps = 16;  // a spinner blade's half turn (pi), in steps
+
+// A spinner's blade angle (radians) as one of kSpinnerSteps drawn steps of a half turn (the
+// blade looks the same turned by pi).
+inline int spinner_step(double angle) {
+  const double u = std::fmod(angle, kPi) / kPi;
+  const int k = static_cast<int>(std::lround((u < 0 ? u + 1 : u) * kSpinnerSteps));
+  return k % kSpinnerSteps;
+}
+
+// Half the width of a spinner's blade across its lane.
+inline double spinner_half_width(const RolloverSpec& r) {
+  return r.radius * 1.3;
+}
 
 inline void star_path(cairo_t* cr, const Vec2& c, double r_out, double r_in, int points,
                       double turn) {

@@ -414,6 +414,12 @@ void TableArt::paint_post(cairo_t* cr, const ObstacleSpec& o) const {
 void TableArt::paint_rollover(cairo_t* cr, int i) const {
   const RolloverSpec& r = t_.rollovers[static_cast<std::size_t>(i)];
   const Vec2 c = r.centre;
+  if (r.spinner) {
+    paint_spinner_frame(cr, r);
+    if (!r.label.empty())
+      paint_insert(cr, c + Vec2(0, r.radius + 0.017), 0.0095, r.label, font_px(l_, 0.012, 7));
+    return;
+  }
   // The slot in the playfield, the wire button in it.
   cairo_arc(cr, c.x(), c.y(), r.radius, 0, 2 * kPi);
   set(cr, Rgb{0.02, 0.02, 0.05});
@@ -424,6 +430,55 @@ void TableArt::paint_rollover(cairo_t* cr, int i) const {
   rollover_button(cr, c, r.radius);
   if (r.label.empty()) return;
   paint_insert(cr, c + Vec2(0, r.radius + 0.017), 0.0095, r.label, font_px(l_, 0.012, 7));
+}
+
+// A spinner's frame: the shadowed slot under the blade, the two brackets and the axle across
+// the lane (the blade, which turns, is a part: draw_spinner_blade).
+void TableArt::paint_spinner_frame(cairo_t* cr, const RolloverSpec& r) const {
+  const Vec2 c = r.centre;
+  const double hw = spinner_half_width(r);
+  rounded_rect(cr, c.x() - hw, c.y() - r.radius, 2 * hw, 2 * r.radius, 0.002);
+  set(cr, Rgb{0.02, 0.02, 0.05}, 0.75);
+  cairo_fill(cr);
+  for (int side = -1; side <= 1; side += 2) {
+    rounded_rect(cr, c.x() + side * (hw + 0.0015) - 0.0015, c.y() - 0.004, 0.003, 0.008, 0.001);
+    set(cr, kRail);
+    cairo_fill(cr);
+  }
+  cairo_move_to(cr, c.x() - hw - 0.0015, c.y());
+  cairo_line_to(cr, c.x() + hw + 0.0015, c.y());
+  cairo_set_line_width(cr, stroke_m(l_, 0.0012, 1));
+  set(cr, kRail, 0.9);
+  cairo_stroke(cr);
+}
+
+// A saucer (a scoop, a kickout hole): a dark hole sunk in the playfield with a metal rim.
+void TableArt::paint_saucer(cairo_t* cr, const SaucerSpec& sc) const {
+  const Vec2 c = sc.centre;
+  const double hole = std::max(sc.radius, t_.ball_radius * 1.15);
+  const double rim = hole + std::max(0.003, t_.ball_radius * 0.3);
+  cairo_arc(cr, c.x(), c.y(), rim, 0, 2 * kPi);
+  {
+    const PatternPtr g(
+        cairo_pattern_create_linear(c.x() - rim, c.y() + rim, c.x() + rim, c.y() - rim));
+    cairo_pattern_add_color_stop_rgb(g.get(), 0, 0.92, 0.93, 0.97);
+    cairo_pattern_add_color_stop_rgb(g.get(), 1, 0.38, 0.4, 0.46);
+    cairo_set_source(cr, g.get());
+    cairo_fill(cr);
+  }
+  cairo_arc(cr, c.x(), c.y(), hole, 0, 2 * kPi);
+  {
+    const PatternPtr g(
+        cairo_pattern_create_radial(c.x(), c.y() - hole * 0.2, 0, c.x(), c.y(), hole));
+    cairo_pattern_add_color_stop_rgb(g.get(), 0, 0.0, 0.0, 0.0);
+    cairo_pattern_add_color_stop_rgb(g.get(), 0.7, 0.03, 0.03, 0.05);
+    cairo_pattern_add_color_stop_rgb(g.get(), 1, 0.12, 0.12, 0.16);
+    cairo_set_source(cr, g.get());
+    cairo_fill(cr);
+  }
+  if (sc.name.empty()) return;
+  label(cr, paint::upper(sc.name), c - Vec2(0, rim + 0.009), font_px(l_, 0.0095, 7),
+        shade(kAmber, 0.85), true, 0.9);
 }
 
 void TableArt::paint_insert(cairo_t* cr, const Vec2& at, double radius, const std::string& text,

@@ -26,8 +26,9 @@ struct IntBox {
 // then slow, then best ball), right (table, speed, frame rate).
 struct HudText {
   std::string score, ball, high, who, right, slow, best, alert;
-  bool versus = false;  // high is the opponent's total (drawn as a score, in its colour)
-  bool agent = false;   // an agent plays (who in the agents' colour)
+  std::string progress;  // the game's progress (hud_progress.cpp), in place of `best`
+  bool versus = false;   // high is the opponent's total (drawn as a score, in its colour)
+  bool agent = false;    // an agent plays (who in the agents' colour)
   bool operator==(const HudText&) const = default;
 };
 

@@ -220,6 +220,10 @@ class Session {
   double flash(int body) const;
   // The same for rollover sensor i (TableSpec::rollovers), after the ball rolled over it.
   double rollover_flash(int i) const;
+  // Spinner rollover i's blade angle (radians; 0 at rest): after a kSpinner event it turns
+  // the event's turns, fast and then slowing, for a moment (hud_progress.cpp).
+  double spinner_angle(int i) const;
+  bool spinning() const;  // some spinner blade is turning
   // The angle to draw flipper `side` at (radians): it follows the physics flipper at
   // kSwingSpeed, and shows every press, an agent's one-tick strike included.
   double flipper_visual_angle(int side) const { return swing_[side].angle; }
@@ -320,6 +324,12 @@ class Session {
   std::unique_ptr<ReplayPlayer> replay_;
   std::vector<double> flash_until_;     // per body, wall time
   std::vector<double> rollover_until_;  // per rollover sensor, wall time
+  // Spinner blades turning (hud_progress.cpp): from angle `rest` on by `sweep` in [born, until).
+  struct Spin {
+    double born = 0, until = 0, rest = 0, sweep = 0;
+  };
+  std::vector<Spin> spins_;                // per rollover (sized on the first spin)
+  void describe_progress(const Event& e);  // the callouts and spins of progress events
   std::vector<Message> messages_;
   std::vector<Popup> popups_;
   bool pulling_ = false;
