@@ -3,9 +3,11 @@
 #pragma once
 // Tables built in code for physics tests, and the shipped ones by name.
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "pinball/physics/table.hpp"
 #include "pinball/physics/table_loader.hpp"
@@ -27,6 +29,40 @@ inline std::string read_text(const std::string& path) {
 inline std::string shipped_text(const std::string& name) {
   return read_text(shipped(name));
 }
+// The arcade table's text without its progress rules: no [rules] keys of modes, multiball,
+// awards or the kickback, no [[mode]], and no lamp that shows them (blocks end at a blank line).
+inline std::string arcade_text_without_progress() {
+  static const std::regex kKey(
+      "^(mode_start|extra_ball_modes|lock|lock_lit_by|locks|multiball_balls|multiball_save|"
+      "jackpot|jackpot_points|jackpot_step|replay_score|match|kickback|kickback_lit_by|"
+      "kickback_speed|saucer_hold) = .*");
+  static const std::regex kShows("^shows = \"(lock|multiball|kickback|extra_ball_lit|mode:.*)\"");
+  std::istringstream in(shipped_text("arcade"));
+  std::vector<std::string> block;
+  std::string out, line;
+  const auto flush = [&] {
+    bool drop = false;
+    for (const std::string& l : block) {
+      drop = drop || l == "[[mode]]" || std::regex_match(l, kShows);
+    }
+    if (!drop) {
+      for (const std::string& l : block) out += l + "\n";
+    }
+    block.clear();
+  };
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, kKey)) continue;
+    if (line.empty()) {
+      flush();
+      out += "\n";
+    } else {
+      block.push_back(line);
+    }
+  }
+  flush();
+  return out;
+}
+
 inline const char* kShippedTables[] = {"single", "composite"};
 // The two paper tables, loaded once per test binary.
 inline const TableSpec& single() {

@@ -13,7 +13,8 @@ namespace pinball::python {
 
 namespace {
 
-constexpr std::uint32_t kFormat = 1;
+// 2 since 2026-12-25: multiball, saucers and the progress rules (issue 29).
+constexpr std::uint32_t kFormat = 2;
 constexpr std::size_t kMaxItems = 1 << 20;
 
 // The fields of each State, in the order of the bytes: one list, which Writer and Reader both
@@ -28,12 +29,19 @@ void fields(IO& io, S& c) {
 }
 
 template <class IO, class S>
+requires std::is_same_v<std::remove_const_t<S>, World::Ball>
+void fields(IO& io, S& b) {
+  io(b.p, b.v, b.stuck_anchor, b.stuck_since, b.sensor_inside, b.last_noted, b.held, b.leaving);
+}
+
+template <class IO, class S>
 requires std::is_same_v<std::remove_const_t<S>, World::State>
 void fields(IO& io, S& s) {
   io(s.rng, s.has_ball, s.end, s.p, s.v, s.ball_time, s.stuck_anchor, s.stuck_since, s.up, s.angle,
      s.time_limit, s.drop_up, s.sensor_inside, s.last_noted, s.contacts, s.rollovers_hit, s.steps,
      s.capped_steps, s.energy_inputs);
   if constexpr (requires { s.energy_supplied; }) io(s.energy_supplied);
+  io(s.held, s.leaving, s.others, s.saucers_hit, s.ball_hits, s.lost);
 }
 
 template <class IO, class S>
@@ -44,6 +52,9 @@ void fields(IO& io, S& s) {
      s.skill_lane, s.skill_open, s.warnings, s.tilted, s.last_nudge, s.extra_earned,
      s.extra_pending);
   if constexpr (requires { s.rolled_time; }) io(s.rolled_time);
+  io(s.mode, s.mode_hits, s.mode_until, s.next_mode, s.modes_completed, s.modes_done, s.extra_lit,
+     s.lock_lit, s.locked, s.multiball, s.multiball_save_until, s.feed, s.jackpots, s.kickback_lit,
+     s.replays, s.match, s.eject_at);
 }
 
 template <class IO, class S>

@@ -6,6 +6,42 @@
 
 namespace pinball {
 
+namespace {
+
+// The fingerprint's part of the spinners, the progress rules and the modes (issue 29), only
+// where a table has them.
+void add_progress(Hasher& h, const TableSpec& t) {
+  const RulesSpec& rules = t.rules;
+  for (const auto& r : t.rollovers) {
+    if (r.spinner) h.add(r.name), h.add(std::uint64_t{1});
+  }
+  if (rules.progress_rules() || !t.modes.empty()) {
+    for (const std::string& x :
+         {rules.mode_start, rules.lock, rules.lock_lit_by, rules.kickback, rules.kickback_lit_by}) {
+      h.add(x);
+    }
+    for (const std::string& x : rules.jackpot) h.add(x);
+    for (int x : {rules.extra_ball_modes, rules.locks, rules.multiball_balls, rules.jackpot_points,
+                  rules.jackpot_step}) {
+      h.add(static_cast<std::uint64_t>(x));
+    }
+    h.add(static_cast<std::uint64_t>(rules.replay_score));
+    h.add(static_cast<std::uint64_t>(rules.match));
+    for (double x :
+         {rules.multiball_save, rules.kickback_speed, rules.saucer_hold, rules.spin_speed}) {
+      h.add(x);
+    }
+    for (const ModeSpec& m : t.modes) {
+      h.add(m.name);
+      for (const std::string& x : m.shots) h.add(x);
+      h.add(static_cast<std::uint64_t>(m.count)), h.add(m.time);
+      h.add(static_cast<std::uint64_t>(m.points)), h.add(static_cast<std::uint64_t>(m.shot_points));
+    }
+  }
+}
+
+}  // namespace
+
 std::uint64_t TableSpec::fingerprint() const {
   Hasher h;
   for (double x : {width, height, gravity, time_step, max_ball_time, jitter, rest_speed, hit_speed,
@@ -88,32 +124,7 @@ std::uint64_t TableSpec::fingerprint() const {
       h.add(x);
   }
   if (ball_restitution != 0.9) h.add(ball_restitution);
-  for (const auto& r : rollovers) {
-    if (r.spinner) h.add(r.name), h.add(std::uint64_t{1});
-  }
-  if (rules.progress_rules() || !modes.empty()) {
-    for (const std::string& x :
-         {rules.mode_start, rules.lock, rules.lock_lit_by, rules.kickback, rules.kickback_lit_by}) {
-      h.add(x);
-    }
-    for (const std::string& x : rules.jackpot) h.add(x);
-    for (int x : {rules.extra_ball_modes, rules.locks, rules.multiball_balls, rules.jackpot_points,
-                  rules.jackpot_step}) {
-      h.add(static_cast<std::uint64_t>(x));
-    }
-    h.add(static_cast<std::uint64_t>(rules.replay_score));
-    h.add(static_cast<std::uint64_t>(rules.match));
-    for (double x :
-         {rules.multiball_save, rules.kickback_speed, rules.saucer_hold, rules.spin_speed}) {
-      h.add(x);
-    }
-    for (const ModeSpec& m : modes) {
-      h.add(m.name);
-      for (const std::string& x : m.shots) h.add(x);
-      h.add(static_cast<std::uint64_t>(m.count)), h.add(m.time);
-      h.add(static_cast<std::uint64_t>(m.points)), h.add(static_cast<std::uint64_t>(m.shot_points));
-    }
-  }
+  add_progress(h, *this);
   if (nudge.speed != 0) {
     h.add(nudge.speed), h.add(nudge.window), h.add(static_cast<std::uint64_t>(nudge.warnings));
   }

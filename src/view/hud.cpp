@@ -458,7 +458,7 @@ void draw_hud(cairo_t* cr, const Layout& l, const HudText& h, const Session&,
        {h.high, h.versus ? mid : small, true, h.versus ? kAgent : kLabel, 3, Align::kRight, y1s}},
       x0, x1, b);
   Item note{h.best, small, true, kLabel, 1, Align::kCentre, y2};
-  if (!h.progress.empty()) note = Item{h.progress, mid, true, kAccent, 4, Align::kCentre, y2};
+  if (!h.progress.empty()) note = Item{h.progress, small, true, kAccent, 4, Align::kCentre, y2};
   if (!h.slow.empty()) note = Item{h.slow, small, false, kAlert, 2, Align::kCentre, y2};
   if (!h.alert.empty()) note = Item{h.alert, small, true, kAlert, 6, Align::kCentre, y2};
   place_row(p,

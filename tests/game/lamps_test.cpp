@@ -91,8 +91,20 @@ TEST(Lamps, SkippingUnchangedInputsLightsWhatWorkingThemOutAfreshLights) {
     }
     ASSERT_EQ(skipping.score(), afresh.score()) << "tick " << tick;
   }
-  // Most of them went on or off (not 5x nor shoot again, of the arcade's own ten).
-  EXPECT_GE(changed.size(), t.lamps.size() - 4) << changed.size() << " of " << t.lamps.size();
+  // Most lamps of the ball's own rules went on or off (not 5x nor shoot again, say); the
+  // progress lamps (lock, multiball, kickback, modes) are tested in progress_test.cpp.
+  std::size_t own = 0, own_changed = 0;
+  for (std::size_t i = 0; i < t.lamps.size(); ++i) {
+    using K = LampShows::Kind;
+    const K k = t.lamps[i].lit_by.kind;
+    if (k == K::kLock || k == K::kMultiball || k == K::kKickback || k == K::kExtraLit ||
+        k == K::kMode) {
+      continue;
+    }
+    ++own;
+    own_changed += changed.count(static_cast<int>(i));
+  }
+  EXPECT_GE(own_changed, own - 4) << own_changed << " of " << own;
 }
 
 // A restored state is worked out afresh: a snapshot whose lamps say other than its rules (as

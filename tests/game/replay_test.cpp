@@ -77,7 +77,7 @@ TEST(Replay, APersonLikeBallReplaysToTheSameScoreAndFinalState) {
   EXPECT_GT(r.ticks, 1000u);
   EXPECT_GT(r.score, 0) << "a ball that scored: the replay must hit the same targets";
   // The scripted person's ball, exactly (it is seeded).
-  EXPECT_EQ(r.score, 1260);
+  EXPECT_EQ(r.score, 1340);
   EXPECT_EQ(r.ticks, 12077u);
   EXPECT_EQ(r.inputs.size(), 23u);
 

@@ -9,6 +9,7 @@
 #include "../test_tables.hpp"
 #include "game_support.hpp"
 #include "pinball/game/game.hpp"
+#include "pinball/physics/table_loader.hpp"
 
 namespace pinball {
 namespace {
@@ -63,8 +64,8 @@ std::vector<Event> drain(Game& g) {
 }
 
 // A game whose ball is in play, with no skill shot pending (it would pay on a lane).
-Game in_play(int balls = 3) {
-  Game g(arcade(), 7, balls);
+Game in_play(int balls = 3, const TableSpec& t = arcade()) {
+  Game g(t, 7, balls);
   g.launch();
   steps(g, 1);
   return g;
@@ -131,8 +132,20 @@ std::vector<Event> hit_drop(Game& g, int i) {
   return steps(g, 80);
 }
 
+// The arcade with the bank paying an extra ball at once (as it did before issue 29, when the
+// shipped table's extra ball came to be lit by modes instead): the rule [[bonus]].extra_ball.
+const TableSpec& bank_extra_ball() {
+  static const TableSpec t = [] {
+    std::string text = testing_support::shipped_text("arcade");
+    const std::string anchor = "group = \"drops\"\npoints = 1000\n";
+    text.insert(text.find(anchor) + anchor.size(), "extra_ball = true\n");
+    return parse_table(text, "bank.toml");
+  }();
+  return t;
+}
+
 TEST(Rules, ADropTargetFallsWhenStruckAndTheBankPaysAnExtraBallAndStandsUp) {
-  Game g = in_play();
+  Game g = in_play(3, bank_extra_ball());
   auto ev = hit_drop(g, 1);
   EXPECT_EQ(count(ev, EventKind::kDropTarget), 1);
   EXPECT_FALSE(g.world().drop_target_up(1));
@@ -154,7 +167,7 @@ TEST(Rules, ADropTargetFallsWhenStruckAndTheBankPaysAnExtraBallAndStandsUp) {
 }
 
 TEST(Rules, AnExtraBallIsTheSameBallNumberOnceMore) {
-  Game g = in_play(1);
+  Game g = in_play(1, bank_extra_ball());
   hit_drop(g, 0), hit_drop(g, 1), hit_drop(g, 2);
   ASSERT_EQ(g.extra_balls_pending(), 1);
   // The ball drains twice (the first is given back by the ball saver): shoot again.

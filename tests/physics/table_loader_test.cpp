@@ -1022,44 +1022,10 @@ TEST(TableLoader, AGateCannotKickAndAPlungerCannotBeFasterThanTheLauncher) {
   EXPECT_TRUE(rejects(f.text, f.at, {"[launcher].min_speed", "out of range"}));
 }
 
-// The arcade table's text without its progress rules: no [rules] keys of modes, multiball,
-// awards or the kickback, no [[mode]], and no lamp that shows them (blocks end at a blank line).
-std::string arcade_without_progress() {
-  static const std::regex kKey(
-      "^(mode_start|extra_ball_modes|lock|lock_lit_by|locks|multiball_balls|multiball_save|"
-      "jackpot|jackpot_points|jackpot_step|replay_score|match|kickback|kickback_lit_by|"
-      "kickback_speed|saucer_hold) = .*");
-  static const std::regex kShows("^shows = \"(lock|multiball|kickback|extra_ball_lit|mode:.*)\"");
-  std::istringstream in(arcade_text());
-  std::vector<std::string> block;
-  std::string out, line;
-  const auto flush = [&] {
-    bool drop = false;
-    for (const std::string& l : block) {
-      drop = drop || l == "[[mode]]" || std::regex_match(l, kShows);
-    }
-    if (!drop) {
-      for (const std::string& l : block) out += l + "\n";
-    }
-    block.clear();
-  };
-  while (std::getline(in, line)) {
-    if (std::regex_match(line, kKey)) continue;
-    if (line.empty()) {
-      flush();
-      out += "\n";
-    } else {
-      block.push_back(line);
-    }
-  }
-  flush();
-  return out;
-}
-
 // The progress rules ([rules] and [[mode]], issue 29): each name must be of an element, each
 // rule must come with what it needs, each blamed where it is written.
 TEST(TableLoader, TheProgressRulesNameRealElementsAndComeWithWhatTheyNeed) {
-  const std::string base = arcade_without_progress();
+  const std::string base = testing_support::arcade_text_without_progress();
   ASSERT_NO_THROW(parse_table(base, kName));
   const Edit d = insert_after(base, "[rules]", "jackpot = 1", 10);
   EXPECT_TRUE(rejects(d.text, d.at, {"[rules].jackpot must be an array of strings"}));
@@ -1073,8 +1039,8 @@ TEST(TableLoader, TheProgressRulesNameRealElementsAndComeWithWhatTheyNeed) {
   EXPECT_TRUE(rejects(l.text, l.at, {"[rules].lock needs locks"}));
   const Edit k = insert_after(base, "[rules]", "kickback = \"bumper 1\"", 11);
   EXPECT_TRUE(rejects(k.text, k.at, {"[rules].kickback: no rollover is named 'bumper 1'"}));
-  const Edit g = insert_after(base, "[rules]",
-                              "kickback = \"lane A\"\nkickback_lit_by = \"nothing\"", 0);
+  const Edit g =
+      insert_after(base, "[rules]", "kickback = \"lane A\"\nkickback_lit_by = \"nothing\"", 0);
   EXPECT_TRUE(rejects(g.text, "", {"[rules].kickback_lit_by: group 'nothing' has no [[bonus]]"}));
   std::string modes = base;
   modes += "\n[[mode]]\nname = \"m\"\nshots = [\"bumper 1\", \"bumper 9\"]\n";

@@ -75,7 +75,7 @@ TEST(Attract, IdleAtTheStartTheDemoPlaysTheScoresShowAndAKeyGivesAFreshGame) {
   EXPECT_FALSE(s.attract_scores()) << "then the demo again";
   EXPECT_TRUE(s.attract());
   // The demo plays on through its balls; none is recorded.
-  run(s, 40);
+  for (int k = 0; k < 10 && s.game().ball_scores().empty(); ++k) run(s, 30);
   EXPECT_GT(s.game().ball_scores().size(), 0u) << s.status();
   EXPECT_EQ(lines_in(o.scores_path), 0) << "the demo never records scores";
   // Any key (Space here) leaves it for a new game of the person's, and does nothing more: the

@@ -30,9 +30,10 @@ using view_testing::rgb_image;
 
 constexpr int kW = 540, kH = 1080;
 
-// The arcade table with progress rules, a mode, a saucer and a spinner (lane A), as a file.
+// The arcade table (without its own progress rules) with progress rules, a mode, a second
+// saucer and a spinner (lane A), as a file.
 std::string progress_table_file() {
-  std::string text = shipped_text("arcade");
+  std::string text = testing_support::arcade_text_without_progress();
   const std::string anchor = "name = \"lane A\"\n";
   text.insert(text.find(anchor) + anchor.size(), "spinner = true\n");
   text.insert(text.find("[rules]\n") + 8,

@@ -583,7 +583,7 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   tap(XK_space);
   ASSERT_TRUE(
       child_->wait_line([](const std::string& s) { return field(s, "vs_phase") == "final"; }, 5));
-  // The person's 750 (this seed, a full plunge, no flips, at 1x) is the file's first game: a
+  // The person's 1730 (this seed, a full plunge, no flips, at 1x) is the file's first game: a
   // new high game.
   ASSERT_TRUE(
       child_->wait_line([](const std::string& s) { return field(s, "initials") == "1:-"; }, 3));
@@ -595,7 +595,7 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   const auto done =
       child_->wait_line([](const std::string& s) { return field(s, "initials") == "0:-"; }, 3);
   ASSERT_TRUE(done.has_value());
-  EXPECT_EQ(field(*done, "vs_you"), "750");
+  EXPECT_EQ(field(*done, "vs_you"), "1730");
   // The final panel covers the middle of the table: its pixels are not the playfield's.
   const auto panel = [before](unsigned long v) { return v != before; };
   EXPECT_TRUE(wait_pixel(
@@ -622,7 +622,7 @@ TEST_F(Window, AVersusMatchIsPlayedWithRealKeysToItsResult) {
   }
   ASSERT_NE(last_person, nullptr);
   EXPECT_EQ(last_person->initials, "XT");
-  EXPECT_EQ(last_person->game_score, 750);
+  EXPECT_EQ(last_person->game_score, 1730);
 }
 
 // Issue 29: a game among the table's top ten asks for initials, entered as on a real machine
