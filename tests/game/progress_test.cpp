@@ -40,7 +40,9 @@ const TableSpec& modes_table() {
   return t;
 }
 
-const TableSpec& lock_table() { return modes_table(); }
+const TableSpec& lock_table() {
+  return modes_table();
+}
 
 int rollover(const TableSpec& t, const std::string& name) {
   for (std::size_t i = 0; i < t.rollovers.size(); ++i) {

@@ -292,7 +292,7 @@ struct OpenFlightCount {
 };
 const std::map<std::string, OpenFlightCount> kOpenFlightCounts = {
     {"single", {315250, 228076}},          {"composite", {301735, 209636}},
-    {"arcade", {1971206, 329503}},          {"bumper-cluster", {309297, 255980}},
+    {"arcade", {1971206, 329503}},         {"bumper-cluster", {309297, 255980}},
     {"plunger-50-thin", {346460, 277223}}, {"fast-flippers", {131186, 90185}},
     {"kick-20-thin", {95688, 52565}},      {"coarse-step", {20265, 11685}},
     {"huge-ball", {326580, 270506}},       {"dome", {180470, 152877}},
