@@ -295,7 +295,8 @@ TEST(ProgressArt, TheMatchNumberShowsAtGameOver) {
   s.show_game(g);
   char want[16];
   std::snprintf(want, sizeof want, "MATCH %02d", g.match_number());
-  const DrawnText* d = find_text(view_testing::texts_drawn(s, kW, kH), want);
+  const std::vector<DrawnText> texts = view_testing::texts_drawn(s, kW, kH);  // d points into it
+  const DrawnText* d = find_text(texts, want);
   ASSERT_NE(d, nullptr) << "no " << want;
   EXPECT_EQ(d->where, "hud");
 }
