@@ -55,19 +55,8 @@ SessionOptions options() {
   return view_testing::idle_options({path}, view_testing::fresh_dir("progress_art", "scores"));
 }
 
-struct Pixel {
-  int r = 0, g = 0, b = 0;
-};
-Pixel pixel_at(const SurfacePtr& img, const Vec2& p) {
-  cairo_surface_t* s = img.get();
-  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-  cairo_surface_flush(s);
-  const unsigned char* row =
-      cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s);
-  const std::uint32_t v = reinterpret_cast<const std::uint32_t*>(row)[x];
-  return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
-          static_cast<int>(v & 0xff)};
-}
+using view_testing::Pixel;
+using view_testing::pixel_at;
 bool is_ball(const Pixel& p) {
   return p.r > 150 && p.g > 150 && p.b > 150 &&
          std::max({p.r, p.g, p.b}) - std::min({p.r, p.g, p.b}) < 50;

@@ -32,22 +32,8 @@ using testing_support::field;
 using testing_support::shipped;
 using view_testing::rgb_image;
 
-struct Pixel {
-  int r = 0, g = 0, b = 0;
-};
-
-Pixel pixel_at(const SurfacePtr& img, const Vec2& p) {
-  cairo_surface_t* s = img.get();
-  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
-  if (x < 0 || y < 0 || x >= w || y >= h) return {-1, -1, -1};
-  cairo_surface_flush(s);
-  const unsigned char* row =
-      cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s);
-  const std::uint32_t v = reinterpret_cast<const std::uint32_t*>(row)[x];
-  return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
-          static_cast<int>(v & 0xff)};
-}
+using view_testing::Pixel;
+using view_testing::pixel_at;
 
 bool is_flipper(const Pixel& p) {
   const Rgb c = kFlipperColour;

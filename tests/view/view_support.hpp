@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -138,5 +139,23 @@ class TwoWayDrawing {
   Renderer incremental_, full_;
   std::size_t partial_frames_ = 0;
 };
+
+// The colour of an RGB24 image at `p` (pixels), or -1, -1, -1 outside it.
+struct Pixel {
+  int r = 0, g = 0, b = 0;
+};
+
+inline Pixel pixel_at(const SurfacePtr& img, const Vec2& p) {
+  cairo_surface_t* s = img.get();
+  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+  if (x < 0 || y < 0 || x >= w || y >= h) return {-1, -1, -1};
+  cairo_surface_flush(s);
+  const unsigned char* row =
+      cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s);
+  const std::uint32_t v = reinterpret_cast<const std::uint32_t*>(row)[x];
+  return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
+          static_cast<int>(v & 0xff)};
+}
 
 }  // namespace pinball::view::view_testing
