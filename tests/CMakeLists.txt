@@ -155,6 +155,11 @@ add_test(NAME composite_test_script
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(composite_test_script PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}" COST 100)
 
+# tools/reaction_bot.cpp (the person stand-in of docs/results.md): whole games and one-ball games.
+add_test(NAME reaction_bot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reaction_bot_test.sh $<TARGET_FILE:pinball_reaction>
+                 ${PROJECT_SOURCE_DIR}/tables)
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach
