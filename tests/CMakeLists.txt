@@ -46,7 +46,7 @@ pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.c
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/player_actions_test.cpp rl/dqn_test.cpp rl/planner_test.cpp rl/learning_test.cpp rl/snapshot_test.cpp
              rl/greedy_test.cpp rl/composite_test.cpp rl/defaults_test.cpp
-             rl/mlp_test.cpp rl/decision_clock_test.cpp)
+             rl/mlp_test.cpp rl/decision_clock_test.cpp rl/multiball_obs_test.cpp)
 target_compile_definitions(rl_test PRIVATE PINBALL_TUNING_DIR="${PROJECT_SOURCE_DIR}/data/tuning")
 pinball_test(app_test app/cli_test.cpp app/learning_cli_test.cpp app/experiment_test.cpp
              app/shipped_agents_test.cpp

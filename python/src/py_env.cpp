@@ -3,6 +3,7 @@
 #include "py_env.hpp"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iterator>
 #include <limits>
@@ -43,8 +44,9 @@ ObsLayout obs_layout(const TableSpec& table, ObsKind kind) {
   l.kind = kind;
   l.composite_bits = composite_members(table);
   l.state_size = Environment::state_size(table);
-  // The state vector ends with the members' entries, then one per drop target.
-  l.state_members = l.state_size - static_cast<int>(table.drop_targets.size()) - l.composite_bits;
+  // The state vector's members' entries come after the fixed ones and one per rollover.
+  l.state_members = state_index::kFixed + static_cast<int>(table.rollovers.size());
+  l.other_balls = Environment::state_balls(table) - 1;
   return l;
 }
 
@@ -53,6 +55,10 @@ std::vector<std::string> obs_names(const TableSpec& table, ObsKind kind) {
   std::vector<std::string> n = {"x", "y", "vx", "vy", "in_region", "left_flipper", "right_flipper"};
   const ObsLayout l = obs_layout(table);
   for (int b = 0; b < l.composite_bits; ++b) n.push_back("composite_" + std::to_string(b));
+  for (int b = 1; b <= l.other_balls; ++b) {
+    const std::string ball = "ball" + std::to_string(b) + "_";
+    for (const char* e : {"x", "y", "vx", "vy", "present"}) n.push_back(ball + e);
+  }
   return n;
 }
 
@@ -70,14 +76,21 @@ namespace {
 //   ball_time     ball time / max_ball_time: the ball times out at the first tick at or past
 //                 the limit, so up to one tick (and a float rounding) past 1.
 //   flags         0/1, and fractions 0..1 (ball save left, multiplier - 1 of max - 1, tilt
-//                 warnings of warnings + 1): [0, 1].
+//                 warnings of warnings + 1; the rules' progress: mode_*, mode_time, lock_lit,
+//                 balls_locked, multiball, kickback_lit, extra_ball_lit): [0, 1].
+//   ballK_*       a further ball (multiball): x, y as x, y; vx, vy unbounded; present 0/1.
 // An entry not named here (a newer state vector than this module) is left unbounded.
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
 void state_bounds(const TableSpec& table, std::vector<double>& low, std::vector<double>& high) {
   const double inf = std::numeric_limits<double>::infinity();
-  static const char* const kUnit[] = {"left_angle", "right_angle", "left_pressed", "right_pressed",
-                                      "in_region",  "at_launch",   "ball_save",    "multiplier",
-                                      "extra_ball", "tilted",      "tilt_warnings"};
-  static const char* const kUnitPrefixes[] = {"skill_lane_", "member_", "drop_up_"};
+  static const char* const kUnit[] = {
+      "left_angle",   "right_angle", "left_pressed", "right_pressed", "in_region",     "at_launch",
+      "ball_save",    "multiplier",  "extra_ball",   "tilted",        "tilt_warnings", "lock_lit",
+      "balls_locked", "multiball",   "kickback_lit", "extra_ball_lit"};
+  static const char* const kUnitPrefixes[] = {"skill_lane_", "member_", "drop_up_", "mode_"};
   const std::vector<std::string> names = Environment::state_names(table);
   low.assign(names.size(), -inf);
   high.assign(names.size(), inf);
@@ -85,10 +98,10 @@ void state_bounds(const TableSpec& table, std::vector<double>& low, std::vector<
     const std::string& n = names[i];
     bool unit = std::find(std::begin(kUnit), std::end(kUnit), n) != std::end(kUnit);
     for (const char* prefix : kUnitPrefixes) unit = unit || n.rfind(prefix, 0) == 0;
-    if (unit) {
+    if (unit || ends_with(n, "_present")) {
       low[i] = 0;
       high[i] = 1;
-    } else if (n == "x" || n == "y") {
+    } else if (n == "x" || n == "y" || ends_with(n, "_x") || ends_with(n, "_y")) {
       low[i] = -2;
       high[i] = 2;
     } else if (n == "left_u" || n == "left_v" || n == "right_u" || n == "right_v") {
@@ -127,6 +140,10 @@ void obs_bounds(const TableSpec& table, ObsKind kind, std::vector<double>& low,
     low.push_back(0);
     high.push_back(1);
   }
+  for (int b = 0; b < l.other_balls; ++b) {  // as the first ball's, and present 0/1
+    low.insert(low.end(), {0, 0, -inf, -inf, 0});
+    high.insert(high.end(), {table.width, table.height, inf, inf, 1});
+  }
 }
 
 void write_obs(const ObsLayout& layout, const Observation& o, const World& world, double* out) {
@@ -147,6 +164,24 @@ void write_obs(const ObsLayout& layout, const Observation& o, const World& world
   out[6] = flippers > 1 ? world.flipper_angle(1) : 0.0;
   for (int b = 0; b < layout.composite_bits; ++b) {
     out[kObsFixed + b] = ((o.composite >> b) & 1u) ? 1.0 : 0.0;
+  }
+  if (layout.other_balls == 0) return;
+  std::array<int, kMaxBalls> order{};
+  const int n = world.has_ball() ? Environment::balls_by_urgency(world, order) : 0;
+  double* slot = out + kObsFixed + layout.composite_bits;
+  for (int s = 1; s <= layout.other_balls; ++s, slot += 5) {
+    if (s >= n) {
+      std::fill(slot, slot + 5, 0.0);
+      continue;
+    }
+    const int i = order[static_cast<std::size_t>(s)];
+    const Vec2& p = world.ball_position(i);
+    const Vec2& v = world.ball_velocity(i);
+    slot[0] = p.x();
+    slot[1] = p.y();
+    slot[2] = v.x();
+    slot[3] = v.y();
+    slot[4] = 1.0;
   }
 }
 

@@ -32,6 +32,9 @@ std::shared_ptr<const TableSpec> load_shared_table(const std::string& table);
 //   kPaper (the default): float64, in this order
 //     0 x, 1 y (m)   2 vx, 3 vy (m/s)   4 in_region (0/1)
 //     5 left_flipper, 6 right_flipper (angle, rad)   7.. one 0/1 per composite-task bit
+//     (x, y, vx, vy are the most urgent ball's, Environment::balls_by_urgency); then, on a
+//     table with multiball (Environment::state_balls() > 1), the next balls by urgency, each
+//     ballK_x, ballK_y (m), ballK_vx, ballK_vy (m/s), ballK_present (0/1; all 0 when empty)
 //   kState: Environment's state vector (Environment::state_names), each float converted
 //     exactly to float64.
 enum class ObsKind : std::uint8_t { kPaper = 0, kState = 1 };
@@ -46,7 +49,10 @@ struct ObsLayout {
   int composite_bits = 0;
   int state_size = 0;     // Environment::state_size(table)
   int state_members = 0;  // kState: the index of member_0, the first composite-state entry
-  int size() const { return kind == ObsKind::kState ? state_size : kObsFixed + composite_bits; }
+  int other_balls = 0;    // kPaper: the slots of the balls after the most urgent one
+  int size() const {
+    return kind == ObsKind::kState ? state_size : kObsFixed + composite_bits + 5 * other_balls;
+  }
 };
 ObsLayout obs_layout(const TableSpec& table, ObsKind kind = ObsKind::kPaper);
 std::vector<std::string> obs_names(const TableSpec& table, ObsKind kind = ObsKind::kPaper);

@@ -30,10 +30,10 @@ def states(n, seed=0, table="arcade"):
 
 def test_the_network_is_readable_and_its_outputs_are_the_agents():
     dqn = pinball.agent("dqn", "arcade", hidden=16, layers=3, reward_scale=250)
-    assert dqn.network_sizes == [37, 16, 16, 16, 10]
+    assert dqn.network_sizes == [57, 16, 16, 16, 10]
     weights = dqn.network_weights()
     assert [(w.shape, b.shape) for w, b in weights] == [
-        ((16, 37), (16,)), ((16, 16), (16,)), ((16, 16), (16,)), ((10, 16), (10,))]
+        ((16, 57), (16,)), ((16, 16), (16,)), ((16, 16), (16,)), ((10, 16), (10,))]
     assert all(w.dtype == np.float32 and b.dtype == np.float32 for w, b in weights)
     assert dqn.parameters["hidden"] == 16 and dqn.parameters["reward_scale"] == 250
     x = states(200)
@@ -51,7 +51,7 @@ def test_the_network_is_readable_and_its_outputs_are_the_agents():
     # One row is the batch's row (and the greedy action its argmax).
     assert np.array_equal(dqn.network_outputs(x[7]), out[7])
     assert list(dqn.act_batch(x)) == list(np.argmax(out, axis=1))
-    assert dqn.network_outputs(np.zeros((0, 37))).shape == (0, 10)
+    assert dqn.network_outputs(np.zeros((0, 57))).shape == (0, 10)
 
 
 def test_network_members_need_a_dqn_agent_and_the_state_vector():
@@ -60,7 +60,7 @@ def test_network_members_need_a_dqn_agent_and_the_state_vector():
     with pytest.raises(TypeError, match="network_weights needs a dqn agent"):
         pinball.agent("q", "single").network_weights()
     dqn = pinball.agent("dqn", "arcade", hidden=8)
-    with pytest.raises(ValueError, match=r"obs must have shape \(37,\) or \(n, 37\) for table "
+    with pytest.raises(ValueError, match=r"obs must have shape \(57,\) or \(n, 57\) for table "
                                          r"'arcade', got \(3, 7\)"):
         dqn.network_outputs(np.zeros((3, 7)))
 
@@ -75,7 +75,7 @@ def test_write_dqn_agent_copies_the_weights_bit_for_bit(tmp_path, binary):
     _core.write_dqn_agent("arcade", str(path), ["hidden=24", "layers=1", "reward_scale=7"],
                           layers)
     back = pinball.load_agent(path, "arcade", kind="dqn")
-    assert back.network_sizes == [37, 24, 10]
+    assert back.network_sizes == [57, 24, 10]
     assert back.parameters["save_replay"] == 0 and back.parameters["reward_scale"] == 7
     for (w, b), (w2, b2) in zip(layers, back.network_weights()):
         assert np.array_equal(w.view(np.uint32), w2.view(np.uint32))
@@ -88,8 +88,8 @@ def test_write_dqn_agent_copies_the_weights_bit_for_bit(tmp_path, binary):
 @pytest.mark.parametrize("change, message", [
     (lambda L: L[:2], r"has 3 layers, got 2 \(W, b\) pairs"),
     (lambda L: [(L[0][0][:, :20], L[0][1])] + L[1:],
-     r"layer 0: W must have shape \(16, 37\) \(out, in\) for dqn's network on table 'arcade' "
-     r"\(sizes 37, 16, 16, 10\), got \(16, 20\)"),
+     r"layer 0: W must have shape \(16, 57\) \(out, in\) for dqn's network on table 'arcade' "
+     r"\(sizes 57, 16, 16, 10\), got \(16, 20\)"),
     (lambda L: L[:2] + [(L[2][0], L[2][1][:2])],
      r"layer 2: b must have shape \(10,\) .* got \(2,\)"),
     (lambda L: L[:1] + [(L[1][0][None], L[1][1])] + L[2:],
@@ -116,14 +116,14 @@ def test_torch_export_imports_without_torch_and_says_what_is_missing():
             "assert 'torch' not in sys.modules or sys.modules['torch'] is None\n"
             "print(te.state_size('arcade'))\n"
             "try:\n"
-            "    te.to_torch([37, 8, 10])\n"
+            "    te.to_torch([57, 8, 10])\n"
             "except ImportError as e:\n"
             "    print('ImportError:', e)\n")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=60)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines()[0] == "37"
+    assert out.stdout.splitlines()[0] == "57"
     assert "pinball.torch_export needs PyTorch" in out.stdout
     assert "apt-get install python3-torch" in out.stdout
 

@@ -78,7 +78,7 @@ def test_dqn_torch_trains_briefly_exports_and_the_game_plays_the_file(tmp_path, 
     cli = run_pinball("eval", "--load", str(path), "--table", "arcade", "--balls", "4",
                       "--seed", "3")
     assert means["dqn-torch"] == pytest.approx(cli["mean_score"], abs=0.05)
-    assert pinball_network_sizes(path) == [37, 16, 16, 10]
+    assert pinball_network_sizes(path) == [57, 16, 16, 10]
 
 
 def pinball_network_sizes(path):

@@ -20,6 +20,11 @@ FIXED = ("x", "y", "vx", "vy", "left_u", "left_v", "right_u", "right_v", "left_a
          "right_angle", "left_pressed", "right_pressed", "in_region", "at_launch", "ball_save",
          "multiplier", "extra_ball", "tilt_warnings", "tilted", "ball_time")
 UNIT = FIXED[8:19]  # flags and fractions, [0, 1]
+# After the per-element entries, on a table with multiball the further balls by urgency, then
+# the rules' progress the table has (docs/agents.md, "Several balls"): arcade's.
+BALLS = tuple(f"ball{k}_{e}" for k in (1, 2) for e in ("x", "y", "vx", "vy", "present"))
+PROGRESS = ("mode_0", "mode_1", "mode_2", "mode_3", "mode_time", "lock_lit", "balls_locked",
+            "multiball", "kickback_lit", "extra_ball_lit")
 
 
 def player(table="arcade", seed=1, **kw):
@@ -195,8 +200,10 @@ def test_the_state_vector_names_length_and_dtype():
         lanes = [n for n in rest if n.startswith("skill_lane_")]
         members = [n for n in rest if n.startswith("member_")]
         drops = [n for n in rest if n.startswith("drop_up_")]
-        assert rest == tuple(lanes + members + drops)
-        assert len(members) == len(pinball.make(table).observation_names) - 7  # composite bits
+        more = BALLS + PROGRESS if table == "arcade" else ()
+        assert rest == tuple(lanes + members + drops) + more
+        assert len(members) == sum(n.startswith("composite_")  # composite bits
+                                   for n in pinball.make(table).observation_names)
         obs, _ = env.reset()
         assert obs.dtype == np.float64 and obs.shape == (len(names),)
         assert env.observation_space.shape == obs.shape
@@ -221,8 +228,13 @@ def test_the_state_vector_bounds_hold_over_random_balls():
     t = ix(env, "ball_time")
     assert low[t] == 0 and 1 < high[t] < 1.001
     for i, n in enumerate(names):
-        if n in UNIT or n.startswith(("skill_lane_", "member_", "drop_up_")):
+        if n in UNIT or n in PROGRESS or n.endswith("_present") or n.startswith(
+                ("skill_lane_", "member_", "drop_up_")):
             assert (low[i], high[i]) == (0, 1), n
+        elif n in BALLS and n[-2:] in ("_x", "_y"):
+            assert (low[i], high[i]) == (-2, 2), n
+        elif n in BALLS:
+            assert np.isneginf(low[i]) and np.isposinf(high[i]), n
         else:
             assert n in FIXED[:8] + ("ball_time",), n
     flags = [ix(env, n) for n in ("left_pressed", "right_pressed", "in_region", "at_launch",
@@ -514,3 +526,32 @@ def test_gymnasiums_own_env_checker_accepts_the_new_spaces():
         pytest.skip(f"Gymnasium does not import here: {out.stderr.splitlines()[-1]}")
     assert out.returncode == 0, out.stderr
     assert "checked" in out.stdout
+
+
+def test_multiball_shows_the_further_balls_in_both_layouts():
+    # Cheat plays arcade into multiball on the paper layout; a state-layout env of the same
+    # seed takes the same actions (the same game). Every decision of both carries the further
+    # balls (all 0 in an empty slot), and in the state vector a second ball means multiball.
+    cheat = pinball.agent("cheat", "arcade")
+    paper = pinball.make("arcade", seed=2)
+    state = pinball.make("arcade", seed=2, observation="state")
+    several = 0
+    for _ in range(40):
+        (po, _), (so, _) = paper.reset(), state.reset()
+        done = False
+        while not done:
+            for env, obs in ((paper, po), (state, so)):
+                assert env.observation_space.contains(obs)
+                names = env.observation_names
+                for p in (ix(env, "ball1_present"), ix(env, "ball2_present")):
+                    if obs[p] == 0:
+                        assert not obs[p - 4:p].any(), dict(zip(names, obs))
+            assert po[ix(paper, "ball1_present")] == so[ix(state, "ball1_present")]
+            if so[ix(state, "ball1_present")] == 1:
+                several += 1
+                assert so[ix(state, "multiball")] == 1
+            a = cheat.act(po, paper)
+            po, _, term, trunc, _ = paper.step(a)
+            so, *_ = state.step(a)
+            done = term or trunc
+    assert several > 0

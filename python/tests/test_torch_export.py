@@ -55,11 +55,11 @@ def test_to_torch_of_an_untrained_agent_matches_cpp(arcade_states):
     dqn = pinball.agent("dqn", "arcade")
     model = torch_export.to_torch(dqn)
     assert [type(m) for m in model] == [nn.Linear, nn.ReLU, nn.Linear, nn.ReLU, nn.Linear]
-    assert torch_export.model_sizes(model) == dqn.network_sizes == [37, 128, 128, 10]
+    assert torch_export.model_sizes(model) == dqn.network_sizes == [57, 128, 128, 10]
     for lin, (w, b) in zip(model[::2], dqn.network_weights()):
         assert same_bits(lin.weight.detach().numpy(), w) and same_bits(lin.bias.detach().numpy(), b)
     d = max_diff(dqn, model, arcade_states)
-    print(f"untrained dqn 37-128-128-10: max |C++ - torch| = {d:.3g}")
+    print(f"untrained dqn 57-128-128-10: max |C++ - torch| = {d:.3g}")
     assert d <= TOL
     # Greedy actions agree wherever the best two outputs are not within the tolerance.
     t = torch_outputs(model, arcade_states)
@@ -78,9 +78,9 @@ def test_a_dqn_trained_by_the_cli_matches_torch(arcade_states, tmp_path, binary)
     assert any(not np.array_equal(w, u) for (w, _), (u, _) in
                zip(dqn.network_weights(), untrained.network_weights()))  # it did learn
     for model in (torch_export.to_torch(dqn), torch_export.from_agent_file(path, "arcade")):
-        assert torch_export.model_sizes(model) == [37, 32, 32, 10]
+        assert torch_export.model_sizes(model) == [57, 32, 32, 10]
         d = max_diff(dqn, model, arcade_states)
-        print(f"CLI-trained dqn 37-32-32-10: max |C++ - torch| = {d:.3g}")
+        print(f"CLI-trained dqn 57-32-32-10: max |C++ - torch| = {d:.3g}")
         assert d <= TOL
     scale = dqn.parameters["reward_scale"]
     assert np.array_equal(dqn.q_values(arcade_states),
@@ -90,7 +90,7 @@ def test_a_dqn_trained_by_the_cli_matches_torch(arcade_states, tmp_path, binary)
 def test_an_exported_torch_model_loads_back_bit_for_bit_and_plays(arcade_states, tmp_path,
                                                                    binary):
     torch.manual_seed(5)
-    model = nn.Sequential(nn.Linear(37, 48), nn.ReLU(), nn.Linear(48, 48), nn.ReLU(inplace=True),
+    model = nn.Sequential(nn.Linear(57, 48), nn.ReLU(), nn.Linear(48, 48), nn.ReLU(inplace=True),
                           nn.Linear(48, 48), nn.ReLU(), nn.Linear(48, 10))
     with torch.no_grad():
         for p in model.parameters():
@@ -99,7 +99,7 @@ def test_an_exported_torch_model_loads_back_bit_for_bit_and_plays(arcade_states,
     assert torch_export.export(model, "arcade", path, reward_scale=500) == str(path)
 
     dqn = pinball.load_agent(path, "arcade", kind="dqn")
-    assert dqn.network_sizes == [37, 48, 48, 48, 10]
+    assert dqn.network_sizes == [57, 48, 48, 48, 10]
     assert dqn.action_set == "player" and dqn.observation_layout == "state"
     params = dqn.parameters
     assert (params["hidden"], params["layers"], params["actions"]) == (48, 3, 1)
@@ -110,7 +110,7 @@ def test_an_exported_torch_model_loads_back_bit_for_bit_and_plays(arcade_states,
     for (k, v), (k2, v2) in zip(model.state_dict().items(), back.state_dict().items()):
         assert k == k2 and torch.equal(v, v2)
     d = max_diff(dqn, model, arcade_states)
-    print(f"exported torch 37-48-48-48-10: max |C++ - torch| = {d:.3g}")
+    print(f"exported torch 57-48-48-48-10: max |C++ - torch| = {d:.3g}")
     assert d <= TOL
     assert np.allclose(dqn.q_values(arcade_states), torch_outputs(model, arcade_states) * 500,
                        rtol=0, atol=TOL * 500)
@@ -142,7 +142,7 @@ def test_the_paper_action_set_and_a_single_hidden_layer(tmp_path):
 
 
 def test_a_linear_without_bias_exports_zero_biases(tmp_path):
-    model = nn.Sequential(nn.Linear(37, 8, bias=False), nn.ReLU(), nn.Linear(8, 10))
+    model = nn.Sequential(nn.Linear(57, 8, bias=False), nn.ReLU(), nn.Linear(8, 10))
     dqn = pinball.load_agent(torch_export.export(model, "arcade", tmp_path / "nb.agent"),
                              "arcade")
     assert not dqn.network_weights()[0][1].any()
@@ -154,28 +154,28 @@ def seq(*mods):
 
 @pytest.mark.parametrize("make_model, params, message", [
     (lambda: seq(nn.Linear(20, 64), nn.ReLU(), nn.Linear(64, 10)), {},
-     r"model\[0\].in_features is 20, but the state vector of table 'arcade' has 37 entries"),
-    (lambda: seq(nn.Linear(37, 64), nn.ReLU(), nn.Linear(64, 4)), {},
+     r"model\[0\].in_features is 20, but the state vector of table 'arcade' has 57 entries"),
+    (lambda: seq(nn.Linear(57, 64), nn.ReLU(), nn.Linear(64, 4)), {},
      r"the last Linear has out_features 4, but dqn with the player action set has 10 actions"),
-    (lambda: seq(nn.Linear(37, 64), nn.ReLU(), nn.Linear(64, 10)), {"actions": 0},
+    (lambda: seq(nn.Linear(57, 64), nn.ReLU(), nn.Linear(64, 10)), {"actions": 0},
      r"out_features 10, but dqn with the paper action set has 2 actions .*actions=1"),
-    (lambda: seq(nn.Linear(37, 64), nn.Tanh(), nn.Linear(64, 10)), {},
+    (lambda: seq(nn.Linear(57, 64), nn.Tanh(), nn.Linear(64, 10)), {},
      r"model\[1\] is Tanh, not ReLU: dqn's network is Linear, ReLU, Linear, \.\.\."),
-    (lambda: seq(nn.Linear(37, 64), nn.Linear(64, 10)), {},
+    (lambda: seq(nn.Linear(57, 64), nn.Linear(64, 10)), {},
      r"model\[1\] is Linear right after model\[0\] \(Linear\)"),
-    (lambda: seq(nn.Linear(37, 64), nn.ReLU(), nn.Linear(64, 10), nn.ReLU()), {},
+    (lambda: seq(nn.Linear(57, 64), nn.ReLU(), nn.Linear(64, 10), nn.ReLU()), {},
      r"model\[3\] \(ReLU\) is last: the output layer must be a Linear"),
-    (lambda: seq(nn.ReLU(), nn.Linear(37, 10)), {}, r"model\[0\] is ReLU where a Linear must be"),
-    (lambda: seq(nn.Linear(37, 64), nn.ReLU(), nn.Linear(32, 10)), {},
+    (lambda: seq(nn.ReLU(), nn.Linear(57, 10)), {}, r"model\[0\] is ReLU where a Linear must be"),
+    (lambda: seq(nn.Linear(57, 64), nn.ReLU(), nn.Linear(32, 10)), {},
      r"model\[2\].in_features is 32, but the layer before gives 64"),
-    (lambda: seq(nn.Linear(37, 64), nn.ReLU(), nn.Linear(64, 32), nn.ReLU(), nn.Linear(32, 10)),
+    (lambda: seq(nn.Linear(57, 64), nn.ReLU(), nn.Linear(64, 32), nn.ReLU(), nn.Linear(32, 10)),
      {}, r"dqn's hidden layers are all one width .* the model's are \[64, 32\]"),
-    (lambda: seq(nn.Linear(37, 10)), {}, r"1 to 4 hidden layers .* the model has 0"),
-    (lambda: torch_export.to_torch([37] + [16] * 5 + [10]), {},
+    (lambda: seq(nn.Linear(57, 10)), {}, r"1 to 4 hidden layers .* the model has 0"),
+    (lambda: torch_export.to_torch([57] + [16] * 5 + [10]), {},
      r"1 to 4 hidden layers .* the model has 5"),
-    (lambda: torch_export.to_torch([37, 4, 10]), {},
+    (lambda: torch_export.to_torch([57, 4, 10]), {},
      r"hidden width .* 8 to 1024; the model's is 4"),
-    (lambda: torch_export.to_torch([37, 16, 10]), {"hidden": 32},
+    (lambda: torch_export.to_torch([57, 16, 10]), {"hidden": 32},
      r"hidden=32 was given, but the model has hidden 16"),
     (lambda: seq(), {}, r"empty Sequential"),
 ])
@@ -188,7 +188,7 @@ def test_models_of_another_form_are_refused(tmp_path, make_model, params, messag
 
 def test_a_model_that_is_not_a_sequential_is_a_type_error(tmp_path):
     with pytest.raises(TypeError, match="must be a torch.nn.Sequential"):
-        torch_export.export(nn.Linear(37, 10), "arcade", tmp_path / "x.agent")
+        torch_export.export(nn.Linear(57, 10), "arcade", tmp_path / "x.agent")
     with pytest.raises(TypeError, match="a dqn agent or a list of layer sizes"):
         torch_export.to_torch(pinball)
 

@@ -82,16 +82,21 @@ CheatAgent::Outcome CheatAgent::strike_outcome(std::uint32_t composite) {
 bool CheatAgent::ball_lost_if_waiting() {
   // Follow the ball without flipping, decision point by decision point: it is lost if it
   // drains before any later decision point offers a strike.
+  // In multiball a ball is lost too when it drains while others play on (the world holds one
+  // ball fewer: balls are only added by the rules, never by a ball leaving).
   probe_.restore(now_);
   const Rect& region = model_.table().control;
+  const World& w = probe_.world();
   clock_.decided();  // now is a decision point
   for (int decisions = 0; decisions < 8;) {
+    const int balls = w.ball_count();
     probe_.step();
     clock_.ticked();
-    if (!probe_.ball_in_play()) return true;
-    const Vec2 p = probe_.world().ball_position();
-    if (!clock_.due(region.contains(p))) {
-      if (p.y() > region.y1) return false;  // up the table again: not lost
+    if (!probe_.ball_in_play() || w.ball_count() < balls) return true;
+    if (!clock_.due(Environment::in_control_region(probe_))) {
+      bool up = true;  // every ball up the table again: not lost
+      for (int i = 0; i < w.ball_count(); ++i) up = up && w.ball_position(i).y() > region.y1;
+      if (up) return false;
       continue;
     }
     probe_.save(later_);

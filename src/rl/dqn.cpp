@@ -285,6 +285,15 @@ void DqnAgent::load_state(BinaryReader& r) {
   const std::uint8_t form = r.u8();
   if (form > 1) r.fail("unknown dqn payload form " + std::to_string(form));
   Mlp net = Mlp::load(r);
+  if (!net.sizes().empty() && net.sizes().front() != dim_) {
+    // A sound file of an older state vector of this table (its rules' entries grew): a clear
+    // word, not "damaged".
+    throw UserError(r.name() + ": the dqn network takes a state vector of " +
+                    std::to_string(net.sizes().front()) + " entries, but table '" + table_.name +
+                    "' has " + std::to_string(dim_) +
+                    " (Environment::state_names; the state vector changed since it was trained): "
+                    "train the agent again");
+  }
   if (net.sizes() != net_.sizes()) r.fail("network sizes do not match the parameters");
   if (form == 0) {
     // A small file: the network to play with; learning from it starts with an empty replay.

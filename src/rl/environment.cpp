@@ -45,14 +45,65 @@ bool Environment::has_plunger(const TableSpec& table) {
 
 bool Environment::in_control_region(const Game& game) {
   const World& w = game.world();
-  return w.ball_in_play() && game.table().control.contains(w.ball_position());
+  if (!w.ball_in_play()) return false;
+  for (int i = 0; i < w.ball_count(); ++i) {
+    if (game.table().control.contains(w.ball_position(i))) return true;
+  }
+  return false;
 }
+
+double Environment::ball_urgency(const World& w, int ball) {
+  const TableSpec& t = w.table();
+  const Vec2& p = w.ball_position(ball);
+  const double vy = w.ball_velocity(ball).y();
+  // y(s) = p.y + vy s - g s^2 / 2 reaches drain_y at the larger root (the ball falls, then).
+  const double drop = std::max(0.0, p.y() - t.drain_y);
+  double time = 0;
+  if (t.gravity > 0) {
+    time = (vy + std::sqrt(vy * vy + 2 * t.gravity * drop)) / t.gravity;
+  } else {
+    time = vy < 0 ? drop / -vy : kLaneUrgency / 2;  // a flat table: at its speed, or never
+  }
+  if (w.ball_held(ball)) return kHeldUrgency + time;
+  const bool lane =
+      std::abs(p.x() - t.launcher.position.x()) < 2 * t.ball_radius && p.y() < 0.75 * t.height;
+  return lane ? kLaneUrgency + time : time;
+}
+
+int Environment::balls_by_urgency(const World& w, std::array<int, kMaxBalls>& order) {
+  const int n = std::min(w.ball_count(), kMaxBalls);
+  std::array<double, kMaxBalls> key{};
+  for (int i = 0; i < n; ++i) {
+    order[static_cast<std::size_t>(i)] = i;
+    if (n > 1) key[static_cast<std::size_t>(i)] = ball_urgency(w, i);
+  }
+  std::stable_sort(order.begin(), order.begin() + n, [&key](int a, int b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  });
+  return n;
+}
+
+int Environment::state_balls(const TableSpec& t) {
+  return t.rules.lock.empty() ? 1 : std::clamp(t.rules.multiball_balls, 1, kMaxBalls);
+}
+
+namespace {
+// The most urgent ball (0 without several balls), or -1 without a ball on the table.
+int most_urgent(const World& w) {
+  if (!w.has_ball()) return -1;
+  if (w.ball_count() == 1) return 0;
+  std::array<int, kMaxBalls> order{};
+  Environment::balls_by_urgency(w, order);
+  return order[0];
+}
+}  // namespace
 
 Observation Environment::observe(const Game& game, bool state_vector, bool launch) {
   Observation o;
   const World& w = game.world();
-  o.position = w.ball_position();
-  o.velocity = w.ball_velocity();
+  const int first = std::max(0, most_urgent(w));
+  o.position = w.ball_position(first);
+  o.velocity = w.ball_velocity(first);
   o.composite = game.composite_state();
   o.in_region = in_control_region(game);
   o.launch = launch;
@@ -66,12 +117,78 @@ Observation Environment::observe(const Game& game, bool state_vector, bool launc
 
 namespace {
 constexpr int kStateFixed = state_index::kFixed;  // the entries before the per-rollover ones
+constexpr int kBallEntries = 5;                   // x, y, vx, vy, present of each further ball
+
+// The rules' progress entries the table has (state_size), in their order.
+std::vector<std::string> progress_names(const TableSpec& t) {
+  std::vector<std::string> n;
+  for (std::size_t m = 0; m < t.modes.size(); ++m) n.push_back("mode_" + std::to_string(m));
+  if (!t.modes.empty()) n.push_back("mode_time");
+  if (!t.rules.lock.empty()) {
+    n.push_back("lock_lit");
+    if (t.rules.locks > 0) n.push_back("balls_locked");
+    n.push_back("multiball");
+  }
+  if (!t.rules.kickback.empty()) n.push_back("kickback_lit");
+  if (t.rules.extra_ball_modes > 0) n.push_back("extra_ball_lit");
+  return n;
 }
+
+int write_progress(const Game& game, float* out) {
+  const TableSpec& t = game.table();
+  const RulesSpec& r = t.rules;
+  int k = 0;
+  for (std::size_t m = 0; m < t.modes.size(); ++m) {
+    out[k++] = game.mode() == static_cast<int>(m) ? 1.f : 0.f;
+  }
+  if (!t.modes.empty()) {
+    const int m = game.mode();
+    const double span = m >= 0 ? t.modes[static_cast<std::size_t>(m)].time : 0;
+    out[k++] =
+        span > 0 ? static_cast<float>(std::clamp(game.mode_time_left() / span, 0.0, 1.0)) : 0.f;
+  }
+  if (!r.lock.empty()) {
+    out[k++] = game.lock_lit() ? 1.f : 0.f;
+    if (r.locks > 0) {
+      out[k++] = static_cast<float>(game.balls_locked()) / static_cast<float>(r.locks);
+    }
+    out[k++] = game.multiball() ? 1.f : 0.f;
+  }
+  if (!r.kickback.empty()) out[k++] = game.kickback_lit() ? 1.f : 0.f;
+  if (r.extra_ball_modes > 0) out[k++] = game.extra_ball_lit() ? 1.f : 0.f;
+  return k;
+}
+
+// The balls after the most urgent one, by urgency, in the state_balls() - 1 slots.
+int write_other_balls(const World& w, float* out) {
+  const TableSpec& t = w.table();
+  const int slots = Environment::state_balls(t) - 1;
+  std::array<int, kMaxBalls> order{};
+  const int n = w.has_ball() ? Environment::balls_by_urgency(w, order) : 0;
+  int k = 0;
+  for (int s = 1; s <= slots; ++s) {
+    if (s >= n) {
+      for (int e = 0; e < kBallEntries; ++e) out[k++] = 0.f;
+      continue;
+    }
+    const int i = order[static_cast<std::size_t>(s)];
+    const Vec2& p = w.ball_position(i);
+    const Vec2& v = w.ball_velocity(i);
+    out[k++] = static_cast<float>(2 * p.x() / t.width - 1);
+    out[k++] = static_cast<float>(2 * p.y() / t.height - 1);
+    out[k++] = static_cast<float>(v.x() / 4);
+    out[k++] = static_cast<float>(v.y() / 4);
+    out[k++] = 1.f;
+  }
+  return k;
+}
+}  // namespace
 
 int Environment::state_size(const TableSpec& t) {
   const int members = composite_members(t);
   return kStateFixed + static_cast<int>(t.rollovers.size()) + members +
-         static_cast<int>(t.drop_targets.size());
+         static_cast<int>(t.drop_targets.size()) + (state_balls(t) - 1) * kBallEntries +
+         static_cast<int>(progress_names(t).size());
 }
 
 std::vector<std::string> Environment::state_names(const TableSpec& t) {
@@ -86,15 +203,21 @@ std::vector<std::string> Environment::state_names(const TableSpec& t) {
   for (int i = 0; i < members; ++i) n.push_back("member_" + std::to_string(i));
   for (std::size_t i = 0; i < t.drop_targets.size(); ++i)
     n.push_back("drop_up_" + std::to_string(i));
+  for (int b = 1; b < state_balls(t); ++b) {
+    const std::string ball = "ball" + std::to_string(b) + "_";
+    for (const char* e : {"x", "y", "vx", "vy", "present"}) n.push_back(ball + e);
+  }
+  for (std::string& p : progress_names(t)) n.push_back(std::move(p));
   return n;
 }
 
 void Environment::write_state(const Game& game, bool launch, float* out) {
   const TableSpec& t = game.table();
   const World& w = game.world();
-  const bool ball = w.has_ball();
-  const Vec2 p = ball ? w.ball_position() : t.launcher.position;
-  const Vec2 v = ball ? w.ball_velocity() : Vec2(0, 0);
+  const int first = most_urgent(w);
+  const bool ball = first >= 0;
+  const Vec2 p = ball ? w.ball_position(first) : t.launcher.position;
+  const Vec2 v = ball ? w.ball_velocity(first) : Vec2(0, 0);
   int k = 0;
   out[k++] = static_cast<float>(2 * p.x() / t.width - 1);
   out[k++] = static_cast<float>(2 * p.y() / t.height - 1);
@@ -139,6 +262,8 @@ void Environment::write_state(const Game& game, bool launch, float* out) {
     for (int b = 0; b < game.group_size(g); ++b) out[k++] = (prog >> b) & 1u ? 1.f : 0.f;
   }
   for (int i = 0; i < w.drop_target_count(); ++i) out[k++] = w.drop_target_up(i) ? 1.f : 0.f;
+  k += write_other_balls(w, out + k);
+  k += write_progress(game, out + k);
   if (k != state_size(t)) {  // always on: the callers' buffers are state_size() long
     check_failed(
         __FILE__, __LINE__,

@@ -4,6 +4,7 @@
 // Environment and the front end's AgentController, as agents and the Python module use them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../test_tables.hpp"
@@ -203,10 +204,14 @@ TEST(PlayerActions, StateVectorFollowsTheRules) {
   Game g(t, 3, 1);
   std::vector<float> st(static_cast<std::size_t>(Environment::state_size(t)));
   const auto names = Environment::state_names(t);
-  const std::size_t first_drop = names.size() - t.drop_targets.size();
+  const std::size_t first_drop =
+      static_cast<std::size_t>(std::find(names.begin(), names.end(), "drop_up_0") - names.begin());
+  ASSERT_LT(first_drop, names.size());
   g.launch();
   Environment::write_state(g, false, st.data());
-  for (std::size_t i = first_drop; i < names.size(); ++i) EXPECT_EQ(st[i], 1.f) << names[i];
+  for (std::size_t i = first_drop; i < first_drop + t.drop_targets.size(); ++i) {
+    EXPECT_EQ(st[i], 1.f) << names[i];
+  }
   EXPECT_GT(st[state_index::kBallSave], 0.99f);  // the ball saver has (almost) all its time
   g.world().set_drop_target(0, false);
   Environment::write_state(g, false, st.data());

@@ -74,6 +74,7 @@ class BinaryReader {
   }
   std::size_t remaining() const { return size_ - pos_; }
   std::size_t position() const { return pos_; }
+  const std::string& name() const { return what_; }  // what is read (a file's path), for messages
   [[noreturn]] void fail(const std::string& why) const {
     throw UserError(what_ + ": " + why + " at byte " + std::to_string(pos_) +
                     " (the file is damaged or truncated)");

@@ -12,7 +12,8 @@
 //     Game::advances_bonus: one not yet struck, and in an ordered group the next in the
 //     order; or a scoring one in no group; with composite_state = 0, any scoring one), flip;
 //  3. if waiting would lose the ball (it drains, or is out of the flippers' reach, by the
-//     next decision point), flip to save it;
+//     next decision point), flip to save it; in multiball, if any ball would drain so (the
+//     snapshot and the model hold every ball: it plays the most urgent one);
 //  4. otherwise wait for a better moment.
 #include "pinball/game/game.hpp"
 #include "pinball/rl/learner.hpp"

@@ -163,7 +163,8 @@ class Environment {
   static void apply_action(Game& game, ActionSet set, int action);
   // The plunge strength of action `a` at a launch decision (ActionSet).
   static double launch_strength(int action);
-  // What an agent sees of the live game now (shared with the front end's agents); with
+  // What an agent sees of the live game now (shared with the front end's agents): position
+  // and velocity are the most urgent ball's (balls_by_urgency); with
   // `state_vector`, Observation::state is filled too.
   // `launch`: the observation is of a launch decision.
   static Observation observe(const Game& game, bool state_vector = false, bool launch = false);
@@ -176,11 +177,34 @@ class Environment {
   // tilted, the ball's time), then one entry per rollover (1 if it is the lit skill-shot lane),
   // one per bonus-group member (composite_state()'s bits: lanes lit, targets down) and one per
   // drop target (1 standing). Its length is fixed by the table.
+  // On a table with multiball (a [rules].lock: state_balls() > 1), the ball entries above are
+  // the most urgent ball's, and after the drop targets come the next state_balls() - 1 balls by
+  // urgency, each (x, y, vx, vy as the first ball's, present 0/1; all 0 for an empty slot).
+  // Then the rules' progress, one entry for each rule the table has: a one-hot of the mode
+  // running over the table's modes and its time left (of the mode's time); the lock lit, the
+  // balls locked (of locks) and multiball on; the kickback lit; the extra ball lit. A table
+  // with none of these (the paper's) has the vector above, unchanged.
   static int state_size(const TableSpec& table);
   static std::vector<std::string> state_names(const TableSpec& table);
   static void write_state(const Game& game, bool launch, float* out);
+
+  // Several balls (docs/agents.md, "Several balls"). The urgency of ball `ball` of the world
+  // (smaller: more urgent): the seconds before its centre would fall to the drain line under
+  // the table's slope alone, from its position and velocity (walls and flippers left out); a
+  // ball in the shooter lane (within two radii of the launcher's x, below three quarters of
+  // the table's height) ranks after every ball on the playfield (kLaneUrgency plus its time),
+  // and a ball a saucer holds after those (kHeldUrgency).
+  static constexpr double kLaneUrgency = 1e6, kHeldUrgency = 2e6;
+  static double ball_urgency(const World& world, int ball);
+  // The balls on the table, most urgent first (ties: the lower index first); returns how many
+  // (World::ball_count()). With one ball: {0}.
+  static int balls_by_urgency(const World& world, std::array<int, kMaxBalls>& order);
+  // The balls the state vector holds: [rules].multiball_balls on a table with a lock (the only
+  // way to multiball), else 1.
+  static int state_balls(const TableSpec& table);
   // The decision clock's period on `table` (DecisionClock, decision_clock.hpp: the one rule).
   static int ticks_per_decision(const TableSpec& table) { return DecisionClock::period_of(table); }
+  // Whether a ball in play is in the table's control region (any of them, in multiball).
   static bool in_control_region(const Game& game);
 
  private:
