@@ -41,7 +41,7 @@ target_compile_definitions(physics_test PRIVATE
 # The physics tests reach inside a World through src/physics/scene.hpp (WorldTesting).
 target_include_directories(physics_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp
-             game/progress_test.cpp
+             game/progress_test.cpp game/comet_test.cpp
              game/replay_test.cpp game/lamps_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
 pinball_test(rl_test rl/environment_test.cpp rl/player_actions_test.cpp rl/dqn_test.cpp rl/planner_test.cpp rl/learning_test.cpp rl/snapshot_test.cpp

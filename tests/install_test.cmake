@@ -16,8 +16,8 @@ if(NOT rc EQUAL 0)
 endif()
 set(tables "${PINBALL_INSTALL_TABLES_DIR}")
 set(share "${CMAKE_INSTALL_DATAROOTDIR}")
-set(wanted ${CMAKE_INSTALL_BINDIR}/${PINBALL_EXE_NAME} ${tables}/arcade.toml ${tables}/single.toml
-           ${tables}/composite.toml ${tables}/agents/arcade-dqn.agent
+set(wanted ${CMAKE_INSTALL_BINDIR}/${PINBALL_EXE_NAME} ${tables}/arcade.toml ${tables}/comet.toml
+           ${tables}/single.toml ${tables}/composite.toml ${tables}/agents/arcade-dqn.agent
            ${share}/applications/${PINBALL_APP_ID}.desktop
            ${share}/icons/hicolor/scalable/apps/${PINBALL_APP_ID}.svg
            ${share}/metainfo/${PINBALL_APP_ID}.metainfo.xml ${CMAKE_INSTALL_DOCDIR}/copyright)
@@ -63,6 +63,7 @@ expect_run("(${PREFIX}/${tables}/arcade.toml)" "${bin}" eval --agent flail
            --table arcade --balls 20 --seed 1)
 expect_run("mean score per ball" "${bin}" eval --agent cheat --table single --balls 20 --seed 1)
 expect_run("arcade" "${bin}" check-table arcade)
+expect_run("table 'comet'" "${bin}" check-table --strict comet)
 expect_run("composite" "${bin}" check-table "${PREFIX}/${tables}/composite.toml")
 # The shipped agent files are found beside the tables.
 expect_run("agents/arcade-dqn.agent" "${bin}" eval --agent dqn --table arcade --balls 2 --seed 1)

@@ -104,7 +104,7 @@ def test_pip_install_into_a_venv_and_import_from_root(tmp_path):
         assert str(here).startswith(sys.prefix), (here, sys.prefix)
         assert (here / "_core.pyi").exists() and (here / "py.typed").exists()
         assert pathlib.Path(pinball._core.tables_dir()) == here / "tables"
-        assert sorted(pinball.shipped_tables()) == ["arcade", "composite", "single"]
+        assert sorted(pinball.shipped_tables()) == ["arcade", "comet", "composite", "single"]
         assert (here / "tables" / "agents" / "arcade-dqn.agent").exists()
         env = pinball.make("arcade", seed=1, actions="player")
         obs, info = env.reset()

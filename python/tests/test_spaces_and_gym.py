@@ -93,7 +93,7 @@ def test_with_gymnasium_installed_pinball_registers_ids_and_uses_its_spaces(tmp_
     code = textwrap.dedent('''
         import gymnasium, pinball
         assert set(gymnasium.registry) == set(pinball.ENV_IDS) == {
-            f"pinball/{t}{a}-v0" for t in ("Single", "Composite", "Arcade")
+            f"pinball/{t}{a}-v0" for t in ("Single", "Composite", "Arcade", "Comet")
             for a in ("", "-player")}
         assert gymnasium.registry["pinball/Arcade-player-v0"].kwargs == {
             "table": "arcade", "actions": "player"}

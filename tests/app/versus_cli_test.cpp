@@ -43,7 +43,7 @@ TEST(TableNames, AMistypedTableNameGetsADidYouMean) {
     const auto r = run(std::string(cmd));
     EXPECT_EQ(r.code, 2) << cmd << "\n" << r.out;
     EXPECT_NE(r.out.find("did you mean "), std::string::npos) << cmd << "\n" << r.out;
-    EXPECT_NE(r.out.find("arcade, composite, single"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("arcade, comet, composite, single"), std::string::npos) << r.out;
   }
   const auto r = run("eval --balls 1 --table composit");
   EXPECT_NE(r.out.find("no table 'composit'"), std::string::npos) << r.out;

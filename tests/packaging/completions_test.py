@@ -85,7 +85,7 @@ def main():
     for c in commands:
         if not per[c]:
             fail(f"no options read from {a.bin} {c} --help")
-    if not {"single", "composite", "arcade"} <= set(tables):
+    if not {"single", "composite", "arcade", "comet"} <= set(tables):
         fail(f"the shipped tables are not all in {a.tables}: {tables}")
     bash = pathlib.Path(a.bash).read_text()
     zsh = pathlib.Path(a.zsh).read_text()
