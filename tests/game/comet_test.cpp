@@ -59,18 +59,32 @@ TEST(CometTable, ItIsShippedAndLoadsWithoutWarnings) {
   EXPECT_EQ(comet().rules.multiball_balls, 2);
 }
 
-TEST(CometTable, AFullPlungeRunsRoundTheArcAndDownTheLeftOrbitPastTheSpinner) {
-  // The agents' fixed launcher (strength 1): the spinner first, then the left orbit, so the
-  // full plunge is never a skill shot.
-  int down_left = 0;
+TEST(CometTable, AFullPlungeRunsRoundTheArcAndDownTheLeftOrbitSoTheLitLeftOrbitIsASkillShot) {
+  // The agents' fixed launcher (strength 1): round the arc and down the left orbit, its rollover
+  // before the spinner, so a full plunge makes the skill shot when the left orbit is lit (the
+  // flipper buttons move the light there while the ball waits) and not when the right one is.
+  int down_left = 0, made_left = 0, made_right = 0;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    Game g(comet(), 300 + seed, 1);
-    g.launch(1.0);
-    const std::vector<int> met = rollovers_met(g, 4000);
-    down_left +=
-        met.size() >= 2 && met[0] == rollover("spinner") && met[1] == rollover("orbit left");
+    for (int aim = 0; aim < 2; ++aim) {
+      Game g(comet(), 300 + seed, 1);
+      const int want = rollover(aim == 0 ? "orbit left" : "orbit right");
+      if (g.skill_lane() != want) {
+        g.press(aim, true);
+        g.press(aim, false);
+      }
+      EXPECT_EQ(g.skill_lane(), want);
+      g.launch(1.0);
+      std::vector<EventKind> kinds;
+      const std::vector<int> met = rollovers_met(g, 4000, &kinds);
+      const bool left =
+          met.size() >= 2 && met[0] == rollover("orbit left") && met[1] == rollover("spinner");
+      down_left += left;
+      (aim == 0 ? made_left : made_right) += has(kinds, EventKind::kSkillShot);
+    }
   }
-  EXPECT_GE(down_left, 18);
+  EXPECT_GE(down_left, 36);
+  EXPECT_GE(made_left, 18);
+  EXPECT_EQ(made_right, 0);
 }
 
 TEST(CometTable, TheSkillShotIsASoftPlungeIntoTheLitRightOrbit) {
@@ -105,8 +119,9 @@ TEST(CometTable, TheSkillShotIsASoftPlungeIntoTheLitRightOrbit) {
 }
 
 TEST(CometTable, AnOrbitShotGoesRoundTheTopAndComesBackToTheFlippers) {
-  // A ball sent up the left orbit's mouth, as the right flipper sends it: past the spinner,
-  // round the arc, down the right orbit, and off its foot back down to the flippers.
+  // A ball sent up the left orbit's mouth, as the right flipper sends it: past the spinner and
+  // the orbit's rollover, round the arc, down the right orbit, and off its foot back down to the
+  // flippers.
   for (int k = 0; k < 5; ++k) {
     SCOPED_TRACE(k);
     Game g(comet(), 40 + static_cast<std::uint64_t>(k), 1);
@@ -124,8 +139,8 @@ TEST(CometTable, AnOrbitShotGoesRoundTheTopAndComesBackToTheFlippers) {
       back = round && comet().control.contains(g.world().ball_position());
     }
     ASSERT_GE(met.size(), 3u);
-    EXPECT_EQ(met[0], rollover("orbit left"));
-    EXPECT_EQ(met[1], rollover("spinner"));
+    EXPECT_EQ(met[0], rollover("spinner"));
+    EXPECT_EQ(met[1], rollover("orbit left"));
     EXPECT_EQ(met[2], rollover("orbit right"));
     EXPECT_TRUE(back) << "the ball did not come back to the flippers after the orbit";
   }
