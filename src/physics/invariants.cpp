@@ -196,7 +196,16 @@ void InvariantChecker::note_point(const PathPoint& pt, std::optional<std::string
     lasts_.resize(i + 1);
     have_.resize(i + 1, false);
   }
-  if (!bad && have_[i] && !pt.start) bad = check_piece(lasts_[i], pt);
+  if (!bad && have_[i] && !pt.start) {
+    // The piece from the ball's last point was made with the flippers as they stand now
+    // (angles_, the angles of the latest point of any ball), not as they stood at that point:
+    // with several balls, a flipper may have turned since while this ball stood, and that turn
+    // was checked against it where it stood (piece_through_balls). With one ball the two are
+    // the same.
+    PathPoint from = lasts_[i];
+    from.angle = angles_;
+    bad = check_piece(from, pt);
+  }
   if (!bad && lasts_.size() > 1) bad = piece_through_balls(pt.ball, have_[i] ? lasts_[i] : pt, pt);
   lasts_[i] = pt;
   have_[i] = true;

@@ -472,6 +472,71 @@ TEST(Multiball, ASnapshotHoldsEveryBallAndARestoredRunContinuesBitForBit) {
   EXPECT_NE(d.state_hash(), hash);
 }
 
+// The soak's "flipper through a second ball" reports on the hostile tables (docs/reliability.md,
+// "Multiball on the hostile tables"), made minimal: the left flipper is released while ball 1
+// stands just above it (the release sweeps away from it: no touch, so ball 1's last logged
+// point still has the flipper up), and in the next step ball 1 moves fast into the room the
+// flipper left. The checker took that move as made with the flipper up, where the ball would
+// have gone through it; the World made it with the flipper down, clear of it.
+struct ReleasedUnderABall {
+  TableSpec t = load_table(shipped("single"));
+  const FlipperSpec& f = t.flippers[kLeft];
+  const double r = t.ball_radius;
+  World w{t, 21};
+  Vec2 ball1;
+  ReleasedUnderABall() {
+    w.set_flipper(kLeft, true);  // no ball in play: it stands up at once
+    const Vec2 axis(std::cos(f.up_angle), std::sin(f.up_angle));
+    const Vec2 n(-axis.y(), axis.x());  // out of the up flipper's upper side
+    const Vec2 q = f.pivot + axis * (0.6 * f.length) + n * (r + 0.02);
+    const double d =
+        flipper_distance(q, f.pivot, f.length, f.base_radius, f.tip_radius, f.up_angle, nullptr);
+    ball1 = q - n * (d - (r + 1e-3));  // 1 mm above the up flipper
+    w.place_ball(Vec2(0.1, 0.6), Vec2(0, 0));
+    w.add_ball_at(ball1, -n * 9.0);  // 9 mm a step into where the up flipper stands
+  }
+  double from_up_flipper(const Vec2& p) const {
+    return flipper_distance(p, f.pivot, f.length, f.base_radius, f.tip_radius, f.up_angle, nullptr);
+  }
+};
+
+TEST(Multiball, ABallMovingIntoTheRoomAReleasedFlipperLeftIsNoViolation) {
+  ReleasedUnderABall s;
+  InvariantChecker c(s.w);
+  s.w.set_flipper(kLeft, false);
+  const auto released = c.check();
+  ASSERT_FALSE(released) << *released;
+  ASSERT_EQ(s.w.flipper_angle(kLeft), s.f.rest_angle);
+  EXPECT_EQ(s.w.ball_position(1), s.ball1);  // the release never touched it
+  s.w.step();
+  // Ball 1 now lies deep in where the flipper stood up (the old report: more than half a radius
+  // into it), and the move is legal: the flipper was down when it was made.
+  EXPECT_LT(s.from_up_flipper(s.w.ball_position(1)), 0.5 * s.r);
+  const auto stepped = c.check();
+  EXPECT_FALSE(stepped) << *stepped;
+  EXPECT_TRUE(run_checked(s.w, c, 500));
+}
+
+TEST(Multiball, TheCheckerSeesAPathThroughAFlipperThatTurnedWhileTheBallStood) {
+  // The negative control of the test above: after the release, ball 1 is moved by hand (a
+  // restore logs no path) to below the flipper at rest and stepped: its path from where it
+  // stood, above the flipper, goes through the flipper as it stands now, and the checker says so.
+  ReleasedUnderABall s;
+  InvariantChecker c(s.w);
+  s.w.set_flipper(kLeft, false);
+  const auto released = c.check();
+  ASSERT_FALSE(released) << *released;
+  World::State st = s.w.snapshot();
+  const Vec2 axis(std::cos(s.f.rest_angle), std::sin(s.f.rest_angle));
+  st.others[0].p = s.f.pivot + axis * (0.6 * s.f.length) - Vec2(-axis.y(), axis.x()) * (2 * s.r);
+  st.others[0].v = Vec2(0, 0);
+  s.w.restore(st);
+  s.w.step();
+  const auto bad = c.check();
+  ASSERT_TRUE(bad);
+  EXPECT_NE(bad->find("went through the left flipper"), std::string::npos) << *bad;
+}
+
 TEST(Multiball, TheCheckerSeesTwoBallsOverlapping) {
   // The negative control: a state with the two balls 1 mm inside each other (made by hand;
   // the World never makes one) is reported.
