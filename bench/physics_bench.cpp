@@ -18,19 +18,27 @@ TableSpec table(const char* name) {
   return load_table(std::string(PINBALL_TABLES_DIR) + "/" + name + ".toml");
 }
 
-// One fixed step of a ball in play (relaunched when it drains), flippers at rest.
+// One fixed step of a ball in play (relaunched when it drains), flippers at rest. On a table
+// with a saucer (the arcade) a ball it holds is kicked out at once, so that every step is of a
+// moving ball (held, it would wait out the ball's time limit in steps that do nothing).
 void BM_PhysicsStep(benchmark::State& state, const char* name) {
   const TableSpec t = table(name);
+  const bool saucers = !t.saucers.empty();
   World w(t, 1);
   w.launch();
   for (auto _ : state) {
     w.step();
-    if (!w.ball_in_play()) w.launch();
+    if (!w.ball_in_play()) {
+      w.launch();
+    } else if (saucers && w.ball_held(0)) {
+      for (int k = 0; k < static_cast<int>(t.saucers.size()); ++k) w.eject(k);
+    }
   }
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK_CAPTURE(BM_PhysicsStep, single, "single");
 BENCHMARK_CAPTURE(BM_PhysicsStep, composite, "composite");
+BENCHMARK_CAPTURE(BM_PhysicsStep, arcade, "arcade");
 
 // One fixed step with n balls on the table (multiball), flippers at rest: a drained ball is
 // fed again from the launcher as soon as the shooter lane is clear (World::add_ball), so the

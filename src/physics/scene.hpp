@@ -6,6 +6,7 @@
 // the broad-phase grid, the clearance grid, the flippers' poses at rest and up, the drop
 // targets' shapes and the rollovers' circles. Immutable once made and shared (shared_ptr to
 // const) by every World of the table and every copy of a World; what changes is World::State.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -44,6 +45,52 @@ constexpr int kMinStrikes = 64;
 // carry() sends a struck ball this far (m) clear of the flipper's next pose: beyond the
 // contact slop, so that the next slice finds the flipper touching it only if it came back.
 constexpr double kCarryGap = 4 * kContactSlop;
+
+// One turn of a flipper from `from` to `to`, as sweep_flipper (one ball) and sweep_balls follow
+// it: its direction and speed, its reach, its strike budget and slices, and where it stands
+// with the strikes and stalls so far.
+struct FlipperTurn {
+  FlipperTurn(const FlipperSpec& f, double ball_radius, double from, double to_angle)
+      : to(to_angle),
+        reach(f.length + std::max(f.base_radius, f.tip_radius) + ball_radius),
+        sgn(to_angle > from ? 1.0 : -1.0),
+        omega(sgn * f.omega),
+        max_strikes(std::max(
+            kMinStrikes,
+            kMaxStrikesPerSlice * static_cast<int>(std::abs(to_angle - from) / kSweepSlice))),
+        angle(from) {}
+  const double to, reach, sgn, omega;  // omega: signed, rad/s
+  const int max_strikes;
+  double angle;  // where the flipper stands
+  int strikes = 0, stalls = 0;
+  bool first = true;  // before the first touch (the first search is over the whole turn)
+
+  bool going() const { return sgn * (to - angle) > 0; }
+  // Within a nanoradian of the end after a touch (found there by rounding): at the end. The
+  // ball is then inside the flipper by rounding at most, which the push-out takes care of.
+  bool at_end() const { return !first && sgn * (to - angle) <= 1e-9; }
+  double slice_end(double a) const {
+    return sgn > 0 ? std::min(a + kSweepSlice, to) : std::max(a - kSweepSlice, to);
+  }
+  // Where the next search for a touch ends: the whole turn first, then a slice.
+  double next() const { return first ? to : slice_end(angle); }
+  // A slice with no touch: the flipper turned through it.
+  void missed(double next_angle) {
+    angle = next_angle;
+    stalls = 0;
+  }
+  // A touch at `touch` in the search up to `next_angle`: the flipper stands there. True when
+  // the ball is pinned: no headway (less than kStallTurn on, or, a slice cut short by the
+  // turn's end, less than a hundredth of the slice) more than kMaxStalls times in a row, or the
+  // strike budget spent.
+  bool touched(double touch, double next_angle) {
+    const double stall_turn = std::min(kStallTurn, 0.01 * std::abs(next_angle - angle));
+    stalls = (!first && sgn * (touch - angle) <= stall_turn) ? stalls + 1 : 0;
+    first = false;
+    angle = touch;
+    return stalls > kMaxStalls || ++strikes > max_strikes;
+  }
+};
 
 // Flipper `f` (body index `body`) at `angle`, for a ball of radius `ball_radius`.
 void make_flipper_pose(const FlipperSpec& f, int body, double ball_radius, double angle,

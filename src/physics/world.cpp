@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -161,9 +160,6 @@ bool World::resolve(const Hit& hit, int body, const Vec2& surface_velocity) {
   const Body& b = sc.bodies[body];
   const Vec2& n = hit.normal;
   if (hit.depth > 0) {
-    if (hit.depth > 1e-4)
-      fprintf(stderr, "DBG resolve depth %g body %d n=(%g,%g) p=(%g,%g)\n", hit.depth, body, n.x(),
-              n.y(), s_.p.x(), s_.p.y());
     s_.p += n * hit.depth;
     note();
   }
@@ -311,7 +307,9 @@ World::Found World::find_hit(const Sweep& sw, int skip_shape, int reach) {
       }
     }
   }
-  if constexpr (kMulti) hit_balls(sw, path, f);
+  if constexpr (kMulti) {
+    if (!s_.others.empty()) hit_balls(sw, path, f);
+  }
   return f;
 }
 template World::Found World::find_hit<true>(const Sweep&, int, int);
@@ -409,7 +407,7 @@ struct BallHold {
 // rest of the step) holds for the rest of the step: no speed into it, and the pull of gravity
 // into it cancelled. A resting contact with the inside of an arc is followed along the arc
 // (slide_along). Free flight conserves v^2/2 - a.p exactly.
-template <bool kMulti>
+template <bool kMulti, bool kKeepDeep>
 void World::advance_impl(double duration, bool gravity) {
   double remaining = duration;
   const Vec2 g = vec2(0.0, gravity ? -k_.gravity : 0.0);
@@ -458,7 +456,7 @@ void World::advance_impl(double duration, bool gravity) {
       note();
     }
     [[maybe_unused]] Hit scratch;
-    const Hit& hit = kMulti ? unpushed(*f.hit, scratch) : *f.hit;
+    const Hit& hit = kKeepDeep ? unpushed(*f.hit, scratch) : *f.hit;
     const bool bounced =
         kMulti && f.ball >= 0 ? resolve_ball(hit, f.ball) : resolve(hit, f.body, Vec2(0, 0));
     const Vec2& n = hit.normal;
@@ -487,6 +485,7 @@ void World::advance_impl(double duration, bool gravity) {
   }
 }
 template void World::advance_impl<true>(double, bool);
+template void World::advance_impl<false, true>(double, bool);
 
 // A ball resting against the inside of an arc and moving along it follows the arc on inscribed
 // chords (each within kSlideSagitta of the circle its centre runs on), so however fast it goes
@@ -555,7 +554,11 @@ World::Slide World::slide_along(int k, double& remaining, double gravity_y, Foun
 void World::step() {
   if (!ball_in_play()) return;
   if (!plain_) {
-    step_balls();
+    if (s_.others.empty() && s_.held < 0) {
+      step_lone();
+    } else {
+      step_balls();
+    }
     return;
   }
   // A flipper stopped short by a pinned ball goes on once the ball has moved clear of it (one
@@ -656,54 +659,40 @@ void World::carry(int side, double at, double next) {
 double World::sweep_flipper(int side, double from, double to) {
   const FlipperSpec& f = scene_->spec.flippers[side];
   const double r = k_.ball_radius;
-  const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
-  const double sgn = to > from ? 1.0 : -1.0;
-  const double omega = sgn * f.omega;
-  const int max_strikes = std::max(
-      kMinStrikes, kMaxStrikesPerSlice * static_cast<int>(std::abs(to - from) / kSweepSlice));
-  auto slice_end = [&](double a) {
-    return sgn > 0 ? std::min(a + kSweepSlice, to) : std::max(a - kSweepSlice, to);
-  };
-  double angle = from;
-  int strikes = 0, stalls = 0;
-  bool first = true;
-  while (sgn * (to - angle) > 0) {
-    // Within a nanoradian of the end (a touch found there by rounding): at the end. The ball is
-    // then inside the flipper by rounding at most, which the push-out takes care of.
-    if (!first && sgn * (to - angle) <= 1e-9) {
+  FlipperTurn turn(f, r, from, to);
+  while (turning(side, turn)) {
+    if ((s_.p - f.pivot).norm() > turn.reach + kContactSlop) {
       set_angle(side, to);
+      if (!turn.first) advance(std::abs(to - turn.angle) / f.omega, false);
       return to;
     }
-    if ((s_.p - f.pivot).norm() > reach + kContactSlop) {
-      set_angle(side, to);
-      if (!first) advance(std::abs(to - angle) / f.omega, false);
-      return to;
-    }
-    const double next = first ? to : slice_end(angle);
-    if (!first) advance(std::abs(next - angle) / f.omega, false);
-    // pose_[side].axis is the axis at `angle` (set_angle keeps the two together).
-    const auto touch = flipper_first_touch(s_.p, r, f.pivot, f.length, f.base_radius, f.tip_radius,
-                                           angle, next, pose_[side].axis, flipper_axis(side, next));
+    const double next = turn.next();
+    if (!turn.first) advance(std::abs(next - turn.angle) / f.omega, false);
+    // pose_[side].axis is the axis at turn.angle (set_angle keeps the two together).
+    const auto touch =
+        flipper_first_touch(s_.p, r, f.pivot, f.length, f.base_radius, f.tip_radius, turn.angle,
+                            next, pose_[side].axis, flipper_axis(side, next));
     if (!touch) {
-      if (first) return to;  // the sweep misses the ball
-      angle = next;
-      set_angle(side, angle);
-      stalls = 0;
+      if (turn.first) return to;  // the sweep misses the ball
+      turn.missed(next);
+      set_angle(side, turn.angle);
       continue;
     }
-    // No headway: less than kStallTurn on, or (a slice cut short by the sweep's end) less
-    // than a hundredth of the slice.
-    const double stall_turn = std::min(kStallTurn, 0.01 * std::abs(next - angle));
-    stalls = (!first && sgn * (*touch - angle) <= stall_turn) ? stalls + 1 : 0;
-    first = false;
-    angle = *touch;
-    set_angle(side, angle);
+    const bool pinned = turn.touched(*touch, next);
+    set_angle(side, turn.angle);
     // Pinned: the flipper stops against the ball.
-    if (stalls > kMaxStalls || ++strikes > max_strikes) return angle;
-    strike(side, omega);
-    if (sgn * (to - angle) > 0) carry(side, angle, slice_end(angle));
+    if (pinned) return turn.angle;
+    strike(side, turn.omega);
+    if (turn.going()) carry(side, turn.angle, turn.slice_end(turn.angle));
   }
   return to;
+}
+
+bool World::turning(int side, FlipperTurn& turn) {
+  if (!turn.going()) return false;
+  if (!turn.at_end()) return true;
+  set_angle(side, turn.to);
+  return false;
 }
 
 void World::push_out_of_everything() {

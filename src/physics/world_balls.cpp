@@ -192,6 +192,15 @@ void World::capture(const Vec2& from) {
       if ((s_.p - sc.centre).squaredNorm() >= r2) s_.leaving = -1;
       continue;
     }
+    // The circle beyond the box of the step's piece by more than its radius on an axis: the
+    // closest point below is too (a few comparisons, which skip only what that test would).
+    const double reach = sc.radius + kBoxSlack;
+    if (std::min(from.x(), s_.p.x()) - reach > sc.centre.x() ||
+        std::max(from.x(), s_.p.x()) + reach < sc.centre.x() ||
+        std::min(from.y(), s_.p.y()) - reach > sc.centre.y() ||
+        std::max(from.y(), s_.p.y()) + reach < sc.centre.y()) {
+      continue;
+    }
     if (s_.v.squaredNorm() >= sc.max_speed * sc.max_speed) continue;
     const Vec2 d = s_.p - from;
     const double len2 = d.squaredNorm();
@@ -335,6 +344,38 @@ void World::step_balls() {
   select(0);
 }
 
+// step_balls with ball 0 alone and moving (a table with saucers: the one-ball path has no
+// capture), each part as step_balls does it for one ball: a short flipper resumes once the ball
+// is clear of it, the move is the multiball one (with no other ball, advance_impl<true> is
+// advance_impl<false> with the multiball overlap rule: <false, true>) and then the capture,
+// and the ends come in the same order. end_or_lose of the only ball is end_ball.
+void World::step_lone() {
+  if (any_short_) {
+    for (int s = 0; s < 2; ++s) {
+      if (flipper_short(s) && ball_clear_of_flipper(s)) resume_flipper(s);
+    }
+    if (!ball_in_play()) return;
+  }
+  const double dt = k_.time_step;
+  const Vec2 from = s_.p;
+  advance_impl<false, true>(dt, true);
+  capture(from);
+  s_.ball_time += dt;
+  ++s_.steps;
+  if (auto why = off_table()) {
+    end_ball(*why);
+  } else if (s_.ball_time >= s_.time_limit) {
+    end_ball(BallEnd::kTimeout);
+  } else if (s_.held >= 0 ||
+             (s_.p - s_.stuck_anchor).squaredNorm() > k_.stuck_distance * k_.stuck_distance ||
+             s_.up[0] || s_.up[1]) {
+    s_.stuck_anchor = s_.p;
+    s_.stuck_since = s_.ball_time;
+  } else if (s_.ball_time - s_.stuck_since >= k_.stuck_time) {
+    end_ball(BallEnd::kStuck);
+  }
+}
+
 void World::flip_balls(int side, double from, double to) {
   // As turn_flipper, over every ball: the energy the sweep gave all of them, then each ball's
   // end or push out.
@@ -368,29 +409,15 @@ void World::flip_balls(int side, double from, double to) {
 double World::sweep_balls(int side, double from, double to) {
   const FlipperSpec& f = scene_->spec.flippers[side];
   const double r = k_.ball_radius;
-  const double reach = f.length + std::max(f.base_radius, f.tip_radius) + r;
-  const double sgn = to > from ? 1.0 : -1.0;
-  const double omega = sgn * f.omega;
-  const int max_strikes = std::max(
-      kMinStrikes, kMaxStrikesPerSlice * static_cast<int>(std::abs(to - from) / kSweepSlice));
-  auto slice_end = [&](double a) {
-    return sgn > 0 ? std::min(a + kSweepSlice, to) : std::max(a - kSweepSlice, to);
-  };
-  double angle = from;
-  int strikes = 0, stalls = 0;
-  bool first = true;
-  while (sgn * (to - angle) > 0) {
-    if (!first && sgn * (to - angle) <= 1e-9) {
-      set_angle(side, to);
-      return to;
-    }
-    const double next = first ? to : slice_end(angle);
+  FlipperTurn turn(f, r, from, to);
+  while (turning(side, turn)) {
+    const double next = turn.next();
     const int n = ball_count();
-    if (!first) {
+    if (!turn.first) {
       for (int i = 0; i < n; ++i) {
         if (!swept_[static_cast<std::size_t>(i)]) continue;
         select(i);
-        if (s_.held < 0) advance_impl<true>(std::abs(next - angle) / f.omega, false);
+        if (s_.held < 0) advance_impl<true>(std::abs(next - turn.angle) / f.omega, false);
       }
     }
     std::optional<double> best;
@@ -398,33 +425,29 @@ double World::sweep_balls(int side, double from, double to) {
     const Vec2 axis_next = flipper_axis(side, next);
     for (int i = 0; i < n; ++i) {
       select(i);
-      if ((s_.p - f.pivot).norm() > reach + kContactSlop) continue;
+      if ((s_.p - f.pivot).norm() > turn.reach + kContactSlop) continue;
       const auto touch =
-          flipper_first_touch(s_.p, r, f.pivot, f.length, f.base_radius, f.tip_radius, angle, next,
-                              pose_[side].axis, axis_next);
-      if (touch && (!best || sgn * (*touch - *best) < 0)) {
+          flipper_first_touch(s_.p, r, f.pivot, f.length, f.base_radius, f.tip_radius, turn.angle,
+                              next, pose_[side].axis, axis_next);
+      if (touch && (!best || turn.sgn * (*touch - *best) < 0)) {
         best = touch;
         who = i;
       }
     }
     if (!best) {
-      if (first) return to;  // the sweep misses every ball
-      angle = next;
-      set_angle(side, angle);
-      stalls = 0;
+      if (turn.first) return to;  // the sweep misses every ball
+      turn.missed(next);
+      set_angle(side, turn.angle);
       continue;
     }
-    const double stall_turn = std::min(kStallTurn, 0.01 * std::abs(next - angle));
-    stalls = (!first && sgn * (*best - angle) <= stall_turn) ? stalls + 1 : 0;
-    first = false;
-    angle = *best;
+    const bool pinned = turn.touched(*best, next);
     select(who);
-    set_angle(side, angle);
+    set_angle(side, turn.angle);
     // A ball held in a saucer cannot be moved: the flipper stops against it at once.
-    if (s_.held >= 0 || stalls > kMaxStalls || ++strikes > max_strikes) return angle;
+    if (s_.held >= 0 || pinned) return turn.angle;
     swept_[static_cast<std::size_t>(who)] = true;
-    strike(side, omega);
-    if (sgn * (to - angle) > 0) carry(side, angle, slice_end(angle));
+    strike(side, turn.omega);
+    if (turn.going()) carry(side, turn.angle, turn.slice_end(turn.angle));
   }
   return to;
 }

@@ -59,6 +59,7 @@ struct PathPoint {
 };
 
 struct StaticScene;   // the table as made once (src/physics/scene.hpp)
+struct FlipperTurn;   // one turn of a flipper (src/physics/scene.hpp)
 struct ClearRest;     // a cell of its clearance grid
 struct WorldTesting;  // the physics tests' hooks (src/physics/scene.hpp)
 
@@ -297,7 +298,10 @@ class World {
   // Moves the ball for `duration` seconds, colliding; with gravity (a step) or without (the
   // zero-time flight of a struck ball while the flipper finishes its sweep).
   void advance(double duration, bool gravity) { advance_impl<false>(duration, gravity); }
-  template <bool kMulti>
+  // kKeepDeep: a contact found overlapping by more than rounding keeps the ball's place
+  // (unpushed): the multiball rule, and step_lone's (one ball on a table with saucers, whose
+  // move is the multiball one without other balls: <false, true>).
+  template <bool kMulti, bool kKeepDeep = kMulti>
   void advance_impl(double duration, bool gravity);
   enum class Slide : std::uint8_t { kNone, kMoved, kHit };
   // One inscribed chord along the inside of arc shape `k`, gravity (0, gravity_y); see
@@ -310,6 +314,9 @@ class World {
   // Turns flipper `side` from `from` towards `to`, striking the ball; returns where it stopped
   // (`to`, or short of it where it pinned the ball).
   double sweep_flipper(int side, double from, double to);
+  // Whether `turn` of flipper `side` goes on (sweep_flipper, sweep_balls); within a nanoradian
+  // of its end after a touch, the flipper is set at the end and it does not.
+  bool turning(int side, FlipperTurn& turn);
   void strike(int side, double omega);
   // Turns flipper `side` from `from` to `to` (sweep_flipper), counting the energy it gave, and
   // ends the ball if the struck ball's flight took it off the table; pushes it out otherwise.
@@ -341,6 +348,9 @@ class World {
   void nudge_balls(const Vec2& dv);
   void add_other(const Vec2& position, const Vec2& velocity);
   void step_balls();
+  // step_balls for one ball, moving, on a table with saucers: the same move bit for bit,
+  // without the loops over balls (the arcade's one-ball step).
+  void step_lone();
   void flip_balls(int side, double from, double to);
   double sweep_balls(int side, double from, double to);
   void end_or_lose(int i, BallEnd why);
