@@ -153,12 +153,14 @@ add_library(pinball_physics
   src/physics/table.cpp
   src/physics/table_check.cpp
   src/physics/table_check_overlap.cpp
+  src/physics/table_check_ramps.cpp
   src/physics/table_check_reach.cpp
   src/physics/table_keys.cpp
   src/physics/table_loader.cpp
   src/physics/table_reader.cpp
   src/physics/table_resolve.cpp
   src/physics/table_sections.cpp
+  src/physics/table_shots.cpp
   src/physics/table_paths.cpp
   src/physics/world.cpp
     src/physics/world_balls.cpp
@@ -188,6 +190,7 @@ target_link_libraries(pinball_physics PUBLIC pinball_core)
 add_library(pinball_game
   src/game/game.cpp
   src/game/game_progress.cpp
+  src/game/game_shots.cpp
   src/game/replay.cpp)
 target_link_libraries(pinball_game PUBLIC pinball_physics)
 

@@ -42,8 +42,10 @@ target_compile_definitions(physics_test PRIVATE
 target_include_directories(physics_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp
              game/progress_test.cpp
-             game/replay_test.cpp game/lamps_test.cpp)
+             game/replay_test.cpp game/lamps_test.cpp game/shots_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
+target_compile_definitions(game_test PRIVATE
+  PINBALL_TEST_TABLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tables")
 pinball_test(rl_test rl/environment_test.cpp rl/player_actions_test.cpp rl/dqn_test.cpp rl/planner_test.cpp rl/learning_test.cpp rl/snapshot_test.cpp
              rl/greedy_test.cpp rl/composite_test.cpp rl/defaults_test.cpp
              rl/mlp_test.cpp rl/decision_clock_test.cpp)

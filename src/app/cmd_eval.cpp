@@ -178,13 +178,17 @@ constexpr EventKind kRuleEvents[] = {
     EventKind::kLockLit,   EventKind::kKickback,     EventKind::kSpinner,
     EventKind::kReplay,    EventKind::kBonus,        EventKind::kBallAdded};
 
-std::string rule_events_json(const EvalResult& r) {
+// Ramps and orbits made ("ramp", "orbit") come last, and only for a table that has them (the
+// summaries of the tables without stay as they were, byte for byte).
+std::string rule_events_json(const EvalResult& r, const TableSpec& t) {
   JsonObject ev;
   for (EventKind k : kRuleEvents) {
     std::string name = to_string(k);
     std::replace(name.begin(), name.end(), '-', '_');
     ev.add(name, r.events[static_cast<int>(k)]);
   }
+  if (!t.ramps.empty()) ev.add("ramp", r.events[static_cast<int>(EventKind::kRampMade)]);
+  if (!t.orbits.empty()) ev.add("orbit", r.events[static_cast<int>(EventKind::kOrbitMade)]);
   return ev.str();
 }
 
@@ -207,7 +211,7 @@ JsonObject eval_summary(const EvalResult& r, const std::string& agent, const Tab
   for (const auto& [key, end] : kEndCounts) j.add(key, r.ends[static_cast<int>(end)]);
   j.add("ball_time_limit", played.max_ball_time).add("cradled_decisions", r.cradled);
   for (const auto& [key, kind] : kEventCounts) j.add(key, r.events[static_cast<int>(kind)]);
-  j.add_raw("events", rule_events_json(r));
+  j.add_raw("events", rule_events_json(r, played));
   j.add("score_per_minute", score_per_minute(r, o));
   return j;
 }

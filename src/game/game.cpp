@@ -10,15 +10,15 @@
 namespace pinball {
 
 const char* to_string(EventKind k) {
-  static constexpr auto kNames = enum_names<EventKind::kBallAdded>(
-      {"launch",    "hit",          "bonus",          "flipper-strike", "ball-end",
-       "game-over", "flipper",      "contact",        "drop-target",    "bank-reset",
-       "rollover",  "lamp",         "skill-shot",     "ball-saved",     "extra-ball",
-       "end-bonus", "multiplier",   "nudge",          "tilt-warning",   "tilt",
-       "rearm",     "mode-started", "mode-completed", "mode-ended",     "lock-lit",
-       "lock",      "multiball",    "multiball-end",  "jackpot",        "extra-ball-lit",
-       "replay",    "match",        "kickback-lit",   "kickback",       "spinner",
-       "ball-added"});
+  static constexpr auto kNames = enum_names<EventKind::kOrbitMade>(
+      {"launch",     "hit",          "bonus",          "flipper-strike", "ball-end",
+       "game-over",  "flipper",      "contact",        "drop-target",    "bank-reset",
+       "rollover",   "lamp",         "skill-shot",     "ball-saved",     "extra-ball",
+       "end-bonus",  "multiplier",   "nudge",          "tilt-warning",   "tilt",
+       "rearm",      "mode-started", "mode-completed", "mode-ended",     "lock-lit",
+       "lock",       "multiball",    "multiball-end",  "jackpot",        "extra-ball-lit",
+       "replay",     "match",        "kickback-lit",   "kickback",       "spinner",
+       "ball-added", "ramp-made",    "orbit-made"});
   return kNames[k];
 }
 
@@ -27,6 +27,7 @@ Game::Game(const TableSpec& spec, std::uint64_t seed, int balls_per_game)
   if (balls_per_game < 1) throw UserError("a game needs at least one ball");
   const TableSpec& t = world_.table();  // resolved (resolve_spec), if `spec` was not
   find_members(t);
+  find_shots(t);
   if (composite_members(t) > kMaxCompositeMembers) {
     throw UserError("the bonus groups have more members than the composite state holds");
   }
@@ -115,13 +116,17 @@ void Game::new_game(std::uint64_t seed) {
   r_.extra_lit = r_.lock_lit = r_.multiball = r_.kickback_lit = false;
   r_.mode_until = r_.multiball_save_until = 0;
   std::fill(r_.eject_at.begin(), r_.eject_at.end(), 0);
+  std::fill(r_.ramps_made.begin(), r_.ramps_made.end(), 0);
+  std::fill(r_.orbits_made.begin(), r_.orbits_made.end(), 0);
+  start_ball_shots();
   arm_skill_shot();
   update_lamps();
 }
 
 void Game::restore(const State& s) {
   if (s.progress.size() != r_.progress.size() || s.lamps.size() != r_.lamps.size() ||
-      s.eject_at.size() != r_.eject_at.size() || s.bank_pending.size() != r_.bank_pending.size()) {
+      s.eject_at.size() != r_.eject_at.size() || s.bank_pending.size() != r_.bank_pending.size() ||
+      s.ramp_from.size() != r_.ramp_from.size() || s.orbit_from.size() != r_.orbit_from.size()) {
     throw UserError("a snapshot of another table cannot be restored here");
   }
   world_.restore(s.world);
@@ -219,6 +224,7 @@ void Game::start_ball() {
   r_.saved = r_.tilted = false;
   r_.warnings = 0;
   r_.last_nudge = -1e9;
+  if (shots_) start_ball_shots();
 }
 
 void Game::launch(double strength) {
@@ -458,6 +464,7 @@ void Game::score_rollovers() {
     return;
   }
   for (int i : world_.rollovers_entered()) {
+    if (shots_ && ramp_sensor(i)) continue;  // a ramp's hidden sensor: no rollover of its own
     const RolloverSpec& r = table().rollovers[static_cast<std::size_t>(i)];
     const int turns = r.spinner ? spinner_turns(r) : 1;
     award(r.points * turns, r.bonus);
@@ -491,6 +498,7 @@ void Game::score_rollovers() {
     if (g >= 0 && advances_group(g, bit, r_.progress[static_cast<std::size_t>(g)])) {
       mark(g, bit, r.centre);
     }
+    if (shots_) orbit_pass(i);
   }
   world_.clear_contacts();
 }

@@ -40,6 +40,18 @@ void add_progress(Hasher& h, const TableSpec& t) {
   }
 }
 
+// The ramps and orbits, only where a table has them (their rails and sensors are among the
+// walls and rollovers).
+void add_shots(Hasher& h, const TableSpec& t) {
+  for (const auto& r : t.ramps) {
+    h.add(r.name), h.add(r.lights), h.add(r.time), h.add(static_cast<std::uint64_t>(r.points));
+  }
+  for (const auto& o : t.orbits) {
+    h.add(o.name), h.add(o.entry), h.add(o.exit), h.add(o.lights), h.add(o.time);
+    h.add(static_cast<std::uint64_t>(o.points)), h.add(static_cast<std::uint64_t>(o.either_way));
+  }
+}
+
 }  // namespace
 
 std::uint64_t TableSpec::fingerprint() const {
@@ -125,6 +137,7 @@ std::uint64_t TableSpec::fingerprint() const {
   }
   if (ball_restitution != 0.9) h.add(ball_restitution);
   add_progress(h, *this);
+  add_shots(h, *this);
   if (nudge.speed != 0) {
     h.add(nudge.speed), h.add(nudge.window), h.add(static_cast<std::uint64_t>(nudge.warnings));
   }

@@ -24,6 +24,10 @@ ElementRef element_of(const Body& b, const TableSpec& t, const toml::table& root
   const std::string n = std::to_string(i);
   switch (b.kind) {
     case Body::Kind::kWall:
+      if (i < t.walls.size() && t.walls[i].ramp >= 0) {  // a ramp's rail or gate (table_shots.cpp)
+        const auto r = static_cast<std::size_t>(t.walls[i].ramp);
+        return {"ramp[" + std::to_string(r) + "] '" + t.walls[i].name + "'", nth(root, "ramp", r)};
+      }
       return {"wall[" + n + "]", nth(root, "wall", i)};
     case Body::Kind::kArc:
       return {"arc[" + n + "]", nth(root, "arc", i)};

@@ -134,6 +134,7 @@ class Checker {
   }
 
   void run() {
+    check_ramps();
     check_launcher();
     Grid g;
     const bool filled = check_reachability(g);
@@ -261,6 +262,10 @@ class Checker {
   [[noreturn]] void fail_plunge(double speed, double farthest, double when, const char* end) const;
   void check_nudge() const;
   void check_saucers() const;
+  // The ramps (table_check_ramps.cpp): a rail or exit gate across another solid is refused.
+  void check_ramps();
+  int ramp_of(const Shape& s) const;
+  double rail_depth(const Shape& r, const Shape& s);
   void warn_obstacle_overlaps();
   void warn_drop_target_overlaps();
   void warn_flipper_sweep(int side);

@@ -234,7 +234,8 @@ constexpr TableKey kRolloverKeys[] = {
 constexpr TableKey kModeKeys[] = {
     non_empty(string("name", required(), "shown while it runs")),
     ranged(make_key("shots", KeyType::kStrings, "", required(), "the elements whose hits count"),
-           "names of scoring obstacles, named walls, drop targets, rollovers or saucers"),
+           "names of scoring obstacles, named walls, drop targets, rollovers, saucers, ramps or "
+           "orbits"),
     integer("count", value(1), 1, 1000, "hits to complete it"),
     number("time", "s", value(30), num(1), num(600), "ball time to complete it in"),
     integer("points", value(0), 0, kMaxPoints, "the award on completion"),
@@ -247,6 +248,33 @@ constexpr TableKey kSaucerKeys[] = {
     number("max_speed", "m/s", value(2.5), num(0.01), num(50), "a faster ball rolls over it"),
     number("eject_deg", "degrees", value(90), num(-360), num(360), "direction of the kick out"),
     number("eject_speed", "m/s", required(), num(0.01), num(20), "speed of the kick out"),
+};
+constexpr TableKey kShotLights =
+    ranged(string("lights", text(""), "what making it lights or advances"),
+           "`\"lock\"`, `\"kickback\"`, `\"extra_ball\"` or a [[bonus]] group");
+constexpr TableKey kRampKeys[] = {
+    kName,
+    ranged(point("path", true, "its centreline, entrance first", KeyType::kPoints),
+           "at least 2 points; rising to its top, then falling (no dip)"),
+    ranged(number("width", "m", value(0.034), num(0.001), min_side(0.5), "between the rails"),
+           "above the ball's diameter"),
+    number("rail_thickness", "m", value(0.004), num(0.001), num(0.05), "each rail's width"),
+    number("rail_restitution", "", value(0.5), num(0), num(1), "the rails' bounce"),
+    boolean("gate", true, "an entrance gate: nothing enters by the exit"),
+    ranged(number("time", "s", value(3.0), num(0), num(600), "entrance to exit within this"),
+           "above 0 .. 600"),
+    integer("points", value(0), 0, kMaxPoints, "points when made"),
+    kShotLights,
+};
+constexpr TableKey kOrbitKeys[] = {
+    kName,
+    ranged(string("entry", required(), "the rollover passed first"), "a [[rollover]]'s name"),
+    ranged(string("exit", required(), "the rollover passed second"), "a [[rollover]]'s name"),
+    boolean("either_way", false, "exit then entry counts too"),
+    ranged(number("time", "s", value(2.0), num(0), num(600), "from the first to the second"),
+           "above 0 .. 600"),
+    integer("points", value(0), 0, kMaxPoints, "points when made"),
+    kShotLights,
 };
 constexpr TableKey kLampKeys[] = {
     kName,
@@ -318,6 +346,8 @@ constexpr TableSection kSections[] = {
     {"rollover", true, false, kRolloverKeys},
     {"lamp", true, false, kLampKeys},
     {"saucer", true, false, kSaucerKeys},
+    {"ramp", true, false, kRampKeys},
+    {"orbit", true, false, kOrbitKeys},
     {"mode", true, false, kModeKeys},
     {"rules", false, false, kRulesKeys},
     {"nudge", false, false, kNudgeKeys},

@@ -82,10 +82,12 @@ void check_progress(const toml::table& root, const Reader& rd, const TableSpec& 
   auto element = [&](const toml::node& n, const std::string& what, const std::string& name,
                      const ShotRef& e) {
     if (!name.empty() && e.kind == ShotRef::Kind::kNone) {
-      rd.fail(n, what +
-                     ": no scoring obstacle, named wall, drop target, rollover or saucer is "
-                     "named '" +
-                     name + "'");
+      rd.fail(
+          n,
+          what +
+              ": no scoring obstacle, named wall, drop target, rollover, saucer, ramp or orbit is "
+              "named '" +
+              name + "'");
     }
   };
   auto group = [&](std::string_view key, const std::string& name, int g) {
@@ -139,8 +141,8 @@ void check_modes(const toml::table& root, const Reader& rd, const TableSpec& t) 
     for (std::size_t i = 0; i < t.modes[m].shots.size(); ++i) {
       if (t.modes[m].targets[i].kind != ShotRef::Kind::kNone) continue;
       rd.fail(*shots->get(i), "mode[" + std::to_string(m) + "].shots[" + std::to_string(i) +
-                                  "]: no scoring obstacle, named wall, drop target, rollover or "
-                                  "saucer is named '" +
+                                  "]: no scoring obstacle, named wall, drop target, rollover, "
+                                  "saucer, ramp or orbit is named '" +
                                   t.modes[m].shots[i] + "'");
     }
   }
@@ -231,12 +233,14 @@ TableSpec parse_table(std::string_view text, const std::string& name) {
   read_toys(root, rd, t, c);
   read_bonuses(root, rd, t, c);
   read_rules(root, rd, t, c);
+  read_shots(root, rd, t, c);
   resolve_spec(t);  // names to indices: what the checks below and every reader use
   check_groups(root, rd, t);
   check_rules(root, rd, t);
   check_lamps(root, rd, t);
   check_progress(root, rd, t);
   check_modes(root, rd, t);
+  check_shots(root, rd, t);
   if (t.walls.empty() && t.arcs.empty()) rd.fail(Pos{1, 1}, "the table has no walls");
   check_table_geometry(t, root);  // last: every section read (table_check.cpp)
   return t;

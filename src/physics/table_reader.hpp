@@ -376,5 +376,8 @@ void read_play(const toml::table& root, const Reader& rd, TableSpec& t, const Co
 void read_toys(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c);
 void read_bonuses(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c);
 void read_rules(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c);
+// [[ramp]] and [[orbit]] (table_shots.cpp): last, and check_shots after resolve_spec.
+void read_shots(const toml::table& root, const Reader& rd, TableSpec& t, const Context& c);
+void check_shots(const toml::table& root, const Reader& rd, const TableSpec& t);
 
 }  // namespace pinball::table_file

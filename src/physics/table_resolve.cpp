@@ -128,7 +128,7 @@ LampShape shape_of(const std::string& s) {
 }
 
 // The element a rule names: the first of that name among the scoring obstacles, the named
-// walls, the drop targets, the rollovers and the saucers, in that order.
+// walls, the drop targets, the rollovers, the saucers, the ramps and the orbits, in that order.
 ShotRef element_named(const TableSpec& t, const std::string& name) {
   using Kind = ShotRef::Kind;
   if (name.empty()) return {};
@@ -138,12 +138,41 @@ ShotRef element_named(const TableSpec& t, const std::string& name) {
     }
     return {};
   };
-  for (const ShotRef& e : {find(t.obstacles, Kind::kObstacle), find(t.walls, Kind::kWall),
-                           find(t.drop_targets, Kind::kDropTarget),
-                           find(t.rollovers, Kind::kRollover), find(t.saucers, Kind::kSaucer)}) {
+  for (const ShotRef& e :
+       {find(t.obstacles, Kind::kObstacle), find(t.walls, Kind::kWall),
+        find(t.drop_targets, Kind::kDropTarget), find(t.rollovers, Kind::kRollover),
+        find(t.saucers, Kind::kSaucer), find(t.ramps, Kind::kRamp), find(t.orbits, Kind::kOrbit)}) {
     if (e.kind != Kind::kNone) return e;
   }
   return {};
+}
+
+// What a ramp or orbit lights (ShotLights).
+ShotLights lights_of(const TableSpec& t, const std::string& s) {
+  using Kind = ShotLights::Kind;
+  if (s.empty()) return {};
+  if (s == "lock") return {Kind::kLock};
+  if (s == "kickback") return {Kind::kKickback};
+  if (s == "extra_ball") return {Kind::kExtraBall};
+  const int g = bonus_of(t, s);
+  return g >= 0 ? ShotLights{Kind::kGroup, g} : ShotLights{Kind::kUnknown};
+}
+
+// A [[rollover]] of the file (not a ramp's sensor) by name: the first, or -1.
+int rollover_named(const TableSpec& t, const std::string& name) {
+  for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
+    if (t.rollovers[i].ramp < 0 && t.rollovers[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void resolve_shots(TableSpec& t) {
+  for (RampSpec& r : t.ramps) r.lit = lights_of(t, r.lights);
+  for (OrbitSpec& o : t.orbits) {
+    o.lit = lights_of(t, o.lights);
+    o.entry_rollover = rollover_named(t, o.entry);
+    o.exit_rollover = rollover_named(t, o.exit);
+  }
 }
 
 void resolve_rules(TableSpec& t) {
@@ -167,6 +196,7 @@ void resolve_rules(TableSpec& t) {
 void resolve_spec(TableSpec& t) {
   resolve_groups(t);
   resolve_rules(t);
+  resolve_shots(t);
   for (LampSpec& l : t.lamps) {
     l.outline = shape_of(l.shape);
     l.rgb = colour_of(l.colour, Rgb24{0xff, 0xcc, 0x33});

@@ -130,6 +130,9 @@ constexpr FixedCue kFixedCues[] = {
     {EventKind::kKickback, CueKind::kLaunch, 0.9f, false},
     {EventKind::kSpinner, CueKind::kRollover, 0.5f, false},
     {EventKind::kBallAdded, CueKind::kLaunch, 0.8f, false},
+    // A made ramp or orbit, heard from where the ball came out of it.
+    {EventKind::kRampMade, CueKind::kSkillShot, 0.9f, false},
+    {EventKind::kOrbitMade, CueKind::kBonus, 0.85f, false},
 };
 
 void end_bonus_cues(const Event& e, double time, std::vector<SoundCue>& out) {
@@ -196,6 +199,8 @@ void cues_for(const Event& e, const Game& g, double time, CueState& st,
     case EventKind::kKickback:
     case EventKind::kSpinner:
     case EventKind::kBallAdded:
+    case EventKind::kRampMade:
+    case EventKind::kOrbitMade:
       for (const FixedCue& f : kFixedCues) {
         if (f.event != e.kind) continue;
         if (f.centred) {

@@ -52,8 +52,10 @@ enum class EventKind : std::uint8_t {
   kKickback,       // the kickback kicked the ball back into play: `index` = rollover
   kSpinner,        // a spinner turned: `index` = rollover, `value` = turns, `points`
   kBallAdded,      // another ball was put into play (multiball, or a saved multiball ball)
+  kRampMade,       // a ramp was made: `index` = ramp (TableSpec::ramps), `points`, `at` (its exit)
+  kOrbitMade,      // an orbit was made: `index` = orbit, `points`, `at` (the second rollover)
 };
-inline constexpr int kEventKinds = static_cast<int>(EventKind::kBallAdded) + 1;
+inline constexpr int kEventKinds = static_cast<int>(EventKind::kOrbitMade) + 1;
 const char* to_string(EventKind k);
 
 struct Event {
@@ -168,6 +170,13 @@ class Game {
   std::vector<std::int64_t> carry() const;
   // Sets what carry() returned (an empty or shorter list sets nothing, or the first values).
   void set_carry(const std::vector<std::int64_t>& c);
+  // Ramps and orbits (TableSpec::ramps, orbits; docs/tables.md): whether shot `e` (a kRamp or
+  // kOrbit) is lit: a goal of the running mode, a jackpot shot in multiball, or what it lights
+  // is still to light (the lock, the kickback, the extra ball, a member of its group).
+  bool shot_lit(const ShotRef& e) const;
+  // Times ramp i and orbit i were made this game.
+  int ramp_made(int i) const { return r_.ramps_made[static_cast<std::size_t>(i)]; }
+  int orbit_made(int i) const { return r_.orbits_made[static_cast<std::size_t>(i)]; }
   // Lamp i (TableSpec::lamps) is lit.
   bool lamp_lit(int i) const { return r_.lamps[static_cast<std::size_t>(i)] != 0; }
 
@@ -221,6 +230,11 @@ class Game {
     int replays = 0;                      // free games won by score
     int match = -1;                       // the number the match drew at game over, or -1
     std::vector<std::uint64_t> eject_at;  // per saucer: the tick it kicks its ball out (0: none)
+    // Ramps and orbits (game_shots.cpp), per ball: the tick + 1 its first sensor was passed
+    // (0: none); for an orbit also which end that was (0 entry, 1 exit). Per game: times made.
+    std::vector<std::uint64_t> ramp_from, orbit_from;
+    std::vector<std::uint8_t> orbit_end;
+    std::vector<int> ramps_made, orbits_made;
     bool operator==(const Rules&) const = default;
   };
   struct State : Rules {
@@ -294,6 +308,15 @@ class Game {
   void lose_extra_balls();
   void end_ball_progress();
   void check_replay();
+  // Ramps and orbits (game_shots.cpp): rollover i was passed. ramp_sensor: true if it is a
+  // ramp's hidden sensor (which scores nothing of its own); orbit_pass: a pass of an orbit's
+  // rollover, after its own scoring.
+  void find_shots(const TableSpec& t);
+  void start_ball_shots();
+  bool ramp_sensor(int i);
+  void orbit_pass(int i);
+  void shot_made(const ShotRef& e, int points, const ShotLights& lit, const Vec2& at);
+  void light_from_shot(const ShotLights& lit, const Vec2& at);
   void draw_match();
   ShotRef element_of_body(int body) const;
   void log_input(Input::Kind kind, int arg, bool on, double strength);
@@ -308,6 +331,10 @@ class Game {
   std::vector<LampShows> lamp_rules_;               // per lamp: what lights it
   bool progress_ = false;                           // the table has progress rules or modes
   std::vector<int> skill_lanes_;                    // the skill-shot group's rollovers
+  // Per rollover: the ramp whose sensor it is, the orbits it ends (-1: none).
+  std::vector<int> sensor_ramp_;
+  std::vector<std::vector<int>> rollover_orbits_;
+  bool shots_ = false;  // the table has ramps or orbits
   // Reports, not state.
   std::vector<Event> events_;
   std::vector<Input>* input_log_ = nullptr;

@@ -21,6 +21,9 @@ struct WallSpec {  // a polyline of segments
   int score = 0;         // points per scoring contact
   int bonus = 0;         // added to the end-of-ball bonus per scoring contact
   std::string name;      // for events and displays; empty: "wall[i]"
+  // A rail or the exit gate the loader made for ramp `ramp` (TableSpec::ramps), or -1: a
+  // [[wall]] of the file. Drawn with its ramp, not as a wall.
+  int ramp = -1;
 };
 
 struct ArcSpec {  // a thin curved wall, counter-clockwise from start to end
@@ -88,13 +91,26 @@ struct RolloverSpec {
   // grow with the ball's speed (Game: one per spin_speed m/s, 1 to 20).
   bool spinner = false;
   GroupRef member;  // resolved from `group` (resolve_spec)
+  // A hidden sensor the loader made for ramp `ramp` (its entrance or exit): never drawn,
+  // scores nothing, no rollover event; only the ramp's rule reads it (Game). -1: a
+  // [[rollover]] of the file.
+  int ramp = -1;
 };
 
 // A named element of the table that a rule refers to ([rules].mode_start, lock, jackpot,
 // kickback, [[mode]].shots), resolved by name (resolve_spec): a scoring obstacle, a named wall,
 // a drop target, a rollover or a saucer. kNone: no name given, or none that matches.
 struct ShotRef {
-  enum class Kind : std::uint8_t { kNone, kObstacle, kWall, kDropTarget, kRollover, kSaucer };
+  enum class Kind : std::uint8_t {
+    kNone,
+    kObstacle,
+    kWall,
+    kDropTarget,
+    kRollover,
+    kSaucer,
+    kRamp,   // a [[ramp]] made (TableSpec::ramps)
+    kOrbit,  // an [[orbit]] made (TableSpec::orbits)
+  };
   Kind kind = Kind::kNone;
   int index = -1;  // into the spec's vector of that kind
   bool operator==(const ShotRef&) const = default;
@@ -121,6 +137,55 @@ struct SaucerSpec {
   double max_speed = 2.5;  // m/s: a faster ball rolls over it
   double eject_angle = 0;  // radians: the direction of the kick out
   double eject_speed = 0;  // m/s
+};
+
+// What a made ramp or orbit lights or advances (RampSpec::lights), resolved.
+struct ShotLights {
+  enum class Kind : std::uint8_t {
+    kNothing,    // "" (not given)
+    kLock,       // "lock": lights the lock ([rules].lock)
+    kKickback,   // "kickback": lights the kickback ([rules].kickback)
+    kExtraBall,  // "extra_ball": lights the extra ball at [rules].mode_start
+    kGroup,      // a [[bonus]] group: marks its next member (as a hit of that member would)
+    kUnknown,    // none of these (a table file cannot have it; the loader refuses it)
+  };
+  Kind kind = Kind::kNothing;
+  int group = -1;  // kGroup: index into TableSpec::bonuses
+  bool operator==(const ShotLights&) const = default;
+};
+
+// A ramp (docs/tables.md, [[ramp]]): a lane between two rails, made from its centreline by
+// the loader, drawn raised. Made when a ball passes its entrance sensor and then its exit
+// sensor within `time`. The loader appends its rails (and, with `gate`, a one-way wall across
+// its exit end that nothing enters by) to TableSpec::walls and its two sensors to
+// TableSpec::rollovers, each marked with the ramp's index.
+struct RampSpec {
+  std::string name;
+  std::vector<Vec2> path;  // the centreline, entrance first
+  double width = 0.034;    // m between the rails' faces
+  double rail_thickness = 0.004;
+  double rail_restitution = 0.5;
+  bool gate = true;
+  double time = 3.0;
+  int points = 0;
+  std::string lights;  // "", "lock", "kickback", "extra_ball" or a [[bonus]] group
+  // Made by the loader: indices into TableSpec::rollovers (the sensors) and walls (rails).
+  int entrance = -1, exit = -1;
+  int left_rail = -1, right_rail = -1, exit_gate = -1;
+  ShotLights lit;  // resolved from `lights` (resolve_spec)
+};
+
+// An orbit (docs/tables.md, [[orbit]]): a shot made of two rollovers passed in order, entry
+// then exit, within `time` (with either_way, exit then entry too).
+struct OrbitSpec {
+  std::string name;
+  std::string entry, exit;  // [[rollover]] names
+  bool either_way = false;
+  double time = 2.0;
+  int points = 0;
+  std::string lights;
+  int entry_rollover = -1, exit_rollover = -1;  // resolved (resolve_spec); -1: no such rollover
+  ShotLights lit;
 };
 
 enum class LampShape : std::uint8_t { kCircle, kArrow, kTriangle, kRect };
@@ -290,6 +355,8 @@ struct TableSpec {
   std::vector<RolloverSpec> rollovers;
   std::vector<LampSpec> lamps;
   std::vector<SaucerSpec> saucers;
+  std::vector<RampSpec> ramps;
+  std::vector<OrbitSpec> orbits;
   double ball_restitution = 0.9;      // ball on ball (several balls in play)
   std::vector<FlipperSpec> flippers;  // exactly two: left then right
   LauncherSpec launcher;
