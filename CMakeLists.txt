@@ -234,6 +234,7 @@ add_library(pinball_render
   src/view/renderer.cpp
   src/view/table_art.cpp
   src/view/table_art_static.cpp
+  src/view/table_art_shots.cpp
   src/view/table_art_parts.cpp
   src/view/lamp_roles.cpp
   src/view/hud.cpp

@@ -86,10 +86,11 @@ target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_C
 add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp
                view/versus_test.cpp view/hud_test.cpp
                view/table_only_test.cpp view/keys_test.cpp view/effects_test.cpp
-               view/attract_test.cpp view/progress_art_test.cpp)
+               view/attract_test.cpp view/progress_art_test.cpp view/shots_art_test.cpp)
 target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
 target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_TEST_TABLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tables"
   PINBALL_BINARY="$<TARGET_FILE:pinball>")
 add_dependencies(view_test pinball)
 # Under the asan preset, LeakSanitizer would report fontconfig's process-lifetime caches.

@@ -35,7 +35,7 @@ bool near(const Vec2& a, const Vec2& b) {
 
 bool TableArt::wanted(const TableSpec& t) {
   if (!t.drop_targets.empty() || !t.rollovers.empty() || !t.lamps.empty()) return true;
-  if (!t.saucers.empty()) return true;
+  if (!t.saucers.empty() || !t.ramps.empty() || !t.orbits.empty()) return true;
   for (const WallSpec& w : t.walls) {
     if (w.kick > 0) return true;
   }
@@ -72,6 +72,7 @@ TableArt::TableArt(const Session& s, const Layout& l, cairo_t* cr) : t_(s.table(
   init_rollovers();
   init_lamps(cr);
   init_lane();
+  init_shots();
 }
 
 // Slingshots (a kicking wall and the frame wall that shares both its ends) and bumpers.
@@ -137,6 +138,7 @@ void TableArt::init_rollovers() {
   const TableSpec& t = t_;
   for (std::size_t i = 0; i < t.rollovers.size(); ++i) {
     const RolloverSpec& r = t.rollovers[i];
+    if (r.ramp >= 0) continue;  // a ramp's hidden sensor
     Vec2 lo = r.centre - Vec2(r.radius * 1.8, r.radius * 1.8);
     Vec2 hi = r.centre + Vec2(r.radius * 1.8, r.radius * 1.8);
     if (!r.label.empty()) {
@@ -269,6 +271,9 @@ void TableArt::states(const Session& s, std::vector<std::uint32_t>& out) const {
       case Kind::kPlunger:
         v = static_cast<std::uint32_t>(std::lround(pull_state(s) * kPullLevels));
         break;
+      case Kind::kShot:
+        v = shot_state(s, p.index);
+        break;
     }
     out[k] = v;
   }
@@ -302,7 +307,9 @@ void TableArt::draw_static(cairo_t* cr) const {
   paint_apron(cr);
   paint_corners(cr);
   for (std::size_t i = 0; i < t_.lamps.size(); ++i) draw_lamp(cr, static_cast<int>(i), false);
-  for (std::size_t i = 0; i < t_.rollovers.size(); ++i) paint_rollover(cr, static_cast<int>(i));
+  for (std::size_t i = 0; i < t_.rollovers.size(); ++i) {
+    if (t_.rollovers[i].ramp < 0) paint_rollover(cr, static_cast<int>(i));
+  }
   for (const SaucerSpec& sc : t_.saucers) paint_saucer(cr, sc);
   for (std::size_t i = 0; i < t_.drop_targets.size(); ++i) paint_drop_slot(cr, static_cast<int>(i));
   paint_rails(cr);
@@ -314,6 +321,7 @@ void TableArt::draw_static(cairo_t* cr) const {
       paint_post(cr, o);
     }
   }
+  paint_ramps(cr);  // raised over the playfield
   paint_texts(cr);
   cairo_restore(cr);
 }
@@ -365,6 +373,9 @@ void TableArt::draw_part(cairo_t* cr, std::size_t k, std::uint32_t state) const 
       break;
     case Kind::kPlunger:
       draw_plunger(cr, static_cast<double>(state) / kPullLevels);
+      break;
+    case Kind::kShot:
+      draw_shot(cr, p.index, state);
       break;
   }
 }

@@ -66,10 +66,11 @@ class TableArt {
   static TextZones zones();
 
  private:
-  enum class Kind : std::uint8_t { kLamp, kRollover, kDrop, kSling, kBumper, kPlunger };
+  enum class Kind : std::uint8_t { kLamp, kRollover, kDrop, kSling, kBumper, kPlunger, kShot };
   struct Part {
     Kind kind = Kind::kLamp;
-    int index = 0;  // lamp, rollover, drop target, wall or obstacle index
+    int index = 0;  // lamp, rollover, drop target, wall or obstacle index; kShot: a ramp, or
+                    // ramps + 2 orbit + end (0 entry, 1 exit) for an orbit's arrow
     int body = -1;  // the body whose flash it shows (slingshots, bumpers)
     PixelBox box;
   };
@@ -83,6 +84,13 @@ class TableArt {
   void init_rollovers();
   void init_lamps(cairo_t* cr);
   void init_lane();
+  // Ramps and orbits (table_art_shots.cpp).
+  void init_shots();
+  Vec2 ramp_arrow(int i, Vec2& dir) const;
+  Vec2 orbit_arrow(int i, int end) const;
+  std::uint32_t shot_state(const Session& s, int index) const;
+  void paint_ramps(cairo_t* cr) const;
+  void draw_shot(cairo_t* cr, int index, std::uint32_t state) const;
   double pull_state(const Session& s) const;
   void add_part(Kind kind, int index, int body, Vec2 lo, Vec2 hi, double margin_px = 3);
   std::uint32_t lamp_state(const Session& s, int i) const;

@@ -95,7 +95,7 @@ void TableArt::paint_beds(cairo_t* cr) const {
   }
   // In- and outlanes: a strip with a chevron pointing down the lane.
   for (const RolloverSpec& r : t.rollovers) {
-    if (!r.label.empty()) continue;
+    if (!r.label.empty() || r.ramp >= 0) continue;  // (a ramp's sensors are hidden)
     const double w = r.radius * 2.6;
     rounded_rect(cr, r.centre.x() - w / 2, r.centre.y() - 0.05, w, 0.1, w / 2);
     cairo_set_source_rgba(cr, 0.25, 0.45, 1.0, 0.16);
@@ -315,7 +315,7 @@ void TableArt::paint_rails(cairo_t* cr) const {
   const Vec2 lp = t.launcher.position;
   for (std::size_t i = 0; i < t.walls.size(); ++i) {
     const WallSpec& w = t.walls[i];
-    if (w.points.size() < 2 || w.kick > 0 || sling_frame_[i]) continue;
+    if (w.points.size() < 2 || w.kick > 0 || sling_frame_[i] || w.ramp >= 0) continue;
     if (w.one_way) {
       polyline(cr, w.points);
       const double dash[] = {0.006, 0.005};
