@@ -63,6 +63,12 @@ std::string progress_line(const Session& s) {
     if (g.lock_lit()) items.push_back("LOCK LIT");
     if (g.extra_ball_lit()) items.push_back("EXTRA BALL LIT");
     if (g.kickback_lit()) items.push_back("KICKBACK LIT");
+    // A lit ramp, by name (the first: its arrow is lit too, table_art_shots.cpp).
+    for (std::size_t i = 0; i < t.ramps.size(); ++i) {
+      if (!g.shot_lit({ShotRef::Kind::kRamp, static_cast<int>(i)})) continue;
+      items.push_back(paint::upper(t.ramps[i].name) + " LIT");
+      break;
+    }
   }
   if (g.replays() > 0)
     items.push_back(g.replays() > 1 ? "REPLAY x" + std::to_string(g.replays()) : "REPLAY");
@@ -89,6 +95,14 @@ std::optional<Callout> progress_callout(const Event& e, const Game& g, const Tab
       return Callout{"EXTRA BALL LIT", 1.6};
     case EventKind::kKickbackLit:
       return Callout{"KICKBACK LIT", 1.4};
+    case EventKind::kRampMade:
+      return Callout{paint::upper(t.ramps.at(static_cast<std::size_t>(e.index)).name) + " +" +
+                         grouped_points(e.points),
+                     1.6};
+    case EventKind::kOrbitMade:
+      return Callout{paint::upper(t.orbits.at(static_cast<std::size_t>(e.index)).name) + " +" +
+                         grouped_points(e.points),
+                     1.6};
     case EventKind::kReplay:
       return Callout{"REPLAY", 2.2};
     case EventKind::kMatch: {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "../../src/view/hud.hpp"
 #include "../test_tables.hpp"
 #include "pinball/view/layout.hpp"
 #include "pinball/view/renderer.hpp"
@@ -110,6 +111,29 @@ TEST(ShotsArt, TheEntranceArrowIsLitWhileTheRampHasTheLockToLight) {
   const int off = brightness(pixel_at(dark, l.to_px(arrow)));
   EXPECT_GT(on, 150);
   EXPECT_LT(off, 100);
+}
+
+TEST(ShotsArt, AMadeRampIsCalledOutByNameAndTheHudNamesTheLitRamp) {
+  Session s(options(kShots));
+  Game g(s.table(), 1, 1);
+  g.launch();
+  s.show_game(g);
+  EXPECT_NE(hud::progress_line(s).find("CENTRE RAMP LIT"), std::string::npos)
+      << hud::progress_line(s);
+  g.world().place_ball(Vec2(0.08, 0.30), Vec2(0, 2.5));
+  std::optional<hud::Callout> said;
+  for (int i = 0; i < 600 && !said; ++i) {
+    g.clear_events();
+    g.step();
+    for (const Event& e : g.events()) {
+      if (e.kind == EventKind::kRampMade) said = hud::progress_callout(e, g, s.table());
+    }
+  }
+  ASSERT_TRUE(said.has_value());
+  EXPECT_EQ(said->text, "CENTRE RAMP +3,000");
+  s.show_game(g);
+  EXPECT_EQ(hud::progress_line(s).find("CENTRE RAMP LIT"), std::string::npos)
+      << hud::progress_line(s);
 }
 
 }  // namespace
