@@ -126,11 +126,15 @@ void Game::new_game(std::uint64_t seed) {
 void Game::restore(const State& s) {
   if (s.progress.size() != r_.progress.size() || s.lamps.size() != r_.lamps.size() ||
       s.eject_at.size() != r_.eject_at.size() || s.bank_pending.size() != r_.bank_pending.size() ||
-      s.ramp_from.size() != r_.ramp_from.size() || s.orbit_from.size() != r_.orbit_from.size()) {
+      (!s.ramp_from.empty() && s.ramp_from.size() != r_.ramp_from.size()) ||
+      (!s.orbit_from.empty() && s.orbit_from.size() != r_.orbit_from.size())) {
     throw UserError("a snapshot of another table cannot be restored here");
   }
   world_.restore(s.world);
   r_ = s;
+  // A snapshot without the shots' state (the Python module's bytes do not carry it) restores
+  // with no sensor passed and none made.
+  if (shots_ && r_.ramp_from.empty() && r_.orbit_from.empty()) find_shots(table());
   lamp_inputs_.valid = false;
   events_.clear();
 }

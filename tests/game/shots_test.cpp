@@ -226,3 +226,32 @@ TEST(Shots, ARampWhoseRailsCrossAnotherSolidIsRefused) {
 
 }  // namespace shots_test
 }  // namespace pinball
+
+namespace pinball {
+namespace shots_test {
+
+// A snapshot restores the shots' state (a ramp half made goes on to be made); one without it
+// (as the Python module's bytes are) restores with no sensor passed.
+TEST(Shots, ASnapshotCarriesAShotHalfMadeAndOneWithoutItRestores) {
+  const TableSpec t = load_table(kShots);
+  Game g = testing_support::launched(t);
+  g.world().place_ball(Vec2(0.08, 0.30), Vec2(0, 2.5));
+  for (int i = 0; i < 150; ++i) g.step();  // past the entrance sensor, not yet at the exit
+  const Game::State half = g.snapshot();
+  Game h(t, 2, 1);
+  h.restore(half);
+  EXPECT_TRUE(run_until(h, EventKind::kRampMade, 2.0));
+  Game::State bare = half;
+  bare.ramp_from.clear();
+  bare.orbit_from.clear();
+  bare.orbit_end.clear();
+  bare.ramps_made.clear();
+  bare.orbits_made.clear();
+  Game k(t, 2, 1);
+  k.restore(bare);
+  EXPECT_FALSE(run_until(k, EventKind::kRampMade, 2.0));  // its entrance pass was not kept
+  EXPECT_EQ(k.ramp_made(0), 0);
+}
+
+}  // namespace shots_test
+}  // namespace pinball
