@@ -158,6 +158,18 @@ add_test(NAME composite_test_script
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(composite_test_script PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}" COST 100)
 
+# The ramps and orbits' test table through the binary: check-table passes it (no warnings),
+# and eval --json counts the shots made in its `events` (docs/tables.md, [[ramp]], [[orbit]]).
+add_test(NAME check_table_shots
+         COMMAND $<TARGET_FILE:pinball> check-table ${CMAKE_CURRENT_SOURCE_DIR}/tables/shots.toml)
+set_tests_properties(check_table_shots PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "shots.toml: ok: table 'shots'" FAIL_REGULAR_EXPRESSION "warning")
+add_test(NAME eval_counts_shots
+         COMMAND $<TARGET_FILE:pinball> eval --agent flail --table
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tables/shots.toml --balls 20 --seed 3 --json)
+set_tests_properties(eval_counts_shots PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "\"ramp\": [0-9]+, \"orbit\": [1-9][0-9]*}")
+
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME layer_check_finds_a_breach
