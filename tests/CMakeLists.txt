@@ -42,8 +42,10 @@ target_compile_definitions(physics_test PRIVATE
 target_include_directories(physics_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pinball_test(game_test game/game_test.cpp game/scores_test.cpp game/rules_test.cpp
              game/progress_test.cpp game/comet_test.cpp
-             game/replay_test.cpp game/lamps_test.cpp)
+             game/replay_test.cpp game/lamps_test.cpp game/shots_test.cpp)
 target_link_libraries(game_test PRIVATE pinball_scores)
+target_compile_definitions(game_test PRIVATE
+  PINBALL_TEST_TABLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tables")
 pinball_test(rl_test rl/environment_test.cpp rl/player_actions_test.cpp rl/dqn_test.cpp rl/planner_test.cpp rl/learning_test.cpp rl/snapshot_test.cpp
              rl/greedy_test.cpp rl/composite_test.cpp rl/defaults_test.cpp
              rl/mlp_test.cpp rl/decision_clock_test.cpp rl/multiball_obs_test.cpp)
@@ -84,10 +86,11 @@ target_compile_definitions(fuzz_regress_test PRIVATE PINBALL_FUZZ_DIR="${CMAKE_C
 add_executable(view_test view/session_test.cpp view/render_test.cpp view/sound_test.cpp
                view/versus_test.cpp view/hud_test.cpp
                view/table_only_test.cpp view/keys_test.cpp view/effects_test.cpp
-               view/attract_test.cpp view/progress_art_test.cpp)
+               view/attract_test.cpp view/progress_art_test.cpp view/shots_art_test.cpp)
 target_link_libraries(view_test PRIVATE pinball_view pinball_rl GTest::gtest GTest::gtest_main)
 target_compile_definitions(view_test PRIVATE
   PINBALL_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+  PINBALL_TEST_TABLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tables"
   PINBALL_BINARY="$<TARGET_FILE:pinball>")
 add_dependencies(view_test pinball)
 # Under the asan preset, LeakSanitizer would report fontconfig's process-lifetime caches.
@@ -159,6 +162,18 @@ set_tests_properties(composite_test_script PROPERTIES ENVIRONMENT "${PINBALL_TES
 add_test(NAME reaction_bot
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reaction_bot_test.sh $<TARGET_FILE:pinball_reaction>
                  ${PROJECT_SOURCE_DIR}/tables)
+
+# The ramps and orbits' test table through the binary: check-table passes it (no warnings),
+# and eval --json counts the shots made in its `events` (docs/tables.md, [[ramp]], [[orbit]]).
+add_test(NAME check_table_shots
+         COMMAND $<TARGET_FILE:pinball> check-table ${CMAKE_CURRENT_SOURCE_DIR}/tables/shots.toml)
+set_tests_properties(check_table_shots PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "shots.toml: ok: table 'shots'" FAIL_REGULAR_EXPRESSION "warning")
+add_test(NAME eval_counts_shots
+         COMMAND $<TARGET_FILE:pinball> eval --agent flail --table
+                 ${CMAKE_CURRENT_SOURCE_DIR}/tables/shots.toml --balls 20 --seed 3 --json)
+set_tests_properties(eval_counts_shots PROPERTIES ENVIRONMENT "${PINBALL_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "\"ramp\": [0-9]+, \"orbit\": [1-9][0-9]*}")
 
 # The layers' include rules (tools/check_layers.sh), and a tree that breaks them is caught.
 add_test(NAME layer_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
