@@ -65,9 +65,8 @@ expect_run("mean score per ball" "${bin}" eval --agent cheat --table single --ba
 expect_run("arcade" "${bin}" check-table arcade)
 expect_run("table 'comet'" "${bin}" check-table --strict comet)
 expect_run("composite" "${bin}" check-table "${PREFIX}/${tables}/composite.toml")
-# The shipped agent files are found beside the tables (single's dqn: arcade's waits to be
-# retrained on arcade's state vector of 57 entries, docs/agents.md, "Several balls").
-expect_run("agents/single-dqn.agent" "${bin}" eval --agent dqn --table single --balls 2 --seed 1)
+# The shipped agent files are found beside the tables.
+expect_run("agents/arcade-dqn.agent" "${bin}" eval --agent dqn --table arcade --balls 2 --seed 1)
 expect_run("${PINBALL_EXE_NAME} ${PROJECT_VERSION}" "${bin}" --version)
 
 # Elsewhere, with no tables beside it: found through XDG_DATA_DIRS (DIR/<data name>/tables).

@@ -181,8 +181,13 @@ TEST(TrainFault, SigkillAtRandomMomentsLeavesTheLastCheckpointAndResumeEqualsThe
     story << " " << ms << " ms -> checkpoint at ball " << done << ";";
     EXPECT_EQ(done % 100, 0) << story.str();
     EXPECT_GE(done, last_done) << story.str();
-    EXPECT_LT(done, kBalls) << story.str();
     last_done = done;
+    if (done == kBalls) {
+      // Killed after the run's last save but before it exited (a loaded machine): that file is
+      // the whole run's, as for a run that finished before the kill.
+      story << " (after the last save);";
+      break;
+    }
   }
   // Finish the run.
   const pid_t pid = spawn("train --balls " + std::to_string(kBalls) +

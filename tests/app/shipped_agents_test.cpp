@@ -28,28 +28,6 @@ double mean_of(const std::string& out) {
   return at == std::string::npos ? -1 : std::stod(out.substr(at + 14));
 }
 
-// Why the shipped arcade dqn cannot play, or "" when it can: a file trained on an older
-// state vector of arcade (37 entries before its balls and rules were added: 57) is refused
-// at load with that word until tools/ship_agents.sh retrains it. Its tests skip saying so;
-// any other refusal fails them.
-std::string stale_arcade_dqn() {
-  const pinball::TableSpec t = pinball::load_table(kTables + "/arcade.toml");
-  try {
-    pinball::load_agent(kTables + "/agents/arcade-dqn.agent", t, "dqn");
-  } catch (const pinball::UserError& e) {
-    const std::string m = e.what();
-    if (m.find("the dqn network takes a state vector of") != std::string::npos) return m;
-    throw;
-  }
-  return "";
-}
-
-#define SKIP_IF_THE_ARCADE_DQN_IS_STALE()                                           \
-  do {                                                                              \
-    const std::string why = stale_arcade_dqn();                                     \
-    if (!why.empty()) GTEST_SKIP() << "to retrain (tools/ship_agents.sh): " << why; \
-  } while (false)
-
 TEST(ShippedAgents, EveryFileLoadsForItsTableAndIsSmall) {
   ::setenv("PINBALL_TABLES_DIR", kTables.c_str(), 1);  // where the binary finds them itself
   std::uintmax_t total = 0;
@@ -63,7 +41,6 @@ TEST(ShippedAgents, EveryFileLoadsForItsTableAndIsSmall) {
     const pinball::TableSpec t = pinball::load_table(kTables + "/" + table + ".toml");
     total += fs::file_size(e.path());
     ++files;
-    if (stem == "arcade-dqn" && !stale_arcade_dqn().empty()) continue;  // to retrain
     const pinball::LoadedAgent a = pinball::load_agent(e.path().string(), t, kind);
     EXPECT_EQ(a.agent->name(), kind);
     EXPECT_EQ(pinball::shipped_agent_path(kind, t), e.path().string());
@@ -73,7 +50,6 @@ TEST(ShippedAgents, EveryFileLoadsForItsTableAndIsSmall) {
 }
 
 TEST(ShippedAgents, EvalByNameUsesTheShippedFileAndSaysSo) {
-  SKIP_IF_THE_ARCADE_DQN_IS_STALE();
   const std::string base = "eval --agent dqn --table arcade --balls 30 --seed 5 --json";
   const Result shipped = run(base);
   ASSERT_EQ(shipped.code, 0) << shipped.out;
@@ -92,7 +68,6 @@ TEST(ShippedAgents, EvalByNameUsesTheShippedFileAndSaysSo) {
 }
 
 TEST(ShippedAgents, TheShippedDqnBeatsFlailAndCheatOnArcade) {
-  SKIP_IF_THE_ARCADE_DQN_IS_STALE();
   // The same 300 balls (seed 77, not one the recipe or its tuning used) for each agent.
   const std::string tail = " --table arcade --balls 300 --seed 77 --json";
   const double dqn = mean_of(run("eval --agent dqn" + tail).out);
@@ -121,7 +96,6 @@ TEST(ShippedAgents, ThePaperTablesShippedLearnersBeatCheat) {
 namespace shipped_agents_test {
 
 TEST(ShippedAgents, TheWindowPlaysTheShippedAgentsPlunge) {
-  SKIP_IF_THE_ARCADE_DQN_IS_STALE();
   // watch --agent dqn: the shipped agent, under its window name, makes its own launch decision
   // as eval does (it plunges at 3/9 on this ball; Flail's launcher is always 1).
   const pinball_test::Result r = pinball_test::run(
@@ -135,4 +109,3 @@ TEST(ShippedAgents, TheWindowPlaysTheShippedAgentsPlunge) {
 }
 
 }  // namespace shipped_agents_test
-#undef SKIP_IF_THE_ARCADE_DQN_IS_STALE

@@ -149,11 +149,10 @@ case "$out" in
   *"($root$tables/single.toml)"*) ;;
   *) bad "eval did not play $root$tables/single.toml: $out" ;;
 esac
-# single's dqn: arcade's waits to be retrained on arcade's 57-entry state vector (docs/agents.md).
-out=$(run eval --agent dqn --table single --balls 2 --seed 1 2>&1) || bad "eval --agent dqn: $out"
+out=$(run eval --agent dqn --table arcade --balls 2 --seed 1 2>&1) || bad "eval --agent dqn: $out"
 case "$out" in
-  *"agents/single-dqn.agent"*) ;;
-  *) bad "eval --agent dqn did not play the shipped agents/single-dqn.agent: $out" ;;
+  *"agents/arcade-dqn.agent"*) ;;
+  *) bad "eval --agent dqn did not play the shipped agents/arcade-dqn.agent: $out" ;;
 esac
 v=$(run --version | head -1)
 [ "$v" = "$PINBALL_EXE_NAME $PROJECT_VERSION" ] || bad "--version says '$v'"
