@@ -208,5 +208,58 @@ TEST(CometTable, TheCentreBankLightsTheKickbackAndTheFootTurnsTheKickedBallIntoP
   EXPECT_GE(back_in_play, 4);
 }
 
+TEST(CometTable, AShotUpTheRampIsMadeAndLightsTheKickbackAndAWeakOneRollsBackOut) {
+  ASSERT_EQ(comet().ramps.size(), 1u);
+  EXPECT_EQ(comet().ramps[0].name, "comet ramp");
+  // Up the ramp's entrance, as the right flipper sends it: up the lane, out at the top.
+  for (int k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    Game g(comet(), 80 + static_cast<std::uint64_t>(k), 1);
+    g.launch();
+    ASSERT_FALSE(g.kickback_lit());
+    const std::int64_t before = g.score();
+    g.world().place_ball(Vec2(0.154, 0.50), Vec2(-0.2, 2.4 + 0.05 * k));
+    std::vector<Event> made;
+    bool lit = false;
+    for (int i = 0; i < 1500 && g.ball_in_play() && made.empty(); ++i) {
+      g.step();
+      for (const Event& e : g.events()) {
+        if (e.kind == EventKind::kRampMade) made.push_back(e);
+        lit |= e.kind == EventKind::kKickbackLit;
+      }
+      g.clear_events();
+    }
+    ASSERT_EQ(made.size(), 1u) << "the ramp was not made";
+    EXPECT_EQ(made[0].index, 0);
+    EXPECT_EQ(made[0].points, 2500);
+    EXPECT_GE(g.score() - before, 2500);
+    EXPECT_GT(made[0].at.y(), 0.8);
+    EXPECT_TRUE(lit);
+    EXPECT_TRUE(g.kickback_lit());
+    EXPECT_EQ(g.ramp_made(0), 1);
+  }
+  // A weak shot climbs into the lane, fails and rolls back out of the entrance: not made.
+  for (int k = 0; k < 5; ++k) {
+    SCOPED_TRACE(k);
+    Game g(comet(), 90 + static_cast<std::uint64_t>(k), 1);
+    g.launch();
+    g.world().place_ball(Vec2(0.152, 0.53), Vec2(-0.02, 0.7 + 0.02 * k));
+    double top = 0;
+    bool made = false, out = false;
+    for (int i = 0; i < 4000 && g.ball_in_play() && !out; ++i) {
+      g.step();
+      g.clear_events();
+      const Vec2 p = g.world().ball_position();
+      top = std::max(top, p.y());
+      out = top > 0.62 && p.y() < 0.54;
+    }
+    EXPECT_GT(top, 0.62) << "the weak shot did not climb into the lane";
+    EXPECT_TRUE(out) << "the weak shot did not roll back out of the entrance";
+    EXPECT_FALSE(made);
+    EXPECT_FALSE(g.kickback_lit());
+    EXPECT_EQ(g.ramp_made(0), 0);
+  }
+}
+
 }  // namespace comet_table_test
 }  // namespace pinball
