@@ -31,6 +31,7 @@ mkdir -p "$out"
 # --best`) instead of the last.
 recipes=(
   "arcade dqn 40000 best replay=500000 lr_final=0.000025 lr_balls=40000"
+  "comet dqn 40000 best replay=500000 lr_final=0.000025 lr_balls=40000"
   "single dqn 20000 reward_scale=5"
   "composite dqn 20000 reward_scale=20"
   "single tile-q 100000"

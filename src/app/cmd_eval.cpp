@@ -331,7 +331,7 @@ void add_eval_command(CLI::App& app, Registry& registry) {
       ->capture_default_str()
       ->each([o](const std::string&) { o->agent_given = true; });
   eval->add_option("--table", o->table,
-                   "Table file, or the name of a shipped table (arcade, single, composite)")
+                   "Table file, or the name of a shipped table (arcade, comet, single, composite)")
       ->capture_default_str();
   eval->add_option("--balls", o->balls, "Number of balls (trials) to play")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000000}))

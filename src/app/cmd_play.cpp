@@ -248,9 +248,10 @@ void add_front_options(CLI::App* sub, FrontOptions& o, FrontMode mode) {
                     "The replay's table file (default: the shipped table the replay names)")
         ->each([&o](const std::string&) { o.table_given = true; });
   } else {
-    sub->add_option("--table", o.table,
-                    "Table file, or the name of a shipped table (arcade, single, composite); T "
-                    "cycles through the shipped ones")
+    sub->add_option(
+           "--table", o.table,
+           "Table file, or the name of a shipped table (arcade, comet, single, composite); T "
+           "cycles through the shipped ones")
         ->capture_default_str();
     sub->add_option("--balls", o.balls,
                     mode == FrontMode::kVersus ? "Balls in the match (each side plays each one)"
