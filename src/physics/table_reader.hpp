@@ -189,6 +189,26 @@ class Section {
   }
 
   const std::string& where() const { return where_; }
+  // A polyline key: an array of at least two points [[x, y], ...] (`two` says what for), each
+  // inside the playfield and none repeating the one before it (a zero-length segment).
+  std::vector<Vec2> points(std::string_view key, const std::string& two = "") const {
+    const TableKey& k = spec(key, KeyType::kPoints);
+    const toml::node& n = at(key);
+    const toml::array* a = n.as_array();
+    if (!a) rd_.fail(n, what(key) + " must be an array of points [[x, y], ...]");
+    if (a->size() < 2) rd_.fail(n, what(key) + " needs at least two points" + two);
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string w = what(key) + "[" + std::to_string(i) + "]";
+      const Vec2 p = rd_.to_point(*a->get(i), w, bound(k.lo), bound(k.hi));
+      ctx_.require_inside(rd_, *a->get(i), p, w);
+      if (!out.empty() && (p - out.back()).norm() < 1e-6) {
+        rd_.fail(*a->get(i), w + " repeats the previous point: a zero-length segment");
+      }
+      out.push_back(p);
+    }
+    return out;
+  }
   const toml::table& table() const { return s_; }
   const Reader& reader() const { return rd_; }
   bool given(std::string_view key) const { return s_.get(key) != nullptr; }

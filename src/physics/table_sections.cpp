@@ -137,20 +137,7 @@ void read_walls(const toml::table& root, const Reader& rd, TableSpec& t, const C
   read_each(root, rd, c, "wall", [&](Section& s) {
     const std::string& w = s.where();
     WallSpec wall;
-    const TableKey& spec = s.spec("points", KeyType::kPoints);
-    const toml::node& pn = s.at("points");
-    const toml::array* pts = pn.as_array();
-    if (!pts) rd.fail(pn, w + ".points must be an array of points [[x, y], ...]");
-    if (pts->size() < 2) rd.fail(pn, w + ".points needs at least two points");
-    for (std::size_t i = 0; i < pts->size(); ++i) {
-      const std::string what = w + ".points[" + std::to_string(i) + "]";
-      Vec2 p = rd.to_point(*pts->get(i), what, s.bound(spec.lo), s.bound(spec.hi));
-      c.require_inside(rd, *pts->get(i), p, what);
-      if (!wall.points.empty() && (p - wall.points.back()).norm() < 1e-6) {
-        rd.fail(*pts->get(i), what + " repeats the previous point: a zero-length segment");
-      }
-      wall.points.push_back(p);
-    }
+    wall.points = s.points("points");
     wall.restitution = s.number("restitution");
     wall.thickness = s.number("thickness");
     wall.one_way = s.boolean("one_way");

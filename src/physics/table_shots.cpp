@@ -58,20 +58,9 @@ void read_ramp(Section& s, const Reader& rd, TableSpec& t, const Context& c) {
   const std::string& w = s.where();
   RampSpec r;
   r.name = s.string("name");
-  const TableKey& spec = s.spec("path", KeyType::kPoints);
+  r.path = s.points("path", " (entrance and exit)");
   const toml::node& pn = s.at("path");
-  const toml::array* pts = pn.as_array();
-  if (!pts) rd.fail(pn, w + ".path must be an array of points [[x, y], ...]");
-  if (pts->size() < 2) rd.fail(pn, w + ".path needs at least two points (entrance and exit)");
-  for (std::size_t i = 0; i < pts->size(); ++i) {
-    const std::string what = w + ".path[" + std::to_string(i) + "]";
-    const Vec2 p = rd.to_point(*pts->get(i), what, s.bound(spec.lo), s.bound(spec.hi));
-    c.require_inside(rd, *pts->get(i), p, what);
-    if (!r.path.empty() && (p - r.path.back()).norm() < 1e-6) {
-      rd.fail(*pts->get(i), what + " repeats the previous point: a zero-length segment");
-    }
-    r.path.push_back(p);
-  }
+  const toml::array* pts = pn.as_array();  // an array of 2 points or more (points())
   if (const std::size_t dip = first_dip(r.path)) {
     rd.fail(*pts->get(dip), w + ".path[" + std::to_string(dip) +
                                 "] climbs again after the path fell: a ball that fails to "
