@@ -13,8 +13,11 @@ namespace pinball::python {
 
 namespace {
 
-// 2 since 2026-12-25: multiball, saucers and the progress rules (issue 29).
-constexpr std::uint32_t kFormat = 2;
+// 2 since 2026-12-25: multiball, saucers and the progress rules (issue 29); 3 since the same
+// day: the ramps' and orbits' state (Game::State::ramp_from ...), which format 2 lacks (read
+// back as none passed and none made).
+constexpr std::uint32_t kFormat = 3;
+constexpr std::uint32_t kOldestFormat = 2;
 constexpr std::size_t kMaxItems = 1 << 20;
 
 // The fields of each State, in the order of the bytes: one list, which Writer and Reader both
@@ -55,6 +58,7 @@ void fields(IO& io, S& s) {
   io(s.mode, s.mode_hits, s.mode_until, s.next_mode, s.modes_completed, s.modes_done, s.extra_lit,
      s.lock_lit, s.locked, s.multiball, s.multiball_save_until, s.feed, s.jackpots, s.kickback_lit,
      s.replays, s.match, s.eject_at);
+  if (io.format >= 3) io(s.ramp_from, s.orbit_from, s.orbit_end, s.ramps_made, s.orbits_made);
 }
 
 template <class IO, class S>
@@ -76,6 +80,7 @@ struct IsVector<std::vector<T>> : std::true_type {};
 // f64, an Rng as its state; an array item by item, a vector as its length and its items.
 struct Writer {
   BinaryWriter& w;
+  std::uint32_t format = kFormat;
 
   template <class... T>
   void operator()(const T&... x) {
@@ -116,6 +121,7 @@ struct Writer {
 // end one of BallEnd's, a length at most kMaxItems and the bytes left).
 struct Reader {
   BinaryReader& r;
+  std::uint32_t format = kFormat;  // of the bytes read
 
   template <class... T>
   void operator()(T&... x) {
@@ -169,7 +175,7 @@ struct Reader {
 std::string encode_state(const Environment::State& s) {
   BinaryWriter w;
   w.u32(kFormat);
-  Writer{w}(s);
+  Writer{w, kFormat}(s);
   if (!(decode_state(w.bytes()) == s)) {
     throw std::logic_error(
         "pickle: Environment::State has a field python/src/snapshot.cpp does not encode "
@@ -180,9 +186,10 @@ std::string encode_state(const Environment::State& s) {
 
 Environment::State decode_state(const std::string& bytes) {
   BinaryReader r(bytes, "pickled pinball env");
-  if (r.u32() != kFormat) r.fail("unknown snapshot format");
+  const std::uint32_t format = r.u32();
+  if (format < kOldestFormat || format > kFormat) r.fail("unknown snapshot format");
   Environment::State s;
-  Reader{r}(s);
+  Reader{r, format}(s);
   if (r.remaining() != 0) r.fail("trailing bytes");
   return s;
 }

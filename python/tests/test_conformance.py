@@ -15,7 +15,7 @@ import pytest
 
 import pinball
 
-TABLES = ("single", "composite", "arcade")
+TABLES = ("single", "composite", "arcade", "comet")
 
 
 def stack_like_gymnasium(infos):
